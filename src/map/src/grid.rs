@@ -1,0 +1,52 @@
+/// An occupancy grid laid out like nav_msgs/OccupancyGrid: row-major, cell (0,0) at the
+/// lower-left corner (smallest x and y), row index growing with y.
+/// Values: 0 free, 100 occupied, -1 unknown, 1..99 in scale mode, anything in raw mode.
+#[derive(Debug, Clone, PartialEq)]
+pub struct OccupancyGrid {
+    pub width: u32,
+    pub height: u32,
+    /// metres per cell
+    pub resolution: f64,
+    /// pose of the lower-left corner of cell (0,0) in the map frame: x, y, yaw
+    pub origin: [f64; 3],
+    pub data: Vec<i8>,
+}
+
+impl OccupancyGrid {
+    pub fn new(width: u32, height: u32, resolution: f64, origin: [f64; 3], fill: i8) -> Self {
+        OccupancyGrid { width, height, resolution, origin, data: vec![fill; width as usize * height as usize] }
+    }
+
+    pub fn index(&self, x: u32, y: u32) -> usize {
+        y as usize * self.width as usize + x as usize
+    }
+
+    pub fn get(&self, x: i64, y: i64) -> Option<i8> {
+        if x < 0 || y < 0 || x >= self.width as i64 || y >= self.height as i64 {
+            return None;
+        }
+        Some(self.data[self.index(x as u32, y as u32)])
+    }
+
+    /// Cell containing the map-frame point (x, y) (origin yaw ignored, as in most of ROS).
+    pub fn world_to_cell(&self, x: f64, y: f64) -> Option<(u32, u32)> {
+        let cx = ((x - self.origin[0]) / self.resolution).floor();
+        let cy = ((y - self.origin[1]) / self.resolution).floor();
+        if cx < 0.0 || cy < 0.0 || cx >= self.width as f64 || cy >= self.height as f64 {
+            return None;
+        }
+        Some((cx as u32, cy as u32))
+    }
+
+    /// Map-frame centre of cell (x, y).
+    pub fn cell_to_world(&self, x: u32, y: u32) -> (f64, f64) {
+        (
+            self.origin[0] + (x as f64 + 0.5) * self.resolution,
+            self.origin[1] + (y as f64 + 0.5) * self.resolution,
+        )
+    }
+
+    pub fn count(&self, value: i8) -> usize {
+        self.data.iter().filter(|&&v| v == value).count()
+    }
+}

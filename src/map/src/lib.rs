@@ -1,0 +1,24 @@
+//! Occupancy grids for Considerate, without ROS.
+//!
+//! * [`mapfile`]: map_server-format YAML + PGM/PPM loading with map_server's exact pixel
+//!   semantics (trinary / scale / raw, negate, thresholds, rows flipped so that cell (0,0) is
+//!   the lower-left corner).
+//! * [`grid`]: the occupancy grid type.
+//! * [`pnm`]: a small PGM/PPM reader and PGM writer.
+//! * [`inflate`] and [`astar`]: obstacle inflation by the robot radius and shortest
+//!   free-space paths on the grid.
+//! * [`graph`]: the topological graph YAML (nodes + undirected edges) with validation.
+//! * [`household`]: the generator of the thesis household (Section 5.1, Fig. 4-4, Fig. 4-7).
+
+pub mod astar;
+pub mod error;
+pub mod graph;
+pub mod grid;
+pub mod household;
+pub mod inflate;
+pub mod mapfile;
+pub mod pnm;
+
+pub use error::MapError;
+pub use grid::OccupancyGrid;
+pub use mapfile::{load_map, load_map_yaml, MapMeta, Mode};
