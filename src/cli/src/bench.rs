@@ -1,0 +1,96 @@
+//! `considerate bench`: decision latency per planner at 10, 50, 200 and
+//! 1000 pending instructions, and the exact solver's time for 8 to 14.
+//! Build with --release; figures are medians of repeated runs.
+
+use crate::args::Args;
+use considerate_planning::eval::{random_graph, random_scenario, RandomSpec};
+use considerate_planning::graph::thesis_graph_spec;
+use considerate_planning::planners::{by_name, Decision, Jobs, State};
+use considerate_planning::position::Position;
+use considerate_planning::rng::SplitMix64;
+use considerate_planning::{simulate, Graph, Scenario};
+use std::time::Instant;
+
+fn median(mut v: Vec<f64>) -> f64 {
+    v.sort_by(f64::total_cmp);
+    v[v.len() / 2]
+}
+
+/// Time one cold decision (a fresh planner, everything pending at t = 0).
+fn decision_ms(s: &Scenario, planner: &str, reps: usize) -> Result<f64, String> {
+    let n = s.len();
+    let done = vec![false; n];
+    let released = vec![true; n];
+    let pending: Vec<usize> = (0..n).collect();
+    let mut times = Vec::with_capacity(reps);
+    for r in 0..reps {
+        let mut p = by_name(planner, r as u64).map_err(|e| e.to_string())?;
+        let state = State { scenario: s, time: 0.0, position: Position::Node(s.start), done: &done, released: &released, pending: &pending };
+        let t = Instant::now();
+        let d = p.decide(&state).map_err(|e| e.to_string())?;
+        times.push(t.elapsed().as_secs_f64() * 1e3);
+        std::hint::black_box(matches!(d, Decision::Go(_)));
+    }
+    Ok(median(times))
+}
+
+pub fn run(argv: &[String]) -> Result<(), String> {
+    let args = Args::parse(argv, &[], &["--quick"])?;
+    let quick = args.flag("--quick");
+    if cfg!(debug_assertions) {
+        eprintln!("warning: this is a debug build; run `cargo run --release --bin considerate -- bench` for real figures");
+    }
+    let mut rng = SplitMix64::new(7);
+    let graph = Graph::from_spec(&random_graph(40, &mut rng), "graph").expect("valid");
+    let reps = if quick { 3 } else { 15 };
+
+    println!("## Cold decision latency (ms, median of {reps}), random 40-node graph, all pending at once\n");
+    let planners = ["fcfs", "rand", "pf", "sf", "thesis", "ls", "best"];
+    println!("| pending | {} |", planners.join(" | "));
+    println!("|---:|{}", "---:|".repeat(planners.len()));
+    for &n in &[10usize, 50, 200, 1000] {
+        let s = random_scenario(&graph, &RandomSpec::thesis(n), &mut rng);
+        let mut row = format!("| {n} |");
+        for p in planners {
+            row += &format!(" {:.3} |", decision_ms(&s, p, if n >= 1000 { reps.min(5) } else { reps })?);
+        }
+        println!("{row}");
+    }
+
+    println!("\n## Warm decisions in a whole run: 200 instructions arriving over time (mean gap 6 s), 40-node graph\n");
+    println!("| planner | decisions | total decision ms | ms per decision | ms per instruction |");
+    println!("|---|---:|---:|---:|---:|");
+    let mut spec = RandomSpec::thesis(200);
+    spec.mean_gap = Some(6.0);
+    let s = random_scenario(&graph, &spec, &mut rng);
+    for p in ["fcfs", "pf", "sf", "thesis", "best"] {
+        let mut planner = by_name(p, 1).map_err(|e| e.to_string())?;
+        let o = simulate(&s, planner.as_mut()).map_err(|e| e.to_string())?;
+        println!("| {p} | {} | {:.2} | {:.4} | {:.4} |", o.decisions, o.decision_time_ms, o.decision_time_ms / o.decisions as f64, o.decision_time_ms / 200.0);
+    }
+
+    println!("\n## Exact solver (`optimal`) time, thesis graph, all launched at t = 0 (ms, median)\n");
+    println!("| instructions | median ms | max ms |");
+    println!("|---:|---:|---:|");
+    let thesis = Graph::from_spec(&thesis_graph_spec(), "graph").expect("valid");
+    let top = if quick { 12 } else { 14 };
+    for n in 8..=top {
+        let mut times = Vec::new();
+        for _ in 0..(if quick { 3 } else { 9 }) {
+            let s = random_scenario(&thesis, &RandomSpec::thesis(n), &mut rng);
+            let done = vec![false; n];
+            let released = vec![true; n];
+            let pending: Vec<usize> = (0..n).collect();
+            let state = State { scenario: &s, time: 0.0, position: Position::Node(s.start), done: &done, released: &released, pending: &pending };
+            let t = Instant::now();
+            let jobs = Jobs::from_state(&state, &pending);
+            let mut p = by_name("optimal", 0).map_err(|e| e.to_string())?;
+            p.decide(&state).map_err(|e| e.to_string())?;
+            std::hint::black_box(&jobs);
+            times.push(t.elapsed().as_secs_f64() * 1e3);
+        }
+        let max = times.iter().copied().fold(0.0, f64::max);
+        println!("| {n} | {:.2} | {:.2} |", median(times), max);
+    }
+    Ok(())
+}

@@ -1,0 +1,58 @@
+//! `considerate`: the task planner's command line (contract:
+//! shared/contracts/planner-cli.md). Runs without ROS, OpenCV or ONNX.
+
+mod args;
+mod bench;
+mod eval_cmd;
+mod generate;
+mod plan;
+mod plot;
+
+use std::process::ExitCode;
+
+const USAGE: &str = "\
+usage: considerate <command> [options]
+
+commands:
+  plan --scenario FILE [--planner NAME] [--seed N] [--json]
+        simulate a planner on a scenario file and print the outcome
+  eval [--runs N] [--seed N] [--out DIR] [--quick]
+        Section 5.3 evaluation: Tables 5-7 and 5-9, Figs. 5-8 and 5-9 (PNG in DIR)
+  bench [--quick]
+        decision latency per planner and exact-solver timings
+  generate [--graph thesis|random:N|FILE] [--instructions N] [--seed N]
+           [--mean-gap S] [--chains P]
+        write a random scenario file (YAML) to stdout
+  planners
+        list the planner names
+";
+
+fn main() -> ExitCode {
+    let argv: Vec<String> = std::env::args().skip(1).collect();
+    let result = match argv.first().map(String::as_str) {
+        Some("plan") => plan::run(&argv[1..]),
+        Some("eval") => eval_cmd::run(&argv[1..]),
+        Some("bench") => bench::run(&argv[1..]),
+        Some("generate") => generate::run(&argv[1..]),
+        Some("planners") => {
+            for (name, what) in considerate_planning::PLANNERS {
+                println!("{name:8} {what}");
+            }
+            Ok(())
+        }
+        Some("-h" | "--help" | "help") => {
+            print!("{USAGE}");
+            Ok(())
+        }
+        Some(other) => Err(format!("unknown command {other:?} (try --help)")),
+        None => Err("no command given (try --help)".to_string()),
+    };
+    match result {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(msg) => {
+            // One line, always: callers (and roslaunch) show it as is.
+            eprintln!("considerate: {}", msg.replace('\n', " "));
+            ExitCode::from(2)
+        }
+    }
+}
