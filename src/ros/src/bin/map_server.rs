@@ -1,0 +1,53 @@
+//! map_server for Considerate: the interface of ROS map_server (Debian ships none).
+//!
+//!     rosrun considerate map_server MAP.yaml [_frame_id:=map]
+//!
+//! Publishes latched `map` (nav_msgs/OccupancyGrid) and `map_metadata`
+//! (nav_msgs/MapMetaData) and serves `static_map` (nav_msgs/GetMap). The YAML keys and pixel
+//! semantics are map_server's (see considerate_map::mapfile). A bad map gives one line on
+//! stderr naming the file, field and problem, and exit status 1, before touching ROS.
+use considerate_map::{load_map, OccupancyGrid};
+use considerate_ros::{node_args, ros_grid};
+use rosrust_msg::nav_msgs;
+use std::path::Path;
+
+fn main() {
+    let args = node_args();
+    let yaml = match args.as_slice() {
+        [yaml] => yaml.clone(),
+        _ => {
+            eprintln!("map_server: usage: map_server MAP.yaml [_frame_id:=map]");
+            std::process::exit(2);
+        }
+    };
+    let grid: OccupancyGrid = match load_map(Path::new(&yaml)) {
+        Ok((_, grid)) => grid,
+        Err(e) => {
+            eprintln!("map_server: {e}");
+            std::process::exit(1);
+        }
+    };
+
+    rosrust::init("map_server");
+    let frame_id: String = rosrust::param("~frame_id").and_then(|p| p.get().ok()).unwrap_or_else(|| "map".into());
+    let msg = ros_grid(&grid, &frame_id, rosrust::now());
+
+    let mut map_pub = rosrust::publish::<nav_msgs::OccupancyGrid>("map", 1).expect("advertise map");
+    map_pub.set_latching(true);
+    let mut meta_pub = rosrust::publish::<nav_msgs::MapMetaData>("map_metadata", 1).expect("advertise map_metadata");
+    meta_pub.set_latching(true);
+    map_pub.send(msg.clone()).expect("publish map");
+    meta_pub.send(msg.info.clone()).expect("publish map_metadata");
+
+    let served = msg.clone();
+    let _srv = rosrust::service::<nav_msgs::GetMap, _>("static_map", move |_req| {
+        Ok(nav_msgs::GetMapRes { map: served.clone() })
+    })
+    .expect("advertise static_map");
+
+    rosrust::ros_info!(
+        "map_server: {} ({} x {} cells at {} m/cell, frame '{}')",
+        yaml, grid.width, grid.height, grid.resolution, frame_id
+    );
+    rosrust::spin();
+}

@@ -1,0 +1,34 @@
+//! Shared helpers of the Considerate ROS nodes (rosrust).
+pub mod junit;
+
+use considerate_map::OccupancyGrid;
+use rosrust_msg::{geometry_msgs, nav_msgs, std_msgs};
+
+/// Command-line arguments without the program name and ROS remappings (`a:=b`, `__name:=`).
+pub fn node_args() -> Vec<String> {
+    std::env::args().skip(1).filter(|a| !a.contains(":=")).collect()
+}
+
+/// Quaternion for a rotation of `yaw` radians about z.
+pub fn yaw_quaternion(yaw: f64) -> geometry_msgs::Quaternion {
+    geometry_msgs::Quaternion { x: 0.0, y: 0.0, z: (yaw / 2.0).sin(), w: (yaw / 2.0).cos() }
+}
+
+/// nav_msgs/OccupancyGrid for a grid, as map_server fills it.
+pub fn ros_grid(grid: &OccupancyGrid, frame_id: &str, stamp: rosrust::Time) -> nav_msgs::OccupancyGrid {
+    let info = nav_msgs::MapMetaData {
+        map_load_time: stamp,
+        resolution: grid.resolution as f32,
+        width: grid.width,
+        height: grid.height,
+        origin: geometry_msgs::Pose {
+            position: geometry_msgs::Point { x: grid.origin[0], y: grid.origin[1], z: 0.0 },
+            orientation: yaw_quaternion(grid.origin[2]),
+        },
+    };
+    nav_msgs::OccupancyGrid {
+        header: std_msgs::Header { seq: 0, stamp, frame_id: frame_id.to_string() },
+        info,
+        data: grid.data.clone(),
+    }
+}
