@@ -1,0 +1,116 @@
+<launch>
+  <!-- The real Pepper. naoqi_driver (ros-naoqi, not packaged by Debian) must be installed on
+     the machine that runs this file when start_driver is true.
+       roslaunch considerate pepper.launch nao_ip:=10.0.0.5                     (our navigation)
+       roslaunch considerate pepper.launch nao_ip:=10.0.0.5 nav_backend:=ros    (gmapping/amcl/move_base)
+     nav_backend:=considerate starts this project's nodes; nav_backend:=ros starts the ROS
+     navigation packages (amcl + move_base, or gmapping + move_base with mapping:=true) on a
+     robot or laptop that has them. -->
+  <arg name="nao_ip" default="$(optenv NAO_IP 127.0.0.1)"/>
+  <arg name="nao_port" default="$(optenv NAO_PORT 9559)"/>  <!-- NAOqi 2.8+: 9503 -->
+  <arg name="network_interface" default="eth0"/>
+  <arg name="start_driver" default="true"/>
+  <arg name="nav_backend" default="considerate"/>
+  <arg name="mapping" default="false"/>
+  <arg name="rviz" default="false"/>
+  <arg name="map" default="$(find considerate)/maps/household.yaml"/>
+  <arg name="graph" default="$(find considerate)/maps/household_graph.yaml"/>
+
+  <!-- the backends this file knows -->
+  <arg name="_considerate" value="$(eval nav_backend == 'considerate')"/>
+  <arg name="_ros" value="$(eval nav_backend == 'ros')"/>
+  <group unless="$(eval _considerate or _ros)">
+    <node pkg="considerate" type="nav_backend_must_be_considerate_or_ros" name="bad_nav_backend" required="true"/>
+  </group>
+
+  <param name="robot_description" textfile="$(find considerate)/urdf/pepper.urdf"/>
+  <!-- joint states come from naoqi_driver (/joint_states) -->
+  <node pkg="robot_state_publisher" type="robot_state_publisher" name="robot_state_publisher"/>
+
+  <!-- naoqi_driver publishes under its private namespace /naoqi_driver/...; remap to the
+       names this project uses. It subscribes /cmd_vel (ALMotion.move) which we keep, and
+       /move_base_simple/goal (ALMotion.moveTo, frames odom/base_footprint only), which
+       clashes with move_base's subscription to the same topic: one rviz "2D Nav Goal" would
+       make NAOqi and move_base drive at once. Its subscription is moved out of the way. -->
+  <node if="$(arg start_driver)" pkg="naoqi_driver" type="naoqi_driver_node" name="naoqi_driver" required="true"
+        output="screen" args="--qi-url=tcp://$(arg nao_ip):$(arg nao_port) --roscore_ip=localhost --network_interface=$(arg network_interface) --namespace=naoqi_driver">
+    <remap from="/move_base_simple/goal" to="/naoqi_driver/move_base_simple/goal"/>
+    <remap from="/naoqi_driver/laser" to="/scan"/>
+    <remap from="/naoqi_driver/odom" to="/odom"/>
+    <remap from="/naoqi_driver/camera/front/image_raw" to="/camera/front/image_raw"/>
+    <remap from="/naoqi_driver/camera/front/camera_info" to="/camera/front/camera_info"/>
+    <remap from="/naoqi_driver/camera/bottom/image_raw" to="/camera/bottom/image_raw"/>
+    <remap from="/naoqi_driver/camera/bottom/camera_info" to="/camera/bottom/camera_info"/>
+    <remap from="/naoqi_driver/camera/depth/image_raw" to="/camera/depth/image_raw"/>
+    <remap from="/naoqi_driver/camera/depth/camera_info" to="/camera/depth/camera_info"/>
+    <remap from="/naoqi_driver/sonar/front" to="/sonar/front"/>
+    <remap from="/naoqi_driver/sonar/back" to="/sonar/back"/>
+    <remap from="/naoqi_driver/imu/base" to="/imu/base"/>
+    <remap from="/naoqi_driver/imu/torso" to="/imu/torso"/>
+  </node>
+
+  <!-- ============ nav_backend:=considerate ============ -->
+  <group if="$(arg _considerate)">
+    <node pkg="considerate" type="map_server" name="map_server" args="$(arg map)" required="true" output="screen"/>
+    <node pkg="considerate" type="graph_markers" name="graph_markers" args="$(arg graph)" required="true" output="screen"/>
+    <!-- Placeholder until this project's localisation exists: map == odom. -->
+    <node pkg="tf2_ros" type="static_transform_publisher" name="map_to_odom" args="0 0 0 0 0 0 map odom"/>
+  </group>
+
+  <!-- ============ nav_backend:=ros (packages not in Debian 12; install them first) ============ -->
+  <group if="$(arg _ros)">
+    <group if="$(arg mapping)">
+      <node pkg="gmapping" type="slam_gmapping" name="slam_gmapping" output="screen">
+        <param name="base_frame" value="base_footprint"/>
+        <param name="odom_frame" value="odom"/>
+        <param name="map_frame" value="map"/>
+        <param name="maxUrange" value="2.9"/>   <!-- Pepper's lasers: range_max 3.0 m -->
+        <param name="maxRange" value="3.0"/>
+        <param name="particles" value="80"/>
+        <param name="linearUpdate" value="0.3"/>
+        <param name="angularUpdate" value="0.4"/>
+        <param name="delta" value="0.05"/>
+      </node>
+    </group>
+    <group unless="$(arg mapping)">
+      <node pkg="map_server" type="map_server" name="map_server" args="$(arg map)"/>
+      <node pkg="amcl" type="amcl" name="amcl" output="screen">
+        <param name="odom_model_type" value="omni"/>  <!-- three omni wheels -->
+        <param name="base_frame_id" value="base_footprint"/>
+        <param name="laser_max_range" value="3.0"/>
+        <param name="laser_max_beams" value="61"/>
+        <param name="initial_pose_x" value="5.9"/>
+        <param name="initial_pose_y" value="7.35"/>
+        <param name="initial_pose_a" value="3.14159"/>
+      </node>
+    </group>
+    <node pkg="move_base" type="move_base" name="move_base" output="screen">
+      <param name="base_global_planner" value="navfn/NavfnROS"/>
+      <param name="base_local_planner" value="dwa_local_planner/DWAPlannerROS"/>
+      <param name="global_costmap/global_frame" value="map"/>
+      <param name="global_costmap/robot_base_frame" value="base_footprint"/>
+      <param name="global_costmap/static_map" value="true"/>
+      <param name="local_costmap/global_frame" value="odom"/>
+      <param name="local_costmap/robot_base_frame" value="base_footprint"/>
+      <param name="local_costmap/rolling_window" value="true"/>
+      <param name="local_costmap/width" value="4.0"/>
+      <param name="local_costmap/height" value="4.0"/>
+      <param name="global_costmap/robot_radius" value="0.3"/>
+      <param name="local_costmap/robot_radius" value="0.3"/>
+      <param name="global_costmap/inflation_radius" value="0.55"/>
+      <param name="local_costmap/inflation_radius" value="0.42"/>
+      <rosparam param="local_costmap/observation_sources">scan</rosparam>
+      <rosparam param="local_costmap/scan">{topic: /scan, data_type: LaserScan, marking: true, clearing: true, obstacle_range: 2.5, raytrace_range: 3.0}</rosparam>
+      <param name="DWAPlannerROS/holonomic_robot" value="true"/>
+      <param name="DWAPlannerROS/max_vel_x" value="0.35"/>
+      <param name="DWAPlannerROS/min_vel_x" value="-0.1"/>
+      <param name="DWAPlannerROS/max_vel_y" value="0.3"/>
+      <param name="DWAPlannerROS/min_vel_y" value="-0.3"/>
+      <param name="DWAPlannerROS/max_vel_trans" value="0.35"/>
+      <param name="DWAPlannerROS/max_vel_theta" value="1.0"/>
+      <param name="DWAPlannerROS/vy_samples" value="10"/>
+    </node>
+  </group>
+
+  <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(find considerate)/rviz/considerate.rviz"/>
+</launch>

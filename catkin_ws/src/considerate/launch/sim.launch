@@ -1,0 +1,32 @@
+<launch>
+  <!-- Everything on one machine: the thesis household, Pepper's model and tf tree, and rviz.
+       Later issues add the perception, planner and navigation nodes here.
+         roslaunch considerate sim.launch              (with rviz)
+         roslaunch considerate sim.launch rviz:=false  (headless) -->
+  <arg name="rviz" default="true"/>
+  <arg name="map" default="$(find considerate)/maps/household.yaml"/>
+  <arg name="graph" default="$(find considerate)/maps/household_graph.yaml"/>
+  <arg name="rviz_config" default="$(find considerate)/rviz/considerate.rviz"/>
+  <!-- initial robot pose in the map frame: in the alley, off the graph nodes so rviz shows it unobstructed -->
+  <arg name="start_x" default="4.6"/>
+  <arg name="start_y" default="7.1"/>
+  <arg name="start_yaw" default="3.14159"/>
+
+  <param name="robot_description" textfile="$(find considerate)/urdf/pepper.urdf"/>
+
+  <node pkg="considerate" type="map_server" name="map_server" args="$(arg map)" required="true" output="screen">
+    <param name="frame_id" value="map"/>
+  </node>
+  <node pkg="considerate" type="graph_markers" name="graph_markers" args="$(arg graph)" required="true" output="screen"/>
+  <node pkg="considerate" type="joint_states" name="joint_state_publisher" required="true" output="screen"/>
+  <node pkg="robot_state_publisher" type="robot_state_publisher" name="robot_state_publisher" required="true"/>
+
+  <!-- Placeholders until localisation and the simulated base exist: map == odom, and the
+       robot standing still at the start pose. base_link is 0.82 m above the floor
+       (base_footprint), as on Pepper, where naoqi_driver publishes odom -> base_link. -->
+  <node pkg="tf2_ros" type="static_transform_publisher" name="map_to_odom" args="0 0 0 0 0 0 map odom"/>
+  <node pkg="tf2_ros" type="static_transform_publisher" name="odom_to_base_link"
+        args="$(arg start_x) $(arg start_y) 0.82 $(arg start_yaw) 0 0 odom base_link"/>
+
+  <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(arg rviz_config)"/>
+</launch>
