@@ -5,7 +5,7 @@
 use crate::args::Args;
 use considerate_planning::eval::{random_graph, random_scenario, RandomSpec};
 use considerate_planning::graph::thesis_graph_spec;
-use considerate_planning::planners::{by_name, Decision, Jobs, State};
+use considerate_planning::planners::{by_name, Decision, State};
 use considerate_planning::position::Position;
 use considerate_planning::rng::SplitMix64;
 use considerate_planning::{simulate, Graph, Scenario};
@@ -14,6 +14,14 @@ use std::time::Instant;
 fn median(mut v: Vec<f64>) -> f64 {
     v.sort_by(f64::total_cmp);
     v[v.len() / 2]
+}
+
+/// Mid-way along an edge out of the start node, so that no planner can
+/// answer "execute what is here" and every one has to really decide.
+fn mid_edge(s: &Scenario) -> Position {
+    let a = s.start;
+    let b = s.graph.neighbours(a)[0];
+    Position::Edge { a, b, from_a: s.graph.edge(a, b).expect("neighbour") / 2.0 }
 }
 
 /// Time one cold decision (a fresh planner, everything pending at t = 0).
@@ -25,7 +33,7 @@ fn decision_ms(s: &Scenario, planner: &str, reps: usize) -> Result<f64, String> 
     let mut times = Vec::with_capacity(reps);
     for r in 0..reps {
         let mut p = by_name(planner, r as u64).map_err(|e| e.to_string())?;
-        let state = State { scenario: s, time: 0.0, position: Position::Node(s.start), done: &done, released: &released, pending: &pending };
+        let state = State { scenario: s, time: 0.0, position: mid_edge(s), done: &done, released: &released, pending: &pending };
         let t = Instant::now();
         let d = p.decide(&state).map_err(|e| e.to_string())?;
         times.push(t.elapsed().as_secs_f64() * 1e3);
@@ -44,7 +52,7 @@ pub fn run(argv: &[String]) -> Result<(), String> {
     let graph = Graph::from_spec(&random_graph(40, &mut rng), "graph").expect("valid");
     let reps = if quick { 3 } else { 15 };
 
-    println!("## Cold decision latency (ms, median of {reps}), random 40-node graph, all pending at once\n");
+    println!("## Cold decision latency (ms, median of {reps}): a fresh planner, robot mid-edge, all pending at once, random 40-node graph\n");
     let planners = ["fcfs", "rand", "pf", "sf", "thesis", "ls", "best"];
     println!("| pending | {} |", planners.join(" | "));
     println!("|---:|{}", "---:|".repeat(planners.len()));
@@ -83,10 +91,8 @@ pub fn run(argv: &[String]) -> Result<(), String> {
             let pending: Vec<usize> = (0..n).collect();
             let state = State { scenario: &s, time: 0.0, position: Position::Node(s.start), done: &done, released: &released, pending: &pending };
             let t = Instant::now();
-            let jobs = Jobs::from_state(&state, &pending);
             let mut p = by_name("optimal", 0).map_err(|e| e.to_string())?;
             p.decide(&state).map_err(|e| e.to_string())?;
-            std::hint::black_box(&jobs);
             times.push(t.elapsed().as_secs_f64() * 1e3);
         }
         let max = times.iter().copied().fold(0.0, f64::max);

@@ -98,6 +98,7 @@ pub fn run(argv: &[String]) -> Result<(), String> {
     let _ = writeln!(md, "\n### Figs. 5-8 and 5-9: completion time and time ratio against the number of instructions (thesis graph, all launched at t = 0, {big_runs} runs each)\n");
     let _ = writeln!(md, "| instructions | {} |", LARGE_PLANNERS.iter().map(|p| format!("{p} time (s) / ratio / reward")).collect::<Vec<_>>().join(" | "));
     let _ = writeln!(md, "|---:|{}", "---|".repeat(LARGE_PLANNERS.len()));
+    let mut stuck = vec![false; LARGE_PLANNERS.len()];
     for &n in sizes {
         let s = scenarios_on(&mut |_| thesis.clone(), &RandomSpec::thesis(n), big_runs, seed + 10 + n as u64);
         let stats = compare(&s, LARGE_PLANNERS, seed).map_err(e)?;
@@ -106,9 +107,19 @@ pub fn run(argv: &[String]) -> Result<(), String> {
             completion[k].points.push((n as f64, st.makespan_mean));
             ratio[k].points.push((n as f64, st.time_ratio_mean));
             reward[k].points.push((n as f64, st.reward_mean));
+            stuck[k] |= st.incomplete_runs > 0;
             let _ = write!(row, " {:.0} / {:.3} / {:.2}{} |", st.makespan_mean, st.time_ratio_mean, st.reward_mean, if st.incomplete_runs > 0 { format!(" ({} livelocked)", st.incomplete_runs) } else { String::new() });
         }
         let _ = writeln!(md, "{row}");
+    }
+    // A planner that livelocked stops early: its "completion time" is only
+    // that of what it finished, so say so on the plot.
+    for series in [&mut completion, &mut ratio, &mut reward] {
+        for (k, sr) in series.iter_mut().enumerate() {
+            if stuck[k] {
+                sr.name = format!("{} (livelocked, incomplete)", LARGE_PLANNERS[k]);
+            }
+        }
     }
     line_chart(&out_dir.join("fig5-8_completion_time.png"), "Fig. 5-8: completion time of all instructions", "instructions", "completion time (s)", &completion)?;
     line_chart(&out_dir.join("fig5-9_time_ratio.png"), "Fig. 5-9: time ratio (Eq. 5-2)", "instructions", "processing / (processing + navigation + decision)", &ratio)?;
@@ -129,6 +140,7 @@ pub fn run(argv: &[String]) -> Result<(), String> {
         best.reward_mean / baseline,
         best.decision_ms_mean / 200.0
     );
+    let _ = writeln!(md, "\nA livelocked run (planner `thesis`) counts with what it completed before the loop; its completion time is that of its last completion.");
     let _ = writeln!(md, "\nPlots: `{0}/fig5-8_completion_time.png`, `{0}/fig5-9_time_ratio.png`, `{0}/reward_vs_instructions.png`.", out_dir.display());
     print!("{md}");
     std::fs::write(out_dir.join("eval.md"), &md).map_err(|e| format!("{}: {e}", out_dir.display()))?;

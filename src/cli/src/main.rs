@@ -28,6 +28,12 @@ commands:
 ";
 
 fn main() -> ExitCode {
+    // Behave like a Unix filter: `considerate bench | head` ends quietly
+    // instead of panicking on a closed pipe.
+    // SAFETY: resetting a signal disposition at start-up, before any thread exists.
+    unsafe {
+        libc::signal(libc::SIGPIPE, libc::SIG_DFL);
+    }
     let argv: Vec<String> = std::env::args().skip(1).collect();
     let result = match argv.first().map(String::as_str) {
         Some("plan") => plan::run(&argv[1..]),

@@ -174,7 +174,8 @@ pub fn simulate(scenario: &Scenario, planner: &mut dyn Planner) -> Result<Outcom
         }
     }
 
-    let total_reward = completions.iter().map(|c| c.reward).sum();
+    // `+ 0.0`: an empty f64 sum is -0.0, which would print as "-0".
+    let total_reward = completions.iter().map(|c| c.reward).sum::<f64>() + 0.0;
     let makespan = completions.iter().map(|c| c.completed_at).fold(0.0, f64::max);
     let busy = processing + nav + decision_s;
     Ok(Outcome {

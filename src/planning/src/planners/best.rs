@@ -23,7 +23,7 @@ use crate::rng::SplitMix64;
 /// Up to this many pending instructions `best` plans exactly.
 pub const BEST_EXACT_LIMIT: usize = 10;
 /// Move evaluations per decision for the local search.
-pub const BEST_BUDGET: usize = 60_000;
+pub const BEST_BUDGET: usize = 20_000;
 
 fn warm_order(state: &State, previous: &[usize], jobs: &Jobs) -> Vec<usize> {
     let mut local = vec![usize::MAX; state.scenario.len()];

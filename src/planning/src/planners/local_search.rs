@@ -123,8 +123,10 @@ impl<'a> Eval<'a> {
     }
 
     /// Gain of moving the block at positions i..i+len to just before
-    /// position g of the current order (g outside i..=i+len).
-    fn move_gain(&self, i: usize, len: usize, g: usize) -> f64 {
+    /// position g of the current order (g outside i..=i+len), and the
+    /// change of the makespan (the tie-breaker once rewards have decayed
+    /// to nothing: then the robot should at least finish sooner).
+    fn move_gain(&self, i: usize, len: usize, g: usize) -> (f64, f64) {
         let n = self.order.len();
         let (s1, sl) = (self.order[i], self.order[i + len - 1]);
         let arrive_s1 = self.c[i] - self.jobs.dur[s1];
@@ -136,25 +138,31 @@ impl<'a> Eval<'a> {
             let a = self.order[g - 1];
             let ds = self.c[g - 1] + d1 + self.tt(Some(a), s1) - arrive_s1;
             let mut gain = self.shift(i + len, g, d1) + self.shift(i, i + len, ds);
+            // Moved to the end: the block's last job finishes the plan.
+            let mut last = self.c[i + len - 1] + ds - self.c[n - 1];
             if g < n {
                 let b = self.order[g];
                 let d2 = d1 + self.tt(Some(a), s1) + span + self.tt(Some(sl), b) - self.tt(Some(a), b);
                 gain += self.shift(g, n, d2);
+                last = d2;
             }
-            gain
+            (gain, last)
         } else {
             let a = self.job_before(g);
             let b = self.order[g];
             let ds = self.completion_before(g) + self.tt(a, s1) - arrive_s1;
             let d1 = self.tt(a, s1) + span + self.tt(Some(sl), b) - self.tt(a, b);
             let mut gain = self.shift(i, i + len, ds) + self.shift(g, i, d1);
+            // The block was last: the job before it now finishes the plan.
+            let mut last = self.c[i - 1] + d1 - self.c[n - 1];
             if i + len < n {
                 let pj = self.order[i - 1];
                 let nx = self.order[i + len];
                 let d2 = d1 + self.tt(Some(pj), nx) - self.tt(Some(pj), s1) - span - self.tt(Some(sl), nx);
                 gain += self.shift(i + len, n, d2);
+                last = d2;
             }
-            gain
+            (gain, last)
         }
     }
 
@@ -191,16 +199,23 @@ impl<'a> Eval<'a> {
         self.recompute();
     }
 
-    /// Gain of inserting job x just before position g.
-    fn insert_gain(&self, x: usize, g: usize) -> f64 {
+    /// Gain of inserting job x just before position g, and the makespan change.
+    fn insert_gain(&self, x: usize, g: usize) -> (f64, f64) {
         let a = self.job_before(g);
         let cx = self.completion_before(g) + self.tt(a, x) + self.jobs.dur[x];
-        let mut gain = self.jobs.reward(x, cx);
+        let gain = self.jobs.reward(x, cx);
         if g < self.order.len() {
             let b = self.order[g];
-            gain += self.shift(g, self.order.len(), self.tt(a, x) + self.jobs.dur[x] + self.tt(Some(x), b) - self.tt(a, b));
+            let d = self.tt(a, x) + self.jobs.dur[x] + self.tt(Some(x), b) - self.tt(a, b);
+            (gain + self.shift(g, self.order.len(), d), d)
+        } else {
+            (gain, cx - self.completion_before(g))
         }
-        gain
+    }
+
+    /// Rewards below this are noise next to the plan's total.
+    fn eps(&self) -> f64 {
+        1e-12 * self.total.abs().max(1e-300)
     }
 
     fn insertion_gaps(&self, x: usize) -> (usize, usize) {
@@ -238,20 +253,25 @@ pub fn insert_jobs(jobs: &Jobs, order: Vec<usize>, new: &[usize]) -> Vec<usize> 
             }
             queue.push(j);
             let (lo, hi) = e.insertion_gaps(j);
-            let mut best = (f64::NEG_INFINITY, lo);
-            for g in lo..=hi {
-                let gain = if waits {
-                    let mut o = e.order.clone();
-                    o.insert(g, j);
-                    jobs.evaluate(&o) - e.total
-                } else {
-                    e.insert_gain(j, g)
-                };
-                if gain > best.0 {
-                    best = (gain, g);
-                }
-            }
-            e.order.insert(best.1, j);
+            let gains: Vec<(f64, f64)> = (lo..=hi)
+                .map(|g| {
+                    if waits {
+                        let mut o = e.order.clone();
+                        o.insert(g, j);
+                        (jobs.evaluate(&o) - e.total, 0.0)
+                    } else {
+                        e.insert_gain(j, g)
+                    }
+                })
+                .collect();
+            // Best reward; among (numerically) equal rewards, the shortest day.
+            let top = gains.iter().map(|x| x.0).fold(f64::NEG_INFINITY, f64::max);
+            let tie = e.eps().max(1e-12 * top.abs());
+            let pick = (0..gains.len())
+                .filter(|&k| gains[k].0 >= top - tie)
+                .min_by(|&a, &b| gains[a].1.total_cmp(&gains[b].1))
+                .expect("at least one gap");
+            e.order.insert(lo + pick, j);
             e.recompute();
         }
     }
@@ -288,20 +308,29 @@ fn descend(e: &mut Eval, budget: usize) -> usize {
             let mut i = 0;
             while i + len <= n {
                 let (lo, hi) = e.feasible_gaps(i, len);
-                let eps = 1e-12 * e.total.abs().max(1e-300);
-                let mut best = (eps, usize::MAX);
+                let eps = e.eps();
+                // Lexicographic: a real reward gain first; failing that, a
+                // move that costs no reward and finishes the plan sooner.
+                let mut best: Option<(bool, f64, usize)> = None;
                 for g in lo..=hi {
                     if (i..=i + len).contains(&g) {
                         continue;
                     }
                     used += 1;
-                    let gain = e.move_gain(i, len, g);
-                    if gain > best.0 {
-                        best = (gain, g);
+                    let (gain, dm) = e.move_gain(i, len, g);
+                    let key = if gain > eps {
+                        (true, gain)
+                    } else if gain >= -eps && dm < -1e-9 {
+                        (false, -dm)
+                    } else {
+                        continue;
+                    };
+                    if best.is_none_or(|b| (key.0, key.1) > (b.0, b.1)) {
+                        best = Some((key.0, key.1, g));
                     }
                 }
-                if best.1 != usize::MAX {
-                    e.apply_move(i, len, best.1);
+                if let Some((_, _, g)) = best {
+                    e.apply_move(i, len, g);
                     improved = true;
                 }
                 if used >= budget {
@@ -391,8 +420,10 @@ mod tests {
                         let mut moved = Eval::new(&jobs, &classes, e.order.clone());
                         moved.apply_move(i, len, g);
                         let want = jobs.evaluate(&moved.order) - e.total;
-                        let got = e.move_gain(i, len, g);
+                        let (got, dm) = e.move_gain(i, len, g);
                         assert!((want - got).abs() < 1e-9 * e.total.max(1.0), "seed {seed} i {i} len {len} g {g}: {got} vs {want}");
+                        let want_dm = moved.c[n - 1] - e.c[n - 1];
+                        assert!((want_dm - dm).abs() < 1e-9, "makespan change: {dm} vs {want_dm}");
                     }
                 }
             }
@@ -404,7 +435,11 @@ mod tests {
                 let mut o = rest.clone();
                 o.insert(g, x);
                 let want = jobs.evaluate(&o) - r.total;
-                assert!((want - r.insert_gain(x, g)).abs() < 1e-9 * e.total.max(1.0));
+                let (got, dm) = r.insert_gain(x, g);
+                assert!((want - got).abs() < 1e-9 * e.total.max(1.0));
+                let o_eval = Eval::new(&jobs, &classes, o);
+                let before = r.c.last().copied().unwrap_or(jobs.t0);
+                assert!((o_eval.c[n - 1] - before - dm).abs() < 1e-9);
             }
         }
     }
