@@ -1,0 +1,60 @@
+#!/usr/bin/python3
+"""rostest node for test/bad_input.test: a map YAML with a missing image, a bad resolution
+or an unreadable PGM, and a graph YAML naming an unknown node, each give one clear error
+line (file, field, problem) and a non-zero exit - run directly and through roslaunch."""
+import os
+import random
+import subprocess
+import unittest
+
+import rospkg
+import rostest
+
+PKG = rospkg.RosPack().get_path("considerate")
+BAD = os.path.join(PKG, "test", "bad")
+CASES = [  # (node, file, expected words in the single error line)
+    ("map_server", "missing_image.yaml", ["missing_image.yaml", "field 'image'", "cannot read", "does_not_exist.pgm"]),
+    ("map_server", "no_image_field.yaml", ["no_image_field.yaml", "field 'image'", "missing"]),
+    ("map_server", "bad_resolution.yaml", ["bad_resolution.yaml", "field 'resolution'", "positive"]),
+    ("map_server", "unreadable_pgm.yaml", ["unreadable_pgm.yaml", "field 'image'", "not_a_pgm.pgm", "not a PGM"]),
+    ("graph_markers", "unknown_node_graph.yaml", ["unknown_node_graph.yaml", "field 'edges[1].to'", "unknown node id 9"]),
+]
+
+
+def node(name):
+    return os.path.join(PKG, "bin", name)
+
+
+class BadInput(unittest.TestCase):
+    def test_direct_runs_fail_with_one_line(self):
+        for exe, f, words in CASES:
+            p = subprocess.run([node(exe), os.path.join(BAD, f)], stdout=subprocess.PIPE,
+                               stderr=subprocess.PIPE, timeout=30, universal_newlines=True)
+            self.assertEqual(p.returncode, 1, "%s %s: exit %d" % (exe, f, p.returncode))
+            lines = p.stderr.strip().splitlines()
+            self.assertEqual(len(lines), 1, "%s %s: %r" % (exe, f, p.stderr))
+            for w in words:
+                self.assertIn(w, lines[0])
+            self.assertNotIn("panicked", p.stderr)
+
+    def test_roslaunch_shows_the_error_and_stops(self):
+        env = dict(os.environ)
+        port = str(random.randint(20000, 40000))
+        env["ROS_MASTER_URI"] = "http://localhost:" + port
+        for arg, f, words in [("map", "bad_resolution.yaml", CASES[2][2]),
+                              ("graph", "unknown_node_graph.yaml", CASES[4][2])]:
+            p = subprocess.run(["roslaunch", "-p", port, "considerate", "sim.launch", "rviz:=false",
+                                "%s:=%s" % (arg, os.path.join(BAD, f))],
+                               stdout=subprocess.PIPE, stderr=subprocess.STDOUT, timeout=60,
+                               universal_newlines=True, env=env)
+            out = p.stdout
+            error_lines = [l for l in out.splitlines() if all(w in l for w in words)]
+            self.assertEqual(len(error_lines), 1, out[-3000:])
+            self.assertIn("exit code 1", out)
+            # roslaunch reports the required node's death and exit status, then shuts down
+            self.assertIn("REQUIRED process", out)
+            self.assertIn("Initiating shutdown", out)
+
+
+if __name__ == "__main__":
+    rostest.rosrun("considerate", "bad_input_check", BadInput)

@@ -1,0 +1,7 @@
+image: gradient.pgm
+negate: 0
+mode: scale
+resolution: 0.1
+origin: [1.5, -2.0, 0.3]
+occupied_thresh: 0.65
+free_thresh: 0.196

@@ -1,0 +1,72 @@
+#!/usr/bin/env bash
+# The whole test suite: `cargo test --workspace` (ROS crate included), then every rostest
+# under test/, parse checks of the launch files, and the headless rviz check.
+# Fails loudly (non-zero) when a tool is missing; nothing is ever skipped.
+# Run ./setup.sh first (once). Logs and JUnit results go to $ROS_HOME (a fresh temp dir).
+set -euo pipefail
+ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
+cd "$ROOT"
+start=$(date +%s)
+fail() { echo "test.sh: ERROR: $*" >&2; exit 1; }
+
+for tool in cargo roscore rosmaster rostest roslaunch rosrun rostopic xvfb-run import convert rviz; do
+  command -v "$tool" >/dev/null || fail "$tool not found; run ./setup.sh"
+done
+[ -x /usr/bin/python3 ] || fail "/usr/bin/python3 not found; run ./setup.sh"
+[ -x /usr/lib/robot_state_publisher/robot_state_publisher ] || fail "robot_state_publisher missing; run ./setup.sh"
+[ -x /usr/lib/tf2_ros/static_transform_publisher ] || fail "tf2_ros missing; run ./setup.sh"
+/usr/bin/python3 -c "import rospy, rostest, tf2_ros, nav_msgs.srv, yaml" || fail "ROS Python modules missing; run ./setup.sh"
+
+# shellcheck source=catkin_ws/env.sh
+source catkin_ws/env.sh
+/usr/bin/python3 -c "import considerate_msgs.msg, considerate_msgs.srv" ||
+  fail "considerate_msgs Python modules missing; run ./setup.sh"
+[ "$(rospack find considerate)" = "$ROOT/catkin_ws/src/considerate" ] || fail "rospack does not find the considerate package"
+export ROS_HOME="${ROS_HOME_FOR_TESTS:-$(mktemp -d "${TMPDIR:-/tmp}/considerate-tests.XXXXXX")}"
+echo "test.sh: ROS logs and results in $ROS_HOME"
+
+echo "=== cargo test --workspace"
+export CARGO_BUILD_JOBS="${CARGO_BUILD_JOBS:-2}"
+cargo test --workspace 2>&1 | tee "$ROS_HOME/cargo-test.log"
+cargo_tests=$(awk '/^test result: /{for(i=1;i<=NF;i++) if($(i+1) ~ /^passed/) n+=$i} END{print n+0}' "$ROS_HOME/cargo-test.log")
+
+# the node links must point at binaries built from the current sources
+for n in catkin_ws/src/considerate/bin/*; do
+  [ -x "$n" ] || fail "$n is not an executable (run ./setup.sh)"
+done
+cargo build --workspace --bins --quiet
+
+echo "=== launch files parse (every variant)"
+roslaunch --nodes considerate sim.launch > /dev/null
+roslaunch --nodes considerate sim.launch rviz:=false > /dev/null
+for backend in considerate ros; do
+  roslaunch --nodes considerate pepper.launch nav_backend:=$backend > /dev/null
+  roslaunch --nodes considerate pepper.launch nav_backend:=$backend mapping:=true start_driver:=false > /dev/null
+done
+roslaunch --nodes considerate pepper.launch nav_backend:=bogus | grep -q bad_nav_backend ||
+  fail "pepper.launch accepts an unknown nav_backend"
+
+echo "=== rostest"
+rostests=(test/*.test)
+[ ${#rostests[@]} -gt 0 ] || fail "no rostest files under test/"
+for t in "${rostests[@]}"; do
+  echo "--- rostest considerate $(basename "$t")"
+  /usr/bin/rostest considerate "$(basename "$t")" || fail "rostest $(basename "$t") failed (logs in $ROS_HOME/log)"
+done
+read -r ros_tests ros_failures < <(/usr/bin/python3 - "$ROS_HOME/test_results/considerate" <<'PY'
+import glob, sys, xml.etree.ElementTree as ET
+tests = failures = 0
+for f in glob.glob(sys.argv[1] + "/rosunit-*.xml"):
+    root = ET.parse(f).getroot()
+    for suite in ([root] if root.tag == "testsuite" else root.findall("testsuite")):
+        tests += int(suite.get("tests", 0))
+        failures += int(suite.get("failures", 0)) + int(suite.get("errors", 0))
+print(tests, failures)
+PY
+)
+[ "$ros_failures" = 0 ] || fail "$ros_failures rostest cases failed"
+
+echo "=== headless rviz check"
+test/rviz_check.sh "$ROS_HOME/rviz_check.png"
+
+echo "test.sh: PASS: $cargo_tests cargo tests, $ros_tests rostest cases in ${#rostests[@]} files, launch parse checks, rviz pixel check ($(( $(date +%s) - start )) s)"
