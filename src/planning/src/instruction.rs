@@ -94,26 +94,6 @@ pub fn validate_instruction(
     let beta = spec.beta.or(defaults.map(|d| d.beta)).ok_or_else(|| {
         PlanError::invalid(format!("{field}.beta"), "missing (give gamma and beta, or a priority class)")
     })?;
-    check_gamma(gamma, &format!("{field}.gamma"))?;
-    check_beta(beta, &format!("{field}.beta"))?;
-    if !(spec.duration.is_finite() && spec.duration >= 0.0) {
-        return Err(PlanError::invalid(format!("{field}.duration"), format!("{} must be a finite number >= 0", spec.duration)));
-    }
-    if !(spec.start_time.is_finite() && spec.start_time >= 0.0) {
-        return Err(PlanError::invalid(
-            format!("{field}.start_time"),
-            format!("{} must be a finite number >= 0 (the robot starts at time 0)", spec.start_time),
-        ));
-    }
-    if graph.index(spec.destination).is_none() {
-        return Err(PlanError::invalid(
-            format!("{field}.destination"),
-            format!("unknown node id {} (the graph has {} nodes)", spec.destination, graph.len()),
-        ));
-    }
-    if spec.previous_id == Some(spec.id) {
-        return Err(PlanError::invalid(format!("{field}.previous_id"), format!("instruction {} names itself", spec.id)));
-    }
     Ok(Instruction {
         id: spec.id,
         previous_id: spec.previous_id,
@@ -128,6 +108,33 @@ pub fn validate_instruction(
         function: spec.function.clone(),
         destination: spec.destination,
     })
+    .and_then(|x| check_instruction(&x, graph, field).map(|()| x))
+}
+
+/// Check one typed instruction's values against Eq. 4-2 and the graph
+/// (not its chain: that needs the other instructions).
+pub fn check_instruction(x: &Instruction, graph: &Graph, field: &str) -> Result<()> {
+    check_gamma(x.gamma, &format!("{field}.gamma"))?;
+    check_beta(x.beta, &format!("{field}.beta"))?;
+    if !(x.duration.is_finite() && x.duration >= 0.0) {
+        return Err(PlanError::invalid(format!("{field}.duration"), format!("{} must be a finite number >= 0", x.duration)));
+    }
+    if !(x.start_time.is_finite() && x.start_time >= 0.0) {
+        return Err(PlanError::invalid(
+            format!("{field}.start_time"),
+            format!("{} must be a finite number >= 0 (the robot starts at time 0)", x.start_time),
+        ));
+    }
+    if graph.index(x.destination).is_none() {
+        return Err(PlanError::invalid(
+            format!("{field}.destination"),
+            format!("unknown node id {} (the graph has {} nodes)", x.destination, graph.len()),
+        ));
+    }
+    if x.previous_id == Some(x.id) {
+        return Err(PlanError::invalid(format!("{field}.previous_id"), format!("instruction {} names itself", x.id)));
+    }
+    Ok(())
 }
 
 /// Validate a whole set: each instruction, unique ids, known previous ids,

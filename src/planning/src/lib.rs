@@ -6,9 +6,11 @@
 //! Plain Rust: no ROS, OpenCV or ONNX. The ROS task-planner node and the
 //! `considerate` command are thin layers over this crate.
 
+pub mod buffer;
 pub mod error;
 pub mod eval;
 pub mod graph;
+pub mod persist;
 pub mod instruction;
 pub mod planners;
 pub mod position;
@@ -17,6 +19,7 @@ pub mod rng;
 pub mod scenario;
 pub mod sim;
 
+pub use buffer::{Task, TaskBuffer, TaskState};
 pub use error::{PlanError, Result};
 pub use graph::{Graph, GraphSpec};
 pub use instruction::{Instruction, InstructionSpec, InstructionType};

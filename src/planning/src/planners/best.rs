@@ -25,12 +25,13 @@ pub const BEST_EXACT_LIMIT: usize = 10;
 /// Move evaluations per decision for the local search.
 pub const BEST_BUDGET: usize = 20_000;
 
-fn warm_order(state: &State, previous: &[usize], jobs: &Jobs) -> Vec<usize> {
-    let mut local = vec![usize::MAX; state.scenario.len()];
-    for (k, &i) in jobs.index.iter().enumerate() {
-        local[i] = k;
-    }
-    let kept: Vec<usize> = previous.iter().filter_map(|&i| (local[i] != usize::MAX).then_some(local[i])).collect();
+/// The previous plan (instruction ids, so that it survives the caller
+/// rebuilding its scenario between decisions) restricted to the current
+/// jobs, with the jobs it lacks inserted at their best places.
+fn warm_order(state: &State, previous: &[i64], jobs: &Jobs) -> Vec<usize> {
+    let local: std::collections::HashMap<i64, usize> =
+        jobs.index.iter().enumerate().map(|(k, &i)| (state.scenario.instructions[i].id, k)).collect();
+    let kept: Vec<usize> = previous.iter().filter_map(|id| local.get(id).copied()).collect();
     // A kept order can only violate a chain if it was built without the
     // predecessor, which insertion never does; check anyway and rebuild.
     let kept = if jobs.respects_chains(&kept) { kept } else { Vec::new() };
@@ -46,7 +47,8 @@ fn nothing(planner: &str) -> PlanError {
 }
 
 pub struct BestPlanner {
-    plan: Vec<usize>,
+    /// Instruction ids in planned order.
+    plan: Vec<i64>,
     pub exact_limit: usize,
     pub budget: usize,
 }
@@ -73,8 +75,11 @@ impl Planner for BestPlanner {
         } else {
             order
         };
-        self.plan = order.iter().map(|&k| jobs.index[k]).collect();
-        Ok(Decision::Go(self.plan[0]))
+        self.plan = order.iter().map(|&k| state.scenario.instructions[jobs.index[k]].id).collect();
+        Ok(Decision::Go(jobs.index[order[0]]))
+    }
+    fn plan(&self) -> Vec<i64> {
+        self.plan.clone()
     }
 }
 
@@ -82,7 +87,7 @@ impl Planner for BestPlanner {
 /// restarts (iterated local search), but never exact. Reported beside
 /// `best` to show what the heuristic achieves without the exact solver.
 pub struct LocalSearchPlanner {
-    plan: Vec<usize>,
+    plan: Vec<i64>,
     rng: SplitMix64,
     pub budget: usize,
 }
@@ -104,7 +109,10 @@ impl Planner for LocalSearchPlanner {
         }
         let jobs = Jobs::from_state(state, &cand);
         let order = iterated(&jobs, warm_order(state, &self.plan, &jobs), self.budget, &mut self.rng);
-        self.plan = order.iter().map(|&k| jobs.index[k]).collect();
-        Ok(Decision::Go(self.plan[0]))
+        self.plan = order.iter().map(|&k| state.scenario.instructions[jobs.index[k]].id).collect();
+        Ok(Decision::Go(jobs.index[order[0]]))
+    }
+    fn plan(&self) -> Vec<i64> {
+        self.plan.clone()
     }
 }

@@ -90,6 +90,11 @@ pub trait Planner {
         false
     }
     fn decide(&mut self, state: &State) -> Result<Decision>;
+    /// The order of instruction ids the planner intends to follow after its
+    /// last decision, for display (empty for planners without a plan).
+    fn plan(&self) -> Vec<i64> {
+        Vec::new()
+    }
 }
 
 /// Names accepted by `by_name`, with one line each.
