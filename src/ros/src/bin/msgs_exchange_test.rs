@@ -11,7 +11,7 @@ use rosrust_msg::std_msgs::Header;
 use std::sync::{mpsc, Mutex};
 use std::time::{Duration, Instant};
 
-const TIMEOUT: Duration = Duration::from_secs(20);
+const TIMEOUT: Duration = Duration::from_secs(10);
 
 fn instruction() -> Instruction {
     Instruction {
