@@ -1,0 +1,144 @@
+//! Planar poses and velocities, in the conventions of ROS (x forward, y left, yaw
+//! counter-clockwise, angles in radians).
+
+/// A pose in the plane: position in metres, heading in radians.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Pose2D {
+    pub x: f64,
+    pub y: f64,
+    pub theta: f64,
+}
+
+impl Pose2D {
+    pub const fn new(x: f64, y: f64, theta: f64) -> Self {
+        Pose2D { x, y, theta }
+    }
+
+    pub fn is_finite(&self) -> bool {
+        self.x.is_finite() && self.y.is_finite() && self.theta.is_finite()
+    }
+
+    /// `self * other`: `other` expressed in the frame of `self`, brought into `self`'s parent.
+    pub fn compose(&self, other: &Pose2D) -> Pose2D {
+        let (s, c) = self.theta.sin_cos();
+        Pose2D {
+            x: self.x + c * other.x - s * other.y,
+            y: self.y + s * other.x + c * other.y,
+            theta: normalize_angle(self.theta + other.theta),
+        }
+    }
+
+    pub fn inverse(&self) -> Pose2D {
+        let (s, c) = self.theta.sin_cos();
+        Pose2D { x: -c * self.x - s * self.y, y: s * self.x - c * self.y, theta: normalize_angle(-self.theta) }
+    }
+
+    /// `self^-1 * other`: `other` seen from `self`.
+    pub fn relative(&self, other: &Pose2D) -> Pose2D {
+        self.inverse().compose(other)
+    }
+
+    pub fn distance(&self, other: &Pose2D) -> f64 {
+        (self.x - other.x).hypot(self.y - other.y)
+    }
+}
+
+/// A body-frame velocity command or measurement (geometry_msgs/Twist restricted to the plane).
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Twist {
+    /// forward, m/s
+    pub vx: f64,
+    /// left, m/s
+    pub vy: f64,
+    /// counter-clockwise, rad/s
+    pub wz: f64,
+}
+
+impl Twist {
+    pub const ZERO: Twist = Twist { vx: 0.0, vy: 0.0, wz: 0.0 };
+
+    pub const fn new(vx: f64, vy: f64, wz: f64) -> Self {
+        Twist { vx, vy, wz }
+    }
+
+    pub fn is_finite(&self) -> bool {
+        self.vx.is_finite() && self.vy.is_finite() && self.wz.is_finite()
+    }
+
+    pub fn speed(&self) -> f64 {
+        self.vx.hypot(self.vy)
+    }
+}
+
+/// Angle wrapped into (-pi, pi].
+pub fn normalize_angle(a: f64) -> f64 {
+    let two_pi = std::f64::consts::TAU;
+    let mut r = a.rem_euclid(two_pi);
+    if r > std::f64::consts::PI {
+        r -= two_pi;
+    }
+    r
+}
+
+/// Signed smallest rotation from `b` to `a`.
+pub fn angle_diff(a: f64, b: f64) -> f64 {
+    normalize_angle(a - b)
+}
+
+/// Move `pose` by the body-frame `twist` for `dt` seconds (exact for a constant twist).
+pub fn integrate(pose: &Pose2D, twist: &Twist, dt: f64) -> Pose2D {
+    let dth = twist.wz * dt;
+    // body-frame displacement of a constant twist: straight when not turning, an arc otherwise
+    let (dx, dy) = if dth.abs() < 1e-9 {
+        (twist.vx * dt, twist.vy * dt)
+    } else {
+        let (s, c) = dth.sin_cos();
+        let (a, b) = (s / twist.wz, (1.0 - c) / twist.wz);
+        (twist.vx * a - twist.vy * b, twist.vx * b + twist.vy * a)
+    };
+    pose.compose(&Pose2D::new(dx, dy, dth))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use std::f64::consts::PI;
+
+    #[test]
+    fn angles_wrap() {
+        assert!((normalize_angle(3.0 * PI) - PI).abs() < 1e-12);
+        assert!((normalize_angle(-PI) - PI).abs() < 1e-12);
+        assert!((angle_diff(0.1, -0.1) - 0.2).abs() < 1e-12);
+        assert!((angle_diff(-3.1, 3.1) - (2.0 * PI - 6.2)).abs() < 1e-12);
+    }
+
+    #[test]
+    fn compose_and_inverse_round_trip() {
+        let a = Pose2D::new(1.0, 2.0, 0.7);
+        let b = Pose2D::new(-0.3, 0.5, -2.0);
+        let c = a.compose(&b);
+        let back = a.relative(&c);
+        assert!((back.x - b.x).abs() < 1e-12 && (back.y - b.y).abs() < 1e-12 && angle_diff(back.theta, b.theta).abs() < 1e-12);
+        let id = a.compose(&a.inverse());
+        assert!(id.x.abs() < 1e-12 && id.y.abs() < 1e-12 && id.theta.abs() < 1e-12);
+    }
+
+    #[test]
+    fn integration_of_arcs_and_strafing() {
+        let p = integrate(&Pose2D::new(0.0, 0.0, PI / 2.0), &Twist::new(1.0, 0.0, 0.0), 2.0);
+        assert!(p.x.abs() < 1e-12 && (p.y - 2.0).abs() < 1e-12);
+        let p = integrate(&Pose2D::default(), &Twist::new(0.0, 0.5, 0.0), 2.0);
+        assert!((p.y - 1.0).abs() < 1e-12);
+        // a quarter circle of radius 1
+        let p = integrate(&Pose2D::default(), &Twist::new(PI / 2.0, 0.0, PI / 2.0), 1.0);
+        assert!((p.x - 1.0).abs() < 1e-9 && (p.y - 1.0).abs() < 1e-9 && (p.theta - PI / 2.0).abs() < 1e-12);
+        // many small steps agree with one big one
+        let t = Twist::new(0.3, -0.1, 0.8);
+        let mut q = Pose2D::default();
+        for _ in 0..100 {
+            q = integrate(&q, &t, 0.01);
+        }
+        let one = integrate(&Pose2D::default(), &t, 1.0);
+        assert!(q.distance(&one) < 1e-9);
+    }
+}

@@ -1,0 +1,28 @@
+//! Navigation for Considerate without ROS: what stage, amcl and move_base do for the
+//! thesis, as plain structs stepped by the caller with explicit time (no threads, no wall
+//! clock), so tests are deterministic and the ROS nodes in src/ros stay thin.
+//!
+//! * [`sim`]: Pepper's holonomic base on the occupancy grid, noisy odometry, a laser
+//!   shaped like naoqi_driver's, movable obstacles, collisions.
+//! * [`amcl`]: KLD-sampling Monte Carlo localization (omni motion model, likelihood
+//!   field, augmented MCL recovery, global localization), parameters named as amcl's.
+//! * [`costmap`]: costmap_2d-style layered costmap (static, obstacle, inflation).
+//! * [`planner`]: A* global planner on the costmap (global_planner's cost model).
+//! * [`dwa`]: DWA-style local planner for a holonomic base.
+//! * [`navigator`]: move_base's state machine (planning, controlling, clearing,
+//!   patience, recovery behaviours, oscillation detection).
+//! * [`closed_loop`]: simulator + localizer + navigator wired together, for tests and
+//!   the `nav_bench` binary.
+//!
+//! Frames: `map` (the occupancy grid's), `odom` (the simulator's odometry), and the robot
+//! at base_footprint; the laser is reported in base_footprint like naoqi_driver does.
+
+pub mod distance;
+pub mod geometry;
+pub mod pepper;
+pub mod rng;
+pub mod scan;
+pub mod sim;
+
+pub use geometry::{Pose2D, Twist};
+pub use scan::LaserScan;

@@ -1,0 +1,16 @@
+//! Simulator core: Pepper's holonomic base on an occupancy grid, stepped with explicit time.
+//!
+//! * [`world`]: the static map as the simulator sees it (solid cells + distance field).
+//! * [`obstacles`]: movable circles and boxes, with ray and distance queries.
+//! * [`laser`]: a ray-caster shaped like naoqi_driver's laser (or denser).
+//! * [`simulator`]: velocity limits, acceleration limits, collisions, noisy odometry.
+
+pub mod laser;
+pub mod obstacles;
+pub mod simulator;
+pub mod world;
+
+pub use laser::LaserParams;
+pub use obstacles::{ObstacleId, Shape};
+pub use simulator::{Collision, SimError, SimParams, Simulator};
+pub use world::StaticWorld;

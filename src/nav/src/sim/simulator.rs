@@ -1,0 +1,347 @@
+//! The simulated robot: velocity commands in, ground truth, odometry and laser scans out.
+use crate::geometry::{integrate, Pose2D, Twist};
+use crate::pepper;
+use crate::rng::Rng;
+use crate::scan::LaserScan;
+use crate::sim::laser::{self, LaserParams};
+use crate::sim::obstacles::{ObstacleId, Shape};
+use crate::sim::world::StaticWorld;
+use std::fmt;
+use std::sync::Arc;
+
+#[derive(Debug, Clone, PartialEq)]
+pub struct SimParams {
+    pub max_vel_x: f64,
+    pub max_vel_y: f64,
+    /// the combined speed sqrt(vx² + vy²) is clamped to this too
+    pub max_vel_trans: f64,
+    pub max_vel_theta: f64,
+    pub acc_lim_x: f64,
+    pub acc_lim_y: f64,
+    pub acc_lim_theta: f64,
+    pub footprint_radius: f64,
+    /// odometry noise: stddev of the relative error of each translation component
+    pub odom_noise_trans: f64,
+    /// stddev of the yaw error per radian turned
+    pub odom_noise_rot: f64,
+    /// stddev of the yaw error per metre driven (wheel slip)
+    pub odom_noise_rot_per_m: f64,
+    pub laser: LaserParams,
+    pub seed: u64,
+}
+
+impl Default for SimParams {
+    fn default() -> Self {
+        SimParams {
+            max_vel_x: pepper::MAX_VEL_XY,
+            max_vel_y: pepper::MAX_VEL_XY,
+            max_vel_trans: pepper::MAX_VEL_XY,
+            max_vel_theta: pepper::MAX_VEL_THETA,
+            acc_lim_x: pepper::ACC_LIM_XY,
+            acc_lim_y: pepper::ACC_LIM_XY,
+            acc_lim_theta: pepper::ACC_LIM_THETA,
+            footprint_radius: pepper::FOOTPRINT_RADIUS,
+            odom_noise_trans: 0.03,
+            odom_noise_rot: 0.03,
+            odom_noise_rot_per_m: 0.02,
+            laser: LaserParams::default(),
+            seed: 1,
+        }
+    }
+}
+
+/// The robot touched something; it was stopped at its last free pose.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Collision {
+    pub time: f64,
+    /// where it stopped (ground truth)
+    pub pose: Pose2D,
+    /// None: the static map; Some: that movable obstacle
+    pub obstacle: Option<ObstacleId>,
+}
+
+#[derive(Debug, Clone, PartialEq)]
+pub enum SimError {
+    NonFiniteCommand(Twist),
+    InvalidObstacle(Shape),
+}
+
+impl fmt::Display for SimError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            SimError::NonFiniteCommand(t) => write!(f, "ignoring cmd_vel with a non-finite value ({t:?}); stopping"),
+            SimError::InvalidObstacle(s) => write!(f, "ignoring obstacle with non-finite or non-positive size: {s:?}"),
+        }
+    }
+}
+
+impl std::error::Error for SimError {}
+
+pub struct Simulator {
+    world: Arc<StaticWorld>,
+    params: SimParams,
+    rng: Rng,
+    obstacles: Vec<(ObstacleId, Shape)>,
+    next_id: ObstacleId,
+    truth: Pose2D,
+    odom: Pose2D,
+    velocity: Twist,
+    cmd: Twist,
+    time: f64,
+    collisions: Vec<Collision>,
+    travelled: f64,
+}
+
+impl Simulator {
+    /// A robot standing still at `start` (ground truth); odometry starts at the origin.
+    pub fn new(world: Arc<StaticWorld>, params: SimParams, start: Pose2D) -> Self {
+        let rng = Rng::new(params.seed);
+        Simulator {
+            world,
+            params,
+            rng,
+            obstacles: vec![],
+            next_id: 1,
+            truth: start,
+            odom: Pose2D::default(),
+            velocity: Twist::ZERO,
+            cmd: Twist::ZERO,
+            time: 0.0,
+            collisions: vec![],
+            travelled: 0.0,
+        }
+    }
+
+    pub fn params(&self) -> &SimParams {
+        &self.params
+    }
+    pub fn world(&self) -> &Arc<StaticWorld> {
+        &self.world
+    }
+    pub fn time(&self) -> f64 {
+        self.time
+    }
+    pub fn ground_truth(&self) -> Pose2D {
+        self.truth
+    }
+    /// The odometry frame pose (what /odom and tf odom -> base_footprint carry).
+    pub fn odom(&self) -> Pose2D {
+        self.odom
+    }
+    /// Body-frame velocity the base actually has.
+    pub fn velocity(&self) -> Twist {
+        self.velocity
+    }
+    /// Every collision so far.
+    pub fn collisions(&self) -> &[Collision] {
+        &self.collisions
+    }
+    /// Ground-truth distance driven, m.
+    pub fn travelled(&self) -> f64 {
+        self.travelled
+    }
+
+    /// Set the commanded velocity (held until the next command). A non-finite command
+    /// stops the robot and is reported.
+    pub fn set_cmd_vel(&mut self, cmd: Twist) -> Result<(), SimError> {
+        if !cmd.is_finite() {
+            self.cmd = Twist::ZERO;
+            return Err(SimError::NonFiniteCommand(cmd));
+        }
+        let p = &self.params;
+        let mut c = Twist::new(cmd.vx.clamp(-p.max_vel_x, p.max_vel_x), cmd.vy.clamp(-p.max_vel_y, p.max_vel_y), cmd.wz.clamp(-p.max_vel_theta, p.max_vel_theta));
+        let s = c.speed();
+        if s > p.max_vel_trans {
+            c.vx *= p.max_vel_trans / s;
+            c.vy *= p.max_vel_trans / s;
+        }
+        self.cmd = c;
+        Ok(())
+    }
+
+    /// The command after clamping to the limits.
+    pub fn cmd_vel(&self) -> Twist {
+        self.cmd
+    }
+
+    /// Advance by `dt` seconds. Returns the collision if the robot hit something this step.
+    pub fn step(&mut self, dt: f64) -> Option<Collision> {
+        let p = &self.params;
+        let ramp = |v: f64, target: f64, acc: f64| v + (target - v).clamp(-acc * dt, acc * dt);
+        let v = Twist::new(
+            ramp(self.velocity.vx, self.cmd.vx, p.acc_lim_x),
+            ramp(self.velocity.vy, self.cmd.vy, p.acc_lim_y),
+            ramp(self.velocity.wz, self.cmd.wz, p.acc_lim_theta),
+        );
+        self.time += dt;
+        let next = integrate(&self.truth, &v, dt);
+        if let Some(obstacle) = self.collides(&next) {
+            self.velocity = Twist::ZERO;
+            self.cmd = Twist::ZERO;
+            let c = Collision { time: self.time, pose: self.truth, obstacle };
+            self.collisions.push(c);
+            return Some(c);
+        }
+        let delta = self.truth.relative(&next);
+        self.travelled += delta.x.hypot(delta.y);
+        self.truth = next;
+        self.velocity = v;
+        let measured = self.noisy(delta);
+        self.odom = self.odom.compose(&measured);
+        None
+    }
+
+    /// Odometry's view of a body-frame motion.
+    fn noisy(&mut self, d: Pose2D) -> Pose2D {
+        let p = self.params.clone();
+        let dist = d.x.hypot(d.y);
+        Pose2D::new(
+            d.x * (1.0 + self.rng.gaussian(p.odom_noise_trans)),
+            d.y * (1.0 + self.rng.gaussian(p.odom_noise_trans)),
+            d.theta + self.rng.gaussian(p.odom_noise_rot * d.theta.abs() + p.odom_noise_rot_per_m * dist),
+        )
+    }
+
+    /// Some(None): the map; Some(Some(id)): an obstacle; None: free.
+    fn collides(&self, pose: &Pose2D) -> Option<Option<ObstacleId>> {
+        let r = self.params.footprint_radius;
+        if self.world.clearance_at(pose.x, pose.y) < r {
+            return Some(None);
+        }
+        self.obstacles.iter().find(|(_, s)| s.distance(pose.x, pose.y) < r).map(|(id, _)| Some(*id))
+    }
+
+    /// Whether the footprint at `pose` touches the map or an obstacle.
+    pub fn in_collision(&self, pose: &Pose2D) -> bool {
+        self.collides(pose).is_some()
+    }
+
+    /// A scan from the current ground-truth pose.
+    pub fn scan(&mut self) -> LaserScan {
+        let shapes: Vec<Shape> = self.obstacles.iter().map(|(_, s)| *s).collect();
+        laser::cast(&self.params.laser, &self.world, &shapes, &self.truth, &mut self.rng)
+    }
+
+    pub fn add_obstacle(&mut self, shape: Shape) -> Result<ObstacleId, SimError> {
+        if !shape.is_valid() {
+            return Err(SimError::InvalidObstacle(shape));
+        }
+        let id = self.next_id;
+        self.next_id += 1;
+        self.obstacles.push((id, shape));
+        Ok(id)
+    }
+
+    /// false if there was no such obstacle
+    pub fn remove_obstacle(&mut self, id: ObstacleId) -> bool {
+        let before = self.obstacles.len();
+        self.obstacles.retain(|(i, _)| *i != id);
+        self.obstacles.len() != before
+    }
+
+    pub fn obstacles(&self) -> &[(ObstacleId, Shape)] {
+        &self.obstacles
+    }
+
+    /// Move the robot without odometry noticing (a kidnap, or a test's set-up).
+    pub fn teleport(&mut self, pose: Pose2D) {
+        self.truth = pose;
+        self.velocity = Twist::ZERO;
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use considerate_map::OccupancyGrid;
+
+    fn corridor() -> Arc<StaticWorld> {
+        // 6 m x 2 m free, walls at the border; origin (0, 0), 0.05 m
+        let mut g = OccupancyGrid::new(120, 40, 0.05, [0.0, 0.0, 0.0], 0);
+        for y in 0..40 {
+            for x in 0..120 {
+                if x == 0 || y == 0 || x == 119 || y == 39 {
+                    let i = g.index(x, y);
+                    g.data[i] = 100;
+                }
+            }
+        }
+        Arc::new(StaticWorld::from_grid(&g))
+    }
+
+    fn exact() -> SimParams {
+        SimParams { odom_noise_trans: 0.0, odom_noise_rot: 0.0, odom_noise_rot_per_m: 0.0, ..SimParams::default() }
+    }
+
+    #[test]
+    fn clamps_speed_and_acceleration() {
+        let mut s = Simulator::new(corridor(), exact(), Pose2D::new(1.0, 1.0, 0.0));
+        s.set_cmd_vel(Twist::new(2.0, 2.0, 5.0)).unwrap();
+        let c = s.cmd_vel();
+        assert!((c.speed() - 0.35).abs() < 1e-12 && c.wz == 1.0);
+        s.step(0.1);
+        // 0.6 m/s² for 0.1 s
+        assert!((s.velocity().vx - 0.06).abs() < 1e-12);
+        for _ in 0..20 {
+            s.step(0.1);
+        }
+        assert!((s.velocity().speed() - 0.35).abs() < 1e-9);
+        assert!(s.set_cmd_vel(Twist::new(f64::NAN, 0.0, 0.0)).is_err());
+        assert_eq!(s.cmd_vel(), Twist::ZERO);
+    }
+
+    #[test]
+    fn exact_odometry_tracks_truth_and_noise_is_seeded() {
+        let start = Pose2D::new(1.0, 1.0, 0.3);
+        let mut s = Simulator::new(corridor(), exact(), start);
+        s.set_cmd_vel(Twist::new(0.3, 0.05, 0.2)).unwrap();
+        for _ in 0..50 {
+            assert!(s.step(0.05).is_none());
+        }
+        let expect = start.compose(&s.odom());
+        assert!(expect.distance(&s.ground_truth()) < 1e-9);
+        let run = |seed| {
+            let mut s = Simulator::new(corridor(), SimParams { seed, ..SimParams::default() }, start);
+            s.set_cmd_vel(Twist::new(0.3, 0.0, 0.0)).unwrap();
+            for _ in 0..100 {
+                s.step(0.05);
+            }
+            s.odom()
+        };
+        assert_eq!(run(5), run(5));
+        assert_ne!(run(5), run(6));
+    }
+
+    #[test]
+    fn stops_at_walls_and_obstacles() {
+        let mut s = Simulator::new(corridor(), exact(), Pose2D::new(1.0, 1.0, 0.0));
+        let id = s.add_obstacle(Shape::Circle { x: 2.5, y: 1.0, radius: 0.2 }).unwrap();
+        s.set_cmd_vel(Twist::new(0.35, 0.0, 0.0)).unwrap();
+        let mut hit = None;
+        for _ in 0..200 {
+            if let Some(c) = s.step(0.05) {
+                hit = Some(c);
+                break;
+            }
+        }
+        let c = hit.expect("must hit the obstacle");
+        assert_eq!(c.obstacle, Some(id));
+        assert!(c.pose.x > 2.0 && c.pose.x < 2.06, "{:?}", c.pose);
+        assert_eq!(s.velocity(), Twist::ZERO);
+        // the scan sees it in front
+        assert!(s.scan().ranges[30] < 0.3);
+        assert!(s.remove_obstacle(id) && !s.remove_obstacle(id));
+        s.set_cmd_vel(Twist::new(0.0, -0.35, 0.0)).unwrap();
+        let mut wall = None;
+        for _ in 0..200 {
+            if let Some(c) = s.step(0.05) {
+                wall = Some(c);
+                break;
+            }
+        }
+        let c = wall.expect("must hit the wall");
+        assert_eq!(c.obstacle, None);
+        assert!(c.pose.y >= 0.3 && c.pose.y < 0.33, "{:?}", c.pose);
+        assert!(s.add_obstacle(Shape::Circle { x: 0.0, y: 0.0, radius: -1.0 }).is_err());
+    }
+}

@@ -1,0 +1,128 @@
+//! The static part of the simulated world: which cells of the map are solid, and how far
+//! every cell is from the nearest solid one. Built once, shared between runs.
+use crate::distance::distance_field;
+use considerate_map::OccupancyGrid;
+
+#[derive(Debug, Clone)]
+pub struct StaticWorld {
+    pub width: usize,
+    pub height: usize,
+    pub resolution: f64,
+    /// x, y of the lower-left corner of cell (0, 0)
+    pub origin: (f64, f64),
+    /// every cell that is not known free (occupied, unknown, in-between) is solid: the
+    /// household draws its closed front door as unknown, and a real robot cannot drive
+    /// into the unknown either
+    pub solid: Vec<bool>,
+    /// metres from the cell centre to the nearest solid cell centre
+    pub clearance: Vec<f32>,
+}
+
+impl StaticWorld {
+    pub fn from_grid(grid: &OccupancyGrid) -> Self {
+        let (width, height) = (grid.width as usize, grid.height as usize);
+        let solid: Vec<bool> = grid.data.iter().map(|&v| v != 0).collect();
+        let clearance = distance_field(&solid, width, height, grid.resolution);
+        StaticWorld { width, height, resolution: grid.resolution, origin: (grid.origin[0], grid.origin[1]), solid, clearance }
+    }
+
+    /// Cell containing (x, y), if inside the grid.
+    pub fn cell(&self, x: f64, y: f64) -> Option<(usize, usize)> {
+        let cx = ((x - self.origin.0) / self.resolution).floor();
+        let cy = ((y - self.origin.1) / self.resolution).floor();
+        if cx < 0.0 || cy < 0.0 || cx >= self.width as f64 || cy >= self.height as f64 {
+            return None;
+        }
+        Some((cx as usize, cy as usize))
+    }
+
+    /// Approximate distance from the point to the surface of the nearest solid cell
+    /// (0 outside the grid, which counts as solid).
+    pub fn clearance_at(&self, x: f64, y: f64) -> f64 {
+        match self.cell(x, y) {
+            Some((cx, cy)) => (self.clearance[cy * self.width + cx] as f64 - 0.5 * self.resolution).max(0.0),
+            None => 0.0,
+        }
+    }
+
+    /// Distance along the ray from (x, y) in direction `angle` to the first solid cell,
+    /// or None within `max_range` (cells are walked exactly, Amanatides & Woo).
+    pub fn raycast(&self, x: f64, y: f64, angle: f64, max_range: f64) -> Option<f64> {
+        let (dx, dy) = (angle.cos(), angle.sin());
+        // grid units
+        let gx = (x - self.origin.0) / self.resolution;
+        let gy = (y - self.origin.1) / self.resolution;
+        let max_t = max_range / self.resolution;
+        let (mut cx, mut cy) = (gx.floor() as i64, gy.floor() as i64);
+        let step_x = if dx > 0.0 { 1 } else { -1 };
+        let step_y = if dy > 0.0 { 1 } else { -1 };
+        let delta_x = if dx != 0.0 { (1.0 / dx).abs() } else { f64::INFINITY };
+        let delta_y = if dy != 0.0 { (1.0 / dy).abs() } else { f64::INFINITY };
+        let mut t_x = if dx > 0.0 { (cx as f64 + 1.0 - gx) * delta_x } else if dx < 0.0 { (gx - cx as f64) * delta_x } else { f64::INFINITY };
+        let mut t_y = if dy > 0.0 { (cy as f64 + 1.0 - gy) * delta_y } else if dy < 0.0 { (gy - cy as f64) * delta_y } else { f64::INFINITY };
+        let mut t = 0.0;
+        loop {
+            if cx < 0 || cy < 0 || cx >= self.width as i64 || cy >= self.height as i64 {
+                return None; // left the map: nothing more to hit
+            }
+            if self.solid[cy as usize * self.width + cx as usize] {
+                return Some(t * self.resolution);
+            }
+            if t_x < t_y {
+                t = t_x;
+                t_x += delta_x;
+                cx += step_x;
+            } else {
+                t = t_y;
+                t_y += delta_y;
+                cy += step_y;
+            }
+            if t > max_t {
+                return None;
+            }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn room() -> StaticWorld {
+        // 4 m x 3 m at 0.1 m with a one-cell wall around, origin (-1, -1)
+        let mut g = OccupancyGrid::new(40, 30, 0.1, [-1.0, -1.0, 0.0], 0);
+        for y in 0..30 {
+            for x in 0..40 {
+                if x == 0 || y == 0 || x == 39 || y == 29 {
+                    let i = g.index(x, y);
+                    g.data[i] = 100;
+                }
+            }
+        }
+        StaticWorld::from_grid(&g)
+    }
+
+    #[test]
+    fn rays_stop_at_walls() {
+        let w = room();
+        // from (0, 0) the right wall (cell 39) starts at x = 2.9
+        let r = w.raycast(0.0, 0.0, 0.0, 10.0).unwrap();
+        assert!((r - 2.9).abs() < 1e-9, "{r}");
+        let r = w.raycast(0.0, 0.0, std::f64::consts::PI, 10.0).unwrap();
+        assert!((r - 0.9).abs() < 1e-9, "{r}");
+        let r = w.raycast(0.0, 0.0, std::f64::consts::FRAC_PI_2, 10.0).unwrap();
+        assert!((r - 1.9).abs() < 1e-9, "{r}");
+        assert!(w.raycast(0.0, 0.0, 0.0, 2.5).is_none());
+        // diagonal: hits the bottom wall face y = -0.9 at 45 deg below x
+        let r = w.raycast(0.0, 0.0, -std::f64::consts::FRAC_PI_4, 10.0).unwrap();
+        assert!((r - 0.9 * 2f64.sqrt()).abs() < 1e-9, "{r}");
+    }
+
+    #[test]
+    fn clearance_is_distance_to_wall_surface() {
+        let w = room();
+        let c = w.clearance_at(0.05, 0.05);
+        assert!((c - 0.95).abs() < 0.06, "{c}");
+        assert_eq!(w.clearance_at(-5.0, 0.0), 0.0);
+    }
+}
