@@ -9,6 +9,7 @@
 pub mod buffer;
 pub mod error;
 pub mod eval;
+pub mod executive;
 pub mod graph;
 pub mod persist;
 pub mod instruction;

@@ -1,0 +1,482 @@
+//! The fetch / decode / execute / write-back cycle of Fig. 4-14 as a
+//! ROS-free state machine. The task planner node feeds it events (a new or
+//! cancelled instruction, the navigation goal reached or failed, the clock,
+//! the robot's pose) and carries out the commands it returns (send a
+//! move_base goal to a graph node, cancel it, perform an instruction).
+//!
+//! The robot is driven one graph node at a time, as the design card asks:
+//! the planner picks the next instruction, the executive sends the next hop
+//! on the shortest path to it. It replans on every new instruction,
+//! completion, node arrival and navigation failure. A new plan that turns
+//! the robot back mid-edge preempts the current goal.
+//!
+//! Failures: a goal that fails is retried `max_retries` times; after that the
+//! edge is blocked for `block_seconds` and the plan goes around it, or, if
+//! the node cannot be reached at all, the instructions there are deferred for
+//! that long — they stay pending and are reported, never dropped.
+//!
+//! Every change of the task buffer is saved (if a path is given) before the
+//! commands that depend on it are returned, so a restart loses nothing.
+
+use crate::buffer::{TaskBuffer, TaskState};
+use crate::error::{PlanError, Result};
+use crate::graph::{Graph, GraphSpec};
+use crate::instruction::Instruction;
+use crate::planners::{by_name, Decision, Planner, State};
+use crate::position::Position;
+use std::path::PathBuf;
+use std::time::Instant;
+
+#[derive(Debug, Clone)]
+pub struct ExecutiveConfig {
+    pub planner: String,
+    pub seed: u64,
+    /// Expected driving speed (m/s) for the planner's travel times.
+    pub speed: f64,
+    pub max_retries: u32,
+    pub block_seconds: f64,
+}
+
+impl Default for ExecutiveConfig {
+    fn default() -> Self {
+        ExecutiveConfig { planner: "best".into(), seed: 0, speed: 0.3, max_retries: 2, block_seconds: 60.0 }
+    }
+}
+
+#[derive(Debug, Clone, PartialEq)]
+pub enum Command {
+    /// Drive to this graph node (its id and pose in the map frame); replaces
+    /// any goal being driven to.
+    Goal { node: i64, x: f64, y: f64, yaw: f64 },
+    /// Stop driving: nothing is left to do for now.
+    CancelGoal,
+    /// Start performing this instruction's function (say, show, ...).
+    Perform(Instruction),
+    /// The instruction is done with this reward (Eq. 4-2).
+    Completed { id: i64, reward: f64, at: f64 },
+    /// Something a person watching should know (navigation trouble, a
+    /// livelock of the thesis planner, a file that could not be saved).
+    Warn(String),
+}
+
+#[derive(Debug, Clone, Copy, PartialEq)]
+enum Mode {
+    Idle,
+    Driving { target: i64, from: usize, goal: usize, attempts: u32, since: f64 },
+    Executing { id: i64, until: f64, since: f64 },
+}
+
+/// A snapshot for the status topic and the markers.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Status {
+    pub pending: Vec<i64>,
+    pub active: Vec<i64>,
+    pub done: Vec<i64>,
+    pub accumulated_reward: f64,
+    pub navigation_time: f64,
+    pub processing_time: f64,
+    pub decision_time: f64,
+    /// Eq. 5-2: processing / (processing + decision + navigation).
+    pub time_ratio: f64,
+    pub last_error: String,
+    /// Planned order of instruction ids (empty for planners without a plan).
+    pub plan: Vec<i64>,
+    /// Graph node id currently driven to, if any.
+    pub goal_node: Option<i64>,
+    /// Instruction being driven to or executed, if any.
+    pub target: Option<i64>,
+}
+
+pub struct Executive {
+    buffer: TaskBuffer,
+    planner: Box<dyn Planner>,
+    config: ExecutiveConfig,
+    /// The graph minus currently blocked edges (same nodes, same indices).
+    planning_graph: Graph,
+    blocked_edges: Vec<(usize, usize, f64)>,
+    /// Instruction ids deferred until a time (unreachable destination).
+    deferred: Vec<(i64, f64)>,
+    mode: Mode,
+    at_node: usize,
+    pose: Option<(f64, f64)>,
+    navigation_time: f64,
+    processing_time: f64,
+    decision_time: f64,
+    last_error: String,
+    plan: Vec<i64>,
+    path: Option<PathBuf>,
+    /// Set by new or cancelled instructions; the next `tick` replans once,
+    /// so a burst of requests launched together is planned together.
+    needs_replan: bool,
+}
+
+impl Executive {
+    /// `start_node`: where the robot is (node id). `path`: where the task
+    /// buffer is saved; an existing file there is loaded and continued.
+    pub fn new(graph: Graph, start_node: i64, config: ExecutiveConfig, path: Option<PathBuf>) -> Result<Executive> {
+        let at_node = graph
+            .index(start_node)
+            .ok_or_else(|| PlanError::invalid("start_node", format!("unknown node id {start_node}")))?;
+        if !(config.speed.is_finite() && config.speed > 0.0) {
+            return Err(PlanError::invalid("speed", format!("{} must be a finite number > 0", config.speed)));
+        }
+        let planner = by_name(&config.planner, config.seed)?;
+        if planner.clairvoyant() {
+            return Err(PlanError::invalid("planner", format!("{} sees the future and cannot run on a robot", config.planner)));
+        }
+        let buffer = match &path {
+            Some(p) if p.exists() => TaskBuffer::load(p, graph.clone())
+                .map_err(|e| PlanError::invalid(p.display().to_string(), format!("cannot load the task buffer: {e}")))?,
+            _ => TaskBuffer::new(graph.clone()),
+        };
+        Ok(Executive {
+            buffer,
+            planner,
+            config,
+            planning_graph: graph,
+            blocked_edges: Vec::new(),
+            deferred: Vec::new(),
+            mode: Mode::Idle,
+            at_node,
+            pose: None,
+            navigation_time: 0.0,
+            processing_time: 0.0,
+            decision_time: 0.0,
+            last_error: String::new(),
+            plan: Vec::new(),
+            path,
+            // A reloaded buffer may hold work: plan at the first tick.
+            needs_replan: true,
+        })
+    }
+
+    pub fn buffer(&self) -> &TaskBuffer {
+        &self.buffer
+    }
+    pub fn graph(&self) -> &Graph {
+        self.buffer.graph()
+    }
+    pub fn planner_name(&self) -> &str {
+        self.planner.name()
+    }
+
+    /// Where the robot is, in the map frame (for mid-edge replanning).
+    pub fn set_pose(&mut self, x: f64, y: f64) {
+        if x.is_finite() && y.is_finite() {
+            self.pose = Some((x, y));
+        }
+    }
+
+    /// Move the robot's last known node (e.g. after a restart, the node
+    /// nearest to where localization says it is).
+    pub fn set_node(&mut self, node: usize) {
+        self.at_node = node;
+    }
+
+    /// The graph node nearest to a map point (nodes without x, y are skipped).
+    pub fn nearest_node(&self, x: f64, y: f64) -> Option<usize> {
+        let g = self.graph();
+        (0..g.len())
+            .filter_map(|i| Some((i, g.node(i).x?, g.node(i).y?)))
+            .min_by(|a, b| ((a.1 - x).hypot(a.2 - y)).total_cmp(&(b.1 - x).hypot(b.2 - y)))
+            .map(|t| t.0)
+    }
+
+    fn save(&mut self, out: &mut Vec<Command>) {
+        if let Some(p) = &self.path {
+            if let Err(e) = self.buffer.save(p) {
+                let msg = format!("{}: cannot save the task buffer: {e}", p.display());
+                self.last_error = msg.clone();
+                out.push(Command::Warn(msg));
+            }
+        }
+    }
+
+    /// A new instruction. Rejected ones change nothing and return the reason.
+    pub fn add(&mut self, x: Instruction, now: f64) -> Result<Vec<Command>> {
+        if let Err(e) = self.buffer.add(x) {
+            self.last_error = format!("rejected: {e}");
+            return Err(e);
+        }
+        let mut out = Vec::new();
+        self.save(&mut out);
+        let _ = now;
+        self.needs_replan = true;
+        Ok(out)
+    }
+
+    /// Cancel an open instruction (and its chain successors).
+    pub fn cancel(&mut self, id: i64, reason: &str, now: f64) -> Result<Vec<Command>> {
+        let cancelled = self.buffer.cancel(id, reason)?;
+        let mut out = Vec::new();
+        self.save(&mut out);
+        if let Mode::Executing { id: e, since, .. } = self.mode {
+            if cancelled.contains(&e) {
+                self.processing_time += now - since;
+                self.mode = Mode::Idle;
+            }
+        }
+        self.needs_replan = true;
+        Ok(out)
+    }
+
+    /// The current navigation goal was reached.
+    pub fn goal_reached(&mut self, now: f64) -> Vec<Command> {
+        let mut out = Vec::new();
+        if let Mode::Driving { goal, since, .. } = self.mode {
+            self.navigation_time += now - since;
+            self.at_node = goal;
+            self.mode = Mode::Idle;
+            self.replan(now, &mut out);
+        }
+        out
+    }
+
+    /// The current navigation goal failed (aborted, rejected, lost).
+    pub fn goal_failed(&mut self, reason: &str, now: f64) -> Vec<Command> {
+        let mut out = Vec::new();
+        let Mode::Driving { target, from, goal, attempts, since } = self.mode else { return out };
+        let node_id = self.graph().node(goal).id;
+        if attempts < self.config.max_retries {
+            self.mode = Mode::Driving { target, from, goal, attempts: attempts + 1, since };
+            out.push(Command::Warn(format!("navigation to node {node_id} failed ({reason}); retry {}", attempts + 1)));
+            out.push(self.goal_command(from, goal));
+            return out;
+        }
+        self.navigation_time += now - since;
+        let until = now + self.config.block_seconds;
+        // Go around the edge if the graph stays connected without it;
+        // otherwise the node itself is out of reach for now.
+        let mut spec = self.planning_graph.to_spec();
+        let (fa, ga) = (self.graph().node(from).id, node_id);
+        spec.edges.retain(|e| !((e.from == fa && e.to == ga) || (e.from == ga && e.to == fa)));
+        let msg = match (from != goal).then(|| Graph::from_spec(&spec, "")).and_then(|r| r.ok()) {
+            Some(g) => {
+                self.blocked_edges.push((from, goal, until));
+                self.planning_graph = g;
+                format!("navigation to node {node_id} failed {} times ({reason}); avoiding edge {fa}-{ga} for {:.0} s", attempts + 1, self.config.block_seconds)
+            }
+            None => {
+                let here: Vec<i64> = self.buffer.open().filter(|t| t.instruction.destination == node_id).map(|t| t.instruction.id).collect();
+                for &id in &here {
+                    self.deferred.push((id, until));
+                }
+                format!(
+                    "navigation to node {node_id} failed {} times ({reason}); instructions {here:?} stay pending and are deferred for {:.0} s",
+                    attempts + 1,
+                    self.config.block_seconds
+                )
+            }
+        };
+        self.last_error = msg.clone();
+        out.push(Command::Warn(msg));
+        self.mode = Mode::Idle;
+        // The robot is somewhere between `from` and `goal`; plan from `from`.
+        self.at_node = from;
+        self.replan(now, &mut out);
+        out
+    }
+
+    /// Advance the clock: finish an execution whose duration is over, lift
+    /// blocks that have expired, and replan if new work came in. Call it
+    /// often (the node does at 10 Hz).
+    pub fn tick(&mut self, now: f64) -> Vec<Command> {
+        let mut out = Vec::new();
+        let expired = self.blocked_edges.iter().any(|b| b.2 <= now) || self.deferred.iter().any(|d| d.1 <= now);
+        if expired {
+            self.blocked_edges.retain(|b| b.2 > now);
+            self.deferred.retain(|d| d.1 > now);
+            self.rebuild_planning_graph();
+            self.needs_replan = true;
+        }
+        if self.needs_replan && !matches!(self.mode, Mode::Executing { .. }) {
+            self.needs_replan = false;
+            self.replan(now, &mut out);
+        }
+        if let Mode::Executing { id, until, since } = self.mode {
+            if now >= until {
+                self.processing_time += now - since;
+                self.mode = Mode::Idle;
+                self.needs_replan = false;
+                match self.buffer.complete(id, now) {
+                    Ok(reward) => {
+                        self.save(&mut out);
+                        out.push(Command::Completed { id, reward, at: now });
+                    }
+                    Err(e) => out.push(Command::Warn(format!("cannot complete {id}: {e}"))),
+                }
+                self.replan(now, &mut out);
+            }
+        }
+        out
+    }
+
+    fn rebuild_planning_graph(&mut self) {
+        let mut spec: GraphSpec = self.graph().to_spec();
+        let ids: Vec<(i64, i64)> =
+            self.blocked_edges.iter().map(|&(a, b, _)| (self.graph().node(a).id, self.graph().node(b).id)).collect();
+        spec.edges.retain(|e| !ids.iter().any(|&(a, b)| (e.from == a && e.to == b) || (e.from == b && e.to == a)));
+        self.planning_graph = Graph::from_spec(&spec, "").unwrap_or_else(|_| self.graph().clone());
+    }
+
+    fn goal_command(&self, from: usize, goal: usize) -> Command {
+        let g = self.graph();
+        let n = g.node(goal);
+        let (x, y) = (n.x.unwrap_or(0.0), n.y.unwrap_or(0.0));
+        let f = g.node(from);
+        let yaw = match (f.x, f.y) {
+            (Some(fx), Some(fy)) if from != goal => (y - fy).atan2(x - fx),
+            _ => 0.0,
+        };
+        Command::Goal { node: n.id, x, y, yaw }
+    }
+
+    /// Where the robot is for planning: at its last node, or part-way along
+    /// the edge it is driving (from the pose, else from elapsed time).
+    fn position(&self, now: f64) -> Position {
+        let Mode::Driving { from, goal, since, .. } = self.mode else { return Position::Node(self.at_node) };
+        let g = &self.planning_graph;
+        let Some(len) = g.edge(from, goal) else { return Position::Node(from) };
+        let along = match (self.pose, g.node(from).x, g.node(from).y, g.node(goal).x, g.node(goal).y) {
+            (Some((px, py)), Some(ax), Some(ay), Some(bx), Some(by)) => {
+                let (dx, dy) = (bx - ax, by - ay);
+                let d2 = dx * dx + dy * dy;
+                if d2 > 0.0 { ((px - ax) * dx + (py - ay) * dy) / d2 } else { 0.0 }
+            }
+            _ => (now - since) * self.config.speed / len.max(1e-9),
+        };
+        Position::Edge { a: from, b: goal, from_a: along.clamp(0.0, 1.0) * len }.normalised(g)
+    }
+
+    /// Ask the planner what to do and turn the answer into commands.
+    fn replan(&mut self, now: f64, out: &mut Vec<Command>) {
+        let mut scenario = self.buffer.scenario(self.at_node, self.config.speed);
+        scenario.graph = self.planning_graph.clone();
+        let deferred: Vec<i64> = self.deferred.iter().map(|d| d.0).collect();
+        let n = scenario.len();
+        let pending: Vec<usize> = (0..n).filter(|&i| !deferred.contains(&scenario.instructions[i].id)).collect();
+        let any_eligible = pending.iter().any(|&i| scenario.pred[i].is_none());
+        if !any_eligible {
+            if matches!(self.mode, Mode::Driving { .. }) {
+                out.push(Command::CancelGoal);
+                if let Mode::Driving { since, .. } = self.mode {
+                    self.navigation_time += now - since;
+                }
+            }
+            self.mode = Mode::Idle;
+            self.plan.clear();
+            return;
+        }
+        let position = self.position(now);
+        let (done, released) = (vec![false; n], vec![true; n]);
+        let state = State { scenario: &scenario, time: now, position, done: &done, released: &released, pending: &pending };
+        let started = Instant::now();
+        let decision = self.planner.decide(&state);
+        self.decision_time += started.elapsed().as_secs_f64();
+        self.plan = self.planner.plan();
+        let (target, dest) = match decision {
+            Ok(Decision::Go(i)) => (scenario.instructions[i].id, scenario.dest[i]),
+            // Node-by-node driving: head for the node the step leads towards.
+            Ok(Decision::Step { to, .. }) => (self.plan.first().copied().unwrap_or(-1), step_heading(position, to)),
+            Ok(Decision::Livelock) => {
+                let msg = format!("planner {} is livelocked near node {}; waiting for new instructions", self.planner.name(), self.graph().node(self.at_node).id);
+                self.last_error = msg.clone();
+                out.push(Command::Warn(msg));
+                if matches!(self.mode, Mode::Driving { .. }) {
+                    out.push(Command::CancelGoal);
+                }
+                self.mode = Mode::Idle;
+                return;
+            }
+            Err(e) => {
+                let msg = format!("planner {} failed: {e}", self.planner.name());
+                self.last_error = msg.clone();
+                out.push(Command::Warn(msg));
+                return;
+            }
+        };
+        match position {
+            Position::Node(at) if at == dest => {
+                // Here already: execute (the thesis planner names no target).
+                if let Some(i) = (0..n).find(|&i| scenario.dest[i] == at && pending.contains(&i) && scenario.pred[i].is_none() && (target < 0 || scenario.instructions[i].id == target)) {
+                    let x = scenario.instructions[i].clone();
+                    if matches!(self.mode, Mode::Driving { .. }) {
+                        out.push(Command::CancelGoal);
+                    }
+                    let _ = self.buffer.activate(x.id);
+                    self.save(out);
+                    self.mode = Mode::Executing { id: x.id, until: now + x.duration, since: now };
+                    out.push(Command::Perform(x));
+                }
+            }
+            Position::Node(at) => {
+                let hop = self.planning_graph.next_hop(at, dest);
+                let _ = self.buffer.activate(target);
+                self.mode = Mode::Driving { target, from: at, goal: hop, attempts: 0, since: now };
+                out.push(self.goal_command(at, hop));
+            }
+            Position::Edge { a, b, from_a } => {
+                let g = &self.planning_graph;
+                let len = g.edge(a, b).expect("edge");
+                let via_b = len - from_a + g.distance(b, dest);
+                let via_a = from_a + g.distance(a, dest);
+                let (head, back) = if via_b <= via_a { (b, a) } else { (a, b) };
+                let _ = self.buffer.activate(target);
+                let since = match self.mode {
+                    Mode::Driving { since, .. } => since,
+                    _ => now,
+                };
+                let same = matches!(self.mode, Mode::Driving { goal, .. } if goal == head);
+                self.mode = Mode::Driving { target, from: back, goal: head, attempts: 0, since };
+                if !same {
+                    out.push(self.goal_command(back, head));
+                }
+            }
+        }
+    }
+
+    pub fn status(&self) -> Status {
+        let ids = |s: TaskState| self.buffer.tasks().iter().filter(|t| t.state == s).map(|t| t.instruction.id).collect::<Vec<_>>();
+        let busy = self.processing_time + self.navigation_time + self.decision_time;
+        let (goal_node, target) = match self.mode {
+            Mode::Idle => (None, None),
+            Mode::Driving { target, goal, .. } => (Some(self.graph().node(goal).id), Some(target)),
+            Mode::Executing { id, .. } => (None, Some(id)),
+        };
+        Status {
+            pending: ids(TaskState::Pending),
+            active: ids(TaskState::Active),
+            done: ids(TaskState::Done),
+            accumulated_reward: self.buffer.accumulated_reward(),
+            navigation_time: self.navigation_time,
+            processing_time: self.processing_time,
+            decision_time: self.decision_time,
+            time_ratio: if busy > 0.0 { self.processing_time / busy } else { 0.0 },
+            last_error: self.last_error.clone(),
+            plan: self.plan.clone(),
+            goal_node,
+            target,
+        }
+    }
+}
+
+/// The node a one-step move from `from` to `to` is heading for.
+fn step_heading(from: Position, to: Position) -> usize {
+    match (from, to) {
+        (_, Position::Node(b)) => b,
+        (Position::Node(n), Position::Edge { a, b, .. }) => {
+            if n == a {
+                b
+            } else {
+                a
+            }
+        }
+        (Position::Edge { from_a: f, .. }, Position::Edge { a, b, from_a }) => {
+            if from_a > f {
+                b
+            } else {
+                a
+            }
+        }
+    }
+}
