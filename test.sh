@@ -46,6 +46,14 @@ done
 roslaunch --nodes considerate pepper.launch nav_backend:=bogus | grep -q bad_nav_backend ||
   fail "pepper.launch accepts an unknown nav_backend"
 
+echo "=== message definitions visible to the ROS tools"
+rosmsg show considerate_msgs/Instruction | grep -q "int32 previous_id" || fail "rosmsg cannot show considerate_msgs/Instruction"
+rosmsg show considerate_msgs/Human | grep -q "string\[\] schedules" || fail "rosmsg cannot show considerate_msgs/Human"
+rosmsg show considerate_msgs/PlannerStatus | grep -q "float64 time_ratio" || fail "rosmsg cannot show considerate_msgs/PlannerStatus"
+for s in AddInstruction CancelInstruction ListInstructions; do
+  rossrv show considerate_msgs/$s > /dev/null || fail "rossrv cannot show considerate_msgs/$s"
+done
+
 echo "=== rostest"
 rostests=(test/*.test)
 [ ${#rostests[@]} -gt 0 ] || fail "no rostest files under test/"

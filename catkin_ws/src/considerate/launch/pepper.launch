@@ -9,6 +9,11 @@
   <arg name="nao_ip" default="$(optenv NAO_IP 127.0.0.1)"/>
   <arg name="nao_port" default="$(optenv NAO_PORT 9559)"/>  <!-- NAOqi 2.8+: 9503 -->
   <arg name="network_interface" default="eth0"/>
+  <!-- address of this machine's ROS master as seen from the driver -->
+  <arg name="roscore_ip" default="$(optenv ROS_IP 127.0.0.1)"/>
+  <!-- NAOqi 2.9+ needs a user and a password: pass naoqi_driver's user and password
+       options in driver_extra_args -->
+  <arg name="driver_extra_args" default=""/>
   <arg name="start_driver" default="true"/>
   <arg name="nav_backend" default="considerate"/>
   <arg name="mapping" default="false"/>
@@ -33,7 +38,7 @@
        clashes with move_base's subscription to the same topic: one rviz "2D Nav Goal" would
        make NAOqi and move_base drive at once. Its subscription is moved out of the way. -->
   <node if="$(arg start_driver)" pkg="naoqi_driver" type="naoqi_driver_node" name="naoqi_driver" required="true"
-        output="screen" args="--qi-url=tcp://$(arg nao_ip):$(arg nao_port) --roscore_ip=localhost --network_interface=$(arg network_interface) --namespace=naoqi_driver">
+        output="screen" args="--qi-url=tcp://$(arg nao_ip):$(arg nao_port) --roscore_ip=$(arg roscore_ip) --network_interface=$(arg network_interface) --namespace=naoqi_driver $(arg driver_extra_args)">
     <remap from="/move_base_simple/goal" to="/naoqi_driver/move_base_simple/goal"/>
     <remap from="/naoqi_driver/laser" to="/scan"/>
     <remap from="/naoqi_driver/odom" to="/odom"/>

@@ -1,7 +1,8 @@
 #!/usr/bin/python3
 """Pixel check of an rviz screenshot of sim.launch (top-down view of the household).
 Exits 0 only if the map is drawn (unknown margin, walls and free floor where the household
-map has them) and the robot is drawn at its start pose; prints what it measured."""
+map has them), the graph markers sit on the nodes, and the robot is drawn at its start pose;
+prints what it measured."""
 import subprocess
 import sys
 
@@ -11,6 +12,9 @@ ROBOT = (4.6, 7.1)                       # sim.launch start pose (map frame)
 UNKNOWN = (112, 137, 134)                # rviz "map" colour scheme
 WALLS = [(0.07, 5.0), (6.73, 3.0), (3.4, 0.07), (1.0, 8.05), (0.6, 2.55), (3.35, 10.0), (3.85, 6.0)]
 FLOOR = [(1.0, 9.0), (2.0, 7.35), (2.5, 1.5), (5.0, 10.5), (3.0, 4.0)]
+# maps/household_graph.yaml node positions: graph_markers draws a blue sphere on each
+NODES = [(1.90, 9.60), (4.40, 9.90), (5.90, 7.35), (3.00, 7.35), (2.60, 4.60), (5.25, 3.30),
+         (1.30, 1.10), (5.00, 1.60), (2.80, 3.30)]
 
 
 def load(path):
@@ -57,6 +61,11 @@ def main(path):
         print("FAIL: " + "; ".join(bad))
         return 1
     print("walls and floor at %d + %d known places drawn as in the map" % (len(WALLS), len(FLOOR)))
+    blue = [p for p in NODES if (lambda c: c[2] > c[0] + 80 and c[2] > 150)(px(*to_px(*p)))]
+    print("graph markers: %d of %d node spheres drawn" % (len(blue), len(NODES)))
+    if len(blue) < len(NODES):
+        print("FAIL: graph markers missing at %s" % sorted(set(NODES) - set(blue)))
+        return 1
     free_colour = max(set(floor), key=floor.count)
     # the robot's body (radius ~0.24 m) must not look like the empty floor
     cx, cy = to_px(*ROBOT)
