@@ -24,7 +24,9 @@ APT_PKGS=(
   rosbash libstd-srvs-dev libsensor-msgs-dev libnav-msgs-dev libvisualization-msgs-dev
   libmove-base-msgs-dev libmap-msgs-dev
   # headless rviz check
-  xvfb imagemagick fonts-dejavu-core
+  xvfb xauth libgl1-mesa-dri imagemagick fonts-dejavu-core
+  # used by the test scripts
+  python3-yaml
 )
 
 missing=()
