@@ -59,8 +59,8 @@ fi
 # ROSRUST_MSG_PATH comes from .cargo/config.toml ([env], relative to this checkout), which
 # points at catkin_ws/msgpath: a folder of links to exactly the message packages we use.
 export CARGO_BUILD_JOBS="${CARGO_BUILD_JOBS:-2}"
-echo "setup.sh: building the Cargo workspace (debug profile, all members incl. the ROS crate)"
-cargo build --workspace --bins --tests
+echo "setup.sh: building the Cargo workspace binaries (debug profile, all members incl. the ROS crate; test.sh builds the tests)"
+cargo build --workspace --bins
 
 # Link the ROS node binaries into the catkin package (roslaunch looks for type="NAME"
 # executables inside the package folder).
