@@ -17,6 +17,7 @@
 //! Frames: `map` (the occupancy grid's), `odom` (the simulator's odometry), and the robot
 //! at base_footprint; the laser is reported in base_footprint like naoqi_driver does.
 
+pub mod amcl;
 pub mod distance;
 pub mod geometry;
 pub mod pepper;

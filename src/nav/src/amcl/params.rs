@@ -1,0 +1,83 @@
+//! The localizer's parameters: names as amcl's ROS parameters, defaults as amcl's.
+
+#[derive(Debug, Clone, PartialEq)]
+pub struct AmclParams {
+    pub min_particles: usize,
+    pub max_particles: usize,
+    /// maximum error between the true and the estimated distribution (KLD-sampling)
+    pub kld_err: f64,
+    /// upper standard normal quantile for (1 - p) (used as the z value itself, as amcl does)
+    pub kld_z: f64,
+    /// rotation noise from rotation
+    pub odom_alpha1: f64,
+    /// rotation noise from translation
+    pub odom_alpha2: f64,
+    /// translation noise from translation
+    pub odom_alpha3: f64,
+    /// translation noise from rotation
+    pub odom_alpha4: f64,
+    /// strafe (sideways) noise from translation, omni model only
+    pub odom_alpha5: f64,
+    pub laser_z_hit: f64,
+    pub laser_z_rand: f64,
+    pub laser_sigma_hit: f64,
+    pub laser_likelihood_max_dist: f64,
+    pub laser_max_beams: usize,
+    /// <= 0: use the scan's range_min
+    pub laser_min_range: f64,
+    /// <= 0: use the scan's range_max
+    pub laser_max_range: f64,
+    /// translation that triggers a filter update, m
+    pub update_min_d: f64,
+    /// rotation that triggers a filter update, rad
+    pub update_min_a: f64,
+    /// filter updates between resamplings
+    pub resample_interval: u32,
+    /// decay of the slow average of the measurement likelihood (0 disables recovery)
+    pub recovery_alpha_slow: f64,
+    /// decay of the fast average
+    pub recovery_alpha_fast: f64,
+    pub initial_pose_x: f64,
+    pub initial_pose_y: f64,
+    pub initial_pose_a: f64,
+    pub initial_cov_xx: f64,
+    pub initial_cov_yy: f64,
+    pub initial_cov_aa: f64,
+    /// seed of the filter's random numbers (not an amcl parameter: runs are reproducible)
+    pub seed: u64,
+}
+
+impl Default for AmclParams {
+    fn default() -> Self {
+        AmclParams {
+            min_particles: 100,
+            max_particles: 5000,
+            kld_err: 0.01,
+            kld_z: 0.99,
+            odom_alpha1: 0.2,
+            odom_alpha2: 0.2,
+            odom_alpha3: 0.2,
+            odom_alpha4: 0.2,
+            odom_alpha5: 0.2,
+            laser_z_hit: 0.95,
+            laser_z_rand: 0.05,
+            laser_sigma_hit: 0.2,
+            laser_likelihood_max_dist: 2.0,
+            laser_max_beams: 30,
+            laser_min_range: -1.0,
+            laser_max_range: -1.0,
+            update_min_d: 0.2,
+            update_min_a: std::f64::consts::PI / 6.0,
+            resample_interval: 2,
+            recovery_alpha_slow: 0.001,
+            recovery_alpha_fast: 0.1,
+            initial_pose_x: 0.0,
+            initial_pose_y: 0.0,
+            initial_pose_a: 0.0,
+            initial_cov_xx: 0.5 * 0.5,
+            initial_cov_yy: 0.5 * 0.5,
+            initial_cov_aa: (std::f64::consts::PI / 12.0) * (std::f64::consts::PI / 12.0),
+            seed: 42,
+        }
+    }
+}
