@@ -6,6 +6,8 @@
 set -euo pipefail
 HERE="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd -P)"
 OUT="${1:-${TMPDIR:-/tmp}/considerate_rviz_check.png}"
+# shellcheck source=../../../env.sh
+source "$HERE/../../../env.sh"   # catkin_ws/env.sh: finds the considerate package
 for t in xvfb-run import convert roslaunch rviz; do
   command -v "$t" >/dev/null || { echo "rviz_check: ERROR: $t not installed (run ./setup.sh)" >&2; exit 1; }
 done
