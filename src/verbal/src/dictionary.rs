@@ -1,0 +1,357 @@
+//! The keyword dictionary (the thesis's *Extract Requested Robot
+//! Functions*): phrases that name robot functions, physical conditions that
+//! raise a request to the physical priority, and the words that steer
+//! matching. Written in YAML (see `data/keywords.yaml`, which is also
+//! compiled in as the default) and validated with errors naming the file
+//! and field.
+
+use crate::error::{Result, VerbalError};
+use crate::text::{stem, words};
+use considerate_planning::Priority;
+use serde::Deserialize;
+use std::collections::{HashMap, HashSet};
+use std::path::Path;
+
+/// The shipped dictionary, compiled in.
+pub const DEFAULT_YAML: &str = include_str!("../data/keywords.yaml");
+
+/// Whom a function is about.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize, Default)]
+#[serde(rename_all = "snake_case")]
+pub enum TargetRule {
+    /// The person speaking.
+    #[default]
+    Speaker,
+    /// The first other known person named in the sentence, else the speaker.
+    Mentioned,
+}
+
+/// Where one step is carried out: at the target or back at the speaker.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum StepPlace {
+    Target,
+    Source,
+}
+
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Step {
+    pub function: String,
+    pub at: StepPlace,
+    /// Seconds to carry out the function at the destination.
+    pub duration: f64,
+}
+
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct FunctionEntry {
+    pub name: String,
+    #[serde(default)]
+    pub phrases: Vec<String>,
+    /// A fixed priority class; left out, the sentence's condition or mood decides.
+    #[serde(default)]
+    pub priority: Option<Priority>,
+    #[serde(default)]
+    pub target: TargetRule,
+    /// When this function is asked for, other phrases in the sentence are
+    /// its content ("remind me to take my medicine") and start nothing.
+    #[serde(default)]
+    pub exclusive: bool,
+    /// Dropped when a more specific function is asked for in the same
+    /// sentence ("bring me" gives way to "my medicine").
+    #[serde(default)]
+    pub general: bool,
+    /// Shorthand for a single step of this function at the target.
+    #[serde(default)]
+    pub duration: Option<f64>,
+    /// Several steps become chained instructions (each waits for the one before).
+    #[serde(default)]
+    pub steps: Vec<Step>,
+    /// What the robot says; placeholders `{source}`, `{target}`, and
+    /// `{target_state}` ("Alex feels bad and" / "Alex has a fever and" / "Alex").
+    pub reply: String,
+}
+
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ConditionEntry {
+    pub name: String,
+    pub phrases: Vec<String>,
+    /// How the reply states it: "has a headache".
+    pub says: String,
+    /// The function to start when the sentence asks for nothing itself.
+    pub function: String,
+}
+
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct MoodWords {
+    pub negative: String,
+    pub neutral: String,
+    pub positive: String,
+}
+
+#[derive(Debug, Clone, PartialEq, Deserialize, Default)]
+#[serde(deny_unknown_fields)]
+pub struct Fallback {
+    #[serde(default)]
+    pub negative: Option<String>,
+    #[serde(default)]
+    pub neutral: Option<String>,
+    #[serde(default)]
+    pub positive: Option<String>,
+}
+
+/// The file as written.
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct DictionarySpec {
+    /// Words dropped before matching ("the", "please").
+    #[serde(default)]
+    pub ignore_words: Vec<String>,
+    /// Words that negate a phrase shortly after them; any word ending in
+    /// "n't" negates too.
+    #[serde(default)]
+    pub negations: Vec<String>,
+    /// A negation directly followed by one of these does not negate ("don't forget").
+    #[serde(default)]
+    pub negation_exceptions: Vec<String>,
+    /// How many words before a phrase a negation reaches.
+    pub negation_window: usize,
+    /// Words that start a new clause, like a comma ("but").
+    #[serde(default)]
+    pub clause_words: Vec<String>,
+    /// Phrases that mean nothing to the robot but would otherwise match
+    /// ("fell asleep" is not a fall).
+    #[serde(default)]
+    pub neutral_phrases: Vec<String>,
+    /// How a mood reads in `{target_state}`.
+    pub moods: MoodWords,
+    /// Function to start when a sentence of this mood asks for nothing.
+    #[serde(default)]
+    pub fallback: Fallback,
+    /// Reply when nothing is to be done; placeholder `{source}`.
+    pub no_request_reply: String,
+    pub conditions: Vec<ConditionEntry>,
+    pub functions: Vec<FunctionEntry>,
+}
+
+/// Who a phrase belongs to.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Owner {
+    Function(usize),
+    Condition(usize),
+    Neutral,
+}
+
+#[derive(Debug, Clone)]
+pub(crate) struct Phrase {
+    pub words: Vec<String>,
+    pub owner: Owner,
+}
+
+/// A validated dictionary, ready for matching.
+#[derive(Debug, Clone)]
+pub struct Dictionary {
+    pub spec: DictionarySpec,
+    pub(crate) phrases: Vec<Phrase>,
+    /// Phrase indices by their first word.
+    pub(crate) by_first: HashMap<String, Vec<usize>>,
+    pub(crate) ignore: HashSet<String>,
+    pub(crate) negations: HashSet<String>,
+    pub(crate) negation_exceptions: HashSet<String>,
+    pub(crate) clause_words: HashSet<String>,
+    /// Fallback function index per mood: negative, neutral, positive.
+    pub(crate) fallback: [Option<usize>; 3],
+    /// Default function index per condition.
+    pub(crate) condition_function: Vec<usize>,
+}
+
+const REPLY_PLACEHOLDERS: [&str; 3] = ["{source}", "{target}", "{target_state}"];
+
+impl Dictionary {
+    /// The compiled-in default dictionary.
+    pub fn default_dictionary() -> Dictionary {
+        Dictionary::from_yaml_str(DEFAULT_YAML, "keywords.yaml (built in)").expect("the shipped dictionary is valid")
+    }
+
+    pub fn load(path: &Path) -> Result<Dictionary> {
+        let text = std::fs::read_to_string(path).map_err(|e| VerbalError::io(path, e))?;
+        Dictionary::from_yaml_str(&text, &path.display().to_string())
+    }
+
+    /// Parse and validate; `origin` names the source in errors.
+    pub fn from_yaml_str(text: &str, origin: &str) -> Result<Dictionary> {
+        let spec: DictionarySpec = serde_yaml_ng::from_str(text)
+            .map_err(|e| VerbalError::Parse { origin: origin.to_string(), problem: e.to_string() })?;
+        Dictionary::from_spec(spec, origin)
+    }
+
+    pub fn from_spec(spec: DictionarySpec, origin: &str) -> Result<Dictionary> {
+        let bad = |field: String, problem: String| VerbalError::invalid(origin, field, problem);
+        let stems = |list: &[String]| list.iter().map(|w| stem(&w.to_lowercase())).collect::<HashSet<_>>();
+        let ignore = stems(&spec.ignore_words);
+        let clause_words = stems(&spec.clause_words);
+
+        // Function names: unique and non-empty.
+        let mut function_index: HashMap<&str, usize> = HashMap::new();
+        for (i, f) in spec.functions.iter().enumerate() {
+            if f.name.trim().is_empty() {
+                return Err(bad(format!("functions[{i}].name"), "must not be empty".into()));
+            }
+            if let Some(j) = function_index.insert(f.name.as_str(), i) {
+                return Err(bad(format!("functions[{i}].name"), format!("{:?} is also functions[{j}]", f.name)));
+            }
+            check_function(f, &format!("functions[{i}]")).map_err(|(fld, p)| bad(fld, p))?;
+        }
+        let lookup = |name: &str, field: String| {
+            function_index.get(name).copied().ok_or_else(|| bad(field, format!("unknown function {name:?}")))
+        };
+        let mut condition_function = Vec::new();
+        let mut condition_names = HashSet::new();
+        for (i, c) in spec.conditions.iter().enumerate() {
+            if c.name.trim().is_empty() || !condition_names.insert(c.name.as_str()) {
+                return Err(bad(format!("conditions[{i}].name"), format!("{:?} must be non-empty and unique", c.name)));
+            }
+            if c.phrases.is_empty() {
+                return Err(bad(format!("conditions[{i}].phrases"), "needs at least one phrase".into()));
+            }
+            condition_function.push(lookup(&c.function, format!("conditions[{i}].function"))?);
+        }
+        let fallback = [
+            (spec.fallback.negative.as_deref(), "negative"),
+            (spec.fallback.neutral.as_deref(), "neutral"),
+            (spec.fallback.positive.as_deref(), "positive"),
+        ]
+        .map(|(name, mood)| name.map(|n| lookup(n, format!("fallback.{mood}"))).transpose());
+        let [n, z, p] = fallback;
+        let fallback = [n?, z?, p?];
+        check_template(&spec.no_request_reply, &["{source}"]).map_err(|p| bad("no_request_reply".into(), p))?;
+        if spec.negation_window == 0 || spec.negation_window > 10 {
+            return Err(bad("negation_window".into(), format!("{} must be 1..=10", spec.negation_window)));
+        }
+
+        // Phrases: tokenised like sentences; each may belong to one entry only.
+        let mut phrases = Vec::new();
+        // Inflections listed twice for readability ("pill", "pills") stem alike
+        // and are kept once; the same words under two entries are ambiguous.
+        let mut seen: HashMap<Vec<String>, (Owner, String)> = HashMap::new();
+        let mut add = |text: &str, owner: Owner, field: String| -> Result<()> {
+            let ws: Vec<String> = words(text).into_iter().map(|w| w.stem).filter(|w| !ignore.contains(w)).collect();
+            if ws.is_empty() {
+                return Err(bad(field, format!("phrase {text:?} has no words left after ignore_words")));
+            }
+            if let Some(w) = ws.iter().find(|w| clause_words.contains(*w)) {
+                return Err(bad(field, format!("phrase {text:?} contains the clause word {w:?}, so it could never match")));
+            }
+            match seen.get(&ws) {
+                Some((o, _)) if *o == owner => return Ok(()),
+                Some((_, other)) => {
+                    return Err(bad(field, format!("phrase {text:?} matches the same words as {other}")));
+                }
+                None => {}
+            }
+            seen.insert(ws.clone(), (owner, field));
+            phrases.push(Phrase { words: ws, owner });
+            Ok(())
+        };
+        for (i, f) in spec.functions.iter().enumerate() {
+            for (k, p) in f.phrases.iter().enumerate() {
+                add(p, Owner::Function(i), format!("functions[{i}].phrases[{k}]"))?;
+            }
+        }
+        for (i, c) in spec.conditions.iter().enumerate() {
+            for (k, p) in c.phrases.iter().enumerate() {
+                add(p, Owner::Condition(i), format!("conditions[{i}].phrases[{k}]"))?;
+            }
+        }
+        for (k, p) in spec.neutral_phrases.iter().enumerate() {
+            add(p, Owner::Neutral, format!("neutral_phrases[{k}]"))?;
+        }
+        let mut by_first: HashMap<String, Vec<usize>> = HashMap::new();
+        for (i, p) in phrases.iter().enumerate() {
+            by_first.entry(p.words[0].clone()).or_default().push(i);
+        }
+        Ok(Dictionary {
+            negations: stems(&spec.negations),
+            negation_exceptions: stems(&spec.negation_exceptions),
+            clause_words,
+            ignore,
+            phrases,
+            by_first,
+            fallback,
+            condition_function,
+            spec,
+        })
+    }
+
+    pub fn function(&self, i: usize) -> &FunctionEntry {
+        &self.spec.functions[i]
+    }
+
+    pub fn condition(&self, i: usize) -> &ConditionEntry {
+        &self.spec.conditions[i]
+    }
+
+    /// The steps of a function: its `steps`, or one step from `duration`.
+    pub fn steps(&self, i: usize) -> Vec<Step> {
+        let f = self.function(i);
+        if f.steps.is_empty() {
+            vec![Step { function: f.name.clone(), at: StepPlace::Target, duration: f.duration.unwrap_or(0.0) }]
+        } else {
+            f.steps.clone()
+        }
+    }
+}
+
+/// One function entry on its own: steps or duration (not both), durations
+/// finite and >= 0, replies with known placeholders only.
+fn check_function(f: &FunctionEntry, field: &str) -> std::result::Result<(), (String, String)> {
+    match (f.duration, f.steps.is_empty()) {
+        (Some(_), false) => return Err((format!("{field}.duration"), "give either duration or steps, not both".into())),
+        (None, true) => return Err((format!("{field}.steps"), "give steps, or a duration for a single step".into())),
+        _ => {}
+    }
+    let durations = f.duration.into_iter().map(|d| (format!("{field}.duration"), d));
+    let step_durations = f.steps.iter().enumerate().map(|(k, s)| (format!("{field}.steps[{k}].duration"), s.duration));
+    for (fld, d) in durations.chain(step_durations) {
+        if !(d.is_finite() && d >= 0.0) {
+            return Err((fld, format!("{d} must be a finite number of seconds >= 0")));
+        }
+    }
+    for (k, s) in f.steps.iter().enumerate() {
+        if s.function.trim().is_empty() {
+            return Err((format!("{field}.steps[{k}].function"), "must not be empty".into()));
+        }
+    }
+    check_template(&f.reply, &REPLY_PLACEHOLDERS).map_err(|p| (format!("{field}.reply"), p))
+}
+
+/// Every `{...}` in a template must be one of `allowed`.
+pub(crate) fn check_template(template: &str, allowed: &[&str]) -> std::result::Result<(), String> {
+    let mut rest = template;
+    while let Some(open) = rest.find('{') {
+        let close = rest[open..].find('}').ok_or_else(|| format!("{template:?}: unclosed '{{'"))? + open;
+        let placeholder = &rest[open..=close];
+        if !allowed.contains(&placeholder) {
+            return Err(format!("{template:?}: unknown placeholder {placeholder} (known: {})", allowed.join(", ")));
+        }
+        rest = &rest[close + 1..];
+    }
+    if template.trim().is_empty() {
+        return Err("must not be empty".into());
+    }
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn shipped_dictionary_is_valid() {
+        let d = Dictionary::from_yaml_str(DEFAULT_YAML, "keywords.yaml");
+        assert!(d.is_ok(), "{}", d.unwrap_err());
+    }
+}

@@ -1,0 +1,38 @@
+//! Instruction ids come from the caller (the task planner owns the id
+//! space), through this trait.
+
+pub trait IdAllocator {
+    fn next_id(&mut self) -> i64;
+}
+
+/// Ids counting up from a start value.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct SequentialIds {
+    next: i64,
+}
+
+impl SequentialIds {
+    pub fn starting_at(first: i64) -> SequentialIds {
+        SequentialIds { next: first }
+    }
+
+    /// The id the next call will hand out.
+    pub fn peek(&self) -> i64 {
+        self.next
+    }
+}
+
+impl IdAllocator for SequentialIds {
+    fn next_id(&mut self) -> i64 {
+        let id = self.next;
+        self.next += 1;
+        id
+    }
+}
+
+/// Any closure works too: `&mut || planner.fresh_id()`.
+impl<F: FnMut() -> i64> IdAllocator for F {
+    fn next_id(&mut self) -> i64 {
+        self()
+    }
+}

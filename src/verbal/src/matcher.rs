@@ -1,0 +1,173 @@
+//! Finding dictionary phrases in a sentence. Known people's names are taken
+//! out first (so "check Bob's status" meets the phrase "check status" and
+//! Bob becomes the one it is about), then ignored words; clause words act
+//! like commas. Overlapping phrases: the longest wins. A phrase is negated
+//! when a negation stands at most `negation_window` words before it in the
+//! same clause ("I don't need medicine").
+
+use crate::dictionary::{Dictionary, Owner};
+use crate::text::Word;
+
+/// A phrase found in the sentence.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Hit {
+    pub owner: Owner,
+    /// Position among the remaining (filtered) words.
+    pub start: usize,
+    pub len: usize,
+    pub negated: bool,
+}
+
+/// A known person named in the sentence.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Mention {
+    /// The `NameKey::person` that was named.
+    pub person: usize,
+    /// Where the name stood: between filtered words `at - 1` and `at`.
+    pub at: usize,
+    /// Clause number (counting breaks from 0).
+    pub clause: usize,
+}
+
+#[derive(Debug, Clone, Default, PartialEq, Eq)]
+pub struct Matched {
+    /// In sentence order.
+    pub hits: Vec<Hit>,
+    /// Every name found, in sentence order.
+    pub mentions: Vec<Mention>,
+    /// Clause number of each filtered word.
+    pub clause_of: Vec<usize>,
+}
+
+impl Matched {
+    /// People named, in order of first mention, without repeats.
+    pub fn people(&self) -> Vec<usize> {
+        let mut out = Vec::new();
+        for m in &self.mentions {
+            if !out.contains(&m.person) {
+                out.push(m.person);
+            }
+        }
+        out
+    }
+
+    /// The first person named who is not `skip`.
+    pub fn first_person(&self, skip: Option<usize>) -> Option<usize> {
+        self.mentions.iter().map(|m| m.person).find(|&p| Some(p) != skip)
+    }
+
+    /// Whom a phrase is about: the person named nearest to it in its own
+    /// clause ("check on Dana and bring Bob his pills"); `skip` (the
+    /// speaker) never counts.
+    pub fn person_for(&self, hit: &Hit, skip: Option<usize>) -> Option<usize> {
+        let clause = self.clause_of.get(hit.start).copied();
+        let others = || self.mentions.iter().filter(|m| Some(m.person) != skip);
+        let distance = |m: &Mention| {
+            if m.at <= hit.start {
+                hit.start - m.at
+            } else {
+                m.at.saturating_sub(hit.start + hit.len)
+            }
+        };
+        others().filter(|m| Some(m.clause) == clause).min_by_key(|m| distance(m)).map(|m| m.person)
+    }
+}
+
+/// A person's name as words, and whom it stands for.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct NameKey {
+    pub words: Vec<String>,
+    pub person: usize,
+}
+
+pub fn find(dict: &Dictionary, sentence: Vec<Word>, names: &[NameKey]) -> Matched {
+    let mut mentions = Vec::new();
+    let words = filter(dict, sentence, names, &mut mentions);
+    let mut clause_of = Vec::with_capacity(words.len());
+    let mut clause = 0;
+    for w in &words {
+        clause += usize::from(w.break_before);
+        clause_of.push(clause);
+    }
+
+    // Every place a phrase fits without crossing a clause break.
+    let mut candidates = Vec::new();
+    for (i, w) in words.iter().enumerate() {
+        for &p in dict.by_first.get(&w.stem).map(Vec::as_slice).unwrap_or(&[]) {
+            let phrase = &dict.phrases[p];
+            let len = phrase.words.len();
+            let fits = i + len <= words.len()
+                && (1..len).all(|k| words[i + k].stem == phrase.words[k] && !words[i + k].break_before);
+            if fits {
+                candidates.push((len, i, phrase.owner));
+            }
+        }
+    }
+    // Longest first, then leftmost; a word belongs to one phrase at most.
+    candidates.sort_by(|a, b| b.0.cmp(&a.0).then(a.1.cmp(&b.1)));
+    let mut taken = vec![false; words.len()];
+    let mut hits = Vec::new();
+    for (len, start, owner) in candidates {
+        if taken[start..start + len].iter().any(|&t| t) {
+            continue;
+        }
+        taken[start..start + len].iter_mut().for_each(|t| *t = true);
+        hits.push(Hit { owner, start, len, negated: negated(dict, &words, start) });
+    }
+    hits.sort_by_key(|h| h.start);
+    Matched { hits, mentions, clause_of }
+}
+
+/// Drop names (recording who was named), ignored words and clause words,
+/// keeping the clause breaks they stood for.
+fn filter(dict: &Dictionary, sentence: Vec<Word>, names: &[NameKey], mentions: &mut Vec<Mention>) -> Vec<Word> {
+    let mut out: Vec<Word> = Vec::with_capacity(sentence.len());
+    let mut pending_break = false;
+    // Clause breaks among the words kept so far.
+    let mut clause = 0;
+    let mut i = 0;
+    while i < sentence.len() {
+        let w = &sentence[i];
+        pending_break |= w.break_before;
+        let name = names
+            .iter()
+            .filter(|n| {
+                i + n.words.len() <= sentence.len() && n.words.iter().zip(&sentence[i..]).all(|(a, b)| *a == b.stem)
+            })
+            .max_by_key(|n| n.words.len());
+        if let Some(n) = name {
+            let starts_clause = pending_break && !out.is_empty();
+            mentions.push(Mention { person: n.person, at: out.len(), clause: clause + usize::from(starts_clause) });
+            i += n.words.len();
+            continue;
+        }
+        if dict.clause_words.contains(&w.stem) {
+            pending_break = true;
+        } else if !dict.ignore.contains(&w.stem) {
+            let break_before = pending_break && !out.is_empty();
+            clause += usize::from(break_before);
+            out.push(Word { stem: w.stem.clone(), break_before });
+            pending_break = false;
+        }
+        i += 1;
+    }
+    out
+}
+
+/// Is there a negation in the same clause, within the window before `start`?
+fn negated(dict: &Dictionary, words: &[Word], start: usize) -> bool {
+    let mut j = start;
+    for _ in 0..dict.spec.negation_window {
+        if j == 0 || words[j].break_before {
+            return false;
+        }
+        j -= 1;
+        let w = &words[j].stem;
+        let is_negation = dict.negations.contains(w) || w.ends_with("n't");
+        let excepted = words.get(j + 1).is_some_and(|next| dict.negation_exceptions.contains(&next.stem));
+        if is_negation && !excepted {
+            return true;
+        }
+    }
+    false
+}
