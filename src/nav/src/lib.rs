@@ -18,9 +18,11 @@
 //! at base_footprint; the laser is reported in base_footprint like naoqi_driver does.
 
 pub mod amcl;
+pub mod costmap;
 pub mod distance;
 pub mod geometry;
 pub mod pepper;
+pub mod planner;
 pub mod rng;
 pub mod scan;
 pub mod sim;

@@ -1,0 +1,266 @@
+//! Global planner: A* over the costmap's cells (8-connected), with global_planner's cost
+//! model: entering a cell of cost c costs `neutral_cost + cost_factor * c` per cell length,
+//! cells at or above `lethal_cost` are impassable. The heuristic is neutral_cost times the
+//! octile distance, a lower bound, so the path is optimal for that cost.
+//!
+//! A goal on a wall of the map is an error. A goal that cannot be reached itself (inside
+//! an inflated zone, or behind an obstacle the laser found) gives a plan to the closest
+//! reachable cell, if that is within `default_tolerance`.
+use crate::costmap::{Costmap, INSCRIBED_INFLATED_OBSTACLE, LETHAL_OBSTACLE, NO_INFORMATION};
+use crate::geometry::Pose2D;
+use std::cmp::Ordering;
+use std::collections::BinaryHeap;
+use std::fmt;
+
+#[derive(Debug, Clone, PartialEq)]
+pub struct PlannerParams {
+    pub lethal_cost: u8,
+    pub neutral_cost: f64,
+    pub cost_factor: f64,
+    /// how far from an unreachable goal the plan may end, m
+    pub default_tolerance: f64,
+    /// may the plan cross NO_INFORMATION cells?
+    pub allow_unknown: bool,
+}
+
+impl Default for PlannerParams {
+    /// global_planner's defaults, except default_tolerance (0 there): half a metre, so a
+    /// goal just inside an inflated zone is still approached.
+    fn default() -> Self {
+        PlannerParams { lethal_cost: 253, neutral_cost: 50.0, cost_factor: 3.0, default_tolerance: 0.5, allow_unknown: true }
+    }
+}
+
+#[derive(Debug, Clone, PartialEq)]
+pub enum PlanError {
+    NonFinite,
+    StartOffMap { x: f64, y: f64 },
+    GoalOffMap { x: f64, y: f64 },
+    /// the goal is on a lethal cell of the static map (a wall, furniture)
+    GoalInObstacle { x: f64, y: f64 },
+    /// nothing reachable within default_tolerance of the goal
+    NoPath { closest: f64 },
+}
+
+impl fmt::Display for PlanError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            PlanError::NonFinite => write!(f, "start or goal has a non-finite coordinate"),
+            PlanError::StartOffMap { x, y } => write!(f, "the robot ({x:.2}, {y:.2}) is off the costmap"),
+            PlanError::GoalOffMap { x, y } => write!(f, "the goal ({x:.2}, {y:.2}) is off the map"),
+            PlanError::GoalInObstacle { x, y } => write!(f, "the goal ({x:.2}, {y:.2}) is inside an obstacle of the map"),
+            PlanError::NoPath { closest } if closest.is_finite() => {
+                write!(f, "no path to the goal: the closest reachable point is {closest:.2} m from it")
+            }
+            PlanError::NoPath { .. } => write!(f, "no path to the goal: nothing is reachable from the robot"),
+        }
+    }
+}
+
+impl std::error::Error for PlanError {}
+
+#[derive(Debug, Clone, PartialEq)]
+pub struct Plan {
+    /// from the robot's cell to the goal; headings point along the path, the last one is
+    /// the goal's when the goal itself was reached
+    pub poses: Vec<Pose2D>,
+    /// false when the plan ends at the closest reachable point instead
+    pub reaches_goal: bool,
+}
+
+impl Plan {
+    pub fn length(&self) -> f64 {
+        self.poses.windows(2).map(|w| w[0].distance(&w[1])).sum()
+    }
+}
+
+#[derive(Copy, Clone, PartialEq)]
+struct Open {
+    f: f64,
+    idx: usize,
+}
+impl Eq for Open {}
+impl Ord for Open {
+    fn cmp(&self, o: &Self) -> Ordering {
+        o.f.partial_cmp(&self.f).unwrap_or(Ordering::Equal)
+    }
+}
+impl PartialOrd for Open {
+    fn partial_cmp(&self, o: &Self) -> Option<Ordering> {
+        Some(self.cmp(o))
+    }
+}
+
+/// Plan from `start` to `goal` (map frame).
+pub fn make_plan(costmap: &Costmap, params: &PlannerParams, start: &Pose2D, goal: &Pose2D) -> Result<Plan, PlanError> {
+    if !start.is_finite() || !goal.is_finite() {
+        return Err(PlanError::NonFinite);
+    }
+    let s = costmap.world_to_map(start.x, start.y).ok_or(PlanError::StartOffMap { x: start.x, y: start.y })?;
+    let g = costmap.world_to_map(goal.x, goal.y).ok_or(PlanError::GoalOffMap { x: goal.x, y: goal.y })?;
+    if costmap.is_static_obstacle(g.0, g.1) {
+        return Err(PlanError::GoalInObstacle { x: goal.x, y: goal.y });
+    }
+    let (w, h) = (costmap.width, costmap.height);
+    let data = costmap.data();
+    // a robot that ended up inside the inscribed zone may leave it: those cells are
+    // passable within one robot radius of the start
+    let escape = (costmap.params().robot_radius / costmap.resolution).ceil() as i64 + 1;
+    let passable_cost = |x: usize, y: usize| -> Option<f64> {
+        let c = data[y * w + x];
+        if c == NO_INFORMATION {
+            return params.allow_unknown.then_some((INSCRIBED_INFLATED_OBSTACLE - 1) as f64);
+        }
+        if c < params.lethal_cost {
+            return Some(c as f64);
+        }
+        let near_start = (x as i64 - s.0 as i64).abs() <= escape && (y as i64 - s.1 as i64).abs() <= escape;
+        (c < LETHAL_OBSTACLE && near_start).then_some((INSCRIBED_INFLATED_OBSTACLE - 1) as f64)
+    };
+    let heuristic = |i: usize| -> f64 {
+        let (dx, dy) = (((i % w) as f64 - g.0 as f64).abs(), ((i / w) as f64 - g.1 as f64).abs());
+        params.neutral_cost * (dx.max(dy) + (std::f64::consts::SQRT_2 - 1.0) * dx.min(dy))
+    };
+    let n = w * h;
+    let mut cost = vec![f64::INFINITY; n];
+    let mut parent = vec![usize::MAX; n];
+    let mut closed = vec![false; n];
+    let (si, gi) = (s.1 * w + s.0, g.1 * w + g.0);
+    cost[si] = 0.0;
+    let mut open = BinaryHeap::new();
+    open.push(Open { f: heuristic(si), idx: si });
+    let mut found = false;
+    while let Some(Open { idx: i, .. }) = open.pop() {
+        if closed[i] {
+            continue;
+        }
+        closed[i] = true;
+        if i == gi {
+            found = true;
+            break;
+        }
+        let (x, y) = ((i % w) as i64, (i / w) as i64);
+        for (dx, dy) in [(1, 0), (-1, 0), (0, 1), (0, -1), (1, 1), (1, -1), (-1, 1), (-1, -1)] {
+            let (nx, ny) = (x + dx, y + dy);
+            if nx < 0 || ny < 0 || nx >= w as i64 || ny >= h as i64 {
+                continue;
+            }
+            let j = ny as usize * w + nx as usize;
+            if closed[j] {
+                continue;
+            }
+            let Some(c) = passable_cost(nx as usize, ny as usize) else { continue };
+            let len = if dx != 0 && dy != 0 { std::f64::consts::SQRT_2 } else { 1.0 };
+            let nc = cost[i] + (params.neutral_cost + params.cost_factor * c) * len;
+            if nc < cost[j] {
+                cost[j] = nc;
+                parent[j] = i;
+                open.push(Open { f: nc + heuristic(j), idx: j });
+            }
+        }
+    }
+    let end = if found {
+        gi
+    } else {
+        // the reached cell closest to the goal (ties: the cheaper one)
+        let mut best = (f64::INFINITY, f64::INFINITY, usize::MAX);
+        for (i, &c) in cost.iter().enumerate() {
+            if c.is_finite() {
+                let d = (((i % w) as f64 - g.0 as f64).powi(2) + ((i / w) as f64 - g.1 as f64).powi(2)).sqrt() * costmap.resolution;
+                if (d, c) < (best.0, best.1) {
+                    best = (d, c, i);
+                }
+            }
+        }
+        if best.2 == usize::MAX || best.0 > params.default_tolerance {
+            return Err(PlanError::NoPath { closest: best.0 });
+        }
+        best.2
+    };
+    let mut cells = vec![];
+    let mut k = end;
+    while k != usize::MAX {
+        cells.push(k);
+        k = parent[k];
+    }
+    cells.reverse();
+    let mut poses: Vec<Pose2D> = cells
+        .iter()
+        .map(|&i| {
+            let (x, y) = costmap.map_to_world(i % w, i / w);
+            Pose2D::new(x, y, 0.0)
+        })
+        .collect();
+    if found {
+        // end exactly on the goal
+        let last = poses.len() - 1;
+        poses[last] = *goal;
+    }
+    for i in 0..poses.len().saturating_sub(1) {
+        poses[i].theta = (poses[i + 1].y - poses[i].y).atan2(poses[i + 1].x - poses[i].x);
+    }
+    if !found && poses.len() >= 2 {
+        let l = poses.len() - 1;
+        poses[l].theta = poses[l - 1].theta;
+    } else if !found {
+        poses[0].theta = goal.theta;
+    }
+    Ok(Plan { poses, reaches_goal: found })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::costmap::CostmapParams;
+    use considerate_map::OccupancyGrid;
+
+    /// 6 m x 4 m, a wall at x = 3 from y = 0 to 3 (a 1 m gap at the top), walls around.
+    fn costmap() -> Costmap {
+        let mut g = OccupancyGrid::new(120, 80, 0.05, [0.0, 0.0, 0.0], 0);
+        for y in 0..80u32 {
+            for x in 0..120u32 {
+                if x == 0 || y == 0 || x == 119 || y == 79 || (x == 60 && y < 60) {
+                    let i = g.index(x, y);
+                    g.data[i] = 100;
+                }
+            }
+        }
+        Costmap::new(&g, CostmapParams::default())
+    }
+
+    #[test]
+    fn goes_round_the_wall_through_the_gap() {
+        let c = costmap();
+        let p = make_plan(&c, &PlannerParams::default(), &Pose2D::new(1.5, 1.0, 0.0), &Pose2D::new(4.5, 1.0, 1.0)).unwrap();
+        assert!(p.reaches_goal);
+        assert_eq!(*p.poses.last().unwrap(), Pose2D::new(4.5, 1.0, 1.0));
+        assert!(p.poses.iter().all(|q| c.cost_at(q.x, q.y) < 253));
+        assert!(p.poses.iter().any(|q| q.y > 3.0), "must pass the gap");
+        // the straight-line detour through the gap is 2 * hypot(1.5, 2.5) = 5.83 m
+        assert!(p.length() > 5.8 && p.length() < 7.0, "{}", p.length());
+        // the heading of each pose points at the next
+        let q = &p.poses[0];
+        assert!((q.theta - (p.poses[1].y - q.y).atan2(p.poses[1].x - q.x)).abs() < 1e-12);
+    }
+
+    #[test]
+    fn goals_in_walls_and_near_walls() {
+        let c = costmap();
+        let pp = PlannerParams::default();
+        let start = Pose2D::new(1.5, 1.0, 0.0);
+        let e = make_plan(&c, &pp, &start, &Pose2D::new(3.02, 1.0, 0.0)).unwrap_err();
+        assert_eq!(e, PlanError::GoalInObstacle { x: 3.02, y: 1.0 });
+        assert!(e.to_string().contains("inside an obstacle"));
+        assert!(matches!(make_plan(&c, &pp, &start, &Pose2D::new(9.0, 1.0, 0.0)), Err(PlanError::GoalOffMap { .. })));
+        // 0.15 m from the wall: inside the inscribed zone, planned to the closest point
+        let p = make_plan(&c, &pp, &start, &Pose2D::new(2.85, 1.0, 0.0)).unwrap();
+        assert!(!p.reaches_goal);
+        let end = p.poses.last().unwrap();
+        assert!((end.x - 2.675).abs() < 0.06 && (end.y - 1.0).abs() < 0.06, "{end:?}");
+        // with no tolerance it is an error
+        let strict = PlannerParams { default_tolerance: 0.0, ..pp };
+        assert!(matches!(make_plan(&c, &strict, &start, &Pose2D::new(2.85, 1.0, 0.0)), Err(PlanError::NoPath { .. })));
+        // a robot that slipped into the inscribed zone can still plan out of it
+        assert!(make_plan(&c, &pp, &Pose2D::new(2.8, 1.0, 0.0), &start).is_ok());
+    }
+}
