@@ -7,6 +7,7 @@ use crate::error::{Result, VerbalError};
 use std::fs::{self, File, OpenOptions};
 use std::io::Write;
 use std::path::Path;
+use std::sync::atomic::{AtomicU64, Ordering};
 
 pub fn write_private(path: &Path, bytes: &[u8]) -> Result<()> {
     let dir = match path.parent() {
@@ -14,7 +15,10 @@ pub fn write_private(path: &Path, bytes: &[u8]) -> Result<()> {
         _ => Path::new("."),
     };
     let name = path.file_name().ok_or_else(|| VerbalError::io(path, "not a file path"))?;
-    let tmp = dir.join(format!(".{}.tmp.{}", name.to_string_lossy(), std::process::id()));
+    // Unique per process and per call, so concurrent saves never share one.
+    static SAVES: AtomicU64 = AtomicU64::new(0);
+    let n = SAVES.fetch_add(1, Ordering::Relaxed);
+    let tmp = dir.join(format!(".{}.tmp.{}.{n}", name.to_string_lossy(), std::process::id()));
     let result = write_then_rename(&tmp, path, dir, bytes);
     if result.is_err() {
         let _ = fs::remove_file(&tmp);

@@ -9,6 +9,24 @@
 //!
 //! Entry point: [`VerbalAnalyzer::analyze`] (or `analyze_bytes` for raw
 //! message bytes) with a [`HumanDb`] and an [`IdAllocator`].
+//!
+//! ```
+//! use considerate_planning::Priority;
+//! use considerate_verbal::{Human, HumanDb, SequentialIds, VerbalAnalyzer};
+//!
+//! let mut db = HumanDb::new();
+//! let mut alex = Human::new("Alex", "192.168.0.21");
+//! alex.location = Some(0);
+//! db.register(alex).unwrap();
+//!
+//! let analyzer = VerbalAnalyzer::default();
+//! let mut ids = SequentialIds::starting_at(1);
+//! let a = analyzer.analyze(&db, "192.168.0.21", "Chat with me, I feel bad.", 12.0, &mut ids).unwrap();
+//! assert_eq!(a.reply, "Alex feels bad and may need to chat.");
+//! let i = &a.instructions[0];
+//! assert_eq!((i.function.as_str(), i.priority, i.gamma, i.beta), ("chat", Some(Priority::Negative), Some(5.0), Some(0.96)));
+//! assert!(analyzer.analyze(&db, "10.9.9.9", "Chat with me.", 12.0, &mut ids).is_err());
+//! ```
 
 pub mod analyzer;
 mod atomic_write;

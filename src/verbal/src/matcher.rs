@@ -171,3 +171,67 @@ fn negated(dict: &Dictionary, words: &[Word], start: usize) -> bool {
     }
     false
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::text::words;
+
+    fn dict() -> Dictionary {
+        Dictionary::default_dictionary()
+    }
+
+    fn names() -> Vec<NameKey> {
+        ["bob", "dana"].iter().enumerate().map(|(i, n)| NameKey { words: vec![n.to_string()], person: i }).collect()
+    }
+
+    /// (owner name, negated) for each hit.
+    fn hits(text: &str) -> Vec<(String, bool)> {
+        let d = dict();
+        find(&d, words(text), &names())
+            .hits
+            .iter()
+            .map(|h| {
+                let name = match h.owner {
+                    Owner::Function(f) => d.function(f).name.clone(),
+                    Owner::Condition(c) => d.condition(c).name.clone(),
+                    Owner::Neutral => "neutral".into(),
+                };
+                (name, h.negated)
+            })
+            .collect()
+    }
+
+    #[test]
+    fn negation_reaches_a_few_words_within_the_clause() {
+        assert_eq!(hits("I don't need medicine"), [("bring_medicine".into(), true)]);
+        assert_eq!(hits("I do not really need any medicine"), [("bring_medicine".into(), true)]);
+        // Five words back is beyond the window of four.
+        assert_eq!(hits("not that I think I would need medicine"), [("bring_medicine".into(), false)]);
+        // A comma or "but" ends the negation.
+        assert_eq!(hits("no, medicine"), [("bring_medicine".into(), false)]);
+        assert_eq!(hits("not tired but my head hurts"), [("headache".into(), false)]);
+        // "don't forget" asks for it.
+        assert_eq!(hits("don't forget my pills"), [("bring_medicine".into(), false)]);
+    }
+
+    #[test]
+    fn longest_phrase_wins_and_names_are_taken_out() {
+        assert_eq!(hits("I fell asleep"), [("neutral".into(), false)]);
+        assert_eq!(hits("I can't fall asleep"), [("play_music".into(), false)]);
+        assert_eq!(hits("my back pain"), [("pain".into(), false)]);
+        let d = dict();
+        let m = find(&d, words("check Bob's status, then Dana"), &names());
+        assert_eq!(m.hits.len(), 1);
+        assert_eq!(m.people(), [0, 1]);
+        assert_eq!(m.person_for(&m.hits[0], None), Some(0), "Bob is in the phrase's clause");
+        assert_eq!(m.person_for(&m.hits[0], Some(0)), None, "the speaker never counts");
+        assert_eq!(m.first_person(Some(0)), Some(1));
+    }
+
+    #[test]
+    fn phrases_do_not_cross_clause_breaks() {
+        assert_eq!(hits("sore. throat"), [("pain".into(), false)]);
+        assert_eq!(hits("sore throat"), [("sore_throat".into(), false)]);
+    }
+}
