@@ -7,11 +7,15 @@
 # need medicine") by a negation at most `negation_window` words before it in
 # the same clause; commas and `clause_words` end a clause.
 #
-# Functions: `priority` fixes a class of Table 5-5; left out, a stated
-# physical condition makes the request physical, else the sentence's VADER
-# mood ranks it. `target`: speaker, or mentioned (the first other person
-# named, else the speaker). `steps` become chained instructions, each waiting
-# for the one before; `duration` is the shorthand for one step at the target.
+# Functions: `priority` fixes a class of Table 5-5; left out, a physical
+# condition of the target makes the request physical, else the sentence's
+# VADER mood ranks it. A condition belongs to the person nearest to it in its
+# clause, else the speaker. `target`: speaker, or mentioned (the person
+# nearest in the phrase's clause, a speaker word meaning the speaker; else
+# the first other person named; else the speaker). `steps` become chained
+# instructions, each waiting for the one before; `duration` is the shorthand
+# for one step at the target. A person with a condition that no requested
+# function serves gets the condition's `function`.
 # Step functions and names follow scenarios/household_day.yaml.
 # Replies: {source} speaker, {target} person it is about, {target_state}
 # "Alex feels bad and" / "Alex has a headache and" / "Alex".
@@ -21,6 +25,9 @@ negations: [not, no, never, without, dont, doesnt, didnt, cant, wont, isnt, aren
 negation_exceptions: [forget]
 negation_window: 4
 clause_words: [but, and, so, because, although, though, however, then]
+# The speaker's own words: a phrase's target is the person nearest to it in
+# its clause, and these stand for the speaker ("Dana has a fever, chat with me").
+speaker_words: [i, me, my, myself, mine, "i'm", "i've", "i'll", "i'd"]
 neutral_phrases:
   - fell asleep
   - fall asleep

@@ -3,16 +3,16 @@
 //! functions, and turn them into prioritised (and, for multi-step
 //! requests, chained) instructions plus a reply for the robot to say.
 
-use crate::dictionary::{Dictionary, StepPlace, TargetRule};
+use crate::dictionary::{Dictionary, StepPlace};
 use crate::error::{Result, VerbalError};
-use crate::human::Human;
 use crate::human_db::HumanDb;
 use crate::ids::IdAllocator;
 use crate::input::{check_text, text_from_bytes};
 use crate::matcher::{find, NameKey};
 use crate::reply;
-use crate::select::{select, Selection};
-use crate::sentiment::{Mood, Sentiment, SentimentAnalyzer};
+use crate::plan::plan;
+use crate::select::select;
+use crate::sentiment::{Sentiment, SentimentAnalyzer};
 use crate::text::words;
 use considerate_planning::{InstructionSpec, InstructionType, Priority, PriorityTable};
 
@@ -48,13 +48,6 @@ impl Default for VerbalAnalyzer {
     }
 }
 
-/// One function to carry out for one person, before ids are given out.
-struct Planned<'a> {
-    function: usize,
-    priority: Priority,
-    target: &'a Human,
-}
-
 impl VerbalAnalyzer {
     pub fn new(dictionary: Dictionary, priorities: PriorityTable) -> VerbalAnalyzer {
         VerbalAnalyzer { dictionary, priorities, sentiment: SentimentAnalyzer::new() }
@@ -73,7 +66,7 @@ impl VerbalAnalyzer {
         time: f64,
         ids: &mut dyn IdAllocator,
     ) -> Result<Analysis> {
-        let speaker = db.by_device(device_address)?;
+        let speaker = db.device_index(device_address)?;
         let text = text_from_bytes(bytes)?;
         self.analyze_for(db, speaker, text, time, ids)
     }
@@ -89,14 +82,14 @@ impl VerbalAnalyzer {
         time: f64,
         ids: &mut dyn IdAllocator,
     ) -> Result<Analysis> {
-        let speaker = db.by_device(device_address)?;
+        let speaker = db.device_index(device_address)?;
         self.analyze_for(db, speaker, text, time, ids)
     }
 
     fn analyze_for(
         &self,
         db: &HumanDb,
-        speaker: &Human,
+        speaker_index: usize,
         text: &str,
         time: f64,
         ids: &mut dyn IdAllocator,
@@ -116,29 +109,9 @@ impl VerbalAnalyzer {
             .collect();
         let matched = find(dict, words(text), &names);
 
-        let Selection { functions, conditions } = select(dict, &matched, sentiment.mood);
-
-        let speaker_index = people.iter().position(|h| h.name == speaker.name);
-        let first_other = matched.first_person(speaker_index);
-        let planned: Vec<Planned> = functions
-            .iter()
-            .map(|&(f, hit)| {
-                let entry = dict.function(f);
-                let priority = entry.priority.unwrap_or(if conditions.is_empty() {
-                    mood_priority(sentiment.mood)
-                } else {
-                    Priority::Physical
-                });
-                let target = match entry.target {
-                    TargetRule::Speaker => speaker,
-                    TargetRule::Mentioned => hit
-                        .and_then(|h| matched.person_for(&h, speaker_index))
-                        .or(first_other)
-                        .map_or(speaker, |i| &people[i]),
-                };
-                Planned { function: f, priority, target }
-            })
-            .collect();
+        let selection = select(dict, &matched, sentiment.mood);
+        let speaker = &people[speaker_index];
+        let planned = plan(dict, &matched, &selection, people, speaker_index, sentiment.mood);
 
         // Resolve every destination before taking any id, so a failed
         // sentence uses up nothing.
@@ -183,52 +156,31 @@ impl VerbalAnalyzer {
         let reply = if planned.is_empty() {
             reply::fill(&dict.spec.no_request_reply, &speaker.name, &speaker.name, &speaker.name)
         } else {
-            let says: Vec<&str> = conditions.iter().map(|&c| dict.condition(c).says.as_str()).collect();
             let parts: Vec<String> = planned
                 .iter()
                 .map(|p| {
-                    let entry = dict.function(p.function);
-                    let states: Vec<&str> = if !says.is_empty() {
-                        says.clone()
-                    } else if entry.priority.is_none() && p.target.name == speaker.name {
-                        // The mood is the speaker's; do not attribute it to someone else.
-                        vec![mood_words(dict, sentiment.mood)]
-                    } else {
-                        vec![]
-                    };
-                    let state = reply::target_state(&p.target.name, &states);
-                    reply::fill(&entry.reply, &speaker.name, &p.target.name, &state)
+                    let state = reply::target_state(&p.target.name, &p.states);
+                    reply::fill(&dict.function(p.function).reply, &speaker.name, &p.target.name, &state)
                 })
                 .collect();
             parts.join(" ")
         };
 
+        let mut conditions: Vec<String> = Vec::new();
+        for (c, _) in &selection.conditions {
+            let name = &dict.condition(*c).name;
+            if !conditions.contains(name) {
+                conditions.push(name.clone());
+            }
+        }
         Ok(Analysis {
             source: speaker.name.clone(),
             sentiment,
-            conditions: conditions.iter().map(|&c| dict.condition(c).name.clone()).collect(),
-            functions: functions.iter().map(|&(f, _)| dict.function(f).name.clone()).collect(),
+            conditions,
+            functions: planned.iter().map(|p| dict.function(p.function).name.clone()).collect(),
             mentioned: matched.people().iter().map(|&i| people[i].name.clone()).collect(),
             instructions,
             reply,
         })
-    }
-}
-
-/// Section 4.2.1: a request without a physical need is ranked by the mood
-/// it was said in (negative before neutral before positive).
-pub fn mood_priority(mood: Mood) -> Priority {
-    match mood {
-        Mood::Negative => Priority::Negative,
-        Mood::Neutral => Priority::Neutral,
-        Mood::Positive => Priority::Positive,
-    }
-}
-
-fn mood_words(dict: &Dictionary, mood: Mood) -> &str {
-    match mood {
-        Mood::Negative => &dict.spec.moods.negative,
-        Mood::Neutral => &dict.spec.moods.neutral,
-        Mood::Positive => &dict.spec.moods.positive,
     }
 }

@@ -122,6 +122,9 @@ pub struct DictionarySpec {
     /// Words that start a new clause, like a comma ("but").
     #[serde(default)]
     pub clause_words: Vec<String>,
+    /// Words by which the speaker refers to themself ("me", "my").
+    #[serde(default)]
+    pub speaker_words: Vec<String>,
     /// Phrases that mean nothing to the robot but would otherwise match
     /// ("fell asleep" is not a fall).
     #[serde(default)]
@@ -162,6 +165,7 @@ pub struct Dictionary {
     pub(crate) negations: HashSet<String>,
     pub(crate) negation_exceptions: HashSet<String>,
     pub(crate) clause_words: HashSet<String>,
+    pub(crate) speaker_words: HashSet<String>,
     /// Fallback function index per mood: negative, neutral, positive.
     pub(crate) fallback: [Option<usize>; 3],
     /// Default function index per condition.
@@ -277,6 +281,7 @@ impl Dictionary {
             negations: stems(&spec.negations),
             negation_exceptions: stems(&spec.negation_exceptions),
             clause_words,
+            speaker_words: stems(&spec.speaker_words),
             ignore,
             phrases,
             by_first,

@@ -99,10 +99,12 @@ impl HumanDb {
     /// The person who owns a device; an unknown device is an error value
     /// that says so (the request must be rejected, not executed).
     pub fn by_device(&self, address: &str) -> Result<&Human> {
-        self.by_device
-            .get(&key(address))
-            .map(|&i| &self.people[i])
-            .ok_or_else(|| VerbalError::UnknownDevice { address: address.to_string() })
+        self.device_index(address).map(|i| &self.people[i])
+    }
+
+    /// Like `by_device`, as a position in `people()`.
+    pub fn device_index(&self, address: &str) -> Result<usize> {
+        self.by_device.get(&key(address)).copied().ok_or_else(|| VerbalError::UnknownDevice { address: address.to_string() })
     }
 
     pub fn by_name(&self, name: &str) -> Option<&Human> {

@@ -37,12 +37,14 @@ pub mod human_db;
 pub mod ids;
 pub mod input;
 pub mod matcher;
+mod plan;
 pub mod reply;
 mod select;
 pub mod sentiment;
 pub mod text;
 
 pub use analyzer::{Analysis, VerbalAnalyzer};
+pub use plan::mood_priority;
 pub use dictionary::Dictionary;
 pub use error::{Result, VerbalError};
 pub use human::{Gender, Human};

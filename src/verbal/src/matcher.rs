@@ -18,11 +18,19 @@ pub struct Hit {
     pub negated: bool,
 }
 
-/// A known person named in the sentence.
+/// Who a mention stands for.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Who {
+    /// A speaker word ("me", "my", "I").
+    Speaker,
+    /// A `NameKey::person` named in the sentence.
+    Person(usize),
+}
+
+/// A person named or referred to in the sentence.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct Mention {
-    /// The `NameKey::person` that was named.
-    pub person: usize,
+    pub who: Who,
     /// Where the name stood: between filtered words `at - 1` and `at`.
     pub at: usize,
     /// Clause number (counting breaks from 0).
@@ -44,24 +52,26 @@ impl Matched {
     pub fn people(&self) -> Vec<usize> {
         let mut out = Vec::new();
         for m in &self.mentions {
-            if !out.contains(&m.person) {
-                out.push(m.person);
+            if let Who::Person(p) = m.who {
+                if !out.contains(&p) {
+                    out.push(p);
+                }
             }
         }
         out
     }
 
     /// The first person named who is not `skip`.
-    pub fn first_person(&self, skip: Option<usize>) -> Option<usize> {
-        self.mentions.iter().map(|m| m.person).find(|&p| Some(p) != skip)
+    pub fn first_person(&self, skip: usize) -> Option<usize> {
+        self.people().into_iter().find(|&p| p != skip)
     }
 
-    /// Whom a phrase is about: the person named nearest to it in its own
-    /// clause ("check on Dana and bring Bob his pills"); `skip` (the
-    /// speaker) never counts.
-    pub fn person_for(&self, hit: &Hit, skip: Option<usize>) -> Option<usize> {
+    /// Whom a phrase is about: the person nearest to it in its own clause,
+    /// a speaker word meaning `speaker` ("check on Dana and bring Bob his
+    /// pills", "Dana has a fever, chat with me"). None when the clause
+    /// names nobody.
+    pub fn person_for(&self, hit: &Hit, speaker: usize) -> Option<usize> {
         let clause = self.clause_of.get(hit.start).copied();
-        let others = || self.mentions.iter().filter(|m| Some(m.person) != skip);
         let distance = |m: &Mention| {
             if m.at <= hit.start {
                 hit.start - m.at
@@ -69,7 +79,11 @@ impl Matched {
                 m.at.saturating_sub(hit.start + hit.len)
             }
         };
-        others().filter(|m| Some(m.clause) == clause).min_by_key(|m| distance(m)).map(|m| m.person)
+        let nearest = self.mentions.iter().filter(|m| Some(m.clause) == clause).min_by_key(|m| distance(m))?;
+        Some(match nearest.who {
+            Who::Speaker => speaker,
+            Who::Person(p) => p,
+        })
     }
 }
 
@@ -137,9 +151,14 @@ fn filter(dict: &Dictionary, sentence: Vec<Word>, names: &[NameKey], mentions: &
             .max_by_key(|n| n.words.len());
         if let Some(n) = name {
             let starts_clause = pending_break && !out.is_empty();
-            mentions.push(Mention { person: n.person, at: out.len(), clause: clause + usize::from(starts_clause) });
+            mentions.push(Mention { who: Who::Person(n.person), at: out.len(), clause: clause + usize::from(starts_clause) });
             i += n.words.len();
             continue;
+        }
+        if dict.speaker_words.contains(&w.stem) {
+            // Kept as a word too: phrases such as "talk to me" contain it.
+            let starts_clause = pending_break && !out.is_empty();
+            mentions.push(Mention { who: Who::Speaker, at: out.len(), clause: clause + usize::from(starts_clause) });
         }
         if dict.clause_words.contains(&w.stem) {
             pending_break = true;
@@ -224,9 +243,15 @@ mod tests {
         let m = find(&d, words("check Bob's status, then Dana"), &names());
         assert_eq!(m.hits.len(), 1);
         assert_eq!(m.people(), [0, 1]);
-        assert_eq!(m.person_for(&m.hits[0], None), Some(0), "Bob is in the phrase's clause");
-        assert_eq!(m.person_for(&m.hits[0], Some(0)), None, "the speaker never counts");
-        assert_eq!(m.first_person(Some(0)), Some(1));
+        assert_eq!(m.person_for(&m.hits[0], 7), Some(0), "Bob is in the phrase's clause");
+        assert_eq!(m.first_person(0), Some(1));
+        let m = find(&d, words("Dana has a fever, chat with me"), &names());
+        assert_eq!(m.person_for(&m.hits[0], 7), Some(1));
+        assert_eq!(m.person_for(&m.hits[1], 7), Some(7), "me: the speaker");
+        let m = find(&d, words("check on Bob for me"), &names());
+        assert_eq!(m.person_for(&m.hits[0], 7), Some(0), "the nearest wins");
+        let m = find(&d, words("chat"), &names());
+        assert_eq!(m.person_for(&m.hits[0], 7), None);
     }
 
     #[test]
