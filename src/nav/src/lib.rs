@@ -20,6 +20,7 @@
 pub mod amcl;
 pub mod costmap;
 pub mod distance;
+pub mod dwa;
 pub mod geometry;
 pub mod pepper;
 pub mod planner;

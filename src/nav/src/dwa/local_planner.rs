@@ -1,0 +1,302 @@
+//! The local planner: follows a global plan, one velocity command per control period.
+use crate::costmap::{Costmap, INSCRIBED_INFLATED_OBSTACLE, LETHAL_OBSTACLE};
+use crate::dwa::distance_map::DistanceMap;
+use crate::dwa::params::DwaParams;
+use crate::geometry::{angle_diff, integrate, Pose2D, Twist};
+use std::fmt;
+
+#[derive(Debug, Clone, PartialEq)]
+pub struct Trajectory {
+    pub vel: Twist,
+    pub poses: Vec<Pose2D>,
+    pub cost: f64,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum ControlError {
+    NoPlan,
+    /// every sampled trajectory hits an obstacle or leaves the reachable window
+    NoValidTrajectory,
+}
+
+impl fmt::Display for ControlError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            ControlError::NoPlan => write!(f, "the local planner has no plan"),
+            ControlError::NoValidTrajectory => write!(f, "no valid trajectory: every sampled velocity hits an obstacle"),
+        }
+    }
+}
+
+impl std::error::Error for ControlError {}
+
+pub struct LocalPlanner {
+    params: DwaParams,
+    plan: Vec<Pose2D>,
+    /// index of the plan pose closest to the robot
+    progress: usize,
+    /// within xy_goal_tolerance once: only turning to the goal heading is left
+    latched: bool,
+    best: Option<Trajectory>,
+}
+
+impl LocalPlanner {
+    pub fn new(params: DwaParams) -> Self {
+        LocalPlanner { params, plan: vec![], progress: 0, latched: false, best: None }
+    }
+
+    pub fn params(&self) -> &DwaParams {
+        &self.params
+    }
+
+    /// Follow a new global plan (resets the goal latch when the goal moved).
+    pub fn set_plan(&mut self, plan: Vec<Pose2D>) {
+        let same_goal = matches!((self.plan.last(), plan.last()), (Some(a), Some(b)) if a.distance(b) < 1e-6 && angle_diff(a.theta, b.theta).abs() < 1e-6);
+        if !same_goal {
+            self.latched = false;
+        }
+        self.plan = plan;
+        self.progress = 0;
+        self.best = None;
+    }
+
+    pub fn plan(&self) -> &[Pose2D] {
+        &self.plan
+    }
+
+    /// The chosen trajectory of the last cycle (the local plan rviz shows).
+    pub fn local_plan(&self) -> Option<&Trajectory> {
+        self.best.as_ref()
+    }
+
+    /// At the goal position and heading, and stopped.
+    pub fn is_goal_reached(&self, pose: &Pose2D, vel: &Twist) -> bool {
+        let Some(goal) = self.plan.last() else { return false };
+        let p = &self.params;
+        (self.latched || pose.distance(goal) <= p.xy_goal_tolerance)
+            && angle_diff(goal.theta, pose.theta).abs() <= p.yaw_goal_tolerance
+            && vel.speed() <= p.trans_stopped_vel
+            && vel.wz.abs() <= p.theta_stopped_vel
+    }
+
+    /// The velocity command for this control period.
+    pub fn compute_velocity(&mut self, costmap: &Costmap, pose: &Pose2D, vel: &Twist) -> Result<Twist, ControlError> {
+        let goal = *self.plan.last().ok_or(ControlError::NoPlan)?;
+        let p = self.params.clone();
+        self.advance_progress(pose);
+        if self.latched || pose.distance(&goal) <= p.xy_goal_tolerance {
+            self.latched = true;
+            return Ok(self.turn_to(goal.theta, pose, vel));
+        }
+        // the local part of the plan: from the closest pose while inside the window
+        let half = 0.5 * p.local_window - 2.0 * costmap.resolution;
+        let local: Vec<Pose2D> = self.plan[self.progress..]
+            .iter()
+            .take_while(|q| (q.x - pose.x).abs() < half && (q.y - pose.y).abs() < half)
+            .copied()
+            .collect();
+        let free = |q: &&Pose2D| costmap.cost_at(q.x, q.y) < INSCRIBED_INFLATED_OBSTACLE;
+        let seeds: Vec<(f64, f64)> = local.iter().filter(free).map(|q| (q.x, q.y)).collect();
+        let local_goal = local.iter().rev().find(free).ok_or(ControlError::NoValidTrajectory)?;
+        let path_map = DistanceMap::new(costmap, pose.x, pose.y, p.local_window, &seeds);
+        let goal_map = DistanceMap::new(costmap, pose.x, pose.y, p.local_window, &[(local_goal.x, local_goal.y)]);
+        // near the goal the forward point would reach the goal before the robot does and
+        // make standing short of it as good as arriving: no alignment costs within one
+        // trajectory length plus the forward point distance
+        let align = pose.distance(&goal) > p.forward_point_distance + p.max_vel_trans * p.sim_time;
+        let start_cost = costmap.cost_at(pose.x, pose.y);
+        let start_dist = costmap.obstacle_distance_at(pose.x, pose.y);
+        let escaping = start_cost == INSCRIBED_INFLATED_OBSTACLE;
+
+        let window = |v: f64, acc: f64, lo: f64, hi: f64| ((v - acc * p.sim_period).max(lo), (v + acc * p.sim_period).min(hi));
+        let (vx0, vx1) = window(vel.vx, p.acc_lim_x, p.min_vel_x, p.max_vel_x);
+        let (vy0, vy1) = window(vel.vy, p.acc_lim_y, p.min_vel_y, p.max_vel_y);
+        let (w0, w1) = window(vel.wz, p.acc_lim_theta, -p.max_vel_theta, p.max_vel_theta);
+        let mut best: Option<Trajectory> = None;
+        for vx in samples(vx0, vx1, p.vx_samples) {
+            for vy in samples(vy0, vy1, p.vy_samples) {
+                let trans = vx.hypot(vy);
+                if trans > p.max_vel_trans + 1e-9 {
+                    continue;
+                }
+                for wz in samples(w0, w1, p.vth_samples) {
+                    if trans < p.min_vel_trans && wz.abs() < p.min_vel_theta {
+                        continue;
+                    }
+                    let v = Twist::new(vx, vy, wz);
+                    let Some((poses, occ)) = simulate(&p, costmap, pose, &v, escaping, start_dist) else { continue };
+                    let end = poses.last().unwrap();
+                    let (dp, dg) = match (path_map.at(end.x, end.y), goal_map.at(end.x, end.y)) {
+                        (Some(dp), Some(dg)) => (dp, dg),
+                        // the maps do not enter the inscribed zone; a robot leaving it
+                        // measures straight lines until it is out
+                        _ if escaping => (nearest(&seeds, end), end.distance(local_goal)),
+                        _ => continue,
+                    };
+                    let mut cost = p.path_distance_bias * dp + p.goal_distance_bias * dg + p.occdist_scale * occ;
+                    if align {
+                        let (fx, fy) = (end.x + p.forward_point_distance * end.theta.cos(), end.y + p.forward_point_distance * end.theta.sin());
+                        let fp = path_map.at(fx, fy).unwrap_or(dp + p.forward_point_distance);
+                        let fg = goal_map.at(fx, fy).unwrap_or(dg + p.forward_point_distance);
+                        cost += p.path_distance_bias * fp + p.goal_distance_bias * fg;
+                    }
+                    if best.as_ref().is_none_or(|b| cost < b.cost) {
+                        best = Some(Trajectory { vel: v, poses, cost });
+                    }
+                }
+            }
+        }
+        self.best = best;
+        self.best.as_ref().map(|t| t.vel).ok_or(ControlError::NoValidTrajectory)
+    }
+
+    /// Move `progress` to the plan pose closest to the robot, looking a few metres ahead.
+    fn advance_progress(&mut self, pose: &Pose2D) {
+        let mut best = (f64::INFINITY, self.progress);
+        let mut ahead = 0.0;
+        for i in self.progress..self.plan.len() {
+            if i > self.progress {
+                ahead += self.plan[i - 1].distance(&self.plan[i]);
+            }
+            if ahead > 2.0 {
+                break;
+            }
+            let d = self.plan[i].distance(pose);
+            if d < best.0 {
+                best = (d, i);
+            }
+        }
+        self.progress = best.1;
+    }
+
+    /// Stop translating and turn in place towards `yaw`, decelerating in time.
+    fn turn_to(&mut self, yaw: f64, pose: &Pose2D, vel: &Twist) -> Twist {
+        let p = &self.params;
+        let err = angle_diff(yaw, pose.theta);
+        let wz = if err.abs() <= p.yaw_goal_tolerance {
+            0.0
+        } else {
+            // the fastest rate that can still stop at the goal heading
+            let stop = (2.0 * p.acc_lim_theta * err.abs()).sqrt();
+            let w = stop.min(p.max_vel_theta).max(p.min_vel_theta) * err.signum();
+            w.clamp(vel.wz - p.acc_lim_theta * p.sim_period, vel.wz + p.acc_lim_theta * p.sim_period)
+        };
+        let t = Twist::new(0.0, 0.0, wz);
+        self.best = Some(Trajectory { vel: t, poses: vec![*pose], cost: 0.0 });
+        t
+    }
+}
+
+fn nearest(points: &[(f64, f64)], p: &Pose2D) -> f64 {
+    points.iter().map(|q| (q.0 - p.x).hypot(q.1 - p.y)).fold(f64::INFINITY, f64::min)
+}
+
+/// `n` evenly spaced values from lo to hi (the middle one for n = 1).
+fn samples(lo: f64, hi: f64, n: usize) -> impl Iterator<Item = f64> {
+    (0..n.max(1)).map(move |i| if n <= 1 { 0.5 * (lo + hi) } else { lo + (hi - lo) * i as f64 / (n - 1) as f64 })
+}
+
+/// Poses of the constant-velocity trajectory and its largest cost, or None if it is not
+/// allowed: it touches a lethal cell, or an inscribed cell unless the robot is already in
+/// the inscribed zone and the trajectory does not get closer to the obstacle.
+fn simulate(p: &DwaParams, costmap: &Costmap, start: &Pose2D, v: &Twist, escaping: bool, start_dist: f64) -> Option<(Vec<Pose2D>, f64)> {
+    let steps = ((v.speed() * p.sim_time / p.sim_granularity).max(v.wz.abs() * p.sim_time / p.angular_sim_granularity).ceil() as usize).max(1);
+    let dt = p.sim_time / steps as f64;
+    let mut poses = Vec::with_capacity(steps + 1);
+    let mut pose = *start;
+    let mut occ = 0.0f64;
+    for _ in 0..steps {
+        pose = integrate(&pose, v, dt);
+        let c = costmap.cost_at(pose.x, pose.y);
+        if c >= INSCRIBED_INFLATED_OBSTACLE {
+            if !(escaping && c < LETHAL_OBSTACLE && costmap.obstacle_distance_at(pose.x, pose.y) >= start_dist - 1e-6) {
+                return None;
+            }
+            occ = occ.max((INSCRIBED_INFLATED_OBSTACLE - 1) as f64);
+        } else {
+            occ = occ.max(c as f64);
+        }
+        poses.push(pose);
+    }
+    Some((poses, occ))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::costmap::CostmapParams;
+    use crate::planner::{make_plan, PlannerParams};
+    use considerate_map::OccupancyGrid;
+
+    fn open_room() -> Costmap {
+        let mut g = OccupancyGrid::new(120, 80, 0.05, [0.0, 0.0, 0.0], 0);
+        for y in 0..80u32 {
+            for x in 0..120u32 {
+                if x == 0 || y == 0 || x == 119 || y == 79 || (x == 60 && y < 55) {
+                    let i = g.index(x, y);
+                    g.data[i] = 100;
+                }
+            }
+        }
+        Costmap::new(&g, CostmapParams::default())
+    }
+
+    /// Drive with perfect control (the command becomes the velocity within acc limits).
+    fn drive(c: &Costmap, lp: &mut LocalPlanner, mut pose: Pose2D, secs: f64) -> (Pose2D, bool, f64) {
+        let mut vel = Twist::ZERO;
+        let mut travelled = 0.0;
+        for _ in 0..(secs * 10.0) as usize {
+            if lp.is_goal_reached(&pose, &vel) {
+                return (pose, true, travelled);
+            }
+            let cmd = lp.compute_velocity(c, &pose, &vel).expect("a valid command");
+            let ramp = |v: f64, t: f64, a: f64| v + (t - v).clamp(-a * 0.1, a * 0.1);
+            vel = Twist::new(ramp(vel.vx, cmd.vx, 0.6), ramp(vel.vy, cmd.vy, 0.6), ramp(vel.wz, cmd.wz, 1.5));
+            let next = integrate(&pose, &vel, 0.1);
+            travelled += next.distance(&pose);
+            pose = next;
+            assert!(c.cost_at(pose.x, pose.y) < INSCRIBED_INFLATED_OBSTACLE, "entered the inscribed zone at {pose:?}");
+        }
+        (pose, false, travelled)
+    }
+
+    #[test]
+    fn follows_a_plan_round_a_wall_to_the_goal_pose() {
+        let c = open_room();
+        let start = Pose2D::new(1.5, 1.0, 0.0);
+        let goal = Pose2D::new(4.5, 1.0, -1.5);
+        let plan = make_plan(&c, &PlannerParams::default(), &start, &goal).unwrap();
+        let mut lp = LocalPlanner::new(DwaParams::default());
+        lp.set_plan(plan.poses.clone());
+        let (end, reached, travelled) = drive(&c, &mut lp, start, 60.0);
+        assert!(reached, "stopped at {end:?}");
+        assert!(end.distance(&goal) <= 0.1 && angle_diff(end.theta, goal.theta).abs() <= 0.1);
+        assert!(travelled < 1.2 * plan.length(), "{travelled} vs plan {}", plan.length());
+    }
+
+    #[test]
+    fn no_plan_and_blocked_robot_are_errors() {
+        let c = open_room();
+        let mut lp = LocalPlanner::new(DwaParams::default());
+        assert_eq!(lp.compute_velocity(&c, &Pose2D::new(1.0, 1.0, 0.0), &Twist::ZERO), Err(ControlError::NoPlan));
+        // a plan whose every pose is inside the inscribed zone of the wall
+        lp.set_plan(vec![Pose2D::new(2.85, 1.0, 0.0), Pose2D::new(2.85, 1.5, 0.0)]);
+        assert_eq!(lp.compute_velocity(&c, &Pose2D::new(1.0, 1.0, 0.0), &Twist::ZERO), Err(ControlError::NoValidTrajectory));
+    }
+
+    #[test]
+    fn a_robot_in_the_inscribed_zone_backs_out() {
+        let c = open_room();
+        let start = Pose2D::new(2.8, 1.0, 0.0); // 0.2 m from the wall: inscribed
+        assert_eq!(c.cost_at(start.x, start.y), INSCRIBED_INFLATED_OBSTACLE);
+        let goal = Pose2D::new(1.0, 1.0, 0.0);
+        let plan = make_plan(&c, &PlannerParams::default(), &start, &goal).unwrap();
+        let mut lp = LocalPlanner::new(DwaParams::default());
+        lp.set_plan(plan.poses);
+        let cmd = lp.compute_velocity(&c, &start, &Twist::ZERO).unwrap();
+        assert!(cmd.vx < 0.0 || cmd.vy.abs() > 0.0 || cmd.wz.abs() > 0.0, "{cmd:?}");
+        let t = lp.local_plan().unwrap();
+        let end = t.poses.last().unwrap();
+        assert!(c.obstacle_distance_at(end.x, end.y) >= c.obstacle_distance_at(start.x, start.y));
+    }
+}
