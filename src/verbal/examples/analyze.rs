@@ -24,7 +24,10 @@ fn main() {
         match analyzer.analyze(&db, device.trim(), text, 0.0, &mut ids) {
             Err(e) => println!("  rejected: {e}"),
             Ok(a) => {
-                println!("  compound {:.4} {:?}; conditions {:?}", a.sentiment.compound, a.sentiment.mood, a.conditions);
+                println!(
+                    "  compound {:.4} {:?}; conditions {:?}",
+                    a.sentiment.compound, a.sentiment.mood, a.conditions
+                );
                 for i in &a.instructions {
                     println!(
                         "  #{} prev {:?} {} {:?} g{} b{} {}->{} @{} ({}s)",

@@ -9,15 +9,16 @@ use crate::human_db::HumanDb;
 use crate::ids::IdAllocator;
 use crate::input::{check_text, text_from_bytes};
 use crate::matcher::{find, NameKey};
-use crate::reply;
 use crate::plan::plan;
+use crate::reply;
 use crate::select::select;
 use crate::sentiment::{Sentiment, SentimentAnalyzer};
 use crate::text::words;
 use considerate_planning::{InstructionSpec, InstructionType, Priority, PriorityTable};
+use serde::Serialize;
 
-/// What one sentence became.
-#[derive(Debug, Clone, PartialEq)]
+/// What one sentence became (serialisable, for logs and debugging topics).
+#[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Analysis {
     /// The speaker's name (from the Human database).
     pub source: String,

@@ -247,7 +247,10 @@ impl Dictionary {
                 return Err(bad(field, format!("phrase {text:?} has no words left after ignore_words")));
             }
             if let Some(w) = ws.iter().find(|w| clause_words.contains(*w)) {
-                return Err(bad(field, format!("phrase {text:?} contains the clause word {w:?}, so it could never match")));
+                return Err(bad(
+                    field,
+                    format!("phrase {text:?} contains the clause word {w:?}, so it could never match"),
+                ));
             }
             match seen.get(&ws) {
                 Some((o, _)) if *o == owner => return Ok(()),
@@ -314,7 +317,9 @@ impl Dictionary {
 /// finite and >= 0, replies with known placeholders only.
 fn check_function(f: &FunctionEntry, field: &str) -> std::result::Result<(), (String, String)> {
     match (f.duration, f.steps.is_empty()) {
-        (Some(_), false) => return Err((format!("{field}.duration"), "give either duration or steps, not both".into())),
+        (Some(_), false) => {
+            return Err((format!("{field}.duration"), "give either duration or steps, not both".into()))
+        }
         (None, true) => return Err((format!("{field}.steps"), "give steps, or a duration for a single step".into())),
         _ => {}
     }

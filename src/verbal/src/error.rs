@@ -51,7 +51,9 @@ impl VerbalError {
             VerbalError::EmptyText => "Sorry, I did not hear anything.",
             VerbalError::TextTooLong { .. } => "Sorry, that was too long for me. Please say it in a shorter way.",
             VerbalError::InvalidUtf8 { .. } => "Sorry, I could not read that message.",
-            VerbalError::UnknownDevice { .. } => "Sorry, I do not know this phone yet. Please introduce yourself to me first.",
+            VerbalError::UnknownDevice { .. } => {
+                "Sorry, I do not know this phone yet. Please introduce yourself to me first."
+            }
             VerbalError::NoDestination { .. } => "Sorry, I do not know where to find that person.",
             _ => "Sorry, something went wrong on my side.",
         }

@@ -49,7 +49,10 @@ impl HumanDb {
     pub fn load(path: &Path) -> Result<HumanDb> {
         let meta = std::fs::metadata(path).map_err(|e| VerbalError::io(path, e))?;
         if meta.len() > MAX_DB_BYTES {
-            return Err(VerbalError::io(path, format!("{} bytes is larger than the {MAX_DB_BYTES}-byte limit", meta.len())));
+            return Err(VerbalError::io(
+                path,
+                format!("{} bytes is larger than the {MAX_DB_BYTES}-byte limit", meta.len()),
+            ));
         }
         let bytes = std::fs::read(path).map_err(|e| VerbalError::io(path, e))?;
         let origin = path.display().to_string();
@@ -104,7 +107,10 @@ impl HumanDb {
 
     /// Like `by_device`, as a position in `people()`.
     pub fn device_index(&self, address: &str) -> Result<usize> {
-        self.by_device.get(&key(address)).copied().ok_or_else(|| VerbalError::UnknownDevice { address: address.to_string() })
+        self.by_device
+            .get(&key(address))
+            .copied()
+            .ok_or_else(|| VerbalError::UnknownDevice { address: address.to_string() })
     }
 
     pub fn by_name(&self, name: &str) -> Option<&Human> {

@@ -36,3 +36,24 @@ impl<F: FnMut() -> i64> IdAllocator for F {
         self()
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn sequential_and_closure_allocators() {
+        let mut seq = SequentialIds::starting_at(7);
+        assert_eq!((seq.next_id(), seq.next_id(), seq.peek()), (7, 8, 9));
+        let mut taken = Vec::new();
+        let mut next = 100;
+        let mut from_planner = || {
+            next += 10;
+            taken.push(next);
+            next
+        };
+        let alloc: &mut dyn IdAllocator = &mut from_planner;
+        assert_eq!((alloc.next_id(), alloc.next_id()), (110, 120));
+        assert_eq!(taken, [110, 120]);
+    }
+}

@@ -44,11 +44,11 @@ pub mod sentiment;
 pub mod text;
 
 pub use analyzer::{Analysis, VerbalAnalyzer};
-pub use plan::mood_priority;
 pub use dictionary::Dictionary;
 pub use error::{Result, VerbalError};
 pub use human::{Gender, Human};
 pub use human_db::{HumanDb, Registered};
 pub use ids::{IdAllocator, SequentialIds};
 pub use input::MAX_TEXT_BYTES;
+pub use plan::mood_priority;
 pub use sentiment::{Mood, Sentiment, SentimentAnalyzer};

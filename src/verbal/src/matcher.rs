@@ -151,7 +151,11 @@ fn filter(dict: &Dictionary, sentence: Vec<Word>, names: &[NameKey], mentions: &
             .max_by_key(|n| n.words.len());
         if let Some(n) = name {
             let starts_clause = pending_break && !out.is_empty();
-            mentions.push(Mention { who: Who::Person(n.person), at: out.len(), clause: clause + usize::from(starts_clause) });
+            mentions.push(Mention {
+                who: Who::Person(n.person),
+                at: out.len(),
+                clause: clause + usize::from(starts_clause),
+            });
             i += n.words.len();
             continue;
         }

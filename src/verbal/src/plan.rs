@@ -67,7 +67,8 @@ pub(crate) fn plan<'a>(
             let conditions: Vec<&str> =
                 owned.iter().filter(|&&(_, o)| o == target).map(|&(c, _)| dict.condition(c).says.as_str()).collect();
             let fixed = dict.function(function).priority;
-            let priority = fixed.unwrap_or(if conditions.is_empty() { mood_priority(mood) } else { Priority::Physical });
+            let priority =
+                fixed.unwrap_or(if conditions.is_empty() { mood_priority(mood) } else { Priority::Physical });
             let states = if !conditions.is_empty() {
                 conditions
             } else if fixed.is_none() && target == speaker {

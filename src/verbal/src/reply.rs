@@ -38,7 +38,10 @@ mod tests {
 
     #[test]
     fn states_read_naturally() {
-        assert_eq!(fill("{target_state} may need to chat.", "Alex", "Alex", &target_state("Alex", &["feels bad"])), "Alex feels bad and may need to chat.");
+        assert_eq!(
+            fill("{target_state} may need to chat.", "Alex", "Alex", &target_state("Alex", &["feels bad"])),
+            "Alex feels bad and may need to chat."
+        );
         assert_eq!(target_state("Bob", &[]), "Bob");
         assert_eq!(fill("{source} asks about {target}.", "{target}", "Bob", ""), "{target} asks about Bob.");
         assert_eq!(target_state("Bob", &["has a fever", "", "has a cough"]), "Bob has a fever, has a cough and");

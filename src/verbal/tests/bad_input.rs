@@ -78,9 +78,8 @@ fn odd_text_never_panics() {
     let (db, a) = (common::household(), VerbalAnalyzer::default());
     let mut ids = SequentialIds::starting_at(1);
     // A fixed pseudo-random walk over characters VADER and the matcher treat specially.
-    let alphabet: Vec<char> = "aZ ,.!?'’-:;()\n\t0 n't NOT but kind of at least 😀 🙁 é ß İ ﬁ \u{0}\u{7f}\u{feff}"
-        .chars()
-        .collect();
+    let alphabet: Vec<char> =
+        "aZ ,.!?'’-:;()\n\t0 n't NOT but kind of at least 😀 🙁 é ß İ ﬁ \u{0}\u{7f}\u{feff}".chars().collect();
     let mut state: u64 = 0x9e3779b97f4a7c15;
     for n in 0..2000 {
         let len = n % 40;
@@ -100,6 +99,40 @@ fn odd_text_never_panics() {
 }
 
 #[test]
+fn random_bytes_never_panic() {
+    let (db, a) = (common::household(), VerbalAnalyzer::default());
+    let mut ids = SequentialIds::starting_at(1);
+    let mut state: u64 = 0x2545f4914f6cdd1d;
+    let (mut ok, mut bad_utf8) = (0, 0);
+    for n in 0..3000 {
+        let bytes: Vec<u8> = (0..n % 64)
+            .map(|_| {
+                state ^= state << 13;
+                state ^= state >> 7;
+                state ^= state << 17;
+                // Mostly ASCII letters and spaces, sometimes any byte.
+                let b = (state >> 24) as u8;
+                if b < 200 {
+                    b"abcdefghij klmnopqrst uvwxyz,.!'"[(b % 32) as usize]
+                } else {
+                    b
+                }
+            })
+            .collect();
+        match a.analyze_bytes(&db, ALEX, &bytes, 0.0, &mut ids) {
+            Ok(_) => ok += 1,
+            Err(VerbalError::InvalidUtf8 { valid_up_to }) => {
+                assert!(std::str::from_utf8(&bytes[..valid_up_to]).is_ok());
+                bad_utf8 += 1;
+            }
+            Err(VerbalError::EmptyText) => {}
+            Err(e) => panic!("{bytes:?}: unexpected {e}"),
+        }
+    }
+    assert!(ok > 100 && bad_utf8 > 100, "both kinds were exercised: {ok} ok, {bad_utf8} invalid");
+}
+
+#[test]
 fn bad_dictionary_files_name_file_and_field() {
     let base = considerate_verbal::dictionary::DEFAULT_YAML;
     let check = |text: String, field: &str| {
@@ -110,15 +143,28 @@ fn bad_dictionary_files_name_file_and_field() {
     check(base.replace("negation_window: 4", "negation_window: 0"), "negation_window");
     check(base.replace("duration: 60", "duration: -60"), "functions[0].duration");
     check(base.replace("{target_state} may need to chat.", "{who} may need to chat."), "functions[0].reply");
-    check(base.replace("function: bring_water\n  - name: cough", "function: fly\n  - name: cough"), "conditions[2].function");
+    check(
+        base.replace("function: bring_water\n  - name: cough", "function: fly\n  - name: cough"),
+        "conditions[2].function",
+    );
     check(base.replace("[chat, talk to me", "[chat, headache, talk to me"), "conditions[0].phrases[0]");
-    check(base.replace("reply: \"I will remind {target}.\"", "reply: \"I will remind {target}.\"\n    colour: red"), "colour");
-    check(base.replace("priority: physical\n    target: mentioned\n    duration: 30", "priority: urgent\n    target: mentioned\n    duration: 30"), "urgent");
+    check(
+        base.replace("reply: \"I will remind {target}.\"", "reply: \"I will remind {target}.\"\n    colour: red"),
+        "colour",
+    );
+    check(
+        base.replace(
+            "priority: physical\n    target: mentioned\n    duration: 30",
+            "priority: urgent\n    target: mentioned\n    duration: 30",
+        ),
+        "urgent",
+    );
     check(base.replace("[chat, talk to me", "[the, talk to me"), "functions[0].phrases[0]");
     // A file that is not there.
     let e = Dictionary::load(std::path::Path::new("no/such/keywords.yaml")).unwrap_err();
     assert!(matches!(e, VerbalError::Io { .. }) && e.to_string().contains("keywords.yaml"));
     // The shipped file on disk is the built-in one.
-    let on_disk = Dictionary::load(&std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("data/keywords.yaml")).unwrap();
+    let on_disk =
+        Dictionary::load(&std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("data/keywords.yaml")).unwrap();
     assert_eq!(on_disk.spec, Dictionary::default_dictionary().spec);
 }

@@ -94,7 +94,8 @@ fn sentence_table() {
                     assert_eq!(s.source, speaker.name, "line {}", row.line);
                     assert_eq!(s.kind, InstructionType::Human);
                     assert_eq!(s.start_time, time);
-                    let status = if s.priority == Some(Priority::Physical) { "physical" } else { a.sentiment.mood.name() };
+                    let status =
+                        if s.priority == Some(Priority::Physical) { "physical" } else { a.sentiment.mood.name() };
                     assert_eq!(s.status, status, "line {}", row.line);
                     assert!(s.duration > 0.0);
                 }

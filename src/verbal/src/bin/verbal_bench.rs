@@ -48,9 +48,7 @@ fn household() -> HumanDb {
 
 fn peak_memory_kib() -> Option<(u64, u64)> {
     let status = std::fs::read_to_string("/proc/self/status").ok()?;
-    let field = |key: &str| {
-        status.lines().find(|l| l.starts_with(key))?.split_whitespace().nth(1)?.parse::<u64>().ok()
-    };
+    let field = |key: &str| status.lines().find(|l| l.starts_with(key))?.split_whitespace().nth(1)?.parse::<u64>().ok();
     Some((field("VmHWM:")?, field("VmRSS:")?))
 }
 
@@ -94,11 +92,19 @@ fn main() {
         black_box(vader.score(text).expect("scores"));
     });
     println!("verbal_bench: {} distinct sentences, one thread, {:.1} s", SENTENCES.len(), seconds);
-    println!("whole analysis:  {:>10.0} sentences/s  ({:.2} us each; {n} sentences, {instructions} instructions)", whole, 1e6 / whole);
+    println!(
+        "whole analysis:  {:>10.0} sentences/s  ({:.2} us each; {n} sentences, {instructions} instructions)",
+        whole,
+        1e6 / whole
+    );
     println!("VADER alone:     {:>10.0} sentences/s  ({:.2} us each)", sentiment_only, 1e6 / sentiment_only);
     println!("target:          {:>10} sentences/s  -> {}", 10_000, if whole >= 10_000.0 { "met" } else { "NOT met" });
     match peak_memory_kib() {
-        Some((hwm, rss)) => println!("memory: peak resident (VmHWM) {:.1} MiB, now (VmRSS) {:.1} MiB", hwm as f64 / 1024.0, rss as f64 / 1024.0),
+        Some((hwm, rss)) => println!(
+            "memory: peak resident (VmHWM) {:.1} MiB, now (VmRSS) {:.1} MiB",
+            hwm as f64 / 1024.0,
+            rss as f64 / 1024.0
+        ),
         None => println!("memory: /proc/self/status not available on this system"),
     }
 }
