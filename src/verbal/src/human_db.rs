@@ -125,6 +125,17 @@ impl HumanDb {
         self.insert(person, "register", &field, false)
     }
 
+    /// `register`, then save to `path`; the database in memory changes only
+    /// when the file was written, so the two never disagree (what a
+    /// register service should call).
+    pub fn register_and_save(&mut self, person: Human, path: &Path) -> Result<Registered> {
+        let mut next = self.clone();
+        let done = next.register(person)?;
+        next.save(path)?;
+        *self = next;
+        Ok(done)
+    }
+
     /// Record where a person was last seen (visual perception), or forget it.
     pub fn set_location(&mut self, name: &str, location: Option<i64>) -> Result<()> {
         self.update(name, |h| h.location = location)

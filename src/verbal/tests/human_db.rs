@@ -150,3 +150,19 @@ fn register_update_and_lookup() {
     assert!(db.set_location("Nobody", Some(1)).is_err());
     assert!(db.set_location("Dana", Some(-1)).is_err());
 }
+
+#[test]
+fn register_and_save_keeps_memory_and_file_in_step() {
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("people.yaml");
+    let mut db = common::household();
+    assert_eq!(db.register_and_save(Human::new("Fay", "10.0.0.20"), &path).unwrap(), Registered::Added);
+    assert_eq!(HumanDb::load(&path).unwrap(), db);
+    // The file cannot be written: the record is not kept in memory either.
+    let unwritable = dir.path().join("missing/people.yaml");
+    assert!(db.register_and_save(Human::new("Gus", "10.0.0.21"), &unwritable).is_err());
+    assert!(db.by_name("Gus").is_none());
+    // An invalid record touches neither.
+    assert!(db.register_and_save(Human::new("", "10.0.0.22"), &path).is_err());
+    assert_eq!(HumanDb::load(&path).unwrap(), db);
+}
