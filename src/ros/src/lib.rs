@@ -1,5 +1,8 @@
 //! Shared helpers of the Considerate ROS nodes (rosrust).
+pub mod instruction_msg;
 pub mod junit;
+pub mod move_base_client;
+pub mod planner_markers;
 
 use considerate_map::OccupancyGrid;
 use rosrust_msg::{geometry_msgs, nav_msgs, std_msgs};

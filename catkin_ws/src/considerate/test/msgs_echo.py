@@ -26,7 +26,7 @@ def main():
 
     def on_human(m):
         m.age += 1
-        m.shirt_color = list(reversed(m.shirt_color))
+        m.shirt_color = bytes(reversed(bytes(m.shirt_color)))
         m.schedules = list(m.schedules) + ["seen by python"]
         pubs["human"].publish(m)
 

@@ -6,5 +6,10 @@ int32[] done                # ids completed so far
 float64 accumulated_reward  # sum of rewards earned by completed instructions
 float64 navigation_time     # seconds spent moving
 float64 processing_time     # seconds spent executing instruction functions
-float64 time_ratio          # navigation_time / (navigation_time + processing_time); 0 if both 0
-string last_error           # last error the planner met; empty if none
+float64 decision_time       # seconds the planner spent deciding (wall clock)
+float64 time_ratio          # Eq. 5-2: processing / (processing + decision + navigation); 0 before any work
+string last_error           # last error the planner met (a rejection reason, a navigation failure); empty if none
+string planner              # name of the planner in use
+int32[] plan                # planned order of the pending instruction ids
+int32 target                # instruction being driven to or executed, or -1
+int32 goal_node             # graph node of the current move_base goal, or -1

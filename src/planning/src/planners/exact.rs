@@ -107,7 +107,7 @@ pub fn solve(jobs: &Jobs, incumbent: &[usize]) -> std::result::Result<(Vec<usize
                     if mask & bit != 0 || pred_mask[next] & mask != pred_mask[next] {
                         continue;
                     }
-                    let c = (l.time + jobs.tt[last * n + next]).max(jobs.release[next]) + jobs.dur[next];
+                    let c = (l.time + jobs.travel(Some(last), next)).max(jobs.release[next]) + jobs.dur[next];
                     let r = l.reward + jobs.reward(next, c);
                     let nmask = mask | bit;
                     if nmask != full && below(r + bound(nmask, Some(next), c), best_reward) {

@@ -15,8 +15,13 @@ pub struct Jobs {
     pub index: Vec<usize>,
     /// Travel time from the robot to each job's destination.
     pub start_tt: Vec<f64>,
-    /// Travel time between destinations, row-major n x n.
-    pub tt: Vec<f64>,
+    /// Graph node index of each job's destination.
+    pub node: Vec<usize>,
+    /// Travel time between graph nodes, row-major, `nodes` x `nodes`: per
+    /// node rather than per job pair, so thousands of pending jobs cost no
+    /// more memory than the graph.
+    node_tt: Vec<f64>,
+    nodes: usize,
     pub dur: Vec<f64>,
     pub gamma: Vec<f64>,
     pub beta: Vec<f64>,
@@ -39,10 +44,11 @@ impl Jobs {
         for (k, &i) in indices.iter().enumerate() {
             local[i] = k;
         }
-        let mut tt = vec![0.0; n * n];
-        for (a, &i) in indices.iter().enumerate() {
-            for (b, &j) in indices.iter().enumerate() {
-                tt[a * n + b] = s.travel(s.dest[i], s.dest[j]);
+        let nodes = s.graph.len();
+        let mut node_tt = vec![0.0; nodes * nodes];
+        for a in 0..nodes {
+            for b in 0..nodes {
+                node_tt[a * nodes + b] = s.travel(a, b);
             }
         }
         let pred: Vec<Option<usize>> = indices
@@ -61,7 +67,9 @@ impl Jobs {
             t0: state.time,
             index: indices.to_vec(),
             start_tt: indices.iter().map(|&i| state.travel_to(s.dest[i])).collect(),
-            tt,
+            node: indices.iter().map(|&i| s.dest[i]).collect(),
+            node_tt,
+            nodes,
             dur: indices.iter().map(|&i| x(i).duration).collect(),
             gamma: indices.iter().map(|&i| x(i).gamma).collect(),
             beta: indices.iter().map(|&i| x(i).beta).collect(),
@@ -76,7 +84,7 @@ impl Jobs {
     pub fn travel(&self, from: Option<usize>, to: usize) -> f64 {
         match from {
             None => self.start_tt[to],
-            Some(f) => self.tt[f * self.n + to],
+            Some(f) => self.node_tt[self.node[f] * self.nodes + self.node[to]],
         }
     }
 

@@ -83,7 +83,7 @@ pub enum Decision {
     Livelock,
 }
 
-pub trait Planner {
+pub trait Planner: Send {
     fn name(&self) -> &'static str;
     /// A clairvoyant planner is shown every instruction from time 0.
     fn clairvoyant(&self) -> bool {

@@ -40,7 +40,7 @@ fn human() -> Human {
         device_address: "192.168.1.23".into(),
         gender: true,
         age: 78,
-        shirt_color: vec![12, -3, 100],
+        shirt_color: vec![215, 250, 220, 32, 77, 238, 29, 74, 219],
         location: 4,
         activity: Human::ACTIVITY_UNKNOWN,
         schedules: vec!["08:00 breakfast".into(), "14:00 nap".into()],
@@ -56,8 +56,13 @@ fn status() -> PlannerStatus {
         accumulated_reward: 11.87,
         navigation_time: 80.1,
         processing_time: 64.0,
-        time_ratio: 80.1 / (80.1 + 64.0),
+        decision_time: 0.25,
+        time_ratio: 64.0 / (64.0 + 0.25 + 80.1),
         last_error: String::new(),
+        planner: "best".into(),
+        plan: vec![3, 4],
+        target: 2,
+        goal_node: 5,
     }
 }
 

@@ -1,0 +1,299 @@
+//! task_planner: the design card's centre. Keeps the task buffer, plans
+//! with the planning core (`best` by default), drives the robot one graph
+//! node at a time through move_base, performs each instruction on arrival,
+//! and reports everything. A thin adapter around
+//! `considerate_planning::executive::Executive`.
+//!
+//!     rosrun considerate task_planner _graph:=GRAPH.yaml [_planner:=best] ...
+//!
+//! Topics in:  /instructions (considerate_msgs/Instruction), /amcl_pose
+//! Topics out: /considerate/status (PlannerStatus, latched), /considerate/say,
+//!             /considerate/tablet (std_msgs/String), /considerate/completed,
+//!             /considerate/rejected (Instruction with state and reason),
+//!             /considerate/markers (MarkerArray)
+//! Services:   /considerate/add_instruction, /considerate/cancel_instruction,
+//!             /considerate/list_instructions
+//! Action:     move_base (client, raw topics)
+//! See docs/ros.md for the parameters.
+
+use considerate_planning::executive::{Command, Executive, ExecutiveConfig};
+use considerate_planning::Graph;
+use considerate_ros::instruction_msg::{from_msg, performance, task_to_msg, to_msg};
+use considerate_ros::move_base_client::{GoalEvent, MoveBaseClient};
+use considerate_ros::planner_markers::{build, View};
+use rosrust_msg::considerate_msgs::{
+    AddInstruction, AddInstructionRes, CancelInstruction, CancelInstructionRes, Instruction as InstructionMsg,
+    ListInstructions, ListInstructionsRes, PlannerStatus,
+};
+use rosrust_msg::geometry_msgs::PoseWithCovarianceStamped;
+use rosrust_msg::std_msgs::{Header, String as StringMsg};
+use rosrust_msg::visualization_msgs::MarkerArray;
+use std::path::PathBuf;
+use std::sync::{Arc, Mutex};
+use std::time::{Duration, Instant};
+
+fn param<T: serde::de::DeserializeOwned>(name: &str, default: T) -> T {
+    match rosrust::param(name).map(|p| p.get::<T>()) {
+        Some(Ok(v)) => v,
+        Some(Err(_)) | None => default,
+    }
+}
+
+struct Outputs {
+    status: rosrust::Publisher<PlannerStatus>,
+    say: rosrust::Publisher<StringMsg>,
+    tablet: rosrust::Publisher<StringMsg>,
+    completed: rosrust::Publisher<InstructionMsg>,
+    rejected: rosrust::Publisher<InstructionMsg>,
+    markers: rosrust::Publisher<MarkerArray>,
+}
+
+struct Node {
+    exec: Executive,
+    /// A goal waiting for the move_base server to come up.
+    queued_goal: Option<(f64, f64, f64)>,
+    robot: Option<(f64, f64)>,
+    located: bool,
+    changed: bool,
+}
+
+fn now_s() -> f64 {
+    let t = rosrust::now();
+    t.sec as f64 + t.nsec as f64 * 1e-9
+}
+
+fn fail(msg: String) -> ! {
+    eprintln!("task_planner: {msg}");
+    std::process::exit(1);
+}
+
+/// Load the saved buffer, or, if it is unreadable, keep the file aside for a
+/// person to look at and start empty. Nothing is deleted.
+fn open_executive(graph: Graph, start: i64, config: ExecutiveConfig, path: PathBuf) -> Executive {
+    match Executive::new(graph.clone(), start, config.clone(), Some(path.clone())) {
+        Ok(e) => e,
+        Err(e) if path.exists() => {
+            let aside = path.with_extension(format!("corrupt-{}", std::time::SystemTime::now().duration_since(std::time::UNIX_EPOCH).map_or(0, |d| d.as_secs())));
+            rosrust::ros_err!("task_planner: {e}; keeping it as {} and starting with an empty buffer", aside.display());
+            if let Err(err) = std::fs::rename(&path, &aside) {
+                fail(format!("{}: cannot move the unreadable task buffer aside: {err}", path.display()));
+            }
+            Executive::new(graph, start, config, Some(path)).unwrap_or_else(|e| fail(e.to_string()))
+        }
+        Err(e) => fail(e.to_string()),
+    }
+}
+
+fn apply(node: &mut Node, cmds: Vec<Command>, client: &MoveBaseClient, out: &Outputs, frame: &str) {
+    for c in cmds {
+        node.changed = true;
+        match c {
+            Command::Goal { node: id, x, y, yaw } => {
+                rosrust::ros_info!("task_planner: driving to node {id} ({x:.2}, {y:.2})");
+                if client.server_ready() {
+                    client.send(frame, x, y, yaw);
+                    node.queued_goal = None;
+                } else {
+                    node.queued_goal = Some((x, y, yaw));
+                }
+            }
+            Command::CancelGoal => {
+                client.cancel();
+                node.queued_goal = None;
+            }
+            Command::Perform(x) => {
+                let (say, tablet) = performance(&x);
+                rosrust::ros_info!("task_planner: performing {} ({}) for {}: \"{say}\"", x.id, x.function, x.target);
+                let _ = out.say.send(StringMsg { data: say });
+                let _ = out.tablet.send(StringMsg { data: tablet });
+            }
+            Command::Completed { id, reward, at } => {
+                rosrust::ros_info!("task_planner: instruction {id} done at {at:.2} s, reward {reward:.4}");
+                if let Some(t) = node.exec.buffer().get(id) {
+                    let _ = out.completed.send(task_to_msg(t));
+                }
+            }
+            Command::Warn(w) => {
+                rosrust::ros_warn!("task_planner: {w}");
+            }
+        }
+    }
+}
+
+fn status_msg(node: &Node, frame: &str) -> PlannerStatus {
+    let s = node.exec.status();
+    let ids = |v: &[i64]| v.iter().map(|&x| x as i32).collect::<Vec<i32>>();
+    PlannerStatus {
+        header: Header { seq: 0, stamp: rosrust::now(), frame_id: frame.to_string() },
+        pending: ids(&s.pending),
+        active: ids(&s.active),
+        done: ids(&s.done),
+        accumulated_reward: s.accumulated_reward,
+        navigation_time: s.navigation_time,
+        processing_time: s.processing_time,
+        decision_time: s.decision_time,
+        time_ratio: s.time_ratio,
+        last_error: s.last_error,
+        planner: node.exec.planner_name().to_string(),
+        plan: ids(&s.plan),
+        target: s.target.map_or(-1, |t| t as i32),
+        goal_node: s.goal_node.map_or(-1, |g| g as i32),
+    }
+}
+
+fn main() {
+    rosrust::init("task_planner");
+    let graph_path: String = param("~graph", String::new());
+    if graph_path.is_empty() {
+        fail("~graph: required: the graph YAML (e.g. maps/household_graph.yaml)".into());
+    }
+    let text = std::fs::read_to_string(&graph_path).unwrap_or_else(|e| fail(format!("{graph_path}: cannot read the graph: {e}")));
+    let graph = Graph::from_yaml_str(&text).unwrap_or_else(|e| fail(format!("{graph_path}: {e}")));
+    let config = ExecutiveConfig {
+        planner: param("~planner", "best".to_string()),
+        seed: param::<i64>("~seed", 0) as u64,
+        speed: param("~speed", 0.3),
+        max_retries: param::<i64>("~max_retries", 2).max(0) as u32,
+        block_seconds: param("~block_seconds", 60.0),
+    };
+    let start_param: i64 = param("~start_node", -1);
+    let start = if start_param >= 0 { start_param } else { graph.node(0).id };
+    let ros_home = std::env::var("ROS_HOME").unwrap_or_else(|_| format!("{}/.ros", std::env::var("HOME").unwrap_or_else(|_| ".".into())));
+    let buffer_file = PathBuf::from(param("~buffer_file", format!("{ros_home}/considerate/task_buffer.json")));
+    let frame: String = param("~frame_id", "map".to_string());
+    let rate_hz: f64 = param("~rate", 20.0);
+    let marker_period = 1.0 / param("~marker_rate", 2.0_f64).max(0.1);
+    let ns: String = param("~move_base_ns", "move_base".to_string());
+
+    let exec = open_executive(graph.clone(), start, config.clone(), buffer_file.clone());
+    let reloaded = exec.buffer().open().count();
+    if reloaded > 0 {
+        rosrust::ros_info!("task_planner: continuing {reloaded} open instruction(s) from {}", buffer_file.display());
+    }
+    let node = Arc::new(Mutex::new(Node { exec, queued_goal: None, robot: None, located: start_param >= 0, changed: true }));
+
+    let mut status_pub = rosrust::publish::<PlannerStatus>("/considerate/status", 2).expect("advertise status");
+    status_pub.set_latching(true);
+    let out = Arc::new(Outputs {
+        status: status_pub,
+        say: rosrust::publish("/considerate/say", 10).expect("advertise say"),
+        tablet: rosrust::publish("/considerate/tablet", 10).expect("advertise tablet"),
+        completed: rosrust::publish("/considerate/completed", 100).expect("advertise completed"),
+        rejected: rosrust::publish("/considerate/rejected", 100).expect("advertise rejected"),
+        markers: rosrust::publish("/considerate/markers", 2).expect("advertise markers"),
+    });
+    let client = Arc::new(MoveBaseClient::new(&ns).expect("move_base client"));
+
+    // One path for topic and service: returns Ok(id) or the reason.
+    let add = {
+        let (node, out) = (node.clone(), out.clone());
+        move |m: &InstructionMsg| -> Result<i32, String> {
+            let now = now_s();
+            let result = from_msg(m, now).and_then(|x| {
+                let mut n = node.lock().expect("node state");
+                n.changed = true;
+                n.exec.add(x, now).map(|_| m.id).map_err(|e| e.to_string())
+            });
+            if let Err(reason) = &result {
+                rosrust::ros_warn!("task_planner: rejected instruction {}: {reason}", m.id);
+                let mut r = m.clone();
+                r.state = InstructionMsg::REJECTED;
+                r.reason = reason.clone();
+                let _ = out.rejected.send(r);
+            }
+            result
+        }
+    };
+    let add = Arc::new(add);
+    let add_topic = add.clone();
+    let _sub = rosrust::subscribe("/instructions", 1000, move |m: InstructionMsg| {
+        let _ = add_topic(&m);
+    })
+    .expect("subscribe /instructions");
+    let add_srv = add.clone();
+    let _add_srv = rosrust::service::<AddInstruction, _>("/considerate/add_instruction", move |req| {
+        Ok(match add_srv(&req.instruction) {
+            Ok(id) => AddInstructionRes { accepted: true, reason: String::new(), id },
+            Err(reason) => AddInstructionRes { accepted: false, reason, id: req.instruction.id },
+        })
+    })
+    .expect("advertise add_instruction");
+    let n2 = node.clone();
+    let _cancel_srv = rosrust::service::<CancelInstruction, _>("/considerate/cancel_instruction", move |req| {
+        let mut n = n2.lock().expect("node state");
+        n.changed = true;
+        let reason = if req.reason.is_empty() { "cancelled on request".to_string() } else { req.reason.clone() };
+        Ok(match n.exec.cancel(req.id as i64, &reason, now_s()) {
+            Ok(_) => CancelInstructionRes { cancelled: true, reason: String::new() },
+            Err(e) => CancelInstructionRes { cancelled: false, reason: e.to_string() },
+        })
+    })
+    .expect("advertise cancel_instruction");
+    let n3 = node.clone();
+    let _list_srv = rosrust::service::<ListInstructions, _>("/considerate/list_instructions", move |req| {
+        let n = n3.lock().expect("node state");
+        let instructions = n.exec.buffer().tasks().iter().filter(|t| req.include_finished || t.is_open()).map(task_to_msg).collect();
+        Ok(ListInstructionsRes { instructions })
+    })
+    .expect("advertise list_instructions");
+    let n4 = node.clone();
+    let _pose = rosrust::subscribe("/amcl_pose", 10, move |m: PoseWithCovarianceStamped| {
+        let (x, y) = (m.pose.pose.position.x, m.pose.pose.position.y);
+        let mut n = n4.lock().expect("node state");
+        n.exec.set_pose(x, y);
+        n.robot = Some((x, y));
+        if !n.located {
+            if let Some(i) = n.exec.nearest_node(x, y) {
+                n.exec.set_node(i);
+                n.located = true;
+            }
+        }
+    })
+    .expect("subscribe /amcl_pose");
+
+    rosrust::ros_info!(
+        "task_planner: planner {}, graph {graph_path} ({} nodes), buffer {}, move_base at '{ns}'",
+        config.planner, graph.len(), buffer_file.display()
+    );
+    let _ = to_msg; // re-exported for clients of the library
+    let period = Duration::from_secs_f64(1.0 / rate_hz.max(1.0));
+    let mut last_markers = Instant::now() - Duration::from_secs(10);
+    let mut last_status = Instant::now() - Duration::from_secs(10);
+    while rosrust::is_ok() {
+        let now = now_s();
+        if now > 0.0 {
+            let mut n = node.lock().expect("node state");
+            if let Some((x, y, yaw)) = n.queued_goal {
+                if client.server_ready() {
+                    client.send(&frame, x, y, yaw);
+                    n.queued_goal = None;
+                } else {
+                    rosrust::ros_warn!("task_planner: waiting for the move_base action server at '{ns}'");
+                }
+            }
+            while let Some(ev) = client.poll() {
+                let cmds = match ev {
+                    GoalEvent::Succeeded => n.exec.goal_reached(now),
+                    GoalEvent::Failed(reason) => n.exec.goal_failed(&reason, now),
+                    GoalEvent::Cancelled => Vec::new(),
+                };
+                apply(&mut n, cmds, &client, &out, &frame);
+            }
+            let cmds = n.exec.tick(now);
+            apply(&mut n, cmds, &client, &out, &frame);
+            if n.changed || last_status.elapsed() > Duration::from_secs(1) {
+                let _ = out.status.send(status_msg(&n, &frame));
+                n.changed = false;
+                last_status = Instant::now();
+            }
+            if last_markers.elapsed().as_secs_f64() >= marker_period {
+                let status = n.exec.status();
+                let robot = n.robot.or_else(|| client.feedback().map(|p| (p.pose.position.x, p.pose.position.y)));
+                let view = View { graph: n.exec.graph(), tasks: n.exec.buffer().tasks(), status: &status, now, speed: config.speed, frame_id: &frame, robot };
+                let _ = out.markers.send(build(&view));
+                last_markers = Instant::now();
+            }
+        }
+        std::thread::sleep(period);
+    }
+}

@@ -1,0 +1,177 @@
+//! A move_base action client over the raw action topics (no actionlib crate
+//! is published for Rust): `<ns>/goal`, `<ns>/cancel` out; `<ns>/status`,
+//! `<ns>/result`, `<ns>/feedback` in, matched by goal id. It works against
+//! this project's navigator and against any actionlib server, e.g. Debian's
+//! python3-actionlib SimpleActionServer or the real move_base.
+//!
+//! Only the newest goal matters: results of goals we replaced (preempted)
+//! are ignored. A goal the server never acknowledges in its status within
+//! `LOST_AFTER` is reported lost.
+
+use rosrust_msg::actionlib_msgs::{GoalID, GoalStatus, GoalStatusArray};
+use rosrust_msg::geometry_msgs::{Point, Pose, PoseStamped, Quaternion};
+use rosrust_msg::move_base_msgs::{MoveBaseActionFeedback, MoveBaseActionGoal, MoveBaseActionResult, MoveBaseGoal};
+use rosrust_msg::std_msgs::Header;
+use std::collections::VecDeque;
+use std::sync::{Arc, Mutex};
+use std::time::{Duration, Instant};
+
+const LOST_AFTER: Duration = Duration::from_secs(10);
+
+#[derive(Debug, Clone, PartialEq)]
+pub enum GoalEvent {
+    Succeeded,
+    /// Aborted, rejected or lost, with the server's text (or ours).
+    Failed(String),
+    /// Preempted or recalled (after our own cancel).
+    Cancelled,
+}
+
+#[derive(Default)]
+struct Shared {
+    current: Option<String>,
+    sent_at: Option<Instant>,
+    acknowledged: bool,
+    status_seen: bool,
+    events: VecDeque<GoalEvent>,
+    feedback: Option<PoseStamped>,
+}
+
+pub struct MoveBaseClient {
+    goal_pub: rosrust::Publisher<MoveBaseActionGoal>,
+    cancel_pub: rosrust::Publisher<GoalID>,
+    shared: Arc<Mutex<Shared>>,
+    counter: Mutex<u64>,
+    _subs: Vec<rosrust::Subscriber>,
+}
+
+fn status_text(s: &GoalStatus) -> String {
+    let name = match s.status {
+        GoalStatus::PENDING => "pending",
+        GoalStatus::ACTIVE => "active",
+        GoalStatus::PREEMPTED => "preempted",
+        GoalStatus::SUCCEEDED => "succeeded",
+        GoalStatus::ABORTED => "aborted",
+        GoalStatus::REJECTED => "rejected",
+        GoalStatus::PREEMPTING => "preempting",
+        GoalStatus::RECALLING => "recalling",
+        GoalStatus::RECALLED => "recalled",
+        GoalStatus::LOST => "lost",
+        _ => "unknown status",
+    };
+    if s.text.is_empty() { name.to_string() } else { format!("{name}: {}", s.text) }
+}
+
+impl MoveBaseClient {
+    /// `ns`: the action namespace, "move_base" for move_base.
+    pub fn new(ns: &str) -> rosrust::error::Result<MoveBaseClient> {
+        let shared = Arc::new(Mutex::new(Shared::default()));
+        let s1 = shared.clone();
+        let status_sub = rosrust::subscribe(&format!("{ns}/status"), 10, move |m: GoalStatusArray| {
+            let mut s = s1.lock().expect("client state");
+            s.status_seen = true;
+            if let Some(id) = s.current.clone() {
+                if m.status_list.iter().any(|g| g.goal_id.id == id) {
+                    s.acknowledged = true;
+                }
+            }
+        })?;
+        let s2 = shared.clone();
+        let result_sub = rosrust::subscribe(&format!("{ns}/result"), 10, move |m: MoveBaseActionResult| {
+            let mut s = s2.lock().expect("client state");
+            if s.current.as_deref() != Some(m.status.goal_id.id.as_str()) {
+                return; // a goal we replaced
+            }
+            let event = match m.status.status {
+                GoalStatus::SUCCEEDED => GoalEvent::Succeeded,
+                GoalStatus::PREEMPTED | GoalStatus::RECALLED => GoalEvent::Cancelled,
+                _ => GoalEvent::Failed(status_text(&m.status)),
+            };
+            s.current = None;
+            s.events.push_back(event);
+        })?;
+        let s3 = shared.clone();
+        let feedback_sub = rosrust::subscribe(&format!("{ns}/feedback"), 10, move |m: MoveBaseActionFeedback| {
+            let mut s = s3.lock().expect("client state");
+            if s.current.as_deref() == Some(m.status.goal_id.id.as_str()) {
+                s.feedback = Some(m.feedback.base_position);
+            }
+        })?;
+        Ok(MoveBaseClient {
+            goal_pub: rosrust::publish(&format!("{ns}/goal"), 10)?,
+            cancel_pub: rosrust::publish(&format!("{ns}/cancel"), 10)?,
+            shared,
+            counter: Mutex::new(0),
+            _subs: vec![status_sub, result_sub, feedback_sub],
+        })
+    }
+
+    /// The server listens to our goals and has sent at least one status.
+    pub fn server_ready(&self) -> bool {
+        self.goal_pub.subscriber_count() > 0 && self.shared.lock().expect("client state").status_seen
+    }
+
+    /// Send a goal (replacing any current one, which the server preempts).
+    pub fn send(&self, frame_id: &str, x: f64, y: f64, yaw: f64) -> String {
+        let now = rosrust::now();
+        let id = {
+            let mut c = self.counter.lock().expect("counter");
+            *c += 1;
+            format!("{}-{}-{}.{:09}", rosrust::name(), *c, now.sec, now.nsec)
+        };
+        {
+            let mut s = self.shared.lock().expect("client state");
+            s.current = Some(id.clone());
+            s.sent_at = Some(Instant::now());
+            s.acknowledged = false;
+            s.events.clear();
+            s.feedback = None;
+        }
+        let target_pose = PoseStamped {
+            header: Header { seq: 0, stamp: now, frame_id: frame_id.to_string() },
+            pose: Pose {
+                position: Point { x, y, z: 0.0 },
+                orientation: Quaternion { x: 0.0, y: 0.0, z: (yaw / 2.0).sin(), w: (yaw / 2.0).cos() },
+            },
+        };
+        let goal = MoveBaseActionGoal {
+            header: Header { seq: 0, stamp: now, frame_id: String::new() },
+            goal_id: GoalID { stamp: now, id: id.clone() },
+            goal: MoveBaseGoal { target_pose },
+        };
+        if let Err(e) = self.goal_pub.send(goal) {
+            rosrust::ros_err!("move_base client: cannot publish the goal: {e}");
+        }
+        id
+    }
+
+    /// Cancel the current goal, if any.
+    pub fn cancel(&self) {
+        let id = self.shared.lock().expect("client state").current.take();
+        if let Some(id) = id {
+            let _ = self.cancel_pub.send(GoalID { stamp: rosrust::Time::new(), id });
+        }
+    }
+
+    pub fn has_goal(&self) -> bool {
+        self.shared.lock().expect("client state").current.is_some()
+    }
+
+    /// The next event of the current goal, if one happened.
+    pub fn poll(&self) -> Option<GoalEvent> {
+        let mut s = self.shared.lock().expect("client state");
+        if let Some(e) = s.events.pop_front() {
+            return Some(e);
+        }
+        if s.current.is_some() && !s.acknowledged && s.sent_at.is_some_and(|t| t.elapsed() > LOST_AFTER) {
+            s.current = None;
+            return Some(GoalEvent::Failed(format!("lost: the server did not acknowledge the goal within {} s", LOST_AFTER.as_secs())));
+        }
+        None
+    }
+
+    /// The robot pose from the last feedback of the current goal.
+    pub fn feedback(&self) -> Option<PoseStamped> {
+        self.shared.lock().expect("client state").feedback.clone()
+    }
+}
