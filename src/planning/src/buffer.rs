@@ -48,10 +48,13 @@ impl Task {
     }
 }
 
-/// What is saved: the tasks in arrival order.
+/// What is saved: the tasks in arrival order, and the last journal
+/// sequence number the snapshot includes (see `store`).
 #[derive(Serialize, Deserialize)]
 struct Saved {
     version: u32,
+    #[serde(default)]
+    seq: u64,
     tasks: Vec<Task>,
 }
 
@@ -186,7 +189,11 @@ impl TaskBuffer {
     }
 
     pub fn to_json(&self) -> String {
-        serde_json::to_string_pretty(&Saved { version: 1, tasks: self.tasks.clone() }).expect("tasks serialise")
+        self.to_json_with_seq(0)
+    }
+
+    pub fn to_json_with_seq(&self, seq: u64) -> String {
+        serde_json::to_string_pretty(&Saved { version: 1, seq, tasks: self.tasks.clone() }).expect("tasks serialise")
     }
 
     /// Save atomically (see `persist::atomic_write`).
@@ -202,6 +209,11 @@ impl TaskBuffer {
     }
 
     pub fn from_json(text: &str, graph: Graph) -> Result<TaskBuffer> {
+        TaskBuffer::from_json_with_seq(text, graph).map(|r| r.0)
+    }
+
+    /// Load, also returning the journal sequence number the text includes.
+    pub fn from_json_with_seq(text: &str, graph: Graph) -> Result<(TaskBuffer, u64)> {
         let saved: Saved = serde_json::from_str(text).map_err(|e| PlanError::Parse(e.to_string()))?;
         if saved.version != 1 {
             return Err(PlanError::invalid("version", format!("unsupported task buffer version {}", saved.version)));
@@ -219,6 +231,6 @@ impl TaskBuffer {
         }
         let all: Vec<Instruction> = buffer.tasks.iter().map(|t| t.instruction.clone()).collect();
         check_chains(&all, "tasks")?;
-        Ok(buffer)
+        Ok((buffer, saved.seq))
     }
 }

@@ -15,16 +15,18 @@
 //! the node cannot be reached at all, the instructions there are deferred for
 //! that long — they stay pending and are reported, never dropped.
 //!
-//! Every change of the task buffer is saved (if a path is given) before the
-//! commands that depend on it are returned, so a restart loses nothing.
+//! Every change of the task buffer is made durable (if a path is given; see
+//! `store`) before the commands that depend on it are returned, so a
+//! restart loses nothing.
 
 use crate::buffer::{TaskBuffer, TaskState};
 use crate::error::{PlanError, Result};
 use crate::graph::{Graph, GraphSpec};
 use crate::instruction::Instruction;
 use crate::planners::{by_name, Decision, Planner, State};
+use crate::store::{BufferStore, Op};
 use crate::position::Position;
-use std::path::PathBuf;
+use std::path::Path;
 use std::time::Instant;
 
 #[derive(Debug, Clone)]
@@ -104,7 +106,7 @@ pub struct Executive {
     decision_time: f64,
     last_error: String,
     plan: Vec<i64>,
-    path: Option<PathBuf>,
+    store: Option<BufferStore>,
     /// Set by new or cancelled instructions; the next `tick` replans once,
     /// so a burst of requests launched together is planned together.
     needs_replan: bool,
@@ -112,8 +114,8 @@ pub struct Executive {
 
 impl Executive {
     /// `start_node`: where the robot is (node id). `path`: where the task
-    /// buffer is saved; an existing file there is loaded and continued.
-    pub fn new(graph: Graph, start_node: i64, config: ExecutiveConfig, path: Option<PathBuf>) -> Result<Executive> {
+    /// buffer is kept; what is there already is loaded and continued.
+    pub fn new(graph: Graph, start_node: i64, config: ExecutiveConfig, path: Option<&Path>) -> Result<Executive> {
         let at_node = graph
             .index(start_node)
             .ok_or_else(|| PlanError::invalid("start_node", format!("unknown node id {start_node}")))?;
@@ -124,10 +126,12 @@ impl Executive {
         if planner.clairvoyant() {
             return Err(PlanError::invalid("planner", format!("{} sees the future and cannot run on a robot", config.planner)));
         }
-        let buffer = match &path {
-            Some(p) if p.exists() => TaskBuffer::load(p, graph.clone())
-                .map_err(|e| PlanError::invalid(p.display().to_string(), format!("cannot load the task buffer: {e}")))?,
-            _ => TaskBuffer::new(graph.clone()),
+        let (store, buffer) = match path {
+            Some(p) => {
+                let (s, b) = BufferStore::open(p, graph.clone())?;
+                (Some(s), b)
+            }
+            None => (None, TaskBuffer::new(graph.clone())),
         };
         Ok(Executive {
             buffer,
@@ -144,7 +148,7 @@ impl Executive {
             decision_time: 0.0,
             last_error: String::new(),
             plan: Vec::new(),
-            path,
+            store,
             // A reloaded buffer may hold work: plan at the first tick.
             needs_replan: true,
         })
@@ -182,10 +186,11 @@ impl Executive {
             .map(|t| t.0)
     }
 
-    fn save(&mut self, out: &mut Vec<Command>) {
-        if let Some(p) = &self.path {
-            if let Err(e) = self.buffer.save(p) {
-                let msg = format!("{}: cannot save the task buffer: {e}", p.display());
+    /// Make a change of the buffer durable.
+    fn record(&mut self, op: Op, out: &mut Vec<Command>) {
+        if let Some(store) = &mut self.store {
+            if let Err(e) = store.record(op, &self.buffer) {
+                let msg = format!("{}: cannot save the task buffer: {e}", store.journal_path().display());
                 self.last_error = msg.clone();
                 out.push(Command::Warn(msg));
             }
@@ -194,12 +199,12 @@ impl Executive {
 
     /// A new instruction. Rejected ones change nothing and return the reason.
     pub fn add(&mut self, x: Instruction, now: f64) -> Result<Vec<Command>> {
-        if let Err(e) = self.buffer.add(x) {
+        if let Err(e) = self.buffer.add(x.clone()) {
             self.last_error = format!("rejected: {e}");
             return Err(e);
         }
         let mut out = Vec::new();
-        self.save(&mut out);
+        self.record(Op::Add { instruction: x }, &mut out);
         let _ = now;
         self.needs_replan = true;
         Ok(out)
@@ -209,7 +214,7 @@ impl Executive {
     pub fn cancel(&mut self, id: i64, reason: &str, now: f64) -> Result<Vec<Command>> {
         let cancelled = self.buffer.cancel(id, reason)?;
         let mut out = Vec::new();
-        self.save(&mut out);
+        self.record(Op::Cancel { id, reason: reason.to_string() }, &mut out);
         if let Mode::Executing { id: e, since, .. } = self.mode {
             if cancelled.contains(&e) {
                 self.processing_time += now - since;
@@ -300,7 +305,7 @@ impl Executive {
                 self.needs_replan = false;
                 match self.buffer.complete(id, now) {
                     Ok(reward) => {
-                        self.save(&mut out);
+                        self.record(Op::Complete { id, at: now }, &mut out);
                         out.push(Command::Completed { id, reward, at: now });
                     }
                     Err(e) => out.push(Command::Warn(format!("cannot complete {id}: {e}"))),
@@ -403,8 +408,8 @@ impl Executive {
                     if matches!(self.mode, Mode::Driving { .. }) {
                         out.push(Command::CancelGoal);
                     }
+                    // Not journalled: an active task reloads as pending anyway.
                     let _ = self.buffer.activate(x.id);
-                    self.save(out);
                     self.mode = Mode::Executing { id: x.id, until: now + x.duration, since: now };
                     out.push(Command::Perform(x));
                 }

@@ -19,6 +19,7 @@ pub mod priority;
 pub mod rng;
 pub mod scenario;
 pub mod sim;
+pub mod store;
 
 pub use buffer::{Task, TaskBuffer, TaskState};
 pub use error::{PlanError, Result};

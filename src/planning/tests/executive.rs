@@ -92,7 +92,7 @@ fn world(start: i64, path: Option<std::path::PathBuf>, speed: f64) -> World {
     let s = g.index(start).unwrap();
     let cfg = ExecutiveConfig { speed, ..Default::default() };
     World {
-        exec: Executive::new(g, start, cfg, path).unwrap(),
+        exec: Executive::new(g, start, cfg, path.as_deref()).unwrap(),
         nav: FakeNav { pos: Position::Node(s), goal: None, speed, failing: vec![] },
         t: 0.0,
         completions: vec![],

@@ -67,18 +67,27 @@ fn fail(msg: String) -> ! {
     std::process::exit(1);
 }
 
+fn journal(path: &std::path::Path) -> PathBuf {
+    PathBuf::from(format!("{}.journal", path.display()))
+}
+
 /// Load the saved buffer, or, if it is unreadable, keep the file aside for a
 /// person to look at and start empty. Nothing is deleted.
 fn open_executive(graph: Graph, start: i64, config: ExecutiveConfig, path: PathBuf) -> Executive {
-    match Executive::new(graph.clone(), start, config.clone(), Some(path.clone())) {
+    match Executive::new(graph.clone(), start, config.clone(), Some(&path)) {
         Ok(e) => e,
-        Err(e) if path.exists() => {
-            let aside = path.with_extension(format!("corrupt-{}", std::time::SystemTime::now().duration_since(std::time::UNIX_EPOCH).map_or(0, |d| d.as_secs())));
-            rosrust::ros_err!("task_planner: {e}; keeping it as {} and starting with an empty buffer", aside.display());
-            if let Err(err) = std::fs::rename(&path, &aside) {
-                fail(format!("{}: cannot move the unreadable task buffer aside: {err}", path.display()));
+        Err(e) if path.exists() || journal(&path).exists() => {
+            let stamp = std::time::SystemTime::now().duration_since(std::time::UNIX_EPOCH).map_or(0, |d| d.as_secs());
+            for p in [path.clone(), journal(&path)] {
+                let aside = PathBuf::from(format!("{}.corrupt-{stamp}", p.display()));
+                if p.exists() {
+                    rosrust::ros_err!("task_planner: {e}; keeping {} as {} and starting with an empty buffer", p.display(), aside.display());
+                    if let Err(err) = std::fs::rename(&p, &aside) {
+                        fail(format!("{}: cannot move the unreadable task buffer aside: {err}", p.display()));
+                    }
+                }
             }
-            Executive::new(graph, start, config, Some(path)).unwrap_or_else(|e| fail(e.to_string()))
+            Executive::new(graph, start, config, Some(&path)).unwrap_or_else(|e| fail(e.to_string()))
         }
         Err(e) => fail(e.to_string()),
     }
