@@ -3,6 +3,7 @@ pub mod instruction_msg;
 pub mod junit;
 pub mod move_base_client;
 pub mod planner_markers;
+pub mod verbal_io;
 
 use considerate_map::OccupancyGrid;
 use rosrust_msg::{geometry_msgs, nav_msgs, std_msgs};

@@ -21,6 +21,10 @@
   <arg name="map" default="$(find considerate)/maps/household.yaml"/>
   <arg name="graph" default="$(find considerate)/maps/household_graph.yaml"/>
 
+  <!-- the household's people (Human database seed) and where the live database is kept -->
+  <arg name="people" default="$(find considerate)/maps/household_people.yaml"/>
+  <arg name="people_db" default=""/>
+
   <!-- the backends this file knows -->
   <arg name="_considerate" value="$(eval nav_backend == 'considerate')"/>
   <arg name="_ros" value="$(eval nav_backend == 'ros')"/>
@@ -116,6 +120,18 @@
       <param name="DWAPlannerROS/vy_samples" value="10"/>
     </node>
   </group>
+
+  <!-- Verbal perception (issue 5): recognised speech from the household's phones, as
+       considerate_msgs/SpokenText on /speech or std_msgs/String on /speech/NAME_phone, becomes
+       instructions on /instructions and replies on /considerate/say (docs/ros.md). The Human
+       database lives in people_db (default $ROS_HOME/considerate/people.yaml) and starts as a
+       copy of people when it does not exist yet. -->
+  <node pkg="considerate" type="verbal_perception" name="verbal_perception" required="true" output="screen">
+    <param name="people" value="$(arg people_db)"/>
+    <param name="initial_people" value="$(arg people)"/>
+    <param name="graph" value="$(arg graph)"/>
+    <rosparam param="device_topics">{alex_phone: 10.0.0.11, bob_phone: 10.0.0.12, carol_phone: 10.0.0.13, dana_phone: 10.0.0.14, eli_phone: 10.0.0.15}</rosparam>
+  </node>
 
   <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(find considerate)/rviz/considerate.rviz"/>
 </launch>

@@ -6,6 +6,9 @@
   <arg name="rviz" default="true"/>
   <arg name="map" default="$(find considerate)/maps/household.yaml"/>
   <arg name="graph" default="$(find considerate)/maps/household_graph.yaml"/>
+  <!-- the household's people (Human database seed) and where the live database is kept -->
+  <arg name="people" default="$(find considerate)/maps/household_people.yaml"/>
+  <arg name="people_db" default=""/>
   <arg name="rviz_config" default="$(find considerate)/rviz/considerate.rviz"/>
   <!-- initial robot pose in the map frame: in the alley, off the graph nodes so rviz shows it unobstructed -->
   <arg name="start_x" default="4.6"/>
@@ -27,6 +30,18 @@
   <node pkg="tf2_ros" type="static_transform_publisher" name="map_to_odom" args="0 0 0 0 0 0 map odom"/>
   <node pkg="tf2_ros" type="static_transform_publisher" name="odom_to_base_link"
         args="$(arg start_x) $(arg start_y) 0.82 $(arg start_yaw) 0 0 odom base_link"/>
+
+  <!-- Verbal perception (issue 5): recognised speech from the household's phones, as
+       considerate_msgs/SpokenText on /speech or std_msgs/String on /speech/NAME_phone, becomes
+       instructions on /instructions and replies on /considerate/say (docs/ros.md). The Human
+       database lives in people_db (default $ROS_HOME/considerate/people.yaml) and starts as a
+       copy of people when it does not exist yet. -->
+  <node pkg="considerate" type="verbal_perception" name="verbal_perception" required="true" output="screen">
+    <param name="people" value="$(arg people_db)"/>
+    <param name="initial_people" value="$(arg people)"/>
+    <param name="graph" value="$(arg graph)"/>
+    <rosparam param="device_topics">{alex_phone: 10.0.0.11, bob_phone: 10.0.0.12, carol_phone: 10.0.0.13, dana_phone: 10.0.0.14, eli_phone: 10.0.0.15}</rosparam>
+  </node>
 
   <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(arg rviz_config)"/>
 </launch>

@@ -1,0 +1,411 @@
+//! The ROS side of verbal perception (node `verbal_perception`): reading spoken
+//! text from raw message bytes (so that invalid UTF-8 reaches the analyser and is
+//! answered, instead of being dropped by the deserialiser), the conversions between
+//! considerate_msgs and `considerate_verbal`, and an instruction id allocator that
+//! never hands out an id twice, also across restarts.
+
+use considerate_planning::{InstructionSpec, InstructionType};
+use considerate_verbal::{Gender, Human};
+use rosrust_msg::considerate_msgs::{Instruction as InstructionMsg, RegisterHumanReq};
+use std::io::Read;
+use std::marker::PhantomData;
+use std::path::{Path, PathBuf};
+
+/// A message of type `T` kept as its serialised bytes: it subscribes with `T`'s type
+/// and md5sum, and decoding never fails, so the node sees every message it is sent.
+pub struct Raw<T> {
+    pub bytes: Vec<u8>,
+    kind: PhantomData<fn() -> T>,
+}
+
+impl<T> Raw<T> {
+    pub fn new(bytes: Vec<u8>) -> Raw<T> {
+        Raw { bytes, kind: PhantomData }
+    }
+}
+
+impl<T> Clone for Raw<T> {
+    fn clone(&self) -> Self {
+        Raw::new(self.bytes.clone())
+    }
+}
+impl<T> Default for Raw<T> {
+    fn default() -> Self {
+        Raw::new(Vec::new())
+    }
+}
+impl<T> PartialEq for Raw<T> {
+    fn eq(&self, other: &Self) -> bool {
+        self.bytes == other.bytes
+    }
+}
+impl<T> std::fmt::Debug for Raw<T> {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "Raw({} bytes)", self.bytes.len())
+    }
+}
+
+impl<T: rosrust::Message> rosrust::Message for Raw<T> {
+    fn msg_definition() -> String {
+        T::msg_definition()
+    }
+    fn md5sum() -> String {
+        T::md5sum()
+    }
+    fn msg_type() -> String {
+        T::msg_type()
+    }
+}
+
+impl<T: rosrust::Message> rosrust::RosMsg for Raw<T> {
+    fn encode<W: std::io::Write>(&self, mut w: W) -> std::io::Result<()> {
+        w.write_all(&self.bytes)
+    }
+    fn decode<R: Read>(mut r: R) -> std::io::Result<Self> {
+        let mut bytes = Vec::new();
+        r.read_to_end(&mut bytes)?;
+        Ok(Raw::new(bytes))
+    }
+}
+
+/// A cursor over ROS-serialised bytes (little-endian; a string is a u32 length and bytes).
+struct Reader<'a> {
+    bytes: &'a [u8],
+    at: usize,
+}
+
+impl<'a> Reader<'a> {
+    fn u32(&mut self, field: &str) -> Result<u32, String> {
+        let b = self.take(4, field)?;
+        Ok(u32::from_le_bytes([b[0], b[1], b[2], b[3]]))
+    }
+    fn take(&mut self, n: usize, field: &str) -> Result<&'a [u8], String> {
+        if self.bytes.len() - self.at < n {
+            return Err(format!(
+                "malformed message: {field} needs {n} bytes at offset {}, only {} left",
+                self.at,
+                self.bytes.len() - self.at
+            ));
+        }
+        let s = &self.bytes[self.at..self.at + n];
+        self.at += n;
+        Ok(s)
+    }
+    /// A string's bytes, not checked for UTF-8.
+    fn string(&mut self, field: &str) -> Result<&'a [u8], String> {
+        let n = self.u32(field)? as usize;
+        self.take(n, field)
+    }
+}
+
+/// `considerate_msgs/SpokenText`, with its strings still as bytes.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SpokenBytes {
+    pub stamp: rosrust::Time,
+    pub device_address: Vec<u8>,
+    pub text: Vec<u8>,
+}
+
+/// Parse the body of a `considerate_msgs/SpokenText` (Header, device_address, text).
+pub fn parse_spoken_text(bytes: &[u8]) -> Result<SpokenBytes, String> {
+    let mut r = Reader { bytes, at: 0 };
+    let _seq = r.u32("header.seq")?;
+    let sec = r.u32("header.stamp")?;
+    let nsec = r.u32("header.stamp")?;
+    let _frame = r.string("header.frame_id")?;
+    let device_address = r.string("device_address")?.to_vec();
+    let text = r.string("text")?.to_vec();
+    Ok(SpokenBytes { stamp: rosrust::Time { sec, nsec }, device_address, text })
+}
+
+/// Parse the body of a `std_msgs/String`: its bytes, not checked for UTF-8.
+pub fn parse_string(bytes: &[u8]) -> Result<&[u8], String> {
+    Reader { bytes, at: 0 }.string("data")
+}
+
+/// The message for an instruction the analyser produced (report-back fields empty).
+pub fn instruction_msg(x: &InstructionSpec) -> Result<InstructionMsg, String> {
+    let int = |v: i64, field: &str| i32::try_from(v).map_err(|_| format!("instruction {}: {field} {v} does not fit an int32", x.id));
+    let (Some(gamma), Some(beta)) = (x.gamma, x.beta) else {
+        return Err(format!("instruction {}: gamma and beta must be set", x.id));
+    };
+    Ok(InstructionMsg {
+        id: int(x.id, "id")?,
+        previous_id: match x.previous_id {
+            Some(p) => int(p, "previous_id")?,
+            None => InstructionMsg::NONE,
+        },
+        gamma,
+        beta,
+        type_: match x.kind {
+            InstructionType::Human => InstructionMsg::TYPE_HUMAN,
+            InstructionType::Robot => InstructionMsg::TYPE_ROBOT,
+        },
+        start_time: x.start_time,
+        duration: x.duration,
+        source: x.source.clone(),
+        target: x.target.clone(),
+        status: x.status.clone(),
+        function: x.function.clone(),
+        destination: int(x.destination, "destination")?,
+        state: InstructionMsg::PENDING,
+        reward: 0.0,
+        reason: String::new(),
+        completed_at: 0.0,
+    })
+}
+
+/// The Human database record for a `RegisterHuman` request. Values the database
+/// refuses (a negative node id, an over-long name ...) are left for its validation,
+/// which names the field.
+pub fn human_from_request(req: &RegisterHumanReq) -> Human {
+    let h = &req.human;
+    let node = |v: i32, unknown: i32| if v == unknown { None } else { Some(v as i64) };
+    Human {
+        name: h.name.clone(),
+        device_address: h.device_address.clone(),
+        gender: Some(if h.gender { Gender::Male } else { Gender::Female }),
+        age: if h.age > 0 { Some(h.age as u8) } else { None },
+        shirt_color: h.shirt_color.clone(),
+        location: node(h.location, rosrust_msg::considerate_msgs::Human::LOCATION_UNKNOWN),
+        room: node(req.room, RegisterHumanReq::ROOM_UNKNOWN),
+        activity: if req.activity.trim().is_empty() { None } else { Some(req.activity.clone()) },
+        schedules: h.schedules.clone(),
+    }
+}
+
+/// Ids seeded from the wall clock (4 per second since 2023-11-14, so a restart starts
+/// above anything a run could have handed out at up to 4 ids/s on average) and, when a
+/// state file is given, also above the last id handed out before (written before the id
+/// is used). Fits an int32 until 2040.
+#[derive(Debug)]
+pub struct PersistentIds {
+    next: i64,
+    file: Option<PathBuf>,
+}
+
+pub const ID_EPOCH_S: u64 = 1_700_000_000;
+pub const IDS_PER_SECOND: i64 = 4;
+
+impl PersistentIds {
+    /// `unix_s`: the current time in seconds since 1970.
+    pub fn open(file: Option<PathBuf>, unix_s: u64) -> Result<PersistentIds, String> {
+        let from_clock = (unix_s.saturating_sub(ID_EPOCH_S) as i64) * IDS_PER_SECOND + 1;
+        let stored = match &file {
+            Some(f) if f.exists() => {
+                let text = std::fs::read_to_string(f).map_err(|e| format!("{}: cannot read: {e}", f.display()))?;
+                let v: i64 = text
+                    .trim()
+                    .parse()
+                    .map_err(|_| format!("{}: {:?} is not the next instruction id", f.display(), text.trim()))?;
+                v
+            }
+            _ => 0,
+        };
+        Ok(PersistentIds { next: from_clock.max(stored).max(1), file })
+    }
+
+    pub fn peek(&self) -> i64 {
+        self.next
+    }
+
+    /// Reserve `n` ids: the first is returned; the state file is written first.
+    pub fn reserve(&mut self, n: usize) -> Result<i64, String> {
+        let first = self.next;
+        let after = first + n as i64;
+        if after > i32::MAX as i64 {
+            return Err(format!("instruction ids are exhausted (next {first} does not fit an int32)"));
+        }
+        if let Some(f) = &self.file {
+            write_atomic(f, format!("{after}\n").as_bytes())?;
+        }
+        self.next = after;
+        Ok(first)
+    }
+}
+
+/// Write through a temporary file and a rename, so the file is never half written.
+fn write_atomic(path: &Path, bytes: &[u8]) -> Result<(), String> {
+    use std::io::Write;
+    let e = |what: &str, err: std::io::Error| format!("{}: cannot {what}: {err}", path.display());
+    if let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
+        std::fs::create_dir_all(dir).map_err(|err| e("create its folder", err))?;
+    }
+    let tmp = path.with_extension("tmp");
+    let mut f = std::fs::File::create(&tmp).map_err(|err| e("write", err))?;
+    f.write_all(bytes).and_then(|_| f.sync_all()).map_err(|err| e("write", err))?;
+    std::fs::rename(&tmp, path).map_err(|err| e("replace", err))
+}
+
+/// Topic name for a per-device topic: relative names go under `/speech/`.
+pub fn device_topic(name: &str) -> Result<String, String> {
+    let name = name.trim();
+    let full = if name.starts_with('/') { name.to_string() } else { format!("/speech/{name}") };
+    let ok = full.len() > 1
+        && full[1..].split('/').all(|part| {
+            let mut c = part.chars();
+            matches!(c.next(), Some(ch) if ch.is_ascii_alphabetic())
+                && c.all(|ch| ch.is_ascii_alphanumeric() || ch == '_')
+        });
+    if ok {
+        Ok(full)
+    } else {
+        Err(format!("{name:?} is not a valid ROS topic name (letters, digits, '_' and '/', each part starting with a letter)"))
+    }
+}
+
+/// Printable and short: for log lines that quote user text.
+pub fn excerpt(bytes: &[u8], max_chars: usize) -> String {
+    let s = String::from_utf8_lossy(&bytes[..bytes.len().min(max_chars * 4)]);
+    let mut out: String = s.chars().take(max_chars).map(|c| if c.is_control() { ' ' } else { c }).collect();
+    if s.chars().count() > max_chars || bytes.len() > max_chars * 4 {
+        out.push_str("...");
+    }
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use considerate_planning::Priority;
+    use rosrust::RosMsg;
+    use rosrust_msg::considerate_msgs::{Human as HumanMsg, SpokenText};
+    use rosrust_msg::std_msgs::{Header, String as StringMsg};
+
+    fn body<T: RosMsg>(m: &T) -> Vec<u8> {
+        m.encode_vec().unwrap()[4..].to_vec()
+    }
+
+    #[test]
+    fn spoken_text_is_parsed_from_its_bytes_like_the_generated_type() {
+        let m = SpokenText {
+            header: Header { seq: 3, stamp: rosrust::Time { sec: 7, nsec: 9 }, frame_id: "phone".into() },
+            device_address: "10.0.0.11".into(),
+            text: "Chat with me, I feel bad.".into(),
+        };
+        let b = body(&m);
+        let p = parse_spoken_text(&b).unwrap();
+        assert_eq!(p.stamp, rosrust::Time { sec: 7, nsec: 9 });
+        assert_eq!(p.device_address, b"10.0.0.11");
+        assert_eq!(p.text, b"Chat with me, I feel bad.");
+        // the raw wrapper decodes the same bytes without looking at them
+        let raw = Raw::<SpokenText>::decode_slice(&m.encode_vec().unwrap()).unwrap();
+        assert_eq!(raw.bytes, b);
+        assert_eq!(<Raw<SpokenText> as rosrust::Message>::md5sum(), <SpokenText as rosrust::Message>::md5sum());
+        assert_eq!(<Raw<StringMsg> as rosrust::Message>::msg_type(), "std_msgs/String");
+    }
+
+    #[test]
+    fn invalid_utf8_and_truncation() {
+        let mut b = body(&StringMsg { data: "ab".into() });
+        b[4] = 0xff;
+        assert_eq!(parse_string(&b).unwrap(), &[0xff, b'b']);
+        assert!(parse_string(&b[..5]).unwrap_err().contains("malformed"));
+        assert!(parse_spoken_text(&[1, 2, 3]).unwrap_err().contains("header.seq"));
+        let mut s = body(&SpokenText { device_address: "x".into(), text: "hello".into(), ..Default::default() });
+        let n = s.len();
+        s[n - 9] = 200; // text length larger than what follows
+        assert!(parse_spoken_text(&s).unwrap_err().contains("text"));
+    }
+
+    #[test]
+    fn instruction_conversion_keeps_every_field() {
+        let spec = InstructionSpec {
+            id: 12,
+            previous_id: Some(11),
+            gamma: Some(3.0),
+            beta: Some(0.94),
+            priority: Some(Priority::Neutral),
+            kind: InstructionType::Human,
+            start_time: 100.5,
+            duration: 4.0,
+            source: "Carol".into(),
+            target: "Carol".into(),
+            status: "neutral".into(),
+            function: "report".into(),
+            destination: 8,
+        };
+        let m = instruction_msg(&spec).unwrap();
+        assert_eq!((m.id, m.previous_id, m.gamma, m.beta, m.type_), (12, 11, 3.0, 0.94, InstructionMsg::TYPE_HUMAN));
+        assert_eq!((m.start_time, m.duration, m.destination, m.state), (100.5, 4.0, 8, InstructionMsg::PENDING));
+        assert_eq!((m.source.as_str(), m.target.as_str(), m.status.as_str(), m.function.as_str()), ("Carol", "Carol", "neutral", "report"));
+        let first = instruction_msg(&InstructionSpec { previous_id: None, ..spec.clone() }).unwrap();
+        assert_eq!(first.previous_id, InstructionMsg::NONE);
+        assert!(instruction_msg(&InstructionSpec { id: 1 << 40, ..spec.clone() }).is_err());
+        assert!(instruction_msg(&InstructionSpec { gamma: None, ..spec }).is_err());
+    }
+
+    #[test]
+    fn register_request_maps_unknowns() {
+        let req = RegisterHumanReq {
+            human: HumanMsg {
+                name: "Fay".into(),
+                device_address: "10.0.0.16".into(),
+                gender: false,
+                age: 0,
+                shirt_color: vec![1, 2, 3],
+                location: HumanMsg::LOCATION_UNKNOWN,
+                activity: 3,
+                schedules: vec!["07:00 walk".into()],
+            },
+            room: 5,
+            activity: " ".into(),
+        };
+        let h = human_from_request(&req);
+        assert_eq!((h.gender, h.age, h.location, h.room, h.activity.clone()), (Some(Gender::Female), None, None, Some(5), None));
+        assert_eq!(h.shirt_color, [1, 2, 3]);
+        let h2 = human_from_request(&RegisterHumanReq {
+            human: HumanMsg { age: 70, location: 4, gender: true, ..req.human.clone() },
+            room: RegisterHumanReq::ROOM_UNKNOWN,
+            activity: "reading".into(),
+        });
+        assert_eq!((h2.gender, h2.age, h2.location, h2.room), (Some(Gender::Male), Some(70), Some(4), None));
+        assert_eq!(h2.activity.as_deref(), Some("reading"));
+    }
+
+    #[test]
+    fn ids_never_repeat_across_restarts() {
+        let dir = std::env::temp_dir().join(format!("considerate-ids-{}", std::process::id()));
+        let file = dir.join("ids");
+        let _ = std::fs::remove_dir_all(&dir);
+        let t = ID_EPOCH_S + 1000;
+        let mut a = PersistentIds::open(Some(file.clone()), t).unwrap();
+        assert_eq!(a.peek(), 4001);
+        let mut seen = Vec::new();
+        for n in [1, 3, 2] {
+            let first = a.reserve(n).unwrap();
+            seen.extend(first..first + n as i64);
+        }
+        // many ids handed out within one second, then a restart at the same second:
+        // the state file keeps the new run above the old one
+        for _ in 0..100 {
+            let first = a.reserve(1).unwrap();
+            seen.push(first);
+        }
+        let mut b = PersistentIds::open(Some(file.clone()), t).unwrap();
+        let next = b.reserve(1).unwrap();
+        assert!(seen.iter().all(|&s| s < next), "{next} repeats an id");
+        seen.push(next);
+        // without a state file, a restart later is still above (clock seed)
+        let c = PersistentIds::open(None, t + 60).unwrap();
+        assert!(c.peek() > 4001 + 4 * 59);
+        let mut sorted = seen.clone();
+        sorted.sort();
+        sorted.dedup();
+        assert_eq!(sorted.len(), seen.len());
+        std::fs::write(&file, "garbage").unwrap();
+        assert!(PersistentIds::open(Some(file.clone()), t).unwrap_err().contains("not the next instruction id"));
+        let _ = std::fs::remove_dir_all(&dir);
+    }
+
+    #[test]
+    fn topics_and_excerpts() {
+        assert_eq!(device_topic("alex_phone").unwrap(), "/speech/alex_phone");
+        assert_eq!(device_topic("/phones/bob").unwrap(), "/phones/bob");
+        assert!(device_topic("10.0.0.11").is_err());
+        assert!(device_topic("").is_err());
+        assert_eq!(excerpt(b"hi\nthere", 20), "hi there");
+        assert_eq!(excerpt(&[b'a'; 100], 5), "aaaaa...");
+        assert_eq!(excerpt(&[0xff, b'a'], 5), "\u{fffd}a");
+    }
+}
