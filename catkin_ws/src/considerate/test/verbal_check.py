@@ -7,7 +7,8 @@ and replies on /considerate/say; that bad input (empty text, 10 MB, invalid UTF-
 truncated message, an unknown device) is rejected with a reason and nothing is executed;
 that the register service updates the database live, on disk (mode 0600) and across a
 restart, where instruction ids are never reused; and that a corrupt database file leaves
-the node running, answering with the reason."""
+the node running, answering with the reason. Last, the task planner node takes the
+instructions into its buffer, chains included, also after verbal_perception restarts."""
 import glob
 import os
 import shutil
@@ -23,7 +24,7 @@ import rospkg
 import rospy
 import rostest
 from considerate_msgs.msg import Human, Instruction, SpeechResult, SpokenText
-from considerate_msgs.srv import RegisterHuman, RegisterHumanRequest
+from considerate_msgs.srv import ListInstructions, RegisterHuman, RegisterHumanRequest
 from std_msgs.msg import String
 
 PKG = rospkg.RosPack().get_path("considerate")
@@ -355,6 +356,56 @@ class Verbal(unittest.TestCase):
         lines = [l for l in n.output().splitlines() if l.strip()]
         self.assertEqual(len(lines), 1, n.output())
         self.assertIn("keywords.yaml", lines[0])
+
+
+    def test_task_planner_accepts_them_also_after_a_restart(self):
+        planner_log = open(os.path.join(self.folder, "task_planner.log"), "w")
+        rospy.set_param("/task_planner", {"graph": GRAPH, "start_node": 2,
+                                          "buffer_file": os.path.join(self.folder, "task_buffer.json")})
+        planner = subprocess.Popen([os.path.join(PKG, "bin", "task_planner"), "__name:=task_planner"],
+                                   stdout=planner_log, stderr=subprocess.STDOUT)
+        rejected = []
+        sub = rospy.Subscriber("/considerate/rejected", Instruction, rejected.append)
+        try:
+            rospy.wait_for_service("/considerate/list_instructions", timeout=TIMEOUT)
+            listing = rospy.ServiceProxy("/considerate/list_instructions", ListInstructions)
+            node = self.start()
+            deadline = time.time() + TIMEOUT
+            while time.time() < deadline and self.nodes[0].proc.poll() is None:
+                # wait until the planner is subscribed to /instructions
+                if any(n == "/task_planner" for t, subs in rospy.get_master().getSystemState()[2][1]
+                       if t == "/instructions" for n in subs):
+                    break
+                time.sleep(0.05)
+            sent = []
+            for how, where, text in [("topic", "carol_phone", "Check Bob's status."),
+                                     ("speech", "10.0.0.12", "Please bring my medicine, I have a headache.")]:
+                sent += self.say(how, where, text)[1]
+            node.stop()
+            self.nodes.remove(node)
+            node = self.start(copy_people=False)
+            sent += self.say("speech", "10.0.0.11", "Chat with me, I feel bad.")[1]
+            self.assertEqual([m.function for m in sent], ["check_status", "report", "bring_medicine", "chat"])
+            deadline = time.time() + TIMEOUT
+            while time.time() < deadline:
+                known = {m.id: m for m in listing(True).instructions}
+                if all(m.id in known for m in sent) or rejected:
+                    break
+                time.sleep(0.1)
+            self.assertEqual(rejected, [], [(m.id, m.reason) for m in rejected])
+            for m in sent:
+                self.assertIn(m.id, known, "the planner does not list instruction %d" % m.id)
+                k = known[m.id]
+                self.assertEqual((k.previous_id, k.function, k.gamma, k.beta, k.destination, k.source, k.target),
+                                 (m.previous_id, m.function, m.gamma, m.beta, m.destination, m.source, m.target))
+            self.assertEqual(known[sent[1].id].previous_id, sent[0].id)
+            self.assertIsNone(planner.poll())
+        finally:
+            sub.unregister()
+            planner.terminate()
+            planner.wait(10)
+            planner_log.close()
+            rospy.delete_param("/task_planner")
 
 
 if __name__ == "__main__":
