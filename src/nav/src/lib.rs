@@ -18,10 +18,12 @@
 //! at base_footprint; the laser is reported in base_footprint like naoqi_driver does.
 
 pub mod amcl;
+pub mod closed_loop;
 pub mod costmap;
 pub mod distance;
 pub mod dwa;
 pub mod geometry;
+pub mod navigator;
 pub mod pepper;
 pub mod planner;
 pub mod rng;

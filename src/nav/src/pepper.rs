@@ -12,9 +12,9 @@ pub const MAX_VEL_THETA: f64 = 1.0;
 pub const ACC_LIM_XY: f64 = 0.6;
 /// Yaw acceleration limit, rad/s².
 pub const ACC_LIM_THETA: f64 = 1.5;
-/// Radius of the disc that the base and the arms at rest fit in, m (the base is
-/// about 0.48 x 0.43 m); the simulator's collision footprint.
-pub const FOOTPRINT_RADIUS: f64 = 0.25;
+/// Radius of the disc the base fits in, m (Pepper is 0.48 m deep and 0.425 m wide); the
+/// simulator's collision footprint.
+pub const FOOTPRINT_RADIUS: f64 = 0.24;
 /// The radius the household map and the costmap keep the robot's centre away from
 /// obstacles, m: the footprint plus a 5 cm margin (considerate_map's ROBOT_RADIUS).
 pub const INSCRIBED_RADIUS: f64 = 0.30;

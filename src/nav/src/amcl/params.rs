@@ -81,3 +81,24 @@ impl Default for AmclParams {
         }
     }
 }
+
+impl AmclParams {
+    /// What Considerate runs on Pepper: odometry noise alphas matching the simulated base
+    /// (amcl's 0.2 spreads the particles along corridors faster than Pepper's short laser
+    /// can pull them back), a sharper likelihood field (laser_sigma_hit 0.1: the simulated
+    /// laser's noise is 2 cm), and updates every 0.1 m / 0.2 rad so the pose follows the
+    /// robot closely through doors.
+    pub fn pepper() -> Self {
+        AmclParams {
+            odom_alpha1: 0.05,
+            odom_alpha2: 0.05,
+            odom_alpha3: 0.05,
+            odom_alpha4: 0.05,
+            odom_alpha5: 0.05,
+            laser_sigma_hit: 0.1,
+            update_min_d: 0.1,
+            update_min_a: 0.2,
+            ..AmclParams::default()
+        }
+    }
+}

@@ -1,7 +1,9 @@
 //! The layered costmap itself. Inflation is kept as a distance per cell: the static
 //! layer's distances are computed once (exact distance transform), the obstacle layer's
 //! are stamped from its marked cells within a window around every update, and a cell's
-//! cost follows from the smaller of the two. Keeping distances (not just costs) also lets
+//! cost follows from the smaller of the two. Obstacle-layer marks within two cells of a
+//! wall of the static map are not inflated again: they are the mapped wall seen through
+//! range noise and localization error, and would only narrow the doors. Keeping distances (not just costs) also lets
 //! the local planner tell "moving out of" from "moving into" the inscribed zone.
 use super::params::CostmapParams;
 use super::raytrace::line;
@@ -121,6 +123,25 @@ impl Costmap {
             let i = cy * self.width + cx;
             self.static_dist[i].min(self.obstacle_dist[i]).min((self.params.inflation_radius + self.resolution) as f32) as f64
         })
+    }
+
+    /// Distance to the nearest lethal cell centre at an arbitrary point: bilinear between
+    /// the four surrounding cell centres, so checks are not blind to where in its cell a
+    /// point lies (capped like [`Self::obstacle_distance_at`]; 0 off the map).
+    pub fn interpolated_distance(&self, x: f64, y: f64) -> f64 {
+        let gx = (x - self.origin.0) / self.resolution - 0.5;
+        let gy = (y - self.origin.1) / self.resolution - 0.5;
+        let (x0, y0) = (gx.floor(), gy.floor());
+        let (fx, fy) = (gx - x0, gy - y0);
+        let cap = (self.params.inflation_radius + self.resolution) as f32;
+        let d = |cx: f64, cy: f64| -> f64 {
+            match self.index(cx as i64, cy as i64) {
+                Some(i) => self.static_dist[i].min(self.obstacle_dist[i]).min(cap) as f64,
+                None => 0.0,
+            }
+        };
+        let (a, b, c, e) = (d(x0, y0), d(x0 + 1.0, y0), d(x0, y0 + 1.0), d(x0 + 1.0, y0 + 1.0));
+        (a * (1.0 - fx) + b * fx) * (1.0 - fy) + (c * (1.0 - fx) + e * fx) * fy
     }
 
     /// The inflation cost of a cell at distance `d` from the nearest lethal cell.
@@ -260,8 +281,9 @@ impl Costmap {
         for sy in (y0 - r).max(0)..(y1 + r).min(h) {
             for sx in (x0 - r).max(0)..(x1 + r).min(w) {
                 let s = (sy * w + sx) as usize;
-                // marks on the map's own walls add nothing
-                if !self.obstacle_layer[s] || self.static_layer[s] == LETHAL_OBSTACLE {
+                // marks on the map's walls, or next to them (range noise on a mapped wall),
+                // add nothing but a narrower door
+                if !self.obstacle_layer[s] || (self.static_dist[s] as f64) < 2.5 * self.resolution {
                     continue;
                 }
                 for &(dx, dy, d) in &self.kernel {
@@ -359,6 +381,10 @@ mod tests {
         c.reset_obstacles();
         assert_eq!(c.obstacle_cells(), 0);
         let (ox, oy, w, h, data) = c.window(2.0, 2.0, 1.0);
+        // between cell centres the distance blends: the wall (x = 4.0) cell centre is 4.025
+        let d = c.interpolated_distance(3.6, 2.0);
+        assert!((d - 0.425).abs() < 1e-6, "{d}");
+        assert!((c.interpolated_distance(3.575, 2.0) - 0.45).abs() < 1e-6);
         assert_eq!((w, h, data.len()), (20, 20, 400));
         assert!((ox - 1.5).abs() < 1e-9 && (oy - 1.5).abs() < 1e-9);
     }

@@ -1,5 +1,5 @@
 //! The local planner: follows a global plan, one velocity command per control period.
-use crate::costmap::{Costmap, INSCRIBED_INFLATED_OBSTACLE, LETHAL_OBSTACLE};
+use crate::costmap::{Costmap, INSCRIBED_INFLATED_OBSTACLE, LETHAL_OBSTACLE, NO_INFORMATION};
 use crate::dwa::distance_map::DistanceMap;
 use crate::dwa::params::DwaParams;
 use crate::geometry::{angle_diff, integrate, Pose2D, Twist};
@@ -104,9 +104,8 @@ impl LocalPlanner {
         // make standing short of it as good as arriving: no alignment costs within one
         // trajectory length plus the forward point distance
         let align = pose.distance(&goal) > p.forward_point_distance + p.max_vel_trans * p.sim_time;
-        let start_cost = costmap.cost_at(pose.x, pose.y);
-        let start_dist = costmap.obstacle_distance_at(pose.x, pose.y);
-        let escaping = start_cost == INSCRIBED_INFLATED_OBSTACLE;
+        let start_dist = costmap.interpolated_distance(pose.x, pose.y);
+        let escaping = start_dist <= costmap.params().robot_radius;
 
         let window = |v: f64, acc: f64, lo: f64, hi: f64| ((v - acc * p.sim_period).max(lo), (v + acc * p.sim_period).min(hi));
         let (vx0, vx1) = window(vel.vx, p.acc_lim_x, p.min_vel_x, p.max_vel_x);
@@ -197,24 +196,30 @@ fn samples(lo: f64, hi: f64, n: usize) -> impl Iterator<Item = f64> {
 }
 
 /// Poses of the constant-velocity trajectory and its largest cost, or None if it is not
-/// allowed: it touches a lethal cell, or an inscribed cell unless the robot is already in
-/// the inscribed zone and the trajectory does not get closer to the obstacle.
+/// allowed: it comes within the inscribed radius of a lethal cell (measured between cell
+/// centres, interpolated at the exact point), unless the robot is already that close and
+/// the trajectory does not get closer.
 fn simulate(p: &DwaParams, costmap: &Costmap, start: &Pose2D, v: &Twist, escaping: bool, start_dist: f64) -> Option<(Vec<Pose2D>, f64)> {
     let steps = ((v.speed() * p.sim_time / p.sim_granularity).max(v.wz.abs() * p.sim_time / p.angular_sim_granularity).ceil() as usize).max(1);
     let dt = p.sim_time / steps as f64;
+    let inscribed = costmap.params().robot_radius;
     let mut poses = Vec::with_capacity(steps + 1);
     let mut pose = *start;
     let mut occ = 0.0f64;
     for _ in 0..steps {
         pose = integrate(&pose, v, dt);
         let c = costmap.cost_at(pose.x, pose.y);
-        if c >= INSCRIBED_INFLATED_OBSTACLE {
-            if !(escaping && c < LETHAL_OBSTACLE && costmap.obstacle_distance_at(pose.x, pose.y) >= start_dist - 1e-6) {
+        if c == NO_INFORMATION || c == LETHAL_OBSTACLE {
+            return None;
+        }
+        let d = costmap.interpolated_distance(pose.x, pose.y);
+        if d <= inscribed {
+            if !(escaping && d >= start_dist - 1e-6) {
                 return None;
             }
             occ = occ.max((INSCRIBED_INFLATED_OBSTACLE - 1) as f64);
         } else {
-            occ = occ.max(c as f64);
+            occ = occ.max(costmap.inflation_cost(d) as f64);
         }
         poses.push(pose);
     }
@@ -297,6 +302,6 @@ mod tests {
         assert!(cmd.vx < 0.0 || cmd.vy.abs() > 0.0 || cmd.wz.abs() > 0.0, "{cmd:?}");
         let t = lp.local_plan().unwrap();
         let end = t.poses.last().unwrap();
-        assert!(c.obstacle_distance_at(end.x, end.y) >= c.obstacle_distance_at(start.x, start.y));
+        assert!(c.interpolated_distance(end.x, end.y) >= c.interpolated_distance(start.x, start.y));
     }
 }

@@ -205,7 +205,7 @@ impl Simulator {
     /// Some(None): the map; Some(Some(id)): an obstacle; None: free.
     fn collides(&self, pose: &Pose2D) -> Option<Option<ObstacleId>> {
         let r = self.params.footprint_radius;
-        if self.world.clearance_at(pose.x, pose.y) < r {
+        if self.world.clearance_at(pose.x, pose.y, r) < r {
             return Some(None);
         }
         self.obstacles.iter().find(|(_, s)| s.distance(pose.x, pose.y) < r).map(|(id, _)| Some(*id))

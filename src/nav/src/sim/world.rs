@@ -36,13 +36,32 @@ impl StaticWorld {
         Some((cx as usize, cy as usize))
     }
 
-    /// Approximate distance from the point to the surface of the nearest solid cell
-    /// (0 outside the grid, which counts as solid).
-    pub fn clearance_at(&self, x: f64, y: f64) -> f64 {
-        match self.cell(x, y) {
-            Some((cx, cy)) => (self.clearance[cy * self.width + cx] as f64 - 0.5 * self.resolution).max(0.0),
-            None => 0.0,
+    /// Distance from the point to the nearest solid cell's square, exact within
+    /// `exact_within` metres and a lower bound beyond (0 outside the grid, which counts as
+    /// solid).
+    pub fn clearance_at(&self, x: f64, y: f64, exact_within: f64) -> f64 {
+        let Some((cx, cy)) = self.cell(x, y) else { return 0.0 };
+        let centre = self.clearance[cy * self.width + cx] as f64;
+        // the point is within half a diagonal of its cell centre, and so is every square
+        // from its own centre
+        let lower = (centre - std::f64::consts::SQRT_2 * self.resolution).max(0.0);
+        if lower > exact_within || !centre.is_finite() {
+            return lower.min(centre);
         }
+        let k = (centre / self.resolution).ceil() as i64 + 2;
+        let mut best = f64::INFINITY;
+        for sy in (cy as i64 - k).max(0)..=(cy as i64 + k).min(self.height as i64 - 1) {
+            for sx in (cx as i64 - k).max(0)..=(cx as i64 + k).min(self.width as i64 - 1) {
+                if self.solid[sy as usize * self.width + sx as usize] {
+                    let x0 = self.origin.0 + sx as f64 * self.resolution;
+                    let y0 = self.origin.1 + sy as f64 * self.resolution;
+                    let dx = (x0 - x).max(0.0).max(x - (x0 + self.resolution));
+                    let dy = (y0 - y).max(0.0).max(y - (y0 + self.resolution));
+                    best = best.min(dx.hypot(dy));
+                }
+            }
+        }
+        best
     }
 
     /// Distance along the ray from (x, y) in direction `angle` to the first solid cell,
@@ -121,8 +140,14 @@ mod tests {
     #[test]
     fn clearance_is_distance_to_wall_surface() {
         let w = room();
-        let c = w.clearance_at(0.05, 0.05);
-        assert!((c - 0.95).abs() < 0.06, "{c}");
-        assert_eq!(w.clearance_at(-5.0, 0.0), 0.0);
+        // the left wall's face is x = -0.9, the bottom wall's y = -0.9
+        let c = w.clearance_at(-0.7, 0.05, 1.0);
+        assert!((c - 0.2).abs() < 1e-9, "{c}");
+        let c = w.clearance_at(-0.77, -0.8, 1.0);
+        assert!((c - 0.1).abs() < 1e-9, "{c}");
+        // far from walls: a lower bound
+        let c = w.clearance_at(0.05, 0.05, 0.3);
+        assert!(c > 0.3 && c <= 0.95, "{c}");
+        assert_eq!(w.clearance_at(-5.0, 0.0, 1.0), 0.0);
     }
 }

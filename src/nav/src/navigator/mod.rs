@@ -1,0 +1,20 @@
+//! move_base's behaviour as a struct stepped by the caller: one [`Navigator::step`] per
+//! control period with the robot's map-frame pose and velocity, one
+//! [`Navigator::update_scan`] per laser scan.
+//!
+//! States as move_base's: PLANNING (make a global plan; failing longer than
+//! planner_patience goes to CLEARING), CONTROLLING (follow the plan with the local
+//! planner; no valid command goes back to PLANNING, and no valid command for longer than
+//! controller_patience, or no progress of oscillation_distance within
+//! oscillation_timeout, goes to CLEARING), CLEARING (run the next recovery behaviour, then
+//! PLANNING; with none left, abort with move_base's reason text).
+
+pub mod navigator;
+pub mod params;
+pub mod recovery;
+pub mod status;
+
+pub use navigator::{NavOutput, Navigator};
+pub use params::NavParams;
+pub use recovery::RecoveryBehavior;
+pub use status::{GoalError, GoalStatus, NavState, RecoveryTrigger};

@@ -1,0 +1,339 @@
+//! The navigation state machine.
+use crate::costmap::Costmap;
+use crate::dwa::{ControlError, LocalPlanner, Trajectory};
+use crate::geometry::{Pose2D, Twist};
+use crate::navigator::params::NavParams;
+use crate::navigator::recovery::{RecoveryBehavior, Rotation};
+use crate::navigator::status::{GoalError, GoalStatus, NavState, RecoveryTrigger};
+use crate::planner::{make_plan, Plan, PlanError};
+use crate::scan::LaserScan;
+use considerate_map::OccupancyGrid;
+
+/// What one step decided.
+#[derive(Debug, Clone, PartialEq)]
+pub struct NavOutput {
+    pub cmd_vel: Twist,
+    pub state: NavState,
+    pub status: GoalStatus,
+    /// a recovery behaviour started this step: its index in the list and what it is
+    pub recovery_started: Option<(usize, RecoveryBehavior)>,
+}
+
+pub struct Navigator {
+    params: NavParams,
+    costmap: Costmap,
+    local: LocalPlanner,
+    behaviors: Vec<RecoveryBehavior>,
+    goal: Option<Pose2D>,
+    status: GoalStatus,
+    state: NavState,
+    plan: Option<Plan>,
+    last_plan_error: Option<PlanError>,
+    last_control_error: Option<ControlError>,
+    last_valid_plan: f64,
+    last_valid_control: f64,
+    last_plan_time: f64,
+    planning_retries: u32,
+    oscillation_pose: Option<Pose2D>,
+    last_oscillation_reset: f64,
+    recovery_index: usize,
+    recovery_trigger: RecoveryTrigger,
+    rotation: Option<Rotation>,
+    recoveries_run: Vec<&'static str>,
+}
+
+impl Navigator {
+    pub fn new(params: NavParams, map: &OccupancyGrid) -> Self {
+        let costmap = Costmap::new(map, params.costmap.clone());
+        Self::with_costmap(params, costmap)
+    }
+
+    /// With a prepared costmap (its static layer is the expensive part to build).
+    pub fn with_costmap(params: NavParams, costmap: Costmap) -> Self {
+        let local = LocalPlanner::new(params.dwa.clone());
+        let behaviors = params.recovery_behaviors();
+        Navigator {
+            params,
+            costmap,
+            local,
+            behaviors,
+            goal: None,
+            status: GoalStatus::Idle,
+            state: NavState::Idle,
+            plan: None,
+            last_plan_error: None,
+            last_control_error: None,
+            last_valid_plan: 0.0,
+            last_valid_control: 0.0,
+            last_plan_time: 0.0,
+            planning_retries: 0,
+            oscillation_pose: None,
+            last_oscillation_reset: 0.0,
+            recovery_index: 0,
+            recovery_trigger: RecoveryTrigger::Planning,
+            rotation: None,
+            recoveries_run: vec![],
+        }
+    }
+
+    pub fn params(&self) -> &NavParams {
+        &self.params
+    }
+    pub fn costmap(&self) -> &Costmap {
+        &self.costmap
+    }
+    pub fn state(&self) -> NavState {
+        self.state
+    }
+    pub fn status(&self) -> &GoalStatus {
+        &self.status
+    }
+    pub fn goal(&self) -> Option<Pose2D> {
+        self.goal
+    }
+    /// The current global plan (for rviz and tests).
+    pub fn global_plan(&self) -> Option<&Plan> {
+        self.plan.as_ref()
+    }
+    /// The local planner's chosen trajectory of the last step.
+    pub fn local_plan(&self) -> Option<&Trajectory> {
+        self.local.local_plan()
+    }
+    /// Names of the recovery behaviours run for the current goal, in order.
+    pub fn recoveries_run(&self) -> &[&'static str] {
+        &self.recoveries_run
+    }
+
+    /// A new goal (move_base/goal or move_base_simple/goal); it preempts the active one.
+    /// A goal with a non-finite value is rejected; a goal off the map or inside a wall of
+    /// the map is aborted at once with the reason.
+    pub fn set_goal(&mut self, goal: Pose2D, now: f64) -> Result<(), GoalError> {
+        let refuse = |nav: &mut Self, status: GoalStatus| {
+            nav.status = status.clone();
+            nav.state = NavState::Idle;
+            nav.goal = None;
+            nav.plan = None;
+            Err(GoalError { status })
+        };
+        if !goal.is_finite() || !now.is_finite() {
+            return refuse(self, GoalStatus::Rejected(format!("goal ({}, {}, {}) has a non-finite value", goal.x, goal.y, goal.theta)));
+        }
+        match self.costmap.world_to_map(goal.x, goal.y) {
+            None => return refuse(self, GoalStatus::Aborted(PlanError::GoalOffMap { x: goal.x, y: goal.y }.to_string())),
+            Some((cx, cy)) if self.costmap.is_static_obstacle(cx, cy) => {
+                return refuse(self, GoalStatus::Aborted(PlanError::GoalInObstacle { x: goal.x, y: goal.y }.to_string()))
+            }
+            Some(_) => {}
+        }
+        self.goal = Some(goal);
+        self.status = GoalStatus::Active;
+        self.state = NavState::Planning;
+        self.plan = None;
+        self.local.set_plan(vec![]);
+        self.last_plan_error = None;
+        self.last_control_error = None;
+        self.last_valid_plan = now;
+        self.last_valid_control = now;
+        self.last_plan_time = now;
+        self.planning_retries = 0;
+        self.oscillation_pose = None;
+        self.last_oscillation_reset = now;
+        self.recovery_index = 0;
+        self.rotation = None;
+        self.recoveries_run.clear();
+        Ok(())
+    }
+
+    /// Cancel the active goal (status PREEMPTED).
+    pub fn cancel(&mut self) {
+        if self.status == GoalStatus::Active {
+            self.status = GoalStatus::Preempted;
+        }
+        self.goal = None;
+        self.state = NavState::Idle;
+        self.rotation = None;
+    }
+
+    /// Feed a laser scan taken at `pose` (map frame) to the costmap.
+    pub fn update_scan(&mut self, pose: &Pose2D, scan: &LaserScan) {
+        if pose.is_finite() {
+            self.costmap.update_with_scan(pose, scan);
+        }
+    }
+
+    /// The ~make_plan service: a plan on the current costmap, without executing it.
+    pub fn make_plan(&self, start: &Pose2D, goal: &Pose2D) -> Result<Plan, PlanError> {
+        make_plan(&self.costmap, &self.params.planner, start, goal)
+    }
+
+    /// The ~clear_costmaps service.
+    pub fn clear_costmaps(&mut self) {
+        self.costmap.reset_obstacles();
+    }
+
+    /// One control period at time `now` with the robot's map-frame pose and body velocity.
+    pub fn step(&mut self, now: f64, pose: &Pose2D, vel: &Twist) -> NavOutput {
+        let mut out = NavOutput { cmd_vel: Twist::ZERO, state: self.state, status: self.status.clone(), recovery_started: None };
+        let Some(goal) = self.goal else { return out };
+        if self.status != GoalStatus::Active || !pose.is_finite() || !vel.is_finite() {
+            return out;
+        }
+        // progress resets the oscillation clock
+        match self.oscillation_pose {
+            Some(o) if pose.distance(&o) < self.params.oscillation_distance => {}
+            _ => {
+                self.oscillation_pose = Some(*pose);
+                self.last_oscillation_reset = now;
+                if self.recovery_trigger == RecoveryTrigger::Oscillation {
+                    self.recovery_index = 0;
+                }
+            }
+        }
+        match self.state {
+            NavState::Idle => {}
+            NavState::Planning => self.plan_step(now, pose, &goal),
+            NavState::Controlling => out.cmd_vel = self.control_step(now, pose, vel, &goal),
+            NavState::Clearing => {
+                let (cmd, started) = self.clearing_step(now, pose);
+                out.cmd_vel = cmd;
+                out.recovery_started = started;
+            }
+        }
+        out.state = self.state;
+        out.status = self.status.clone();
+        out
+    }
+
+    fn plan_step(&mut self, now: f64, pose: &Pose2D, goal: &Pose2D) {
+        self.last_plan_time = now;
+        match make_plan(&self.costmap, &self.params.planner, pose, goal) {
+            Ok(plan) => self.accept_plan(now, plan),
+            Err(e @ PlanError::GoalInObstacle { .. }) => self.abort(e.to_string()),
+            Err(e) => {
+                self.last_plan_error = Some(e);
+                self.planning_retries += 1;
+                let retries_out = self.params.max_planning_retries >= 0 && self.planning_retries > self.params.max_planning_retries as u32;
+                if now - self.last_valid_plan > self.params.planner_patience || retries_out {
+                    self.enter_clearing(RecoveryTrigger::Planning);
+                }
+            }
+        }
+    }
+
+    fn accept_plan(&mut self, now: f64, plan: Plan) {
+        self.local.set_plan(plan.poses.clone());
+        self.plan = Some(plan);
+        self.last_valid_plan = now;
+        self.planning_retries = 0;
+        self.last_plan_error = None;
+        if self.recovery_trigger == RecoveryTrigger::Planning {
+            self.recovery_index = 0;
+        }
+        if self.state == NavState::Planning {
+            self.state = NavState::Controlling;
+        }
+    }
+
+    fn control_step(&mut self, now: f64, pose: &Pose2D, vel: &Twist, goal: &Pose2D) -> Twist {
+        let f = self.params.planner_frequency;
+        if f > 0.0 && now - self.last_plan_time >= 1.0 / f - 1e-9 {
+            self.last_plan_time = now;
+            match make_plan(&self.costmap, &self.params.planner, pose, goal) {
+                Ok(plan) => self.accept_plan(now, plan),
+                Err(e) => {
+                    self.last_plan_error = Some(e);
+                    if now - self.last_valid_plan > self.params.planner_patience {
+                        self.enter_clearing(RecoveryTrigger::Planning);
+                        return Twist::ZERO;
+                    }
+                }
+            }
+        }
+        if self.local.is_goal_reached(pose, vel) {
+            self.status = GoalStatus::Succeeded;
+            self.state = NavState::Idle;
+            self.goal = None;
+            return Twist::ZERO;
+        }
+        if self.params.oscillation_timeout > 0.0 && now - self.last_oscillation_reset > self.params.oscillation_timeout {
+            self.enter_clearing(RecoveryTrigger::Oscillation);
+            return Twist::ZERO;
+        }
+        match self.local.compute_velocity(&self.costmap, pose, vel) {
+            Ok(cmd) => {
+                self.last_valid_control = now;
+                cmd
+            }
+            Err(e) => {
+                self.last_control_error = Some(e);
+                if now - self.last_valid_control > self.params.controller_patience {
+                    self.enter_clearing(RecoveryTrigger::Controlling);
+                } else {
+                    // replan on the updated costmap, then try again
+                    self.state = NavState::Planning;
+                }
+                Twist::ZERO
+            }
+        }
+    }
+
+    fn enter_clearing(&mut self, trigger: RecoveryTrigger) {
+        self.state = NavState::Clearing;
+        self.recovery_trigger = trigger;
+    }
+
+    fn clearing_step(&mut self, now: f64, pose: &Pose2D) -> (Twist, Option<(usize, RecoveryBehavior)>) {
+        let d = &self.params.dwa;
+        if let Some(rot) = self.rotation.as_mut() {
+            if let Some(cmd) = rot.step(pose, d.max_vel_theta, d.min_vel_theta.max(0.4), d.acc_lim_theta, d.yaw_goal_tolerance) {
+                return (cmd, None);
+            }
+            self.rotation = None;
+            self.finish_recovery(now);
+            return (Twist::ZERO, None);
+        }
+        if !self.params.recovery_behavior_enabled || self.recovery_index >= self.behaviors.len() {
+            let mut reason = self.recovery_trigger.abort_text().to_string();
+            let detail = match self.recovery_trigger {
+                RecoveryTrigger::Planning => self.last_plan_error.as_ref().map(|e| e.to_string()),
+                RecoveryTrigger::Controlling => self.last_control_error.map(|e| e.to_string()),
+                RecoveryTrigger::Oscillation => Some(format!("moved less than {} m in {} s", self.params.oscillation_distance, self.params.oscillation_timeout)),
+            };
+            if let Some(d) = detail {
+                reason.push_str(&format!(" ({d})"));
+            }
+            self.abort(reason);
+            return (Twist::ZERO, None);
+        }
+        let index = self.recovery_index;
+        let b = self.behaviors[index];
+        self.recoveries_run.push(b.name(self.params.conservative_reset_dist));
+        match b {
+            RecoveryBehavior::ClearCostmap { reset_distance } => {
+                self.costmap.clear_obstacles_outside(pose.x, pose.y, reset_distance);
+                self.finish_recovery(now);
+                (Twist::ZERO, Some((index, b)))
+            }
+            RecoveryBehavior::Rotate => {
+                let mut rot = Rotation::start(pose);
+                let cmd = rot.step(pose, d.max_vel_theta, d.min_vel_theta.max(0.4), d.acc_lim_theta, d.yaw_goal_tolerance).unwrap_or(Twist::ZERO);
+                self.rotation = Some(rot);
+                (cmd, Some((index, b)))
+            }
+        }
+    }
+
+    fn finish_recovery(&mut self, now: f64) {
+        self.recovery_index += 1;
+        self.state = NavState::Planning;
+        self.last_oscillation_reset = now;
+        self.last_valid_control = now;
+    }
+
+    fn abort(&mut self, reason: String) {
+        self.status = GoalStatus::Aborted(reason);
+        self.state = NavState::Idle;
+        self.goal = None;
+        self.rotation = None;
+    }
+}
