@@ -104,8 +104,10 @@ pub fn make_plan(costmap: &Costmap, params: &PlannerParams, start: &Pose2D, goal
     let (w, h) = (costmap.width, costmap.height);
     let data = costmap.data();
     // a robot that ended up inside the inscribed zone may leave it: those cells are
-    // passable within one robot radius of the start
-    let escape = (costmap.params().robot_radius / costmap.resolution).ceil() as i64 + 1;
+    // passable within one robot radius of the start, as a way out, never as a destination
+    let start_inscribed = data[s.1 * w + s.0] >= params.lethal_cost;
+    let escape = if start_inscribed { (costmap.params().robot_radius / costmap.resolution).ceil() as i64 + 1 } else { -1 };
+    let fits = |i: usize| data[i] < params.lethal_cost || (data[i] == NO_INFORMATION && params.allow_unknown);
     let passable_cost = |x: usize, y: usize| -> Option<f64> {
         let c = data[y * w + x];
         if c == NO_INFORMATION {
@@ -135,7 +137,7 @@ pub fn make_plan(costmap: &Costmap, params: &PlannerParams, start: &Pose2D, goal
             continue;
         }
         closed[i] = true;
-        if i == gi {
+        if i == gi && fits(i) {
             found = true;
             break;
         }
@@ -162,10 +164,13 @@ pub fn make_plan(costmap: &Costmap, params: &PlannerParams, start: &Pose2D, goal
     let end = if found {
         gi
     } else {
-        // the reached cell closest to the goal (ties: the cheaper one)
+        // the reached cell closest to the goal (ties: the cheaper one), among those whose
+        // neighbours were all reached too, so the robot can stop on it with some margin
+        let reached = |x: i64, y: i64| x >= 0 && y >= 0 && x < w as i64 && y < h as i64 && cost[y as usize * w + x as usize].is_finite();
         let mut best = (f64::INFINITY, f64::INFINITY, usize::MAX);
         for (i, &c) in cost.iter().enumerate() {
-            if c.is_finite() {
+            let (x, y) = ((i % w) as i64, (i / w) as i64);
+            if c.is_finite() && fits(i) && [(1, 0), (-1, 0), (0, 1), (0, -1)].iter().all(|&(dx, dy)| reached(x + dx, y + dy)) {
                 let d = (((i % w) as f64 - g.0 as f64).powi(2) + ((i / w) as f64 - g.1 as f64).powi(2)).sqrt() * costmap.resolution;
                 if (d, c) < (best.0, best.1) {
                     best = (d, c, i);
@@ -199,11 +204,10 @@ pub fn make_plan(costmap: &Costmap, params: &PlannerParams, start: &Pose2D, goal
     for i in 0..poses.len().saturating_sub(1) {
         poses[i].theta = (poses[i + 1].y - poses[i].y).atan2(poses[i + 1].x - poses[i].x);
     }
-    if !found && poses.len() >= 2 {
+    if !found {
+        // stopping short of the goal, still face the way the goal asks
         let l = poses.len() - 1;
-        poses[l].theta = poses[l - 1].theta;
-    } else if !found {
-        poses[0].theta = goal.theta;
+        poses[l].theta = goal.theta;
     }
     Ok(Plan { poses, reaches_goal: found })
 }
@@ -256,11 +260,14 @@ mod tests {
         let p = make_plan(&c, &pp, &start, &Pose2D::new(2.85, 1.0, 0.0)).unwrap();
         assert!(!p.reaches_goal);
         let end = p.poses.last().unwrap();
-        assert!((end.x - 2.675).abs() < 0.06 && (end.y - 1.0).abs() < 0.06, "{end:?}");
+        assert!((end.x - 2.625).abs() < 0.06 && (end.y - 1.0).abs() < 0.06, "{end:?}");
         // with no tolerance it is an error
         let strict = PlannerParams { default_tolerance: 0.0, ..pp };
         assert!(matches!(make_plan(&c, &strict, &start, &Pose2D::new(2.85, 1.0, 0.0)), Err(PlanError::NoPath { .. })));
         // a robot that slipped into the inscribed zone can still plan out of it
         assert!(make_plan(&c, &pp, &Pose2D::new(2.8, 1.0, 0.0), &start).is_ok());
+        // ... but the inscribed zone is no destination, even right next to the robot
+        let p = make_plan(&c, &pp, &Pose2D::new(2.6, 1.0, 0.0), &Pose2D::new(2.8, 1.0, 0.0)).unwrap();
+        assert!(!p.reaches_goal);
     }
 }

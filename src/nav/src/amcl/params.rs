@@ -87,7 +87,11 @@ impl AmclParams {
     /// (amcl's 0.2 spreads the particles along corridors faster than Pepper's short laser
     /// can pull them back), a sharper likelihood field (laser_sigma_hit 0.1: the simulated
     /// laser's noise is 2 cm), and updates every 0.1 m / 0.2 rad so the pose follows the
-    /// robot closely through doors.
+    /// robot closely through doors. No random particles (recovery_alpha_* 0, amcl's
+    /// documented default): an unmapped obstacle filling Pepper's 3 m view drops the
+    /// short-term likelihood as a kidnap would, and the injected particles have pulled the
+    /// estimate into the wrong room; a real kidnap is handled by the global_localization
+    /// service.
     pub fn pepper() -> Self {
         AmclParams {
             odom_alpha1: 0.05,
@@ -98,6 +102,8 @@ impl AmclParams {
             laser_sigma_hit: 0.1,
             update_min_d: 0.1,
             update_min_a: 0.2,
+            recovery_alpha_slow: 0.0,
+            recovery_alpha_fast: 0.0,
             ..AmclParams::default()
         }
     }

@@ -49,9 +49,11 @@ impl LocalPlanner {
         &self.params
     }
 
-    /// Follow a new global plan (resets the goal latch when the goal moved).
+    /// Follow a new global plan (resets the goal latch when the goal moved by more than
+    /// the tolerances; replanning to the same goal keeps it).
     pub fn set_plan(&mut self, plan: Vec<Pose2D>) {
-        let same_goal = matches!((self.plan.last(), plan.last()), (Some(a), Some(b)) if a.distance(b) < 1e-6 && angle_diff(a.theta, b.theta).abs() < 1e-6);
+        let p = &self.params;
+        let same_goal = matches!((self.plan.last(), plan.last()), (Some(a), Some(b)) if a.distance(b) <= p.xy_goal_tolerance && angle_diff(a.theta, b.theta).abs() <= p.yaw_goal_tolerance);
         if !same_goal {
             self.latched = false;
         }

@@ -40,6 +40,8 @@ pub struct Navigator {
     recovery_trigger: RecoveryTrigger,
     rotation: Option<Rotation>,
     recoveries_run: Vec<&'static str>,
+    /// the robot's smallest distance to the goal so far
+    closest_to_goal: f64,
 }
 
 impl Navigator {
@@ -73,6 +75,7 @@ impl Navigator {
             recovery_trigger: RecoveryTrigger::Planning,
             rotation: None,
             recoveries_run: vec![],
+            closest_to_goal: f64::INFINITY,
         }
     }
 
@@ -141,6 +144,7 @@ impl Navigator {
         self.recovery_index = 0;
         self.rotation = None;
         self.recoveries_run.clear();
+        self.closest_to_goal = f64::INFINITY;
         Ok(())
     }
 
@@ -184,10 +188,16 @@ impl Navigator {
             _ => {
                 self.oscillation_pose = Some(*pose);
                 self.last_oscillation_reset = now;
-                if self.recovery_trigger == RecoveryTrigger::Oscillation {
-                    self.recovery_index = 0;
-                }
             }
+        }
+        // getting oscillation_distance closer to the goal than ever before is progress: the
+        // recoveries start over (move_base restarts them on movement after an oscillation
+        // and on every new plan after a planning failure, which lets a clear-then-see-again
+        // cycle in front of a blocked door run forever)
+        let to_goal = pose.distance(&goal);
+        if to_goal < self.closest_to_goal - self.params.oscillation_distance {
+            self.closest_to_goal = to_goal;
+            self.recovery_index = 0;
         }
         match self.state {
             NavState::Idle => {}
@@ -226,9 +236,6 @@ impl Navigator {
         self.last_valid_plan = now;
         self.planning_retries = 0;
         self.last_plan_error = None;
-        if self.recovery_trigger == RecoveryTrigger::Planning {
-            self.recovery_index = 0;
-        }
         if self.state == NavState::Planning {
             self.state = NavState::Controlling;
         }
