@@ -108,6 +108,7 @@ pub struct ClosedLoop {
     next_control: f64,
     pub cpu: CpuTime,
     pub localization_error: ErrorStats,
+    nav_was_active: bool,
 }
 
 impl ClosedLoop {
@@ -118,7 +119,7 @@ impl ClosedLoop {
         let localizer = Localizer::new(amcl, res.field.clone());
         let costmap = if res.costmap.params() == &config.nav.costmap { res.costmap.clone() } else { Costmap::new(&res.grid, config.nav.costmap.clone()) };
         let navigator = Navigator::with_costmap(config.nav.clone(), costmap);
-        ClosedLoop { sim, localizer, navigator, config, next_scan: 0.0, next_control: 0.0, cpu: CpuTime::default(), localization_error: ErrorStats::default() }
+        ClosedLoop { sim, localizer, navigator, config, next_scan: 0.0, next_control: 0.0, cpu: CpuTime::default(), localization_error: ErrorStats::default(), nav_was_active: false }
     }
 
     pub fn time(&self) -> f64 {
@@ -156,7 +157,13 @@ impl ClosedLoop {
             let t0 = Instant::now();
             let out = self.navigator.step(now, &self.estimated_pose(), &self.sim.velocity());
             self.cpu.navigator += t0.elapsed();
-            let _ = self.sim.set_cmd_vel(out.cmd_vel);
+            // like move_base: commands while a goal is active, one zero command when it
+            // ends, and silence otherwise (so a test may drive the base itself)
+            let active = out.status == GoalStatus::Active;
+            if active || self.nav_was_active {
+                let _ = self.sim.set_cmd_vel(out.cmd_vel);
+            }
+            self.nav_was_active = active;
         }
         collision
     }

@@ -42,6 +42,9 @@ impl fmt::Display for AmclError {
 
 impl std::error::Error for AmclError {}
 
+/// Effective number of independent beams while searching after global localization.
+const SEARCH_BEAMS: f64 = 3.0;
+
 pub struct Localizer {
     params: AmclParams,
     field: Arc<LikelihoodField>,
@@ -57,6 +60,8 @@ pub struct Localizer {
     random_share: f64,
     estimate: PoseEstimate,
     map_to_odom: Pose2D,
+    /// spread out by global localization and not yet converged: the beams are tempered
+    searching: bool,
 }
 
 impl Localizer {
@@ -79,6 +84,7 @@ impl Localizer {
             random_share: 0.0,
             estimate,
             map_to_odom: Pose2D::default(),
+            searching: false,
         };
         l.seed_gaussian(pose, cov);
         l
@@ -101,6 +107,11 @@ impl Localizer {
     pub fn pose_in_map(&self, odom: &Pose2D) -> Pose2D {
         self.map_to_odom.compose(odom)
     }
+    /// Still searching after global localization (not yet one tight cluster)?
+    pub fn is_searching(&self) -> bool {
+        self.searching
+    }
+
     /// Share of particles drawn at random by the last resampling (augmented MCL).
     pub fn random_share(&self) -> f64 {
         self.random_share
@@ -127,6 +138,7 @@ impl Localizer {
         let n = self.params.max_particles;
         self.particles = (0..n).map(|_| Particle { pose: self.random_pose(), weight: 1.0 / n as f64 }).collect();
         self.reset_averages();
+        self.searching = true;
     }
 
     /// The request_nomotion_update service: run the filter on the next scan even without motion.
@@ -168,6 +180,9 @@ impl Localizer {
         let weights: Vec<f64> = self.particles.iter().map(|p| p.weight).collect();
         if let Some(e) = estimate(&poses, &weights) {
             self.estimate = e;
+            if e.weight > 0.9 && e.position_stddev() < 0.2 {
+                self.searching = false;
+            }
         }
         self.map_to_odom = self.estimate.pose.compose(&odom.inverse());
         Ok(true)
@@ -226,6 +241,7 @@ impl Localizer {
         if beams.is_empty() {
             return;
         }
+        let nb = beams.len() as f64;
         let z_rand = p.laser_z_rand / range_max;
         let two_s2 = 2.0 * p.laser_sigma_hit * p.laser_sigma_hit;
         let far = self.field.max_dist;
@@ -246,8 +262,13 @@ impl Localizer {
                     .sum()
             })
             .collect();
+        // While searching the whole map, a particle a few centimetres and degrees from the
+        // true pose scores as badly as a wrong room under the full product of beam
+        // likelihoods (the beams are far from independent), and the set collapses onto the
+        // wrong place within a few updates. Tempering the product to a few effective beams
+        // keeps the near misses alive until motion and resampling refine them.
+        let log_l: Vec<f64> = if self.searching { log_l.iter().map(|l| l * SEARCH_BEAMS / nb).collect() } else { log_l };
         let max_l = log_l.iter().cloned().fold(f64::NEG_INFINITY, f64::max);
-        let nb = beams.len() as f64;
         // measurement likelihood per beam (geometric mean), weighted by the prior weights:
         // comparable between scans with different numbers of usable beams
         let w_avg: f64 = self.particles.iter().zip(&log_l).map(|(pt, l)| pt.weight * (l / nb).exp()).sum();
