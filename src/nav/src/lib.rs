@@ -14,6 +14,10 @@
 //! * [`closed_loop`]: simulator + localizer + navigator wired together, for tests and
 //!   the `nav_bench` binary.
 //!
+//! The algorithms, their parameters (named as amcl's, costmap_2d's, global_planner's,
+//! dwa_local_planner's and move_base's) and the API the ROS nodes wrap are described in
+//! the crate's README.md.
+//!
 //! Frames: `map` (the occupancy grid's), `odom` (the simulator's odometry), and the robot
 //! at base_footprint; the laser is reported in base_footprint like naoqi_driver does.
 

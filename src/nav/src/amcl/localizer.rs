@@ -151,7 +151,7 @@ impl Localizer {
         if !odom.is_finite() {
             return Err(AmclError::NonFinite("odometry"));
         }
-        if scan.ranges.is_empty() || !scan.angle_min.is_finite() || !scan.angle_increment.is_finite() || !(scan.range_max > 0.0) {
+        if scan.ranges.is_empty() || !scan.angle_min.is_finite() || !scan.angle_increment.is_finite() || scan.range_max.is_nan() || scan.range_max <= 0.0 {
             return Err(AmclError::InvalidScan(format!("{} ranges, angle_min {}, increment {}, range_max {}", scan.ranges.len(), scan.angle_min, scan.angle_increment, scan.range_max)));
         }
         let last = match self.last_odom {

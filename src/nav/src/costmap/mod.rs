@@ -11,11 +11,11 @@
 //! Both move_base planners read this one costmap; the "local costmap" that the ROS node
 //! publishes is a rolling window of it ([`Costmap::window`]).
 
-pub mod costmap;
+pub mod layered;
 pub mod params;
 pub mod raytrace;
 
-pub use costmap::Costmap;
+pub use layered::Costmap;
 pub use params::CostmapParams;
 
 /// costmap_2d's cost values.

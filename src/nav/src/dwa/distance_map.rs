@@ -84,7 +84,7 @@ impl DistanceMap {
     pub fn at(&self, x: f64, y: f64) -> Option<f64> {
         let i = self.local_index(x, y)?;
         let d = self.dist[i];
-        d.is_finite().then(|| d as f64 * self.resolution)
+        d.is_finite().then_some(d as f64 * self.resolution)
     }
 }
 

@@ -9,12 +9,12 @@
 //! oscillation_timeout, goes to CLEARING), CLEARING (run the next recovery behaviour, then
 //! PLANNING; with none left, abort with move_base's reason text).
 
-pub mod navigator;
+pub mod state_machine;
 pub mod params;
 pub mod recovery;
 pub mod status;
 
-pub use navigator::{NavOutput, Navigator};
+pub use state_machine::{NavOutput, Navigator};
 pub use params::NavParams;
 pub use recovery::RecoveryBehavior;
 pub use status::{GoalError, GoalStatus, NavState, RecoveryTrigger};
