@@ -54,15 +54,30 @@ fn recovers_from_a_kidnap_through_global_localization() {
     assert!(error(&l) > 5.0);
     l.localizer.global_localization();
     assert_eq!(l.localizer.particles().len(), AmclParams::default().max_particles);
+    assert!(l.localizer.is_searching());
     turn(&mut l, 12.0);
     let (e, a) = l.localizer.error_to(&l.sim.ground_truth());
     assert!(e < 0.15 && a < 0.15, "after global localization: {e:.3} m, {a:.3} rad, {} particles", l.localizer.particles().len());
+    assert!(!l.localizer.is_searching());
     assert!(l.localizer.particles().len() < 1000, "KLD shrank the set: {}", l.localizer.particles().len());
     // localized again: it can navigate
     let r = l.drive_to(node("alley"), 60.0);
     assert_eq!(r.status, GoalStatus::Succeeded);
     assert!(r.collisions.is_empty());
     assert!(error(&l) < 0.1);
+}
+
+#[test]
+fn global_localization_finds_the_robot_in_other_rooms_too() {
+    for spot in [Pose2D::new(1.5, 9.0, 1.0), Pose2D::new(5.2, 3.1, 3.0), Pose2D::new(2.5, 5.2, 2.0), Pose2D::new(4.0, 7.3, 0.0)] {
+        let mut l = ClosedLoop::new(&common::household().res, LoopConfig::default(), node("living_room"));
+        l.run_for(1.0);
+        l.sim.teleport(spot);
+        l.localizer.global_localization();
+        turn(&mut l, 12.0);
+        let (e, a) = l.localizer.error_to(&l.sim.ground_truth());
+        assert!(e < 0.15 && a < 0.15, "kidnapped to {spot:?}: {e:.3} m, {a:.3} rad");
+    }
 }
 
 #[test]

@@ -149,3 +149,13 @@ fn oscillation_is_detected_when_the_robot_cannot_make_progress() {
     assert!(matches!(l.navigator.status(), GoalStatus::Aborted(w) if w.starts_with("Robot is oscillating. Even after executing recovery behaviors.")), "{:?}", l.navigator.status());
     assert_eq!(l.navigator.recoveries_run().len(), 4);
 }
+
+#[test]
+fn runs_are_reproducible() {
+    let run = || {
+        let mut l = run_from(node("office"));
+        let r = l.drive_to(node("alley"), 60.0);
+        (r, l.estimated_pose(), l.localizer.particles().len())
+    };
+    assert_eq!(run(), run());
+}

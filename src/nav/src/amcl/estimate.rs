@@ -3,7 +3,7 @@
 //! weighted mean (circular mean for the heading) and covariance.
 use crate::amcl::kld::{bin_of, Bin};
 use crate::geometry::{angle_diff, Pose2D};
-use std::collections::HashMap;
+use std::collections::BTreeMap;
 
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct PoseEstimate {
@@ -44,13 +44,13 @@ pub fn estimate(poses: &[Pose2D], weights: &[f64]) -> Option<PoseEstimate> {
         return None;
     }
     // bins -> particle indices
-    let mut bins: HashMap<Bin, Vec<usize>> = HashMap::new();
+    let mut bins: BTreeMap<Bin, Vec<usize>> = BTreeMap::new();
     for (i, p) in poses.iter().enumerate() {
         bins.entry(bin_of(p)).or_default().push(i);
     }
     // connected components of bins (26-neighbourhood, heading wraps around)
     let n_theta = (std::f64::consts::TAU / crate::amcl::kld::BIN_THETA).round() as i32;
-    let mut label: HashMap<Bin, usize> = HashMap::new();
+    let mut label: BTreeMap<Bin, usize> = BTreeMap::new();
     let mut clusters: Vec<Vec<usize>> = vec![];
     for &start in bins.keys() {
         if label.contains_key(&start) {

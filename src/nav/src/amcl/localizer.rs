@@ -42,8 +42,16 @@ impl fmt::Display for AmclError {
 
 impl std::error::Error for AmclError {}
 
-/// Effective number of independent beams while searching after global localization.
-const SEARCH_BEAMS: f64 = 3.0;
+// Searching after global localization (tuned on kidnaps into every room of the household):
+/// effective number of independent beams
+const SEARCH_BEAMS: f64 = 5.0;
+/// smallest laser_sigma_hit, m (amcl's default)
+const SEARCH_SIGMA: f64 = 0.2;
+/// roughening of the resampled particles, m and rad
+const SEARCH_JITTER_XY: f64 = 0.05;
+const SEARCH_JITTER_A: f64 = 0.05;
+/// filter runs in a row with one tight cluster before the search ends
+const SEARCH_HOLD: u32 = 5;
 
 pub struct Localizer {
     params: AmclParams,
@@ -62,6 +70,7 @@ pub struct Localizer {
     map_to_odom: Pose2D,
     /// spread out by global localization and not yet converged: the beams are tempered
     searching: bool,
+    tight_runs: u32,
 }
 
 impl Localizer {
@@ -85,6 +94,7 @@ impl Localizer {
             estimate,
             map_to_odom: Pose2D::default(),
             searching: false,
+            tight_runs: 0,
         };
         l.seed_gaussian(pose, cov);
         l
@@ -139,6 +149,7 @@ impl Localizer {
         self.particles = (0..n).map(|_| Particle { pose: self.random_pose(), weight: 1.0 / n as f64 }).collect();
         self.reset_averages();
         self.searching = true;
+        self.tight_runs = 0;
     }
 
     /// The request_nomotion_update service: run the filter on the next scan even without motion.
@@ -181,6 +192,11 @@ impl Localizer {
         if let Some(e) = estimate(&poses, &weights) {
             self.estimate = e;
             if e.weight > 0.9 && e.position_stddev() < 0.2 {
+                self.tight_runs += 1;
+            } else {
+                self.tight_runs = 0;
+            }
+            if self.tight_runs >= SEARCH_HOLD {
                 self.searching = false;
             }
         }
@@ -243,7 +259,8 @@ impl Localizer {
         }
         let nb = beams.len() as f64;
         let z_rand = p.laser_z_rand / range_max;
-        let two_s2 = 2.0 * p.laser_sigma_hit * p.laser_sigma_hit;
+        let sigma = if self.searching { p.laser_sigma_hit.max(SEARCH_SIGMA) } else { p.laser_sigma_hit };
+        let two_s2 = 2.0 * sigma * sigma;
         let far = self.field.max_dist;
         let log_l: Vec<f64> = self
             .particles
@@ -265,8 +282,10 @@ impl Localizer {
         // While searching the whole map, a particle a few centimetres and degrees from the
         // true pose scores as badly as a wrong room under the full product of beam
         // likelihoods (the beams are far from independent), and the set collapses onto the
-        // wrong place within a few updates. Tempering the product to a few effective beams
-        // keeps the near misses alive until motion and resampling refine them.
+        // wrong place within a few updates. Tempering the product to a few effective beams,
+        // a wider sigma and roughening the resampled particles keep the near misses alive
+        // until motion and resampling refine them; the search ends after SEARCH_HOLD runs
+        // with one tight cluster.
         let log_l: Vec<f64> = if self.searching { log_l.iter().map(|l| l * SEARCH_BEAMS / nb).collect() } else { log_l };
         let max_l = log_l.iter().cloned().fold(f64::NEG_INFINITY, f64::max);
         // measurement likelihood per beam (geometric mean), weighted by the prior weights:
@@ -325,6 +344,14 @@ impl Localizer {
         }
         let u = 1.0 / out.len() as f64;
         out.iter_mut().for_each(|pt| pt.weight = u);
+        if self.searching {
+            let (jx, ja) = (SEARCH_JITTER_XY, SEARCH_JITTER_A);
+            for pt in &mut out {
+                pt.pose.x += self.rng.gaussian(jx);
+                pt.pose.y += self.rng.gaussian(jx);
+                pt.pose.theta = crate::geometry::normalize_angle(pt.pose.theta + self.rng.gaussian(ja));
+            }
+        }
         self.random_share = randoms as f64 / out.len() as f64;
         self.particles = out;
     }
