@@ -480,6 +480,25 @@ mod tests {
     }
 
     #[test]
+    fn scans_may_change_their_beam_count() {
+        let truth = Pose2D::new(2.0, 2.0, 0.5);
+        let (mut sim, mut loc) = setup(truth, truth);
+        let s = sim.scan();
+        assert!(loc.update(sim.odom(), &s).unwrap());
+        // a denser laser, then one without blanks and few beams: all weigh the particles
+        for beams in [240, 7] {
+            let dense = crate::sim::laser::cast(&crate::sim::LaserParams::dense(beams), sim.world(), &[], &sim.ground_truth(), &mut Rng::new(3));
+            loc.request_nomotion_update();
+            assert!(loc.update(sim.odom(), &dense).unwrap());
+            assert!(loc.error_to(&truth).0 < 0.1);
+        }
+        // all beams blank: the filter runs but has nothing to weigh with
+        let blank = LaserScan { ranges: vec![-1.0; 61], ..s };
+        loc.request_nomotion_update();
+        assert!(loc.update(sim.odom(), &blank).unwrap());
+    }
+
+    #[test]
     fn bad_input_is_refused() {
         let (_, mut loc) = setup(Pose2D::new(1.0, 1.0, 0.0), Pose2D::new(1.0, 1.0, 0.0));
         let cov = [[0.1, 0.0, 0.0], [0.0, 0.1, 0.0], [0.0, 0.0, 0.1]];

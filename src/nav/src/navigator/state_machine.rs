@@ -344,3 +344,77 @@ impl Navigator {
         self.rotation = None;
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::navigator::RecoveryBehavior;
+
+    /// 6 m x 4 m room; a closed box around (4.5, 2) that the robot at (1, 2) cannot reach.
+    fn map() -> OccupancyGrid {
+        let mut g = OccupancyGrid::new(120, 80, 0.05, [0.0, 0.0, 0.0], 0);
+        for y in 0..80u32 {
+            for x in 0..120u32 {
+                let border = x == 0 || y == 0 || x == 119 || y == 79;
+                let boxed = (70..=110).contains(&x) && (20..=60).contains(&y) && (x == 70 || x == 110 || y == 20 || y == 60);
+                if border || boxed {
+                    let i = g.index(x, y);
+                    g.data[i] = 100;
+                }
+            }
+        }
+        g
+    }
+
+    #[test]
+    fn planner_patience_then_recoveries_then_abort() {
+        let mut nav = Navigator::new(NavParams::pepper(), &map());
+        let pose = Pose2D::new(1.0, 2.0, 0.0);
+        nav.set_goal(Pose2D::new(4.5, 2.0, 0.0), 0.0).unwrap();
+        let mut t = 0.0;
+        let mut started = vec![];
+        let mut yaw = 0.0;
+        while nav.status() == &GoalStatus::Active && t < 100.0 {
+            t += 0.1;
+            // the robot turns as told, nothing else
+            let out = nav.step(t, &Pose2D::new(pose.x, pose.y, yaw), &Twist::ZERO);
+            yaw = crate::geometry::normalize_angle(yaw + out.cmd_vel.wz * 0.1);
+            assert_eq!((out.cmd_vel.vx, out.cmd_vel.vy), (0.0, 0.0));
+            if let Some((i, b)) = out.recovery_started {
+                started.push((t, i, b));
+            }
+        }
+        // planning fails until planner_patience (5 s) has passed
+        assert!((started[0].0 - 5.1).abs() < 0.11, "{started:?}");
+        assert_eq!(started.iter().map(|s| s.1).collect::<Vec<_>>(), [0, 1, 2, 3]);
+        assert_eq!(started[1].2, RecoveryBehavior::Rotate);
+        match nav.status() {
+            GoalStatus::Aborted(w) => assert!(w.starts_with(RecoveryTrigger::Planning.abort_text()) && w.contains("no path"), "{w}"),
+            s => panic!("{s:?}"),
+        }
+    }
+
+    #[test]
+    fn retries_and_disabled_recoveries() {
+        let params = NavParams { max_planning_retries: 2, recovery_behavior_enabled: false, ..NavParams::pepper() };
+        let mut nav = Navigator::new(params, &map());
+        nav.set_goal(Pose2D::new(4.5, 2.0, 0.0), 0.0).unwrap();
+        let pose = Pose2D::new(1.0, 2.0, 0.0);
+        let mut steps = 0;
+        while nav.status() == &GoalStatus::Active {
+            steps += 1;
+            nav.step(steps as f64 * 0.1, &pose, &Twist::ZERO);
+        }
+        // three failed attempts exceed two retries, the next step aborts
+        assert_eq!(steps, 4);
+        assert!(nav.recoveries_run().is_empty());
+        assert!(matches!(nav.status(), GoalStatus::Aborted(_)));
+        // a reachable goal plans at once and drives
+        nav.set_goal(Pose2D::new(2.5, 2.0, 0.0), 1.0).unwrap();
+        assert_eq!(nav.step(1.1, &pose, &Twist::ZERO).state, NavState::Controlling);
+        let out = nav.step(1.2, &pose, &Twist::ZERO);
+        assert!(out.cmd_vel.vx > 0.0, "{out:?}");
+        assert!(nav.global_plan().unwrap().reaches_goal);
+        assert!(nav.local_plan().is_some());
+    }
+}
