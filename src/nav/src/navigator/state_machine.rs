@@ -395,6 +395,33 @@ mod tests {
     }
 
     #[test]
+    fn controller_patience_then_abort_with_the_control_reason() {
+        // a local planner allowed no motion at all: the plan is fine, no command is valid
+        let mut params = NavParams { oscillation_timeout: 0.0, ..NavParams::pepper() };
+        params.dwa = crate::dwa::DwaParams { max_vel_x: 0.0, min_vel_x: 0.0, max_vel_y: 0.0, min_vel_y: 0.0, max_vel_theta: 0.0, ..params.dwa };
+        let mut nav = Navigator::new(params, &map());
+        let mut pose = Pose2D::new(1.0, 2.0, 0.0);
+        nav.set_goal(Pose2D::new(2.5, 2.0, 0.0), 0.0).unwrap();
+        let (mut t, mut clearing_at) = (0.0, None);
+        while nav.status() == &GoalStatus::Active && t < 200.0 {
+            t += 0.1;
+            let out = nav.step(t, &pose, &Twist::ZERO);
+            pose.theta = crate::geometry::normalize_angle(pose.theta + out.cmd_vel.wz * 0.1);
+            if clearing_at.is_none() && out.state == NavState::Clearing {
+                clearing_at = Some(t);
+            }
+        }
+        // planning and controlling alternate until controller_patience (15 s) runs out
+        let c = clearing_at.unwrap();
+        assert!(c > 15.0 && c < 15.3, "{c}");
+        assert_eq!(nav.recoveries_run().len(), 4);
+        match nav.status() {
+            GoalStatus::Aborted(w) => assert!(w.starts_with("Failed to find a valid control. Even after executing recovery behaviors.") && w.contains("no valid trajectory"), "{w}"),
+            s => panic!("{s:?}"),
+        }
+    }
+
+    #[test]
     fn retries_and_disabled_recoveries() {
         let params = NavParams { max_planning_retries: 2, recovery_behavior_enabled: false, ..NavParams::pepper() };
         let mut nav = Navigator::new(params, &map());
