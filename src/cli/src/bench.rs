@@ -5,6 +5,7 @@
 use crate::args::Args;
 use considerate_planning::eval::{random_graph, random_scenario, RandomSpec};
 use considerate_planning::graph::thesis_graph_spec;
+use considerate_planning::executive::{Executive, ExecutiveConfig};
 use considerate_planning::planners::{by_name, Decision, State};
 use considerate_planning::position::Position;
 use considerate_planning::rng::SplitMix64;
@@ -75,6 +76,35 @@ pub fn run(argv: &[String]) -> Result<(), String> {
         let mut planner = by_name(p, 1).map_err(|e| e.to_string())?;
         let o = simulate(&s, planner.as_mut()).map_err(|e| e.to_string())?;
         println!("| {p} | {} | {:.2} | {:.4} | {:.4} |", o.decisions, o.decision_time_ms, o.decision_time_ms / o.decisions as f64, o.decision_time_ms / 200.0);
+    }
+
+    println!("\n## Executive (the task planner node's core): a new instruction arrives with N pending; time from `add` to the move_base goal (ms, median)\n");
+    println!("| pending | add + replan ms |");
+    println!("|---:|---:|");
+    let household = Graph::from_spec(&considerate_planning::eval::random_graph(9, &mut rng), "graph").expect("valid");
+    for &n in &[10usize, 200, 1000, 3000] {
+        // None at the start node, so the robot is driving (not executing, which
+        // is never interrupted) when the new instruction arrives.
+        let mut xs = considerate_planning::eval::random_instructions(&household, &RandomSpec::thesis(n + 20), &mut rng);
+        for (k, x) in xs.iter_mut().enumerate() {
+            x.destination = household.node(1 + k % (household.len() - 1)).id;
+        }
+        let cfg = ExecutiveConfig { replan_interval: 0.0, ..Default::default() };
+        let mut exec = Executive::new(household.clone(), household.node(0).id, cfg, None).map_err(|e| e.to_string())?;
+        for x in &xs[..n] {
+            exec.add(x.clone(), 0.0).map_err(|e| e.to_string())?;
+        }
+        exec.tick(0.0);
+        let mut times = Vec::new();
+        for (k, x) in xs[n..].iter().enumerate() {
+            let now = 0.01 * (k + 1) as f64;
+            let t = Instant::now();
+            exec.add(x.clone(), now).map_err(|e| e.to_string())?;
+            let cmds = exec.tick(now);
+            times.push(t.elapsed().as_secs_f64() * 1e3);
+            std::hint::black_box(cmds);
+        }
+        println!("| {n} | {:.3} |", median(times));
     }
 
     println!("\n## Exact solver (`optimal`) time, thesis graph, all launched at t = 0 (ms, median)\n");

@@ -37,11 +37,15 @@ pub struct ExecutiveConfig {
     pub speed: f64,
     pub max_retries: u32,
     pub block_seconds: f64,
+    /// New and cancelled instructions are planned at most this often
+    /// (seconds): a flood of requests costs one plan per interval, not one
+    /// per request. Arrivals, completions and failures replan at once.
+    pub replan_interval: f64,
 }
 
 impl Default for ExecutiveConfig {
     fn default() -> Self {
-        ExecutiveConfig { planner: "best".into(), seed: 0, speed: 0.3, max_retries: 2, block_seconds: 60.0 }
+        ExecutiveConfig { planner: "best".into(), seed: 0, speed: 0.3, max_retries: 2, block_seconds: 60.0, replan_interval: 0.25 }
     }
 }
 
@@ -110,6 +114,11 @@ pub struct Executive {
     /// Set by new or cancelled instructions; the next `tick` replans once,
     /// so a burst of requests launched together is planned together.
     needs_replan: bool,
+    last_replan: f64,
+    /// Earliest start_time still in the future among open instructions: an
+    /// instruction is planned only once it is launched (a reminder for 5 pm
+    /// waits until 5 pm), as in the simulator.
+    next_launch: Option<f64>,
 }
 
 impl Executive {
@@ -151,6 +160,8 @@ impl Executive {
             store,
             // A reloaded buffer may hold work: plan at the first tick.
             needs_replan: true,
+            last_replan: f64::NEG_INFINITY,
+            next_launch: None,
         })
     }
 
@@ -294,7 +305,13 @@ impl Executive {
             self.rebuild_planning_graph();
             self.needs_replan = true;
         }
-        if self.needs_replan && !matches!(self.mode, Mode::Executing { .. }) {
+        if self.next_launch.is_some_and(|t| t <= now) {
+            self.needs_replan = true;
+        }
+        if self.needs_replan
+            && !matches!(self.mode, Mode::Executing { .. })
+            && now - self.last_replan >= self.config.replan_interval
+        {
             self.needs_replan = false;
             self.replan(now, &mut out);
         }
@@ -355,11 +372,16 @@ impl Executive {
 
     /// Ask the planner what to do and turn the answer into commands.
     fn replan(&mut self, now: f64, out: &mut Vec<Command>) {
+        self.last_replan = now;
         let mut scenario = self.buffer.scenario(self.at_node, self.config.speed);
         scenario.graph = self.planning_graph.clone();
         let deferred: Vec<i64> = self.deferred.iter().map(|d| d.0).collect();
         let n = scenario.len();
-        let pending: Vec<usize> = (0..n).filter(|&i| !deferred.contains(&scenario.instructions[i].id)).collect();
+        let launched = |i: usize| scenario.instructions[i].start_time <= now;
+        self.next_launch =
+            scenario.instructions.iter().map(|x| x.start_time).filter(|&t| t > now).min_by(f64::total_cmp);
+        let pending: Vec<usize> =
+            (0..n).filter(|&i| launched(i) && !deferred.contains(&scenario.instructions[i].id)).collect();
         let any_eligible = pending.iter().any(|&i| scenario.pred[i].is_none());
         if !any_eligible {
             if matches!(self.mode, Mode::Driving { .. }) {

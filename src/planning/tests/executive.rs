@@ -284,3 +284,20 @@ fn cancelling_stops_the_work_and_its_chain() {
     assert_eq!(done, vec![a[2].id]);
     assert_eq!(w.exec.buffer().get(a[1].id).unwrap().state, TaskState::Cancelled);
 }
+
+#[test]
+fn an_instruction_launched_in_the_future_waits_for_its_time() {
+    let mut w = world(0, None, 0.35);
+    let mut later = instructions(11, 1, None, 0.0).remove(0);
+    later.start_time = 500.0;
+    later.destination = 0; // right here: it would run at once if planned early
+    let c = w.exec.add(later.clone(), 0.0).unwrap();
+    w.apply(c);
+    for _ in 0..2000 {
+        w.step(0.05); // 100 s
+    }
+    assert!(w.performed.is_empty(), "not before its launch");
+    run(&mut w, vec![], 2_000.0);
+    assert_eq!(w.completions.len(), 1);
+    assert!(w.completions[0].1 >= 500.0 + later.duration - 1e-9);
+}

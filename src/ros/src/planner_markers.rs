@@ -64,7 +64,9 @@ fn delete(v: &View, ns: &str, id: i32) -> Marker {
 
 /// The expected reward at each node (Eq. 4-4 at the nodes).
 pub fn ripple(graph: &Graph, tasks: &[Task], speed: f64) -> Vec<f64> {
-    let done = |id: i64| tasks.iter().any(|t| t.instruction.id == id && t.state == TaskState::Done);
+    let finished: std::collections::HashSet<i64> =
+        tasks.iter().filter(|t| t.state == TaskState::Done).map(|t| t.instruction.id).collect();
+    let done = |id: i64| finished.contains(&id);
     let eligible: Vec<&Task> =
         tasks.iter().filter(|t| t.is_open() && t.instruction.previous_id.is_none_or(done)).collect();
     (0..graph.len())
@@ -122,7 +124,8 @@ pub fn build(v: &View) -> MarkerArray {
         }
     }
     // The planned sequence.
-    let dest_xy = |id: i64| v.tasks.iter().find(|t| t.instruction.id == id).and_then(|t| g.index(t.instruction.destination)).map(|i| xy(g, i));
+    let dest_of: std::collections::HashMap<i64, i64> = v.tasks.iter().map(|t| (t.instruction.id, t.instruction.destination)).collect();
+    let dest_xy = |id: i64| dest_of.get(&id).and_then(|&d| g.index(d)).map(|i| xy(g, i));
     let mut pts: Vec<Point> = Vec::new();
     if let Some((x, y)) = v.robot {
         pts.push(Point { x, y, z: 0.05 });

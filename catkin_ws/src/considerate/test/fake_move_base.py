@@ -6,6 +6,7 @@ takes the edge's length / speed, as in the planning core's model; otherwise the 
 distance / speed. It publishes feedback and /amcl_pose, honours preemption and cancel, and
 aborts goals near any point of ~fail_points ([[x, y], ...]) with a reason."""
 import math
+import time
 
 import actionlib
 import rospy
@@ -57,7 +58,6 @@ class FakeMoveBase:
         duration = length / self.speed
         sx, sy = self.x, self.y
         start = rospy.Time.now()
-        rate = rospy.Rate(50)
         while not rospy.is_shutdown():
             if self.server.is_preempt_requested():
                 self.publish_pose()
@@ -74,7 +74,9 @@ class FakeMoveBase:
             self.server.publish_feedback(fb)
             if f >= 1.0:
                 break
-            rate.sleep()
+            # 50 Hz of wall time whatever the clock's speed-up, so that a fast
+            # simulated clock does not flood the planner with poses.
+            time.sleep(0.02)
         self.server.set_succeeded(MoveBaseResult(), "fake move_base: reached")
 
 

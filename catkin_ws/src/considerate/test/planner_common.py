@@ -51,11 +51,11 @@ def services(timeout=60):
             rospy.ServiceProxy("/considerate/list_instructions", ListInstructions))
 
 
-def wait_until(cond, timeout, what):
+def wait_until(cond, timeout, what, poll=0.0005):
     """Wait (wall clock) until cond() is true."""
     end = time.monotonic() + timeout
     while time.monotonic() < end:
         if cond():
             return
-        time.sleep(0.05)
+        time.sleep(poll)
     raise AssertionError("timed out waiting for " + what)

@@ -45,8 +45,8 @@ class PlannerPeer(unittest.TestCase):
             r = self.add(m)
             self.assertFalse(r.accepted, "accepted %s" % m)
             self.assertIn(want, r.reason)
-        rospy.sleep(0.5)
-        self.assertIn("rejected", self.status.get()[-1].last_error)
+        wait_until(lambda: self.status.get() and "rejected" in self.status.get()[-1].last_error, 20,
+                   "the status to report the last rejection")
         wait_until(lambda: any(c.id == 1 for c in self.completed.get()), 60, "instruction 1 to complete")
 
     def test_2_chains_complete_in_order_and_cancel_cascades(self):

@@ -35,7 +35,10 @@ fn warm_order(state: &State, previous: &[i64], jobs: &Jobs) -> Vec<usize> {
     // A kept order can only violate a chain if it was built without the
     // predecessor, which insertion never does; check anyway and rebuild.
     let kept = if jobs.respects_chains(&kept) { kept } else { Vec::new() };
-    let placed_now: Vec<bool> = (0..jobs.n).map(|k| kept.contains(&k)).collect();
+    let mut placed_now = vec![false; jobs.n];
+    for &k in &kept {
+        placed_now[k] = true;
+    }
     let value = |k: usize| jobs.reward(k, jobs.t0 + jobs.start_tt[k] + jobs.dur[k]);
     let mut new: Vec<usize> = (0..jobs.n).filter(|&k| !placed_now[k]).collect();
     new.sort_by(|&a, &b| value(b).total_cmp(&value(a)).then(a.cmp(&b)));

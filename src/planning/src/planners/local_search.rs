@@ -225,8 +225,11 @@ impl<'a> Eval<'a> {
     }
 }
 
+/// Whether some job would wait for its launch. Only the clairvoyant
+/// `optimal` (at most 16 jobs) plans such jobs; online callers never pass
+/// them, so the exact but O(n) per gap path is kept for small sets only.
 fn has_waits(jobs: &Jobs) -> bool {
-    jobs.release.iter().any(|&r| r > jobs.t0)
+    jobs.n <= 64 && jobs.release.iter().any(|&r| r > jobs.t0)
 }
 
 /// Insert `new` jobs one by one into `order`, each at its best feasible gap
@@ -235,23 +238,24 @@ pub fn insert_jobs(jobs: &Jobs, order: Vec<usize>, new: &[usize]) -> Vec<usize> 
     let classes = Classes::new(jobs);
     let waits = has_waits(jobs);
     let mut e = Eval::new(jobs, &classes, order);
-    let mut queue: Vec<usize> = Vec::new();
+    // Placed already, or queued in this call (O(1) checks: `new` may hold thousands).
+    let mut taken: Vec<bool> = (0..jobs.n).map(|k| e.pos[k] != usize::MAX).collect();
     for &x in new {
         // Walk back to the first predecessor not yet placed.
         let mut chain = vec![x];
         let mut at = x;
         while let Some(p) = jobs.pred[at] {
-            if e.pos[p] != usize::MAX || chain.contains(&p) || queue.contains(&p) {
+            if taken[p] || chain.contains(&p) {
                 break;
             }
             chain.push(p);
             at = p;
         }
         for &j in chain.iter().rev() {
-            if e.pos[j] != usize::MAX || queue.contains(&j) {
+            if taken[j] {
                 continue;
             }
-            queue.push(j);
+            taken[j] = true;
             let (lo, hi) = e.insertion_gaps(j);
             let gains: Vec<(f64, f64)> = (lo..=hi)
                 .map(|g| {

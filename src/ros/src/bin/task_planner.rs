@@ -9,7 +9,8 @@
 //! Topics in:  /instructions (considerate_msgs/Instruction), /amcl_pose
 //! Topics out: /considerate/status (PlannerStatus, latched), /considerate/say,
 //!             /considerate/tablet (std_msgs/String), /considerate/completed,
-//!             /considerate/rejected (Instruction with state and reason),
+//!             /considerate/accepted, /considerate/rejected (Instruction
+//!             with its state, and the reason when rejected),
 //!             /considerate/markers (MarkerArray)
 //! Services:   /considerate/add_instruction, /considerate/cancel_instruction,
 //!             /considerate/list_instructions
@@ -45,6 +46,7 @@ struct Outputs {
     tablet: rosrust::Publisher<StringMsg>,
     completed: rosrust::Publisher<InstructionMsg>,
     rejected: rosrust::Publisher<InstructionMsg>,
+    accepted: rosrust::Publisher<InstructionMsg>,
     markers: rosrust::Publisher<MarkerArray>,
 }
 
@@ -164,6 +166,7 @@ fn main() {
         speed: param("~speed", 0.3),
         max_retries: param::<i64>("~max_retries", 2).max(0) as u32,
         block_seconds: param("~block_seconds", 60.0),
+        replan_interval: param("~replan_interval", 0.25),
     };
     let start_param: i64 = param("~start_node", -1);
     let start = if start_param >= 0 { start_param } else { graph.node(0).id };
@@ -189,6 +192,7 @@ fn main() {
         tablet: rosrust::publish("/considerate/tablet", 10).expect("advertise tablet"),
         completed: rosrust::publish("/considerate/completed", 100).expect("advertise completed"),
         rejected: rosrust::publish("/considerate/rejected", 100).expect("advertise rejected"),
+        accepted: rosrust::publish("/considerate/accepted", 100).expect("advertise accepted"),
         markers: rosrust::publish("/considerate/markers", 2).expect("advertise markers"),
     });
     let client = Arc::new(MoveBaseClient::new(&ns).expect("move_base client"));
@@ -203,20 +207,29 @@ fn main() {
                 n.changed = true;
                 n.exec.add(x, now).map(|_| m.id).map_err(|e| e.to_string())
             });
-            if let Err(reason) = &result {
-                rosrust::ros_warn!("task_planner: rejected instruction {}: {reason}", m.id);
-                let mut r = m.clone();
-                r.state = InstructionMsg::REJECTED;
-                r.reason = reason.clone();
-                let _ = out.rejected.send(r);
+            let mut echo = m.clone();
+            match &result {
+                Ok(_) => {
+                    echo.state = InstructionMsg::PENDING;
+                    let _ = out.accepted.send(echo);
+                }
+                Err(reason) => {
+                    rosrust::ros_warn!("task_planner: rejected instruction {}: {reason}", m.id);
+                    echo.state = InstructionMsg::REJECTED;
+                    echo.reason = reason.clone();
+                    let _ = out.rejected.send(echo);
+                }
             }
             result
         }
     };
     let add = Arc::new(add);
-    let add_topic = add.clone();
+    // The topic callback only queues: a burst of thousands of instructions
+    // must never be dropped by a full subscriber queue while the main loop
+    // is busy planning. The main loop drains the queue in order.
+    let (queue_tx, queue_rx) = std::sync::mpsc::channel::<InstructionMsg>();
     let _sub = rosrust::subscribe("/instructions", 1000, move |m: InstructionMsg| {
-        let _ = add_topic(&m);
+        let _ = queue_tx.send(m);
     })
     .expect("subscribe /instructions");
     let add_srv = add.clone();
@@ -269,6 +282,16 @@ fn main() {
     let mut last_markers = Instant::now() - Duration::from_secs(10);
     let mut last_status = Instant::now() - Duration::from_secs(10);
     while rosrust::is_ok() {
+        // Take instructions as they come until the next tick is due.
+        let tick_at = Instant::now() + period;
+        while let Some(wait) = tick_at.checked_duration_since(Instant::now()) {
+            match queue_rx.recv_timeout(wait) {
+                Ok(m) => {
+                    let _ = add(&m);
+                }
+                Err(_) => break,
+            }
+        }
         let now = now_s();
         if now > 0.0 {
             let mut n = node.lock().expect("node state");
@@ -303,6 +326,5 @@ fn main() {
                 last_markers = Instant::now();
             }
         }
-        std::thread::sleep(period);
     }
 }
