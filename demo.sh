@@ -1,26 +1,35 @@
 #!/usr/bin/env bash
 # The main job: a simulated day in the thesis household.
-# Today it runs the planning core's execution simulator on the scripted day
-# (scenarios/household_day.yaml) with the default planner and the thesis's
-# baselines side by side. Run ./setup.sh once first.
+#   ./demo.sh                      play scenarios/household_day.yaml through the whole ROS stack
+#   ./demo.sh SCENARIO.yaml        another day (the planner contract's scenario format)
+#   ./demo.sh --replay FILE.bag    replay a recorded day into rviz
+# rviz opens when there is a display ($DISPLAY); otherwise the run is headless.
+# The run is recorded with rosbag into demo-output/ and its figures are printed next to
+# what the planning core's simulator predicts for the same scenario. Run ./setup.sh first.
 set -euo pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 cd "$ROOT"
-SCENARIO="${1:-scenarios/household_day.yaml}"
-cargo build --release --quiet --bin considerate
-BIN=target/release/considerate
-echo "Scenario: $SCENARIO"
+# shellcheck source=catkin_ws/env.sh
+source catkin_ws/env.sh
+RVIZ=false
+[ -n "${DISPLAY:-}" ] && RVIZ=true
+
+if [ "${1:-}" = "--replay" ]; then
+  bag="${2:?usage: ./demo.sh --replay FILE.bag}"
+  rosbag info "$bag" > /dev/null 2>&1 || { echo "demo.sh: $bag: not a readable rosbag file ($(rosbag info "$bag" 2>&1 | tail -1))" >&2; exit 1; }
+  exec roslaunch considerate replay.launch bag:="$(realpath "$bag")" rviz:=$RVIZ
+fi
+
+SCENARIO="$(realpath "${1:-scenarios/household_day.yaml}")"
+OUT="$ROOT/demo-output"
+mkdir -p "$OUT"
+NAME="$(basename "$SCENARIO" .yaml)"
+export ROS_HOME="${ROS_HOME:-$OUT/ros}"
+rm -f "$ROS_HOME/considerate/demo_buffer.json" "$ROS_HOME/considerate/demo_buffer.json.journal"
+cargo build --quiet --workspace --bins
+echo "demo.sh: playing $SCENARIO (rviz: $RVIZ); recording to $OUT/$NAME.bag"
+roslaunch considerate sim.launch rviz:=$RVIZ scenario:="$SCENARIO" record:="$OUT/$NAME.bag" \
+  summary_file:="$OUT/$NAME.json" buffer_file:="$ROS_HOME/considerate/demo_buffer.json" use_sim_time:=true speed_up:="${SIM_SPEED:-5}"
+[ -s "$OUT/$NAME.json" ] || { echo "demo.sh: the day did not finish (no summary in $OUT/$NAME.json)" >&2; exit 1; }
 echo
-"$BIN" plan --scenario "$SCENARIO"
-echo
-printf '%-8s %10s %12s %10s  %s\n' planner reward "finished(s)" "ratio" "order"
-for p in best thesis fcfs pf sf rand optimal; do
-  "$BIN" plan --scenario "$SCENARIO" --planner "$p" --json 2>/dev/null |
-    /usr/bin/env python3 -c '
-import json, sys
-o = json.load(sys.stdin)
-note = " (clairvoyant upper bound)" if o.get("clairvoyant") else ""
-if o.get("livelock") and o["livelock"]["stuck_ids"]:
-    note = " (livelocked; never did %s)" % o["livelock"]["stuck_ids"]
-print("%-8s %10.3f %12.1f %10.3f  %s%s" % (o["planner"], o["total_reward"], o["makespan"], o["time_ratio"], o["order"], note))'
-done
+echo "demo.sh: summary in $OUT/$NAME.json; replay with: ./demo.sh --replay $OUT/$NAME.bag"

@@ -1,0 +1,51 @@
+#!/usr/bin/python3
+"""rostest node for test/scenario_player.test: the household day is played through the
+task planner; every instruction completes, the earned reward is within 10 % of the core's
+simulated reward, and the rosbag recording of the run plays back with the planner's
+messages in it."""
+import json
+import os
+import subprocess
+import tempfile
+import time
+import unittest
+
+import rosbag
+import rospy
+import rostest
+
+from planner_common import wait_until
+
+
+class ScenarioPlayer(unittest.TestCase):
+    def test_the_day_and_its_recording(self):
+        rospy.init_node("scenario_player_check")
+        out = rospy.get_param("~out")
+        wait_until(lambda: os.path.exists(out + ".json"), 240, "the scenario player's summary", poll=0.2)
+        time.sleep(0.2)
+        s = json.load(open(out + ".json"))
+        self.assertEqual(s["completed"], s["instructions"])
+        self.assertEqual(s["instructions"], 12)
+        p = s["predicted"]
+        self.assertLess(abs(s["reward"] - p["reward"]), 0.10 * p["reward"], s)
+        self.assertGreater(s["time_ratio"], 0.0)
+        # Stop the recorder cleanly (as roslaunch does at the end of the demo) and read the bag.
+        subprocess.run(["rosnode", "kill", "/rosbag_record"], check=True, capture_output=True)
+        wait_until(lambda: os.path.exists(out + ".bag"), 20, "the bag to be closed", poll=0.2)
+        bag = rosbag.Bag(out + ".bag")
+        topics = bag.get_type_and_topic_info().topics
+        for t in ("/considerate/status", "/considerate/markers", "/considerate/completed", "/instructions"):
+            self.assertIn(t, topics)
+        self.assertEqual(topics["/considerate/completed"].message_count, 12)
+        self.assertEqual(topics["/instructions"].message_count, 12)
+        bag.close()
+        # A corrupt bag is refused with an error naming the file.
+        with tempfile.NamedTemporaryFile(suffix=".bag", delete=False) as f:
+            f.write(b"#ROSBAG V2.0\n" + os.urandom(4096))
+        r = subprocess.run(["rosbag", "info", f.name], capture_output=True, text=True)
+        self.assertNotEqual(r.returncode, 0)
+        os.unlink(f.name)
+
+
+if __name__ == "__main__":
+    rostest.rosrun("considerate", "scenario_day", ScenarioPlayer)
