@@ -14,6 +14,9 @@
   <arg name="start_x" default="4.6"/>
   <arg name="start_y" default="7.1"/>
   <arg name="start_yaw" default="3.14159"/>
+  <!-- simulated clock: pepper_sim publishes /clock, speed_up times faster than real time -->
+  <arg name="use_sim_time" default="false"/>
+  <arg name="speed_up" default="1.0"/>
 
   <param name="robot_description" textfile="$(find considerate)/urdf/pepper.urdf"/>
 
@@ -24,12 +27,26 @@
   <node pkg="considerate" type="joint_states" name="joint_state_publisher" required="true" output="screen"/>
   <node pkg="robot_state_publisher" type="robot_state_publisher" name="robot_state_publisher" required="true"/>
 
-  <!-- Placeholders until localisation and the simulated base exist: map == odom, and the
-       robot standing still at the start pose. base_link is 0.82 m above the floor
-       (base_footprint), as on Pepper, where naoqi_driver publishes odom -> base_link. -->
-  <node pkg="tf2_ros" type="static_transform_publisher" name="map_to_odom" args="0 0 0 0 0 0 map odom"/>
-  <node pkg="tf2_ros" type="static_transform_publisher" name="odom_to_base_link"
-        args="$(arg start_x) $(arg start_y) 0.82 $(arg start_yaw) 0 0 odom base_link"/>
+  <!-- Navigation (issue 3): pepper_sim stands in for the robot (odom -> base_footprint,
+       /scan, /odom, ground truth; /clock x speed_up when use_sim_time), localizer has amcl's
+       interface (tf map -> odom, /amcl_pose, /particlecloud) and navigator runs as move_base
+       (action move_base, move_base_simple/goal for rviz's 2D Nav Goal, /cmd_vel). -->
+  <param if="$(arg use_sim_time)" name="/use_sim_time" value="true"/>
+  <node pkg="considerate" type="pepper_sim" name="pepper_sim" required="true" output="screen">
+    <param name="initial_pose_x" value="$(arg start_x)"/>
+    <param name="initial_pose_y" value="$(arg start_y)"/>
+    <param name="initial_pose_a" value="$(arg start_yaw)"/>
+    <param name="speed_up" value="$(arg speed_up)"/>
+  </node>
+  <node pkg="considerate" type="localizer" name="amcl" required="true" output="screen">
+    <param name="initial_pose_x" value="$(arg start_x)"/>
+    <param name="initial_pose_y" value="$(arg start_y)"/>
+    <param name="initial_pose_a" value="$(arg start_yaw)"/>
+    <param name="initial_cov_xx" value="0.01"/>
+    <param name="initial_cov_yy" value="0.01"/>
+    <param name="initial_cov_aa" value="0.01"/>
+  </node>
+  <node pkg="considerate" type="navigator" name="move_base" required="true" output="screen"/>
 
   <!-- Verbal perception (issue 5): recognised speech from the household's phones, as
        considerate_msgs/SpokenText on /speech or std_msgs/String on /speech/NAME_phone, becomes

@@ -3,8 +3,10 @@
      the project's reference notes (joint offsets of pepper_description, Aldebaran specs):
      base_link 0.82 m above base_footprint at the zero pose, about 1.2 m tall, a ~0.48 m wide
      omnidirectional base on three ball wheels (radius 0.07 m).
-     Root is base_link, as on the real robot (naoqi_driver broadcasts odom -> base_link);
-     base_footprint is on the floor below it. Primitive shapes only. -->
+     Root is base_footprint on the floor (REP 105: map -> odom -> base_footprint -> base_link),
+     base_link fixed 0.82 m above it. On the real robot naoqi_driver broadcasts
+     odom -> base_link; pepper.launch relays its odometry as odom -> base_footprint instead.
+     The leg chain Hip/Pelvis/Tibia hangs below torso for the look. Primitive shapes only. -->
 <robot name="pepper">
   <material name="white"><color rgba="0.95 0.95 0.95 1"/></material>
   <material name="grey"><color rgba="0.55 0.55 0.6 1"/></material>
@@ -12,7 +14,12 @@
   <material name="screen"><color rgba="0.1 0.3 0.6 1"/></material>
 
   <!-- ======== trunk ======== -->
+  <link name="base_footprint"/>
   <link name="base_link"/>
+  <joint name="base_footprint_joint" type="fixed">
+    <parent link="base_footprint"/><child link="base_link"/>
+    <origin xyz="0 0 0.82" rpy="0 0 0"/>
+  </joint>
   <link name="torso">
     <visual>
       <origin xyz="-0.01 0 0.03" rpy="0 0 0"/>
@@ -35,7 +42,7 @@
     <origin xyz="0 0 0" rpy="0 0 0"/>
   </joint>
 
-  <!-- ======== legs: torso -> Hip -> Pelvis -> Tibia -> base_footprint ======== -->
+  <!-- ======== legs: torso -> Hip -> Pelvis -> Tibia (its lower end 0.334 m below Tibia, on the floor) ======== -->
   <link name="Hip">
     <visual>
       <origin xyz="0 0 0.06" rpy="0 0 0"/>
@@ -84,11 +91,6 @@
     <origin xyz="0 0 -0.268" rpy="0 0 0"/>
     <axis xyz="0 1 0"/>
     <limit lower="-0.514872" upper="0.514872" effort="100" velocity="2.94"/>
-  </joint>
-  <link name="base_footprint"/>
-  <joint name="base_footprint_joint" type="fixed">
-    <parent link="Tibia"/><child link="base_footprint"/>
-    <origin xyz="0 0 -0.334" rpy="0 0 0"/>
   </joint>
 
   <!-- ======== three omnidirectional ball wheels (centres 0.07 m above the floor) ======== -->

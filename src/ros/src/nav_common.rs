@@ -1,0 +1,201 @@
+//! Conversions and small helpers shared by the navigation nodes (pepper_sim, localizer,
+//! navigator, odom_tf_relay): considerate_nav's 2-D types <-> ROS messages, parameters with
+//! defaults, tf messages, and the map -> odom transform as a tf listener would keep it.
+use considerate_map::OccupancyGrid;
+use considerate_nav::{LaserScan, Pose2D, Twist};
+use rosrust_msg::{geometry_msgs, nav_msgs, sensor_msgs, std_msgs, tf2_msgs};
+use std::sync::{Arc, Mutex};
+
+/// A parameter, or `default` when it is unset or of the wrong type (with a warning then).
+pub fn param<T: serde::de::DeserializeOwned>(name: &str, default: T) -> T {
+    match rosrust::param(name) {
+        Some(p) if p.exists().unwrap_or(false) => match p.get::<T>() {
+            Ok(v) => v,
+            Err(e) => {
+                rosrust::ros_warn!("parameter {name} has the wrong type ({e}); using the default");
+                default
+            }
+        },
+        _ => default,
+    }
+}
+
+/// f64 parameter that also accepts an integer value (`<param value="1"/>` is an int).
+pub fn param_f64(name: &str, default: f64) -> f64 {
+    match rosrust::param(name) {
+        Some(p) if p.exists().unwrap_or(false) => {
+            if let Ok(v) = p.get::<f64>() {
+                v
+            } else if let Ok(v) = p.get::<i32>() {
+                v as f64
+            } else {
+                rosrust::ros_warn!("parameter {name} is not a number; using the default {default}");
+                default
+            }
+        }
+        _ => default,
+    }
+}
+
+pub fn header(frame: &str, stamp: rosrust::Time) -> std_msgs::Header {
+    std_msgs::Header { seq: 0, stamp, frame_id: frame.to_string() }
+}
+
+pub fn time_from_sec(t: f64) -> rosrust::Time {
+    let t = t.max(0.0);
+    rosrust::Time { sec: t.floor() as u32, nsec: ((t - t.floor()) * 1e9).min(999_999_999.0) as u32 }
+}
+
+pub fn sec(t: &rosrust::Time) -> f64 {
+    t.sec as f64 + t.nsec as f64 * 1e-9
+}
+
+/// Yaw of a quaternion; None when it is not finite or not close to unit length (move_base
+/// refuses such goals).
+pub fn yaw_of(q: &geometry_msgs::Quaternion) -> Option<f64> {
+    let n = (q.x * q.x + q.y * q.y + q.z * q.z + q.w * q.w).sqrt();
+    if !n.is_finite() || (n - 1.0).abs() > 1e-2 {
+        return None;
+    }
+    let (x, y, z, w) = (q.x / n, q.y / n, q.z / n, q.w / n);
+    Some((2.0 * (w * z + x * y)).atan2(1.0 - 2.0 * (y * y + z * z)))
+}
+
+/// Pose2D of a geometry_msgs/Pose (None for NaN or an invalid quaternion).
+pub fn pose2d(p: &geometry_msgs::Pose) -> Option<Pose2D> {
+    let yaw = yaw_of(&p.orientation)?;
+    let pose = Pose2D::new(p.position.x, p.position.y, yaw);
+    pose.is_finite().then_some(pose)
+}
+
+pub fn ros_pose(p: &Pose2D, z: f64) -> geometry_msgs::Pose {
+    geometry_msgs::Pose {
+        position: geometry_msgs::Point { x: p.x, y: p.y, z },
+        orientation: crate::yaw_quaternion(p.theta),
+    }
+}
+
+pub fn ros_twist(t: &Twist) -> geometry_msgs::Twist {
+    geometry_msgs::Twist {
+        linear: geometry_msgs::Vector3 { x: t.vx, y: t.vy, z: 0.0 },
+        angular: geometry_msgs::Vector3 { x: 0.0, y: 0.0, z: t.wz },
+    }
+}
+
+pub fn twist2d(t: &geometry_msgs::Twist) -> Twist {
+    Twist { vx: t.linear.x, vy: t.linear.y, wz: t.angular.z }
+}
+
+pub fn transform(parent: &str, child: &str, stamp: rosrust::Time, p: &Pose2D, z: f64) -> geometry_msgs::TransformStamped {
+    geometry_msgs::TransformStamped {
+        header: header(parent, stamp),
+        child_frame_id: child.to_string(),
+        transform: geometry_msgs::Transform {
+            translation: geometry_msgs::Vector3 { x: p.x, y: p.y, z },
+            rotation: crate::yaw_quaternion(p.theta),
+        },
+    }
+}
+
+pub fn tf_message(t: geometry_msgs::TransformStamped) -> tf2_msgs::TFMessage {
+    tf2_msgs::TFMessage { transforms: vec![t] }
+}
+
+pub fn ros_scan(s: &LaserScan, frame: &str, stamp: rosrust::Time, scan_time: f64) -> sensor_msgs::LaserScan {
+    let n = s.ranges.len();
+    sensor_msgs::LaserScan {
+        header: header(frame, stamp),
+        angle_min: s.angle_min as f32,
+        angle_max: (s.angle_min + s.angle_increment * n as f64) as f32,
+        angle_increment: s.angle_increment as f32,
+        time_increment: 0.0,
+        scan_time: scan_time as f32,
+        range_min: s.range_min as f32,
+        range_max: s.range_max as f32,
+        ranges: s.ranges.clone(),
+        intensities: vec![],
+    }
+}
+
+pub fn nav_scan(s: &sensor_msgs::LaserScan) -> LaserScan {
+    LaserScan {
+        angle_min: s.angle_min as f64,
+        angle_increment: s.angle_increment as f64,
+        range_min: s.range_min as f64,
+        range_max: s.range_max as f64,
+        ranges: s.ranges.clone(),
+    }
+}
+
+/// considerate_map grid of a nav_msgs/OccupancyGrid.
+pub fn grid_of(m: &nav_msgs::OccupancyGrid) -> OccupancyGrid {
+    let yaw = yaw_of(&m.info.origin.orientation).unwrap_or(0.0);
+    OccupancyGrid {
+        width: m.info.width,
+        height: m.info.height,
+        resolution: m.info.resolution as f64,
+        origin: [m.info.origin.position.x, m.info.origin.position.y, yaw],
+        data: m.data.clone(),
+    }
+}
+
+/// The map, from the `map` topic when `use_map_topic` is true, else from the `static_map`
+/// service (amcl's and move_base's behaviour); waits until it is there.
+pub fn wait_for_map(use_map_topic: bool) -> Option<OccupancyGrid> {
+    if use_map_topic {
+        let slot: Arc<Mutex<Option<nav_msgs::OccupancyGrid>>> = Arc::default();
+        let s = slot.clone();
+        let _sub = rosrust::subscribe("map", 1, move |m: nav_msgs::OccupancyGrid| {
+            *s.lock().unwrap() = Some(m);
+        })
+        .ok()?;
+        while rosrust::is_ok() {
+            if let Some(m) = slot.lock().unwrap().take() {
+                return Some(grid_of(&m));
+            }
+            std::thread::sleep(std::time::Duration::from_millis(50));
+        }
+        None
+    } else {
+        while rosrust::is_ok() {
+            if rosrust::wait_for_service("static_map", Some(std::time::Duration::from_secs(5))).is_ok() {
+                if let Ok(client) = rosrust::client::<nav_msgs::GetMap>("static_map") {
+                    if let Ok(Ok(res)) = client.req(&nav_msgs::GetMapReq {}) {
+                        return Some(grid_of(&res.map));
+                    }
+                }
+            }
+            rosrust::ros_info!("waiting for the static_map service");
+        }
+        None
+    }
+}
+
+/// The newest map -> odom transform seen on /tf (what a tf listener would give for "now").
+#[derive(Clone, Default)]
+pub struct MapToOdom(Arc<Mutex<Option<(Pose2D, f64)>>>);
+
+impl MapToOdom {
+    /// Subscribes /tf and keeps the transform from `global_frame` to `odom_frame`.
+    pub fn listen(global_frame: &str, odom_frame: &str) -> (Self, rosrust::Subscriber) {
+        let me = MapToOdom::default();
+        let slot = me.0.clone();
+        let (g, o) = (global_frame.to_string(), odom_frame.to_string());
+        let sub = rosrust::subscribe("/tf", 100, move |m: tf2_msgs::TFMessage| {
+            for t in &m.transforms {
+                if t.header.frame_id.trim_start_matches('/') == g && t.child_frame_id.trim_start_matches('/') == o {
+                    if let Some(yaw) = yaw_of(&t.transform.rotation) {
+                        let p = Pose2D::new(t.transform.translation.x, t.transform.translation.y, yaw);
+                        *slot.lock().unwrap() = Some((p, sec(&t.header.stamp)));
+                    }
+                }
+            }
+        })
+        .expect("subscribe /tf");
+        (me, sub)
+    }
+
+    pub fn get(&self) -> Option<(Pose2D, f64)> {
+        *self.0.lock().unwrap()
+    }
+}
