@@ -43,13 +43,13 @@ for backend in considerate ros; do
   roslaunch --nodes considerate pepper.launch nav_backend:=$backend > /dev/null
   roslaunch --nodes considerate pepper.launch nav_backend:=$backend mapping:=true start_driver:=false > /dev/null
 done
-roslaunch --nodes considerate pepper.launch nav_backend:=bogus | grep -q bad_nav_backend ||
+roslaunch --nodes considerate pepper.launch nav_backend:=bogus | grep bad_nav_backend > /dev/null ||
   fail "pepper.launch accepts an unknown nav_backend"
 
 echo "=== message definitions visible to the ROS tools"
-rosmsg show considerate_msgs/Instruction | grep -q "int32 previous_id" || fail "rosmsg cannot show considerate_msgs/Instruction"
-rosmsg show considerate_msgs/Human | grep -q "string\[\] schedules" || fail "rosmsg cannot show considerate_msgs/Human"
-rosmsg show considerate_msgs/PlannerStatus | grep -q "float64 time_ratio" || fail "rosmsg cannot show considerate_msgs/PlannerStatus"
+rosmsg show considerate_msgs/Instruction | grep "int32 previous_id" > /dev/null || fail "rosmsg cannot show considerate_msgs/Instruction"
+rosmsg show considerate_msgs/Human | grep "string\[\] schedules" > /dev/null || fail "rosmsg cannot show considerate_msgs/Human"
+rosmsg show considerate_msgs/PlannerStatus | grep "float64 time_ratio" > /dev/null || fail "rosmsg cannot show considerate_msgs/PlannerStatus"
 for s in AddInstruction CancelInstruction ListInstructions; do
   rossrv show considerate_msgs/$s > /dev/null || fail "rossrv cannot show considerate_msgs/$s"
 done
