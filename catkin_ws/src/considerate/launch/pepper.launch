@@ -44,6 +44,10 @@
   <node if="$(arg start_driver)" pkg="naoqi_driver" type="naoqi_driver_node" name="naoqi_driver" required="true"
         output="screen" args="--qi-url=tcp://$(arg nao_ip):$(arg nao_port) --roscore_ip=$(arg roscore_ip) --network_interface=$(arg network_interface) --namespace=naoqi_driver $(arg driver_extra_args)">
     <remap from="/move_base_simple/goal" to="/naoqi_driver/move_base_simple/goal"/>
+    <!-- the driver broadcasts odom -> base_link; our URDF is rooted at base_footprint
+         (REP 105), so its tf goes into its own namespace and odom_tf_relay below turns
+         /odom into odom -> base_footprint -->
+    <remap from="/tf" to="/naoqi_driver/tf"/>
     <remap from="/naoqi_driver/laser" to="/scan"/>
     <remap from="/naoqi_driver/odom" to="/odom"/>
     <remap from="/naoqi_driver/camera/front/image_raw" to="/camera/front/image_raw"/>
@@ -58,12 +62,26 @@
     <remap from="/naoqi_driver/imu/torso" to="/imu/torso"/>
   </node>
 
+  <!-- naoqi_driver's /odom (child base_link) as tf odom -> base_footprint, for both backends
+       (docs/ros.md, odom_tf_relay) -->
+  <node pkg="considerate" type="odom_tf_relay" name="odom_tf_relay" required="true"/>
+
   <!-- ============ nav_backend:=considerate ============ -->
   <group if="$(arg _considerate)">
     <node pkg="considerate" type="map_server" name="map_server" args="$(arg map)" required="true" output="screen"/>
     <node pkg="considerate" type="graph_markers" name="graph_markers" args="$(arg graph)" required="true" output="screen"/>
-    <!-- Placeholder until this project's localisation exists: map == odom. -->
-    <node pkg="tf2_ros" type="static_transform_publisher" name="map_to_odom" args="0 0 0 0 0 0 map odom"/>
+    <!-- localizer (amcl's interface) and navigator (move_base's interface) on the robot's
+         /scan and /odom; no simulator -->
+    <include file="$(find considerate)/launch/navigation.launch">
+      <arg name="simulator" value="false"/>
+      <arg name="start_x" value="5.9"/>
+      <arg name="start_y" value="7.35"/>
+      <arg name="start_yaw" value="3.14159"/>
+      <!-- amcl's default initial uncertainty: the robot is somewhere near its charger -->
+      <arg name="initial_cov_xx" value="0.25"/>
+      <arg name="initial_cov_yy" value="0.25"/>
+      <arg name="initial_cov_aa" value="0.0685"/>
+    </include>
   </group>
 
   <!-- ============ nav_backend:=ros (packages not in Debian 12; install them first) ============ -->

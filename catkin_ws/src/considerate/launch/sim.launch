@@ -27,26 +27,15 @@
   <node pkg="considerate" type="joint_states" name="joint_state_publisher" required="true" output="screen"/>
   <node pkg="robot_state_publisher" type="robot_state_publisher" name="robot_state_publisher" required="true"/>
 
-  <!-- Navigation (issue 3): pepper_sim stands in for the robot (odom -> base_footprint,
-       /scan, /odom, ground truth; /clock x speed_up when use_sim_time), localizer has amcl's
-       interface (tf map -> odom, /amcl_pose, /particlecloud) and navigator runs as move_base
-       (action move_base, move_base_simple/goal for rviz's 2D Nav Goal, /cmd_vel). -->
+  <!-- Navigation (issue 3): simulator, localizer (amcl's interface) and navigator
+       (move_base's interface); see launch/navigation.launch and docs/ros.md. -->
   <param if="$(arg use_sim_time)" name="/use_sim_time" value="true"/>
-  <node pkg="considerate" type="pepper_sim" name="pepper_sim" required="true" output="screen">
-    <param name="initial_pose_x" value="$(arg start_x)"/>
-    <param name="initial_pose_y" value="$(arg start_y)"/>
-    <param name="initial_pose_a" value="$(arg start_yaw)"/>
-    <param name="speed_up" value="$(arg speed_up)"/>
-  </node>
-  <node pkg="considerate" type="localizer" name="amcl" required="true" output="screen">
-    <param name="initial_pose_x" value="$(arg start_x)"/>
-    <param name="initial_pose_y" value="$(arg start_y)"/>
-    <param name="initial_pose_a" value="$(arg start_yaw)"/>
-    <param name="initial_cov_xx" value="0.01"/>
-    <param name="initial_cov_yy" value="0.01"/>
-    <param name="initial_cov_aa" value="0.01"/>
-  </node>
-  <node pkg="considerate" type="navigator" name="move_base" required="true" output="screen"/>
+  <include file="$(find considerate)/launch/navigation.launch">
+    <arg name="start_x" value="$(arg start_x)"/>
+    <arg name="start_y" value="$(arg start_y)"/>
+    <arg name="start_yaw" value="$(arg start_yaw)"/>
+    <arg name="speed_up" value="$(arg speed_up)"/>
+  </include>
 
   <!-- Verbal perception (issue 5): recognised speech from the household's phones, as
        considerate_msgs/SpokenText on /speech or std_msgs/String on /speech/NAME_phone, becomes
