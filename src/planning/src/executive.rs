@@ -115,6 +115,7 @@ pub struct Executive {
     /// so a burst of requests launched together is planned together.
     needs_replan: bool,
     last_replan: f64,
+    replans: u64,
     /// Earliest start_time still in the future among open instructions: an
     /// instruction is planned only once it is launched (a reminder for 5 pm
     /// waits until 5 pm), as in the simulator.
@@ -161,6 +162,7 @@ impl Executive {
             // A reloaded buffer may hold work: plan at the first tick.
             needs_replan: true,
             last_replan: f64::NEG_INFINITY,
+            replans: 0,
             next_launch: None,
         })
     }
@@ -293,6 +295,18 @@ impl Executive {
         out
     }
 
+    /// How many times the planner has been asked so far.
+    pub fn replans(&self) -> u64 {
+        self.replans
+    }
+
+    /// Whether a `tick` now would replan (new work came in and the rate
+    /// limit allows it): lets the node tick at once instead of at its next
+    /// period, so a lone new instruction is acted on within milliseconds.
+    pub fn replan_due(&self, now: f64) -> bool {
+        self.needs_replan && !matches!(self.mode, Mode::Executing { .. }) && now - self.last_replan >= self.config.replan_interval
+    }
+
     /// Advance the clock: finish an execution whose duration is over, lift
     /// blocks that have expired, and replan if new work came in. Call it
     /// often (the node does at 10 Hz).
@@ -373,6 +387,7 @@ impl Executive {
     /// Ask the planner what to do and turn the answer into commands.
     fn replan(&mut self, now: f64, out: &mut Vec<Command>) {
         self.last_replan = now;
+        self.replans += 1;
         let mut scenario = self.buffer.scenario(self.at_node, self.config.speed);
         scenario.graph = self.planning_graph.clone();
         let deferred: Vec<i64> = self.deferred.iter().map(|d| d.0).collect();

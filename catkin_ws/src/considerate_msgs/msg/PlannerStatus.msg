@@ -7,6 +7,7 @@ float64 accumulated_reward  # sum of rewards earned by completed instructions
 float64 navigation_time     # seconds spent moving
 float64 processing_time     # seconds spent executing instruction functions
 float64 decision_time       # seconds the planner spent deciding (wall clock)
+float64 decision_latency    # seconds from the last instruction received to the move_base goal it led to
 float64 time_ratio          # Eq. 5-2: processing / (processing + decision + navigation); 0 before any work
 string last_error           # last error the planner met (a rejection reason, a navigation failure); empty if none
 string planner              # name of the planner in use

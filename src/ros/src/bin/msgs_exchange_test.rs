@@ -57,6 +57,7 @@ fn status() -> PlannerStatus {
         navigation_time: 80.1,
         processing_time: 64.0,
         decision_time: 0.25,
+        decision_latency: 0.002,
         time_ratio: 64.0 / (64.0 + 0.25 + 80.1),
         last_error: String::new(),
         planner: "best".into(),

@@ -57,6 +57,11 @@ struct Node {
     robot: Option<(f64, f64)>,
     located: bool,
     changed: bool,
+    /// When the newest instruction arrived (topic callback), until the plan
+    /// that takes it into account is made and its goal sent (or the current
+    /// goal kept): the decision latency of the status.
+    received_at: Option<Instant>,
+    decision_latency: f64,
 }
 
 fn now_s() -> f64 {
@@ -143,6 +148,7 @@ fn status_msg(node: &Node, frame: &str) -> PlannerStatus {
         navigation_time: s.navigation_time,
         processing_time: s.processing_time,
         decision_time: s.decision_time,
+        decision_latency: node.decision_latency,
         time_ratio: s.time_ratio,
         last_error: s.last_error,
         planner: node.exec.planner_name().to_string(),
@@ -182,7 +188,7 @@ fn main() {
     if reloaded > 0 {
         rosrust::ros_info!("task_planner: continuing {reloaded} open instruction(s) from {}", buffer_file.display());
     }
-    let node = Arc::new(Mutex::new(Node { exec, queued_goal: None, robot: None, located: start_param >= 0, changed: true }));
+    let node = Arc::new(Mutex::new(Node { exec, queued_goal: None, robot: None, located: start_param >= 0, changed: true, received_at: None, decision_latency: 0.0 }));
 
     let mut status_pub = rosrust::publish::<PlannerStatus>("/considerate/status", 2).expect("advertise status");
     status_pub.set_latching(true);
@@ -227,9 +233,9 @@ fn main() {
     // The topic callback only queues: a burst of thousands of instructions
     // must never be dropped by a full subscriber queue while the main loop
     // is busy planning. The main loop drains the queue in order.
-    let (queue_tx, queue_rx) = std::sync::mpsc::channel::<InstructionMsg>();
+    let (queue_tx, queue_rx) = std::sync::mpsc::channel::<(InstructionMsg, Instant)>();
     let _sub = rosrust::subscribe("/instructions", 1000, move |m: InstructionMsg| {
-        let _ = queue_tx.send(m);
+        let _ = queue_tx.send((m, Instant::now()));
     })
     .expect("subscribe /instructions");
     let add_srv = add.clone();
@@ -286,8 +292,13 @@ fn main() {
         let tick_at = Instant::now() + period;
         while let Some(wait) = tick_at.checked_duration_since(Instant::now()) {
             match queue_rx.recv_timeout(wait) {
-                Ok(m) => {
-                    let _ = add(&m);
+                Ok((m, at)) => {
+                    if add(&m).is_ok() {
+                        node.lock().expect("node state").received_at = Some(at);
+                    }
+                    if node.lock().expect("node state").exec.replan_due(now_s()) {
+                        break;
+                    }
                 }
                 Err(_) => break,
             }
@@ -311,8 +322,15 @@ fn main() {
                 };
                 apply(&mut n, cmds, &client, &out, &frame);
             }
+            let replans = n.exec.replans();
             let cmds = n.exec.tick(now);
             apply(&mut n, cmds, &client, &out, &frame);
+            if n.exec.replans() > replans {
+                if let Some(t) = n.received_at.take() {
+                    n.decision_latency = t.elapsed().as_secs_f64();
+                    n.changed = true;
+                }
+            }
             if n.changed || last_status.elapsed() > Duration::from_secs(1) {
                 let _ = out.status.send(status_msg(&n, &frame));
                 n.changed = false;
