@@ -27,6 +27,10 @@ use std::collections::HashMap;
 use std::path::{Path, PathBuf};
 use std::sync::{Arc, Mutex};
 
+/// Inputs queued per topic while one is analysed (a few ms each). Bounds the memory a
+/// flood of large messages can take: rosrust holds each queued message whole.
+const QUEUE: usize = 20;
+
 fn fail(msg: String) -> ! {
     eprintln!("verbal_perception: {msg}");
     std::process::exit(1);
@@ -355,7 +359,7 @@ fn main() {
     });
 
     let (st, o) = (Arc::clone(&state), Arc::clone(&out));
-    let _speech = rosrust::subscribe("/speech", 100, move |m: Raw<SpokenText>| match parse_spoken_text(&m.bytes) {
+    let _speech = rosrust::subscribe("/speech", QUEUE, move |m: Raw<SpokenText>| match parse_spoken_text(&m.bytes) {
         Ok(p) => handle(&st, &o, "/speech", &p.device_address, &p.text),
         Err(e) => malformed(&o, "/speech", "", e),
     })
@@ -367,7 +371,7 @@ fn main() {
     for (name, device) in names {
         let topic = device_topic(&name).unwrap_or_else(|e| fail(format!("~device_topics: {e}")));
         let (st, o, t) = (Arc::clone(&state), Arc::clone(&out), topic.clone());
-        let sub = rosrust::subscribe(&topic, 100, move |m: Raw<StringMsg>| match parse_string(&m.bytes) {
+        let sub = rosrust::subscribe(&topic, QUEUE, move |m: Raw<StringMsg>| match parse_string(&m.bytes) {
             Ok(text) => handle(&st, &o, &t, device.as_bytes(), text),
             Err(e) => malformed(&o, &t, &device, e),
         })
