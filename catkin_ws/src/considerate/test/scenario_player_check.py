@@ -34,10 +34,14 @@ class ScenarioPlayer(unittest.TestCase):
         wait_until(lambda: os.path.exists(out + ".bag"), 20, "the bag to be closed", poll=0.2)
         bag = rosbag.Bag(out + ".bag")
         topics = bag.get_type_and_topic_info().topics
-        for t in ("/considerate/status", "/considerate/markers", "/considerate/completed", "/instructions"):
+        for t in ("/considerate/status", "/considerate/markers", "/considerate/completed"):
             self.assertIn(t, topics)
         self.assertEqual(topics["/considerate/completed"].message_count, 12)
-        self.assertEqual(topics["/instructions"].message_count, 12)
+        # The last status in the recording shows the whole day done.
+        last = None
+        for _, m, _ in bag.read_messages(topics=["/considerate/status"]):
+            last = m
+        self.assertEqual(len(last.done), 12)
         bag.close()
         # A corrupt bag is refused with an error naming the file.
         with tempfile.NamedTemporaryFile(suffix=".bag", delete=False) as f:

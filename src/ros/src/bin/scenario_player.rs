@@ -3,7 +3,9 @@
 //! /instructions at its start time (ROS time, so a sped-up simulated clock
 //! plays the day faster), waits until every one is completed, and prints the
 //! run's figures next to what the planning core's simulator predicts for the
-//! same scenario.
+//! same scenario. Instructions go through the planner's add_instruction
+//! service (an answer for each, nothing lost in transit); progress comes
+//! from the latched status; the figures from list_instructions at the end.
 //!
 //!     rosrun considerate scenario_player SCENARIO.yaml [_planner:=best] [_timeout:=3600]
 //!
@@ -14,8 +16,10 @@
 use considerate_planning::{by_name, simulate, Scenario};
 use considerate_ros::instruction_msg::to_msg;
 use considerate_ros::node_args;
-use rosrust_msg::considerate_msgs::{Instruction as InstructionMsg, PlannerStatus};
-use std::collections::HashMap;
+use rosrust_msg::considerate_msgs::{
+    AddInstruction, AddInstructionReq, ListInstructions, ListInstructionsReq, PlannerStatus,
+};
+use rosrust_msg::considerate_msgs::Instruction as InstructionMsg;
 use std::sync::{Arc, Mutex};
 use std::time::{Duration, Instant};
 
@@ -47,31 +51,26 @@ fn main() {
     let planner: String = param("~planner", "best".to_string());
     let timeout: f64 = param("~timeout", 3600.0);
     let summary_file: String = param("~summary_file", String::new());
-    let publisher = rosrust::publish::<InstructionMsg>("/instructions", 1000).expect("advertise /instructions");
-    let done: Arc<Mutex<HashMap<i64, (f64, f64)>>> = Arc::default();
-    let d2 = done.clone();
-    let _done_sub = rosrust::subscribe("/considerate/completed", 1000, move |m: InstructionMsg| {
-        d2.lock().expect("done").insert(m.id as i64, (m.completed_at, m.reward));
-    })
-    .expect("subscribe /considerate/completed");
+    for srv in ["/considerate/add_instruction", "/considerate/list_instructions"] {
+        if let Err(e) = rosrust::wait_for_service(srv, Some(Duration::from_secs(60))) {
+            eprintln!("scenario_player: no task planner ({srv}): {e}");
+            std::process::exit(1);
+        }
+    }
+    let add = rosrust::client::<AddInstruction>("/considerate/add_instruction").expect("add_instruction client");
+    let list = rosrust::client::<ListInstructions>("/considerate/list_instructions").expect("list_instructions client");
     let status: Arc<Mutex<Option<PlannerStatus>>> = Arc::default();
     let s2 = status.clone();
     let _status_sub = rosrust::subscribe("/considerate/status", 10, move |m: PlannerStatus| {
         *s2.lock().expect("status") = Some(m);
     })
     .expect("subscribe /considerate/status");
-    let rejected: Arc<Mutex<Vec<String>>> = Arc::default();
-    let r2 = rejected.clone();
-    let _rej_sub = rosrust::subscribe("/considerate/rejected", 1000, move |m: InstructionMsg| {
-        r2.lock().expect("rejected").push(format!("{}: {}", m.id, m.reason));
-    })
-    .expect("subscribe /considerate/rejected");
 
-    // Wait for the planner (and the clock) before the day starts.
+    // Wait for the planner's status (and the clock) before the day starts.
     let wall = Instant::now();
-    while rosrust::is_ok() && (publisher.subscriber_count() == 0 || status.lock().expect("status").is_none() || now_s() <= 0.0) {
+    while rosrust::is_ok() && (status.lock().expect("status").is_none() || now_s() <= 0.0) {
         if wall.elapsed() > Duration::from_secs(60) {
-            eprintln!("scenario_player: no task planner on /instructions after 60 s");
+            eprintln!("scenario_player: no status from the task planner after 60 s");
             std::process::exit(1);
         }
         std::thread::sleep(Duration::from_millis(50));
@@ -80,6 +79,8 @@ fn main() {
     rosrust::ros_info!("scenario_player: playing {path}: {} instructions from t0 = {t0:.2}", scenario.len());
     let mut order: Vec<usize> = (0..scenario.len()).collect();
     order.sort_by(|&a, &b| scenario.instructions[a].start_time.total_cmp(&scenario.instructions[b].start_time));
+    let ids: Vec<i32> = scenario.instructions.iter().map(|x| x.id as i32).collect();
+    let mut rejected: Vec<String> = Vec::new();
     let mut next = 0;
     while rosrust::is_ok() {
         let t = now_s() - t0;
@@ -87,12 +88,17 @@ fn main() {
             let mut x = scenario.instructions[order[next]].clone();
             x.start_time += t0;
             rosrust::ros_info!("scenario_player: t = {t:.1} s: instruction {} ({} for {})", x.id, x.function, x.target);
-            let _ = publisher.send(to_msg(&x, InstructionMsg::PENDING, 0.0, 0.0, ""));
+            let req = AddInstructionReq { instruction: to_msg(&x, InstructionMsg::PENDING, 0.0, 0.0, "") };
+            match add.req(&req) {
+                Ok(Ok(r)) if r.accepted => {}
+                Ok(Ok(r)) => rejected.push(format!("{}: {}", x.id, r.reason)),
+                Ok(Err(e)) => rejected.push(format!("{}: {e}", x.id)),
+                Err(e) => rejected.push(format!("{}: the add_instruction call failed: {e}", x.id)),
+            }
             next += 1;
         }
-        let finished = done.lock().expect("done").len();
-        let rejected_n = rejected.lock().expect("rejected").len();
-        if next == order.len() && finished + rejected_n >= scenario.len() {
+        let finished = status.lock().expect("status").as_ref().map_or(0, |s| ids.iter().filter(|id| s.done.contains(id)).count());
+        if next == order.len() && finished + rejected.len() >= scenario.len() {
             break;
         }
         if t > timeout {
@@ -102,10 +108,16 @@ fn main() {
         std::thread::sleep(Duration::from_millis(20));
     }
     std::thread::sleep(Duration::from_millis(300)); // the last status
-    let done = done.lock().expect("done").clone();
     let st = status.lock().expect("status").clone().unwrap_or_default();
-    let reward: f64 = done.values().map(|v| v.1).sum();
-    let makespan = done.values().map(|v| v.0 - t0).fold(0.0, f64::max);
+    let done: Vec<InstructionMsg> = match list.req(&ListInstructionsReq { include_finished: true }) {
+        Ok(Ok(r)) => r.instructions.into_iter().filter(|m| m.state == InstructionMsg::DONE && ids.contains(&m.id)).collect(),
+        _ => {
+            eprintln!("scenario_player: list_instructions failed; figures from the status only");
+            Vec::new()
+        }
+    };
+    let reward: f64 = done.iter().map(|m| m.reward).sum();
+    let makespan = done.iter().map(|m| m.completed_at - t0).fold(0.0, f64::max);
     let mut p = by_name(&planner, 0).unwrap_or_else(|e| {
         eprintln!("scenario_player: ~planner: {e}");
         std::process::exit(1);
@@ -124,7 +136,6 @@ fn main() {
         }
         Err(e) => println!("core prediction failed: {e}"),
     }
-    let rejected = rejected.lock().expect("rejected").clone();
     if !rejected.is_empty() {
         println!("rejected: {rejected:?}");
     }
