@@ -4,7 +4,9 @@ or an unreadable PGM, and a graph YAML naming an unknown node, each give one cle
 line (file, field, problem) and a non-zero exit - run directly and through roslaunch."""
 import os
 import random
+import signal
 import subprocess
+import tempfile
 import unittest
 
 import rospkg
@@ -43,11 +45,23 @@ class BadInput(unittest.TestCase):
         env["ROS_MASTER_URI"] = "http://localhost:" + port
         for arg, f, words in [("map", "bad_resolution.yaml", CASES[2][2]),
                               ("graph", "unknown_node_graph.yaml", CASES[4][2])]:
-            p = subprocess.run(["roslaunch", "-p", port, "considerate", "sim.launch", "rviz:=false",
-                                "%s:=%s" % (arg, os.path.join(BAD, f))],
-                               stdout=subprocess.PIPE, stderr=subprocess.STDOUT, timeout=60,
-                               universal_newlines=True, env=env)
-            out = p.stdout
+            # Output to a file, and wait for roslaunch alone: when a required node dies
+            # while roslaunch is still starting the others, roslaunch can leave the
+            # master it started running, and that master would hold a pipe open.
+            with tempfile.TemporaryFile("w+") as log:
+                p = subprocess.Popen(["roslaunch", "-p", port, "considerate", "sim.launch", "rviz:=false",
+                                      "%s:=%s" % (arg, os.path.join(BAD, f))],
+                                     stdout=log, stderr=subprocess.STDOUT, env=env, start_new_session=True)
+                try:
+                    p.wait(timeout=60)
+                finally:
+                    # Whatever roslaunch left behind in its session (a master) goes too.
+                    try:
+                        os.killpg(p.pid, signal.SIGKILL)
+                    except ProcessLookupError:
+                        pass
+                log.seek(0)
+                out = log.read()
             error_lines = [l for l in out.splitlines() if all(w in l for w in words)]
             self.assertEqual(len(error_lines), 1, out[-3000:])
             self.assertIn("exit code 1", out)
