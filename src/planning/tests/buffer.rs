@@ -73,6 +73,7 @@ fn chains_complete_in_order_and_cancel_together() {
 fn saves_and_loads_atomically_and_reopens_active_work() {
     let dir = std::env::temp_dir().join(format!("considerate-buffer-{}", std::process::id()));
     let path = dir.join("tasks.json");
+    std::fs::create_dir_all(&dir).unwrap();
     let mut b = buffer();
     for i in 1..=4 {
         b.add(x(i, None, i)).unwrap();

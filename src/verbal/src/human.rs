@@ -1,6 +1,6 @@
 //! The *Human* data structure of Table 3-1, as one entry of the YAML
 //! database. Field types follow `considerate_msgs/Human` where they can
-//! (age and shirt colour classes fit an int8), plus `room`: the node where
+//! (age fits an int8; shirt colours are RGB bytes), plus `room`: the node where
 //! the person can be looked for when their last location is unknown.
 
 use crate::error::{Result, VerbalError};
@@ -25,7 +25,8 @@ pub struct Human {
     /// Years, 0..=127 (int8 in the message).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub age: Option<u8>,
-    /// Shirt colour class ids, each 0..=127 (int8[] in the message).
+    /// Shirt colours as RGB triples 0..=255 (chest, left shoulder, right
+    /// shoulder: Algorithm 3-1), as uint8[] in considerate_msgs/Human.
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub shirt_color: Vec<u8>,
     /// Last known location: a node id of the household graph.
@@ -79,9 +80,6 @@ impl Human {
             if age > 127 {
                 return bad("age", format!("{age} must be 0..=127"));
             }
-        }
-        if let Some((i, c)) = self.shirt_color.iter().enumerate().find(|(_, c)| **c > 127) {
-            return bad(&format!("shirt_color[{i}]"), format!("{c} must be a colour class id 0..=127"));
         }
         for (name, node) in [("location", self.location), ("room", self.room)] {
             if let Some(n) = node {
