@@ -199,3 +199,33 @@ impl MapToOdom {
         *self.0.lock().unwrap()
     }
 }
+
+/// The last second or so of odometry, to find the odometry pose at a scan's stamp (what a
+/// tf lookup at the scan time gives): under load the scan callback runs late, and the newest
+/// odometry would smear the scan.
+#[derive(Default)]
+pub struct OdomHistory {
+    buf: std::collections::VecDeque<(f64, Pose2D, Twist)>,
+}
+
+impl OdomHistory {
+    pub fn push(&mut self, stamp: f64, pose: Pose2D, vel: Twist) {
+        self.buf.push_back((stamp, pose, vel));
+        while self.buf.len() > 200 {
+            self.buf.pop_front();
+        }
+    }
+
+    pub fn latest(&self) -> Option<(Pose2D, Twist)> {
+        self.buf.back().map(|(_, p, v)| (*p, *v))
+    }
+
+    /// The odometry pose nearest to `stamp`, if one is within `tolerance` seconds.
+    pub fn at(&self, stamp: f64, tolerance: f64) -> Option<Pose2D> {
+        self.buf
+            .iter()
+            .min_by(|a, b| (a.0 - stamp).abs().total_cmp(&(b.0 - stamp).abs()))
+            .filter(|(t, _, _)| (t - stamp).abs() <= tolerance)
+            .map(|(_, p, _)| *p)
+    }
+}

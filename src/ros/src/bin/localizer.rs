@@ -11,7 +11,6 @@
 //! scan, stamped scan time + `~transform_tolerance`. Services `global_localization` and
 //! `request_nomotion_update` (std_srvs/Empty). Parameters: amcl's names (see docs/ros.md).
 use considerate_nav::amcl::{AmclParams, LikelihoodField, Localizer};
-use considerate_nav::Pose2D;
 use considerate_ros::nav_common::*;
 use rosrust_msg::{geometry_msgs, nav_msgs, sensor_msgs, std_srvs, tf2_msgs};
 use std::sync::{Arc, Mutex};
@@ -54,7 +53,7 @@ fn params() -> AmclParams {
 
 struct State {
     loc: Localizer,
-    odom: Option<Pose2D>,
+    odom: OdomHistory,
     expected_beams: Option<usize>,
     last_stamp: rosrust::Time,
 }
@@ -73,7 +72,7 @@ fn main() {
         "localizer: map {}x{}, {}..{} particles, initial pose ({:.2}, {:.2}, {:.2})",
         grid.width, grid.height, p.min_particles, p.max_particles, p.initial_pose_x, p.initial_pose_y, p.initial_pose_a
     );
-    let state = Arc::new(Mutex::new(State { loc, odom: None, expected_beams: None, last_stamp: rosrust::Time::default() }));
+    let state = Arc::new(Mutex::new(State { loc, odom: OdomHistory::default(), expected_beams: None, last_stamp: rosrust::Time::default() }));
 
     let mut pose_pub = rosrust::publish::<geometry_msgs::PoseWithCovarianceStamped>("amcl_pose", 2).expect("advertise amcl_pose");
     pose_pub.set_latching(true);
@@ -98,7 +97,7 @@ fn main() {
     let st = state.clone();
     let _odom_sub = rosrust::subscribe("odom", 20, move |m: nav_msgs::Odometry| {
         if let Some(p) = pose2d(&m.pose.pose) {
-            st.lock().unwrap().odom = Some(p);
+            st.lock().unwrap().odom.push(sec(&m.header.stamp), p, twist2d(&m.twist.twist));
         }
     })
     .expect("subscribe odom");
@@ -107,10 +106,11 @@ fn main() {
     let (gf, of) = (global_frame.clone(), odom_frame.clone());
     let _scan_sub = rosrust::subscribe("scan", 2, move |m: sensor_msgs::LaserScan| {
         let mut s = st.lock().unwrap();
-        let odom = match s.odom {
+        // the odometry at the scan's time (amcl's tf lookup at the scan stamp)
+        let odom = match s.odom.at(sec(&m.header.stamp), 0.2) {
             Some(o) => o,
             None => {
-                rosrust::ros_warn!("localizer: no odometry yet; scan ignored");
+                rosrust::ros_warn_throttle!(5.0, "localizer: no odometry within 0.2 s of the scan; scan ignored");
                 return;
             }
         };

@@ -108,7 +108,7 @@ struct State {
     goals: Vec<Tracked>,
     /// index into goals of the goal the navigator drives
     active: Option<String>,
-    odom: Option<(Pose2D, Twist)>,
+    odom: OdomHistory,
     counter: u64,
     was_active: bool,
 }
@@ -145,7 +145,7 @@ impl State {
     }
 
     fn robot_pose(&self, m2o: &MapToOdom) -> Option<(Pose2D, Twist)> {
-        let (o, v) = self.odom?;
+        let (o, v) = self.odom.latest()?;
         let (m, _) = m2o.get()?;
         Some((m.compose(&o), v))
     }
@@ -169,7 +169,7 @@ fn main() {
         "move_base: map {}x{}, controller {} Hz, planner {} Hz, robot_radius {} m",
         grid.width, grid.height, p.controller_frequency, p.planner_frequency, p.costmap.robot_radius
     );
-    let state = Arc::new(Mutex::new(State { nav, goals: vec![], active: None, odom: None, counter: 0, was_active: false }));
+    let state = Arc::new(Mutex::new(State { nav, goals: vec![], active: None, odom: OdomHistory::default(), counter: 0, was_active: false }));
     let pubs = Arc::new(Pubs {
         status: rosrust::publish("move_base/status", 10).expect("advertise status"),
         feedback: rosrust::publish("move_base/feedback", 10).expect("advertise feedback"),
@@ -183,7 +183,7 @@ fn main() {
     let st = state.clone();
     let _odom_sub = rosrust::subscribe("odom", 5, move |m: nav_msgs::Odometry| {
         if let Some(p) = pose2d(&m.pose.pose) {
-            st.lock().unwrap().odom = Some((p, twist2d(&m.twist.twist)));
+            st.lock().unwrap().odom.push(sec(&m.header.stamp), p, twist2d(&m.twist.twist));
         }
     })
     .expect("subscribe odom");
@@ -191,8 +191,10 @@ fn main() {
     let (st, mo) = (state.clone(), m2o.clone());
     let _scan_sub = rosrust::subscribe("scan", 2, move |m: sensor_msgs::LaserScan| {
         let mut s = st.lock().unwrap();
-        if let Some((pose, _)) = s.robot_pose(&mo) {
-            s.nav.update_scan(&pose, &nav_scan(&m));
+        // the robot's pose when the scan was taken, not now
+        let at_scan = s.odom.at(sec(&m.header.stamp), 0.2);
+        if let (Some(o), Some((m2o, _))) = (at_scan, mo.get()) {
+            s.nav.update_scan(&m2o.compose(&o), &nav_scan(&m));
         }
     })
     .expect("subscribe scan");

@@ -1,0 +1,65 @@
+#!/usr/bin/python3
+"""rostest node for test/nav_tour.test: our move_base (driven through Debian's
+python3-actionlib SimpleActionClient) takes the simulated Pepper from every semantic node of
+the household to every other one: a tour that drives each of the 72 ordered pairs once
+(an Eulerian circuit of the complete directed graph). Every goal must succeed, end within
+0.25 m of the node (ground truth) and without a collision."""
+import math
+import unittest
+
+import rospy
+import rostest
+from actionlib_msgs.msg import GoalStatus
+
+import nav_common
+
+
+def tour(ids):
+    """Hierholzer on the complete directed graph: a closed walk using every ordered pair once."""
+    out = {a: [b for b in ids if b != a] for a in ids}
+    stack, walk = [ids[0]], []
+    while stack:
+        v = stack[-1]
+        if out[v]:
+            stack.append(out[v].pop())
+        else:
+            walk.append(stack.pop())
+    return walk[::-1]
+
+
+class Tour(unittest.TestCase):
+    def test_every_node_to_every_other(self):
+        rospy.init_node("nav_tour_check")
+        nav = nav_common.Nav()
+        nodes = nav_common.graph_nodes()
+        ids = sorted(nodes)
+        # start from the charging place (the robot stands next to it)
+        walk = tour([2] + [i for i in ids if i != 2])
+        legs = list(zip(walk, walk[1:]))
+        self.assertEqual(len(legs), 72)
+        self.assertEqual(len(set(legs)), 72)
+        _, x, y = nodes[2][0], nodes[2][1], nodes[2][2]
+        state, text, _ = nav.drive(x, y, 0.0)
+        self.assertEqual(state, GoalStatus.SUCCEEDED, text)
+        failures, times = [], []
+        for a, b in legs:
+            (_, ax, ay), (name, bx, by) = nodes[a], nodes[b]
+            yaw = math.atan2(by - ay, bx - ax)
+            before = len(nav.collisions)
+            state, text, secs = nav.drive(bx, by, yaw)
+            px, py, _ = nav.pose()
+            err = math.hypot(px - bx, py - by)
+            times.append(secs)
+            rospy.loginfo("nav_tour: %d -> %d (%s): state %s in %.1f s, %.2f m off%s", a, b, name, state, secs, err,
+                          " " + text if text else "")
+            if state != GoalStatus.SUCCEEDED or err > 0.25 or len(nav.collisions) != before:
+                failures.append("%d->%d: state %s '%s', %.2f m off, %d collisions" %
+                                (a, b, state, text, err, len(nav.collisions) - before))
+        rospy.loginfo("nav_tour: 72 goals, %d failed, time to goal mean %.1f s max %.1f s (simulated)",
+                      len(failures), sum(times) / len(times), max(times))
+        self.assertEqual(failures, [])
+        self.assertEqual(nav.collisions, [])
+
+
+if __name__ == "__main__":
+    rostest.rosrun("considerate", "nav_tour_check", Tour)

@@ -1,0 +1,55 @@
+#!/usr/bin/env bash
+# rviz screenshot of the robot mid-route: sim.launch (with rviz) under Xvfb, a goal from the
+# alley to the kitchen on move_base_simple/goal (rviz's 2D Nav Goal topic), and a screenshot
+# of the whole screen with imagemagick's `import` WAIT seconds later, showing the global and
+# local plans, the particle cloud, the laser and Pepper. Exit 0 when the screenshot exists
+# and the robot has left its start pose.
+#   test/rviz_nav_shot.sh OUT.png [WAIT]      (default WAIT 14 s)
+set -euo pipefail
+HERE="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd -P)"
+OUT="${1:?usage: rviz_nav_shot.sh OUT.png [WAIT]}"
+WAIT="${2:-14}"
+# shellcheck source=../../../env.sh
+source "$HERE/../../../env.sh"
+for t in xvfb-run import roslaunch rviz rostopic; do
+  command -v "$t" >/dev/null || { echo "rviz_nav_shot: ERROR: $t not installed (run ./setup.sh)" >&2; exit 1; }
+done
+WORK="$(mktemp -d)"
+trap 'rm -rf "$WORK"' EXIT
+mkdir -p "$WORK/home" "$WORK/xdg"
+chmod 700 "$WORK/xdg"
+export HOME="$WORK/home" XDG_RUNTIME_DIR="$WORK/xdg" ROS_HOME="$WORK/ros" LIBGL_ALWAYS_SOFTWARE=1
+PORT=$((20000 + RANDOM % 20000))
+export ROS_MASTER_URI="http://localhost:$PORT" ROS_HOSTNAME="${ROS_HOSTNAME:-localhost}"
+cat > "$WORK/inner.sh" <<INNER
+#!/usr/bin/env bash
+set -u
+roslaunch -p $PORT considerate sim.launch rviz:=true > "$WORK/launch.log" 2>&1 &
+LAUNCH=\$!
+status=1
+for i in \$(seq 1 60); do
+  sleep 1
+  rostopic list 2>/dev/null | grep -q '^/move_base/status\$' && break
+done
+sleep 6   # rviz up, the localizer's first scans
+rostopic pub -1 /move_base_simple/goal geometry_msgs/PoseStamped \
+  '{header: {frame_id: map}, pose: {position: {x: 5.0, y: 1.6}, orientation: {z: -0.7071, w: 0.7071}}}' > /dev/null
+sleep $WAIT
+import -window root "$WORK/shot.png" && status=0
+timeout 5 rostopic echo -n 1 /base_pose_ground_truth/pose/pose/position > "$WORK/pose.txt" 2>/dev/null
+kill -INT \$LAUNCH 2>/dev/null; wait \$LAUNCH 2>/dev/null
+exit \$status
+INNER
+chmod +x "$WORK/inner.sh"
+set +e
+xvfb-run -a -s "-screen 0 1280x800x24" "$WORK/inner.sh"
+status=$?
+set -e
+[ -f "$WORK/shot.png" ] && cp "$WORK/shot.png" "$OUT"
+cat "$WORK/pose.txt" 2>/dev/null || true
+if [ $status -ne 0 ] || ! grep -q "x:" "$WORK/pose.txt" || grep -q "x: 4.6$" "$WORK/pose.txt"; then
+  echo "rviz_nav_shot: FAILED; roslaunch log tail:" >&2
+  tail -20 "$WORK/launch.log" >&2 || true
+  exit 1
+fi
+echo "rviz_nav_shot: screenshot $OUT"
