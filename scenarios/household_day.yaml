@@ -1,7 +1,9 @@
 # A simulated day in the thesis household (Section 5.1): requests arrive
 # over time, as people would make them, on the household graph of
 # maps/household_graph.yaml (kept identical by a test). Priorities follow
-# Table 5-5. Run it with:
+# Table 5-5. `speech:` (beyond the planner contract) scripts what people say to
+# the robot through their phones; the ROS demo plays it into verbal_perception
+# (the planner command ignores it). Run it with:
 #   cargo run --release --quiet --bin considerate -- plan --scenario scenarios/household_day.yaml
 graph:
   nodes:
@@ -43,3 +45,7 @@ instructions:
   - {id: 10, priority: negative, type: human, start_time: 210, duration: 30, source: dana, target: dana, status: negative, function: encourage, destination: 1}
   - {id: 11, priority: neutral, type: human, start_time: 260, duration: 20, source: bob, target: bob, status: neutral, function: chat, destination: 8}
   - {id: 12, priority: positive, type: human, start_time: 300, duration: 20, source: carol, target: carol, status: positive, function: play_music, destination: 5}
+speech:                  # seconds from the start, the phone's device address, the sentence
+  - {time: 20, device: 10.0.0.14, text: "I feel lonely, can you talk with me?"}
+  - {time: 100, device: 10.0.0.13, text: "Please check Eli's status."}
+  - {time: 240, device: 10.0.0.12, text: "I have a headache, please bring my medicine."}
