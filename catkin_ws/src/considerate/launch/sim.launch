@@ -37,6 +37,35 @@
     <arg name="speed_up" value="$(arg speed_up)"/>
   </include>
 
+  <!-- ===== task planning: the design card's centre ===== -->
+  <arg name="planner" default="best"/>
+  <!-- the graph node the robot starts at; -1: the node nearest to the first /amcl_pose -->
+  <arg name="start_node" default="-1"/>
+  <!-- where the task buffer survives restarts; empty: $ROS_HOME/considerate/task_buffer.json -->
+  <arg name="buffer_file" default=""/>
+  <node pkg="considerate" type="task_planner" name="task_planner" output="screen" respawn="true" respawn_delay="1">
+    <param name="graph" value="$(arg graph)"/>
+    <param name="planner" value="$(arg planner)"/>
+    <param name="start_node" value="$(arg start_node)"/>
+    <param name="speed" value="0.3"/>
+    <param if="$(eval buffer_file != '')" name="buffer_file" value="$(arg buffer_file)"/>
+  </node>
+  <!-- scenario:=FILE plays a scripted day of requests and ends the launch when it is done -->
+  <arg name="scenario" default=""/>
+  <arg name="summary_file" default=""/>
+  <node if="$(eval scenario != '')" pkg="considerate" type="scenario_player" name="scenario_player"
+        args="$(arg scenario)" output="screen" required="true">
+    <param name="planner" value="$(arg planner)"/>
+    <param name="summary_file" value="$(arg summary_file)"/>
+  </node>
+  <!-- record:=FILE.bag records the run for `roslaunch considerate replay.launch bag:=FILE.bag` -->
+  <arg name="record" default=""/>
+  <node if="$(eval record != '')" pkg="rosbag" type="record" name="rosbag_record" output="screen"
+        args="-O $(arg record) /tf /tf_static /map /scan /odom /amcl_pose /particlecloud /instructions
+              /considerate/status /considerate/markers /considerate/say /considerate/tablet
+              /considerate/completed /considerate/rejected /considerate/global_plan /considerate/local_plan
+              /move_base/goal /move_base/result /move_base/status /speech /considerate/verbal/result"/>
+
   <!-- Verbal perception (issue 5): recognised speech from the household's phones, as
        considerate_msgs/SpokenText on /speech or std_msgs/String on /speech/NAME_phone, becomes
        instructions on /instructions and replies on /considerate/say (docs/ros.md). The Human
