@@ -23,15 +23,18 @@ LAUNCH_PID=$!
 trap 'kill -INT $LAUNCH_PID 2>/dev/null; wait $LAUNCH_PID 2>/dev/null; rm -rf "$WORK"' EXIT
 sleep 15
 /usr/bin/python3 - "$SECS" <<'PY'
-import os, subprocess, sys, time
+import os, sys, time, xmlrpc.client
+import rosgraph, rosnode
 secs = float(sys.argv[1])
 nodes = ["/pepper_sim", "/amcl", "/move_base", "/map_server"]
 pids = {}
+master = rosgraph.Master("/nav_cpu_bench")
 for n in nodes:
-    out = subprocess.run(["rosnode", "info", "-q", n], capture_output=True, text=True).stdout
-    for line in out.splitlines():
-        if line.startswith("Pid:"):
-            pids[n] = int(line.split()[1])
+    try:
+        api = rosnode.get_api_uri(master, n)
+        pids[n] = xmlrpc.client.ServerProxy(api).getPid("/nav_cpu_bench")[2]
+    except Exception as e:
+        print("nav_cpu_bench: %s: %s" % (n, e))
 missing = [n for n in nodes if n not in pids]
 if missing:
     sys.exit("nav_cpu_bench: nodes not running: %s" % missing)
