@@ -39,6 +39,8 @@ cargo build --workspace --bins --quiet
 echo "=== launch files parse (every variant)"
 roslaunch --nodes considerate sim.launch > /dev/null
 roslaunch --nodes considerate sim.launch rviz:=false > /dev/null
+roslaunch --nodes considerate sim.launch rviz:=false scenario:=scenarios/household_day.yaml record:=day.bag > /dev/null
+roslaunch --nodes considerate replay.launch bag:=day.bag rviz:=false > /dev/null
 for backend in considerate ros; do
   roslaunch --nodes considerate pepper.launch nav_backend:=$backend > /dev/null
   roslaunch --nodes considerate pepper.launch nav_backend:=$backend mapping:=true start_driver:=false > /dev/null

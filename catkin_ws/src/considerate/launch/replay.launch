@@ -1,7 +1,7 @@
 <launch>
   <!-- Replay a recorded run (sim.launch record:=FILE.bag) into rviz:
          roslaunch considerate replay.launch bag:=FILE.bag [rviz:=false] [rate:=1.0]
-       The bag's own clock drives rviz; nothing else is started. demo.sh --replay checks
+       The bag's own clock drives rviz; nothing else is started. demo.sh's replay mode checks
        the file first and names it in one line if it is not a readable bag. -->
   <arg name="bag"/>
   <arg name="rviz" default="true"/>
