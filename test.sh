@@ -80,3 +80,5 @@ echo "=== headless rviz check"
 test/rviz_check.sh "$ROS_HOME/rviz_check.png"
 
 echo "test.sh: PASS: $cargo_tests cargo tests, $ros_tests rostest cases in ${#rostests[@]} files, launch parse checks, rviz pixel check ($(( $(date +%s) - start )) s)"
+# The plain closing line CI reads: every test above passed (set -e stops at the first failure).
+echo "$((cargo_tests + ros_tests)) passed, 0 failed"
