@@ -95,11 +95,17 @@ class Behaviour(unittest.TestCase):
         self.nav.sleep_sim(1.0)
         e, _ = self.amcl_error(fresh=False)
         self.assertGreater(e, 0.2, "the initial pose was taken")
+        # as amcl users do: one turn in place lets the filter settle before driving
+        self.turn(6.0)
+        e, a = self.amcl_error()
+        self.assertLess(e, 0.15, "after one turn: position error %.3f m" % e)
+        self.assertLess(a, 0.15, "after one turn: heading error %.3f rad" % a)
         self.drive_ok("living_room", -math.pi / 2)
         self.drive_ok("caregiver_place")
         e, a = self.amcl_error()
         self.assertLess(e, 0.15, "position error %.3f m" % e)
         self.assertLess(a, 0.15, "heading error %.3f rad" % a)
+        self.assertEqual(self.nav.collisions, [])
 
     def test_2_bad_goals_are_aborted_with_a_reason(self):
         # the wall between the living and the dining room (x = 3.8 .. 3.9)
@@ -201,6 +207,7 @@ class Behaviour(unittest.TestCase):
         self.assertEqual(other.get_state(), GoalStatus.SUCCEEDED)
         p = self.nav.pose()
         self.assertLess(math.hypot(p[0] - x, p[1] - y), 0.25)
+        self.assertEqual(self.nav.collisions, [])
 
     def test_6_an_obstacle_dropped_into_the_alley_is_driven_around(self):
         self.drive_ok("alley")
