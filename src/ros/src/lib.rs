@@ -3,6 +3,7 @@ pub mod instruction_msg;
 pub mod junit;
 pub mod move_base_client;
 pub mod nav_common;
+pub mod params;
 pub mod planner_markers;
 pub mod verbal_io;
 

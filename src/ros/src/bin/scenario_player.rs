@@ -22,6 +22,7 @@
 use considerate_planning::{by_name, simulate, Scenario};
 use considerate_ros::instruction_msg::{from_msg, to_msg};
 use considerate_ros::node_args;
+use considerate_ros::params::{param, param_f64};
 use rosrust_msg::considerate_msgs::{
     AddInstruction, AddInstructionReq, ListInstructions, ListInstructionsReq, PlannerStatus,
 };
@@ -50,9 +51,6 @@ fn now_s() -> f64 {
     t.sec as f64 + t.nsec as f64 * 1e-9
 }
 
-fn param<T: serde::de::DeserializeOwned>(name: &str, default: T) -> T {
-    rosrust::param(name).and_then(|p| p.get::<T>().ok()).unwrap_or(default)
-}
 
 fn main() {
     let args = node_args();
@@ -84,7 +82,7 @@ fn main() {
 
     rosrust::init("scenario_player");
     let planner: String = param("~planner", "best".to_string());
-    let timeout: f64 = param("~timeout", 3600.0);
+    let timeout: f64 = param_f64("~timeout", 3600.0);
     let summary_file: String = param("~summary_file", String::new());
     for srv in ["/considerate/add_instruction", "/considerate/list_instructions"] {
         if let Err(e) = rosrust::wait_for_service(srv, Some(Duration::from_secs(60))) {

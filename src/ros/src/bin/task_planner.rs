@@ -20,6 +20,7 @@
 use considerate_planning::executive::{Command, Executive, ExecutiveConfig};
 use considerate_planning::Graph;
 use considerate_ros::instruction_msg::{from_msg, performance, task_to_msg, to_msg};
+use considerate_ros::params::{param, param_f64};
 use considerate_ros::move_base_client::{GoalEvent, MoveBaseClient};
 use considerate_ros::planner_markers::{build, View};
 use rosrust_msg::considerate_msgs::{
@@ -33,12 +34,6 @@ use std::path::PathBuf;
 use std::sync::{Arc, Mutex};
 use std::time::{Duration, Instant};
 
-fn param<T: serde::de::DeserializeOwned>(name: &str, default: T) -> T {
-    match rosrust::param(name).map(|p| p.get::<T>()) {
-        Some(Ok(v)) => v,
-        Some(Err(_)) | None => default,
-    }
-}
 
 struct Outputs {
     status: rosrust::Publisher<PlannerStatus>,
@@ -169,18 +164,18 @@ fn main() {
     let config = ExecutiveConfig {
         planner: param("~planner", "best".to_string()),
         seed: param::<i64>("~seed", 0) as u64,
-        speed: param("~speed", 0.3),
+        speed: param_f64("~speed", 0.3),
         max_retries: param::<i64>("~max_retries", 2).max(0) as u32,
-        block_seconds: param("~block_seconds", 60.0),
-        replan_interval: param("~replan_interval", 0.25),
+        block_seconds: param_f64("~block_seconds", 60.0),
+        replan_interval: param_f64("~replan_interval", 0.25),
     };
     let start_param: i64 = param("~start_node", -1);
     let start = if start_param >= 0 { start_param } else { graph.node(0).id };
     let ros_home = std::env::var("ROS_HOME").unwrap_or_else(|_| format!("{}/.ros", std::env::var("HOME").unwrap_or_else(|_| ".".into())));
     let buffer_file = PathBuf::from(param("~buffer_file", format!("{ros_home}/considerate/task_buffer.json")));
     let frame: String = param("~frame_id", "map".to_string());
-    let rate_hz: f64 = param("~rate", 20.0);
-    let marker_period = 1.0 / param("~marker_rate", 2.0_f64).max(0.1);
+    let rate_hz: f64 = param_f64("~rate", 20.0);
+    let marker_period = 1.0 / param_f64("~marker_rate", 2.0).max(0.1);
     let ns: String = param("~move_base_ns", "move_base".to_string());
 
     let exec = open_executive(graph.clone(), start, config.clone(), buffer_file.clone());

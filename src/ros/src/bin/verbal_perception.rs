@@ -15,6 +15,7 @@
 //! UTF-8 reaches the analyser and is answered, where rosrust's own decoder would drop it.
 
 use considerate_planning::{Graph, PriorityTable};
+use considerate_ros::params::param;
 use considerate_ros::verbal_io::{
     device_topic, excerpt, human_from_request, instruction_msg, parse_spoken_text, parse_string, PersistentIds, Raw,
 };
@@ -36,12 +37,6 @@ fn fail(msg: String) -> ! {
     std::process::exit(1);
 }
 
-fn param<T: serde::de::DeserializeOwned>(name: &str, default: T) -> T {
-    match rosrust::param(name).map(|p| p.get::<T>()) {
-        Some(Ok(v)) => v,
-        Some(Err(_)) | None => default,
-    }
-}
 
 fn now_s() -> f64 {
     let t = rosrust::now();
