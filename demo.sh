@@ -32,4 +32,6 @@ roslaunch considerate sim.launch rviz:=$RVIZ scenario:="$SCENARIO" record:="$OUT
   summary_file:="$OUT/$NAME.json" buffer_file:="$ROS_HOME/considerate/demo_buffer.json" use_sim_time:=true speed_up:="${SIM_SPEED:-5}"
 [ -s "$OUT/$NAME.json" ] || { echo "demo.sh: the day did not finish (no summary in $OUT/$NAME.json)" >&2; exit 1; }
 echo
+echo "demo.sh: the day is over (roslaunch reports the scenario player's exit as a REQUIRED process"
+echo "         that died: that is how the launch ends when the day is done)."
 echo "demo.sh: summary in $OUT/$NAME.json; replay with: ./demo.sh --replay $OUT/$NAME.bag"
