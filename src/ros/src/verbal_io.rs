@@ -4,7 +4,7 @@
 //! considerate_msgs and `considerate_verbal`, and an instruction id allocator that
 //! never hands out an id twice, also across restarts.
 
-use considerate_planning::{InstructionSpec, InstructionType};
+use considerate_planning::{Instruction, InstructionSpec};
 use considerate_verbal::{Gender, Human};
 use rosrust_msg::considerate_msgs::{Instruction as InstructionMsg, RegisterHumanReq};
 use std::io::Read;
@@ -125,34 +125,32 @@ pub fn parse_string(bytes: &[u8]) -> Result<&[u8], String> {
 
 /// The message for an instruction the analyser produced (report-back fields empty).
 pub fn instruction_msg(x: &InstructionSpec) -> Result<InstructionMsg, String> {
-    let int = |v: i64, field: &str| i32::try_from(v).map_err(|_| format!("instruction {}: {field} {v} does not fit an int32", x.id));
+    let fits = |v: i64, field: &str| {
+        i32::try_from(v).map(|_| ()).map_err(|_| format!("instruction {}: {field} {v} does not fit an int32", x.id))
+    };
     let (Some(gamma), Some(beta)) = (x.gamma, x.beta) else {
         return Err(format!("instruction {}: gamma and beta must be set", x.id));
     };
-    Ok(InstructionMsg {
-        id: int(x.id, "id")?,
-        previous_id: match x.previous_id {
-            Some(p) => int(p, "previous_id")?,
-            None => InstructionMsg::NONE,
-        },
+    fits(x.id, "id")?;
+    if let Some(p) = x.previous_id {
+        fits(p, "previous_id")?;
+    }
+    fits(x.destination, "destination")?;
+    let typed = Instruction {
+        id: x.id,
+        previous_id: x.previous_id,
         gamma,
         beta,
-        type_: match x.kind {
-            InstructionType::Human => InstructionMsg::TYPE_HUMAN,
-            InstructionType::Robot => InstructionMsg::TYPE_ROBOT,
-        },
+        kind: x.kind,
         start_time: x.start_time,
         duration: x.duration,
         source: x.source.clone(),
         target: x.target.clone(),
         status: x.status.clone(),
         function: x.function.clone(),
-        destination: int(x.destination, "destination")?,
-        state: InstructionMsg::PENDING,
-        reward: 0.0,
-        reason: String::new(),
-        completed_at: 0.0,
-    })
+        destination: x.destination,
+    };
+    Ok(crate::instruction_msg::to_msg(&typed, InstructionMsg::PENDING, 0.0, 0.0, ""))
 }
 
 /// The Human database record for a `RegisterHuman` request. Values the database
@@ -267,6 +265,7 @@ pub fn excerpt(bytes: &[u8], max_chars: usize) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use considerate_planning::InstructionType;
     use considerate_planning::Priority;
     use rosrust::RosMsg;
     use rosrust_msg::considerate_msgs::{Human as HumanMsg, SpokenText};
