@@ -141,18 +141,12 @@ pub fn make_plan(costmap: &Costmap, params: &PlannerParams, start: &Pose2D, goal
             found = true;
             break;
         }
-        let (x, y) = ((i % w) as i64, (i / w) as i64);
-        for (dx, dy) in [(1, 0), (-1, 0), (0, 1), (0, -1), (1, 1), (1, -1), (-1, 1), (-1, -1)] {
-            let (nx, ny) = (x + dx, y + dy);
-            if nx < 0 || ny < 0 || nx >= w as i64 || ny >= h as i64 {
-                continue;
-            }
-            let j = ny as usize * w + nx as usize;
+        for (j, diagonal) in crate::geometry::neighbours8(i, w, h) {
             if closed[j] {
                 continue;
             }
-            let Some(c) = passable_cost(nx as usize, ny as usize) else { continue };
-            let len = if dx != 0 && dy != 0 { std::f64::consts::SQRT_2 } else { 1.0 };
+            let Some(c) = passable_cost(j % w, j / w) else { continue };
+            let len = if diagonal { std::f64::consts::SQRT_2 } else { 1.0 };
             let nc = cost[i] + (params.neutral_cost + params.cost_factor * c) * len;
             if nc < cost[j] {
                 cost[j] = nc;

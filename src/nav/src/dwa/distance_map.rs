@@ -56,14 +56,8 @@ impl DistanceMap {
             if d > m.dist[i] {
                 continue;
             }
-            let (x, y) = ((i % w) as i64, (i / w) as i64);
-            for (dx, dy) in [(1, 0), (-1, 0), (0, 1), (0, -1), (1, 1), (1, -1), (-1, 1), (-1, -1)] {
-                let (nx, ny) = (x + dx, y + dy);
-                if nx < 0 || ny < 0 || nx >= w as i64 || ny >= h as i64 {
-                    continue;
-                }
-                let j = ny as usize * w + nx as usize;
-                let nd = d + if dx != 0 && dy != 0 { diag } else { 1.0 };
+            for (j, diagonal) in crate::geometry::neighbours8(i, w, h) {
+                let nd = d + if diagonal { diag } else { 1.0 };
                 if nd < m.dist[j] && open_cell(j) {
                     m.dist[j] = nd;
                     heap.push(Item(nd, j));
