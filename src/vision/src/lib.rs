@@ -1,0 +1,13 @@
+//! Visual perception of Considerate, without ROS (thesis Section 3.2):
+//! stitching the two head cameras, YOLO detection and MoveNet keypoints through
+//! ONNX Runtime, and the heuristics on top: where a person is (localization),
+//! who it is (shirt colours, Algorithm 3-1) and what they are doing
+//! (Algorithms 3-2, 3-3). ROS nodes (src/ros) adapt messages to these types.
+
+pub mod activity;
+pub mod coco;
+pub mod geometry;
+pub mod identify;
+pub mod image;
+pub mod posture;
+pub mod skeleton;
