@@ -1,0 +1,177 @@
+//! Where is the person (Section 3.2.2): the mean depth over a rectangle around
+//! the box centre, adaptive to the box size, then the pinhole model of
+//! Eq. (3-3)..(3-5) in the depth camera's optical frame.
+
+use nalgebra::{Isometry3, Point3};
+
+use crate::geometry::BBox;
+use crate::image::DepthImage;
+
+/// fx, fy, cx, cy of a camera (sensor_msgs/CameraInfo K), for its image size.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Intrinsics {
+    pub fx: f64,
+    pub fy: f64,
+    pub cx: f64,
+    pub cy: f64,
+    pub width: usize,
+    pub height: usize,
+}
+
+impl Intrinsics {
+    /// From a row-major 3x3 K; refuses a K that cannot project.
+    pub fn from_k(k: &[f64], width: usize, height: usize) -> Result<Intrinsics, String> {
+        if k.len() != 9 {
+            return Err(format!("K has {} values, expected 9", k.len()));
+        }
+        let i = Intrinsics { fx: k[0], fy: k[4], cx: k[2], cy: k[5], width, height };
+        if !(i.fx > 0.0 && i.fy > 0.0 && i.fx.is_finite() && i.fy.is_finite() && i.cx.is_finite() && i.cy.is_finite()) {
+            return Err(format!("K has focal lengths fx={} fy={}: not a calibrated camera", i.fx, i.fy));
+        }
+        if width == 0 || height == 0 {
+            return Err("camera_info has a zero image size".into());
+        }
+        Ok(i)
+    }
+
+    /// A pinhole camera with the given horizontal field of view (degrees).
+    pub fn from_fov(width: usize, height: usize, hfov_deg: f64) -> Intrinsics {
+        let f = width as f64 / 2.0 / (hfov_deg.to_radians() / 2.0).tan();
+        Intrinsics { fx: f, fy: f, cx: width as f64 / 2.0, cy: height as f64 / 2.0, width, height }
+    }
+
+    /// Eq. (3-3)..(3-5): pixel (px, py) at depth d to a point in the optical frame
+    /// (x right, y down, z forward).
+    pub fn deproject(&self, px: f64, py: f64, d: f64) -> Point3<f64> {
+        Point3::new((px - self.cx) / self.fx * d, (py - self.cy) / self.fy * d, d)
+    }
+
+    /// The inverse: a point in the optical frame to a pixel; None behind the camera.
+    pub fn project(&self, p: &Point3<f64>) -> Option<(f64, f64)> {
+        (p.z > 1e-6).then(|| (self.fx * p.x / p.z + self.cx, self.fy * p.y / p.z + self.cy))
+    }
+
+    /// The same viewing ray in another camera with a parallel optical axis
+    /// (Pepper's depth camera sits 4 cm from the top colour camera and looks the
+    /// same way: a person 1.5 m away is off by under 2 px at 320x240).
+    pub fn to_other(&self, px: f64, py: f64, other: &Intrinsics) -> (f64, f64) {
+        let p = self.deproject(px, py, 1.0);
+        other.project(&p).expect("z = 1")
+    }
+}
+
+/// Readings outside this range are no readings (Pepper's depth camera: 0.4-4.5 m usable).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct DepthWindow {
+    /// Half-size of the rectangle as a fraction of the box's width and height.
+    pub fraction: f64,
+    /// Smallest half-size in pixels (tiny boxes still average a few readings).
+    pub min_half: usize,
+    pub min_range: f32,
+    pub max_range: f32,
+}
+
+impl Default for DepthWindow {
+    fn default() -> Self {
+        DepthWindow { fraction: 0.15, min_half: 2, min_range: 0.3, max_range: 8.0 }
+    }
+}
+
+/// Mean depth over the rectangle around the box centre (box in depth-image
+/// pixels). Readings farther than 0.5 m from the rectangle's median are left
+/// out first: the corners of the rectangle can fall on the wall behind a thin
+/// person. None when fewer than 3 valid readings are found.
+pub fn box_depth(depth: &DepthImage, bbox: &BBox, w: &DepthWindow) -> Option<(f64, usize)> {
+    let (cx, cy) = bbox.center();
+    let hx = ((bbox.width() as f64 * w.fraction) as usize).max(w.min_half) as i64;
+    let hy = ((bbox.height() as f64 * w.fraction) as usize).max(w.min_half) as i64;
+    let (cx, cy) = (cx as i64, cy as i64);
+    let mut v = Vec::new();
+    for y in (cy - hy).max(0)..=(cy + hy).min(depth.height as i64 - 1) {
+        for x in (cx - hx).max(0)..=(cx + hx).min(depth.width as i64 - 1) {
+            let d = depth.at(x as usize, y as usize);
+            if d.is_finite() && d >= w.min_range && d <= w.max_range {
+                v.push(d);
+            }
+        }
+    }
+    if v.len() < 3 {
+        return None;
+    }
+    v.sort_by(f32::total_cmp);
+    let median = v[v.len() / 2];
+    let kept: Vec<f32> = v.into_iter().filter(|d| (d - median).abs() <= 0.5).collect();
+    Some((kept.iter().map(|&d| d as f64).sum::<f64>() / kept.len() as f64, kept.len()))
+}
+
+/// A person's position: the box centre's ray at the box's mean depth, taken to
+/// the map frame by `optical_to_map`. The returned point is on the person's
+/// front surface; `radius` (metres) moves it back along the ray to the body's
+/// centre, which is what the ground truth of a standing person means.
+pub fn locate(
+    depth: &DepthImage,
+    depth_k: &Intrinsics,
+    bbox_depth_px: &BBox,
+    window: &DepthWindow,
+    optical_to_map: &Isometry3<f64>,
+    radius: f64,
+) -> Option<Point3<f64>> {
+    let (d, _) = box_depth(depth, bbox_depth_px, window)?;
+    let (u, v) = bbox_depth_px.center();
+    let surface = depth_k.deproject(u as f64, v as f64, d);
+    let centre = surface + surface.coords.normalize() * radius;
+    Some(optical_to_map * centre)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use nalgebra::{Translation3, UnitQuaternion, Vector3};
+
+    #[test]
+    fn pinhole_round_trip() {
+        let k = Intrinsics::from_k(&[300.0, 0.0, 160.0, 0.0, 310.0, 120.0, 0.0, 0.0, 1.0], 320, 240).unwrap();
+        let p = k.deproject(220.0, 60.0, 2.0);
+        assert!((p.x - 0.4).abs() < 1e-12 && (p.y - (-60.0 / 310.0 * 2.0)).abs() < 1e-12 && p.z == 2.0);
+        let (u, v) = k.project(&p).unwrap();
+        assert!((u - 220.0).abs() < 1e-9 && (v - 60.0).abs() < 1e-9);
+        assert!(Intrinsics::from_k(&[0.0; 9], 320, 240).is_err());
+        assert!(Intrinsics::from_k(&[1.0; 4], 320, 240).is_err());
+        let half = Intrinsics::from_k(&[150.0, 0.0, 80.0, 0.0, 155.0, 60.0, 0.0, 0.0, 1.0], 160, 120).unwrap();
+        let (u, v) = k.to_other(220.0, 60.0, &half);
+        assert!((u - 110.0).abs() < 1e-9 && (v - 30.0).abs() < 1e-9);
+    }
+
+    #[test]
+    fn box_depth_ignores_background_and_holes() {
+        let mut d = DepthImage::new(40, 40);
+        for y in 0..40 {
+            for x in 0..40 {
+                d.data[y * 40 + x] = if (15..25).contains(&x) { 2.0 } else { 4.5 };
+            }
+        }
+        d.data[20 * 40 + 20] = 0.0; // a hole
+        d.data[21 * 40 + 20] = f32::NAN;
+        let b = BBox::new(14.0, 0.0, 26.0, 40.0);
+        let w = DepthWindow { fraction: 0.4, ..DepthWindow::default() };
+        let (m, n) = box_depth(&d, &b, &w).unwrap();
+        assert_eq!(m, 2.0);
+        assert!(n > 10);
+        assert!(box_depth(&DepthImage::new(40, 40), &b, &w).is_none());
+    }
+
+    #[test]
+    fn locate_in_map_frame() {
+        // Optical frame of a camera at (1, 2, 1.1) looking along map +x.
+        let rot = UnitQuaternion::from_basis_unchecked(&[Vector3::new(0.0, -1.0, 0.0), Vector3::new(0.0, 0.0, -1.0), Vector3::new(1.0, 0.0, 0.0)]);
+        let tf = Isometry3::from_parts(Translation3::new(1.0, 2.0, 1.1), rot);
+        let k = Intrinsics::from_fov(320, 240, 57.2);
+        let mut d = DepthImage::new(320, 240);
+        d.data.iter_mut().for_each(|v| *v = 2.5);
+        let b = BBox::new(150.0, 60.0, 170.0, 180.0);
+        let p = locate(&d, &k, &b, &DepthWindow::default(), &tf, 0.0).unwrap();
+        assert!((p.x - 3.5).abs() < 1e-9 && (p.y - 2.0).abs() < 1e-9 && (p.z - 1.1).abs() < 1e-9, "{p}");
+        let p = locate(&d, &k, &b, &DepthWindow::default(), &tf, 0.15).unwrap();
+        assert!((p.x - 3.65).abs() < 1e-9, "{p}");
+    }
+}
