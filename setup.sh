@@ -89,7 +89,7 @@ MSG_PKG="$ROOT/catkin_ws/src/considerate_msgs"
 PY_OUT="$ROOT/catkin_ws/devel/lib/python3/dist-packages/considerate_msgs"
 rm -rf "$PY_OUT"
 mkdir -p "$PY_OUT/msg" "$PY_OUT/srv"
-INCLUDES=(-Iconsiderate_msgs:"$MSG_PKG/msg" -Istd_msgs:/usr/share/std_msgs/msg)
+INCLUDES=(-Iconsiderate_msgs:"$MSG_PKG/msg" -Istd_msgs:/usr/share/std_msgs/msg -Igeometry_msgs:/usr/share/geometry_msgs/msg)
 /usr/bin/python3 /usr/lib/genpy/genmsg_py.py -p considerate_msgs -o "$PY_OUT/msg" "${INCLUDES[@]}" "$MSG_PKG"/msg/*.msg
 /usr/bin/python3 /usr/lib/genpy/genmsg_py.py --initpy -p considerate_msgs -o "$PY_OUT/msg"
 /usr/bin/python3 /usr/lib/genpy/gensrv_py.py -p considerate_msgs -o "$PY_OUT/srv" "${INCLUDES[@]}" "$MSG_PKG"/srv/*.srv

@@ -3,8 +3,10 @@
 # through genpy at run time, so no catkin build is needed.
 cmake_minimum_required(VERSION 3.0.2)
 project(considerate_msgs)
-find_package(catkin REQUIRED COMPONENTS message_generation std_msgs)
-add_message_files(FILES Instruction.msg Human.msg PlannerStatus.msg SpokenText.msg SpeechResult.msg)
-add_service_files(FILES AddInstruction.srv CancelInstruction.srv ListInstructions.srv RegisterHuman.srv)
-generate_messages(DEPENDENCIES std_msgs)
-catkin_package(CATKIN_DEPENDS message_runtime std_msgs)
+find_package(catkin REQUIRED COMPONENTS message_generation std_msgs geometry_msgs)
+add_message_files(FILES Instruction.msg Human.msg PlannerStatus.msg SpokenText.msg SpeechResult.msg
+  BoundingBox.msg BoundingBoxes.msg Skeleton.msg Skeletons.msg PersonPercept.msg PersonPercepts.msg VisionStatus.msg)
+add_service_files(FILES AddInstruction.srv CancelInstruction.srv ListInstructions.srv RegisterHuman.srv
+  ListHumans.srv UpdateHuman.srv EnrolPerson.srv)
+generate_messages(DEPENDENCIES std_msgs geometry_msgs)
+catkin_package(CATKIN_DEPENDS message_runtime std_msgs geometry_msgs)

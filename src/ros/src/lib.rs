@@ -38,3 +38,4 @@ pub fn ros_grid(grid: &OccupancyGrid, frame_id: &str, stamp: rosrust::Time) -> n
         data: grid.data.clone(),
     }
 }
+pub mod vision_io;

@@ -21,3 +21,5 @@ pub mod stitch;
 pub mod pipeline;
 pub mod schedule;
 pub mod selfgen;
+pub mod frames;
+pub mod cv;

@@ -1,0 +1,2 @@
+Header header               # stamp of the frame; frame_id = "map"
+PersonPercept[] people

@@ -1,0 +1,2 @@
+Header header               # as BoundingBoxes.header of the same frame
+Skeleton[] skeletons

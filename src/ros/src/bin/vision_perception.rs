@@ -1,0 +1,658 @@
+//! Visual perception node (thesis Section 3.2, Fig. 3-7): Pepper's top and
+//! bottom camera images (naoqi_driver's names, remapped by pepper.launch), the
+//! depth image and camera_info in; detections (darknet_ros-shaped), OpenPose-18
+//! skeletons, per-person results (location, identity, activity) and an
+//! annotated image out. Identified people's locations and activities go to the
+//! Human database (verbal_perception owns it); the robot's own suggestions
+//! (reading -> music, off schedule -> reminder) go to the task planner.
+//!
+//! Everything is checked: a bad frame is skipped with a warning naming why, a
+//! missing or corrupt model leaves the node up, publishing `seeing: false` with
+//! the reason on ~status and retrying. No image is written to disk unless
+//! ~debug_image_dir is set.
+
+use std::collections::{HashMap, VecDeque};
+use std::path::{Path, PathBuf};
+use std::sync::{Arc, Condvar, Mutex};
+use std::time::{Duration, Instant};
+
+use considerate_planning::graph::Graph;
+use considerate_planning::priority::PriorityTable;
+use considerate_ros::nav_common::sec;
+use considerate_ros::params::{param, param_f64};
+use considerate_ros::verbal_io::PersistentIds;
+use considerate_ros::vision_io::*;
+use considerate_vision::activity::AffordanceTable;
+use considerate_vision::frames::FrameTree;
+use considerate_vision::identify::{colors_from_flat, KnownShirt};
+use considerate_vision::models;
+use considerate_vision::pipeline::{Config, DepthView, FrameResult, Perception};
+use considerate_vision::rooms::Rooms;
+use considerate_vision::runtime::{Networks, Options};
+use considerate_vision::schedule;
+use considerate_vision::selfgen::{Generator, Policy, Suggestion};
+use nalgebra::{Isometry3, Quaternion, Translation3, UnitQuaternion};
+use rosrust_msg::considerate_msgs::{
+    AddInstruction, AddInstructionReq, BoundingBoxes, EnrolPerson, EnrolPersonRes, Human, Instruction, ListHumans,
+    ListHumansReq, PersonPercepts, RegisterHuman, RegisterHumanReq, Skeletons, UpdateHuman, UpdateHumanReq, VisionStatus,
+};
+use rosrust_msg::{sensor_msgs, std_msgs, tf2_msgs};
+
+/// Self-generated instruction ids start here, apart from verbal perception's
+/// clock-based ids; a duplicate is retried with the next id.
+const VISION_ID_BASE: i64 = 1_000_000_000;
+
+fn fail(msg: String) -> ! {
+    eprintln!("vision_perception: {msg}");
+    std::process::exit(1);
+}
+
+#[derive(Default)]
+struct Inbox {
+    top: Option<sensor_msgs::Image>,
+    bottom: Option<sensor_msgs::Image>,
+    depth: Option<sensor_msgs::Image>,
+    top_info: Option<sensor_msgs::CameraInfo>,
+    depth_info: Option<sensor_msgs::CameraInfo>,
+    fresh: bool,
+}
+
+struct Settings {
+    model_dir: PathBuf,
+    threads: usize,
+    max_age: f64,
+    sync_slop: f64,
+    require_depth: bool,
+    map_frame: String,
+    publish_image: bool,
+    debug_image_dir: Option<PathBuf>,
+    self_instructions: bool,
+    schedule_window: u32,
+    time_of_day: Option<u32>,
+    suggestion_duration: f64,
+}
+
+/// A bad frame's reason, logged at most once per 5 s per reason.
+struct Warnings(HashMap<String, Instant>);
+
+impl Warnings {
+    fn warn(&mut self, why: &str) {
+        let key: String = why.chars().take(60).collect();
+        if self.0.get(&key).is_none_or(|t| t.elapsed() > Duration::from_secs(5)) {
+            rosrust::ros_warn!("vision_perception: frame skipped: {why}");
+            self.0.insert(key, Instant::now());
+        }
+    }
+}
+
+struct Known {
+    shirts: Vec<KnownShirt>,
+    schedules: HashMap<String, Vec<String>>,
+    fetched: Option<Instant>,
+    warned: bool,
+}
+
+/// What the node last told the database about each person.
+type Sent = HashMap<String, (i32, String, Instant)>;
+
+fn minute_of_day() -> u32 {
+    let t = std::time::SystemTime::now().duration_since(std::time::UNIX_EPOCH).map_or(0, |d| d.as_secs()) as libc::time_t;
+    // SAFETY: localtime_r writes only into `tm`.
+    let mut tm: libc::tm = unsafe { std::mem::zeroed() };
+    let ok = unsafe { !libc::localtime_r(&t, &mut tm).is_null() };
+    if ok {
+        (tm.tm_hour * 60 + tm.tm_min) as u32
+    } else {
+        ((t / 60) % 1440) as u32
+    }
+}
+
+fn parse_hhmm(s: &str) -> Option<u32> {
+    schedule::parse(&format!("{s} x")).map(|e| e.minute)
+}
+
+fn iso(t: &rosrust_msg::geometry_msgs::Transform) -> Option<Isometry3<f64>> {
+    let q = &t.rotation;
+    let q = Quaternion::new(q.w, q.x, q.y, q.z);
+    if !(q.norm() > 1e-9) || ![t.translation.x, t.translation.y, t.translation.z].iter().all(|v| v.is_finite()) {
+        return None;
+    }
+    Some(Isometry3::from_parts(
+        Translation3::new(t.translation.x, t.translation.y, t.translation.z),
+        UnitQuaternion::from_quaternion(q),
+    ))
+}
+
+fn refresh_known(known: &mut Known) {
+    if known.fetched.is_some_and(|t| t.elapsed() < Duration::from_secs(5)) {
+        return;
+    }
+    known.fetched = Some(Instant::now());
+    let res = rosrust::client::<ListHumans>("/considerate/list_humans").map_err(|e| e.to_string()).and_then(|c| c.req(&ListHumansReq {}).map_err(|e| e.to_string()));
+    match res {
+        Ok(Ok(r)) => {
+            known.shirts = r
+                .people
+                .iter()
+                .filter_map(|h| Some(KnownShirt { name: h.name.clone(), colors: colors_from_flat(&h.shirt_color)? }))
+                .collect();
+            known.schedules = r.people.iter().map(|h| (h.name.clone(), h.schedules.clone())).collect();
+            known.warned = false;
+        }
+        Ok(Err(e)) => {
+            if !known.warned {
+                rosrust::ros_warn!("vision_perception: /considerate/list_humans: {e}; nobody can be recognised until it answers");
+                known.warned = true;
+            }
+        }
+        Err(e) => {
+            if !known.warned {
+                rosrust::ros_warn!("vision_perception: /considerate/list_humans: {e}; nobody can be recognised until it answers");
+                known.warned = true;
+            }
+        }
+    }
+}
+
+/// Pending self-generated instructions: kept until the planner accepts or
+/// rejects them, so a planner restart loses none.
+struct Outbox {
+    queue: VecDeque<Instruction>,
+    ids: PersistentIds,
+}
+
+impl Outbox {
+    fn flush(&mut self) {
+        while let Some(m) = self.queue.front().cloned() {
+            let client = match rosrust::client::<AddInstruction>("/considerate/add_instruction") {
+                Ok(c) => c,
+                Err(_) => return,
+            };
+            match client.req(&AddInstructionReq { instruction: m.clone() }) {
+                Ok(Ok(r)) if r.accepted => {
+                    rosrust::ros_info!("vision_perception: the planner accepted #{} {} for {} at node {}", m.id, m.function, m.target, m.destination);
+                    self.queue.pop_front();
+                }
+                Ok(Ok(r)) if r.reason.contains("duplicate id") => match self.ids.reserve(1) {
+                    Ok(id) => self.queue[0].id = (VISION_ID_BASE + id) as i32,
+                    Err(e) => {
+                        rosrust::ros_err!("vision_perception: {e}; dropping #{}", m.id);
+                        self.queue.pop_front();
+                    }
+                },
+                Ok(Ok(r)) => {
+                    rosrust::ros_warn!("vision_perception: the planner rejected #{} {}: {}", m.id, m.function, r.reason);
+                    self.queue.pop_front();
+                }
+                _ => return, // planner not up: keep it, try again next frame
+            }
+        }
+    }
+}
+
+struct Node {
+    settings: Settings,
+    config: Config,
+    table: AffordanceTable,
+    rooms: Option<Rooms>,
+    graph: Option<Graph>,
+    perception: Option<Perception>,
+    model_error: Option<String>,
+    last_load_try: Option<Instant>,
+    tf: Arc<Mutex<FrameTree>>,
+    known: Known,
+    sent: Sent,
+    generator: Generator,
+    outbox: Outbox,
+    priorities: PriorityTable,
+    frames: u32,
+    skipped: u32,
+    recent: VecDeque<Instant>,
+    last_reason: String,
+    warnings: Warnings,
+    last_unknown: Arc<Mutex<Option<(Vec<u8>, Instant)>>>,
+}
+
+struct Pubs {
+    detections: rosrust::Publisher<BoundingBoxes>,
+    skeletons: rosrust::Publisher<Skeletons>,
+    people: rosrust::Publisher<PersonPercepts>,
+    image: rosrust::Publisher<sensor_msgs::Image>,
+    status: rosrust::Publisher<VisionStatus>,
+    say: rosrust::Publisher<std_msgs::String>,
+}
+
+impl Node {
+    fn try_load(&mut self) {
+        if self.perception.is_some() || self.last_load_try.is_some_and(|t| t.elapsed() < Duration::from_secs(10)) {
+            return;
+        }
+        self.last_load_try = Some(Instant::now());
+        match Networks::load(&self.settings.model_dir, &Options { threads: self.settings.threads }) {
+            Ok(n) => {
+                rosrust::ros_info!("vision_perception: models loaded from {} (sha256 verified)", self.settings.model_dir.display());
+                self.perception = Some(Perception { networks: n, table: self.table.clone(), rooms: self.rooms.clone(), config: self.config.clone() });
+                self.model_error = None;
+            }
+            Err(e) => {
+                if self.model_error.as_deref() != Some(e.as_str()) {
+                    rosrust::ros_err!("vision_perception: cannot see: {e} (retrying every 10 s)");
+                }
+                self.model_error = Some(e);
+            }
+        }
+    }
+
+    fn status(&mut self, pubs: &Pubs, r: Option<&FrameResult>) {
+        let now = Instant::now();
+        while self.recent.front().is_some_and(|t| now.duration_since(*t) > Duration::from_secs(10)) {
+            self.recent.pop_front();
+        }
+        let fps = match (self.recent.front(), self.recent.len()) {
+            (Some(first), n) if n >= 2 => (n - 1) as f32 / now.duration_since(*first).as_secs_f32().max(1e-3),
+            _ => 0.0,
+        };
+        let t = r.map(|r| r.times).unwrap_or_default();
+        let reason = self.model_error.clone().unwrap_or_else(|| self.last_reason.clone());
+        let _ = pubs.status.send(VisionStatus {
+            header: std_msgs::Header { seq: 0, stamp: rosrust::now(), frame_id: String::new() },
+            seeing: self.perception.is_some() && self.model_error.is_none(),
+            reason,
+            frames: self.frames,
+            skipped: self.skipped,
+            fps,
+            stitch_ms: t.stitch_ms as f32,
+            detect_ms: t.detect_ms as f32,
+            keypoints_ms: t.keypoints_ms as f32,
+            heuristics_ms: t.heuristics_ms as f32,
+            total_ms: t.total_ms() as f32,
+        });
+    }
+
+    fn skip(&mut self, why: String) {
+        self.skipped += 1;
+        self.warnings.warn(&why);
+        self.last_reason = why;
+    }
+
+    /// Check and convert one frame set; Err = skip it with this reason.
+    fn frame(&mut self, inbox: &Inbox) -> Result<FrameResult, String> {
+        let top_m = inbox.top.as_ref().ok_or("no top camera image")?;
+        let bottom_m = inbox.bottom.as_ref().ok_or("no bottom camera image yet")?;
+        let stamp = sec(&top_m.header.stamp);
+        let now = sec(&rosrust::now());
+        if self.settings.max_age > 0.0 && now - stamp > self.settings.max_age {
+            return Err(format!("stale frame: the top image is {:.2} s old (~max_age {:.2} s)", now - stamp, self.settings.max_age));
+        }
+        let dt = (sec(&bottom_m.header.stamp) - stamp).abs();
+        if dt > self.settings.sync_slop {
+            return Err(format!("top and bottom images are {dt:.3} s apart (~sync_slop {:.3} s)", self.settings.sync_slop));
+        }
+        let top = rgb_from_msg(top_m).map_err(|e| format!("top image: {e}"))?;
+        let bottom = rgb_from_msg(bottom_m).map_err(|e| format!("bottom image: {e}"))?;
+        if top.width != bottom.width || top.height != bottom.height {
+            return Err(format!("top image is {}x{}, bottom {}x{}: mismatched sizes", top.width, top.height, bottom.width, bottom.height));
+        }
+        let top_info = inbox.top_info.as_ref().ok_or("no camera_info for the top camera")?;
+        let top_k = intrinsics_for(top_info, top.width, top.height).map_err(|e| format!("top camera_info: {e}"))?;
+        let depth_parts = match (&inbox.depth, &inbox.depth_info) {
+            (Some(dm), Some(di)) => {
+                let ddt = (sec(&dm.header.stamp) - stamp).abs();
+                if ddt > self.settings.sync_slop {
+                    Err(format!("depth image is {ddt:.3} s from the colour images (~sync_slop {:.3} s)", self.settings.sync_slop))
+                } else {
+                    let depth = depth_from_msg(dm).map_err(|e| format!("depth image: {e}"))?;
+                    let dk = intrinsics_for(di, depth.width, depth.height).map_err(|e| format!("depth camera_info: {e}"))?;
+                    let frame = if dm.header.frame_id.is_empty() { di.header.frame_id.clone() } else { dm.header.frame_id.clone() };
+                    let tf = self.tf.lock().map_err(|_| "tf lock")?.lookup(&self.settings.map_frame, &frame);
+                    let (tf, _) = tf.map_err(|e| format!("depth frame {frame:?} to {:?}: {e}", self.settings.map_frame))?;
+                    Ok((depth, dk, tf))
+                }
+            }
+            (None, _) => Err("no depth image".to_string()),
+            (_, None) => Err("no camera_info for the depth camera".to_string()),
+        };
+        let depth_parts = match depth_parts {
+            Ok(p) => Some(p),
+            Err(e) if self.settings.require_depth => return Err(e),
+            Err(_) => None,
+        };
+        let view = depth_parts.as_ref().map(|(d, dk, tf)| DepthView { depth: d, depth_k: *dk, top_k, optical_to_map: *tf });
+        let graph = self.graph.as_ref();
+        let node_xy = |id: i64| graph.and_then(|g| g.index(id)).and_then(|i| Some((graph?.node(i).x?, graph?.node(i).y?)));
+        let p = self.perception.as_mut().ok_or("models not loaded")?;
+        p.process(&top, &bottom, view.as_ref(), &self.known.shirts, &node_xy)
+    }
+
+    fn act(&mut self, r: &FrameResult, pubs: &Pubs) {
+        let now_ros = sec(&rosrust::now());
+        let minute = self.settings.time_of_day.unwrap_or_else(minute_of_day);
+        let mut biggest_unknown: Option<(f32, Vec<u8>)> = None;
+        for p in &r.people {
+            let Some(id) = &p.identity else {
+                if let Some(s) = p.shirt {
+                    let area = r.detections[p.detection].bbox.area();
+                    if biggest_unknown.as_ref().is_none_or(|(a, _)| area > *a) {
+                        biggest_unknown = Some((area, s.iter().flatten().copied().collect()));
+                    }
+                }
+                continue;
+            };
+            // The database: location and activity when they change (at most every 2 s).
+            let loc = p.place.as_ref().and_then(|pl| pl.node).map_or(UpdateHumanReq::LOCATION_KEEP, |n| n as i32);
+            let changed = self.sent.get(&id.name).is_none_or(|(l, a, t)| (*l != loc || *a != p.activity.label) && t.elapsed() > Duration::from_secs(2));
+            if changed {
+                let req = UpdateHumanReq { name: id.name.clone(), location: loc, activity: p.activity.label.clone(), shirt_color: Vec::new() };
+                match rosrust::client::<UpdateHuman>("/considerate/update_human").map(|c| c.req(&req)) {
+                    Ok(Ok(Ok(res))) if res.ok => {
+                        self.sent.insert(id.name.clone(), (loc, p.activity.label.clone(), Instant::now()));
+                    }
+                    Ok(Ok(Ok(res))) => {
+                        rosrust::ros_warn!("vision_perception: update_human {}: {}", id.name, res.reason);
+                    }
+                    _ => {} // verbal_perception not up: try again next frame
+                }
+            }
+            if !self.settings.self_instructions {
+                continue;
+            }
+            let entry = self.known.schedules.get(&id.name).and_then(|s| schedule::current(s, minute, self.settings.schedule_window));
+            for s in self.generator.observe(now_ros, &id.name, &p.activity.label, entry.as_ref()) {
+                let Some(node) = p.place.as_ref().and_then(|pl| pl.node) else {
+                    rosrust::ros_warn!("vision_perception: {} for {}: the person is in no known room; not sent", s.function(), s.person());
+                    continue;
+                };
+                let id_n = match self.outbox.ids.reserve(1) {
+                    Ok(i) => VISION_ID_BASE + i,
+                    Err(e) => {
+                        rosrust::ros_err!("vision_perception: {e}");
+                        continue;
+                    }
+                };
+                let model = self.priorities.self_generated;
+                let status = match &s {
+                    Suggestion::OfferMusic { .. } => "reading".to_string(),
+                    Suggestion::Remind { observed, entry, .. } => format!("{observed}; schedule: {:02}:{:02} {}", entry.minute / 60, entry.minute % 60, entry.text),
+                };
+                rosrust::ros_info!("vision_perception: suggestion {} for {} ({status})", s.function(), s.person());
+                self.outbox.queue.push_back(Instruction {
+                    id: id_n as i32,
+                    previous_id: Instruction::NONE,
+                    gamma: model.gamma,
+                    beta: model.beta,
+                    type_: Instruction::TYPE_ROBOT,
+                    start_time: now_ros,
+                    duration: self.settings.suggestion_duration,
+                    source: "robot".into(),
+                    target: s.person().to_string(),
+                    status,
+                    function: s.function().to_string(),
+                    destination: node as i32,
+                    ..Default::default()
+                });
+            }
+        }
+        if let Some((_, colours)) = biggest_unknown {
+            let mut last = self.last_unknown.lock().unwrap_or_else(|e| e.into_inner());
+            let greet = last.as_ref().is_none_or(|(_, t)| t.elapsed() > Duration::from_secs(60));
+            *last = Some((colours, Instant::now()));
+            if greet {
+                let _ = pubs.say.send(std_msgs::String { data: "Hello! I don't think we have met. What is your name?".into() });
+            }
+        }
+        self.outbox.flush();
+    }
+
+    fn publish(&mut self, r: &FrameResult, header: &std_msgs::Header, pubs: &Pubs) {
+        let det_header = std_msgs::Header { seq: 0, stamp: header.stamp, frame_id: header.frame_id.clone() };
+        let _ = pubs.detections.send(BoundingBoxes {
+            header: det_header.clone(),
+            image_header: header.clone(),
+            bounding_boxes: r.detections.iter().map(box_msg).collect(),
+        });
+        let _ = pubs.skeletons.send(Skeletons { header: det_header, skeletons: skeleton_msgs(r) });
+        let _ = pubs.people.send(PersonPercepts {
+            header: std_msgs::Header { seq: 0, stamp: header.stamp, frame_id: self.settings.map_frame.clone() },
+            people: percept_msgs(r),
+        });
+        if self.settings.publish_image || self.settings.debug_image_dir.is_some() {
+            match considerate_vision::cv::annotate(r) {
+                Ok(img) => {
+                    if self.settings.publish_image {
+                        let _ = pubs.image.send(rgb_to_msg(&img, header.clone()));
+                    }
+                    if let Some(dir) = &self.settings.debug_image_dir {
+                        let path = dir.join(format!("frame_{:06}.png", self.frames));
+                        if let Err(e) = considerate_vision::cv::write_png(&path, &img) {
+                            self.warnings.warn(&format!("~debug_image_dir: {e}"));
+                        }
+                    }
+                }
+                Err(e) => self.warnings.warn(&format!("annotated image: {e}")),
+            }
+        }
+    }
+}
+
+fn load_or_fail<T>(what: &str, path: &str, f: impl Fn(&Path) -> Result<T, String>) -> Option<T> {
+    if path.is_empty() {
+        return None;
+    }
+    Some(f(Path::new(path)).unwrap_or_else(|e| fail(format!("{what}: {e}"))))
+}
+
+fn main() {
+    rosrust::init("vision_perception");
+    let ros_home = std::env::var("ROS_HOME").unwrap_or_else(|_| format!("{}/.ros", std::env::var("HOME").unwrap_or_else(|_| ".".into())));
+    let model_dir: String = param("~model_dir", String::new());
+    let affordances: String = param("~affordances", String::new());
+    let debug_dir: String = param("~debug_image_dir", String::new());
+    let time_of_day: String = param("~time_of_day", String::new());
+    let settings = Settings {
+        model_dir: if model_dir.is_empty() { models::default_dir() } else { PathBuf::from(model_dir) },
+        threads: param("~threads", 2i32).max(1) as usize,
+        max_age: param_f64("~max_age", 1.0),
+        sync_slop: param_f64("~sync_slop", 0.15),
+        require_depth: param("~require_depth", true),
+        map_frame: param("~map_frame", "map".to_string()),
+        publish_image: param("~publish_image", true),
+        debug_image_dir: (!debug_dir.is_empty()).then(|| PathBuf::from(&debug_dir)),
+        self_instructions: param("~self_instructions", true),
+        schedule_window: param("~schedule_window_min", 60i32).max(1) as u32,
+        time_of_day: if time_of_day.is_empty() {
+            None
+        } else {
+            Some(parse_hhmm(&time_of_day).unwrap_or_else(|| fail(format!("~time_of_day: {time_of_day:?} is not HH:MM"))))
+        },
+        suggestion_duration: param_f64("~suggestion_duration", 30.0),
+    };
+    if let Some(d) = &settings.debug_image_dir {
+        std::fs::create_dir_all(d).unwrap_or_else(|e| fail(format!("~debug_image_dir {}: {e}", d.display())));
+        rosrust::ros_warn!("vision_perception: ~debug_image_dir is set: annotated camera frames are written to {}", d.display());
+    }
+    let default_aff = concat!(env!("CARGO_MANIFEST_DIR"), "/../../catkin_ws/src/considerate/config/affordances.yaml");
+    let table = AffordanceTable::load(Path::new(if affordances.is_empty() { default_aff } else { &affordances }))
+        .unwrap_or_else(|e| fail(format!("~affordances: {e}")));
+    let rooms = load_or_fail("~rooms", &param("~rooms", String::new()), Rooms::load);
+    let graph = load_or_fail("~graph", &param("~graph", String::new()), |p| {
+        let text = std::fs::read_to_string(p).map_err(|e| format!("{}: {e}", p.display()))?;
+        Graph::from_yaml_str(&text).map_err(|e| format!("{}: {e}", p.display()))
+    });
+    let mut config = Config::default();
+    config.identity_threshold = param_f64("~identity_threshold", config.identity_threshold);
+    config.person_confidence = param_f64("~person_confidence", config.person_confidence as f64) as f32;
+    config.thresholds.confidence = param_f64("~confidence", config.thresholds.confidence as f64) as f32;
+    config.thresholds.nms_iou = param_f64("~nms_iou", config.thresholds.nms_iou as f64) as f32;
+    config.keypoint_score = param_f64("~keypoint_score", config.keypoint_score as f64) as f32;
+    let id_file: String = param("~id_file", format!("{ros_home}/considerate/vision_next_id"));
+    let unix = std::time::SystemTime::now().duration_since(std::time::UNIX_EPOCH).map_or(0, |d| d.as_secs());
+    let ids = PersistentIds::open(if id_file.is_empty() { None } else { Some(PathBuf::from(&id_file)) }, unix).unwrap_or_else(|e| fail(e));
+    let policy = Policy {
+        stable_frames: param("~stable_frames", 3i32).max(1) as u32,
+        min_interval_s: param_f64("~suggestion_interval", 600.0),
+    };
+
+    let pubs = Pubs {
+        detections: rosrust::publish("~detections", 10).unwrap_or_else(|e| fail(format!("advertise ~detections: {e}"))),
+        skeletons: rosrust::publish("~skeletons", 10).unwrap_or_else(|e| fail(format!("advertise ~skeletons: {e}"))),
+        people: rosrust::publish("~people", 10).unwrap_or_else(|e| fail(format!("advertise ~people: {e}"))),
+        image: rosrust::publish("~image", 2).unwrap_or_else(|e| fail(format!("advertise ~image: {e}"))),
+        status: rosrust::publish("~status", 10).unwrap_or_else(|e| fail(format!("advertise ~status: {e}"))),
+        say: rosrust::publish("/considerate/say", 10).unwrap_or_else(|e| fail(format!("advertise /considerate/say: {e}"))),
+    };
+    let mut status_pub = pubs.status.clone();
+    status_pub.set_latching(true);
+
+    let inbox = Arc::new((Mutex::new(Inbox::default()), Condvar::new()));
+    let tf = Arc::new(Mutex::new(FrameTree::default()));
+    let mut subs = Vec::new();
+    macro_rules! sub {
+        ($topic:expr, $ty:ty, $field:ident, $wake:expr) => {{
+            let ib = Arc::clone(&inbox);
+            subs.push(
+                rosrust::subscribe($topic, 2, move |m: $ty| {
+                    let (lock, cv) = &*ib;
+                    let mut g = lock.lock().unwrap_or_else(|e| e.into_inner());
+                    g.$field = Some(m);
+                    if $wake {
+                        g.fresh = true;
+                        cv.notify_one();
+                    }
+                })
+                .unwrap_or_else(|e| fail(format!("subscribe {}: {e}", $topic))),
+            );
+        }};
+    }
+    sub!("/camera/front/image_raw", sensor_msgs::Image, top, true);
+    sub!("/camera/bottom/image_raw", sensor_msgs::Image, bottom, false);
+    sub!("/camera/depth/image_raw", sensor_msgs::Image, depth, false);
+    sub!("/camera/front/camera_info", sensor_msgs::CameraInfo, top_info, false);
+    sub!("/camera/depth/camera_info", sensor_msgs::CameraInfo, depth_info, false);
+    for (topic, is_static) in [("/tf", false), ("/tf_static", true)] {
+        let t = Arc::clone(&tf);
+        subs.push(
+            rosrust::subscribe(topic, 100, move |m: tf2_msgs::TFMessage| {
+                let mut tree = t.lock().unwrap_or_else(|e| e.into_inner());
+                for x in &m.transforms {
+                    if let Some(i) = iso(&x.transform) {
+                        tree.set(&x.header.frame_id, &x.child_frame_id, i, sec(&x.header.stamp), is_static);
+                    }
+                }
+            })
+            .unwrap_or_else(|e| fail(format!("subscribe {topic}: {e}"))),
+        );
+    }
+
+    let last_unknown: Arc<Mutex<Option<(Vec<u8>, Instant)>>> = Arc::new(Mutex::new(None));
+    let lu = Arc::clone(&last_unknown);
+    let _enrol = rosrust::service::<EnrolPerson, _>("~enrol", move |req| {
+        let refuse = |reason: String| Ok(EnrolPersonRes { ok: false, reason, shirt_color: Vec::new() });
+        if req.name.trim().is_empty() {
+            return refuse("name is empty".into());
+        }
+        let seen = lu.lock().unwrap_or_else(|e| e.into_inner()).clone();
+        let Some((colours, at)) = seen.filter(|(_, t)| t.elapsed() < Duration::from_secs(10)) else {
+            return refuse("no unknown person with visible shoulders and chest in the last 10 s".into());
+        };
+        let _ = at;
+        let device = if req.device_address.is_empty() { format!("enrolled:{}", req.name.trim().to_lowercase()) } else { req.device_address.clone() };
+        let human = Human {
+            name: req.name.trim().to_string(),
+            device_address: device,
+            gender: req.gender,
+            age: req.age.max(0),
+            shirt_color: colours.clone(),
+            location: Human::LOCATION_UNKNOWN,
+            activity: Human::ACTIVITY_UNKNOWN,
+            schedules: Vec::new(),
+        };
+        let reg = RegisterHumanReq { human, room: RegisterHumanReq::ROOM_UNKNOWN, activity: String::new() };
+        match rosrust::client::<RegisterHuman>("/considerate/register_human").map(|c| c.req(&reg)) {
+            Ok(Ok(Ok(r))) if r.ok => Ok(EnrolPersonRes { ok: true, reason: String::new(), shirt_color: colours }),
+            Ok(Ok(Ok(r))) => refuse(format!("register_human refused: {}", r.reason)),
+            Ok(Ok(Err(e))) => refuse(format!("register_human: {e}")),
+            Ok(Err(e)) => refuse(format!("register_human is not reachable: {e}")),
+            Err(e) => refuse(format!("register_human is not reachable: {e}")),
+        }
+    })
+    .unwrap_or_else(|e| fail(format!("advertise ~enrol: {e}")));
+
+    let mut node = Node {
+        settings,
+        config,
+        table,
+        rooms,
+        graph,
+        perception: None,
+        model_error: None,
+        last_load_try: None,
+        tf,
+        known: Known { shirts: Vec::new(), schedules: HashMap::new(), fetched: None, warned: false },
+        sent: HashMap::new(),
+        generator: Generator::new(policy),
+        outbox: Outbox { queue: VecDeque::new(), ids },
+        priorities: PriorityTable::default(),
+        frames: 0,
+        skipped: 0,
+        recent: VecDeque::new(),
+        last_reason: String::new(),
+        warnings: Warnings(HashMap::new()),
+        last_unknown,
+    };
+    let pubs = Pubs { status: status_pub, ..pubs };
+    node.try_load();
+    node.status(&pubs, None);
+    rosrust::ros_info!(
+        "vision_perception: ready ({}), models {}",
+        if node.perception.is_some() { "seeing" } else { "not seeing" },
+        node.settings.model_dir.display()
+    );
+
+    let (lock, cv) = &*inbox;
+    let mut last_status = Instant::now();
+    while rosrust::is_ok() {
+        let snapshot = {
+            let g = lock.lock().unwrap_or_else(|e| e.into_inner());
+            let (mut g, _) = cv.wait_timeout_while(g, Duration::from_millis(500), |g| !g.fresh).unwrap_or_else(|e| e.into_inner());
+            if !g.fresh {
+                None
+            } else {
+                g.fresh = false;
+                Some(Inbox {
+                    top: g.top.clone(),
+                    bottom: g.bottom.clone(),
+                    depth: g.depth.clone(),
+                    top_info: g.top_info.clone(),
+                    depth_info: g.depth_info.clone(),
+                    fresh: false,
+                })
+            }
+        };
+        node.try_load();
+        refresh_known(&mut node.known);
+        if let Some(frame) = snapshot {
+            if node.perception.is_none() {
+                node.skipped += 1;
+            } else {
+                match node.frame(&frame) {
+                    Ok(r) => {
+                        node.frames += 1;
+                        node.recent.push_back(Instant::now());
+                        node.last_reason.clear();
+                        let header = frame.top.as_ref().map(|m| m.header.clone()).unwrap_or_default();
+                        node.publish(&r, &header, &pubs);
+                        node.act(&r, &pubs);
+                        node.status(&pubs, Some(&r));
+                        last_status = Instant::now();
+                    }
+                    Err(why) => node.skip(why),
+                }
+            }
+        }
+        if last_status.elapsed() > Duration::from_secs(2) {
+            node.outbox.flush();
+            node.status(&pubs, None);
+            last_status = Instant::now();
+        }
+    }
+}

@@ -1,0 +1,164 @@
+//! sensor_msgs <-> considerate_vision types, and the perception messages.
+//! Every conversion checks what it is given and says what is wrong, so the
+//! node can skip a bad frame with a reason instead of misreading it.
+
+use considerate_vision::activity::ACTIVITIES;
+use considerate_vision::detector::Detection;
+use considerate_vision::image::{DepthImage, RgbImage};
+use considerate_vision::localize::Intrinsics;
+use considerate_vision::pipeline::FrameResult;
+use rosrust_msg::considerate_msgs::{BoundingBox, PersonPercept, Skeleton as SkeletonMsg};
+use rosrust_msg::{geometry_msgs, sensor_msgs, std_msgs};
+
+fn check_layout(m: &sensor_msgs::Image, bytes_per_pixel: usize) -> Result<(usize, usize, usize), String> {
+    let (w, h, step) = (m.width as usize, m.height as usize, m.step as usize);
+    if w == 0 || h == 0 {
+        return Err(format!("{}x{} image is empty", w, h));
+    }
+    if step < w * bytes_per_pixel {
+        return Err(format!("step {step} is less than width {w} x {bytes_per_pixel} bytes"));
+    }
+    if m.data.len() < step * h {
+        return Err(format!("data has {} bytes, {}x{} with step {step} needs {}", m.data.len(), w, h, step * h));
+    }
+    Ok((w, h, step))
+}
+
+/// rgb8, bgr8 and mono8 colour images; anything else is refused with its name.
+pub fn rgb_from_msg(m: &sensor_msgs::Image) -> Result<RgbImage, String> {
+    let (order, bpp): ([usize; 3], usize) = match m.encoding.as_str() {
+        "rgb8" => ([0, 1, 2], 3),
+        "bgr8" => ([2, 1, 0], 3),
+        "rgba8" => ([0, 1, 2], 4),
+        "bgra8" => ([2, 1, 0], 4),
+        "mono8" => ([0, 0, 0], 1),
+        e => return Err(format!("encoding {e:?} is not a colour encoding this node reads (rgb8, bgr8, rgba8, bgra8, mono8)")),
+    };
+    let (w, h, step) = check_layout(m, bpp)?;
+    let mut out = RgbImage::new(w, h);
+    for y in 0..h {
+        let row = &m.data[y * step..y * step + w * bpp];
+        for x in 0..w {
+            let p = &row[x * bpp..];
+            out.set(x, y, [p[order[0]], p[order[1]], p[order[2]]]);
+        }
+    }
+    Ok(out)
+}
+
+/// 16UC1 (millimetres, as naoqi_driver and OpenNI publish) or 32FC1 (metres).
+pub fn depth_from_msg(m: &sensor_msgs::Image) -> Result<DepthImage, String> {
+    let big = m.is_bigendian != 0;
+    match m.encoding.as_str() {
+        "16UC1" | "mono16" => {
+            let (w, h, step) = check_layout(m, 2)?;
+            let mut d = DepthImage::new(w, h);
+            for y in 0..h {
+                for x in 0..w {
+                    let b = [m.data[y * step + 2 * x], m.data[y * step + 2 * x + 1]];
+                    let v = if big { u16::from_be_bytes(b) } else { u16::from_le_bytes(b) };
+                    d.data[y * w + x] = v as f32 / 1000.0;
+                }
+            }
+            Ok(d)
+        }
+        "32FC1" => {
+            let (w, h, step) = check_layout(m, 4)?;
+            let mut d = DepthImage::new(w, h);
+            for y in 0..h {
+                for x in 0..w {
+                    let o = y * step + 4 * x;
+                    let b = [m.data[o], m.data[o + 1], m.data[o + 2], m.data[o + 3]];
+                    d.data[y * w + x] = if big { f32::from_be_bytes(b) } else { f32::from_le_bytes(b) };
+                }
+            }
+            Ok(d)
+        }
+        e => Err(format!("depth encoding {e:?} is neither 16UC1 (mm) nor 32FC1 (m)")),
+    }
+}
+
+pub fn intrinsics(info: &sensor_msgs::CameraInfo) -> Result<Intrinsics, String> {
+    Intrinsics::from_k(&info.K, info.width as usize, info.height as usize)
+}
+
+/// The K of `info`, rescaled when its image size differs from the image's
+/// (a camera_info for 640x480 with a 320x240 image).
+pub fn intrinsics_for(info: &sensor_msgs::CameraInfo, width: usize, height: usize) -> Result<Intrinsics, String> {
+    let k = intrinsics(info)?;
+    if k.width == width && k.height == height {
+        return Ok(k);
+    }
+    let (sx, sy) = (width as f64 / k.width as f64, height as f64 / k.height as f64);
+    if (sx - sy).abs() > 0.02 {
+        return Err(format!("camera_info is for {}x{}, the image is {}x{}: not the same aspect", k.width, k.height, width, height));
+    }
+    Ok(Intrinsics { fx: k.fx * sx, fy: k.fy * sy, cx: k.cx * sx, cy: k.cy * sy, width, height })
+}
+
+pub fn rgb_to_msg(img: &RgbImage, header: std_msgs::Header) -> sensor_msgs::Image {
+    sensor_msgs::Image {
+        header,
+        height: img.height as u32,
+        width: img.width as u32,
+        encoding: "rgb8".into(),
+        is_bigendian: 0,
+        step: (img.width * 3) as u32,
+        data: img.data.clone(),
+    }
+}
+
+pub fn box_msg(d: &Detection) -> BoundingBox {
+    BoundingBox {
+        probability: d.confidence as f64,
+        xmin: d.bbox.xmin.round() as i64,
+        ymin: d.bbox.ymin.round() as i64,
+        xmax: d.bbox.xmax.round() as i64,
+        ymax: d.bbox.ymax.round() as i64,
+        id: d.class_id as i16,
+        Class: d.class.to_string(),
+    }
+}
+
+pub fn skeleton_msgs(r: &FrameResult) -> Vec<SkeletonMsg> {
+    r.people
+        .iter()
+        .filter_map(|p| {
+            let s = p.skeleton.as_ref()?;
+            Some(SkeletonMsg {
+                box_: p.detection as i32,
+                x: s.joints.iter().map(|j| j.x).collect(),
+                y: s.joints.iter().map(|j| j.y).collect(),
+                score: s.joints.iter().map(|j| j.score).collect(),
+            })
+        })
+        .collect()
+}
+
+pub fn percept_msgs(r: &FrameResult) -> Vec<PersonPercept> {
+    r.people
+        .iter()
+        .map(|p| {
+            let d = &r.detections[p.detection];
+            let classes = |v: &[usize]| v.iter().map(|&i| r.detections[i].class.to_string()).collect::<Vec<_>>();
+            let pos = p.position.map(|q| geometry_msgs::Point { x: q.x, y: q.y, z: q.z }).unwrap_or_default();
+            PersonPercept {
+                box_: box_msg(d),
+                name: p.identity.as_ref().map(|i| i.name.clone()).unwrap_or_default(),
+                identity_distance: p.identity.as_ref().map_or(-1.0, |i| i.distance as f32),
+                shirt_color: p.shirt.map(|s| s.iter().flatten().copied().collect()).unwrap_or_default(),
+                localized: p.position.is_some(),
+                position: pos,
+                room: p.place.as_ref().map(|pl| pl.room.clone()).unwrap_or_default(),
+                location: p.place.as_ref().and_then(|pl| pl.node).map_or(-1, |n| n as i32),
+                activity: p.activity.label.clone(),
+                detailed: p.activity.detailed,
+                activity_labels: ACTIVITIES.iter().map(|a| a.to_string()).collect(),
+                activity_probabilities: p.activity.probabilities.iter().map(|&v| v as f32).collect(),
+                near_hands: classes(&p.activity.relations.near_hands),
+                in_sight: classes(&p.activity.relations.in_sight),
+                looking_at_hands: p.activity.relations.looking_at_hands,
+            }
+        })
+        .collect()
+}
