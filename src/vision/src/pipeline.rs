@@ -37,7 +37,7 @@ impl Default for Config {
         Config {
             thresholds: Thresholds::default(),
             person_confidence: 0.4,
-            keypoint_score: 0.3,
+            keypoint_score: 0.2,
             identity_threshold: crate::identify::DEFAULT_THRESHOLD,
             depth_window: DepthWindow::default(),
             body_radius: 0.12,
