@@ -151,5 +151,11 @@
     <rosparam param="device_topics">{alex_phone: 10.0.0.11, bob_phone: 10.0.0.12, carol_phone: 10.0.0.13, dana_phone: 10.0.0.14, eli_phone: 10.0.0.15}</rosparam>
   </node>
 
+  <!-- Visual perception (issue 7): the head cameras -> people's location, identity and activity -->
+  <arg name="vision" default="true"/>
+  <include if="$(arg vision)" file="$(find considerate)/launch/vision.launch">
+    <arg name="graph" value="$(arg graph)"/>
+  </include>
+
   <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(find considerate)/rviz/considerate.rviz"/>
 </launch>

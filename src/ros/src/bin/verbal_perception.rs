@@ -17,11 +17,12 @@
 use considerate_planning::{Graph, PriorityTable};
 use considerate_ros::params::param;
 use considerate_ros::verbal_io::{
-    device_topic, excerpt, human_from_request, instruction_msg, parse_spoken_text, parse_string, PersistentIds, Raw,
+    device_topic, excerpt, human_from_request, human_to_msg, instruction_msg, parse_spoken_text, parse_string, PersistentIds, Raw,
 };
 use considerate_verbal::{Dictionary, HumanDb, Registered, SequentialIds, VerbalAnalyzer, VerbalError};
 use rosrust_msg::considerate_msgs::{
-    Instruction as InstructionMsg, RegisterHuman, RegisterHumanRes, SpeechResult, SpokenText,
+    Instruction as InstructionMsg, ListHumans, ListHumansRes, RegisterHuman, RegisterHumanReq, RegisterHumanRes, SpeechResult,
+    SpokenText, UpdateHuman, UpdateHumanReq, UpdateHumanRes,
 };
 use rosrust_msg::std_msgs::{Header, String as StringMsg};
 use std::collections::HashMap;
@@ -297,6 +298,66 @@ fn register(state: &Mutex<State>, req: &rosrust_msg::considerate_msgs::RegisterH
     }
 }
 
+fn list_humans(state: &Mutex<State>) -> ListHumansRes {
+    let s = state.lock().unwrap_or_else(|p| p.into_inner());
+    let people = s.db.people();
+    ListHumansRes {
+        people: people.iter().map(human_to_msg).collect(),
+        rooms: people.iter().map(|h| h.room.map_or(RegisterHumanReq::ROOM_UNKNOWN, |r| r as i32)).collect(),
+        activities: people.iter().map(|h| h.activity.clone().unwrap_or_default()).collect(),
+    }
+}
+
+/// Visual perception's news about a known person: location, activity and/or
+/// shirt colours, saved (atomically) before the answer. Nothing changes on error.
+fn update_human(state: &Mutex<State>, req: &UpdateHumanReq) -> UpdateHumanRes {
+    let mut s = state.lock().unwrap_or_else(|p| p.into_inner());
+    let refuse = |reason: String| UpdateHumanRes { ok: false, reason };
+    if let Some(why) = &s.db_locked {
+        return refuse(format!("the Human database file cannot be used: {why}"));
+    }
+    let Some(mut h) = s.db.by_name(&req.name).cloned() else {
+        return refuse(format!("no person named {:?} in the Human database", req.name));
+    };
+    match req.location {
+        UpdateHumanReq::LOCATION_KEEP => {}
+        l if l == rosrust_msg::considerate_msgs::Human::LOCATION_UNKNOWN => h.location = None,
+        l if l >= 0 => h.location = Some(l as i64),
+        l => return refuse(format!("location: {l} is neither a node id, -1 (unknown) nor -2 (keep)")),
+    }
+    if !req.activity.trim().is_empty() {
+        h.activity = Some(req.activity.trim().to_string());
+    }
+    if !req.shirt_color.is_empty() {
+        if req.shirt_color.len() % 3 != 0 {
+            return refuse(format!("shirt_color: {} values are not RGB triples", req.shirt_color.len()));
+        }
+        h.shirt_color = req.shirt_color.clone();
+    }
+    if let Some(g) = &s.graph {
+        if let Err(e) = check_nodes(g, &h) {
+            return refuse(format!("update: {e}"));
+        }
+    }
+    let path = s.db_path.clone();
+    if let Err(e) = ensure_folder(&path) {
+        return refuse(e);
+    }
+    let before = s.db.by_name(&req.name).cloned();
+    if before.as_ref() == Some(&h) {
+        return UpdateHumanRes { ok: true, reason: String::new() };
+    }
+    match s.db.register_and_save(h, &path) {
+        Ok(_) => UpdateHumanRes { ok: true, reason: String::new() },
+        Err(e) => {
+            if let Some(b) = before {
+                let _ = s.db.register(b); // keep memory and file in step
+            }
+            refuse(e.to_string())
+        }
+    }
+}
+
 fn main() {
     rosrust::init("verbal_perception");
     let ros_home = std::env::var("ROS_HOME")
@@ -378,6 +439,13 @@ fn main() {
     let st = Arc::clone(&state);
     let _register = rosrust::service::<RegisterHuman, _>("/considerate/register_human", move |req| Ok(register(&st, &req)))
         .unwrap_or_else(|e| fail(format!("advertise /considerate/register_human: {e}")));
+
+    let st = Arc::clone(&state);
+    let _list = rosrust::service::<ListHumans, _>("/considerate/list_humans", move |_| Ok(list_humans(&st)))
+        .unwrap_or_else(|e| fail(format!("advertise /considerate/list_humans: {e}")));
+    let st = Arc::clone(&state);
+    let _update = rosrust::service::<UpdateHuman, _>("/considerate/update_human", move |req| Ok(update_human(&st, &req)))
+        .unwrap_or_else(|e| fail(format!("advertise /considerate/update_human: {e}")));
 
     rosrust::ros_info!("verbal_perception: ready (next instruction id {})", state.lock().map(|s| s.ids.peek()).unwrap_or(0));
     rosrust::spin();

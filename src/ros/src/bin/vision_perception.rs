@@ -8,7 +8,7 @@
 //!
 //! Everything is checked: a bad frame is skipped with a warning naming why, a
 //! missing or corrupt model leaves the node up, publishing `seeing: false` with
-//! the reason on ~status and retrying. No image is written to disk unless
+//! the reason on /considerate/vision/status and retrying. No image is written to disk unless
 //! ~debug_image_dir is set.
 
 use std::collections::{HashMap, VecDeque};
@@ -493,11 +493,11 @@ fn main() {
     };
 
     let pubs = Pubs {
-        detections: rosrust::publish("~detections", 10).unwrap_or_else(|e| fail(format!("advertise ~detections: {e}"))),
-        skeletons: rosrust::publish("~skeletons", 10).unwrap_or_else(|e| fail(format!("advertise ~skeletons: {e}"))),
-        people: rosrust::publish("~people", 10).unwrap_or_else(|e| fail(format!("advertise ~people: {e}"))),
-        image: rosrust::publish("~image", 2).unwrap_or_else(|e| fail(format!("advertise ~image: {e}"))),
-        status: rosrust::publish("~status", 10).unwrap_or_else(|e| fail(format!("advertise ~status: {e}"))),
+        detections: rosrust::publish("/considerate/vision/detections", 10).unwrap_or_else(|e| fail(format!("advertise /considerate/vision/detections: {e}"))),
+        skeletons: rosrust::publish("/considerate/vision/skeletons", 10).unwrap_or_else(|e| fail(format!("advertise /considerate/vision/skeletons: {e}"))),
+        people: rosrust::publish("/considerate/vision/people", 10).unwrap_or_else(|e| fail(format!("advertise /considerate/vision/people: {e}"))),
+        image: rosrust::publish("/considerate/vision/image", 2).unwrap_or_else(|e| fail(format!("advertise /considerate/vision/image: {e}"))),
+        status: rosrust::publish("/considerate/vision/status", 10).unwrap_or_else(|e| fail(format!("advertise /considerate/vision/status: {e}"))),
         say: rosrust::publish("/considerate/say", 10).unwrap_or_else(|e| fail(format!("advertise /considerate/say: {e}"))),
     };
     let mut status_pub = pubs.status.clone();
@@ -545,7 +545,7 @@ fn main() {
 
     let last_unknown: Arc<Mutex<Option<(Vec<u8>, Instant)>>> = Arc::new(Mutex::new(None));
     let lu = Arc::clone(&last_unknown);
-    let _enrol = rosrust::service::<EnrolPerson, _>("~enrol", move |req| {
+    let _enrol = rosrust::service::<EnrolPerson, _>("/considerate/vision/enrol", move |req| {
         let refuse = |reason: String| Ok(EnrolPersonRes { ok: false, reason, shirt_color: Vec::new() });
         if req.name.trim().is_empty() {
             return refuse("name is empty".into());
@@ -575,7 +575,7 @@ fn main() {
             Err(e) => refuse(format!("register_human is not reachable: {e}")),
         }
     })
-    .unwrap_or_else(|e| fail(format!("advertise ~enrol: {e}")));
+    .unwrap_or_else(|e| fail(format!("advertise /considerate/vision/enrol: {e}")));
 
     let mut node = Node {
         settings,
