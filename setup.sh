@@ -2,7 +2,8 @@
 # One-command set-up for Considerate on Debian 12 (bookworm):
 #   * installs ROS 1 from Debian's own packages, Xvfb and imagemagick (headless rviz),
 #   * builds the whole Cargo workspace, ROS crate included,
-#   * links the node binaries into the catkin package so roslaunch/rostest find them.
+#   * links the node binaries into the catkin package so roslaunch/rostest find them,
+#   * fetches and converts the perception models and evaluation photos (scripts/fetch_*.sh).
 # Idempotent: apt is skipped when every package is already installed and cargo only
 # rebuilds what changed, so a second run takes a few seconds.
 #
@@ -27,6 +28,9 @@ APT_PKGS=(
   xvfb xauth libgl1-mesa-dri imagemagick fonts-dejavu-core
   # used by the test scripts
   python3-yaml
+  # visual perception: OpenCV for the opencv crate (its binding generator needs clang), the
+  # model set-up's virtual environment, and the package-shipped photos of the evaluation
+  libopencv-dev clang libclang-dev pkg-config python3-venv darknet opencv-doc
 )
 
 missing=()
@@ -95,5 +99,11 @@ INCLUDES=(-Iconsiderate_msgs:"$MSG_PKG/msg" -Istd_msgs:/usr/share/std_msgs/msg -
 /usr/bin/python3 /usr/lib/genpy/gensrv_py.py -p considerate_msgs -o "$PY_OUT/srv" "${INCLUDES[@]}" "$MSG_PKG"/srv/*.srv
 /usr/bin/python3 /usr/lib/genpy/gensrv_py.py --initpy -p considerate_msgs -o "$PY_OUT/srv"
 : > "$PY_OUT/__init__.py"
+
+# Visual perception's models (ONNX Runtime, YOLOv3-tiny, MoveNet) and evaluation photos go
+# into a cache outside git (${CONSIDERATE_MODELS:-~/.cache/considerate/models}); both scripts
+# check every file's sha256 and only fetch what is missing or wrong.
+"$ROOT/scripts/fetch_models.sh"
+"$ROOT/scripts/fetch_test_images.sh"
 
 echo "setup.sh: done in $(( $(date +%s) - start )) s. Next: source catkin_ws/env.sh && ./test.sh"
