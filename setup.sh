@@ -31,6 +31,8 @@ APT_PKGS=(
   # visual perception: OpenCV for the opencv crate (its binding generator needs clang), the
   # model set-up's virtual environment, and the package-shipped photos of the evaluation
   libopencv-dev clang libclang-dev pkg-config python3-venv darknet opencv-doc
+  # the image-bag builder of the vision rostest
+  python3-pil python3-numpy python3-rosbag
 )
 
 missing=()
