@@ -23,3 +23,6 @@ pub mod schedule;
 pub mod selfgen;
 pub mod frames;
 pub mod cv;
+pub mod sim_camera;
+pub mod sim_localization;
+pub mod eval;

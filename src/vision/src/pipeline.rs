@@ -36,7 +36,7 @@ impl Default for Config {
     fn default() -> Self {
         Config {
             thresholds: Thresholds::default(),
-            person_confidence: 0.4,
+            person_confidence: 0.25,
             keypoint_score: 0.2,
             identity_threshold: crate::identify::DEFAULT_THRESHOLD,
             depth_window: DepthWindow::default(),
