@@ -51,9 +51,13 @@ impl Intrinsics {
         (p.z > 1e-6).then(|| (self.fx * p.x / p.z + self.cx, self.fy * p.y / p.z + self.cy))
     }
 
-    /// The same viewing ray in another camera with a parallel optical axis
-    /// (Pepper's depth camera sits 4 cm from the top colour camera and looks the
-    /// same way: a person 1.5 m away is off by under 2 px at 320x240).
+    /// The same viewing ray in another camera with a parallel optical axis.
+    /// The cameras' offset is ignored: Pepper's depth camera sits 3.9 cm left
+    /// of, 4.3 cm below and 3.5 cm behind the top colour camera (URDF), so a
+    /// person 1.5 m away lands about 8 px right and 8 px higher in the depth
+    /// image (320x240) than this mapping says, which keeps the depth window
+    /// on the body, and the located point comes out up to 3.9 cm to the left
+    /// (the simulated square walk, sim_localization: +2.4 cm on average).
     pub fn to_other(&self, px: f64, py: f64, other: &Intrinsics) -> (f64, f64) {
         let p = self.deproject(px, py, 1.0);
         other.project(&p).expect("z = 1")

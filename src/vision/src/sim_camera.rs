@@ -42,6 +42,13 @@ pub const DEPTH_FOV_DEG: (f64, f64) = (58.0, 45.0);
 pub const DEPTH_RANGE: (f64, f64) = (0.4, 8.0);
 pub const WALL_HEIGHT: f64 = 2.5;
 
+/// Axial noise (one standard deviation, metres) of a structured-light depth
+/// camera at depth z: 1.2 mm + 1.9 mm (z - 0.4 m)^2, the Kinect model of
+/// Nguyen, Izadi and Lovell (3DIMPVT 2012); Pepper's camera is of that kind.
+pub fn depth_sigma(z: f64) -> f64 {
+    0.0012 + 0.0019 * (z - 0.4).powi(2)
+}
+
 /// The project's robot description, the source of the camera frames.
 pub const URDF: &str = include_str!("../../../catkin_ws/src/considerate/urdf/pepper.urdf");
 
@@ -275,9 +282,10 @@ impl Sprite {
     /// The person in `person` (photo pixels, head top to soles) cut out of a
     /// photo: the box grown by `margin` pixels is cropped; a pixel is
     /// background when its colour is within `threshold` (RGB distance) of a
-    /// colour on the crop's border, or when it lies in one of the `exclude`
-    /// boxes (another object touching the person); holes are filled and the
-    /// largest connected part kept. Rows and column come from that mask.
+    /// colour at the crop's left or right edge a few rows around it, or when
+    /// it lies in one of the `exclude` boxes (another object touching the
+    /// person); holes are filled and the largest connected part kept. The
+    /// height is the box's, the body axis the mask's mean column.
     pub fn from_photo(photo: &RgbImage, person: BBox, margin: usize, exclude: &[BBox], threshold: f64) -> Result<Sprite, String> {
         let m = margin as f32;
         let x0 = (person.xmin - m).max(0.0) as usize;
@@ -293,25 +301,27 @@ impl Sprite {
             let (px, py) = ((x + x0) as f32 + 0.5, (y + y0) as f32 + 0.5);
             exclude.iter().any(|b| px >= b.xmin && px < b.xmax && py >= b.ymin && py < b.ymax)
         };
-        let mut palette: Vec<[u8; 3]> = Vec::new();
+        // Each row's background: the colours at the crop's left and right edges
+        // within a few rows (a meadow photo changes with the row: sky, far
+        // grass, near grass).
+        let t2 = (threshold * threshold) as i32;
+        let mut like_border = vec![false; w * h];
         for y in 0..h {
-            for x in 0..w {
-                let border = x < 2 || y < 2 || x + 2 >= w || y + 2 >= h;
-                if border && !excluded(x, y) {
-                    let p = image.pixel(x, y);
-                    if !palette.iter().any(|q| dist2(*q, p) < 16) {
-                        palette.push(p);
+            let mut palette: Vec<[u8; 3]> = Vec::new();
+            for yy in y.saturating_sub(4)..(y + 5).min(h) {
+                for x in (0..3).chain(w - 3..w) {
+                    if !excluded(x, yy) {
+                        let p = image.pixel(x, yy);
+                        if !palette.iter().any(|q| dist2(*q, p) < 16) {
+                            palette.push(p);
+                        }
                     }
                 }
             }
+            for x in 0..w {
+                like_border[y * w + x] = excluded(x, y) || palette.iter().any(|q| dist2(*q, image.pixel(x, y)) <= t2);
+            }
         }
-        let t2 = (threshold * threshold) as i32;
-        let like_border: Vec<bool> = (0..w * h)
-            .map(|i| {
-                let (x, y) = (i % w, i / w);
-                excluded(x, y) || palette.iter().any(|q| dist2(*q, image.pixel(x, y)) <= t2)
-            })
-            .collect();
         // Background: border-like pixels reachable from the border.
         let mut background = vec![false; w * h];
         let mut stack: Vec<usize> = (0..w * h).filter(|&i| (i % w == 0 || i / w == 0 || i % w == w - 1 || i / w == h - 1) && like_border[i]).collect();
@@ -367,11 +377,12 @@ impl Sprite {
             return Err(format!("no person found in {person:?} (largest foreground part {} px)", best.1));
         }
         let mask: Vec<bool> = label.iter().map(|&l| l == best.0).collect();
-        let rows: Vec<usize> = (0..w * h).filter(|&i| mask[i]).map(|i| i / w).collect();
+        let count = mask.iter().filter(|&&m| m).count();
         let cols_sum: usize = (0..w * h).filter(|&i| mask[i]).map(|i| i % w).sum();
-        let head_row = *rows.iter().min().unwrap() as f64;
-        let foot_row = *rows.iter().max().unwrap() as f64 + 1.0;
-        let centre_col = cols_sum as f64 / rows.len() as f64 + 0.5;
+        // Height from the box (a mask can miss a white hat against the sky);
+        // the body axis from the mask (the box also holds a hand held out).
+        let (head_row, foot_row) = (person.ymin as f64 - y0 as f64, person.ymax as f64 - y0 as f64);
+        let centre_col = cols_sum as f64 / count as f64 + 0.5;
         Ok(Sprite { image, mask, head_row, foot_row, centre_col })
     }
 
@@ -433,6 +444,10 @@ pub struct Scene {
     /// The picture every person wears; None draws nobody.
     pub sprite: Option<Sprite>,
     pub people: Vec<Person>,
+    /// Gaussian depth noise (`depth_sigma`) and millimetre steps (16UC1) on
+    /// the depth image; the noise differs per view (seeded by the pose and
+    /// the people), a view rendered twice is the same.
+    pub depth_noise: bool,
 }
 
 /// What the head cameras see from one pose.
@@ -487,7 +502,7 @@ struct Hit {
 
 impl Scene {
     pub fn new(grid: OccupancyGrid) -> Scene {
-        Scene { grid, wall_height: WALL_HEIGHT, sprite: None, people: Vec::new() }
+        Scene { grid, wall_height: WALL_HEIGHT, sprite: None, people: Vec::new(), depth_noise: true }
     }
 
     /// Occupied, unknown or outside the grid: something the camera cannot see through.
@@ -673,14 +688,22 @@ impl Scene {
     }
 
     /// Depth image (z in the optical frame, metres; 0 outside DEPTH_RANGE).
-    pub fn render_depth(&self, k: &Intrinsics, tf: &Isometry3<f64>) -> DepthImage {
+    pub fn render_depth(&self, k: &Intrinsics, tf: &Isometry3<f64>, seed: i64) -> DepthImage {
         let mut img = DepthImage::new(k.width, k.height);
         for v in 0..k.height {
             for u in 0..k.width {
                 let (o, d) = Scene::ray(k, tf, u, v);
                 if let Some(h) = self.trace(&o, &d) {
-                    if h.t >= DEPTH_RANGE.0 && h.t <= DEPTH_RANGE.1 {
-                        img.data[v * k.width + u] = h.t as f32;
+                    let mut z = h.t;
+                    if self.depth_noise {
+                        // Box-Muller from two hashed uniforms, then millimetres.
+                        let r = hash(u as i64, v as i64, seed);
+                        let (a, b) = (unit(r).max(1e-12), unit(r.rotate_left(29)));
+                        z += depth_sigma(z) * (-2.0 * a.ln()).sqrt() * (std::f64::consts::TAU * b).cos();
+                        z = (z * 1000.0).round() / 1000.0;
+                    }
+                    if z >= DEPTH_RANGE.0 && z <= DEPTH_RANGE.1 {
+                        img.data[v * k.width + u] = z as f32;
                     }
                 }
             }
@@ -688,14 +711,24 @@ impl Scene {
         img
     }
 
+    /// A number that differs between views (pose, people) for the noise.
+    fn view_seed(&self, pose: &Pose2) -> i64 {
+        let mut h = hash(pose.x.to_bits() as i64, pose.y.to_bits() as i64, pose.yaw.to_bits() as i64);
+        for p in &self.people {
+            h = hash(h as i64, p.x.to_bits() as i64, p.y.to_bits() as i64);
+        }
+        (h >> 8) as i64
+    }
+
     /// The three head cameras with the robot's base_footprint at `pose`.
     pub fn render(&self, rig: &Rig, pose: &Pose2) -> Views {
         let base = pose.isometry();
         let (top_to_map, bottom_to_map, depth_to_map) = (base * rig.top.optical_in_base, base * rig.bottom.optical_in_base, base * rig.depth.optical_in_base);
+        let seed = self.view_seed(pose);
         Views {
-            top: self.render_colour(&rig.top.k, &top_to_map, 1),
-            bottom: self.render_colour(&rig.bottom.k, &bottom_to_map, 2),
-            depth: self.render_depth(&rig.depth.k, &depth_to_map),
+            top: self.render_colour(&rig.top.k, &top_to_map, seed.wrapping_add(1)),
+            bottom: self.render_colour(&rig.bottom.k, &bottom_to_map, seed.wrapping_add(2)),
+            depth: self.render_depth(&rig.depth.k, &depth_to_map, seed.wrapping_add(3)),
             top_k: rig.top.k,
             bottom_k: rig.bottom.k,
             depth_k: rig.depth.k,
@@ -815,7 +848,8 @@ mod tests {
                 g.data[k] = 100;
             }
         }
-        let scene = Scene::new(g);
+        let mut scene = Scene::new(g);
+        scene.depth_noise = false;
         let r = Rig::pepper();
         let views = scene.render(&r, &Pose2::new(0.0, 0.0, 0.0));
         // The wall face is perpendicular to the optical axis: every pixel on it
@@ -837,12 +871,23 @@ mod tests {
         assert!(distinct.len() > 200);
         // Deterministic.
         assert_eq!(scene.render(&r, &Pose2::new(0.0, 0.0, 0.0)).top, views.top);
+        // With the sensor's noise: millimetres, spread as depth_sigma, unbiased.
+        scene.depth_noise = true;
+        let noisy = scene.render(&r, &Pose2::new(0.0, 0.0, 0.0)).depth;
+        assert_eq!(noisy, scene.render(&r, &Pose2::new(0.0, 0.0, 0.0)).depth);
+        let row: Vec<f64> = (0..320).map(|u| noisy.at(u, 120) as f64).collect();
+        assert!(row.iter().all(|z| ((z * 1000.0).round() - z * 1000.0).abs() < 1e-3));
+        let mean = row.iter().sum::<f64>() / 320.0;
+        let sd = (row.iter().map(|z| (z - mean).powi(2)).sum::<f64>() / 319.0).sqrt();
+        assert!((mean - want).abs() < 0.002, "{mean} vs {want}");
+        assert!((sd / depth_sigma(want) - 1.0).abs() < 0.25, "sd {sd}, model {}", depth_sigma(want));
     }
 
     #[test]
     fn person_billboard_size_depth_and_occlusion() {
         let r = Rig::pepper();
         let mut scene = Scene::new(room());
+        scene.depth_noise = false;
         scene.sprite = Some(Sprite::solid(40, 170, [200, 30, 40]));
         let pose = Pose2::new(0.0, 0.0, 0.0);
         let top = (pose.isometry() * r.top.optical_in_base).translation.vector;

@@ -26,7 +26,7 @@ pub const THESIS_MAX_ERROR: f64 = 0.58;
 pub const PHOTO: &str = "/usr/share/darknet/data/person.jpg";
 /// The woman in the photo, hat top to soles (measured on the photo; YOLO finds
 /// (189, 105, 276, 382)).
-pub const PHOTO_PERSON: BBox = BBox { xmin: 190.0, ymin: 97.0, xmax: 277.0, ymax: 375.0 };
+pub const PHOTO_PERSON: BBox = BBox { xmin: 190.0, ymin: 98.0, xmax: 277.0, ymax: 374.0 };
 /// The dog's head, which touches her legs: not part of the cut-out.
 pub const PHOTO_DOG: BBox = BBox { xmin: 150.0, ymin: 262.0, xmax: 204.0, ymax: 360.0 };
 

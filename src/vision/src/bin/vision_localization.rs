@@ -73,20 +73,29 @@ fn main() {
         "person 1.70 m tall walks {points} points on a {SQUARE_SIDE:.1} m square, {SQUARE_NEAR:.1} to {:.1} m ahead, -0.6 to +0.6 m left",
         SQUARE_NEAR + SQUARE_SIDE
     );
-    println!("{:>3} {:>6} {:>6}   {:>6} {:>6}   {:>6} {:>6}   {:>6} {:>5} {:>4}  room", "#", "ahead", "left", "map x", "map y", "est x", "est y", "error", "conf", "pers");
+    println!(
+        "{:>3} {:>6} {:>6}   {:>6} {:>6}   {:>6} {:>6}   {:>6} {:>7} {:>7} {:>5} {:>4}  room",
+        "#", "ahead", "left", "map x", "map y", "est x", "est y", "error", "d_ahead", "d_left", "conf", "pers"
+    );
     // One warm-up frame: the first run allocates and picks kernels.
     let _ = run_point(&mut perception, &mut house, &pose, square(1)[0]).unwrap_or_else(|e| fail(e));
     let mut results = Vec::new();
+    let mut bias = (0.0f64, 0.0f64);
     let pts = square(points);
     let shots: Vec<usize> = (0..4).map(|k| k * points / 4).collect();
     for (i, &xy) in pts.iter().enumerate() {
         let (r, views, frame) = run_point(&mut perception, &mut house, &pose, xy).unwrap_or_else(|e| fail(e));
-        let (ex, ey) = match r.estimate {
-            Some(e) => (format!("{:6.2}", e.x), format!("{:6.2}", e.y)),
-            None => ("     -".into(), "     -".into()),
+        let (ex, ey, da, dl) = match r.estimate {
+            Some(e) => {
+                let (a, l) = pose.from_map(e.x, e.y);
+                bias.0 += a - xy.0;
+                bias.1 += l - xy.1;
+                (format!("{:6.2}", e.x), format!("{:6.2}", e.y), format!("{:+7.3}", a - xy.0), format!("{:+7.3}", l - xy.1))
+            }
+            None => ("-".into(), "-".into(), "-".into(), "-".into()),
         };
         println!(
-            "{:>3} {:6.2} {:6.2}   {:6.2} {:6.2}   {ex} {ey}   {:>6} {:>5} {:>4}  {}",
+            "{:>3} {:6.2} {:6.2}   {:6.2} {:6.2}   {ex:>6} {ey:>6}   {:>6} {da:>7} {dl:>7} {:>5} {:>4}  {}",
             i,
             xy.0,
             xy.1,
@@ -117,5 +126,9 @@ fn main() {
     println!("mean error (m)        {:10.3}   {THESIS_MEAN_ERROR:10.2}", s.mean_error);
     println!("max error (m)         {:10.3}   {THESIS_MAX_ERROR:10.2}", s.max_error);
     println!("detected              {:>7}/{:<2}", s.detected, s.points);
-    println!("time per frame: render {render:.1} ms, pipeline {process:.1} ms ({threads} threads)");
+    if s.detected > 0 {
+        let k = s.detected as f64;
+        println!("mean offset (robot frame): {:+.3} m ahead, {:+.3} m left", bias.0 / k, bias.1 / k);
+    }
+    println!("time per frame: render {render:.1} ms (3 cameras), pipeline {process:.1} ms ({threads} threads)");
 }
