@@ -180,6 +180,14 @@ pub fn facing_camera(s: &Skeleton) -> bool {
     }
 }
 
+/// A second person box mostly inside this person's box is this person again
+/// (a duplicate the NMS kept, or a part of the body): not someone to chat with.
+fn same_body(own: &BBox, other: &BBox) -> bool {
+    let w = (own.xmax.min(other.xmax) - own.xmin.max(other.xmin)).max(0.0);
+    let h = (own.ymax.min(other.ymax) - own.ymin.max(other.ymin)).max(0.0);
+    other.area() > 0.0 && w * h / other.area() > 0.6
+}
+
 /// Algorithm 3-2. `own` is the index of this person's box in `objects`, skipped.
 pub fn relations(s: &Skeleton, objects: &[SeenObject], own: Option<usize>, t: &AffordanceTable) -> Relations {
     let wrists: Vec<(f32, f32)> = [R_WRIST, L_WRIST].iter().filter_map(|&i| s.get(i)).collect();
@@ -196,8 +204,9 @@ pub fn relations(s: &Skeleton, objects: &[SeenObject], own: Option<usize>, t: &A
     };
     let mut r = Relations { facing_camera: facing, ..Relations::default() };
     r.looking_at_hands = wrists.iter().filter_map(|&w| sight(w)).any(|a| a < delta);
+    let own_box = own.and_then(|i| objects.get(i)).map(|o| o.bbox);
     for (i, o) in objects.iter().enumerate() {
-        if Some(i) == own {
+        if Some(i) == own || own_box.is_some_and(|b| coco::canonical(&o.class) == "person" && same_body(&b, &o.bbox)) {
             continue;
         }
         if reach > 0.0 && wrists.iter().any(|&w| box_distance(w, &o.bbox) < reach) {
@@ -360,6 +369,7 @@ mod tests {
             obj("tvmonitor", 0.9, BBox::new(400.0, 10.0, 480.0, 60.0)),
             obj("cup", 0.7, BBox::new(20.0, 160.0, 30.0, 175.0)),
             obj("person", 0.9, BBox::new(90.0, 30.0, 160.0, 200.0)),
+            obj("person", 0.3, BBox::new(95.0, 40.0, 150.0, 120.0)), // a duplicate of the same body
         ];
         let rel = relations(&s, &objects, Some(3), &t);
         assert_eq!(rel.near_hands, vec![0]);

@@ -26,7 +26,7 @@ use considerate_vision::activity::AffordanceTable;
 use considerate_vision::frames::FrameTree;
 use considerate_vision::identify::{colors_from_flat, KnownShirt};
 use considerate_vision::models;
-use considerate_vision::pipeline::{Config, DepthView, FrameResult, Perception};
+use considerate_vision::pipeline::{Config, DepthView, FrameResult, Perception, StageTimes};
 use considerate_vision::rooms::Rooms;
 use considerate_vision::runtime::{Networks, Options};
 use considerate_vision::schedule;
@@ -211,6 +211,7 @@ struct Node {
     last_reason: String,
     warnings: Warnings,
     last_unknown: Arc<Mutex<Option<(Vec<u8>, Instant)>>>,
+    last_times: StageTimes,
 }
 
 struct Pubs {
@@ -252,7 +253,10 @@ impl Node {
             (Some(first), n) if n >= 2 => (n - 1) as f32 / now.duration_since(*first).as_secs_f32().max(1e-3),
             _ => 0.0,
         };
-        let t = r.map(|r| r.times).unwrap_or_default();
+        if let Some(r) = r {
+            self.last_times = r.times;
+        }
+        let t = self.last_times;
         let reason = self.model_error.clone().unwrap_or_else(|| self.last_reason.clone());
         let _ = pubs.status.send(VisionStatus {
             header: std_msgs::Header { seq: 0, stamp: rosrust::now(), frame_id: String::new() },
@@ -434,6 +438,17 @@ impl Node {
     }
 }
 
+/// Every message of the newest top frame is here (within the sync slop).
+fn complete(g: &Inbox, slop: f64) -> bool {
+    let Some(top) = &g.top else { return false };
+    let t = sec(&top.header.stamp);
+    let near = |h: &std_msgs::Header| (sec(&h.stamp) - t).abs() <= slop;
+    g.bottom.as_ref().is_some_and(|m| near(&m.header))
+        && g.depth.as_ref().is_some_and(|m| near(&m.header))
+        && g.top_info.is_some()
+        && g.depth_info.is_some()
+}
+
 fn load_or_fail<T>(what: &str, path: &str, f: impl Fn(&Path) -> Result<T, String>) -> Option<T> {
     if path.is_empty() {
         return None;
@@ -516,8 +531,8 @@ fn main() {
                     g.$field = Some(m);
                     if $wake {
                         g.fresh = true;
-                        cv.notify_one();
                     }
+                    cv.notify_one();
                 })
                 .unwrap_or_else(|e| fail(format!("subscribe {}: {e}", $topic))),
             );
@@ -598,6 +613,7 @@ fn main() {
         last_reason: String::new(),
         warnings: Warnings(HashMap::new()),
         last_unknown,
+        last_times: StageTimes::default(),
     };
     let pubs = Pubs { status: status_pub, ..pubs };
     node.try_load();
@@ -613,7 +629,13 @@ fn main() {
     while rosrust::is_ok() {
         let snapshot = {
             let g = lock.lock().unwrap_or_else(|e| e.into_inner());
-            let (mut g, _) = cv.wait_timeout_while(g, Duration::from_millis(500), |g| !g.fresh).unwrap_or_else(|e| e.into_inner());
+            let (g, _) = cv.wait_timeout_while(g, Duration::from_millis(500), |g| !g.fresh).unwrap_or_else(|e| e.into_inner());
+            // The frame's other messages come on other connections and may still be on
+            // their way: give them a moment before judging the frame incomplete.
+            let slop = node.settings.sync_slop;
+            let (mut g, _) = cv
+                .wait_timeout_while(g, Duration::from_millis(300), |g| g.fresh && !complete(g, slop))
+                .unwrap_or_else(|e| e.into_inner());
             if !g.fresh {
                 None
             } else {
@@ -645,7 +667,11 @@ fn main() {
                         node.status(&pubs, Some(&r));
                         last_status = Instant::now();
                     }
-                    Err(why) => node.skip(why),
+                    Err(why) => {
+                        node.skip(why);
+                        node.status(&pubs, None);
+                        last_status = Instant::now();
+                    }
                 }
             }
         }
