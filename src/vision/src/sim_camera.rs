@@ -468,7 +468,13 @@ pub struct Views {
 impl Views {
     /// What `Perception::process` needs to locate people.
     pub fn depth_view(&self) -> DepthView<'_> {
-        DepthView { depth: &self.depth, depth_k: self.depth_k, top_k: self.top_k, optical_to_map: self.depth_to_map }
+        DepthView {
+            depth: &self.depth,
+            depth_k: self.depth_k,
+            top_k: self.top_k,
+            optical_to_map: self.depth_to_map,
+            top_to_depth: self.depth_to_map.inverse() * self.top_to_map,
+        }
     }
 }
 

@@ -64,7 +64,11 @@ def optical_tf(stamp):
     t.transform.translation.x, t.transform.translation.y, t.transform.translation.z = CAMERA_XYZ
     # rotation matrix columns (optical axes in map): x=(0,-1,0) y=(0,0,-1) z=(1,0,0)
     t.transform.rotation.x, t.transform.rotation.y, t.transform.rotation.z, t.transform.rotation.w = -0.5, 0.5, -0.5, 0.5
-    return TFMessage(transforms=[t])
+    # The synthetic depth is registered to the top camera: the two optical frames coincide.
+    top = TransformStamped()
+    top.header.frame_id, top.header.stamp, top.child_frame_id = "CameraDepth_optical_frame", stamp, "CameraTop_optical_frame"
+    top.transform.rotation.w = 1.0
+    return TFMessage(transforms=[t, top])
 
 
 def to_map(u, v, d):

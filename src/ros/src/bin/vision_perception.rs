@@ -212,6 +212,7 @@ struct Node {
     warnings: Warnings,
     last_unknown: Arc<Mutex<Option<(Vec<u8>, Instant)>>>,
     last_times: StageTimes,
+    warned_colocated: bool,
 }
 
 struct Pubs {
@@ -308,9 +309,23 @@ impl Node {
                     let depth = depth_from_msg(dm).map_err(|e| format!("depth image: {e}"))?;
                     let dk = intrinsics_for(di, depth.width, depth.height).map_err(|e| format!("depth camera_info: {e}"))?;
                     let frame = if dm.header.frame_id.is_empty() { di.header.frame_id.clone() } else { dm.header.frame_id.clone() };
-                    let tf = self.tf.lock().map_err(|_| "tf lock")?.lookup(&self.settings.map_frame, &frame);
-                    let (tf, _) = tf.map_err(|e| format!("depth frame {frame:?} to {:?}: {e}", self.settings.map_frame))?;
-                    Ok((depth, dk, tf))
+                    let tree = self.tf.lock().map_err(|_| "tf lock")?.clone();
+                    let (tf, _) = tree
+                        .lookup(&self.settings.map_frame, &frame)
+                        .map_err(|e| format!("depth frame {frame:?} to {:?}: {e}", self.settings.map_frame))?;
+                    // The top camera's pose relative to the depth camera (the URDF's ~4 cm);
+                    // without it the two are taken as one camera, said once.
+                    let top_to_depth = match tree.lookup(&frame, &top_m.header.frame_id) {
+                        Ok((t, _)) => t,
+                        Err(e) => {
+                            if !self.warned_colocated {
+                                rosrust::ros_warn!("vision_perception: {e}; taking the top and depth cameras as one");
+                                self.warned_colocated = true;
+                            }
+                            Isometry3::identity()
+                        }
+                    };
+                    Ok((depth, dk, tf, top_to_depth))
                 }
             }
             (None, _) => Err("no depth image".to_string()),
@@ -321,7 +336,7 @@ impl Node {
             Err(e) if self.settings.require_depth => return Err(e),
             Err(_) => None,
         };
-        let view = depth_parts.as_ref().map(|(d, dk, tf)| DepthView { depth: d, depth_k: *dk, top_k, optical_to_map: *tf });
+        let view = depth_parts.as_ref().map(|(d, dk, tf, tt)| DepthView { depth: d, depth_k: *dk, top_k, optical_to_map: *tf, top_to_depth: *tt });
         let graph = self.graph.as_ref();
         let node_xy = |id: i64| graph.and_then(|g| g.index(id)).and_then(|i| Some((graph?.node(i).x?, graph?.node(i).y?)));
         let p = self.perception.as_mut().ok_or("models not loaded")?;
@@ -614,6 +629,7 @@ fn main() {
         warnings: Warnings(HashMap::new()),
         last_unknown,
         last_times: StageTimes::default(),
+        warned_colocated: false,
     };
     let pubs = Pubs { status: status_pub, ..pubs };
     node.try_load();

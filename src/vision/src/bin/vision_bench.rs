@@ -63,7 +63,7 @@ fn main() {
     let mut depth = DepthImage::new(320, 240);
     depth.data.iter_mut().for_each(|d| *d = 2.0);
     let k = Intrinsics::from_fov(320, 240, 57.2);
-    let view = DepthView { depth: &depth, depth_k: Intrinsics::from_fov(320, 240, 58.0), top_k: k, optical_to_map: Isometry3::identity() };
+    let view = DepthView { depth: &depth, depth_k: Intrinsics::from_fov(320, 240, 58.0), top_k: k, optical_to_map: Isometry3::identity(), top_to_depth: Isometry3::identity() };
     // Warm-up: the first runs allocate and pick kernels.
     for (a, b) in pairs.iter().take(3) {
         p.process(a, b, Some(&view), &[], &|_| None).unwrap();
