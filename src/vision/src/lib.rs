@@ -26,3 +26,4 @@ pub mod cv;
 pub mod sim_camera;
 pub mod sim_localization;
 pub mod eval;
+pub mod photo_eval;

@@ -1,151 +1,42 @@
 //! Detection, keypoint and activity figures on the hand-labelled photos.
 //!
-//!   cargo run --release -p considerate_vision --bin vision_eval -- [--markdown FILE]
+//!   cargo run --release -p considerate_vision --bin vision_eval -- [--markdown FILE] [--png DIR]
 //!
 //! Images: scripts/fetch_test_images.sh (sha256-checked again here); labels:
 //! catkin_ws/src/considerate/test/vision/{ground_truth,activity_cases}.yaml.
 
-use std::fmt::Write as _;
 use std::path::Path;
 
-use considerate_vision::activity::{recognise, AffordanceTable, SeenObject};
-use considerate_vision::coco;
-use considerate_vision::cv::read_image;
-use considerate_vision::detector::{Detection, Thresholds};
-use considerate_vision::eval::*;
 use considerate_vision::models;
-use considerate_vision::pipeline::Config;
+use considerate_vision::photo_eval;
 use considerate_vision::runtime::{Networks, Options};
-use considerate_vision::skeleton::Skeleton;
 
 fn main() {
     let mut markdown: Option<String> = None;
+    let mut png: Option<std::path::PathBuf> = None;
     let mut args = std::env::args().skip(1);
     while let Some(a) = args.next() {
         match a.as_str() {
             "--markdown" => markdown = args.next(),
+            "--png" => png = args.next().map(Into::into),
             _ => {
-                eprintln!("usage: vision_eval [--markdown FILE]");
+                eprintln!("usage: vision_eval [--markdown FILE] [--png DIR]");
                 std::process::exit(2);
             }
         }
     }
     let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../catkin_ws/src/considerate");
-    let read = |p: &Path| std::fs::read_to_string(p).unwrap_or_else(|e| panic!("{}: {e}", p.display()));
-    let gt: GroundTruth = serde_yaml_ng::from_str(&read(&root.join("test/vision/ground_truth.yaml"))).expect("ground_truth.yaml");
-    let cases: Cases = serde_yaml_ng::from_str(&read(&root.join("test/vision/activity_cases.yaml"))).expect("activity_cases.yaml");
-    let table = AffordanceTable::load(&root.join("config/affordances.yaml")).unwrap_or_else(|e| panic!("{e}"));
     let mut nets = Networks::load(&models::default_dir(), &Options::default()).unwrap_or_else(|e| {
         eprintln!("vision_eval: {e}");
         std::process::exit(2)
     });
-    let config = Config::default();
-    let th = Thresholds::default();
     let dir = models::default_dir().join("eval_images");
-
-    let (mut people, mut objects) = (Counts::default(), Counts::default());
-    let (mut pck10, mut pck05, mut labelled) = (0usize, 0usize, 0usize);
-    let (mut act_ok, mut act_n) = (0usize, 0usize);
-    let mut rows = String::new();
-    let mut activity_rows = String::new();
-    let mut estimates: std::collections::HashMap<(String, usize), (String, bool)> = Default::default();
-    let mut found_people: std::collections::HashMap<String, usize> = Default::default();
-    for img in &gt.images {
-        let path = dir.join(&img.file);
-        let sum = models::sha256_file(&path).unwrap_or_else(|e| panic!("{}: {e}; run scripts/fetch_test_images.sh", path.display()));
-        assert_eq!(sum, img.sha256, "{}: not the labelled image", path.display());
-        let photo = read_image(&path).unwrap_or_else(|e| panic!("{e}"));
-        assert_eq!((photo.width, photo.height), (img.width, img.height), "{}", img.file);
-        let dets = nets.detect(&photo, &th).unwrap();
-        let persons: Vec<&Detection> = dets.iter().filter(|d| d.class_id == coco::PERSON && d.confidence >= config.person_confidence).collect();
-        let others: Vec<&Detection> = dets.iter().filter(|d| d.class_id != coco::PERSON).collect();
-        let truth_p: Vec<_> = img.people.iter().map(|p| (bbox(&p.bbox), coco::PERSON, p.difficult)).collect();
-        let (pm, pc) = match_boxes(&persons, &truth_p, 0.5);
-        let (_, oc) = match_boxes(&others, &truth_objects(img), 0.5);
-        people.add(pc);
-        objects.add(oc);
-        found_people.insert(img.file.clone(), persons.len());
-        let seen: Vec<SeenObject> = dets.iter().map(|d| SeenObject { class: d.class.to_string(), confidence: d.confidence, bbox: d.bbox }).collect();
-        let mut img_pck = (0, 0);
-        for (k, p) in img.people.iter().enumerate() {
-            let Some(di) = pm[k] else { continue };
-            let d = persons[di];
-            let own = dets.iter().position(|x| std::ptr::eq(x, d));
-            let s = nets.skeleton(&photo, &d.bbox, config.keypoint_score).unwrap().unwrap_or_else(|| Skeleton::empty(1.0));
-            let b = bbox(&p.bbox);
-            let (ok10, n) = pck(&s, &p.keypoints, &b, 0.1);
-            let (ok05, _) = pck(&s, &p.keypoints, &b, 0.05);
-            pck10 += ok10;
-            pck05 += ok05;
-            labelled += n;
-            img_pck.0 += ok10;
-            img_pck.1 += n;
-            let e = recognise(&s, &seen, own, &table);
-            estimates.insert((img.file.clone(), k), (e.label.clone(), e.detailed));
-            if let Some(label) = &p.activity {
-                act_n += 1;
-                let ok = activity_agrees(&e, label);
-                act_ok += ok as usize;
-                let _ = writeln!(
-                    activity_rows,
-                    "| {} | {k} | {label} | {} | {} |",
-                    img.file,
-                    e.label,
-                    if ok { "yes" } else { "no" }
-                );
-            }
-        }
-        let _ = writeln!(
-            rows,
-            "| {} | {} | {} / {} / {} | {} / {} / {} | {} / {} |",
-            img.file,
-            img.people.iter().filter(|p| !p.difficult).count(),
-            pc.tp, pc.fp, pc.fn_, oc.tp, oc.fp, oc.fn_, img_pck.0, img_pck.1
-        );
-    }
-    let mut case_rows = String::new();
-    let (mut case_ok, mut case_n) = (0, 0);
-    for c in &cases.cases {
-        case_n += 1;
-        let ok = if let Some(n) = c.expect_people {
-            found_people.get(&c.image).copied() == Some(n)
-        } else {
-            let k = c.person.unwrap_or(0);
-            match estimates.get(&(c.image.clone(), k)) {
-                None => false, // the person was not detected
-                Some((label, _)) => {
-                    let gt_person = gt.images.iter().find(|i| i.file == c.image).and_then(|i| i.people.get(k));
-                    let _ = gt_person;
-                    c.expect.as_ref().is_none_or(|x| x == label || (matches!(x.as_str(), "standing" | "sitting" | "lying") && label == "others"))
-                        && !c.expect_not.iter().any(|x| x == label)
-                }
-            }
-        };
-        case_ok += ok as usize;
-        let got = match (c.expect_people, estimates.get(&(c.image.clone(), c.person.unwrap_or(0)))) {
-            (Some(_), _) => format!("{} people", found_people.get(&c.image).copied().unwrap_or(0)),
-            (None, Some((l, _))) => l.clone(),
-            (None, None) => "not detected".into(),
-        };
-        let want = c.expect_people.map(|n| format!("{n} people")).or(c.expect.clone()).unwrap_or_else(|| format!("not {}", c.expect_not.join("/")));
-        let _ = writeln!(case_rows, "| {} | {} | {want} | {got} | {} |", c.image, c.person.map_or("-".into(), |p| p.to_string()), if ok { "yes" } else { "no" });
-    }
-
-    let mut out = String::new();
-    let _ = writeln!(out, "# Visual perception on package-shipped photos\n");
-    let _ = writeln!(out, "`cargo run --release -p considerate_vision --bin vision_eval` on {} hand-labelled photos (catkin_ws/src/considerate/test/vision/ground_truth.yaml). YOLOv3-tiny at 416x416, confidence >= {}, NMS IoU {}; people count from confidence >= {}. Matching at IoU >= 0.5; \"difficult\" boxes neither count nor are missed.\n", gt.images.len(), th.confidence, th.nms_iou, config.person_confidence);
-    let _ = writeln!(out, "| figure | value |\n|---|---|");
-    let _ = writeln!(out, "| person detection: precision / recall | {:.3} / {:.3} ({} TP, {} FP, {} FN) |", people.precision(), people.recall(), people.tp, people.fp, people.fn_);
-    let _ = writeln!(out, "| other COCO objects: precision / recall | {:.3} / {:.3} ({} TP, {} FP, {} FN) |", objects.precision(), objects.recall(), objects.tp, objects.fp, objects.fn_);
-    let _ = writeln!(out, "| keypoint PCK@0.1 (MoveNet on detected people) | {:.3} ({pck10} of {labelled} labelled points) |", pck10 as f64 / labelled.max(1) as f64);
-    let _ = writeln!(out, "| keypoint PCK@0.05 | {:.3} |", pck05 as f64 / labelled.max(1) as f64);
-    let _ = writeln!(out, "| activity accuracy (labelled, detected people) | {:.3} ({act_ok} of {act_n}) |", act_ok as f64 / act_n.max(1) as f64);
-    let _ = writeln!(out, "| activity cases (activity_cases.yaml) | {case_ok} of {case_n} |\n");
-    let _ = writeln!(out, "| image | people | persons TP / FP / FN | objects TP / FP / FN | PCK@0.1 |\n|---|---|---|---|---|\n{rows}");
-    let _ = writeln!(out, "| image | person | label | estimate | agrees |\n|---|---|---|---|---|\n{activity_rows}");
-    let _ = writeln!(out, "| case image | person | expected | got | ok |\n|---|---|---|---|---|\n{case_rows}");
-    print!("{out}");
+    let report = photo_eval::run(&mut nets, &root, &dir, png.as_deref()).unwrap_or_else(|e| {
+        eprintln!("vision_eval: {e}");
+        std::process::exit(2)
+    });
+    print!("{}", report.markdown);
     if let Some(f) = markdown {
-        std::fs::write(&f, &out).unwrap_or_else(|e| panic!("{f}: {e}"));
+        std::fs::write(&f, &report.markdown).unwrap_or_else(|e| panic!("{f}: {e}"));
     }
 }
