@@ -66,11 +66,20 @@ def wait(cond, timeout, what):
 class VisionBag(unittest.TestCase):
     @classmethod
     def setUpClass(cls):
+        try:
+            cls.set_up()
+        except BaseException:
+            cls.tearDownClass()  # unittest skips it when setUpClass fails: stop the nodes
+            raise
+
+    @classmethod
+    def set_up(cls):
         rospy.init_node("vision_check")
         cls.folder = tempfile.mkdtemp(prefix="vision-check-")
-        cls.logs = []
+        cls.logs, cls.procs = [], []
         db = os.path.join(cls.folder, "people.yaml")
-        cls.procs = [
+        cls.procs = []
+        cls.procs += [
             cls.start("verbal_perception", ["_people:=" + db,
                                             "_initial_people:=" + os.path.join(PKG, "maps", "household_people.yaml"),
                                             "_graph:=" + os.path.join(PKG, "maps", "household_graph.yaml"),
@@ -142,13 +151,13 @@ class VisionBag(unittest.TestCase):
 
     @classmethod
     def tearDownClass(cls):
-        for p in cls.procs:
+        for p in getattr(cls, "procs", []):
             p.terminate()
             try:
                 p.wait(10)
             except subprocess.TimeoutExpired:
                 p.kill()
-        for log in cls.logs:
+        for log in getattr(cls, "logs", []):
             log.close()
         if os.environ.get("KEEP_VISION_CHECK"):
             print("vision_check: logs and bags kept in", cls.folder)
