@@ -16,7 +16,6 @@ import shutil
 import subprocess
 import sys
 import tempfile
-import threading
 import time
 import unittest
 
@@ -31,6 +30,7 @@ from sensor_msgs.msg import Image
 PKG = rospkg.RosPack().get_path("considerate")
 sys.path.insert(0, os.path.join(PKG, "test"))
 import vision_bag  # noqa: E402
+from planner_common import Recorder, wait_until  # noqa: E402
 
 
 def iou(a, b):
@@ -38,29 +38,6 @@ def iou(a, b):
     h = max(0.0, min(a[3], b[3]) - max(a[1], b[1]))
     u = (a[2] - a[0]) * (a[3] - a[1]) + (b[2] - b[0]) * (b[3] - b[1]) - w * h
     return w * h / u if u > 0 else 0.0
-
-
-class Recorder:
-    def __init__(self, topic, kind):
-        self.items, self.lock = [], threading.Lock()
-        self.sub = rospy.Subscriber(topic, kind, self.add, queue_size=1000)
-
-    def add(self, m):
-        with self.lock:
-            self.items.append(m)
-
-    def all(self):
-        with self.lock:
-            return list(self.items)
-
-
-def wait(cond, timeout, what):
-    end = time.monotonic() + timeout
-    while time.monotonic() < end:
-        if cond():
-            return
-        time.sleep(0.1)
-    raise AssertionError("timed out after %.0f s waiting for %s" % (timeout, what))
 
 
 class VisionBag(unittest.TestCase):
@@ -96,7 +73,7 @@ class VisionBag(unittest.TestCase):
         cls.skeletons = Recorder("/considerate/vision/skeletons", Skeletons)
         cls.boxes = Recorder("/considerate/vision/detections", BoundingBoxes)
         cls.image = Recorder("/considerate/vision/image", Image)
-        wait(lambda: any(s.seeing for s in cls.status.all()), 60, "vision_perception to load its models")
+        wait_until(lambda: any(s.seeing for s in cls.status.get()), 60, "vision_perception to load its models", poll=0.1)
         rospy.wait_for_service("/considerate/list_humans", timeout=30)
 
         truth = vision_bag.load_truth()
@@ -114,7 +91,7 @@ class VisionBag(unittest.TestCase):
         cls.bad_frames = sum(1 for _, _, bad in cls.written_b if bad)
 
         cls.play(cls.bag_a)
-        wait(lambda: len(cls.people.all()) >= 3, 30, "percepts of the first bag")
+        wait_until(lambda: len(cls.people.get()) >= 3, 30, "percepts of the first bag", poll=0.1)
         enrol = rospy.ServiceProxy("/considerate/vision/enrol", EnrolPerson)
         cls.enrolled = enrol(name="Frida", device_address="10.0.0.99", gender=False, age=30)
         # Give her a schedule: 14:00 nap (the node's clock says 14:10).
@@ -126,8 +103,8 @@ class VisionBag(unittest.TestCase):
             rospy.ServiceProxy("/considerate/register_human", RegisterHuman)(
                 RegisterHumanRequest(human=h, room=RegisterHumanRequest.ROOM_UNKNOWN, activity=""))
         time.sleep(6.0)  # the vision node refreshes its copy of the database every 5 s
-        cls.people_before_b = len(cls.people.all())
-        cls.status_before_b = len(cls.status.all())
+        cls.people_before_b = len(cls.people.get())
+        cls.status_before_b = len(cls.status.get())
         cls.play(cls.bag_b)
         time.sleep(3.0)
 
@@ -175,12 +152,12 @@ class VisionBag(unittest.TestCase):
         return best[1] if best else None
 
     def test_01_the_node_sees_and_skips_bad_frames(self):
-        last = self.status.all()[-1]
+        last = self.status.get()[-1]
         self.assertTrue(last.seeing, last.reason)
         good = len(self.written_a) + sum(1 for _, _, bad in self.written_b if not bad)
         self.assertGreaterEqual(last.frames, good - 2, "frames processed of %d good ones" % good)
         self.assertGreaterEqual(last.skipped, self.bad_frames, "each bad frame is skipped and counted")
-        reasons = " | ".join(sorted({s.reason for s in self.status.all() if s.reason}))
+        reasons = " | ".join(sorted({s.reason for s in self.status.get() if s.reason}))
         for word in ("yuv422", "mismatched sizes", "depth image", "stale"):
             self.assertIn(word, reasons)
         self.assertGreater(last.fps, 0.0)
@@ -190,8 +167,8 @@ class VisionBag(unittest.TestCase):
 
     def test_02_localization_identity_and_activity(self):
         expected = self.person.people[0]
-        msgs_a = self.people.all()[:self.people_before_b]
-        msgs_b = self.people.all()[self.people_before_b:]
+        msgs_a = self.people.get()[:self.people_before_b]
+        msgs_b = self.people.get()[self.people_before_b:]
         for msgs, name in ((msgs_a, ""), (msgs_b[-4:], "Frida")):
             p = self.matched(msgs, expected)
             self.assertIsNotNone(p, "the person of darknet_person.jpg is detected")
@@ -215,7 +192,7 @@ class VisionBag(unittest.TestCase):
     def test_03_other_photos(self):
         bus = vision_bag.Frame(vision_bag.load_truth()["ultralytics_bus.jpg"],
                                os.path.join(vision_bag.models_dir(), "eval_images", "ultralytics_bus.jpg"))
-        msgs = self.people.all()[self.people_before_b:]
+        msgs = self.people.get()[self.people_before_b:]
         found = [self.matched(msgs, p) for p in bus.people]
         self.assertGreaterEqual(sum(f is not None for f in found), 2, "people of the bus photo")
         errors = [math.hypot(f.position.x - p["expected"][0], f.position.y - p["expected"][1])
@@ -224,14 +201,14 @@ class VisionBag(unittest.TestCase):
         self.assertLess(sorted(errors)[len(errors) // 2], 0.3, "median localization error %s" % errors)
         # The coffee photo has no person: some frames with no people at all.
         self.assertTrue(any(len(m.people) == 0 for m in msgs))
-        sk = self.skeletons.all()
+        sk = self.skeletons.get()
         self.assertTrue(sk)
         for m in sk:
             for s in m.skeletons:
                 self.assertEqual((len(s.x), len(s.y), len(s.score)), (18, 18, 18))
-        boxes = self.boxes.all()
+        boxes = self.boxes.get()
         self.assertTrue(any(b.Class == "person" and 0 < b.probability <= 1 for m in boxes for b in m.bounding_boxes))
-        img = self.image.all()[-1]
+        img = self.image.get()[-1]
         self.assertEqual((img.width, img.height, img.encoding), (320, 480, "rgb8"))
 
     def test_04_database_and_self_generated_reminder(self):
