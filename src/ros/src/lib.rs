@@ -39,3 +39,4 @@ pub fn ros_grid(grid: &OccupancyGrid, frame_id: &str, stamp: rosrust::Time) -> n
     }
 }
 pub mod vision_io;
+pub mod instruction_outbox;

@@ -6,8 +6,8 @@ Builds two bags (test/vision_bag.py) in a temporary folder and plays them with `
 Human database on a fresh copy of maps/household_people.yaml). Between the bags a person is
 enrolled (Algorithm 3-1's Initialization) and given a schedule; the second bag must then
 recognise her, localize her in the living room, write that to the database, and remind her of
-her schedule exactly once through the planner's add_instruction service (stood in for by this
-test). Bad frames (wrong encoding, mismatched sizes, missing depth, stale) are skipped and
+her schedule exactly once on /instructions, sending it again until this test (standing in for
+the task planner) acknowledges it on /considerate/accepted. Bad frames (wrong encoding, mismatched sizes, missing depth, stale) are skipped and
 counted, and the node stays up.
 """
 import math
@@ -23,8 +23,8 @@ import rospkg
 import rospy
 import rostest
 from considerate_msgs.msg import BoundingBoxes, PersonPercepts, Skeletons, VisionStatus
-from considerate_msgs.srv import (AddInstruction, AddInstructionResponse, EnrolPerson, ListHumans, RegisterHuman,
-                                  RegisterHumanRequest)
+from considerate_msgs.msg import Instruction
+from considerate_msgs.srv import EnrolPerson, ListHumans, RegisterHuman, RegisterHumanRequest
 from sensor_msgs.msg import Image
 
 PKG = rospkg.RosPack().get_path("considerate")
@@ -66,8 +66,11 @@ class VisionBag(unittest.TestCase):
                                             "_time_of_day:=14:10", "_stable_frames:=2",
                                             "_id_file:=" + os.path.join(cls.folder, "vision_next_id")]),
         ]
-        cls.added = []
-        cls.add_srv = rospy.Service("/considerate/add_instruction", AddInstruction, cls.on_add)
+        # The task planner's side of /instructions: the first copy of each instruction goes
+        # unanswered (a lost acknowledgement), the second is accepted.
+        cls.received = []
+        cls.accepted_pub = rospy.Publisher("/considerate/accepted", Instruction, queue_size=10)
+        cls.instr_sub = rospy.Subscriber("/instructions", Instruction, cls.on_instruction, queue_size=100)
         cls.status = Recorder("/considerate/vision/status", VisionStatus)
         cls.people = Recorder("/considerate/vision/people", PersonPercepts)
         cls.skeletons = Recorder("/considerate/vision/skeletons", Skeletons)
@@ -122,9 +125,11 @@ class VisionBag(unittest.TestCase):
             raise AssertionError("rosbag play %s: %s" % (bag, out.stderr))
 
     @classmethod
-    def on_add(cls, req):
-        cls.added.append(req.instruction)
-        return AddInstructionResponse(accepted=True, reason="", id=req.instruction.id)
+    def on_instruction(cls, m):
+        cls.received.append(m)
+        if sum(1 for x in cls.received if x.id == m.id) == 2:
+            m.state = Instruction.PENDING
+            cls.accepted_pub.publish(m)
 
     @classmethod
     def tearDownClass(cls):
@@ -216,10 +221,15 @@ class VisionBag(unittest.TestCase):
         i = [h.name for h in humans.people].index("Frida")
         self.assertIn(humans.people[i].location, (4, 8))
         self.assertEqual(humans.activities[i], "standing")
-        reminders = [x for x in self.added if x.function == "remind"]
-        self.assertEqual(len(reminders), 1, "one reminder, rate-limited: %s" % self.added)
+        wait_until(lambda: len([x for x in self.received if x.function == "remind"]) >= 2, 20,
+                   "the unanswered reminder to be sent again", poll=0.1)
+        time.sleep(4.0)  # accepted now: no more copies
+        reminders = [x for x in self.received if x.function == "remind"]
+        self.assertEqual(len({x.id for x in reminders}), 1, "one reminder, rate-limited: %s" % reminders)
+        self.assertEqual(len(reminders), 2, "sent, re-sent without an answer, then accepted")
         r = reminders[0]
-        self.assertEqual((r.target, r.type, r.gamma, r.beta), ("Frida", r.TYPE_ROBOT, 1.0, 0.9))
+        self.assertEqual((r.target, r.type, r.gamma, r.beta, r.source), ("Frida", r.TYPE_ROBOT, 1.0, 0.9, "robot"))
+        self.assertGreaterEqual(r.id, 1000000000)
         self.assertIn(r.destination, (4, 8))
         self.assertIn("nap", r.status)
 

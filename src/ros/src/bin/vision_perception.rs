@@ -20,6 +20,7 @@ use considerate_planning::graph::Graph;
 use considerate_planning::priority::PriorityTable;
 use considerate_ros::nav_common::sec;
 use considerate_ros::params::{param, param_f64};
+use considerate_ros::instruction_outbox::Outbox;
 use considerate_ros::verbal_io::PersistentIds;
 use considerate_ros::vision_io::*;
 use considerate_vision::activity::AffordanceTable;
@@ -33,13 +34,13 @@ use considerate_vision::schedule;
 use considerate_vision::selfgen::{Generator, Policy, Suggestion};
 use nalgebra::{Isometry3, Quaternion, Translation3, UnitQuaternion};
 use rosrust_msg::considerate_msgs::{
-    AddInstruction, AddInstructionReq, BoundingBoxes, EnrolPerson, EnrolPersonRes, Human, Instruction, ListHumans,
+    BoundingBoxes, EnrolPerson, EnrolPersonRes, Human, Instruction, ListHumans,
     ListHumansReq, PersonPercepts, RegisterHuman, RegisterHumanReq, Skeletons, UpdateHuman, UpdateHumanReq, VisionStatus,
 };
 use rosrust_msg::{sensor_msgs, std_msgs, tf2_msgs};
 
 /// Self-generated instruction ids start here, apart from verbal perception's
-/// clock-based ids; a duplicate is retried with the next id.
+/// clock-based ids; someone else's duplicate is retried with the next id.
 const VISION_ID_BASE: i64 = 1_000_000_000;
 
 fn fail(msg: String) -> ! {
@@ -149,42 +150,6 @@ fn refresh_known(known: &mut Known) {
             if !known.warned {
                 rosrust::ros_warn!("vision_perception: /considerate/list_humans: {e}; nobody can be recognised until it answers");
                 known.warned = true;
-            }
-        }
-    }
-}
-
-/// Pending self-generated instructions: kept until the planner accepts or
-/// rejects them, so a planner restart loses none.
-struct Outbox {
-    queue: VecDeque<Instruction>,
-    ids: PersistentIds,
-}
-
-impl Outbox {
-    fn flush(&mut self) {
-        while let Some(m) = self.queue.front().cloned() {
-            let client = match rosrust::client::<AddInstruction>("/considerate/add_instruction") {
-                Ok(c) => c,
-                Err(_) => return,
-            };
-            match client.req(&AddInstructionReq { instruction: m.clone() }) {
-                Ok(Ok(r)) if r.accepted => {
-                    rosrust::ros_info!("vision_perception: the planner accepted #{} {} for {} at node {}", m.id, m.function, m.target, m.destination);
-                    self.queue.pop_front();
-                }
-                Ok(Ok(r)) if r.reason.contains("duplicate id") => match self.ids.reserve(1) {
-                    Ok(id) => self.queue[0].id = (VISION_ID_BASE + id) as i32,
-                    Err(e) => {
-                        rosrust::ros_err!("vision_perception: {e}; dropping #{}", m.id);
-                        self.queue.pop_front();
-                    }
-                },
-                Ok(Ok(r)) => {
-                    rosrust::ros_warn!("vision_perception: the planner rejected #{} {}: {}", m.id, m.function, r.reason);
-                    self.queue.pop_front();
-                }
-                _ => return, // planner not up: keep it, try again next frame
             }
         }
     }
@@ -381,8 +346,8 @@ impl Node {
                     rosrust::ros_warn!("vision_perception: {} for {}: the person is in no known room; not sent", s.function(), s.person());
                     continue;
                 };
-                let id_n = match self.outbox.ids.reserve(1) {
-                    Ok(i) => VISION_ID_BASE + i,
+                let id_n = match self.outbox.next_id() {
+                    Ok(i) => i,
                     Err(e) => {
                         rosrust::ros_err!("vision_perception: {e}");
                         continue;
@@ -394,8 +359,8 @@ impl Node {
                     Suggestion::Remind { observed, entry, .. } => format!("{observed}; schedule: {:02}:{:02} {}", entry.minute / 60, entry.minute % 60, entry.text),
                 };
                 rosrust::ros_info!("vision_perception: suggestion {} for {} ({status})", s.function(), s.person());
-                self.outbox.queue.push_back(Instruction {
-                    id: id_n as i32,
+                self.outbox.push(Instruction {
+                    id: id_n,
                     previous_id: Instruction::NONE,
                     gamma: model.gamma,
                     beta: model.beta,
@@ -620,7 +585,7 @@ fn main() {
         known: Known { shirts: Vec::new(), schedules: HashMap::new(), fetched: None, warned: false },
         sent: HashMap::new(),
         generator: Generator::new(policy),
-        outbox: Outbox { queue: VecDeque::new(), ids },
+        outbox: Outbox::new(ids, VISION_ID_BASE, "vision_perception").unwrap_or_else(|e| fail(e)),
         priorities: PriorityTable::default(),
         frames: 0,
         skipped: 0,
