@@ -45,6 +45,8 @@ for backend in considerate ros; do
   roslaunch --nodes considerate pepper.launch nav_backend:=$backend > /dev/null
   roslaunch --nodes considerate pepper.launch nav_backend:=$backend mapping:=true start_driver:=false > /dev/null
 done
+roslaunch --nodes considerate pepper.launch vision:=false > /dev/null
+roslaunch --nodes considerate vision.launch > /dev/null
 roslaunch --nodes considerate pepper.launch nav_backend:=bogus | grep bad_nav_backend > /dev/null ||
   fail "pepper.launch accepts an unknown nav_backend"
 
@@ -52,7 +54,12 @@ echo "=== message definitions visible to the ROS tools"
 rosmsg show considerate_msgs/Instruction | grep "int32 previous_id" > /dev/null || fail "rosmsg cannot show considerate_msgs/Instruction"
 rosmsg show considerate_msgs/Human | grep "string\[\] schedules" > /dev/null || fail "rosmsg cannot show considerate_msgs/Human"
 rosmsg show considerate_msgs/PlannerStatus | grep "float64 time_ratio" > /dev/null || fail "rosmsg cannot show considerate_msgs/PlannerStatus"
-for s in AddInstruction CancelInstruction ListInstructions; do
+rosmsg show considerate_msgs/BoundingBoxes | grep "string Class" > /dev/null || fail "rosmsg cannot show considerate_msgs/BoundingBoxes"
+rosmsg show considerate_msgs/PersonPercepts | grep "float32\[\] activity_probabilities" > /dev/null || fail "rosmsg cannot show considerate_msgs/PersonPercepts"
+for m in Skeletons VisionStatus; do
+  rosmsg show considerate_msgs/$m > /dev/null || fail "rosmsg cannot show considerate_msgs/$m"
+done
+for s in AddInstruction CancelInstruction ListInstructions RegisterHuman ListHumans UpdateHuman EnrolPerson; do
   rossrv show considerate_msgs/$s > /dev/null || fail "rossrv cannot show considerate_msgs/$s"
 done
 
