@@ -40,6 +40,10 @@ echo "=== launch files parse (every variant)"
 roslaunch --nodes considerate sim.launch > /dev/null
 roslaunch --nodes considerate sim.launch rviz:=false > /dev/null
 roslaunch --nodes considerate sim.launch rviz:=false scenario:=scenarios/household_day.yaml record:=day.bag > /dev/null
+roslaunch --nodes considerate sim.launch rviz:=false vision:=true | grep -x /sim_cameras > /dev/null ||
+  fail "sim.launch vision:=true starts no sim_cameras"
+roslaunch --nodes considerate sim.launch rviz:=false | grep -q -e sim_cameras -e vision_perception &&
+  fail "sim.launch starts visual perception without vision:=true"
 roslaunch --nodes considerate replay.launch bag:=day.bag rviz:=false > /dev/null
 for backend in considerate ros; do
   roslaunch --nodes considerate pepper.launch nav_backend:=$backend > /dev/null

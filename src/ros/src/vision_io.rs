@@ -108,6 +108,51 @@ pub fn rgb_to_msg(img: &RgbImage, header: std_msgs::Header) -> sensor_msgs::Imag
     }
 }
 
+/// A depth image as 16UC1 (millimetres, 0 = no reading, as naoqi_driver
+/// publishes it) or 32FC1 (metres); little-endian. Readings beyond 65.535 m
+/// or not finite are no reading.
+pub fn depth_to_msg(d: &DepthImage, encoding: &str, header: std_msgs::Header) -> Result<sensor_msgs::Image, String> {
+    let (bpp, data): (usize, Vec<u8>) = match encoding {
+        "16UC1" => (
+            2,
+            d.data
+                .iter()
+                .flat_map(|&z| {
+                    let mm = (z as f64 * 1000.0).round();
+                    (if z.is_finite() && z > 0.0 && mm <= u16::MAX as f64 { mm as u16 } else { 0 }).to_le_bytes()
+                })
+                .collect(),
+        ),
+        "32FC1" => (4, d.data.iter().flat_map(|&z| (if z.is_finite() { z } else { 0.0 }).to_le_bytes()).collect()),
+        e => return Err(format!("depth encoding {e:?} is neither 16UC1 (mm) nor 32FC1 (m)")),
+    };
+    Ok(sensor_msgs::Image {
+        header,
+        height: d.height as u32,
+        width: d.width as u32,
+        encoding: encoding.into(),
+        is_bigendian: 0,
+        step: (d.width * bpp) as u32,
+        data,
+    })
+}
+
+/// camera_info of an ideal pinhole camera (no distortion, plumb_bob with zero
+/// coefficients): K, P from the intrinsics, R identity.
+pub fn camera_info_msg(k: &Intrinsics, header: std_msgs::Header) -> sensor_msgs::CameraInfo {
+    sensor_msgs::CameraInfo {
+        header,
+        height: k.height as u32,
+        width: k.width as u32,
+        distortion_model: "plumb_bob".into(),
+        D: vec![0.0; 5],
+        K: [k.fx, 0.0, k.cx, 0.0, k.fy, k.cy, 0.0, 0.0, 1.0],
+        R: [1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0],
+        P: [k.fx, 0.0, k.cx, 0.0, 0.0, k.fy, k.cy, 0.0, 0.0, 0.0, 1.0, 0.0],
+        ..Default::default()
+    }
+}
+
 pub fn box_msg(d: &Detection) -> BoundingBox {
     BoundingBox {
         probability: d.confidence as f64,
@@ -161,4 +206,29 @@ pub fn percept_msgs(r: &FrameResult) -> Vec<PersonPercept> {
             }
         })
         .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn depth_and_camera_info_round_trip() {
+        let mut d = DepthImage::new(4, 2);
+        d.data = vec![0.0, 0.4, 1.2344, 8.0, f32::NAN, 70.0, -1.0, 2.0];
+        let h = std_msgs::Header { seq: 0, stamp: rosrust::Time { sec: 3, nsec: 0 }, frame_id: "CameraDepth_optical_frame".into() };
+        let mm = depth_to_msg(&d, "16UC1", h.clone()).unwrap();
+        assert_eq!((mm.width, mm.height, mm.step, mm.data.len()), (4, 2, 8, 16));
+        let back = depth_from_msg(&mm).unwrap();
+        assert_eq!(back.data, vec![0.0, 0.4, 1.234, 8.0, 0.0, 0.0, 0.0, 2.0]);
+        let m = depth_to_msg(&d, "32FC1", h.clone()).unwrap();
+        let back = depth_from_msg(&m).unwrap();
+        assert_eq!(&back.data[..4], &d.data[..4]);
+        assert_eq!(back.data[4], 0.0);
+        assert!(depth_to_msg(&d, "mono8", h.clone()).is_err());
+        let k = Intrinsics { fx: 290.0, fy: 292.0, cx: 160.0, cy: 120.0, width: 320, height: 240 };
+        let info = camera_info_msg(&k, h);
+        assert_eq!(intrinsics(&info).unwrap(), k);
+        assert_eq!(info.P[2], 160.0);
+    }
 }

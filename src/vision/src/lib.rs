@@ -25,5 +25,6 @@ pub mod frames;
 pub mod cv;
 pub mod sim_camera;
 pub mod sim_localization;
+pub mod sim_people;
 pub mod eval;
 pub mod photo_eval;

@@ -14,10 +14,11 @@
 //! `wall_height`, walked with a 2-D DDA; the floor (wooden planks) and the
 //! ceiling are planes. People are upright billboards facing the camera,
 //! textured with a masked photo crop of a real person scaled to the person's
-//! height, feet on the floor; their depth is the front of an elliptic
-//! cylinder around the body centre (a body is not flat: the depth camera sees
-//! the chest, some centimetres in front of the centre the ground truth
-//! means). The nearest hit wins, so walls hide people behind them. Depth
+//! height, feet on the floor (each person may wear an outfit of their own: the
+//! same photo with the garment re-tinted, `Sprite::retint`); their depth is
+//! the front of an elliptic cylinder around the body centre (a body is not
+//! flat: the depth camera sees the chest, some centimetres in front of the
+//! centre the ground truth means). The nearest hit wins, so walls hide people behind them. Depth
 //! pixels are the z coordinate in the depth optical frame, 0 (no reading)
 //! outside the sensor's range. Everything is deterministic: the texture
 //! and the sensor noise come from integer hashes.
@@ -265,6 +266,56 @@ pub struct Sprite {
     pub head_row: f64,
     pub foot_row: f64,
     pub centre_col: f64,
+    /// The crop's top-left corner in the photo it was cut from (column, row);
+    /// (0, 0) for a made-up sprite.
+    pub origin: (usize, usize),
+}
+
+/// Where a garment is on a sprite, for dressing one photo's person in other
+/// colours: the person's pixels inside `area` (pixels of the photo the sprite
+/// was cut from) whose colour has the garment's hue, saturation and
+/// brightness. The area leaves out most of what is not the garment (head,
+/// legs); the colour test the rest (a hat, skin, gloves, the trousers' top).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Garment {
+    pub area: BBox,
+    /// HSV hue of the garment, degrees, and how far a pixel's hue may be from it.
+    pub hue_deg: f64,
+    pub hue_tolerance_deg: f64,
+    /// HSV saturation and value (0..1) a garment pixel has at least.
+    pub min_saturation: f64,
+    pub min_value: f64,
+}
+
+/// HSV of an RGB colour: hue in degrees [0, 360), saturation and value in 0..1.
+pub fn hsv(c: [u8; 3]) -> (f64, f64, f64) {
+    let [r, g, b] = c.map(|v| v as f64 / 255.0);
+    let (max, min) = (r.max(g).max(b), r.min(g).min(b));
+    let delta = max - min;
+    let hue = if delta <= 0.0 {
+        0.0
+    } else if max == r {
+        60.0 * ((g - b) / delta).rem_euclid(6.0)
+    } else if max == g {
+        60.0 * ((b - r) / delta + 2.0)
+    } else {
+        60.0 * ((r - g) / delta + 4.0)
+    };
+    (hue, if max > 0.0 { delta / max } else { 0.0 }, max)
+}
+
+/// Rec. 601 luma of an RGB colour (0..255).
+pub fn luma(c: [f64; 3]) -> f64 {
+    0.299 * c[0] + 0.587 * c[1] + 0.114 * c[2]
+}
+
+impl Garment {
+    /// Whether a colour is the garment's (hue, saturation, value).
+    pub fn colour_matches(&self, c: [u8; 3]) -> bool {
+        let (h, s, v) = hsv(c);
+        let dh = (h - self.hue_deg).rem_euclid(360.0);
+        dh.min(360.0 - dh) <= self.hue_tolerance_deg && s >= self.min_saturation && v >= self.min_value
+    }
 }
 
 fn dist2(a: [u8; 3], b: [u8; 3]) -> i32 {
@@ -276,7 +327,54 @@ impl Sprite {
     pub fn solid(width: usize, height: usize, colour: [u8; 3]) -> Sprite {
         let mut image = RgbImage::new(width, height);
         image.data.chunks_mut(3).for_each(|p| p.copy_from_slice(&colour));
-        Sprite { image, mask: vec![true; width * height], head_row: 0.0, foot_row: height as f64, centre_col: width as f64 / 2.0 }
+        Sprite { image, mask: vec![true; width * height], head_row: 0.0, foot_row: height as f64, centre_col: width as f64 / 2.0, origin: (0, 0) }
+    }
+
+    /// The garment's pixels (row-major, as `mask`).
+    pub fn garment_mask(&self, g: &Garment) -> Vec<bool> {
+        let (w, h) = (self.image.width, self.image.height);
+        (0..w * h)
+            .map(|i| {
+                let (x, y) = (i % w, i / w);
+                let (px, py) = ((x + self.origin.0) as f32 + 0.5, (y + self.origin.1) as f32 + 0.5);
+                self.mask[i]
+                    && px >= g.area.xmin
+                    && px < g.area.xmax
+                    && py >= g.area.ymin
+                    && py < g.area.ymax
+                    && g.colour_matches(self.image.pixel(x, y))
+            })
+            .collect()
+    }
+
+    /// The same person with the garment re-tinted to `colour`, its shading
+    /// kept: each garment pixel becomes `colour` scaled by the pixel's luma
+    /// over the garment's mean luma (clipped to 255), so folds stay darker and
+    /// highlights brighter, and the garment's mean is about `colour`. The mask
+    /// and everything else are unchanged. Err when no pixel is the garment's.
+    pub fn retint(&self, g: &Garment, colour: [u8; 3]) -> Result<Sprite, String> {
+        let garment = self.garment_mask(g);
+        let lumas: Vec<(usize, f64)> = (0..garment.len())
+            .filter(|&i| garment[i])
+            .map(|i| {
+                let p = &self.image.data[3 * i..3 * i + 3];
+                (i, luma([p[0] as f64, p[1] as f64, p[2] as f64]))
+            })
+            .collect();
+        if lumas.is_empty() {
+            return Err(format!("no pixel of the sprite is the garment's ({g:?})"));
+        }
+        let mean = lumas.iter().map(|(_, l)| l).sum::<f64>() / lumas.len() as f64;
+        if !(mean > 0.0) {
+            return Err("the garment is black: no shading to keep".into());
+        }
+        let mut out = self.clone();
+        for (i, l) in lumas {
+            for k in 0..3 {
+                out.image.data[3 * i + k] = (colour[k] as f64 * l / mean).round().clamp(0.0, 255.0) as u8;
+            }
+        }
+        Ok(out)
     }
 
     /// The person in `person` (photo pixels, head top to soles) cut out of a
@@ -383,7 +481,7 @@ impl Sprite {
         // the body axis from the mask (the box also holds a hand held out).
         let (head_row, foot_row) = (person.ymin as f64 - y0 as f64, person.ymax as f64 - y0 as f64);
         let centre_col = cols_sum as f64 / count as f64 + 0.5;
-        Ok(Sprite { image, mask, head_row, foot_row, centre_col })
+        Ok(Sprite { image, mask, head_row, foot_row, centre_col, origin: (x0, y0) })
     }
 
     /// Colour at continuous pixel coordinates if the mask says person there.
@@ -427,12 +525,16 @@ pub struct Person {
     pub height: f64,
     pub half_width: f64,
     pub half_depth: f64,
+    /// The picture this person wears: an index into `Scene::outfits`; None
+    /// (or an index past its end): `Scene::sprite`.
+    pub outfit: Option<usize>,
 }
 
 impl Person {
-    /// An adult 1.70 m tall, 0.40 m across the shoulders, 0.24 m chest depth.
+    /// An adult 1.70 m tall, 0.40 m across the shoulders, 0.24 m chest depth,
+    /// wearing the scene's sprite.
     pub fn at(x: f64, y: f64) -> Person {
-        Person { x, y, height: 1.70, half_width: 0.20, half_depth: 0.12 }
+        Person { x, y, height: 1.70, half_width: 0.20, half_depth: 0.12, outfit: None }
     }
 }
 
@@ -441,8 +543,11 @@ impl Person {
 pub struct Scene {
     pub grid: OccupancyGrid,
     pub wall_height: f64,
-    /// The picture every person wears; None draws nobody.
+    /// The picture every person without an outfit wears; None draws them not.
     pub sprite: Option<Sprite>,
+    /// Pictures people wear by index (`Person::outfit`): the same photo
+    /// re-tinted per person (`Sprite::retint`), say.
+    pub outfits: Vec<Sprite>,
     pub people: Vec<Person>,
     /// Gaussian depth noise (`depth_sigma`) and millimetre steps (16UC1) on
     /// the depth image; the noise differs per view (seeded by the pose and
@@ -508,7 +613,7 @@ struct Hit {
 
 impl Scene {
     pub fn new(grid: OccupancyGrid) -> Scene {
-        Scene { grid, wall_height: WALL_HEIGHT, sprite: None, people: Vec::new(), depth_noise: true }
+        Scene { grid, wall_height: WALL_HEIGHT, sprite: None, outfits: Vec::new(), people: Vec::new(), depth_noise: true }
     }
 
     /// Occupied, unknown or outside the grid: something the camera cannot see through.
@@ -616,12 +721,11 @@ impl Scene {
         if let Some((t, x_face)) = self.wall(o, d, t_max) {
             best = Some(Hit { t, surface: Surface::Wall { x_face } });
         }
-        if let Some(sprite) = &self.sprite {
-            for p in &self.people {
-                if let Some((t, c)) = self.person(p, sprite, o, d) {
-                    if best.map_or(true, |b| t < b.t) {
-                        best = Some(Hit { t, surface: Surface::Person(c) });
-                    }
+        for p in &self.people {
+            let Some(sprite) = p.outfit.and_then(|i| self.outfits.get(i)).or(self.sprite.as_ref()) else { continue };
+            if let Some((t, c)) = self.person(p, sprite, o, d) {
+                if best.map_or(true, |b| t < b.t) {
+                    best = Some(Hit { t, surface: Surface::Person(c) });
                 }
             }
         }
@@ -931,6 +1035,91 @@ mod tests {
         let hidden = scene.render(&r, &pose);
         assert!(!red(hidden.top.pixel(160, 110)));
         assert!((hidden.depth.at(160, 100) as f64) < centre - 0.5);
+    }
+
+    #[test]
+    fn retint_recolours_the_garment_and_keeps_its_shading() {
+        // A 20x40 person: white hat (rows 0..6), a blue jacket with a dark
+        // fold (column 10) and a bright highlight (column 4), black trousers
+        // (rows 22..40); the mask leaves out column 0.
+        let mut s = Sprite::solid(20, 40, [0, 0, 0]);
+        s.origin = (100, 50);
+        for y in 0..40 {
+            for x in 0..20 {
+                let c = match (x, y) {
+                    (_, 0..=5) => [235, 235, 240],
+                    (10, 6..=21) => [2, 40, 120],
+                    (4, 6..=21) => [20, 130, 245],
+                    (_, 6..=21) => [5, 86, 206],
+                    _ => [10, 10, 18],
+                };
+                s.image.set(x, y, c);
+            }
+            s.mask[y * 20] = false;
+        }
+        // The torso rows 3..24 of the sprite, in photo pixels: the hat's lowest
+        // rows and the trousers' top are in the area but not of the jacket's hue.
+        let g = Garment { area: BBox::new(100.0, 53.0, 120.0, 74.0), hue_deg: 217.0, hue_tolerance_deg: 25.0, min_saturation: 0.5, min_value: 0.2 };
+        let jacket = s.garment_mask(&g);
+        assert_eq!(jacket.iter().filter(|&&j| j).count(), 19 * 16);
+        let red = [200, 30, 40];
+        let t = s.retint(&g, red).unwrap();
+        assert_eq!(t.mask, s.mask);
+        for y in 0..40 {
+            for x in 0..20 {
+                let (a, b) = (s.image.pixel(x, y), t.image.pixel(x, y));
+                if jacket[y * 20 + x] {
+                    // Red now, as bright relative to the jacket as before.
+                    let (h, sat, _) = hsv(b);
+                    assert!((h < 10.0 || h > 350.0) && sat > 0.7, "({x}, {y}): {b:?}");
+                } else {
+                    assert_eq!(a, b, "({x}, {y}) is not the jacket's and must not change");
+                }
+            }
+        }
+        let l = |c: [u8; 3]| luma([c[0] as f64, c[1] as f64, c[2] as f64]);
+        let (plain, fold, light) = (t.image.pixel(7, 12), t.image.pixel(10, 12), t.image.pixel(4, 12));
+        assert!(l(fold) < 0.6 * l(plain) && l(light) > 1.2 * l(plain), "{fold:?} {plain:?} {light:?}");
+        let ratio = |a: [u8; 3], b: [u8; 3]| l(a) / l(b);
+        assert!((ratio(fold, plain) - ratio(s.image.pixel(10, 12), s.image.pixel(7, 12))).abs() < 0.05);
+        // The jacket's mean is the colour asked for.
+        let n = jacket.iter().filter(|&&j| j).count() as f64;
+        for k in 0..3 {
+            let mean = (0..800).filter(|&i| jacket[i]).map(|i| t.image.data[3 * i + k] as f64).sum::<f64>() / n;
+            assert!((mean - red[k] as f64).abs() < 3.0, "channel {k}: {mean}");
+        }
+        // No jacket in the area: an error, not a silent no-op.
+        let elsewhere = Garment { area: BBox::new(0.0, 0.0, 50.0, 50.0), ..g };
+        assert!(s.retint(&elsewhere, red).is_err());
+        // hsv itself.
+        assert_eq!(hsv([255, 0, 0]), (0.0, 1.0, 1.0));
+        let (h, _, _) = hsv([0, 0, 255]);
+        assert!((h - 240.0).abs() < 1e-9);
+        let (h, s2, v) = hsv([0, 128, 0]);
+        assert!((h - 120.0).abs() < 1e-9 && (s2 - 1.0).abs() < 1e-9 && (v - 128.0 / 255.0).abs() < 1e-9);
+    }
+
+    #[test]
+    fn people_wear_their_own_outfits() {
+        let r = Rig::pepper();
+        let mut scene = Scene::new(room());
+        scene.sprite = Some(Sprite::solid(40, 170, [200, 30, 40]));
+        scene.outfits = vec![Sprite::solid(40, 170, [30, 180, 50])];
+        let pose = Pose2::new(0.0, 0.0, 0.0);
+        let mut green = Person::at(2.5, 0.6);
+        green.outfit = Some(0);
+        let mut lost = Person::at(2.5, -0.6);
+        lost.outfit = Some(7); // no such outfit: the scene's sprite
+        scene.people = vec![green, lost];
+        let top = scene.render(&r, &pose).top;
+        let tf = pose.isometry() * r.top.optical_in_base;
+        let at = |x: f64, y: f64| {
+            let (u, v) = r.top.k.project(&(tf.inverse() * Point3::new(x, y, 1.2))).unwrap();
+            top.pixel(u as usize, v as usize)
+        };
+        let (g, red) = (at(2.5, 0.6), at(2.5, -0.6));
+        assert!(g[1] > 150 && g[0] < 60, "{g:?}");
+        assert!(red[0] > 170 && red[1] < 60, "{red:?}");
     }
 
     #[test]

@@ -16,7 +16,7 @@ use crate::coco;
 use crate::geometry::BBox;
 use crate::pipeline::{FrameResult, Perception};
 use crate::rooms::Rooms;
-use crate::sim_camera::{Person, Pose2, Rig, Scene, Sprite, Views};
+use crate::sim_camera::{Garment, Person, Pose2, Rig, Scene, Sprite, Views};
 
 /// The thesis's figures: mean and maximum error over its square walk, metres.
 pub const THESIS_MEAN_ERROR: f64 = 0.28;
@@ -29,6 +29,29 @@ pub const PHOTO: &str = "/usr/share/darknet/data/person.jpg";
 pub const PHOTO_PERSON: BBox = BBox { xmin: 190.0, ymin: 98.0, xmax: 277.0, ymax: 374.0 };
 /// The dog's head, which touches her legs: not part of the cut-out.
 pub const PHOTO_DOG: BBox = BBox { xmin: 150.0, ymin: 262.0, xmax: 204.0, ymax: 360.0 };
+/// How the sprite is cut out: margin around PHOTO_PERSON (pixels) and the
+/// background colour threshold (`Sprite::from_photo`).
+pub const PHOTO_MARGIN: usize = 6;
+pub const PHOTO_THRESHOLD: f64 = 45.0;
+/// Her shirt area, seen from behind: a saturated blue anorak from the hood
+/// (photo row 120) to the hem (row 247), sleeves down to the gloves (columns
+/// 190 to 270), HSV hue 205..239 degrees (mean 217). The area also holds the
+/// lower part of her black-and-white hat, a little skin at the neck, the grey
+/// gloves and the top of her black trousers; the hue, saturation and value
+/// tests leave those out.
+pub const PHOTO_JACKET: Garment = Garment {
+    area: BBox { xmin: 186.0, ymin: 116.0, xmax: 274.0, ymax: 250.0 },
+    hue_deg: 217.0,
+    hue_tolerance_deg: 30.0,
+    min_saturation: 0.3,
+    min_value: 0.12,
+};
+
+/// The person of Debian's photo as a sprite (PHOTO, PHOTO_PERSON, PHOTO_DOG).
+pub fn photo_sprite() -> Result<Sprite, String> {
+    let photo = crate::cv::read_image(Path::new(PHOTO)).map_err(|e| format!("{e} (apt install darknet)"))?;
+    Sprite::from_photo(&photo, PHOTO_PERSON, PHOTO_MARGIN, &[PHOTO_DOG], PHOTO_THRESHOLD)
+}
 
 /// Where the robot stands: the living room's north-west part, looking
 /// south-east across the room and through the opening to the dining room
@@ -75,8 +98,7 @@ impl Household {
     pub fn load() -> Result<Household, String> {
         let map = repo_path("catkin_ws/src/considerate/maps/household.yaml");
         let (_, grid) = considerate_map::load_map(&map).map_err(|e| e.to_string())?;
-        let photo = crate::cv::read_image(Path::new(PHOTO)).map_err(|e| format!("{e} (apt install darknet)"))?;
-        let sprite = Sprite::from_photo(&photo, PHOTO_PERSON, 6, &[PHOTO_DOG], 45.0)?;
+        let sprite = photo_sprite()?;
         let mut scene = Scene::new(grid);
         scene.sprite = Some(sprite);
         let table = AffordanceTable::load(&repo_path("catkin_ws/src/considerate/config/affordances.yaml"))?;

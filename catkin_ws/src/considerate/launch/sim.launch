@@ -2,7 +2,8 @@
   <!-- Everything on one machine: the thesis household, Pepper's model and tf tree, and rviz.
        Later issues add the perception, planner and navigation nodes here.
          roslaunch considerate sim.launch              (with rviz)
-         roslaunch considerate sim.launch rviz:=false  (headless) -->
+         roslaunch considerate sim.launch rviz:=false  (headless)
+         roslaunch considerate sim.launch vision:=true (simulated cameras + visual perception) -->
   <arg name="rviz" default="true"/>
   <arg name="map" default="$(find considerate)/maps/household.yaml"/>
   <arg name="graph" default="$(find considerate)/maps/household_graph.yaml"/>
@@ -77,6 +78,27 @@
     <param name="graph" value="$(arg graph)"/>
     <rosparam param="device_topics">{alex_phone: 10.0.0.11, bob_phone: 10.0.0.12, carol_phone: 10.0.0.13, dana_phone: 10.0.0.14, eli_phone: 10.0.0.15}</rosparam>
   </node>
+
+  <!-- Visual perception in the simulator: vision:=true renders Pepper's head cameras in the
+       household (sim_cameras: top, bottom and depth camera from the true pose, the people of
+       people_sim in their shirt colours, camera_rate Hz of wall clock) and runs
+       vision_perception on them (launch/vision.launch): people are seen, localized, recognised
+       by shirt colour and written to the Human database. Needs the models (./setup.sh). -->
+  <arg name="vision" default="false"/>
+  <arg name="people_sim" default="$(find considerate)/maps/household_people_sim.yaml"/>
+  <arg name="camera_rate" default="2.0"/>
+  <group if="$(arg vision)">
+    <node pkg="considerate" type="sim_cameras" name="sim_cameras" required="true" output="screen">
+      <param name="people" value="$(arg people_sim)"/>
+      <param name="camera_rate" value="$(arg camera_rate)"/>
+    </node>
+    <!-- a frame is about 0.2 s of wall clock old when it is processed: speed_up times that in
+         simulated time, so the stale-frame limit grows with the speed-up -->
+    <include file="$(find considerate)/launch/vision.launch">
+      <arg name="graph" value="$(arg graph)"/>
+      <arg name="max_age" value="$(eval max(1.0, 0.4 * float(speed_up)))"/>
+    </include>
+  </group>
 
   <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(arg rviz_config)"/>
 </launch>
