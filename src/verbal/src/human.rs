@@ -25,7 +25,7 @@ pub struct Human {
     /// Years, 0..=127 (int8 in the message).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub age: Option<u8>,
-    /// Shirt colours as RGB triples 0..=255 (chest, left shoulder, right
+    /// Shirt colours as RGB triples 0..=255 (chest, right shoulder, left
     /// shoulder: Algorithm 3-1), as uint8[] in considerate_msgs/Human.
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub shirt_color: Vec<u8>,
