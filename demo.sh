@@ -3,6 +3,7 @@
 #   ./demo.sh                      play scenarios/household_day.yaml through the whole ROS stack
 #   ./demo.sh SCENARIO.yaml        another day (the planner contract's scenario format)
 #   ./demo.sh --replay FILE.bag    replay a recorded day into rviz
+#   VISION=1 ./demo.sh             also render Pepper's cameras and run visual perception
 # rviz opens when there is a display ($DISPLAY); otherwise the run is headless.
 # The run is recorded with rosbag into demo-output/ and its figures are printed next to
 # what the planning core's simulator predicts for the same scenario. Run ./setup.sh first.
@@ -29,7 +30,8 @@ rm -f "$ROS_HOME/considerate/demo_buffer.json" "$ROS_HOME/considerate/demo_buffe
 cargo build --quiet --workspace --bins
 echo "demo.sh: playing $SCENARIO (rviz: $RVIZ); recording to $OUT/$NAME.bag"
 roslaunch considerate sim.launch rviz:=$RVIZ scenario:="$SCENARIO" record:="$OUT/$NAME.bag" \
-  summary_file:="$OUT/$NAME.json" buffer_file:="$ROS_HOME/considerate/demo_buffer.json" use_sim_time:=true speed_up:="${SIM_SPEED:-5}"
+  summary_file:="$OUT/$NAME.json" buffer_file:="$ROS_HOME/considerate/demo_buffer.json" use_sim_time:=true speed_up:="${SIM_SPEED:-5}" \
+  vision:="$([ "${VISION:-0}" = 1 ] && echo true || echo false)"
 [ -s "$OUT/$NAME.json" ] || { echo "demo.sh: the day did not finish (no summary in $OUT/$NAME.json)" >&2; exit 1; }
 echo
 echo "demo.sh: the day is over (roslaunch reports the scenario player's exit as a REQUIRED process"

@@ -65,7 +65,8 @@
         args="-O $(arg record) /tf /tf_static /map /scan /odom /amcl_pose /particlecloud /instructions
               /considerate/status /considerate/markers /considerate/say /considerate/tablet
               /considerate/completed /considerate/rejected /considerate/global_plan /considerate/local_plan
-              /move_base/goal /move_base/result /move_base/status /speech /considerate/verbal/result"/>
+              /move_base/goal /move_base/result /move_base/status /speech /considerate/verbal/result
+              /considerate/vision/people /considerate/vision/detections /considerate/vision/status"/>
 
   <!-- Verbal perception (issue 5): recognised speech from the household's phones, as
        considerate_msgs/SpokenText on /speech or std_msgs/String on /speech/NAME_phone, becomes
