@@ -124,11 +124,24 @@ fn iso(t: &rosrust_msg::geometry_msgs::Transform) -> Option<Isometry3<f64>> {
     ))
 }
 
+/// Is the service there? rosrust's `req` retries a missing service for
+/// seconds, which would stall the frame loop (and the node's shutdown).
+fn service_up(name: &str) -> bool {
+    rosrust::is_ok() && rosrust::wait_for_service(name, Some(Duration::from_millis(200))).is_ok()
+}
+
 fn refresh_known(known: &mut Known) {
     if known.fetched.is_some_and(|t| t.elapsed() < Duration::from_secs(5)) {
         return;
     }
     known.fetched = Some(Instant::now());
+    if !service_up("/considerate/list_humans") {
+        if !known.warned {
+            rosrust::ros_warn!("vision_perception: /considerate/list_humans is not available (verbal_perception owns the Human database); nobody can be recognised until it is");
+            known.warned = true;
+        }
+        return;
+    }
     let res = rosrust::client::<ListHumans>("/considerate/list_humans").map_err(|e| e.to_string()).and_then(|c| c.req(&ListHumansReq {}).map_err(|e| e.to_string()));
     match res {
         Ok(Ok(r)) => {
@@ -325,7 +338,8 @@ impl Node {
             // The database: location and activity when they change (at most every 2 s).
             let loc = p.place.as_ref().and_then(|pl| pl.node).map_or(UpdateHumanReq::LOCATION_KEEP, |n| n as i32);
             let changed = self.sent.get(&id.name).is_none_or(|(l, a, t)| (*l != loc || *a != p.activity.label) && t.elapsed() > Duration::from_secs(2));
-            if changed {
+            // verbal_perception not up: tell it next time.
+            if changed && service_up("/considerate/update_human") {
                 let req = UpdateHumanReq { name: id.name.clone(), location: loc, activity: p.activity.label.clone(), shirt_color: Vec::new() };
                 match rosrust::client::<UpdateHuman>("/considerate/update_human").map(|c| c.req(&req)) {
                     Ok(Ok(Ok(res))) if res.ok => {
@@ -562,6 +576,9 @@ fn main() {
             schedules: Vec::new(),
         };
         let reg = RegisterHumanReq { human, room: RegisterHumanReq::ROOM_UNKNOWN, activity: String::new() };
+        if !service_up("/considerate/register_human") {
+            return refuse("/considerate/register_human is not available (verbal_perception owns the Human database)".into());
+        }
         match rosrust::client::<RegisterHuman>("/considerate/register_human").map(|c| c.req(&reg)) {
             Ok(Ok(Ok(r))) if r.ok => Ok(EnrolPersonRes { ok: true, reason: String::new(), shirt_color: colours }),
             Ok(Ok(Ok(r))) => refuse(format!("register_human refused: {}", r.reason)),
