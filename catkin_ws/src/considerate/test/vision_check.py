@@ -234,5 +234,22 @@ class VisionBag(unittest.TestCase):
         self.assertIn("nap", r.status)
 
 
+    def test_05_without_the_database_and_shutdown(self):
+        """verbal_perception gone: frames still flow at the bag's rate; SIGINT ends the node."""
+        verbal, vision = self.procs
+        verbal.terminate()
+        verbal.wait(10)
+        before = self.status.get()[-1].frames
+        bag = os.path.join(self.folder, "c.bag")
+        last_t = self.written_b[-1][0]
+        vision_bag.build(bag, [(self.person, None)] * 6, start=last_t + 1.0)
+        self.play(bag)
+        wait_until(lambda: self.status.get()[-1].frames >= before + 5, 15, "frames without verbal_perception", poll=0.1)
+        vision.send_signal(2)  # SIGINT, as roslaunch stops a node
+        try:
+            vision.wait(10)
+        except subprocess.TimeoutExpired:
+            self.fail("vision_perception did not exit within 10 s of SIGINT")
+
 if __name__ == "__main__":
     rostest.rosrun("considerate", "vision_check", VisionBag)
