@@ -40,3 +40,32 @@ pub fn ros_grid(grid: &OccupancyGrid, frame_id: &str, stamp: rosrust::Time) -> n
 }
 pub mod vision_io;
 pub mod instruction_outbox;
+
+/// rosrust's TCPROS sockets keep Nagle's algorithm on: a small message sent while the
+/// previous one is unacknowledged waits for the peer's delayed ACK (up to 40 ms). On a
+/// simulated clock running N times faster that is N x 40 ms of sim time on every cmd_vel,
+/// enough for the base to cut a corner. This thread sets TCP_NODELAY on every socket of the
+/// process twice a second (new connections included); on other sockets the call fails
+/// harmlessly.
+pub fn keep_sockets_low_latency() {
+    std::thread::spawn(|| loop {
+        if let Ok(dir) = std::fs::read_dir("/proc/self/fd") {
+            for e in dir.flatten() {
+                let Some(fd) = e.file_name().to_str().and_then(|s| s.parse::<i32>().ok()) else { continue };
+                let one: libc::c_int = 1;
+                // SAFETY: setsockopt only reads `one`; on a descriptor that is not a TCP
+                // socket (or was closed meanwhile) it returns an error and changes nothing.
+                unsafe {
+                    libc::setsockopt(
+                        fd,
+                        libc::IPPROTO_TCP,
+                        libc::TCP_NODELAY,
+                        (&one as *const libc::c_int).cast(),
+                        std::mem::size_of::<libc::c_int>() as libc::socklen_t,
+                    );
+                }
+            }
+        }
+        std::thread::sleep(std::time::Duration::from_millis(500));
+    });
+}

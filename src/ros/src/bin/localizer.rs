@@ -60,6 +60,7 @@ struct State {
 
 fn main() {
     rosrust::init("localizer");
+    considerate_ros::keep_sockets_low_latency();
     let p = params();
     let global_frame: String = param("~global_frame_id", "map".to_string());
     let odom_frame: String = param("~odom_frame_id", "odom".to_string());

@@ -160,6 +160,7 @@ fn plan_msg(poses: &[Pose2D], frame: &str, stamp: rosrust::Time) -> nav_msgs::Pa
 
 fn main() {
     rosrust::init("move_base");
+    considerate_ros::keep_sockets_low_latency();
     let p = params();
     let global_frame: String = param("~global_costmap/global_frame", "map".to_string());
     let odom_frame: String = param("~odom_frame_id", "odom".to_string());

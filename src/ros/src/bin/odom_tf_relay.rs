@@ -16,6 +16,7 @@ use rosrust_msg::{nav_msgs, tf2_msgs};
 
 fn main() {
     rosrust::init("odom_tf_relay");
+    considerate_ros::keep_sockets_low_latency();
     let odom_frame: String = param("~odom_frame_id", "odom".to_string());
     let base_frame: String = param("~base_frame_id", "base_footprint".to_string());
     let tf_pub = rosrust::publish::<tf2_msgs::TFMessage>("/tf", 100).expect("advertise /tf");

@@ -60,6 +60,7 @@ fn marker_of(id: i32, s: &Shape, stamp: rosrust::Time) -> visualization_msgs::Ma
 
 fn main() {
     rosrust::init("pepper_sim");
+    considerate_ros::keep_sockets_low_latency();
     let grid = match wait_for_map(param("~use_map_topic", false)) {
         Some(g) => g,
         None => return,

@@ -155,6 +155,7 @@ fn status_msg(node: &Node, frame: &str) -> PlannerStatus {
 
 fn main() {
     rosrust::init("task_planner");
+    considerate_ros::keep_sockets_low_latency();
     let graph_path: String = param("~graph", String::new());
     if graph_path.is_empty() {
         fail("~graph: required: the graph YAML (e.g. maps/household_graph.yaml)".into());
