@@ -91,8 +91,13 @@ class Behaviour(unittest.TestCase):
         m.pose.covariance = [0.0] * 36
         m.pose.covariance[0] = m.pose.covariance[7] = 0.25
         m.pose.covariance[35] = (math.pi / 12) ** 2
+        before = self.nav.amcl
         self.init_pub.publish(m)
-        self.nav.sleep_sim(1.0)
+        # amcl answers an initial pose with the estimate it resets to; read that one (a filter
+        # update a moment later may already pull it back towards the truth)
+        deadline = time.monotonic() + 10
+        while self.nav.amcl is before and time.monotonic() < deadline:
+            time.sleep(0.005)
         e, _ = self.amcl_error(fresh=False)
         self.assertGreater(e, 0.2, "the initial pose was taken")
         # as amcl users do: one turn in place lets the filter settle before driving
