@@ -4,15 +4,15 @@
 
 use std::time::Instant;
 
-use nalgebra::{Isometry3, Point3};
+use nalgebra::Point3;
 
 use crate::activity::{recognise, ActivityEstimate, AffordanceTable, SeenObject};
 use crate::coco;
 use crate::detector::{Detection, Thresholds};
 use crate::geometry::BBox;
 use crate::identify::{recall_all, shirt_colors, Identity, KnownShirt};
-use crate::image::{DepthImage, RgbImage};
-use crate::localize::{box_depth, DepthWindow, Intrinsics};
+use crate::image::RgbImage;
+use crate::localize::{locate_in_depth, DepthView, DepthWindow};
 use crate::rooms::{Place, Rooms};
 use crate::runtime::Networks;
 use crate::skeleton::Skeleton;
@@ -44,19 +44,6 @@ impl Default for Config {
             room_tolerance: 0.4,
         }
     }
-}
-
-/// The depth camera and where it is: enough to turn a box into a map position.
-pub struct DepthView<'a> {
-    pub depth: &'a DepthImage,
-    pub depth_k: Intrinsics,
-    /// The top colour camera's intrinsics (the box is found in its pixels).
-    pub top_k: Intrinsics,
-    /// Depth optical frame -> map (tf at the image's stamp).
-    pub optical_to_map: Isometry3<f64>,
-    /// Top colour optical frame -> depth optical frame (Pepper: about 4 cm
-    /// apart; identity when the two are taken as one camera).
-    pub top_to_depth: Isometry3<f64>,
 }
 
 #[derive(Debug, Clone, PartialEq)]
@@ -110,32 +97,6 @@ fn ms(t: Instant) -> f64 {
 pub fn top_part(b: &BBox, layout: &Layout) -> Option<BBox> {
     let top = BBox::new(b.xmin, b.ymin, b.xmax, b.ymax.min(layout.top_height as f32));
     (top.height() >= 2.0).then_some(top)
-}
-
-/// A person's position from a box in the top camera: the depth camera sees
-/// the box centre's ray at another pixel (it sits a few centimetres away), so
-/// the depth is read where the ray's point at the current depth estimate
-/// projects, twice over (the second pass moves it by well under a pixel).
-/// Returns the point in the depth optical frame, the body radius added.
-pub fn locate_in_depth(top_box: &BBox, v: &DepthView, window: &DepthWindow, radius: f64) -> Option<Point3<f64>> {
-    let (cx, cy) = top_box.center();
-    let scale = (v.depth_k.fx / v.top_k.fx) as f32;
-    let (w, h) = (top_box.width() * scale, top_box.height() * scale);
-    let at = |u: f64, vv: f64| BBox::new(u as f32 - w / 2.0, vv as f32 - h / 2.0, u as f32 + w / 2.0, vv as f32 + h / 2.0);
-    let ray = v.top_k.deproject(cx as f64, cy as f64, 1.0); // z = 1 in the top frame
-    let (mut u, mut vv) = v.top_k.to_other(cx as f64, cy as f64, &v.depth_k);
-    let mut d = box_depth(v.depth, &at(u, vv), window)?.0;
-    for _ in 0..2 {
-        // The depth camera's z is close to the top camera's z: put the point on
-        // the top ray at that depth, then see where the depth camera has it.
-        let p = v.top_to_depth * Point3::from(ray.coords * d);
-        let (nu, nv) = v.depth_k.project(&p)?;
-        u = nu;
-        vv = nv;
-        d = box_depth(v.depth, &at(u, vv), window)?.0;
-    }
-    let surface = v.depth_k.deproject(u, vv, d);
-    Some(surface + surface.coords.normalize() * radius)
 }
 
 /// Pepper's two colour cameras overlap by a few degrees, so the feet of a
@@ -228,7 +189,6 @@ impl Perception {
 mod tests {
     use super::*;
     use crate::detector::Detection;
-    use nalgebra::Translation3;
 
     fn person(b: [f32; 4]) -> Detection {
         Detection { class_id: 0, class: "person", confidence: 0.9, bbox: BBox::new(b[0], b[1], b[2], b[3]) }
@@ -243,34 +203,5 @@ mod tests {
         assert_eq!(d[0].bbox, BBox::new(100.0, 40.0, 160.0, 290.0));
         // Someone seen only by the bottom camera stays.
         assert_eq!(d[1].bbox.xmin, 250.0);
-    }
-
-    #[test]
-    fn the_depth_camera_offset_is_taken_into_account() {
-        // A flat wall 2 m ahead with a person-sized patch at 1.5 m, seen by a
-        // depth camera 5 cm to the right of the colour camera.
-        let k = Intrinsics::from_fov(320, 240, 57.2);
-        let top_to_depth = Isometry3::from_parts(Translation3::new(-0.05, 0.0, 0.0), Default::default());
-        let mut depth = DepthImage::new(320, 240);
-        for y in 0..240 {
-            for x in 0..320 {
-                depth.data[y * 320 + x] = 2.0;
-            }
-        }
-        // The person's front at 1.5 m spans x in [-0.2, 0.2] of the colour camera.
-        for y in 60..200 {
-            for x in 0..320usize {
-                let xc = (x as f64 + 0.5 - k.cx) / k.fx * 1.5 + 0.05; // depth pixel -> colour frame x
-                if xc.abs() <= 0.2 {
-                    depth.data[y * 320 + x] = 1.5;
-                }
-            }
-        }
-        let u = |x: f64| (k.fx * x / 1.5 + k.cx) as f32;
-        let top_box = BBox::new(u(-0.2), 60.0, u(0.2), 200.0);
-        let v = DepthView { depth: &depth, depth_k: k, top_k: k, optical_to_map: Isometry3::identity(), top_to_depth };
-        let p = locate_in_depth(&top_box, &v, &DepthWindow::default(), 0.0).unwrap();
-        // In the depth frame the person's centre is 5 cm to the left (x = -0.05).
-        assert!((p.z - 1.5).abs() < 1e-6 && (p.x + 0.05).abs() < 0.01, "{p}");
     }
 }

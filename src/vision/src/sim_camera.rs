@@ -31,7 +31,7 @@ use nalgebra::{Isometry3, Point3, Translation3, UnitQuaternion, Vector3};
 use crate::geometry::BBox;
 use crate::image::{DepthImage, RgbImage};
 use crate::localize::Intrinsics;
-use crate::pipeline::DepthView;
+use crate::localize::DepthView;
 
 pub const WIDTH: usize = 320;
 pub const HEIGHT: usize = 240;

@@ -12,9 +12,9 @@ use std::time::Instant;
 use considerate_vision::activity::AffordanceTable;
 use considerate_vision::cv::read_image;
 use considerate_vision::image::{DepthImage, RgbImage};
-use considerate_vision::localize::Intrinsics;
 use considerate_vision::models;
-use considerate_vision::pipeline::{Config, DepthView, Perception};
+use considerate_vision::localize::{DepthView, Intrinsics};
+use considerate_vision::pipeline::{Config, Perception};
 use considerate_vision::runtime::{Networks, Options};
 use nalgebra::Isometry3;
 
