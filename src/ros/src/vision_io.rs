@@ -96,16 +96,21 @@ pub fn intrinsics_for(info: &sensor_msgs::CameraInfo, width: usize, height: usiz
     Ok(Intrinsics { fx: k.fx * sx, fy: k.fy * sy, cx: k.cx * sx, cy: k.cy * sy, width, height })
 }
 
-pub fn rgb_to_msg(img: &RgbImage, header: std_msgs::Header) -> sensor_msgs::Image {
+/// A little-endian, tightly packed sensor_msgs/Image.
+fn image_msg(header: std_msgs::Header, width: usize, height: usize, encoding: &str, bytes_per_pixel: usize, data: Vec<u8>) -> sensor_msgs::Image {
     sensor_msgs::Image {
         header,
-        height: img.height as u32,
-        width: img.width as u32,
-        encoding: "rgb8".into(),
+        height: height as u32,
+        width: width as u32,
+        encoding: encoding.into(),
         is_bigendian: 0,
-        step: (img.width * 3) as u32,
-        data: img.data.clone(),
+        step: (width * bytes_per_pixel) as u32,
+        data,
     }
+}
+
+pub fn rgb_to_msg(img: &RgbImage, header: std_msgs::Header) -> sensor_msgs::Image {
+    image_msg(header, img.width, img.height, "rgb8", 3, img.data.clone())
 }
 
 /// A depth image as 16UC1 (millimetres, 0 = no reading, as naoqi_driver
@@ -126,15 +131,7 @@ pub fn depth_to_msg(d: &DepthImage, encoding: &str, header: std_msgs::Header) ->
         "32FC1" => (4, d.data.iter().flat_map(|&z| (if z.is_finite() { z } else { 0.0 }).to_le_bytes()).collect()),
         e => return Err(format!("depth encoding {e:?} is neither 16UC1 (mm) nor 32FC1 (m)")),
     };
-    Ok(sensor_msgs::Image {
-        header,
-        height: d.height as u32,
-        width: d.width as u32,
-        encoding: encoding.into(),
-        is_bigendian: 0,
-        step: (d.width * bpp) as u32,
-        data,
-    })
+    Ok(image_msg(header, d.width, d.height, encoding, bpp, data))
 }
 
 /// camera_info of an ideal pinhole camera (no distortion, plumb_bob with zero
