@@ -1,24 +1,60 @@
-//! A small tf tree: the latest transform of each child frame, and lookups that
-//! compose the chain between two frames. (The node feeds it /tf and
-//! /tf_static; the latest transform is used, which at Pepper's 4-10 fps and
-//! walking speeds is within a few centimetres of interpolating at the stamp.)
+//! A small tf tree: a few seconds of history of each dynamic child frame (static ones keep
+//! their one transform), and lookups that compose the chain between two frames at a given
+//! stamp, interpolating each dynamic link between its two nearest samples (translation
+//! linearly, rotation by slerp), as tf2 does. A stamp newer than a link's newest sample takes
+//! the newest (the camera image often arrives before the matching odometry); one older than
+//! the history is an error.
 
-use std::collections::HashMap;
+use std::collections::{HashMap, VecDeque};
 
 use nalgebra::Isometry3;
 
+/// Seconds of history kept per dynamic link (tf2's default buffer is 10 s).
+pub const HISTORY_S: f64 = 10.0;
+
 #[derive(Debug, Clone)]
-struct Edge {
+struct Link {
     parent: String,
-    /// child -> parent: a point in the child frame, expressed in the parent frame.
-    tf: Isometry3<f64>,
-    stamp: f64,
+    /// (stamp, child -> parent: a point in the child frame expressed in the parent frame),
+    /// oldest first. A static link holds one sample.
+    samples: VecDeque<(f64, Isometry3<f64>)>,
     is_static: bool,
+}
+
+impl Link {
+    fn newest(&self) -> (f64, Isometry3<f64>) {
+        *self.samples.back().expect("a link has at least one sample")
+    }
+
+    /// The transform at `stamp` (None: the newest) and the stamp of the sample it rests on.
+    fn at(&self, child: &str, stamp: Option<f64>) -> Result<(Isometry3<f64>, f64), String> {
+        let (newest_t, newest) = self.newest();
+        let Some(t) = stamp.filter(|_| !self.is_static) else { return Ok((newest, newest_t)) };
+        if t >= newest_t {
+            return Ok((newest, newest_t));
+        }
+        let (oldest_t, _) = self.samples[0];
+        if t < oldest_t {
+            return Err(format!(
+                "tf: {}->{child} at {t:.3} is older than its history ({oldest_t:.3} .. {newest_t:.3})",
+                self.parent
+            ));
+        }
+        // first sample at or after t; the one before it is at or before t
+        let i = self.samples.partition_point(|(s, _)| *s < t);
+        let (t1, b) = self.samples[i];
+        if i == 0 || t1 == t {
+            return Ok((b, t1));
+        }
+        let (t0, a) = self.samples[i - 1];
+        let w = (t - t0) / (t1 - t0);
+        Ok((a.lerp_slerp(&b, w), t))
+    }
 }
 
 #[derive(Debug, Clone, Default)]
 pub struct FrameTree {
-    edges: HashMap<String, Edge>,
+    links: HashMap<String, Link>,
 }
 
 fn clean(f: &str) -> &str {
@@ -26,24 +62,45 @@ fn clean(f: &str) -> &str {
 }
 
 impl FrameTree {
+    /// Add a transform of `child` in `parent`. A dynamic link keeps its samples in stamp
+    /// order for `HISTORY_S`; a new parent, a static transform or time jumping back (a
+    /// restarted bag or simulator) starts its history afresh.
     pub fn set(&mut self, parent: &str, child: &str, tf: Isometry3<f64>, stamp: f64, is_static: bool) {
-        self.edges.insert(clean(child).to_string(), Edge { parent: clean(parent).to_string(), tf, stamp, is_static });
+        let (parent, child) = (clean(parent), clean(child));
+        let link = self.links.entry(child.to_string()).or_insert_with(|| Link { parent: parent.to_string(), samples: VecDeque::new(), is_static });
+        let jumped_back = link.samples.back().is_some_and(|(t, _)| stamp < *t - HISTORY_S);
+        if link.parent != parent || is_static || link.is_static || jumped_back {
+            link.parent = parent.to_string();
+            link.samples.clear();
+        }
+        link.is_static = is_static;
+        let at = link.samples.partition_point(|(t, _)| *t <= stamp);
+        if at > 0 && link.samples[at - 1].0 == stamp {
+            link.samples[at - 1].1 = tf; // the same stamp again: the newer word wins
+        } else {
+            link.samples.insert(at, (stamp, tf));
+        }
+        let newest = link.newest().0;
+        while link.samples.len() > 2 && link.samples[1].0 < newest - HISTORY_S {
+            link.samples.pop_front();
+        }
     }
 
-    /// The chain from `frame` up to its root: (frame -> root transform, oldest
-    /// dynamic stamp on the way, root name).
-    fn to_root(&self, frame: &str) -> Result<(Isometry3<f64>, Option<f64>, String), String> {
+    /// The chain from `frame` up to its root at `stamp`: (frame -> root transform, oldest
+    /// dynamic sample stamp on the way, root name).
+    fn to_root(&self, frame: &str, stamp: Option<f64>) -> Result<(Isometry3<f64>, Option<f64>, String), String> {
         let mut tf = Isometry3::identity();
         let mut oldest: Option<f64> = None;
         let mut f = clean(frame).to_string();
         for _ in 0..64 {
-            match self.edges.get(&f) {
-                Some(e) => {
-                    tf = e.tf * tf;
-                    if !e.is_static {
-                        oldest = Some(oldest.map_or(e.stamp, |o: f64| o.min(e.stamp)));
+            match self.links.get(&f) {
+                Some(link) => {
+                    let (x, t) = link.at(&f, stamp)?;
+                    tf = x * tf;
+                    if !link.is_static {
+                        oldest = Some(oldest.map_or(t, |o: f64| o.min(t)));
                     }
-                    f = e.parent.clone();
+                    f = link.parent.clone();
                 }
                 None => return Ok((tf, oldest, f)),
             }
@@ -51,11 +108,16 @@ impl FrameTree {
         Err(format!("tf: a loop above frame {frame:?}"))
     }
 
-    /// Transform taking points in `source` to `target`, and the oldest dynamic
-    /// stamp used (None if the chain is all static).
+    /// Transform taking points in `source` to `target` from the newest samples, and the
+    /// oldest dynamic stamp used (None if the chain is all static).
     pub fn lookup(&self, target: &str, source: &str) -> Result<(Isometry3<f64>, Option<f64>), String> {
-        let (s, so, sr) = self.to_root(source)?;
-        let (t, to, tr) = self.to_root(target)?;
+        self.lookup_at(target, source, None)
+    }
+
+    /// The same at `stamp` (None: the newest samples): each dynamic link interpolated there.
+    pub fn lookup_at(&self, target: &str, source: &str, stamp: Option<f64>) -> Result<(Isometry3<f64>, Option<f64>), String> {
+        let (s, so, sr) = self.to_root(source, stamp)?;
+        let (t, to, tr) = self.to_root(target, stamp)?;
         if sr != tr {
             return Err(format!("tf: {source:?} (tree rooted at {sr:?}) and {target:?} (rooted at {tr:?}) are not connected"));
         }
@@ -71,6 +133,10 @@ impl FrameTree {
 mod tests {
     use super::*;
     use nalgebra::{Point3, Translation3, UnitQuaternion};
+
+    fn at(x: f64, y: f64, yaw: f64) -> Isometry3<f64> {
+        Isometry3::from_parts(Translation3::new(x, y, 0.0), UnitQuaternion::from_euler_angles(0.0, 0.0, yaw))
+    }
 
     #[test]
     fn chains_compose() {
@@ -89,5 +155,45 @@ mod tests {
         t.set("world", "other", Isometry3::identity(), 0.0, true);
         assert!(t.lookup("map", "other").unwrap_err().contains("not connected"));
         assert!(t.lookup("map", "unknown").is_err());
+    }
+
+    #[test]
+    fn a_moving_robot_is_looked_up_where_it_was_at_the_stamp() {
+        let mut t = FrameTree::default();
+        t.set("map", "odom", Isometry3::identity(), 0.0, false);
+        t.set("base_footprint", "cam", at(0.1, 0.0, 0.0), 0.0, true);
+        // driving along x at 1 m/s while turning at 0.5 rad/s, samples every 0.1 s, out of order
+        let mut stamps: Vec<f64> = (0..=20).map(|i| i as f64 * 0.1).collect();
+        stamps.swap(3, 7);
+        for s in stamps {
+            t.set("odom", "base_footprint", at(s, 0.0, 0.5 * s), s, false);
+        }
+        let (x, oldest) = t.lookup_at("map", "cam", Some(1.25)).unwrap();
+        let want = at(1.25, 0.0, 0.625) * at(0.1, 0.0, 0.0);
+        assert!((x.translation.vector - want.translation.vector).norm() < 1e-9, "{x}");
+        assert!(x.rotation.angle_to(&want.rotation) < 1e-9);
+        assert_eq!(oldest, Some(0.0)); // map->odom rests on its one sample at 0
+        // newer than the newest: the newest; the plain lookup is the newest too
+        let (late, _) = t.lookup_at("map", "cam", Some(9.0)).unwrap();
+        let (newest, _) = t.lookup("map", "cam").unwrap();
+        assert!((late.translation.vector - newest.translation.vector).norm() < 1e-12);
+        assert!((newest.translation.vector.x - (2.0 + 0.1 * 1f64.cos())).abs() < 1e-9);
+        // older than the history: refused, naming the link
+        assert!(t.lookup_at("map", "cam", Some(-1.0)).unwrap_err().contains("odom->base_footprint"));
+    }
+
+    #[test]
+    fn history_is_bounded_and_restarts_when_time_jumps_back() {
+        let mut t = FrameTree::default();
+        for i in 0..1000 {
+            t.set("odom", "base", at(i as f64, 0.0, 0.0), i as f64 * 0.05, false);
+        }
+        let link = &t.links["base"];
+        assert!(link.samples.len() <= (HISTORY_S / 0.05) as usize + 2, "{}", link.samples.len());
+        assert!(t.lookup_at("odom", "base", Some(49.95 - HISTORY_S - 1.0)).is_err());
+        t.set("odom", "base", at(7.0, 0.0, 0.0), 1.0, false); // a bag played again
+        let (x, _) = t.lookup_at("odom", "base", Some(1.0)).unwrap();
+        assert_eq!(x.translation.vector.x, 7.0);
+        assert_eq!(t.links["base"].samples.len(), 1);
     }
 }
