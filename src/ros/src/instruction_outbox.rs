@@ -1,43 +1,36 @@
-//! Instructions a node makes itself (visual perception's suggestions), sent on
-//! `/instructions` like everyone else's and kept until the task planner says
-//! accepted or rejected on `/considerate/accepted` / `/considerate/rejected`.
-//! An unanswered one is sent again; a planner restart or a dropped message
-//! loses none, and an id the planner already holds is not sent twice.
+//! Instructions a node makes or hears (visual perception's suggestions, verbal perception's
+//! requests), sent on `/instructions` like everyone else's and kept, in a file, until the
+//! task planner says accepted or rejected on `/considerate/accepted` /
+//! `/considerate/rejected`. An unanswered one is sent again while a planner is connected; a
+//! planner restart, a dropped message or a restart of this node loses none, and an id the
+//! planner already holds is not sent twice. The bookkeeping is `outbox_queue`.
 
-use std::collections::{HashMap, VecDeque};
+use std::collections::HashMap;
+use std::path::PathBuf;
 use std::sync::{Arc, Mutex};
 use std::time::{Duration, Instant};
 
 use rosrust_msg::considerate_msgs::Instruction;
 
+use crate::outbox_queue::{Ack, OutboxQueue, Settled};
 use crate::verbal_io::PersistentIds;
 
-#[derive(Debug, Clone, PartialEq)]
-enum Ack {
-    Accepted,
-    Rejected(String),
-}
-
-struct Pending {
-    msg: Instruction,
-    sends: u32,
-    last: Option<Instant>,
-}
-
 pub struct Outbox {
-    queue: VecDeque<Pending>,
+    queue: OutboxQueue,
     ids: PersistentIds,
     id_base: i64,
     publisher: rosrust::Publisher<Instruction>,
     acks: Arc<Mutex<HashMap<i32, Ack>>>,
-    _subs: Vec<rosrust::Subscriber>,
+    subs: Vec<rosrust::Subscriber>,
     resend_after: Duration,
     log: &'static str,
 }
 
 impl Outbox {
-    /// `id_base` is added to the ids `ids` hands out (a range of this node's own).
-    pub fn new(ids: PersistentIds, id_base: i64, log: &'static str) -> Result<Outbox, String> {
+    /// `id_base` is added to the ids `ids` hands out (a range of this node's own). `file`
+    /// keeps the unanswered instructions across restarts (none: in memory only); the ones
+    /// found there are sent again.
+    pub fn new(ids: PersistentIds, id_base: i64, file: Option<PathBuf>, log: &'static str) -> Result<Outbox, String> {
         let publisher = rosrust::publish("/instructions", 100).map_err(|e| format!("advertise /instructions: {e}"))?;
         let acks: Arc<Mutex<HashMap<i32, Ack>>> = Arc::new(Mutex::new(HashMap::new()));
         let mut subs = Vec::new();
@@ -51,7 +44,14 @@ impl Outbox {
                 .map_err(|e| format!("subscribe {topic}: {e}"))?,
             );
         }
-        Ok(Outbox { queue: VecDeque::new(), ids, id_base, publisher, acks, _subs: subs, resend_after: Duration::from_secs(3), log })
+        let (queue, problem) = OutboxQueue::open(file);
+        if let Some(p) = problem {
+            rosrust::ros_err!("{log}: {p}");
+        }
+        if !queue.is_empty() {
+            rosrust::ros_info!("{log}: {} instruction(s) the planner has not answered yet, sent again: {:?}", queue.len(), queue.ids());
+        }
+        Ok(Outbox { queue, ids, id_base, publisher, acks, subs, resend_after: Duration::from_secs(3), log })
     }
 
     pub fn next_id(&mut self) -> Result<i32, String> {
@@ -59,51 +59,86 @@ impl Outbox {
         i32::try_from(id).map_err(|_| format!("instruction id {id} does not fit an int32"))
     }
 
-    pub fn push(&mut self, msg: Instruction) {
-        self.queue.push_back(Pending { msg, sends: 0, last: None });
+    /// The id allocator, for a node that numbers chains itself.
+    pub fn ids(&mut self) -> &mut PersistentIds {
+        &mut self.ids
+    }
+
+    /// Queue one instruction (on disk when this returns Ok); it goes out at the next flush.
+    pub fn push(&mut self, msg: Instruction) -> Result<(), String> {
+        self.queue.push(msg)
     }
 
     pub fn pending(&self) -> usize {
         self.queue.len()
     }
 
-    /// Send what is due, settle what was answered.
+    /// Settle what was answered, send what is due.
     pub fn flush(&mut self) {
         let acks = std::mem::take(&mut *self.acks.lock().unwrap_or_else(|e| e.into_inner()));
-        let mut keep = VecDeque::new();
-        while let Some(mut p) = self.queue.pop_front() {
-            match acks.get(&p.msg.id) {
-                Some(Ack::Accepted) => {
-                    rosrust::ros_info!("{}: the planner accepted #{} {} for {} at node {}", self.log, p.msg.id, p.msg.function, p.msg.target, p.msg.destination);
-                    continue;
-                }
-                // A re-send of one it already holds (the first answer was lost): done.
-                Some(Ack::Rejected(r)) if r.contains("duplicate id") && p.sends > 1 => continue,
-                Some(Ack::Rejected(r)) if r.contains("duplicate id") => match self.next_id() {
-                    Ok(id) => {
-                        p.msg.id = id; // someone else's id: take the next of ours
-                        p.sends = 0;
-                        p.last = None;
-                    }
-                    Err(e) => {
-                        rosrust::ros_err!("{}: {e}; dropping #{}", self.log, p.msg.id);
-                        continue;
-                    }
-                },
-                Some(Ack::Rejected(r)) => {
-                    rosrust::ros_warn!("{}: the planner rejected #{} {}: {r}", self.log, p.msg.id, p.msg.function);
-                    continue;
-                }
-                None => {}
+        let (ids, id_base) = (&mut self.ids, self.id_base);
+        let next_id = || {
+            let id = id_base + ids.reserve(1)?;
+            i32::try_from(id).map_err(|_| format!("instruction id {id} does not fit an int32"))
+        };
+        match self.queue.settle(&acks, next_id) {
+            Ok(settled) => settled.iter().for_each(|s| self.report(s)),
+            Err(e) => {
+                rosrust::ros_err!("{}: {e}", self.log);
             }
-            if p.last.is_none_or(|t| t.elapsed() >= self.resend_after) {
-                if self.publisher.send(p.msg.clone()).is_ok() {
-                    p.sends += 1;
-                    p.last = Some(Instant::now());
-                }
-            }
-            keep.push_back(p);
         }
-        self.queue = keep;
+        // A planner is there to answer when it publishes the answers' topic.
+        let answerer = self.subs[0].publisher_count() > 0;
+        let publisher = &self.publisher;
+        if let Err(e) = self.queue.send_due(Instant::now(), self.resend_after, answerer, |m| publisher.send(m.clone()).is_ok()) {
+            rosrust::ros_err!("{}: {e}", self.log);
+        }
+    }
+
+    fn report(&self, s: &Settled) {
+        let log = self.log;
+        match s {
+            Settled::Accepted(m) => {
+                rosrust::ros_info!("{log}: the planner accepted #{} {} for {} at node {}", m.id, m.function, m.target, m.destination);
+            }
+            Settled::AlreadyHeld(m) => {
+                rosrust::ros_info!("{log}: the planner already holds #{} {}", m.id, m.function);
+            }
+            Settled::Rejected(m, r) => {
+                rosrust::ros_warn!("{log}: the planner rejected #{} {}: {r}", m.id, m.function);
+            }
+            Settled::Renumbered { old, new } => {
+                rosrust::ros_warn!("{log}: instruction id {old} was taken; sending it again as #{new}");
+            }
+            Settled::Dropped(m, e) => {
+                rosrust::ros_err!("{log}: {e}; dropping #{} {}", m.id, m.function);
+            }
+        }
+    }
+}
+
+/// Where a node keeps its outbox: `~outbox_file` when set (empty: in memory only), else
+/// `<node>_outbox.yaml` in the folder of its id file (the node's state folder).
+pub fn outbox_path(param: Option<String>, id_file: &str, ros_home: &str, node: &str) -> Option<PathBuf> {
+    match param {
+        Some(p) if p.is_empty() => None,
+        Some(p) => Some(PathBuf::from(p)),
+        None => {
+            let dir = std::path::Path::new(id_file).parent().filter(|d| !id_file.is_empty() && !d.as_os_str().is_empty());
+            Some(dir.map_or_else(|| PathBuf::from(format!("{ros_home}/considerate")), |d| d.to_path_buf()).join(format!("{node}_outbox.yaml")))
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_outbox_lives_beside_the_id_file_unless_told() {
+        assert_eq!(outbox_path(None, "/s/next_id", "/h", "verbal"), Some(PathBuf::from("/s/verbal_outbox.yaml")));
+        assert_eq!(outbox_path(None, "", "/h", "vision"), Some(PathBuf::from("/h/considerate/vision_outbox.yaml")));
+        assert_eq!(outbox_path(Some("/x/o.yaml".into()), "/s/next_id", "/h", "v"), Some(PathBuf::from("/x/o.yaml")));
+        assert_eq!(outbox_path(Some(String::new()), "/s/next_id", "/h", "v"), None);
     }
 }

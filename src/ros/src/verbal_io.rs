@@ -223,7 +223,7 @@ impl PersistentIds {
 }
 
 /// Write through a temporary file and a rename, so the file is never half written.
-fn write_atomic(path: &Path, bytes: &[u8]) -> Result<(), String> {
+pub(crate) fn write_atomic(path: &Path, bytes: &[u8]) -> Result<(), String> {
     use std::io::Write;
     let e = |what: &str, err: std::io::Error| format!("{}: cannot {what}: {err}", path.display());
     if let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty()) {

@@ -8,7 +8,9 @@ truncated message, an unknown device) is rejected with a reason and nothing is e
 that the register service updates the database live, on disk (mode 0600) and across a
 restart, where instruction ids are never reused; and that a corrupt database file leaves
 the node running, answering with the reason. Last, the task planner node takes the
-instructions into its buffer, chains included, also after verbal_perception restarts."""
+instructions into its buffer, chains included, also after verbal_perception restarts, and
+instructions spoken while no planner runs reach one that starts later, across a restart of
+verbal_perception, without being repeated while nobody can answer."""
 import glob
 import os
 import shutil
@@ -406,6 +408,66 @@ class Verbal(unittest.TestCase):
             planner.wait(10)
             planner_log.close()
             rospy.delete_param("/task_planner")
+
+    def test_unanswered_ones_reach_a_planner_that_starts_later(self):
+        """Spoken while no planner runs, kept in the outbox across a restart of
+        verbal_perception, not repeated while nobody can answer, and delivered (chain
+        included) once the planner comes."""
+        node = self.start()
+        sent = self.say("topic", "carol_phone", "Check Bob's status.")[1]
+        self.assertEqual([m.function for m in sent], ["check_status", "report"])
+        node.stop()
+        self.nodes.remove(node)
+        outbox = os.path.join(self.folder, "verbal_outbox.yaml")
+        self.assertTrue(os.path.exists(outbox), os.listdir(self.folder))
+        node = self.start(copy_people=False)
+        self.assertIn("2 instruction(s) the planner has not answered yet", self.wait_for_log(node, "not answered yet"))
+        time.sleep(1.0)  # the restarted node sends them once
+        with self.lock:
+            i0 = len(self.instructions)
+        time.sleep(4.0)  # longer than the re-send interval: with no planner, nothing is repeated
+        with self.lock:
+            again = [m.id for m in self.instructions[i0:]]
+        self.assertEqual(again, [], "re-sent with no planner to answer: %s" % again)
+        planner_log = open(os.path.join(self.folder, "task_planner.log"), "w")
+        rospy.set_param("/task_planner", {"graph": GRAPH, "start_node": 2,
+                                          "buffer_file": os.path.join(self.folder, "task_buffer.json")})
+        planner = subprocess.Popen([os.path.join(PKG, "bin", "task_planner"), "__name:=task_planner"],
+                                   stdout=planner_log, stderr=subprocess.STDOUT)
+        try:
+            rospy.wait_for_service("/considerate/list_instructions", timeout=TIMEOUT)
+            listing = rospy.ServiceProxy("/considerate/list_instructions", ListInstructions)
+            deadline = time.time() + 3 * TIMEOUT
+            known = {}
+            while time.time() < deadline:
+                known = {m.id: m for m in listing(True).instructions}
+                if all(m.id in known for m in sent):
+                    break
+                time.sleep(0.2)
+            for m in sent:
+                self.assertIn(m.id, known, "the planner never got instruction %d:\n%s" % (m.id, node.output()))
+            self.assertEqual(known[sent[1].id].previous_id, sent[0].id)
+            # answered: the outbox empties and nothing more is sent
+            deadline = time.time() + TIMEOUT
+            while time.time() < deadline and "accepted #%d" % sent[1].id not in node.output():
+                time.sleep(0.1)
+            self.assertIn("accepted #%d" % sent[1].id, node.output())
+            with open(outbox) as f:
+                self.assertEqual(f.read().strip(), "[]")
+        finally:
+            planner.terminate()
+            planner.wait(10)
+            planner_log.close()
+            rospy.delete_param("/task_planner")
+
+    def wait_for_log(self, node, text, timeout=TIMEOUT):
+        deadline = time.time() + timeout
+        while time.time() < deadline:
+            out = node.output()
+            if text in out:
+                return out
+            time.sleep(0.1)
+        return node.output()
 
 
 if __name__ == "__main__":

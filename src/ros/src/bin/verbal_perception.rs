@@ -2,12 +2,14 @@
 //! of the thesis). A thin adapter around `considerate_verbal`.
 //!
 //!     rosrun considerate verbal_perception _people:=PEOPLE.yaml [_initial_people:=FILE]
-//!         [_keywords:=KEYWORDS.yaml] [_graph:=GRAPH.yaml] [_id_file:=FILE]
+//!         [_keywords:=KEYWORDS.yaml] [_graph:=GRAPH.yaml] [_id_file:=FILE] [_outbox_file:=FILE]
 //!
 //! Topics in:  /speech (considerate_msgs/SpokenText), and std_msgs/String on each
 //!             per-device topic of `~device_topics` (e.g. /speech/alex_phone)
-//! Topics out: /instructions (considerate_msgs/Instruction), /considerate/say
-//!             (std_msgs/String), /considerate/verbal/result (considerate_msgs/SpeechResult)
+//! Topics out: /instructions (considerate_msgs/Instruction, kept in an outbox file and sent
+//!             again until the task planner answers on /considerate/accepted|rejected),
+//!             /considerate/say (std_msgs/String), /considerate/verbal/result
+//!             (considerate_msgs/SpeechResult)
 //! Services:   /considerate/register_human (considerate_msgs/RegisterHuman)
 //! See docs/ros.md for the parameters and what happens on bad input.
 //!
@@ -15,6 +17,7 @@
 //! UTF-8 reaches the analyser and is answered, where rosrust's own decoder would drop it.
 
 use considerate_planning::{Graph, PriorityTable};
+use considerate_ros::instruction_outbox::{outbox_path, Outbox};
 use considerate_ros::params::param;
 use considerate_ros::verbal_io::{
     device_topic, excerpt, human_from_request, human_to_msg, instruction_msg, parse_spoken_text, parse_string, PersistentIds, Raw,
@@ -57,12 +60,12 @@ struct State {
     /// would overwrite it, so the service refuses until it is fixed.
     db_locked: Option<String>,
     analyzer: VerbalAnalyzer,
-    ids: PersistentIds,
+    /// Accepted instructions until the planner answers; also the id allocator.
+    outbox: Outbox,
     graph: Option<Graph>,
 }
 
 struct Outputs {
-    instructions: rosrust::Publisher<InstructionMsg>,
     say: rosrust::Publisher<StringMsg>,
     result: rosrust::Publisher<SpeechResult>,
 }
@@ -88,7 +91,7 @@ fn analyse(s: &mut State, topic: &str, device: &[u8], text: &[u8]) -> (SpeechRes
     if let Ok(h) = s.db.by_device(device) {
         result.speaker = h.name.clone();
     }
-    let first = s.ids.peek();
+    let first = s.outbox.ids().peek();
     let mut seq = SequentialIds::starting_at(first);
     let a = match s.analyzer.analyze_bytes(&s.db, device, text, now_s(), &mut seq) {
         Ok(a) => a,
@@ -107,12 +110,19 @@ fn analyse(s: &mut State, topic: &str, device: &[u8], text: &[u8]) -> (SpeechRes
     };
     // The ids are recorded as used before anything is published.
     if !msgs.is_empty() {
-        match s.ids.reserve(msgs.len()) {
+        match s.outbox.ids().reserve(msgs.len()) {
             Ok(f) if f == first => {}
             Ok(f) => return reject(result, format!("id allocator moved from {first} to {f}"), VerbalError::Sentiment.spoken()),
             Err(e) => return reject(result, e, VerbalError::Sentiment.spoken()),
         }
     }
+    // Queued (on disk) before the speaker is told yes; a chain goes out in order.
+    for m in &msgs {
+        if let Err(e) = s.outbox.push(m.clone()) {
+            return reject(result, e, VerbalError::Sentiment.spoken());
+        }
+    }
+    s.outbox.flush();
     result.accepted = true;
     result.speaker = a.source.clone();
     result.reply = a.reply.clone();
@@ -155,11 +165,6 @@ fn handle(state: &Mutex<State>, out: &Outputs, topic: &str, device: &[u8], text:
             excerpt(result.device_address.as_bytes(), 64),
             result.reason
         );
-    }
-    for m in msgs {
-        if let Err(e) = out.instructions.send(m) {
-            rosrust::ros_err!("verbal_perception: cannot publish on /instructions: {e}");
-        }
     }
     if let Err(e) = out.say.send(StringMsg { data: result.reply.clone() }) {
         rosrust::ros_err!("verbal_perception: cannot publish on /considerate/say: {e}");
@@ -383,6 +388,7 @@ fn main() {
     };
     let ids = PersistentIds::open(if id_file.is_empty() { None } else { Some(PathBuf::from(&id_file)) }, unix_s())
         .unwrap_or_else(|e| fail(e));
+    let outbox_file = outbox_path(param("~outbox_file", None::<String>), &id_file, &ros_home, "verbal");
     let device_topics: HashMap<String, String> = match rosrust::param("~device_topics") {
         Some(p) if p.exists().unwrap_or(false) => p.get().unwrap_or_else(|e| {
             fail(format!("~device_topics: must be a dictionary {{topic: device address}}: {e}"))
@@ -404,11 +410,10 @@ fn main() {
         db_problem,
         db_locked,
         analyzer: VerbalAnalyzer::new(dictionary, PriorityTable::default()),
-        ids,
+        outbox: Outbox::new(ids, 0, outbox_file, "verbal_perception").unwrap_or_else(|e| fail(e)),
         graph,
     }));
     let out = Arc::new(Outputs {
-        instructions: rosrust::publish("/instructions", 100).unwrap_or_else(|e| fail(format!("advertise /instructions: {e}"))),
         say: rosrust::publish("/considerate/say", 10).unwrap_or_else(|e| fail(format!("advertise /considerate/say: {e}"))),
         result: rosrust::publish("/considerate/verbal/result", 50)
             .unwrap_or_else(|e| fail(format!("advertise /considerate/verbal/result: {e}"))),
@@ -447,6 +452,10 @@ fn main() {
     let _update = rosrust::service::<UpdateHuman, _>("/considerate/update_human", move |req| Ok(update_human(&st, &req)))
         .unwrap_or_else(|e| fail(format!("advertise /considerate/update_human: {e}")));
 
-    rosrust::ros_info!("verbal_perception: ready (next instruction id {})", state.lock().map(|s| s.ids.peek()).unwrap_or(0));
-    rosrust::spin();
+    rosrust::ros_info!("verbal_perception: ready (next instruction id {})", state.lock().map(|mut s| s.outbox.ids().peek()).unwrap_or(0));
+    // Answers are settled and unanswered instructions re-sent between inputs too.
+    while rosrust::is_ok() {
+        state.lock().unwrap_or_else(|p| p.into_inner()).outbox.flush();
+        std::thread::sleep(std::time::Duration::from_millis(250));
+    }
 }

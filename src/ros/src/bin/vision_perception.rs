@@ -20,7 +20,7 @@ use considerate_planning::graph::Graph;
 use considerate_planning::priority::PriorityTable;
 use considerate_ros::nav_common::sec;
 use considerate_ros::params::{param, param_f64};
-use considerate_ros::instruction_outbox::Outbox;
+use considerate_ros::instruction_outbox::{outbox_path, Outbox};
 use considerate_ros::verbal_io::PersistentIds;
 use considerate_ros::vision_io::*;
 use considerate_vision::activity::AffordanceTable;
@@ -288,9 +288,10 @@ impl Node {
                     let depth = depth_from_msg(dm).map_err(|e| format!("depth image: {e}"))?;
                     let dk = intrinsics_for(di, depth.width, depth.height).map_err(|e| format!("depth camera_info: {e}"))?;
                     let frame = if dm.header.frame_id.is_empty() { di.header.frame_id.clone() } else { dm.header.frame_id.clone() };
-                    let tree = self.tf.lock().map_err(|_| "tf lock")?.clone();
+                    let tree = self.tf.lock().map_err(|_| "tf lock")?;
+                    // Where the camera was when the depth image was taken, not where it is now.
                     let (tf, _) = tree
-                        .lookup(&self.settings.map_frame, &frame)
+                        .lookup_at(&self.settings.map_frame, &frame, Some(sec(&dm.header.stamp)))
                         .map_err(|e| format!("depth frame {frame:?} to {:?}: {e}", self.settings.map_frame))?;
                     // The top camera's pose relative to the depth camera (the URDF's ~4 cm);
                     // without it the two are taken as one camera, said once.
@@ -374,7 +375,7 @@ impl Node {
                     Suggestion::Remind { observed, entry, .. } => format!("{observed}; schedule: {:02}:{:02} {}", entry.minute / 60, entry.minute % 60, entry.text),
                 };
                 rosrust::ros_info!("vision_perception: suggestion {} for {} ({status})", s.function(), s.person());
-                self.outbox.push(Instruction {
+                let queued = self.outbox.push(Instruction {
                     id: id_n,
                     previous_id: Instruction::NONE,
                     gamma: model.gamma,
@@ -389,6 +390,9 @@ impl Node {
                     destination: node as i32,
                     ..Default::default()
                 });
+                if let Err(e) = queued {
+                    rosrust::ros_err!("vision_perception: suggestion {} for {} not queued: {e}", s.function(), s.person());
+                }
             }
         }
         if let Some((_, colours)) = biggest_unknown {
@@ -497,6 +501,7 @@ fn main() {
     let id_file: String = param("~id_file", format!("{ros_home}/considerate/vision_next_id"));
     let unix = std::time::SystemTime::now().duration_since(std::time::UNIX_EPOCH).map_or(0, |d| d.as_secs());
     let ids = PersistentIds::open(if id_file.is_empty() { None } else { Some(PathBuf::from(&id_file)) }, unix).unwrap_or_else(|e| fail(e));
+    let outbox_file = outbox_path(param("~outbox_file", None::<String>), &id_file, &ros_home, "vision");
     let policy = Policy {
         stable_frames: param("~stable_frames", 3i32).max(1) as u32,
         min_interval_s: param_f64("~suggestion_interval", 600.0),
@@ -603,7 +608,7 @@ fn main() {
         known: Known { shirts: Vec::new(), schedules: HashMap::new(), fetched: None, warned: false },
         sent: HashMap::new(),
         generator: Generator::new(policy),
-        outbox: Outbox::new(ids, VISION_ID_BASE, "vision_perception").unwrap_or_else(|e| fail(e)),
+        outbox: Outbox::new(ids, VISION_ID_BASE, outbox_file, "vision_perception").unwrap_or_else(|e| fail(e)),
         priorities: PriorityTable::default(),
         frames: 0,
         skipped: 0,
