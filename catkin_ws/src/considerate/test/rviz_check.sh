@@ -6,20 +6,9 @@
 set -euo pipefail
 HERE="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd -P)"
 OUT="${1:-${TMPDIR:-/tmp}/considerate_rviz_check.png}"
-# shellcheck source=../../../env.sh
-source "$HERE/../../../env.sh"   # catkin_ws/env.sh: finds the considerate package
-for t in xvfb-run import convert roslaunch rviz; do
-  command -v "$t" >/dev/null || { echo "rviz_check: ERROR: $t not installed (run ./setup.sh)" >&2; exit 1; }
-done
-WORK="$(mktemp -d)"
-trap 'rm -rf "$WORK"' EXIT
-mkdir -p "$WORK/home" "$WORK/xdg"
-chmod 700 "$WORK/xdg"
-export HOME="$WORK/home" XDG_RUNTIME_DIR="$WORK/xdg" ROS_HOME="${ROS_HOME:-$WORK/ros}"
-export LIBGL_ALWAYS_SOFTWARE=1
-PORT=$((20000 + RANDOM % 20000))
-export ROS_MASTER_URI="http://localhost:$PORT"
-export ROS_HOSTNAME="${ROS_HOSTNAME:-localhost}"
+# shellcheck source=headless_rviz.sh
+source "$HERE/headless_rviz.sh"
+headless_rviz_init rviz_check convert
 
 cat > "$WORK/inner.sh" <<INNER
 #!/usr/bin/env bash
@@ -40,9 +29,8 @@ done
 kill -INT \$LAUNCH 2>/dev/null; wait \$LAUNCH 2>/dev/null
 exit \$status
 INNER
-chmod +x "$WORK/inner.sh"
 set +e
-xvfb-run -a -s "-screen 0 1280x800x24" "$WORK/inner.sh"
+headless_rviz_run
 status=$?
 set -e
 [ -f "$WORK/shot.png" ] && cp "$WORK/shot.png" "$OUT"

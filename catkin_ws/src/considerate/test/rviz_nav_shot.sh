@@ -10,18 +10,9 @@ set -euo pipefail
 HERE="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd -P)"
 OUT="${1:?usage: rviz_nav_shot.sh OUT.png [WAIT]}"
 WAIT="${2:-14}"
-# shellcheck source=../../../env.sh
-source "$HERE/../../../env.sh"
-for t in xvfb-run import roslaunch rviz rostopic; do
-  command -v "$t" >/dev/null || { echo "rviz_nav_shot: ERROR: $t not installed (run ./setup.sh)" >&2; exit 1; }
-done
-WORK="$(mktemp -d)"
-trap 'rm -rf "$WORK"' EXIT
-mkdir -p "$WORK/home" "$WORK/xdg"
-chmod 700 "$WORK/xdg"
-export HOME="$WORK/home" XDG_RUNTIME_DIR="$WORK/xdg" ROS_HOME="$WORK/ros" LIBGL_ALWAYS_SOFTWARE=1
-PORT=$((20000 + RANDOM % 20000))
-export ROS_MASTER_URI="http://localhost:$PORT" ROS_HOSTNAME="${ROS_HOSTNAME:-localhost}"
+# shellcheck source=headless_rviz.sh
+source "$HERE/headless_rviz.sh"
+headless_rviz_init rviz_nav_shot rostopic
 cat > "$WORK/inner.sh" <<INNER
 #!/usr/bin/env bash
 set -u
@@ -62,9 +53,8 @@ timeout 5 rostopic echo -n 1 /base_pose_ground_truth/pose/pose/position > "$WORK
 kill -INT \$LAUNCH 2>/dev/null; wait \$LAUNCH 2>/dev/null
 exit \$status
 INNER
-chmod +x "$WORK/inner.sh"
 set +e
-xvfb-run -a -s "-screen 0 1280x800x24" "$WORK/inner.sh"
+headless_rviz_run
 status=$?
 set -e
 [ -f "$WORK/shot.png" ] && cp "$WORK/shot.png" "$OUT"
