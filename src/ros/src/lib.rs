@@ -41,6 +41,7 @@ pub fn ros_grid(grid: &OccupancyGrid, frame_id: &str, stamp: rosrust::Time) -> n
 pub mod vision_io;
 pub mod instruction_outbox;
 pub mod outbox_queue;
+pub mod vision_people_db;
 
 /// rosrust's TCPROS sockets keep Nagle's algorithm on: a small message sent while the
 /// previous one is unacknowledged waits for the peer's delayed ACK (up to 40 ms). On a

@@ -7,7 +7,10 @@ use considerate_vision::detector::Detection;
 use considerate_vision::image::{DepthImage, RgbImage};
 use considerate_vision::localize::Intrinsics;
 use considerate_vision::pipeline::FrameResult;
-use rosrust_msg::considerate_msgs::{BoundingBox, PersonPercept, Skeleton as SkeletonMsg};
+use considerate_planning::priority::RewardModel;
+use considerate_vision::selfgen::Suggestion;
+use nalgebra::{Isometry3, Quaternion, Translation3, UnitQuaternion};
+use rosrust_msg::considerate_msgs::{BoundingBox, Instruction, PersonPercept, Skeleton as SkeletonMsg};
 use rosrust_msg::{geometry_msgs, sensor_msgs, std_msgs};
 
 fn check_layout(m: &sensor_msgs::Image, bytes_per_pixel: usize) -> Result<(usize, usize, usize), String> {
@@ -205,6 +208,62 @@ pub fn percept_msgs(r: &FrameResult) -> Vec<PersonPercept> {
         .collect()
 }
 
+/// The local clock's minute of the day (0..1440).
+pub fn minute_of_day() -> u32 {
+    let t = std::time::SystemTime::now().duration_since(std::time::UNIX_EPOCH).map_or(0, |d| d.as_secs()) as libc::time_t;
+    // SAFETY: localtime_r writes only into `tm`.
+    let mut tm: libc::tm = unsafe { std::mem::zeroed() };
+    let ok = unsafe { !libc::localtime_r(&t, &mut tm).is_null() };
+    if ok {
+        (tm.tm_hour * 60 + tm.tm_min) as u32
+    } else {
+        ((t / 60) % 1440) as u32
+    }
+}
+
+/// "HH:MM" as a minute of the day.
+pub fn parse_hhmm(s: &str) -> Option<u32> {
+    considerate_vision::schedule::parse(&format!("{s} x")).map(|e| e.minute)
+}
+
+/// A tf transform as an isometry; None when it is not finite or its quaternion is zero.
+pub fn iso(t: &geometry_msgs::Transform) -> Option<Isometry3<f64>> {
+    let q = &t.rotation;
+    let q = Quaternion::new(q.w, q.x, q.y, q.z);
+    if !(q.norm() > 1e-9) || ![t.translation.x, t.translation.y, t.translation.z].iter().all(|v| v.is_finite()) {
+        return None;
+    }
+    Some(Isometry3::from_parts(
+        Translation3::new(t.translation.x, t.translation.y, t.translation.z),
+        UnitQuaternion::from_quaternion(q),
+    ))
+}
+
+
+/// The instruction for one of the robot's own suggestions (4.2.1): priority
+/// "self-generated" (`model`), TYPE_ROBOT, at the room node where the person is.
+pub fn suggestion_msg(s: &Suggestion, id: i32, node: i64, now: f64, model: RewardModel, duration: f64) -> Instruction {
+    let status = match s {
+        Suggestion::OfferMusic { .. } => "reading".to_string(),
+        Suggestion::Remind { observed, entry, .. } => format!("{observed}; schedule: {:02}:{:02} {}", entry.minute / 60, entry.minute % 60, entry.text),
+    };
+    Instruction {
+        id,
+        previous_id: Instruction::NONE,
+        gamma: model.gamma,
+        beta: model.beta,
+        type_: Instruction::TYPE_ROBOT,
+        start_time: now,
+        duration,
+        source: "robot".into(),
+        target: s.person().to_string(),
+        status,
+        function: s.function().to_string(),
+        destination: node as i32,
+        ..Default::default()
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -227,5 +286,33 @@ mod tests {
         let info = camera_info_msg(&k, h);
         assert_eq!(intrinsics(&info).unwrap(), k);
         assert_eq!(info.P[2], 160.0);
+    }
+
+    #[test]
+    fn suggestions_become_self_generated_robot_instructions() {
+        use considerate_vision::schedule::ScheduleEntry;
+        let model = RewardModel { gamma: 1.0, beta: 0.9 };
+        let m = suggestion_msg(&Suggestion::OfferMusic { person: "Alex".into() }, 1_000_000_007, 0, 50.0, model, 30.0);
+        assert_eq!((m.id, m.previous_id, m.type_, m.destination), (1_000_000_007, Instruction::NONE, Instruction::TYPE_ROBOT, 0));
+        assert_eq!((m.function.as_str(), m.status.as_str(), m.target.as_str(), m.source.as_str()), ("play_music", "reading", "Alex", "robot"));
+        assert_eq!((m.gamma, m.beta, m.start_time, m.duration), (1.0, 0.9, 50.0, 30.0));
+        let entry = ScheduleEntry { minute: 14 * 60, text: "nap".into(), activity: Some("sleep") };
+        let r = suggestion_msg(&Suggestion::Remind { person: "Dana".into(), observed: "standing".into(), entry }, 9, 1, 0.0, model, 30.0);
+        assert_eq!((r.function.as_str(), r.status.as_str(), r.destination), ("remind", "standing; schedule: 14:00 nap", 1));
+    }
+
+    #[test]
+    fn transforms_and_clock_times_are_checked() {
+        let mut t = geometry_msgs::Transform::default();
+        assert!(iso(&t).is_none(), "a zero quaternion is no rotation");
+        t.rotation.w = 2.0;
+        t.translation.x = 1.5;
+        let x = iso(&t).unwrap();
+        assert!((x.rotation.angle()).abs() < 1e-12 && x.translation.vector.x == 1.5);
+        t.translation.y = f64::NAN;
+        assert!(iso(&t).is_none());
+        assert_eq!(parse_hhmm("07:30"), Some(450));
+        assert_eq!(parse_hhmm("noon"), None);
+        assert!(minute_of_day() < 1440);
     }
 }

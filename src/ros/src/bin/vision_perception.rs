@@ -23,20 +23,20 @@ use considerate_ros::params::{param, param_f64};
 use considerate_ros::instruction_outbox::{outbox_path, Outbox};
 use considerate_ros::verbal_io::PersistentIds;
 use considerate_ros::vision_io::*;
+use considerate_ros::vision_people_db::{service_up, PeopleDb};
 use considerate_vision::activity::AffordanceTable;
 use considerate_vision::frames::FrameTree;
-use considerate_vision::identify::{colors_from_flat, KnownShirt};
 use considerate_vision::models;
 use considerate_vision::localize::DepthView;
 use considerate_vision::pipeline::{Config, FrameResult, Perception, StageTimes};
 use considerate_vision::rooms::Rooms;
 use considerate_vision::runtime::{Networks, Options};
 use considerate_vision::schedule;
-use considerate_vision::selfgen::{Generator, Policy, Suggestion};
-use nalgebra::{Isometry3, Quaternion, Translation3, UnitQuaternion};
+use considerate_vision::selfgen::{Generator, Policy};
+use nalgebra::Isometry3;
 use rosrust_msg::considerate_msgs::{
-    BoundingBoxes, EnrolPerson, EnrolPersonRes, Human, Instruction, ListHumans,
-    ListHumansReq, PersonPercepts, RegisterHuman, RegisterHumanReq, Skeletons, UpdateHuman, UpdateHumanReq, VisionStatus,
+    BoundingBoxes, EnrolPerson, EnrolPersonRes, Human, PersonPercepts, RegisterHuman, RegisterHumanReq, Skeletons,
+    UpdateHumanReq, VisionStatus,
 };
 use rosrust_msg::{sensor_msgs, std_msgs, tf2_msgs};
 
@@ -87,88 +87,6 @@ impl Warnings {
     }
 }
 
-struct Known {
-    shirts: Vec<KnownShirt>,
-    schedules: HashMap<String, Vec<String>>,
-    fetched: Option<Instant>,
-    warned: bool,
-}
-
-/// What the node last told the database about each person.
-type Sent = HashMap<String, (i32, String, Instant)>;
-
-fn minute_of_day() -> u32 {
-    let t = std::time::SystemTime::now().duration_since(std::time::UNIX_EPOCH).map_or(0, |d| d.as_secs()) as libc::time_t;
-    // SAFETY: localtime_r writes only into `tm`.
-    let mut tm: libc::tm = unsafe { std::mem::zeroed() };
-    let ok = unsafe { !libc::localtime_r(&t, &mut tm).is_null() };
-    if ok {
-        (tm.tm_hour * 60 + tm.tm_min) as u32
-    } else {
-        ((t / 60) % 1440) as u32
-    }
-}
-
-fn parse_hhmm(s: &str) -> Option<u32> {
-    schedule::parse(&format!("{s} x")).map(|e| e.minute)
-}
-
-fn iso(t: &rosrust_msg::geometry_msgs::Transform) -> Option<Isometry3<f64>> {
-    let q = &t.rotation;
-    let q = Quaternion::new(q.w, q.x, q.y, q.z);
-    if !(q.norm() > 1e-9) || ![t.translation.x, t.translation.y, t.translation.z].iter().all(|v| v.is_finite()) {
-        return None;
-    }
-    Some(Isometry3::from_parts(
-        Translation3::new(t.translation.x, t.translation.y, t.translation.z),
-        UnitQuaternion::from_quaternion(q),
-    ))
-}
-
-/// Is the service there? rosrust's `req` retries a missing service for
-/// seconds, which would stall the frame loop (and the node's shutdown).
-fn service_up(name: &str) -> bool {
-    rosrust::is_ok() && rosrust::wait_for_service(name, Some(Duration::from_millis(200))).is_ok()
-}
-
-fn refresh_known(known: &mut Known) {
-    if known.fetched.is_some_and(|t| t.elapsed() < Duration::from_secs(5)) {
-        return;
-    }
-    known.fetched = Some(Instant::now());
-    if !service_up("/considerate/list_humans") {
-        if !known.warned {
-            rosrust::ros_warn!("vision_perception: /considerate/list_humans is not available (verbal_perception owns the Human database); nobody can be recognised until it is");
-            known.warned = true;
-        }
-        return;
-    }
-    let res = rosrust::client::<ListHumans>("/considerate/list_humans").map_err(|e| e.to_string()).and_then(|c| c.req(&ListHumansReq {}).map_err(|e| e.to_string()));
-    match res {
-        Ok(Ok(r)) => {
-            known.shirts = r
-                .people
-                .iter()
-                .filter_map(|h| Some(KnownShirt { name: h.name.clone(), colors: colors_from_flat(&h.shirt_color)? }))
-                .collect();
-            known.schedules = r.people.iter().map(|h| (h.name.clone(), h.schedules.clone())).collect();
-            known.warned = false;
-        }
-        Ok(Err(e)) => {
-            if !known.warned {
-                rosrust::ros_warn!("vision_perception: /considerate/list_humans: {e}; nobody can be recognised until it answers");
-                known.warned = true;
-            }
-        }
-        Err(e) => {
-            if !known.warned {
-                rosrust::ros_warn!("vision_perception: /considerate/list_humans: {e}; nobody can be recognised until it answers");
-                known.warned = true;
-            }
-        }
-    }
-}
-
 struct Node {
     settings: Settings,
     config: Config,
@@ -179,8 +97,7 @@ struct Node {
     model_error: Option<String>,
     last_load_try: Option<Instant>,
     tf: Arc<Mutex<FrameTree>>,
-    known: Known,
-    sent: Sent,
+    people_db: PeopleDb,
     generator: Generator,
     outbox: Outbox,
     priorities: PriorityTable,
@@ -320,7 +237,7 @@ impl Node {
         let graph = self.graph.as_ref();
         let node_xy = |id: i64| graph.and_then(|g| g.index(id)).and_then(|i| Some((graph?.node(i).x?, graph?.node(i).y?)));
         let p = self.perception.as_mut().ok_or("models not loaded")?;
-        p.process(&top, &bottom, view.as_ref(), &self.known.shirts, &node_xy)
+        p.process(&top, &bottom, view.as_ref(), &self.people_db.shirts, &node_xy)
     }
 
     fn act(&mut self, r: &FrameResult, pubs: &Pubs) {
@@ -337,26 +254,12 @@ impl Node {
                 }
                 continue;
             };
-            // The database: location and activity when they change (at most every 2 s).
             let loc = p.place.as_ref().and_then(|pl| pl.node).map_or(UpdateHumanReq::LOCATION_KEEP, |n| n as i32);
-            let changed = self.sent.get(&id.name).is_none_or(|(l, a, t)| (*l != loc || *a != p.activity.label) && t.elapsed() > Duration::from_secs(2));
-            // verbal_perception not up: tell it next time.
-            if changed && service_up("/considerate/update_human") {
-                let req = UpdateHumanReq { name: id.name.clone(), location: loc, activity: p.activity.label.clone(), shirt_color: Vec::new() };
-                match rosrust::client::<UpdateHuman>("/considerate/update_human").map(|c| c.req(&req)) {
-                    Ok(Ok(Ok(res))) if res.ok => {
-                        self.sent.insert(id.name.clone(), (loc, p.activity.label.clone(), Instant::now()));
-                    }
-                    Ok(Ok(Ok(res))) => {
-                        rosrust::ros_warn!("vision_perception: update_human {}: {}", id.name, res.reason);
-                    }
-                    _ => {} // verbal_perception not up: try again next frame
-                }
-            }
+            self.people_db.report(&id.name, loc, &p.activity.label);
             if !self.settings.self_instructions {
                 continue;
             }
-            let entry = self.known.schedules.get(&id.name).and_then(|s| schedule::current(s, minute, self.settings.schedule_window));
+            let entry = self.people_db.schedule(&id.name).and_then(|s| schedule::current(s, minute, self.settings.schedule_window));
             for s in self.generator.observe(now_ros, &id.name, &p.activity.label, entry.as_ref()) {
                 let Some(node) = p.place.as_ref().and_then(|pl| pl.node) else {
                     rosrust::ros_warn!("vision_perception: {} for {}: the person is in no known room; not sent", s.function(), s.person());
@@ -369,27 +272,9 @@ impl Node {
                         continue;
                     }
                 };
-                let model = self.priorities.self_generated;
-                let status = match &s {
-                    Suggestion::OfferMusic { .. } => "reading".to_string(),
-                    Suggestion::Remind { observed, entry, .. } => format!("{observed}; schedule: {:02}:{:02} {}", entry.minute / 60, entry.minute % 60, entry.text),
-                };
-                rosrust::ros_info!("vision_perception: suggestion {} for {} ({status})", s.function(), s.person());
-                let queued = self.outbox.push(Instruction {
-                    id: id_n,
-                    previous_id: Instruction::NONE,
-                    gamma: model.gamma,
-                    beta: model.beta,
-                    type_: Instruction::TYPE_ROBOT,
-                    start_time: now_ros,
-                    duration: self.settings.suggestion_duration,
-                    source: "robot".into(),
-                    target: s.person().to_string(),
-                    status,
-                    function: s.function().to_string(),
-                    destination: node as i32,
-                    ..Default::default()
-                });
+                let msg = suggestion_msg(&s, id_n, node, now_ros, self.priorities.self_generated, self.settings.suggestion_duration);
+                rosrust::ros_info!("vision_perception: suggestion {} for {} ({})", s.function(), s.person(), msg.status);
+                let queued = self.outbox.push(msg);
                 if let Err(e) = queued {
                     rosrust::ros_err!("vision_perception: suggestion {} for {} not queued: {e}", s.function(), s.person());
                 }
@@ -605,8 +490,7 @@ fn main() {
         model_error: None,
         last_load_try: None,
         tf,
-        known: Known { shirts: Vec::new(), schedules: HashMap::new(), fetched: None, warned: false },
-        sent: HashMap::new(),
+        people_db: PeopleDb::default(),
         generator: Generator::new(policy),
         outbox: Outbox::new(ids, VISION_ID_BASE, outbox_file, "vision_perception").unwrap_or_else(|e| fail(e)),
         priorities: PriorityTable::default(),
@@ -655,7 +539,7 @@ fn main() {
             }
         };
         node.try_load();
-        refresh_known(&mut node.known);
+        node.people_db.refresh();
         if let Some(frame) = snapshot {
             if node.perception.is_none() {
                 node.skipped += 1;
