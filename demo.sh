@@ -26,7 +26,9 @@ OUT="$ROOT/demo-output"
 mkdir -p "$OUT"
 NAME="$(basename "$SCENARIO" .yaml)"
 export ROS_HOME="${ROS_HOME:-$OUT/ros}"
-rm -f "$ROS_HOME/considerate/demo_buffer.json" "$ROS_HOME/considerate/demo_buffer.json.journal"
+# a fresh day: no task buffer and no unanswered perception instructions from an earlier run
+rm -f "$ROS_HOME/considerate/demo_buffer.json" "$ROS_HOME/considerate/demo_buffer.json.journal" \
+  "$ROS_HOME/considerate/verbal_outbox.yaml" "$ROS_HOME/considerate/vision_outbox.yaml"
 cargo build --quiet --workspace --bins
 echo "demo.sh: playing $SCENARIO (rviz: $RVIZ); recording to $OUT/$NAME.bag"
 roslaunch considerate sim.launch rviz:=$RVIZ scenario:="$SCENARIO" record:="$OUT/$NAME.bag" \

@@ -72,6 +72,8 @@ rostests=(test/*.test)
 [ ${#rostests[@]} -gt 0 ] || fail "no rostest files under test/"
 for t in "${rostests[@]}"; do
   echo "--- rostest considerate $(basename "$t")"
+  # each file starts from a fresh robot: no Human database, task buffer or outbox of an earlier one
+  rm -rf "$ROS_HOME/considerate"
   /usr/bin/rostest considerate "$(basename "$t")" || fail "rostest $(basename "$t") failed (logs in $ROS_HOME/log)"
 done
 read -r ros_tests ros_failures < <(/usr/bin/python3 - "$ROS_HOME/test_results/considerate" <<'PY'
