@@ -10,7 +10,8 @@ the camera topics (encodings, sizes, frame ids, camera_info K, one stamp per fra
 robot) is reported on /considerate/vision/people localized within 0.3 m of where the YAML
 puts her, in her room, at that room's nearest graph node, with her name (recognised by shirt
 colour); that nobody is given a wrong name; and that the Human database then holds that node
-as her location (the seed has her elsewhere).
+as her location (the seed has her elsewhere). Last, while the robot sways from side to side,
+she is still placed within 0.25 m (0.12 m on average) of where she stands.
 """
 import math
 import os
@@ -27,6 +28,7 @@ import rostest
 import yaml
 from considerate_msgs.msg import PersonPercepts
 from considerate_msgs.srv import ListHumans
+from geometry_msgs.msg import Twist, Vector3
 from sensor_msgs.msg import CameraInfo, Image
 
 PKG = rospkg.RosPack().get_path("considerate")
@@ -196,6 +198,31 @@ class VisionSim(unittest.TestCase):
         i = [h.name for h in r.people].index(self.person["name"])
         self.assertEqual(r.activities[i], "standing")
         self.assertIsNone(self.verbal.poll(), "verbal_perception died")
+
+    def test_4_localized_where_the_robot_saw_her_while_it_turns(self):
+        """The robot sways about its start heading (up to 0.7 rad/s) while she stays in view:
+        each frame must place her where the cameras saw her from, i.e. the camera pose at
+        the image's stamp, not the newer one when the frame is processed."""
+        pub = rospy.Publisher("/cmd_vel", Twist, queue_size=1)
+        x, y = self.person["x"], self.person["y"]
+        start = len(self.people.all())
+        t0 = time.monotonic()
+        rate = rospy.Rate(20)
+        while time.monotonic() - t0 < 12.0 and not rospy.is_shutdown():
+            t = time.monotonic() - t0
+            pub.publish(Twist(angular=Vector3(z=0.7 * math.sin(2 * math.pi * t / 2.5))))
+            rate.sleep()
+        for _ in range(5):
+            pub.publish(Twist())
+            rate.sleep()
+        errors = [math.hypot(p.position.x - x, p.position.y - y)
+                  for _, m in self.people.all()[start:] for p in m.people
+                  if p.name == self.person["name"] and p.localized]
+        print("vision_sim_check: while turning, %d sightings, error mean %.3f m, max %.3f m"
+              % (len(errors), sum(errors) / max(1, len(errors)), max(errors or [0.0])))
+        self.assertGreaterEqual(len(errors), 6, "she was seen too rarely while the robot turned")
+        self.assertLess(sum(errors) / len(errors), 0.12)
+        self.assertLess(max(errors), 0.25)
 
 
 if __name__ == "__main__":

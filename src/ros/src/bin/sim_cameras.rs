@@ -13,8 +13,8 @@
 //! `/camera/depth/image_raw` (16UC1 millimetres, or 32FC1 metres with `~depth_encoding`), and
 //! `/camera/{front,bottom,depth}/camera_info`, frame ids CameraTop_optical_frame,
 //! CameraBottom_optical_frame and CameraDepth_optical_frame (robot_state_publisher connects
-//! them to base_footprint). All of one frame carry the same stamp, `rosrust::now()` when the
-//! pose is taken for rendering. The rate is `~camera_rate` Hz of WALL clock (default 2)
+//! them to base_footprint). All of one frame carry the same stamp: that of the pose it is
+//! rendered from (the moment the simulated shutter opened), as a camera driver stamps capture. The rate is `~camera_rate` Hz of WALL clock (default 2)
 //! whatever the simulated clock's speed-up, so the CPU it takes stays bounded; a camera
 //! nobody subscribes to is not rendered. Also publishes `~people` (visualization_msgs/
 //! MarkerArray, latched, in map): each simulated person as a cylinder of their shirt colour
@@ -90,12 +90,12 @@ fn main() {
         }
     }
 
-    let pose: Arc<Mutex<Option<Pose2>>> = Arc::default();
+    let pose: Arc<Mutex<Option<(Pose2, rosrust::Time)>>> = Arc::default();
     let slot = pose.clone();
     let _pose_sub = rosrust::subscribe(&pose_topic, 2, move |m: nav_msgs::Odometry| {
         let p = &m.pose.pose;
         if let Some(yaw) = yaw_of(&p.orientation).filter(|_| p.position.x.is_finite() && p.position.y.is_finite()) {
-            *slot.lock().unwrap_or_else(|e| e.into_inner()) = Some(Pose2::new(p.position.x, p.position.y, yaw));
+            *slot.lock().unwrap_or_else(|e| e.into_inner()) = Some((Pose2::new(p.position.x, p.position.y, yaw), m.header.stamp));
         }
     })
     .unwrap_or_else(|e| fail(format!("subscribe {pose_topic}: {e}")));
@@ -128,14 +128,13 @@ fn main() {
         }
         // Behind (a slow render, a suspended process): start again from now, no burst.
         next = (next + period).max(Instant::now());
-        let Some(p) = *pose.lock().unwrap_or_else(|e| e.into_inner()) else {
+        let Some((p, stamp)) = pose.lock().unwrap_or_else(|e| e.into_inner()).clone() else {
             if !warned_pose && report.elapsed() > Duration::from_secs(5) {
                 rosrust::ros_warn!("sim_cameras: no pose on {pose_topic} yet; nothing rendered");
                 warned_pose = true;
             }
             continue;
         };
-        let stamp = rosrust::now();
         let t = Instant::now();
         let base = p.isometry();
         let mk = |frame: &str| std_msgs::Header { seq: 0, stamp: stamp.clone(), frame_id: frame.to_string() };
