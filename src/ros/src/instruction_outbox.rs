@@ -55,8 +55,7 @@ impl Outbox {
     }
 
     pub fn next_id(&mut self) -> Result<i32, String> {
-        let id = self.id_base + self.ids.reserve(1)?;
-        i32::try_from(id).map_err(|_| format!("instruction id {id} does not fit an int32"))
+        take_id(&mut self.ids, self.id_base)
     }
 
     /// The id allocator, for a node that numbers chains itself.
@@ -77,11 +76,7 @@ impl Outbox {
     pub fn flush(&mut self) {
         let acks = std::mem::take(&mut *self.acks.lock().unwrap_or_else(|e| e.into_inner()));
         let (ids, id_base) = (&mut self.ids, self.id_base);
-        let next_id = || {
-            let id = id_base + ids.reserve(1)?;
-            i32::try_from(id).map_err(|_| format!("instruction id {id} does not fit an int32"))
-        };
-        match self.queue.settle(&acks, next_id) {
+        match self.queue.settle(&acks, || take_id(ids, id_base)) {
             Ok(settled) => settled.iter().for_each(|s| self.report(s)),
             Err(e) => {
                 rosrust::ros_err!("{}: {e}", self.log);
@@ -115,6 +110,12 @@ impl Outbox {
             }
         }
     }
+}
+
+/// The next id of this node's range (`base` + the allocator's next).
+fn take_id(ids: &mut PersistentIds, base: i64) -> Result<i32, String> {
+    let id = base + ids.reserve(1)?;
+    i32::try_from(id).map_err(|_| format!("instruction id {id} does not fit an int32"))
 }
 
 /// Where a node keeps its outbox: `~outbox_file` when set (empty: in memory only), else
