@@ -388,13 +388,20 @@ class Verbal(unittest.TestCase):
             node = self.start(copy_people=False)
             sent += self.say("speech", "10.0.0.11", "Chat with me, I feel bad.")[1]
             self.assertEqual([m.function for m in sent], ["check_status", "report", "bring_medicine", "chat"])
+            # Delivery is at least once: an instruction whose answer the stopped node never
+            # read is sent again by its successor, and the planner answers that re-send
+            # "duplicate id". Any other refusal is a failure.
+            sent_ids = {m.id for m in sent}
+
+            def refused():
+                return [(m.id, m.reason) for m in rejected if not ("duplicate id" in m.reason and m.id in sent_ids)]
             deadline = time.time() + TIMEOUT
             while time.time() < deadline:
                 known = {m.id: m for m in listing(True).instructions}
-                if all(m.id in known for m in sent) or rejected:
+                if all(m.id in known for m in sent) or refused():
                     break
                 time.sleep(0.1)
-            self.assertEqual(rejected, [], [(m.id, m.reason) for m in rejected])
+            self.assertEqual(refused(), [])
             for m in sent:
                 self.assertIn(m.id, known, "the planner does not list instruction %d" % m.id)
                 k = known[m.id]
