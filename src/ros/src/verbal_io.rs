@@ -222,17 +222,14 @@ impl PersistentIds {
     }
 }
 
-/// Write through a temporary file and a rename, so the file is never half written.
+/// Write a node's state file with the planning core's crash-safe `persist::atomic_write`
+/// (temp file, fsync, rename, folder fsync), mode 0600 (it names people); its folder is made
+/// when missing.
 pub(crate) fn write_atomic(path: &Path, bytes: &[u8]) -> Result<(), String> {
-    use std::io::Write;
-    let e = |what: &str, err: std::io::Error| format!("{}: cannot {what}: {err}", path.display());
     if let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
-        std::fs::create_dir_all(dir).map_err(|err| e("create its folder", err))?;
+        std::fs::create_dir_all(dir).map_err(|err| format!("{}: cannot create its folder: {err}", path.display()))?;
     }
-    let tmp = path.with_extension("tmp");
-    let mut f = std::fs::File::create(&tmp).map_err(|err| e("write", err))?;
-    f.write_all(bytes).and_then(|_| f.sync_all()).map_err(|err| e("write", err))?;
-    std::fs::rename(&tmp, path).map_err(|err| e("replace", err))
+    considerate_planning::persist::atomic_write(path, bytes, 0o600).map_err(|err| format!("{}: cannot write: {err}", path.display()))
 }
 
 /// Topic name for a per-device topic: relative names go under `/speech/`.
