@@ -21,7 +21,8 @@ pub struct Outbox {
     id_base: i64,
     publisher: rosrust::Publisher<Instruction>,
     acks: Arc<Mutex<HashMap<i32, Ack>>>,
-    subs: Vec<rosrust::Subscriber>,
+    accepted: rosrust::Subscriber,
+    _rejected: rosrust::Subscriber,
     resend_after: Duration,
     log: &'static str,
 }
@@ -33,17 +34,16 @@ impl Outbox {
     pub fn new(ids: PersistentIds, id_base: i64, file: Option<PathBuf>, log: &'static str) -> Result<Outbox, String> {
         let publisher = rosrust::publish("/instructions", 100).map_err(|e| format!("advertise /instructions: {e}"))?;
         let acks: Arc<Mutex<HashMap<i32, Ack>>> = Arc::new(Mutex::new(HashMap::new()));
-        let mut subs = Vec::new();
-        for (topic, accepted) in [("/considerate/accepted", true), ("/considerate/rejected", false)] {
+        let answers = |topic: &str, accepted: bool| {
             let a = Arc::clone(&acks);
-            subs.push(
-                rosrust::subscribe(topic, 100, move |m: Instruction| {
-                    let ack = if accepted { Ack::Accepted } else { Ack::Rejected(m.reason.clone()) };
-                    a.lock().unwrap_or_else(|e| e.into_inner()).insert(m.id, ack);
-                })
-                .map_err(|e| format!("subscribe {topic}: {e}"))?,
-            );
-        }
+            rosrust::subscribe(topic, 100, move |m: Instruction| {
+                let ack = if accepted { Ack::Accepted } else { Ack::Rejected(m.reason.clone()) };
+                a.lock().unwrap_or_else(|e| e.into_inner()).insert(m.id, ack);
+            })
+            .map_err(|e| format!("subscribe {topic}: {e}"))
+        };
+        let accepted = answers("/considerate/accepted", true)?;
+        let rejected = answers("/considerate/rejected", false)?;
         let (queue, problem) = OutboxQueue::open(file);
         if let Some(p) = problem {
             rosrust::ros_err!("{log}: {p}");
@@ -51,7 +51,7 @@ impl Outbox {
         if !queue.is_empty() {
             rosrust::ros_info!("{log}: {} instruction(s) the planner has not answered yet, sent again: {:?}", queue.len(), queue.ids());
         }
-        Ok(Outbox { queue, ids, id_base, publisher, acks, subs, resend_after: Duration::from_secs(3), log })
+        Ok(Outbox { queue, ids, id_base, publisher, acks, accepted, _rejected: rejected, resend_after: Duration::from_secs(3), log })
     }
 
     pub fn next_id(&mut self) -> Result<i32, String> {
@@ -83,7 +83,7 @@ impl Outbox {
             }
         }
         // A planner is there to answer when it publishes the answers' topic.
-        let answerer = self.subs[0].publisher_count() > 0;
+        let answerer = self.accepted.publisher_count() > 0;
         let publisher = &self.publisher;
         if let Err(e) = self.queue.send_due(Instant::now(), self.resend_after, answerer, |m| publisher.send(m.clone()).is_ok()) {
             rosrust::ros_err!("{}: {e}", self.log);

@@ -14,7 +14,8 @@
 //! `/camera/{front,bottom,depth}/camera_info`, frame ids CameraTop_optical_frame,
 //! CameraBottom_optical_frame and CameraDepth_optical_frame (robot_state_publisher connects
 //! them to base_footprint). All of one frame carry the same stamp: that of the pose it is
-//! rendered from (the moment the simulated shutter opened), as a camera driver stamps capture. The rate is `~camera_rate` Hz of WALL clock (default 2)
+//! rendered from (the moment the simulated shutter opened), as a camera driver stamps
+//! capture. The rate is `~camera_rate` Hz of WALL clock (default 2)
 //! whatever the simulated clock's speed-up, so the CPU it takes stays bounded; a camera
 //! nobody subscribes to is not rendered. Also publishes `~people` (visualization_msgs/
 //! MarkerArray, latched, in map): each simulated person as a cylinder of their shirt colour
