@@ -184,6 +184,19 @@ class Verbal(unittest.TestCase):
             return self.send(SpokenText(device_address=where, text=text), self.speech)
         return self.send(String(data=text), self.phones[where])
 
+    def start_planner(self):
+        """The task planner node on the household graph, its buffer and log in this test's folder."""
+        rospy.set_param("/task_planner", {"graph": GRAPH, "start_node": 2,
+                                          "buffer_file": os.path.join(self.folder, "task_buffer.json")})
+        with open(os.path.join(self.folder, "task_planner.log"), "w") as log:
+            return subprocess.Popen([os.path.join(PKG, "bin", "task_planner"), "__name:=task_planner"],
+                                    stdout=log, stderr=subprocess.STDOUT)
+
+    def stop_planner(self, planner):
+        planner.terminate()
+        planner.wait(10)
+        rospy.delete_param("/task_planner")
+
     def assert_rejected(self, answer, *reason_words, spoken=None):
         result, got, says = answer
         self.assertFalse(result.accepted, result)
@@ -361,11 +374,7 @@ class Verbal(unittest.TestCase):
 
 
     def test_task_planner_accepts_them_also_after_a_restart(self):
-        planner_log = open(os.path.join(self.folder, "task_planner.log"), "w")
-        rospy.set_param("/task_planner", {"graph": GRAPH, "start_node": 2,
-                                          "buffer_file": os.path.join(self.folder, "task_buffer.json")})
-        planner = subprocess.Popen([os.path.join(PKG, "bin", "task_planner"), "__name:=task_planner"],
-                                   stdout=planner_log, stderr=subprocess.STDOUT)
+        planner = self.start_planner()
         rejected = []
         sub = rospy.Subscriber("/considerate/rejected", Instruction, rejected.append)
         try:
@@ -411,10 +420,7 @@ class Verbal(unittest.TestCase):
             self.assertIsNone(planner.poll())
         finally:
             sub.unregister()
-            planner.terminate()
-            planner.wait(10)
-            planner_log.close()
-            rospy.delete_param("/task_planner")
+            self.stop_planner(planner)
 
     def test_unanswered_ones_reach_a_planner_that_starts_later(self):
         """Spoken while no planner runs, kept in the outbox across a restart of
@@ -436,11 +442,7 @@ class Verbal(unittest.TestCase):
         with self.lock:
             again = [m.id for m in self.instructions[i0:]]
         self.assertEqual(again, [], "re-sent with no planner to answer: %s" % again)
-        planner_log = open(os.path.join(self.folder, "task_planner.log"), "w")
-        rospy.set_param("/task_planner", {"graph": GRAPH, "start_node": 2,
-                                          "buffer_file": os.path.join(self.folder, "task_buffer.json")})
-        planner = subprocess.Popen([os.path.join(PKG, "bin", "task_planner"), "__name:=task_planner"],
-                                   stdout=planner_log, stderr=subprocess.STDOUT)
+        planner = self.start_planner()
         try:
             rospy.wait_for_service("/considerate/list_instructions", timeout=TIMEOUT)
             listing = rospy.ServiceProxy("/considerate/list_instructions", ListInstructions)
@@ -462,10 +464,7 @@ class Verbal(unittest.TestCase):
             with open(outbox) as f:
                 self.assertEqual(f.read().strip(), "[]")
         finally:
-            planner.terminate()
-            planner.wait(10)
-            planner_log.close()
-            rospy.delete_param("/task_planner")
+            self.stop_planner(planner)
 
     def wait_for_log(self, node, text, timeout=TIMEOUT):
         deadline = time.time() + timeout
