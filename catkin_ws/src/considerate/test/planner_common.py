@@ -42,6 +42,44 @@ class Recorder:
         with self.lock:
             return list(self.items)
 
+    def clear(self):
+        with self.lock:
+            self.items = []
+
+
+def answers_flow(add, accepted, rejected, timeout=30):
+    """Make sure the planner's answers reach `accepted` and `rejected` before
+    a test counts them. A publisher adds a new subscriber a moment after the
+    subscriber sees itself connected (rosrust hands the socket to its sending
+    thread through a queue); answers published in that gap are never
+    delivered, and on a loaded machine the gap lasts seconds. So: probe
+    through the service (a valid instruction, then the same id again, which
+    is refused as a duplicate) until one answer of each kind has arrived.
+    Returns the probes' ids (they are real instructions in the buffer);
+    the recorders are emptied."""
+    connected([accepted, rejected], timeout)
+    probes = []
+    end = time.monotonic() + timeout
+    while not (accepted.get() and rejected.get()):
+        if time.monotonic() > end:
+            raise AssertionError("no answer on %s and %s to %d probes" % (accepted.sub.resolved_name, rejected.sub.resolved_name, len(probes)))
+        probes.append(1 + len(probes))
+        add(instruction(probes[-1], 4, duration=0.0))
+        add(instruction(probes[-1], 4, duration=0.0))
+        time.sleep(0.1)
+    accepted.clear()
+    rejected.clear()
+    return probes
+
+
+def connected(recorders, timeout=30):
+    """Wait until every recorder is connected to a publisher of its topic:
+    messages published before the TCP connection is made are never delivered
+    (on a loaded machine that takes seconds), so a test that counts answers
+    must not send anything before."""
+    wait_until(lambda: all(r.sub.get_num_connections() > 0 for r in recorders), timeout,
+               "subscriptions to " + ", ".join(r.sub.resolved_name for r in recorders), poll=0.01)
+
 
 def services(timeout=60):
     for s in ("add_instruction", "cancel_instruction", "list_instructions"):

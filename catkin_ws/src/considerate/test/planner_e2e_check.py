@@ -15,7 +15,7 @@ import rostest
 import yaml
 from considerate_msgs.msg import Instruction
 
-from planner_common import GRAPH, PRIORITIES, REPO, Recorder, instruction, wait_until
+from planner_common import GRAPH, PRIORITIES, REPO, Recorder, connected, instruction, wait_until
 
 SPEED = 0.35
 START_NODE = 2
@@ -57,6 +57,7 @@ class PlannerEndToEnd(unittest.TestCase):
         done = Recorder("/considerate/completed", Instruction)
         pub = rospy.Publisher("/instructions", Instruction, queue_size=100)
         wait_until(lambda: pub.get_num_connections() > 0, 30, "the planner to subscribe")
+        connected([done])
         items = scenario(int(rospy.get_param("~seed", 7)))
         t0 = rospy.get_time() + 1.0
         for it in items:

@@ -9,7 +9,7 @@ import rospy
 import rostest
 from considerate_msgs.msg import Instruction
 
-from planner_common import Recorder, instruction, services, wait_until
+from planner_common import Recorder, answers_flow, instruction, services, wait_until
 
 N = 10000
 WINDOW = 6
@@ -49,8 +49,21 @@ class PlannerFuzz(unittest.TestCase):
         accepted = Recorder("/considerate/accepted", Instruction)
         pub = rospy.Publisher("/instructions", Instruction, queue_size=N)
         wait_until(lambda: pub.get_num_connections() > 0, 30, "the planner to subscribe")
+        # Every answer must be seen: the window below waits on them.
+        probes = answers_flow(add, accepted, rejected)
         rng = random.Random(2019)
-        valid, invalid = [], {}
+        valid, invalid, renamed = [], {}, set()
+
+        def unanswered(sent):
+            """What went missing: a valid one the planner holds lost its answer, one it lacks was lost on the way in."""
+            missing = sorted(set(valid) - {m.id for m in accepted.get()})
+            held = {m.id for m in listing(True).instructions}
+            refused = {m.id for m in rejected.get()}
+            lost = [100000 + j for j in invalid if j < sent and 100000 + j not in refused and j not in renamed]
+            return ("%d of %d sent answered (%d rejections of %d); valid ones unanswered: %s, of those the planner holds %s;"
+                    " invalid ones unanswered: %s"
+                    % (len(accepted.get()) + len(rejected.get()), sent, len(rejected.get()), len(invalid),
+                       missing[:20], sorted(set(missing) & held)[:20], lost[:20]))
         for k in range(N):
             m = instruction(100000 + k, rng.randrange(9), rng.choice(["physical", "negative", "neutral", "positive", "self_generated"]),
                             duration=float(rng.randint(0, 30)))
@@ -59,16 +72,24 @@ class PlannerFuzz(unittest.TestCase):
                 m.previous_id = rng.choice(valid)
             if rng.random() < 0.7:
                 invalid[k] = malformed(rng, m, valid)
+                if m.id != 100000 + k:
+                    renamed.add(k)
             else:
                 valid.append(m.id)
             # At most WINDOW unanswered messages in flight: rosrust's TCP reader
             # keeps only 8 unread messages per connection and silently drops the
             # rest when its dispatcher thread is late (docs/ros.md), so an
             # unpaced burst would lose messages before the planner sees them.
-            wait_until(lambda: k - len(accepted.items) - len(rejected.items) < WINDOW, 30, "answers to catch up")
+            try:
+                wait_until(lambda: k - len(accepted.items) - len(rejected.items) < WINDOW, 30, "answers to catch up")
+            except AssertionError:
+                self.fail(unanswered(k))
             pub.publish(m)
 
-        wait_until(lambda: len(accepted.get()) + len(rejected.get()) >= N, 60, "an answer to every message")
+        try:
+            wait_until(lambda: len(accepted.get()) + len(rejected.get()) >= N, 60, "an answer to every message")
+        except AssertionError:
+            self.fail(unanswered(N))
         got = rejected.get()
         self.assertEqual(len(got), len(invalid), "no valid one was rejected, no invalid one accepted")
         self.assertEqual(sorted(m.id for m in accepted.get()), sorted(valid))
@@ -76,7 +97,7 @@ class PlannerFuzz(unittest.TestCase):
             self.assertEqual(r.state, Instruction.REJECTED)
             self.assertTrue(r.reason, "a reason is given")
         listed = {m.id for m in listing(True).instructions}
-        self.assertEqual(listed, set(valid), "every valid one is in the buffer")
+        self.assertEqual(listed, set(valid) | set(probes), "every valid one is in the buffer")
         # Still alive and answering.
         self.assertTrue(add(instruction(99, 4)).accepted)
 

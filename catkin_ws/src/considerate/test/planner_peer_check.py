@@ -9,7 +9,7 @@ import rostest
 from considerate_msgs.msg import Instruction, PlannerStatus
 from std_msgs.msg import String
 
-from planner_common import Recorder, instruction, services, wait_until
+from planner_common import Recorder, connected, instruction, services, wait_until
 
 
 class PlannerPeer(unittest.TestCase):
@@ -20,6 +20,7 @@ class PlannerPeer(unittest.TestCase):
         cls.completed = Recorder("/considerate/completed", Instruction)
         cls.say = Recorder("/considerate/say", String)
         cls.status = Recorder("/considerate/status", PlannerStatus)
+        connected([cls.completed, cls.say, cls.status])
 
     def test_1_bad_instructions_are_rejected_with_reasons(self):
         self.assertTrue(self.add(instruction(1, 4, duration=2.0)).accepted)

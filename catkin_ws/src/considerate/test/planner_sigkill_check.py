@@ -10,7 +10,7 @@ import rospy
 import rostest
 from considerate_msgs.msg import Instruction
 
-from planner_common import Recorder, instruction, services, wait_until
+from planner_common import Recorder, connected, instruction, services, wait_until
 
 
 class PlannerSigkill(unittest.TestCase):
@@ -18,6 +18,7 @@ class PlannerSigkill(unittest.TestCase):
         rospy.init_node("planner_sigkill_check")
         add, _, listing = services()
         done = Recorder("/considerate/completed", Instruction)
+        connected([done])
         for k in range(1, 9):
             prev = k - 1 if k in (4, 7) else Instruction.NONE
             self.assertTrue(add(instruction(k, (k * 3) % 9, duration=4.0, previous_id=prev)).accepted)
