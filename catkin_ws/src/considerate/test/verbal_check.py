@@ -157,6 +157,9 @@ class Verbal(unittest.TestCase):
         pubs = [self.speech] + list(self.phones.values())
         while time.time() < deadline:
             if all(p.get_num_connections() > 0 for p in pubs) and all(s.get_num_connections() > 0 for s in self.subs):
+                # The node's publishers take a new subscriber a moment after it sees itself
+                # connected; one answered probe (an empty sentence) closes that gap.
+                self.send(SpokenText(device_address="10.0.0.11", text=""), self.speech)
                 return n
             self.assertIsNone(n.proc.poll(), "verbal_perception exited:\n" + n.output())
             time.sleep(0.05)
