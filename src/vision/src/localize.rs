@@ -81,10 +81,23 @@ impl Default for DepthWindow {
     }
 }
 
+/// Readings of one surface: sorted readings closer than this to their
+/// neighbours belong together (a torso, an arm in front of it).
+const SURFACE_GAP: f32 = 0.25;
+/// The nearest surface counts as the person when it holds at least this
+/// share of the window's readings: a person stands in front of what is
+/// behind them, so when the window spills over a close, partly visible
+/// person onto the wall behind, the wall may hold most readings but the
+/// person is the nearer surface. Below the share a surface is taken as
+/// speckle or something small in front (a cup, a chair's edge).
+const NEAREST_SHARE: f64 = 0.25;
+
 /// Mean depth over the rectangle around the box centre (box in depth-image
-/// pixels). Readings farther than 0.5 m from the rectangle's median are left
-/// out first: the corners of the rectangle can fall on the wall behind a thin
-/// person. None when fewer than 3 valid readings are found.
+/// pixels), over the readings of the nearest surface that fills at least a
+/// quarter of the rectangle (else of the largest one), keeping only those
+/// within 0.5 m of that surface's median. The thesis averages the whole
+/// rectangle; its corners, or most of it for a close, partly visible person,
+/// can fall on the wall behind. None when fewer than 3 valid readings are found.
 pub fn box_depth(depth: &DepthImage, bbox: &BBox, w: &DepthWindow) -> Option<(f64, usize)> {
     let (cx, cy) = bbox.center();
     let hx = ((bbox.width() as f64 * w.fraction) as usize).max(w.min_half) as i64;
@@ -103,9 +116,30 @@ pub fn box_depth(depth: &DepthImage, bbox: &BBox, w: &DepthWindow) -> Option<(f6
         return None;
     }
     v.sort_by(f32::total_cmp);
-    let median = v[v.len() / 2];
-    let kept: Vec<f32> = v.into_iter().filter(|d| (d - median).abs() <= 0.5).collect();
+    let surface = person_surface(&v);
+    let median = surface[surface.len() / 2];
+    let kept: Vec<f32> = surface.iter().copied().filter(|d| (d - median).abs() <= 0.5).collect();
     Some((kept.iter().map(|&d| d as f64).sum::<f64>() / kept.len() as f64, kept.len()))
+}
+
+/// The readings (sorted, at least 3) of the surface taken as the person:
+/// the nearest one with NEAREST_SHARE of them, else the largest.
+fn person_surface(sorted: &[f32]) -> &[f32] {
+    let mut surfaces = Vec::new();
+    let mut start = 0;
+    for k in 1..=sorted.len() {
+        if k == sorted.len() || sorted[k] - sorted[k - 1] > SURFACE_GAP {
+            surfaces.push(&sorted[start..k]);
+            start = k;
+        }
+    }
+    let enough = (NEAREST_SHARE * sorted.len() as f64).ceil() as usize;
+    surfaces
+        .iter()
+        .find(|s| s.len() >= enough.max(3))
+        .or_else(|| surfaces.iter().max_by_key(|s| s.len()))
+        .copied()
+        .unwrap_or(sorted)
 }
 
 /// The depth camera and where it is: enough to turn a box into a map position.
@@ -182,6 +216,34 @@ mod tests {
         assert_eq!(m, 2.0);
         assert!(n > 10);
         assert!(box_depth(&DepthImage::new(40, 40), &b, &w).is_none());
+    }
+
+    #[test]
+    fn box_depth_takes_the_near_person_over_the_wall_behind() {
+        // A close person, partly out of view, fills a third of the window; the
+        // wall 2 m behind fills the rest; a few speckles float in front.
+        let mut d = DepthImage::new(30, 30);
+        for y in 0..30 {
+            for x in 0..30 {
+                d.data[y * 30 + x] = if x < 10 { 1.1 + 0.002 * y as f32 } else { 3.1 };
+            }
+        }
+        for k in 0..6 {
+            d.data[(3 + 4 * k) * 30 + 20] = 0.45;
+        }
+        let whole = BBox::new(0.0, 0.0, 30.0, 30.0);
+        let w = DepthWindow { fraction: 0.5, ..DepthWindow::default() };
+        let (m, n) = box_depth(&d, &whole, &w).unwrap();
+        assert!((m - 1.129).abs() < 0.01, "the person at 1.1-1.16 m, not the wall: {m}");
+        assert!(n >= 290, "{n}");
+        // Under a quarter of the window: the person is taken as not there and the
+        // largest surface wins.
+        for y in 0..30 {
+            for x in 0..30 {
+                d.data[y * 30 + x] = if x < 5 { 1.1 } else { 3.1 };
+            }
+        }
+        assert!((box_depth(&d, &whole, &w).unwrap().0 - 3.1).abs() < 1e-6);
     }
 
     #[test]
