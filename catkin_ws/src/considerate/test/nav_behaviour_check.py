@@ -21,7 +21,7 @@ from nav_msgs.srv import GetPlan, GetPlanRequest
 from std_srvs.srv import Empty
 
 import nav_common
-from nav_common import goal, pose_stamped
+from nav_common import goal, pose_stamped, ys_at
 
 NODES = nav_common.graph_nodes()
 
@@ -221,16 +221,15 @@ class Behaviour(unittest.TestCase):
         self.nav.sleep_sim(1.0)
         # a 0.3 m box on the straight line along the alley (y = 7.35)
         self.nav.add_obstacle(1, 4.2, 7.6, size=(0.3, 0.3))
-        lowest = float("inf")
+        start = self.nav.len_track()
         before = len(self.nav.collisions)
-        while not self.nav.client.wait_for_result(rospy.Duration(0.1)):
-            p = self.nav.pose()
-            if abs(p[0] - 4.2) < 0.15:
-                lowest = min(lowest, p[1])
-            self.assertLess(rospy.get_time(), 1e9)
+        self.assertTrue(self.nav.client.wait_for_result(rospy.Duration(150)))
         self.assertEqual(self.nav.client.get_state(), GoalStatus.SUCCEEDED, self.nav.client.get_goal_status_text())
         self.assertEqual(len(self.nav.collisions), before)
-        self.assertLess(lowest, 7.45 - 0.24, "passed the box at y = %.2f" % lowest)
+        crossings = ys_at(self.nav.track_since(start), 4.2)
+        self.assertTrue(crossings, "the robot never passed x = 4.2")
+        # every pass beside the box, not through it (box from y = 7.45, Pepper 0.24 m wide each side)
+        self.assertLess(max(crossings), 7.45 - 0.24, "passed the box at y = %s" % ["%.2f" % y for y in crossings])
         self.nav.remove_obstacles()
 
     def test_7_kidnap_recovered_through_global_localization(self):

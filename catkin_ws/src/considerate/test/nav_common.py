@@ -52,6 +52,7 @@ class Nav:
             time.sleep(0.01)
         self.lock = threading.Lock()
         self.truth = None
+        self.track = []
         self.amcl = None
         self.collisions = []
         self.feedback = []
@@ -74,6 +75,10 @@ class Nav:
         p = m.pose.pose
         with self.lock:
             self.truth = (p.position.x, p.position.y, yaw_of(p.orientation))
+            # every ground-truth pose, not just the newest: a test that polls can
+            # be starved for longer than the robot takes to cross a spot
+            self.track.append(self.truth[:2])
+            del self.track[:-20000]
 
     def _amcl(self, m):
         p = m.pose.pose
@@ -87,6 +92,15 @@ class Nav:
     def pose(self):
         with self.lock:
             return self.truth
+
+    def track_since(self, k):
+        """The ground-truth (x, y) positions from index k on (see len_track)."""
+        with self.lock:
+            return list(self.track[k:])
+
+    def len_track(self):
+        with self.lock:
+            return len(self.track)
 
     def drive(self, x, y, yaw, timeout=150.0):
         """Send a goal, wait for the result; (state, status text, simulated seconds)."""
@@ -126,3 +140,15 @@ class Nav:
         end = rospy.get_time() + secs
         while rospy.get_time() < end and not rospy.is_shutdown():
             time.sleep(0.005)
+
+
+def ys_at(track, x0):
+    """y wherever the path crosses (or touches) x = x0, interpolated between
+    consecutive positions."""
+    ys = []
+    for (xa, ya), (xb, yb) in zip(track, track[1:]):
+        if xa == x0:
+            ys.append(ya)
+        elif (xa - x0) * (xb - x0) < 0:
+            ys.append(ya + (yb - ya) * (x0 - xa) / (xb - xa))
+    return ys
