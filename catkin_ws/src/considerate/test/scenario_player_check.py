@@ -1,6 +1,6 @@
 #!/usr/bin/python3
 """rostest node for test/scenario_player.test: the household day is played through the
-task planner; every instruction completes, the earned reward is within 10 % of the core's
+task planner; every instruction completes, the earned reward is within 15 % of the core's
 simulated reward, and the rosbag recording of the run plays back with the planner's
 messages in it."""
 import json

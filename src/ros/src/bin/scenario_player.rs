@@ -8,6 +8,12 @@
 //! from the latched status; the figures from list_instructions at the end.
 //!
 //!     rosrun considerate scenario_player SCENARIO.yaml [_planner:=best] [_timeout:=3600]
+//!         [_move_base_ns:=move_base]
+//!
+//! The day starts (its t = 0) once the planner reports its status and the
+//! move_base action server publishes its status: on a sped-up clock a
+//! navigation stack that comes up late would otherwise hold the first
+//! requests back for simulated minutes and change the whole day.
 //!
 //! Beyond the contract, a scenario may also script what people *say*: a
 //! `speech:` list of `{time, device, text}` (seconds from the start, the
@@ -28,6 +34,7 @@ use rosrust_msg::considerate_msgs::{
 };
 use rosrust_msg::considerate_msgs::Instruction as InstructionMsg;
 use rosrust_msg::considerate_msgs::{SpeechResult, SpokenText};
+use rosrust_msg::actionlib_msgs::GoalStatusArray;
 use serde::Deserialize;
 
 /// One scripted sentence of the `speech:` list.
@@ -121,11 +128,31 @@ fn main() {
         }
     }
 
-    // Wait for the planner's status (and the clock) before the day starts.
+    let ns: String = param("~move_base_ns", "move_base".to_string());
+    let nav_up = Arc::new(std::sync::atomic::AtomicBool::new(false));
+    let up2 = nav_up.clone();
+    let _nav_sub = rosrust::subscribe(&format!("{ns}/status"), 1, move |_: GoalStatusArray| {
+        up2.store(true, std::sync::atomic::Ordering::SeqCst);
+    })
+    .expect("subscribe move_base status");
+
+    // Wait for the planner's status, the navigation and the clock before the day starts.
     let wall = Instant::now();
-    while rosrust::is_ok() && (status.lock().expect("status").is_none() || now_s() <= 0.0) {
+    loop {
+        let planner_up = status.lock().expect("status").is_some();
+        let navigation_up = nav_up.load(std::sync::atomic::Ordering::SeqCst);
+        if !rosrust::is_ok() || (planner_up && navigation_up && now_s() > 0.0) {
+            break;
+        }
         if wall.elapsed() > Duration::from_secs(60) {
-            eprintln!("scenario_player: no status from the task planner after 60 s");
+            let missing = if !planner_up {
+                "no status from the task planner on /considerate/status".to_string()
+            } else if !navigation_up {
+                format!("no status from the move_base action server on {ns}/status")
+            } else {
+                "the clock is still at 0 (use_sim_time without /clock?)".to_string()
+            };
+            eprintln!("scenario_player: {missing} after 60 s");
             std::process::exit(1);
         }
         std::thread::sleep(Duration::from_millis(50));
