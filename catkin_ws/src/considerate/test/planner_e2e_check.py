@@ -13,6 +13,7 @@ import unittest
 import rospy
 import rostest
 import yaml
+from actionlib_msgs.msg import GoalStatusArray
 from considerate_msgs.msg import Instruction
 
 from planner_common import GRAPH, PRIORITIES, REPO, Recorder, connected, instruction, wait_until
@@ -58,6 +59,8 @@ class PlannerEndToEnd(unittest.TestCase):
         pub = rospy.Publisher("/instructions", Instruction, queue_size=100)
         wait_until(lambda: pub.get_num_connections() > 0, 30, "the planner to subscribe")
         connected([done])
+        # the day starts with the navigation up (on the 10x clock a late move_base costs minutes)
+        rospy.wait_for_message("/move_base/status", GoalStatusArray, timeout=60)
         items = scenario(int(rospy.get_param("~seed", 7)))
         t0 = rospy.get_time() + 1.0
         for it in items:
