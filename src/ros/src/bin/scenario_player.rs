@@ -50,6 +50,7 @@ struct SpeechScript {
     #[serde(default)]
     speech: Vec<SpeechLine>,
 }
+use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::{Arc, Mutex};
 use std::time::{Duration, Instant};
 
@@ -129,10 +130,10 @@ fn main() {
     }
 
     let ns: String = param("~move_base_ns", "move_base".to_string());
-    let nav_up = Arc::new(std::sync::atomic::AtomicBool::new(false));
+    let nav_up = Arc::new(AtomicBool::new(false));
     let up2 = nav_up.clone();
     let _nav_sub = rosrust::subscribe(&format!("{ns}/status"), 1, move |_: GoalStatusArray| {
-        up2.store(true, std::sync::atomic::Ordering::SeqCst);
+        up2.store(true, Ordering::SeqCst);
     })
     .expect("subscribe move_base status");
 
@@ -140,7 +141,7 @@ fn main() {
     let wall = Instant::now();
     loop {
         let planner_up = status.lock().expect("status").is_some();
-        let navigation_up = nav_up.load(std::sync::atomic::Ordering::SeqCst);
+        let navigation_up = nav_up.load(Ordering::SeqCst);
         if !rosrust::is_ok() || (planner_up && navigation_up && now_s() > 0.0) {
             break;
         }
