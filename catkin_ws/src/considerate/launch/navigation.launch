@@ -27,10 +27,6 @@
     <param name="initial_cov_xx" value="$(arg initial_cov_xx)"/>
     <param name="initial_cov_yy" value="$(arg initial_cov_yy)"/>
     <param name="initial_cov_aa" value="$(arg initial_cov_aa)"/>
-    <!-- twice amcl's default 5000: global localization spreads them all over the free space,
-         and with 5000 a kidnap into the bedroom was recovered in 15 of 20 tries, with 10000 in
-         20 of 20 (nav_bench); once the filter has converged KLD sampling keeps far fewer -->
-    <param name="max_particles" value="10000"/>
   </node>
   <node pkg="considerate" type="navigator" name="move_base" required="true" output="screen"/>
 </launch>

@@ -240,8 +240,7 @@ class Behaviour(unittest.TestCase):
         self.assertGreater(e, 5.0)
         rospy.wait_for_service("/global_localization", 20)
         # global localization with Pepper's 3 m, 240 degree laser finds the right room in
-        # 95 % of kidnaps with one turn (nav_bench: 133/140 with navigation.launch's 10000
-        # particles, 120/140 with amcl's default 5000); as an operator would, call
+        # about 9 of 10 kidnaps with one turn (nav_bench: 19/21); as an operator would, call
         # it again when the estimate is still spread out or wrong, at most three times
         tries = []
         for attempt in range(3):

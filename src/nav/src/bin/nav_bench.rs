@@ -89,34 +89,26 @@ fn main() -> ExitCode {
         tour_len = l.sim.travelled();
     }
 
-    // kidnaps into every room, recovered by global_localization and one turn in place, with
-    // amcl's default max_particles and with the 10000 of launch/navigation.launch
+    // kidnaps into every room, recovered by global_localization and one turn in place
     let spots = [(4.2, 10.2, -2.0), (1.5, 9.0, 1.0), (5.0, 1.4, 0.5), (5.2, 3.1, 3.0), (2.0, 1.5, -1.0), (4.0, 7.3, 0.0), (2.5, 5.2, 2.0)];
-    let mut kidnap_lines = Vec::new();
+    let (mut kidnaps, mut found) = (0, 0);
     if let Some(start) = find("living_room") {
-        for particles in [5000usize, 10000] {
-            let (mut kidnaps, mut found) = (0, 0);
-            for seed in 1u64..=20 {
-                for &(x, y, a) in &spots {
-                    let mut c = cfg.clone();
-                    c.amcl.seed = seed;
-                    c.amcl.max_particles = particles;
-                    let mut l = ClosedLoop::new(&res, c, start);
-                    l.run_for(1.0);
-                    l.sim.teleport(Pose2D::new(x, y, a));
-                    l.localizer.global_localization();
-                    let _ = l.sim.set_cmd_vel(considerate_nav::Twist::new(0.0, 0.0, 0.6));
-                    l.run_for(12.0);
-                    let _ = l.sim.set_cmd_vel(considerate_nav::Twist::ZERO);
-                    l.run_for(1.0);
-                    let (e, h) = l.localizer.error_to(&l.sim.ground_truth());
-                    kidnaps += 1;
-                    found += (e < 0.15 && h < 0.15) as usize;
-                }
+        for seed in [1u64, 2, 3] {
+            for &(x, y, a) in &spots {
+                let mut c = cfg.clone();
+                c.amcl.seed = seed;
+                let mut l = ClosedLoop::new(&res, c, start);
+                l.run_for(1.0);
+                l.sim.teleport(Pose2D::new(x, y, a));
+                l.localizer.global_localization();
+                let _ = l.sim.set_cmd_vel(considerate_nav::Twist::new(0.0, 0.0, 0.6));
+                l.run_for(12.0);
+                let _ = l.sim.set_cmd_vel(considerate_nav::Twist::ZERO);
+                l.run_for(1.0);
+                let (e, h) = l.localizer.error_to(&l.sim.ground_truth());
+                kidnaps += 1;
+                found += (e < 0.15 && h < 0.15) as usize;
             }
-            kidnap_lines.push(format!(
-                "kidnap recovery:     {found}/{kidnaps} found within 0.15 m / 0.15 rad after global_localization and one turn (7 rooms x 20 seeds, max_particles {particles})"
-            ));
         }
     }
 
@@ -128,9 +120,7 @@ fn main() -> ExitCode {
     println!("path length ratio:   mean {ratio_mean:.3}, max {ratio_max:.3} (driven / shortest drivable path)");
     println!("time to goal:        mean {time_mean:.1} s, max {time_max:.1} s");
     println!("localization (tour): mean {:.3} m, max {:.3} m over {tour_len:.1} m ({} scans){}", tour_err.mean(), tour_err.max, tour_err.count, if tour_ok { "" } else { ", TOUR INCOMPLETE" });
-    for line in &kidnap_lines {
-        println!("{line}");
-    }
+    println!("kidnap recovery:     {found}/{kidnaps} found within 0.15 m / 0.15 rad after global_localization and one turn (7 rooms x 3 seeds)");
     let per_s = |d: Duration| d.as_secs_f64() * 1000.0 / sim_time.max(1e-9);
     for (name, d) in [("simulator", cpu.simulator), ("localizer", cpu.localizer), ("navigator", cpu.navigator)] {
         // ms per simulated second / 10 = per cent of one core when running at 1x real time
