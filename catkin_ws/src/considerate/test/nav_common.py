@@ -52,7 +52,7 @@ class Nav:
             time.sleep(0.01)
         self.lock = threading.Lock()
         self.truth = None
-        self.track = []
+        self.track, self.track_dropped = [], 0
         self.amcl = None
         self.collisions = []
         self.feedback = []
@@ -78,7 +78,10 @@ class Nav:
             # every ground-truth pose, not just the newest: a test that polls can
             # be starved for longer than the robot takes to cross a spot
             self.track.append(self.truth[:2])
-            del self.track[:-20000]
+            if len(self.track) > 20000:
+                # keep indices absolute (len_track/track_since) while dropping the oldest
+                self.track_dropped += len(self.track) - 20000
+                del self.track[:-20000]
 
     def _amcl(self, m):
         p = m.pose.pose
@@ -94,13 +97,15 @@ class Nav:
             return self.truth
 
     def track_since(self, k):
-        """The ground-truth (x, y) positions from index k on (see len_track)."""
+        """The ground-truth (x, y) positions from index k on (see len_track); the
+        oldest are dropped beyond 20000."""
         with self.lock:
-            return list(self.track[k:])
+            return list(self.track[max(0, k - self.track_dropped):])
 
     def len_track(self):
+        """How many ground-truth poses have arrived so far."""
         with self.lock:
-            return len(self.track)
+            return self.track_dropped + len(self.track)
 
     def drive(self, x, y, yaw, timeout=150.0):
         """Send a goal, wait for the result; (state, status text, simulated seconds)."""
