@@ -30,7 +30,7 @@ from sensor_msgs.msg import Image
 PKG = rospkg.RosPack().get_path("considerate")
 sys.path.insert(0, os.path.join(PKG, "test"))
 import vision_bag  # noqa: E402
-from planner_common import Recorder, connected, wait_until  # noqa: E402
+from planner_common import Recorder, wait_until  # noqa: E402
 
 
 def iou(a, b):
@@ -77,7 +77,6 @@ class VisionBag(unittest.TestCase):
         cls.boxes = Recorder("/considerate/vision/detections", BoundingBoxes)
         cls.image = Recorder("/considerate/vision/image", Image)
         wait_until(lambda: any(s.seeing for s in cls.status.get()), 60, "vision_perception to load its models", poll=0.1)
-        connected([cls.people, cls.skeletons, cls.boxes, cls.image])
         rospy.wait_for_service("/considerate/list_humans", timeout=30)
 
         truth = vision_bag.load_truth()
