@@ -25,6 +25,7 @@ pub mod amcl;
 pub mod closed_loop;
 pub mod costmap;
 pub mod distance;
+pub mod footprint;
 pub mod dwa;
 pub mod geometry;
 pub mod navigator;

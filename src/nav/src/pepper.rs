@@ -12,12 +12,19 @@ pub const MAX_VEL_THETA: f64 = 1.0;
 pub const ACC_LIM_XY: f64 = 0.6;
 /// Yaw acceleration limit, rad/s².
 pub const ACC_LIM_THETA: f64 = 1.5;
-/// Radius of the disc the base fits in, m (Pepper is 0.48 m deep and 0.425 m wide); the
-/// simulator's collision footprint.
-pub const FOOTPRINT_RADIUS: f64 = 0.24;
+/// The base's collision disc (the URDF's bumper ring, `base_collision` of urdf/pepper.urdf:
+/// Pepper is 0.48 m deep and 0.425 m wide): radius, m, and its centre's x in base_footprint.
+/// `footprint::from_urdf` reads them from the URDF; a test keeps these equal to it.
+pub const FOOTPRINT_RADIUS: f64 = 0.245;
+pub const FOOTPRINT_OFFSET_X: f64 = -0.02;
+/// The disc about base_footprint's origin that holds the footprint in every heading, m.
+pub const CIRCUMSCRIBED_RADIUS: f64 = 0.265;
+/// The clearance navigation keeps between the footprint and any obstacle, m.
+pub const SAFETY_MARGIN: f64 = 0.05;
 /// The radius the household map and the costmap keep the robot's centre away from
-/// obstacles, m: the footprint plus a 5 cm margin (considerate_map's ROBOT_RADIUS).
-pub const INSCRIBED_RADIUS: f64 = 0.30;
+/// obstacles, m: the circumscribed footprint plus the safety margin (considerate_map's
+/// ROBOT_RADIUS).
+pub const INSCRIBED_RADIUS: f64 = CIRCUMSCRIBED_RADIUS + SAFETY_MARGIN;
 
 /// naoqi_driver's laser: 61 ranges over +-2.0944 rad (240 deg), frame base_footprint.
 pub const LASER_BEAMS: usize = 61;

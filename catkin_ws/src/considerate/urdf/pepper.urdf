@@ -85,6 +85,10 @@
       <geometry><cylinder radius="0.245" length="0.03"/></geometry>
       <material name="grey"/>
     </visual>
+    <collision name="base_collision"> <!-- the bumper ring's disc over the skirt's height: navigation's footprint -->
+      <origin xyz="-0.02 0 -0.144" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.245" length="0.32"/></geometry>
+    </collision>
   </link>
   <joint name="KneePitch" type="revolute">
     <parent link="Pelvis"/><child link="Tibia"/>

@@ -331,7 +331,7 @@ mod tests {
         assert_eq!(c.cost_at(4.02, 2.0), LETHAL_OBSTACLE);
         assert_eq!(c.cost_at(3.80, 2.0), INSCRIBED_INFLATED_OBSTACLE); // 0.2 m
         let mid = c.cost_at(3.62, 2.0); // 0.4 m from the wall's cell centre
-        let expect = (252.0 * (-10.0f64 * (0.40 - 0.30)).exp()) as u8;
+        let expect = (252.0 * (-10.0f64 * (0.40 - c.params().robot_radius)).exp()) as u8;
         assert_eq!(mid, expect);
         assert_eq!(c.cost_at(3.0, 2.0), FREE_SPACE);
         assert_eq!(c.cost_at(-1.0, 2.0), LETHAL_OBSTACLE);

@@ -3,9 +3,14 @@
 //! * [`world`]: the static map as the simulator sees it (solid cells + distance field).
 //! * [`obstacles`]: movable circles and boxes, with ray and distance queries.
 //! * [`laser`]: a ray-caster shaped like naoqi_driver's laser (or denser).
-//! * [`simulator`]: velocity limits, acceleration limits, collisions, noisy odometry.
+//! * [`simulator`]: velocity limits, acceleration limits, collisions, noisy odometry,
+//!   clearance and a trajectory digest.
+//! * [`lockstep`]: the step handshake's bookkeeping (docs/ros.md, "Lockstep").
+//! * [`governor`]: the free-running clock's real-time factor.
 
+pub mod governor;
 pub mod laser;
+pub mod lockstep;
 pub mod obstacles;
 pub mod simulator;
 pub mod world;
@@ -14,3 +19,5 @@ pub use laser::LaserParams;
 pub use obstacles::{ObstacleId, Shape};
 pub use simulator::{Collision, SimError, SimParams, Simulator};
 pub use world::StaticWorld;
+pub use governor::Governor;
+pub use lockstep::{Coordinator, Counts, InputTracker, Turn, Wake};

@@ -19,7 +19,9 @@ pub struct SimParams {
     pub acc_lim_x: f64,
     pub acc_lim_y: f64,
     pub acc_lim_theta: f64,
+    /// the collision disc: radius and its centre's x in the base frame (the URDF's)
     pub footprint_radius: f64,
+    pub footprint_offset_x: f64,
     /// odometry noise: stddev of the relative error of each translation component
     pub odom_noise_trans: f64,
     /// stddev of the yaw error per radian turned
@@ -41,6 +43,7 @@ impl Default for SimParams {
             acc_lim_y: pepper::ACC_LIM_XY,
             acc_lim_theta: pepper::ACC_LIM_THETA,
             footprint_radius: pepper::FOOTPRINT_RADIUS,
+            footprint_offset_x: pepper::FOOTPRINT_OFFSET_X,
             odom_noise_trans: 0.03,
             odom_noise_rot: 0.03,
             odom_noise_rot_per_m: 0.02,
@@ -90,7 +93,19 @@ pub struct Simulator {
     time: f64,
     collisions: Vec<Collision>,
     travelled: f64,
+    min_clearance: f64,
+    digest: u64,
 }
+
+/// FNV-1a over 64-bit words: the trajectory digest.
+fn fnv(h: u64, word: u64) -> u64 {
+    let mut h = h;
+    for b in word.to_le_bytes() {
+        h = (h ^ b as u64).wrapping_mul(0x100_0000_01b3);
+    }
+    h
+}
+const FNV_OFFSET: u64 = 0xcbf2_9ce4_8422_2325;
 
 impl Simulator {
     /// A robot standing still at `start` (ground truth); odometry starts at the origin.
@@ -109,6 +124,8 @@ impl Simulator {
             time: 0.0,
             collisions: vec![],
             travelled: 0.0,
+            min_clearance: f64::INFINITY,
+            digest: FNV_OFFSET,
         }
     }
 
@@ -139,6 +156,35 @@ impl Simulator {
     /// Ground-truth distance driven, m.
     pub fn travelled(&self) -> f64 {
         self.travelled
+    }
+
+    /// The footprint's distance to the nearest obstacle (map or movable) now, m (exact up to
+    /// 0.3 m, a lower bound beyond).
+    pub fn clearance(&self) -> f64 {
+        self.clearance_of(&self.truth)
+    }
+    /// The smallest clearance since the start (over every pose the robot stood at).
+    pub fn min_clearance(&self) -> f64 {
+        self.min_clearance.min(self.clearance())
+    }
+    /// A hash of every ground-truth pose the robot moved to, in order (steps at rest leave
+    /// it unchanged): equal digests, equal trajectories.
+    pub fn trajectory_digest(&self) -> u64 {
+        self.digest
+    }
+
+    /// Centre of the collision disc at `pose`.
+    fn disc_centre(&self, pose: &Pose2D) -> (f64, f64) {
+        let o = self.params.footprint_offset_x;
+        (pose.x + o * pose.theta.cos(), pose.y + o * pose.theta.sin())
+    }
+
+    fn clearance_of(&self, pose: &Pose2D) -> f64 {
+        let r = self.params.footprint_radius;
+        let (cx, cy) = self.disc_centre(pose);
+        let map = self.world.clearance_at(cx, cy, r + 0.3);
+        let movable = self.obstacles.iter().map(|(_, s)| s.distance(cx, cy)).fold(f64::INFINITY, f64::min);
+        map.min(movable) - r
     }
 
     /// Set the commanded velocity (held until the next command). A non-finite command
@@ -183,9 +229,18 @@ impl Simulator {
             return Some(c);
         }
         let delta = self.truth.relative(&next);
+        self.velocity = v;
+        if delta == Pose2D::default() {
+            // at rest nothing is drawn from the noise generator, so how long the robot
+            // waits (for a goal, say) never changes what happens after
+            return None;
+        }
         self.travelled += delta.x.hypot(delta.y);
         self.truth = next;
-        self.velocity = v;
+        self.min_clearance = self.min_clearance.min(self.clearance_of(&next));
+        for w in [next.x.to_bits(), next.y.to_bits(), next.theta.to_bits()] {
+            self.digest = fnv(self.digest, w);
+        }
         let measured = self.noisy(delta);
         self.odom = self.odom.compose(&measured);
         None
@@ -205,10 +260,11 @@ impl Simulator {
     /// Some(None): the map; Some(Some(id)): an obstacle; None: free.
     fn collides(&self, pose: &Pose2D) -> Option<Option<ObstacleId>> {
         let r = self.params.footprint_radius;
-        if self.world.clearance_at(pose.x, pose.y, r) < r {
+        let (cx, cy) = self.disc_centre(pose);
+        if self.world.clearance_at(cx, cy, r) < r {
             return Some(None);
         }
-        self.obstacles.iter().find(|(_, s)| s.distance(pose.x, pose.y) < r).map(|(id, _)| Some(*id))
+        self.obstacles.iter().find(|(_, s)| s.distance(cx, cy) < r).map(|(id, _)| Some(*id))
     }
 
     /// Whether the footprint at `pose` touches the map or an obstacle.
@@ -216,10 +272,15 @@ impl Simulator {
         self.collides(pose).is_some()
     }
 
-    /// A scan from the current ground-truth pose.
+    /// A scan from the current ground-truth pose. Its range noise is drawn from a generator
+    /// seeded by the seed and the pose: scans taken standing still are identical, and how
+    /// many were taken never changes later ones.
     pub fn scan(&mut self) -> LaserScan {
         let shapes: Vec<Shape> = self.obstacles.iter().map(|(_, s)| *s).collect();
-        laser::cast(&self.params.laser, &self.world, &shapes, &self.truth, &mut self.rng)
+        let t = &self.truth;
+        let key = [t.x.to_bits(), t.y.to_bits(), t.theta.to_bits()].into_iter().fold(fnv(FNV_OFFSET, self.params.seed), fnv);
+        let mut rng = Rng::new(key);
+        laser::cast(&self.params.laser, &self.world, &shapes, &self.truth, &mut rng)
     }
 
     pub fn add_obstacle(&mut self, shape: Shape) -> Result<ObstacleId, SimError> {
@@ -326,7 +387,8 @@ mod tests {
         }
         let c = hit.expect("must hit the obstacle");
         assert_eq!(c.obstacle, Some(id));
-        assert!(c.pose.x > 2.0 && c.pose.x < 2.06, "{:?}", c.pose);
+        // the disc (r 0.245, centre 0.02 m behind) meets the circle's surface at x = 2.3
+        assert!(c.pose.x > 2.04 && c.pose.x <= 2.075, "{:?}", c.pose);
         assert_eq!(s.velocity(), Twist::ZERO);
         // the scan sees it in front
         assert!(s.scan().ranges[30] < 0.3);
@@ -341,7 +403,49 @@ mod tests {
         }
         let c = wall.expect("must hit the wall");
         assert_eq!(c.obstacle, None);
-        assert!(c.pose.y >= 0.3 && c.pose.y < 0.33, "{:?}", c.pose);
+        assert!(c.pose.y >= 0.295 && c.pose.y < 0.33, "{:?}", c.pose);
         assert!(s.add_obstacle(Shape::Circle { x: 0.0, y: 0.0, radius: -1.0 }).is_err());
+    }
+
+    #[test]
+    fn waiting_changes_nothing_that_follows() {
+        let run = |idle: usize| {
+            let mut s = Simulator::new(corridor(), SimParams::default(), Pose2D::new(1.0, 1.0, 0.0));
+            for _ in 0..idle {
+                s.step(0.05);
+                let _ = s.scan();
+            }
+            s.set_cmd_vel(Twist::new(0.3, 0.0, 0.1)).unwrap();
+            let mut scans = vec![];
+            for _ in 0..40 {
+                s.step(0.05);
+                scans.push(s.scan().ranges);
+            }
+            (s.odom(), s.ground_truth(), s.trajectory_digest(), scans)
+        };
+        let a = run(0);
+        assert_eq!(a, run(57));
+        let mut still = Simulator::new(corridor(), SimParams::default(), Pose2D::new(1.0, 1.0, 0.0));
+        let d0 = still.trajectory_digest();
+        still.step(0.05);
+        assert_eq!(still.trajectory_digest(), d0, "standing still leaves the digest");
+        assert_eq!(still.scan(), still.scan(), "two scans from one pose are one scan");
+        assert_ne!(a.2, d0);
+    }
+
+    #[test]
+    fn clearance_is_the_footprint_to_the_nearest_surface() {
+        // wall cells y < 0.05; the disc centre is at the pose (heading along y, offset -0.02 in y)
+        let mut s = Simulator::new(corridor(), exact(), Pose2D::new(3.0, 0.45, std::f64::consts::FRAC_PI_2));
+        assert!((s.clearance() - (0.43 - 0.05 - 0.245)).abs() < 1e-6, "{}", s.clearance());
+        s.add_obstacle(Shape::Circle { x: 3.5, y: 0.43, radius: 0.2 }).unwrap();
+        assert!((s.clearance() - (0.5 - 0.2 - 0.245)).abs() < 1e-6, "{}", s.clearance());
+        // driving away (along +y): the smallest clearance stays the one at the start
+        s.set_cmd_vel(Twist::new(0.2, 0.0, 0.0)).unwrap();
+        for _ in 0..10 {
+            assert!(s.step(0.05).is_none());
+        }
+        assert!(s.clearance() > s.min_clearance() + 1e-3, "{}", s.clearance());
+        assert!((s.min_clearance() - 0.055).abs() < 1e-6, "{}", s.min_clearance());
     }
 }

@@ -1,0 +1,137 @@
+//! The robot's footprint read from its URDF (urdf-rs): the disc navigation keeps off every
+//! obstacle.
+//!
+//! The footprint is the widest vertical collision cylinder of the robot's lower part (its
+//! bottom below `BASE_HEIGHT` above the floor), placed by the joint chain at the zero pose
+//! from the URDF's root link (base_footprint, on the floor). Pepper's is `base_collision`,
+//! the bumper ring's disc: radius 0.245 m, centre 0.02 m behind base_footprint.
+use crate::pepper;
+use std::collections::HashMap;
+use std::fmt;
+
+/// Collision shapes whose bottom is at most this high above the floor belong to the base, m.
+pub const BASE_HEIGHT: f64 = 0.4;
+
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Footprint {
+    pub radius: f64,
+    /// the disc centre in base_footprint, m
+    pub offset_x: f64,
+    pub offset_y: f64,
+}
+
+impl Default for Footprint {
+    /// Pepper's (pepper::FOOTPRINT_*), equal to what `from_urdf` reads from urdf/pepper.urdf.
+    fn default() -> Self {
+        Footprint { radius: pepper::FOOTPRINT_RADIUS, offset_x: pepper::FOOTPRINT_OFFSET_X, offset_y: 0.0 }
+    }
+}
+
+impl Footprint {
+    /// The disc about base_footprint's origin that holds the footprint in every heading.
+    pub fn circumscribed_radius(&self) -> f64 {
+        self.offset_x.hypot(self.offset_y) + self.radius
+    }
+}
+
+#[derive(Debug, Clone, PartialEq)]
+pub enum FootprintError {
+    Parse(String),
+    /// no vertical collision cylinder near the floor
+    NoBaseCylinder,
+}
+
+impl fmt::Display for FootprintError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            FootprintError::Parse(e) => write!(f, "the URDF cannot be read: {e}"),
+            FootprintError::NoBaseCylinder => {
+                write!(f, "the URDF has no vertical collision cylinder within {BASE_HEIGHT} m of the floor to take as the base's footprint")
+            }
+        }
+    }
+}
+
+impl std::error::Error for FootprintError {}
+
+/// A pose as (x, y, z, yaw); roll and pitch of the chain are taken as zero (a base).
+type Frame = (f64, f64, f64, f64);
+
+fn compose(a: Frame, xyz: [f64; 3], yaw: f64) -> Frame {
+    let (c, s) = (a.3.cos(), a.3.sin());
+    (a.0 + c * xyz[0] - s * xyz[1], a.1 + s * xyz[0] + c * xyz[1], a.2 + xyz[2], a.3 + yaw)
+}
+
+/// The footprint of the URDF `text`.
+pub fn from_urdf(text: &str) -> Result<Footprint, FootprintError> {
+    let robot = urdf_rs::read_from_string(text).map_err(|e| FootprintError::Parse(e.to_string()))?;
+    let children: std::collections::HashSet<&str> = robot.joints.iter().map(|j| j.child.link.as_str()).collect();
+    let root = robot.links.iter().find(|l| !children.contains(l.name.as_str())).ok_or(FootprintError::NoBaseCylinder)?;
+    // link frames at the zero pose, breadth first from the root
+    let mut frames: HashMap<String, Frame> = HashMap::from([(root.name.clone(), (0.0, 0.0, 0.0, 0.0))]);
+    let mut grew = true;
+    while grew {
+        grew = false;
+        for j in &robot.joints {
+            if frames.contains_key(&j.child.link) {
+                continue;
+            }
+            if let Some(&parent) = frames.get(&j.parent.link) {
+                frames.insert(j.child.link.clone(), compose(parent, j.origin.xyz.0, j.origin.rpy.0[2]));
+                grew = true;
+            }
+        }
+    }
+    let mut best: Option<(f64, Footprint)> = None;
+    for link in &robot.links {
+        let Some(&frame) = frames.get(&link.name) else { continue };
+        for c in &link.collision {
+            let urdf_rs::Geometry::Cylinder { radius, length } = c.geometry else { continue };
+            let [roll, pitch, yaw] = c.origin.rpy.0;
+            if roll.abs() > 1e-6 || pitch.abs() > 1e-6 {
+                continue; // not vertical
+            }
+            let at = compose(frame, c.origin.xyz.0, yaw);
+            if at.2 - 0.5 * length > BASE_HEIGHT {
+                continue;
+            }
+            let fp = Footprint { radius, offset_x: at.0, offset_y: at.1 };
+            let extent = fp.circumscribed_radius();
+            if best.as_ref().is_none_or(|(e, _)| extent > *e) {
+                best = Some((extent, fp));
+            }
+        }
+    }
+    best.map(|(_, fp)| fp).ok_or(FootprintError::NoBaseCylinder)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const PEPPER: &str = include_str!("../../../catkin_ws/src/considerate/urdf/pepper.urdf");
+
+    #[test]
+    fn pepper_footprint_is_the_urdf_bumper_and_the_constants_agree() {
+        let fp = from_urdf(PEPPER).unwrap();
+        // HipRoll sits 2e-05 m forward of the trunk
+        assert!((fp.radius - 0.245).abs() < 1e-12 && (fp.offset_x + 0.02).abs() < 1e-4 && fp.offset_y.abs() < 1e-9, "{fp:?}");
+        let d = Footprint::default();
+        assert!((d.radius - fp.radius).abs() < 1e-12 && (d.offset_x - fp.offset_x).abs() < 1e-4);
+        assert!((fp.circumscribed_radius() - pepper::CIRCUMSCRIBED_RADIUS).abs() < 1e-4);
+        assert!((pepper::INSCRIBED_RADIUS - pepper::CIRCUMSCRIBED_RADIUS - pepper::SAFETY_MARGIN).abs() < 1e-12);
+    }
+
+    #[test]
+    fn bad_urdfs_are_named() {
+        assert!(matches!(from_urdf("<robot"), Err(FootprintError::Parse(_))));
+        let no_base = r#"<robot name="r"><link name="a"><collision><origin xyz="0 0 2"/><geometry><cylinder radius="0.3" length="0.1"/></geometry></collision></link></robot>"#;
+        let e = from_urdf(no_base).unwrap_err();
+        assert_eq!(e, FootprintError::NoBaseCylinder);
+        assert!(e.to_string().contains("no vertical collision cylinder"));
+        let moved = r#"<robot name="r"><link name="f"/><link name="b"><collision><origin xyz="0.1 0 0"/><geometry><cylinder radius="0.2" length="0.3"/></geometry></collision></link>
+            <joint name="j" type="fixed"><parent link="f"/><child link="b"/><origin xyz="0 0.05 0.1" rpy="0 0 1.5707963"/></joint></robot>"#;
+        let fp = from_urdf(moved).unwrap();
+        assert!((fp.offset_x - 0.0).abs() < 1e-6 && (fp.offset_y - 0.15).abs() < 1e-6, "{fp:?}");
+    }
+}
