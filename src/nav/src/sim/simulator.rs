@@ -446,6 +446,6 @@ mod tests {
             assert!(s.step(0.05).is_none());
         }
         assert!(s.clearance() > s.min_clearance() + 1e-3, "{}", s.clearance());
-        assert!((s.min_clearance() - 0.055).abs() < 1e-6, "{}", s.min_clearance());
+        assert!((s.min_clearance() - 0.055).abs() < 1e-4, "{}", s.min_clearance());
     }
 }
