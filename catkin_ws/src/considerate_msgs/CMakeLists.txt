@@ -5,7 +5,8 @@ cmake_minimum_required(VERSION 3.0.2)
 project(considerate_msgs)
 find_package(catkin REQUIRED COMPONENTS message_generation std_msgs geometry_msgs)
 add_message_files(FILES Instruction.msg Human.msg PlannerStatus.msg SpokenText.msg SpeechResult.msg
-  BoundingBox.msg BoundingBoxes.msg Skeleton.msg Skeletons.msg PersonPercept.msg PersonPercepts.msg VisionStatus.msg)
+  BoundingBox.msg BoundingBoxes.msg Skeleton.msg Skeletons.msg PersonPercept.msg PersonPercepts.msg VisionStatus.msg
+  LockstepStep.msg LockstepAck.msg SimStatus.msg)
 add_service_files(FILES AddInstruction.srv CancelInstruction.srv ListInstructions.srv RegisterHuman.srv
   ListHumans.srv UpdateHuman.srv EnrolPerson.srv)
 generate_messages(DEPENDENCIES std_msgs geometry_msgs)

@@ -1,6 +1,7 @@
 //! Shared helpers of the Considerate ROS nodes (rosrust).
 pub mod instruction_msg;
 pub mod junit;
+pub mod lockstep;
 pub mod move_base_client;
 pub mod nav_common;
 pub mod params;

@@ -149,25 +149,35 @@ pub struct MapToOdom(Arc<Mutex<Option<(Pose2D, f64)>>>);
 impl MapToOdom {
     /// Subscribes /tf and keeps the transform from `global_frame` to `odom_frame`.
     pub fn listen(global_frame: &str, odom_frame: &str) -> (Self, rosrust::Subscriber) {
+        let (me, cb) = Self::callback(global_frame, odom_frame);
+        (me, rosrust::subscribe("/tf", 100, cb).expect("subscribe /tf"))
+    }
+
+    /// The same, counted for the lockstep loop.
+    pub fn listen_in(lp: &crate::lockstep::Loop, global_frame: &str, odom_frame: &str) -> (Self, rosrust::Subscriber) {
+        let (me, cb) = Self::callback(global_frame, odom_frame);
+        (me, lp.subscribe("/tf", 1000, cb).expect("subscribe /tf"))
+    }
+
+    fn callback(global_frame: &str, odom_frame: &str) -> (Self, impl Fn(tf2_msgs::TFMessage) + Send + 'static) {
         let me = MapToOdom::default();
         let slot = me.0.clone();
         let (g, o) = (global_frame.to_string(), odom_frame.to_string());
-        let sub = rosrust::subscribe("/tf", 100, move |m: tf2_msgs::TFMessage| {
+        let cb = move |m: tf2_msgs::TFMessage| {
             for t in &m.transforms {
                 if t.header.frame_id.trim_start_matches('/') == g && t.child_frame_id.trim_start_matches('/') == o {
                     if let Some(yaw) = yaw_of(&t.transform.rotation) {
                         let p = Pose2D::new(t.transform.translation.x, t.transform.translation.y, yaw);
-                        *slot.lock().unwrap() = Some((p, sec(&t.header.stamp)));
+                        *slot.lock().unwrap_or_else(|e| e.into_inner()) = Some((p, sec(&t.header.stamp)));
                     }
                 }
             }
-        })
-        .expect("subscribe /tf");
-        (me, sub)
+        };
+        (me, cb)
     }
 
     pub fn get(&self) -> Option<(Pose2D, f64)> {
-        *self.0.lock().unwrap()
+        *self.0.lock().unwrap_or_else(|e| e.into_inner())
     }
 }
 

@@ -169,6 +169,17 @@ impl Coordinator {
         true
     }
 
+    /// A member the simulator had left out answers again (a late answer from the same
+    /// process): it joins at the next step, keeping its counts.
+    pub fn rejoin(&mut self, name: &str, totals: &[(String, u64)]) {
+        if let Some(m) = self.members.iter_mut().find(|m| m.name == name) {
+            if !m.joined {
+                m.hello = true;
+                self.counts.set_publisher(name, totals);
+            }
+        }
+    }
+
     /// The simulator published on `topic` in this step.
     pub fn published(&mut self, topic: &str) {
         self.counts.add(&self.simulator.clone(), topic);
@@ -343,6 +354,12 @@ mod tests {
         c.hello("/move_base");
         assert_eq!(c.counts().get("/move_base", "/cmd_vel"), 0, "a new process counts from zero");
         assert_eq!(c.turns(2.0), vec![Turn { member: "/move_base".into(), join: true }]);
+        c.answered("/move_base", true, Wake::NextStep, vec![], &[("/cmd_vel".into(), 2)]);
+        // late again, then its answer turns up: the same process, so its counts stay
+        c.timed_out("/move_base");
+        c.rejoin("/move_base", &[("/cmd_vel".into(), 3)]);
+        assert_eq!(c.counts().get("/move_base", "/cmd_vel"), 3);
+        assert_eq!(c.turns(2.1), vec![Turn { member: "/move_base".into(), join: true }]);
     }
 
     #[test]

@@ -10,7 +10,11 @@
 //! (PoseWithCovarianceStamped) and `particlecloud` (PoseArray), and tf map -> odom on every
 //! scan, stamped scan time + `~transform_tolerance`. Services `global_localization` and
 //! `request_nomotion_update` (std_srvs/Empty). Parameters: amcl's names (see docs/ros.md).
+//! With `/lockstep` true it is a lockstep member woken by each scan: the scan is processed in
+//! its turn, once the odometry of the scan's step is in (docs/ros.md, "Lockstep").
 use considerate_nav::amcl::{AmclParams, LikelihoodField, Localizer};
+use considerate_nav::sim::Wake;
+use considerate_ros::lockstep::{self, Counted, Loop, Member};
 use considerate_ros::nav_common::*;
 use rosrust_msg::{geometry_msgs, nav_msgs, sensor_msgs, std_srvs, tf2_msgs};
 use std::sync::{Arc, Mutex};
@@ -56,6 +60,56 @@ struct State {
     odom: OdomHistory,
     expected_beams: Option<usize>,
     last_stamp: rosrust::Time,
+    /// lockstep: scans received, processed in the next turn
+    pending: Vec<sensor_msgs::LaserScan>,
+}
+
+type Pubs = (rosrust::Publisher<geometry_msgs::PoseWithCovarianceStamped>, rosrust::Publisher<geometry_msgs::PoseArray>, Counted<tf2_msgs::TFMessage>);
+
+fn publish_estimate(s: &State, frame: &str, stamp: rosrust::Time, pubs: &Pubs) {
+    let e = s.loc.estimate();
+    let mut msg = geometry_msgs::PoseWithCovarianceStamped { header: header(frame, stamp.clone()), ..Default::default() };
+    msg.pose.pose = ros_pose(&e.pose, 0.0);
+    msg.pose.covariance = e.covariance_6x6();
+    let _ = pubs.0.send(msg);
+    let poses = s.loc.particles().iter().map(|p| ros_pose(&p.pose, 0.0)).collect();
+    let _ = pubs.1.send(geometry_msgs::PoseArray { header: header(frame, stamp), poses });
+}
+
+/// amcl's laser callback: the filter update at the scan's odometry, the estimate when it ran,
+/// and tf map -> odom (on every scan, stamped scan time + tolerance).
+fn process_scan(s: &mut State, m: &sensor_msgs::LaserScan, pubs: &Pubs, frames: (&str, &str), tolerance: f64, tf_broadcast: bool) {
+    // the odometry at the scan's time (amcl's tf lookup at the scan stamp)
+    let odom = match s.odom.at(sec(&m.header.stamp), 0.2) {
+        Some(o) => o,
+        None => {
+            rosrust::ros_warn_throttle!(5.0, "localizer: no odometry within 0.2 s of the scan; scan ignored");
+            return;
+        }
+    };
+    let n = m.ranges.len();
+    match s.expected_beams {
+        None => s.expected_beams = Some(n),
+        Some(e) if e != n => {
+            rosrust::ros_warn!("localizer: scan with {n} beams, the laser had {e}; ignored (amcl needs a constant beam count)");
+            return;
+        }
+        _ => {}
+    }
+    match s.loc.update(odom, &nav_scan(m)) {
+        Ok(true) => publish_estimate(s, frames.0, m.header.stamp.clone(), pubs),
+        Ok(false) => {}
+        Err(e) => {
+            rosrust::ros_warn!("localizer: {e}");
+        }
+    }
+    s.last_stamp = m.header.stamp.clone();
+    if tf_broadcast {
+        let stamp = time_from_sec(sec(&m.header.stamp) + tolerance);
+        if let Err(e) = pubs.2.send(tf_message(transform(frames.0, frames.1, stamp, &s.loc.map_to_odom(), 0.0))) {
+            rosrust::ros_warn_throttle!(5.0, "localizer: cannot publish /tf: {e}");
+        }
+    }
 }
 
 fn main() {
@@ -73,73 +127,40 @@ fn main() {
         "localizer: map {}x{}, {}..{} particles, initial pose ({:.2}, {:.2}, {:.2})",
         grid.width, grid.height, p.min_particles, p.max_particles, p.initial_pose_x, p.initial_pose_y, p.initial_pose_a
     );
-    let state = Arc::new(Mutex::new(State { loc, odom: OdomHistory::default(), expected_beams: None, last_stamp: rosrust::Time::default() }));
+    let lockstep_on = lockstep::enabled();
+    let state = Arc::new(Mutex::new(State { loc, odom: OdomHistory::default(), expected_beams: None, last_stamp: rosrust::Time::default(), pending: vec![] }));
+    let lp = Loop::new();
 
     let mut pose_pub = rosrust::publish::<geometry_msgs::PoseWithCovarianceStamped>("amcl_pose", 2).expect("advertise amcl_pose");
     pose_pub.set_latching(true);
     let mut cloud_pub = rosrust::publish::<geometry_msgs::PoseArray>("particlecloud", 2).expect("advertise particlecloud");
     cloud_pub.set_latching(true);
-    let tf_pub = rosrust::publish::<tf2_msgs::TFMessage>("/tf", 100).expect("advertise /tf");
-    let pubs = Arc::new((pose_pub, cloud_pub, tf_pub));
-
-    let publish_estimate = {
-        let gf = global_frame.clone();
-        move |s: &State, stamp: rosrust::Time, pubs: &(rosrust::Publisher<geometry_msgs::PoseWithCovarianceStamped>, rosrust::Publisher<geometry_msgs::PoseArray>, rosrust::Publisher<tf2_msgs::TFMessage>)| {
-            let e = s.loc.estimate();
-            let mut msg = geometry_msgs::PoseWithCovarianceStamped { header: header(&gf, stamp.clone()), ..Default::default() };
-            msg.pose.pose = ros_pose(&e.pose, 0.0);
-            msg.pose.covariance = e.covariance_6x6();
-            let _ = pubs.0.send(msg);
-            let poses = s.loc.particles().iter().map(|p| ros_pose(&p.pose, 0.0)).collect();
-            let _ = pubs.1.send(geometry_msgs::PoseArray { header: header(&gf, stamp), poses });
-        }
-    };
+    let tf_pub = lp.publish::<tf2_msgs::TFMessage>("/tf", 100).expect("advertise /tf");
+    let pubs: Arc<Pubs> = Arc::new((pose_pub, cloud_pub, tf_pub));
 
     let st = state.clone();
-    let _odom_sub = rosrust::subscribe("odom", 20, move |m: nav_msgs::Odometry| {
-        if let Some(p) = pose2d(&m.pose.pose) {
-            st.lock().unwrap().odom.push(sec(&m.header.stamp), p, twist2d(&m.twist.twist));
-        }
-    })
-    .expect("subscribe odom");
+    let _odom_sub = lp
+        .subscribe("odom", 100, move |m: nav_msgs::Odometry| {
+            if let Some(p) = pose2d(&m.pose.pose) {
+                st.lock().unwrap().odom.push(sec(&m.header.stamp), p, twist2d(&m.twist.twist));
+            }
+        })
+        .expect("subscribe odom");
 
-    let (st, pb, pe) = (state.clone(), pubs.clone(), publish_estimate.clone());
+    let (st, pb) = (state.clone(), pubs.clone());
     let (gf, of) = (global_frame.clone(), odom_frame.clone());
-    let _scan_sub = rosrust::subscribe("scan", 2, move |m: sensor_msgs::LaserScan| {
-        let mut s = st.lock().unwrap();
-        // the odometry at the scan's time (amcl's tf lookup at the scan stamp)
-        let odom = match s.odom.at(sec(&m.header.stamp), 0.2) {
-            Some(o) => o,
-            None => {
-                rosrust::ros_warn_throttle!(5.0, "localizer: no odometry within 0.2 s of the scan; scan ignored");
-                return;
+    let _scan_sub = lp
+        .subscribe("scan", 100, move |m: sensor_msgs::LaserScan| {
+            let mut s = st.lock().unwrap();
+            if lockstep_on {
+                s.pending.push(m);
+            } else {
+                process_scan(&mut s, &m, &pb, (&gf, &of), tolerance, tf_broadcast);
             }
-        };
-        let n = m.ranges.len();
-        match s.expected_beams {
-            None => s.expected_beams = Some(n),
-            Some(e) if e != n => {
-                rosrust::ros_warn!("localizer: scan with {n} beams, the laser had {e}; ignored (amcl needs a constant beam count)");
-                return;
-            }
-            _ => {}
-        }
-        match s.loc.update(odom, &nav_scan(&m)) {
-            Ok(true) => pe(&s, m.header.stamp.clone(), &pb),
-            Ok(false) => {}
-            Err(e) => {
- rosrust::ros_warn!("localizer: {e}");
- },
-        }
-        s.last_stamp = m.header.stamp.clone();
-        if tf_broadcast {
-            let stamp = time_from_sec(sec(&m.header.stamp) + tolerance);
-            let _ = pb.2.send(tf_message(transform(&gf, &of, stamp, &s.loc.map_to_odom(), 0.0)));
-        }
-    })
-    .expect("subscribe scan");
+        })
+        .expect("subscribe scan");
 
-    let (st, pb, pe) = (state.clone(), pubs.clone(), publish_estimate.clone());
+    let (st, pb) = (state.clone(), pubs.clone());
     let gf = global_frame.clone();
     let _init_sub = rosrust::subscribe("initialpose", 2, move |m: geometry_msgs::PoseWithCovarianceStamped| {
         let frame = m.header.frame_id.trim_start_matches('/');
@@ -164,8 +185,7 @@ fn main() {
         match s.loc.set_initial_pose(pose, cov) {
             Ok(()) => {
                 rosrust::ros_info!("localizer: initial pose ({:.2}, {:.2}, {:.2})", pose.x, pose.y, pose.theta);
-                let stamp = rosrust::now();
-                pe(&s, stamp, &pb);
+                publish_estimate(&s, &gf, rosrust::now(), &pb);
             }
             Err(e) => {
  rosrust::ros_warn!("localizer: {e}");
@@ -174,12 +194,12 @@ fn main() {
     })
     .expect("subscribe initialpose");
 
-    let (st, pb, pe) = (state.clone(), pubs.clone(), publish_estimate.clone());
+    let (st, pb, gf) = (state.clone(), pubs.clone(), global_frame.clone());
     let _gl = rosrust::service::<std_srvs::Empty, _>("global_localization", move |_| {
         let mut s = st.lock().unwrap();
         s.loc.global_localization();
         rosrust::ros_info!("localizer: global localization, {} particles spread over the free space", s.loc.particles().len());
-        pe(&s, rosrust::now(), &pb);
+        publish_estimate(&s, &gf, rosrust::now(), &pb);
         Ok(std_srvs::EmptyRes {})
     })
     .expect("advertise global_localization");
@@ -191,9 +211,18 @@ fn main() {
     .expect("advertise request_nomotion_update");
 
     // the initial estimate, latched, before the first scan
-    {
-        let s = state.lock().unwrap();
-        publish_estimate(&s, rosrust::now(), &pubs);
+    publish_estimate(&state.lock().unwrap(), &global_frame, rosrust::now(), &pubs);
+    if !lockstep_on {
+        rosrust::spin();
+        return;
     }
-    rosrust::spin();
+    let mut member = Member::new(&lp, Wake::OnTrigger, &["scan"]).expect("join the lockstep loop");
+    while let Some(turn) = member.next_turn() {
+        let mut s = state.lock().unwrap();
+        for m in std::mem::take(&mut s.pending) {
+            process_scan(&mut s, &m, &pubs, (&global_frame, &odom_frame), tolerance, tf_broadcast);
+        }
+        drop(s);
+        member.done(turn, Wake::OnTrigger);
+    }
 }

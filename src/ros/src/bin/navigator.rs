@@ -16,8 +16,15 @@
 //! (nav_msgs/Odometry); obstacles come from `scan`. Parameters: move_base's, costmap_2d's
 //! (under ~global_costmap/), global_planner's (~GlobalPlanner/) and DWA's
 //! (~DWAPlannerROS/); see docs/ros.md.
+//!
+//! With `/lockstep` true it is a lockstep member that runs every control period in its turn:
+//! goals, cancels and scans that arrived are applied at the start of the turn, at the turn's
+//! simulated time, so what it does never depends on when a message happened to arrive
+//! (docs/ros.md, "Lockstep").
 use considerate_nav::navigator::{GoalStatus, NavParams, Navigator};
+use considerate_nav::sim::Wake;
 use considerate_nav::{Pose2D, Twist};
+use considerate_ros::lockstep::{self, Counted, Loop, Member};
 use considerate_ros::nav_common::*;
 use rosrust_msg::actionlib_msgs::{GoalID, GoalStatus as RosStatus, GoalStatusArray};
 use rosrust_msg::move_base_msgs::{MoveBaseActionFeedback, MoveBaseActionGoal, MoveBaseActionResult, MoveBaseFeedback, MoveBaseGoal};
@@ -103,8 +110,14 @@ struct Tracked {
     ended_at: Option<f64>,
 }
 
+/// Work a callback hands to the control loop (lockstep) or does at once: (state, now).
+type Job = Box<dyn FnOnce(&mut State, f64) + Send>;
+
 struct State {
     nav: Navigator,
+    /// lockstep: what arrived since the last turn, in order
+    deferred: Vec<Job>,
+    lockstep: bool,
     goals: Vec<Tracked>,
     /// index into goals of the goal the navigator drives
     active: Option<String>,
@@ -117,9 +130,25 @@ struct Pubs {
     status: rosrust::Publisher<GoalStatusArray>,
     feedback: rosrust::Publisher<MoveBaseActionFeedback>,
     result: rosrust::Publisher<MoveBaseActionResult>,
-    cmd: rosrust::Publisher<geometry_msgs::Twist>,
+    cmd: Counted<geometry_msgs::Twist>,
     global_plan: rosrust::Publisher<nav_msgs::Path>,
     local_plan: rosrust::Publisher<nav_msgs::Path>,
+}
+
+/// Run `job` now (free-running) or in the next turn (lockstep).
+fn run_or_defer(st: &Mutex<State>, job: impl FnOnce(&mut State, f64) + Send + 'static) {
+    let mut s = st.lock().unwrap_or_else(|e| e.into_inner());
+    if s.lockstep {
+        s.deferred.push(Box::new(job));
+    } else {
+        job(&mut s, sec(&rosrust::now()));
+    }
+}
+
+fn send_cmd(pubs: &Pubs, t: &Twist) {
+    if let Err(e) = pubs.cmd.send(ros_twist(t)) {
+        rosrust::ros_warn_throttle!(5.0, "move_base: cannot publish cmd_vel: {e}");
+    }
 }
 
 fn ros_status(t: &Tracked) -> RosStatus {
@@ -170,41 +199,47 @@ fn main() {
         "move_base: map {}x{}, controller {} Hz, planner {} Hz, robot_radius {} m",
         grid.width, grid.height, p.controller_frequency, p.planner_frequency, p.costmap.robot_radius
     );
-    let state = Arc::new(Mutex::new(State { nav, goals: vec![], active: None, odom: OdomHistory::default(), counter: 0, was_active: false }));
+    let lockstep_on = lockstep::enabled();
+    let lp = Loop::new();
+    let state = Arc::new(Mutex::new(State { nav, deferred: vec![], lockstep: lockstep_on, goals: vec![], active: None, odom: OdomHistory::default(), counter: 0, was_active: false }));
     let pubs = Arc::new(Pubs {
         status: rosrust::publish("move_base/status", 10).expect("advertise status"),
         feedback: rosrust::publish("move_base/feedback", 10).expect("advertise feedback"),
         result: rosrust::publish("move_base/result", 10).expect("advertise result"),
-        cmd: rosrust::publish("cmd_vel", 1).expect("advertise cmd_vel"),
+        cmd: lp.publish("cmd_vel", 10).expect("advertise cmd_vel"),
         global_plan: rosrust::publish("/considerate/global_plan", 1).expect("advertise global_plan"),
         local_plan: rosrust::publish("/considerate/local_plan", 1).expect("advertise local_plan"),
     });
-    let (m2o, _tf_sub) = MapToOdom::listen(&global_frame, &odom_frame);
+    let (m2o, _tf_sub) = MapToOdom::listen_in(&lp, &global_frame, &odom_frame);
 
     let st = state.clone();
-    let _odom_sub = rosrust::subscribe("odom", 5, move |m: nav_msgs::Odometry| {
-        if let Some(p) = pose2d(&m.pose.pose) {
-            st.lock().unwrap().odom.push(sec(&m.header.stamp), p, twist2d(&m.twist.twist));
-        }
-    })
-    .expect("subscribe odom");
+    let _odom_sub = lp
+        .subscribe("odom", 100, move |m: nav_msgs::Odometry| {
+            if let Some(p) = pose2d(&m.pose.pose) {
+                st.lock().unwrap_or_else(|e| e.into_inner()).odom.push(sec(&m.header.stamp), p, twist2d(&m.twist.twist));
+            }
+        })
+        .expect("subscribe odom");
 
     let (st, mo) = (state.clone(), m2o.clone());
-    let _scan_sub = rosrust::subscribe("scan", 2, move |m: sensor_msgs::LaserScan| {
-        let mut s = st.lock().unwrap();
-        // the robot's pose when the scan was taken, not now
-        let at_scan = s.odom.at(sec(&m.header.stamp), 0.2);
-        if let (Some(o), Some((m2o, _))) = (at_scan, mo.get()) {
-            s.nav.update_scan(&m2o.compose(&o), &nav_scan(&m));
-        }
-    })
-    .expect("subscribe scan");
+    let _scan_sub = lp
+        .subscribe("scan", 100, move |m: sensor_msgs::LaserScan| {
+            let mo = mo.clone();
+            run_or_defer(&st, move |s, _| {
+                // the robot's pose when the scan was taken, not now
+                let at_scan = s.odom.at(sec(&m.header.stamp), 0.2);
+                if let (Some(o), Some((m2o, _))) = (at_scan, mo.get()) {
+                    s.nav.update_scan(&m2o.compose(&o), &nav_scan(&m));
+                }
+            });
+        })
+        .expect("subscribe scan");
 
     // action goals
     let (st, pb, mo, gf, of) = (state.clone(), pubs.clone(), m2o.clone(), global_frame.clone(), odom_frame.clone());
     let _goal_sub = rosrust::subscribe("move_base/goal", 10, move |m: MoveBaseActionGoal| {
-        let now = sec(&rosrust::now());
-        let mut s = st.lock().unwrap();
+        let (pb, mo, gf, of) = (pb.clone(), mo.clone(), gf.clone(), of.clone());
+        run_or_defer(&st, move |s, now| {
         let mut id = m.goal_id.clone();
         if id.id.is_empty() {
             s.counter += 1;
@@ -247,13 +282,14 @@ fn main() {
                 }
             },
         }
+        });
     })
     .expect("subscribe move_base/goal");
 
     let (st, pb) = (state.clone(), pubs.clone());
     let _cancel_sub = rosrust::subscribe("move_base/cancel", 10, move |m: GoalID| {
-        let now = sec(&rosrust::now());
-        let mut s = st.lock().unwrap();
+        let pb = pb.clone();
+        run_or_defer(&st, move |s, now| {
         let Some(active) = s.active.clone() else { return };
         let stamp = s.goals.iter().find(|t| t.id.id == active).map(|t| sec(&t.id.stamp)).unwrap_or(0.0);
         let all = m.id.is_empty() && m.stamp.sec == 0 && m.stamp.nsec == 0;
@@ -261,9 +297,10 @@ fn main() {
         if all || by_stamp || m.id == active {
             s.nav.cancel();
             s.finish(&active, RosStatus::PREEMPTED, "canceled", &pb, now);
-            let _ = pb.cmd.send(ros_twist(&Twist::ZERO));
+            send_cmd(&pb, &Twist::ZERO);
             rosrust::ros_info!("move_base: goal {active} canceled");
         }
+        });
     })
     .expect("subscribe move_base/cancel");
 
@@ -303,16 +340,28 @@ fn main() {
 
     // the control loop on the ROS clock (simulated when /use_sim_time is true)
     let rate = rosrust::rate(p.controller_frequency);
+    let period = 1.0 / p.controller_frequency;
+    let mut member = lockstep_on.then(|| Member::new(&lp, Wake::NextStep, &[]).expect("join the lockstep loop"));
     let status_period = 0.2; // actionlib's status_frequency 5 Hz
     let mut last_status = f64::NEG_INFINITY;
     let mut last_plan_len = usize::MAX;
     let mut last_plan_end = Pose2D::new(f64::NAN, 0.0, 0.0);
     while rosrust::is_ok() {
-        let now_t = rosrust::now();
+        let turn = match member.as_mut() {
+            Some(m) => match m.next_turn() {
+                Some(t) => Some(t),
+                None => break,
+            },
+            None => None,
+        };
+        let now_t = turn.map(|t| time_from_sec(t.stamp)).unwrap_or_else(rosrust::now);
         let now = sec(&now_t);
         {
-            let mut guard = state.lock().unwrap();
+            let mut guard = state.lock().unwrap_or_else(|e| e.into_inner());
             let s = &mut *guard;
+            for job in std::mem::take(&mut s.deferred) {
+                job(s, now);
+            }
             if let Some(active) = s.active.clone() {
                 match s.robot_pose(&m2o) {
                     None => {
@@ -322,7 +371,7 @@ fn main() {
                         let out = s.nav.step(now, &pose, &vel);
                         match &out.status {
                             GoalStatus::Active => {
-                                let _ = pubs.cmd.send(ros_twist(&out.cmd_vel));
+                                send_cmd(&pubs, &out.cmd_vel);
                                 let mut fb = MoveBaseActionFeedback { header: header("", now_t.clone()), ..Default::default() };
                                 if let Some(t) = s.goals.iter().find(|t| t.id.id == active) {
                                     fb.status = ros_status(t);
@@ -335,7 +384,7 @@ fn main() {
                             }
                             st => {
                                 let (code, text) = (st.code(), st.text().to_string());
-                                let _ = pubs.cmd.send(ros_twist(&Twist::ZERO));
+                                send_cmd(&pubs, &Twist::ZERO);
                                 s.finish(&active, code, &text, &pubs, now);
                             }
                         }
@@ -343,7 +392,7 @@ fn main() {
                 }
                 s.was_active = true;
             } else if s.was_active {
-                let _ = pubs.cmd.send(ros_twist(&Twist::ZERO));
+                send_cmd(&pubs, &Twist::ZERO);
                 s.was_active = false;
             }
             // plans for rviz
@@ -368,6 +417,9 @@ fn main() {
                 let _ = pubs.status.send(GoalStatusArray { header: header("", now_t.clone()), status_list });
             }
         }
-        rate.sleep();
+        match (member.as_ref(), turn) {
+            (Some(m), Some(t)) => m.done(t, Wake::At(t.stamp + period)),
+            _ => rate.sleep(),
+        }
     }
 }

@@ -9,15 +9,29 @@
 //! `~laser_beams` dense ones), `base_pose_ground_truth` (nav_msgs/Odometry in map, as stage
 //! does), `~collision` (geometry_msgs/PoseStamped where the base stopped) with a warning,
 //! `~obstacles` (visualization_msgs/MarkerArray, latched) and, when `/use_sim_time` is true,
-//! `/clock` running `~speed_up` times faster than the wall clock. Tests move things with
+//! `/clock`, and `~status` (considerate_msgs/SimStatus: real-time factor, clearance of the
+//! footprint now and over the run, trajectory digest, lockstep members and late answers)
+//! once per simulated second.
+//!
+//! Clock: with `/lockstep` true (and `/use_sim_time`) the clock steps only when the members
+//! `~lockstep_members` (default [amcl, move_base], in the order they run within a step)
+//! have answered their turns (docs/ros.md, "Lockstep"); `~speed_up` is then a cap (<= 0:
+//! as fast as they answer). Free-running, the clock runs `~speed_up` times faster than the
+//! wall clock, slowed by a governor while the controller's cmd_vel falls behind
+//! (`~command_period`, 0.1 s). The footprint is the URDF's (`robot_description`, else
+//! Pepper's built-in numbers; `~footprint_radius` overrides the radius). Tests move things with
 //! `~obstacle` (visualization_msgs/Marker: ADD a CYLINDER (scale.x = diameter) or CUBE at
 //! pose, DELETE by id, DELETEALL) and `~teleport` (geometry_msgs/PoseStamped in map: the
 //! ground truth jumps, odometry does not notice: a kidnap).
-use considerate_nav::sim::{LaserParams, Shape, SimParams, Simulator, StaticWorld};
+use considerate_nav::footprint::{self, Footprint};
+use considerate_nav::sim::{Coordinator, Governor, LaserParams, Shape, SimParams, Simulator, StaticWorld, Wake};
 use considerate_nav::{Pose2D, Twist};
+use considerate_ros::lockstep::{self, Counted, Loop, ACK_TOPIC, STEP_TOPIC};
 use considerate_ros::nav_common::*;
-use rosrust_msg::{geometry_msgs, nav_msgs, rosgraph_msgs, sensor_msgs, visualization_msgs};
+use rosrust_msg::considerate_msgs::{LockstepAck, LockstepStep, SimStatus};
+use rosrust_msg::{geometry_msgs, nav_msgs, rosgraph_msgs, sensor_msgs, tf2_msgs, visualization_msgs};
 use std::collections::BTreeMap;
+use std::sync::mpsc::{channel, Receiver};
 use std::sync::{Arc, Mutex};
 use std::time::{Duration, Instant};
 
@@ -58,6 +72,129 @@ fn marker_of(id: i32, s: &Shape, stamp: rosrust::Time) -> visualization_msgs::Ma
     m
 }
 
+/// The footprint from `robot_description` when there is one.
+fn footprint() -> Footprint {
+    let urdf: String = param("robot_description", String::new());
+    if urdf.is_empty() {
+        return Footprint::default();
+    }
+    match footprint::from_urdf(&urdf) {
+        Ok(f) => f,
+        Err(e) => {
+            rosrust::ros_err!("pepper_sim: robot_description: {e}; using Pepper's built-in footprint");
+            Footprint::default()
+        }
+    }
+}
+
+fn sim_params() -> SimParams {
+    let d = SimParams::default();
+    let fp = footprint();
+    let beams: i32 = param("~laser_beams", 61);
+    let laser = if beams == 61 { LaserParams::default() } else { LaserParams::dense(beams.max(2) as usize) };
+    SimParams {
+        max_vel_x: param_f64("~max_vel_x", d.max_vel_x),
+        max_vel_y: param_f64("~max_vel_y", d.max_vel_y),
+        max_vel_trans: param_f64("~max_vel_trans", d.max_vel_trans),
+        max_vel_theta: param_f64("~max_vel_theta", d.max_vel_theta),
+        acc_lim_x: param_f64("~acc_lim_x", d.acc_lim_x),
+        acc_lim_y: param_f64("~acc_lim_y", d.acc_lim_y),
+        acc_lim_theta: param_f64("~acc_lim_theta", d.acc_lim_theta),
+        footprint_radius: param_f64("~footprint_radius", fp.radius),
+        footprint_offset_x: fp.offset_x,
+        odom_noise_trans: param_f64("~odom_noise_trans", d.odom_noise_trans),
+        odom_noise_rot: param_f64("~odom_noise_rot", d.odom_noise_rot),
+        odom_noise_rot_per_m: param_f64("~odom_noise_rot_per_m", d.odom_noise_rot_per_m),
+        laser: LaserParams { range_noise: param_f64("~laser_range_noise", LaserParams::default().range_noise), ..laser },
+        seed: param::<i32>("~seed", d.seed as i32) as u64,
+    }
+}
+
+/// What the loop's members read, counted.
+struct StatePubs {
+    odom: Counted<nav_msgs::Odometry>,
+    ground_truth: Counted<nav_msgs::Odometry>,
+    scan: Counted<sensor_msgs::LaserScan>,
+    tf: Counted<tf2_msgs::TFMessage>,
+}
+
+/// The lockstep side of the simulator: the members' turns and answers.
+struct Lockstep {
+    coordinator: Coordinator,
+    acks: Receiver<LockstepAck>,
+    _ack_sub: rosrust::Subscriber,
+    step_pub: rosrust::Publisher<LockstepStep>,
+    timeout: Duration,
+}
+
+impl Lockstep {
+    fn new(lp: &Loop) -> Lockstep {
+        let names: Vec<String> = param("~lockstep_members", vec!["amcl".to_string(), "move_base".to_string()]);
+        let members: Vec<String> = names.iter().map(|n| lp.resolve(n)).collect();
+        let (tx, acks) = channel();
+        let tx = Mutex::new(tx);
+        let ack_sub = rosrust::subscribe(ACK_TOPIC, 1000, move |m: LockstepAck| {
+            let _ = tx.lock().unwrap_or_else(|e| e.into_inner()).send(m);
+        })
+        .expect("subscribe /lockstep/ack");
+        let step_pub = rosrust::publish(STEP_TOPIC, 100).expect("advertise /lockstep/step");
+        Lockstep { coordinator: Coordinator::new(lp.node(), &members), acks, _ack_sub: ack_sub, step_pub, timeout: lockstep::timeout() }
+    }
+
+    /// Handle an answer that is not the one awaited: hellos, and late answers.
+    fn other_answer(&mut self, lp: &Loop, a: &LockstepAck) {
+        if a.stamp < 0.0 {
+            if self.coordinator.hello(&a.node) {
+                lp.forget(&a.node);
+            }
+        } else {
+            let totals: Vec<(String, u64)> = a.topics.iter().cloned().zip(a.counts.iter().copied()).collect();
+            self.coordinator.rejoin(&a.node, &totals);
+        }
+    }
+
+    fn drain(&mut self, lp: &Loop) {
+        while let Ok(a) = self.acks.try_recv() {
+            self.other_answer(lp, &a);
+        }
+    }
+
+    /// Give `member` its turn at `t` and wait for the answer.
+    fn turn(&mut self, lp: &Loop, t: f64, member: &str, join: bool) {
+        if join {
+            if let Err(topic) = lp.wait_connected(self.timeout) {
+                rosrust::ros_warn!("lockstep: {member} joins while {topic} still has a subscriber connecting");
+            }
+        }
+        let (publishers, topics, counts) = self.coordinator.counts().to_lists();
+        let step = LockstepStep { stamp: t, turn: member.to_string(), join, publishers, topics, counts };
+        if let Err(e) = self.step_pub.send(step) {
+            rosrust::ros_err!("lockstep: cannot publish {STEP_TOPIC}: {e}");
+        }
+        let deadline = Instant::now() + self.timeout;
+        while rosrust::is_ok() {
+            let left = deadline.saturating_duration_since(Instant::now());
+            match self.acks.recv_timeout(left.min(Duration::from_millis(200))) {
+                Ok(a) if a.node == member && (a.stamp - t).abs() < 1e-9 => {
+                    let totals: Vec<(String, u64)> = a.topics.iter().cloned().zip(a.counts.iter().copied()).collect();
+                    self.coordinator.answered(member, join, Wake::from_f64(a.next), a.triggers, &totals);
+                    return;
+                }
+                Ok(a) => self.other_answer(lp, &a),
+                Err(_) if Instant::now() < deadline => {}
+                Err(_) => {
+                    self.coordinator.timed_out(member);
+                    rosrust::ros_warn!(
+                        "lockstep: {member} did not answer its turn at t = {t:.3} within {:.1} s (/lockstep_timeout); going on without it until it answers",
+                        self.timeout.as_secs_f64()
+                    );
+                    return;
+                }
+            }
+        }
+    }
+}
+
 fn main() {
     rosrust::init("pepper_sim");
     considerate_ros::keep_sockets_low_latency();
@@ -66,39 +203,29 @@ fn main() {
         None => return,
     };
     let use_sim_time: bool = param("/use_sim_time", false);
-    let speed_up = param_f64("~speed_up", 1.0).max(0.01);
+    let mut lockstep_on = lockstep::enabled();
+    if lockstep_on && !use_sim_time {
+        rosrust::ros_err!("pepper_sim: /lockstep needs /use_sim_time true (the simulator must own the clock); running free");
+        lockstep_on = false;
+    }
+    let speed_up = param_f64("~speed_up", 1.0);
     let start = Pose2D::new(param_f64("~initial_pose_x", 4.6), param_f64("~initial_pose_y", 7.1), param_f64("~initial_pose_a", 3.14159));
     let dt = param_f64("~sim_dt", 0.05).clamp(0.005, 0.2);
     let scan_period = 1.0 / param_f64("~laser_frequency", 10.0).max(0.1);
     let odom_frame: String = param("~odom_frame_id", "odom".to_string());
     let base_frame: String = param("~base_frame_id", "base_footprint".to_string());
-    let d = SimParams::default();
-    let beams: i32 = param("~laser_beams", 61);
-    let laser = if beams == 61 { LaserParams::default() } else { LaserParams::dense(beams.max(2) as usize) };
-    let params = SimParams {
-        max_vel_x: param_f64("~max_vel_x", d.max_vel_x),
-        max_vel_y: param_f64("~max_vel_y", d.max_vel_y),
-        max_vel_trans: param_f64("~max_vel_trans", d.max_vel_trans),
-        max_vel_theta: param_f64("~max_vel_theta", d.max_vel_theta),
-        acc_lim_x: param_f64("~acc_lim_x", d.acc_lim_x),
-        acc_lim_y: param_f64("~acc_lim_y", d.acc_lim_y),
-        acc_lim_theta: param_f64("~acc_lim_theta", d.acc_lim_theta),
-        footprint_radius: param_f64("~footprint_radius", d.footprint_radius),
-        odom_noise_trans: param_f64("~odom_noise_trans", d.odom_noise_trans),
-        odom_noise_rot: param_f64("~odom_noise_rot", d.odom_noise_rot),
-        odom_noise_rot_per_m: param_f64("~odom_noise_rot_per_m", d.odom_noise_rot_per_m),
-        laser: LaserParams { range_noise: param_f64("~laser_range_noise", LaserParams::default().range_noise), ..laser },
-        seed: param::<i32>("~seed", d.seed as i32) as u64,
-    };
+    let params = sim_params();
     let world = Arc::new(StaticWorld::from_grid(&grid));
-    let mut sim = Simulator::new(world, params, start);
+    let mut sim = Simulator::new(world, params.clone(), start);
 
+    let lp = Loop::new();
     let inbox: Arc<Mutex<Vec<Command>>> = Arc::default();
     let q = inbox.clone();
-    let _cmd_sub = rosrust::subscribe("cmd_vel", 1, move |m: geometry_msgs::Twist| {
-        q.lock().unwrap().push(Command::Cmd(twist2d(&m)));
-    })
-    .expect("subscribe cmd_vel");
+    let _cmd_sub = lp
+        .subscribe("cmd_vel", 100, move |m: geometry_msgs::Twist| {
+            q.lock().unwrap_or_else(|e| e.into_inner()).push(Command::Cmd(twist2d(&m)));
+        })
+        .expect("subscribe cmd_vel");
     let q = inbox.clone();
     let _obs_sub = rosrust::subscribe("~obstacle", 20, move |m: visualization_msgs::Marker| {
         let c = match m.action as u8 {
@@ -116,130 +243,267 @@ fn main() {
                 return;
             }
         };
-        q.lock().unwrap().push(c);
+        q.lock().unwrap_or_else(|e| e.into_inner()).push(c);
     })
     .expect("subscribe ~obstacle");
     let q = inbox.clone();
     let _tp_sub = rosrust::subscribe("~teleport", 5, move |m: geometry_msgs::PoseStamped| match pose2d(&m.pose) {
-        Some(p) if m.header.frame_id.trim_start_matches('/') == "map" => q.lock().unwrap().push(Command::Teleport(p)),
+        Some(p) if m.header.frame_id.trim_start_matches('/') == "map" => q.lock().unwrap_or_else(|e| e.into_inner()).push(Command::Teleport(p)),
         _ => {
- rosrust::ros_warn!("pepper_sim: teleport refused: needs a finite pose in frame 'map' (got '{}')", m.header.frame_id);
- },
+            rosrust::ros_warn!("pepper_sim: teleport refused: needs a finite pose in frame 'map' (got '{}')", m.header.frame_id);
+        }
     })
     .expect("subscribe ~teleport");
 
     let clock_pub = if use_sim_time { Some(rosrust::publish::<rosgraph_msgs::Clock>("/clock", 1).expect("advertise /clock")) } else { None };
-    let odom_pub = rosrust::publish::<nav_msgs::Odometry>("odom", 10).expect("advertise odom");
-    let gt_pub = rosrust::publish::<nav_msgs::Odometry>("base_pose_ground_truth", 10).expect("advertise base_pose_ground_truth");
-    let scan_pub = rosrust::publish::<sensor_msgs::LaserScan>("scan", 10).expect("advertise scan");
-    let tf_pub = rosrust::publish::<rosrust_msg::tf2_msgs::TFMessage>("/tf", 100).expect("advertise /tf");
+    let pubs = StatePubs {
+        odom: lp.publish("odom", 100).expect("advertise odom"),
+        ground_truth: lp.publish("base_pose_ground_truth", 100).expect("advertise base_pose_ground_truth"),
+        scan: lp.publish("scan", 100).expect("advertise scan"),
+        tf: lp.publish("/tf", 100).expect("advertise /tf"),
+    };
     let coll_pub = rosrust::publish::<geometry_msgs::PoseStamped>("~collision", 10).expect("advertise ~collision");
+    let status_pub = rosrust::publish::<SimStatus>("~status", 10).expect("advertise ~status");
     let mut obs_pub = rosrust::publish::<visualization_msgs::MarkerArray>("~obstacles", 1).expect("advertise ~obstacles");
     obs_pub.set_latching(true);
+    let mut ls = lockstep_on.then(|| Lockstep::new(&lp));
 
     // simulated time starts at 1 s on a fresh clock (0 means "no time yet" to ROS nodes)
     let t_offset = if use_sim_time { 1.0 } else { sec(&rosrust::now()) };
-    let wall_start = Instant::now();
+    let mut governor = Governor::new(if use_sim_time { speed_up } else { 1.0 }, param_f64("~command_period", 0.1));
     let mut next_scan = 0.0;
-    let mut ids: BTreeMap<i32, u32> = BTreeMap::new();
-    let mut shapes: BTreeMap<i32, Shape> = BTreeMap::new();
+    let mut obstacles = Obstacles::default();
     let mut in_collision = false;
     let mut steps: u64 = 0;
+    let mut status = StatusClock::new(t_offset);
     rosrust::ros_info!(
-        "pepper_sim: {}x{} map, start ({:.2}, {:.2}, {:.2}), dt {} s, {} clock x{}",
-        grid.width, grid.height, start.x, start.y, start.theta, dt,
-        if use_sim_time { "simulated" } else { "wall" }, if use_sim_time { speed_up } else { 1.0 }
+        "pepper_sim: {}x{} map, start ({:.2}, {:.2}, {:.2}), dt {} s, footprint r {:.3} m at x {:.3}, {}",
+        grid.width, grid.height, start.x, start.y, start.theta, dt, params.footprint_radius, params.footprint_offset_x,
+        match (use_sim_time, lockstep_on) {
+            (false, _) => "wall clock".to_string(),
+            (true, true) => format!("lockstep clock (cap x{speed_up})"),
+            (true, false) => format!("free-running clock x{speed_up}"),
+        }
     );
     if let Some(p) = &clock_pub {
-        let _ = p.send(rosgraph_msgs::Clock { clock: time_from_sec(t_offset) });
+        warn_err("/clock", p.send(rosgraph_msgs::Clock { clock: time_from_sec(t_offset) }));
     }
+    if let Some(l) = ls.as_mut() {
+        wait_for_members(l, &lp);
+    }
+    let mut wall_next = Instant::now();
     while rosrust::is_ok() {
-        let mut obstacles_changed = false;
-        for c in std::mem::take(&mut *inbox.lock().unwrap()) {
-            match c {
-                Command::Cmd(t) => {
-                    if let Err(e) = sim.set_cmd_vel(t) {
-                        rosrust::ros_warn!("pepper_sim: cmd_vel ({}, {}, {}) refused ({e:?}); stopping", t.vx, t.vy, t.wz);
-                    }
-                }
-                Command::Add(id, s) => {
-                    if let Some(old) = ids.remove(&id) {
-                        sim.remove_obstacle(old);
-                    }
-                    match sim.add_obstacle(s) {
-                        Ok(h) => {
-                            ids.insert(id, h);
-                            shapes.insert(id, s);
-                        }
-                        Err(e) => {
- rosrust::ros_warn!("pepper_sim: obstacle {id} refused ({e:?})");
- },
-                    }
-                    obstacles_changed = true;
-                }
-                Command::Delete(id) => {
-                    if let Some(h) = ids.remove(&id) {
-                        sim.remove_obstacle(h);
-                    }
-                    shapes.remove(&id);
-                    obstacles_changed = true;
-                }
-                Command::DeleteAll => {
-                    for (_, h) in std::mem::take(&mut ids) {
-                        sim.remove_obstacle(h);
-                    }
-                    shapes.clear();
-                    obstacles_changed = true;
-                }
-                Command::Teleport(p) => {
-                    sim.teleport(p);
-                    rosrust::ros_info!("pepper_sim: teleported to ({:.2}, {:.2}, {:.2})", p.x, p.y, p.theta);
-                }
+        let now = t_offset + sim.time();
+        let stamp = time_from_sec(now);
+        if let Some(l) = ls.as_mut() {
+            l.drain(&lp);
+            for t in l.coordinator.turns(now).into_iter().filter(|t| t.join) {
+                l.turn(&lp, now, &t.member, true);
             }
         }
-        if obstacles_changed {
-            let stamp = time_from_sec(t_offset + sim.time());
-            let mut markers = vec![visualization_msgs::Marker { ns: "pepper_sim_obstacles".into(), action: visualization_msgs::Marker::DELETEALL as i32, ..Default::default() }];
-            markers.extend(shapes.iter().map(|(id, s)| marker_of(*id, s, stamp.clone())));
-            let _ = obs_pub.send(visualization_msgs::MarkerArray { markers });
+        // the state of this step, then the clock
+        let scan_due = sim.time() + 1e-9 >= next_scan;
+        publish_state(&mut sim, &pubs, &odom_frame, &base_frame, stamp.clone(), scan_due.then_some(scan_period), ls.as_mut().map(|l| &mut l.coordinator));
+        if scan_due {
+            next_scan += scan_period;
+        }
+        if let Some(p) = &clock_pub {
+            warn_err("/clock", p.send(rosgraph_msgs::Clock { clock: stamp.clone() }));
+        }
+        if let Some(l) = ls.as_mut() {
+            for t in l.coordinator.turns(now).into_iter().filter(|t| !t.join) {
+                l.turn(&lp, now, &t.member, false);
+            }
+            l.coordinator.end_step();
+            // the commands the members counted must be in before the step integrates them
+            if let Err(missing) = lp.wait_for(l.coordinator.counts(), l.timeout) {
+                rosrust::ros_warn!("lockstep: stepping t = {now:.3} without {missing:?}");
+            }
+        }
+        for c in std::mem::take(&mut *inbox.lock().unwrap_or_else(|e| e.into_inner())) {
+            if let Command::Cmd(t) = &c {
+                governor.command(now, t.speed() > 1e-6 || t.wz.abs() > 1e-6);
+            }
+            obstacles.apply(&mut sim, c, &obs_pub, stamp.clone());
         }
 
         let collision = sim.step(dt);
         steps += 1;
-        let now = t_offset + sim.time();
-        let stamp = time_from_sec(now);
-        if let Some(p) = &clock_pub {
-            let _ = p.send(rosgraph_msgs::Clock { clock: stamp.clone() });
-        }
         match collision {
             Some(c) if !in_collision => {
                 in_collision = true;
                 rosrust::ros_warn!("pepper_sim: collision at ({:.2}, {:.2}){}; the base stopped", c.pose.x, c.pose.y, c.obstacle.map(|_| " with a movable obstacle").unwrap_or(""));
-                let _ = coll_pub.send(geometry_msgs::PoseStamped { header: header("map", stamp.clone()), pose: ros_pose(&c.pose, 0.0) });
+                warn_err("~collision", coll_pub.send(geometry_msgs::PoseStamped { header: header("map", time_from_sec(t_offset + sim.time())), pose: ros_pose(&c.pose, 0.0) }));
             }
             Some(_) => {}
             None => in_collision = false,
         }
-        let odom = sim.odom();
-        let vel = sim.velocity();
-        let mut msg = nav_msgs::Odometry { header: header(&odom_frame, stamp.clone()), child_frame_id: base_frame.clone(), ..Default::default() };
-        msg.pose.pose = ros_pose(&odom, 0.0);
-        msg.twist.twist = ros_twist(&vel);
-        let _ = odom_pub.send(msg.clone());
-        let _ = tf_pub.send(tf_message(transform(&odom_frame, &base_frame, stamp.clone(), &odom, 0.0)));
-        msg.header.frame_id = "map".into();
-        msg.pose.pose = ros_pose(&sim.ground_truth(), 0.0);
-        let _ = gt_pub.send(msg);
-        if sim.time() + 1e-9 >= next_scan {
-            next_scan += scan_period;
-            let scan = sim.scan();
-            let _ = scan_pub.send(ros_scan(&scan, &base_frame, stamp, scan_period));
+        let factor = if ls.is_some() { speed_up } else { governor.factor(t_offset + sim.time()) };
+        if let Some(msg) = status.due(&sim, t_offset, steps, ls.as_ref().map(|l| &l.coordinator), governor.late_steps()) {
+            warn_err("~status", status_pub.send(msg));
         }
-        // pace: simulated time runs speed_up times faster than the wall clock
-        let wall_target = Duration::from_secs_f64(steps as f64 * dt / if use_sim_time { speed_up } else { 1.0 });
-        let elapsed = wall_start.elapsed();
-        if wall_target > elapsed {
-            std::thread::sleep(wall_target - elapsed);
+        // pace: at most `factor` simulated seconds per wall second (none when <= 0)
+        if factor > 0.0 {
+            wall_next += Duration::from_secs_f64(dt / factor);
+            let now_wall = Instant::now();
+            if wall_next > now_wall {
+                std::thread::sleep(wall_next - now_wall);
+            } else if now_wall - wall_next > Duration::from_secs(1) {
+                wall_next = now_wall; // do not race to catch up after a stall
+            }
         }
+    }
+}
+
+/// Hold the clock until every member has said hello (reported every 5 s), at most
+/// `~lockstep_join_timeout` wall seconds; late members join when they say hello.
+fn wait_for_members(l: &mut Lockstep, lp: &Loop) {
+    let limit = Duration::from_secs_f64(param_f64("~lockstep_join_timeout", 60.0).max(0.0));
+    let started = Instant::now();
+    let mut reported = Instant::now();
+    while rosrust::is_ok() {
+        l.drain(lp);
+        let missing = l.coordinator.missing();
+        let waiting = l.coordinator.waiting_to_join();
+        if missing.len() == waiting.len() {
+            rosrust::ros_info!("lockstep: {} answered; the clock starts", l.coordinator.member_names().join(", "));
+            return;
+        }
+        let not_heard: Vec<String> = missing.into_iter().filter(|m| !waiting.contains(m)).collect();
+        if started.elapsed() >= limit {
+            rosrust::ros_warn!("lockstep: no hello from {} within {:.0} s; the clock starts without them", not_heard.join(", "), limit.as_secs_f64());
+            return;
+        }
+        if reported.elapsed() >= Duration::from_secs(5) {
+            rosrust::ros_info!("lockstep: the clock waits for {}", not_heard.join(", "));
+            reported = Instant::now();
+        }
+        std::thread::sleep(Duration::from_millis(20));
+    }
+}
+
+fn warn_err(topic: &str, r: rosrust::error::Result<()>) {
+    if let Err(e) = r {
+        rosrust::ros_warn_throttle!(5.0, "pepper_sim: cannot publish {topic}: {e}");
+    }
+}
+
+/// Odometry, tf odom -> base, ground truth and (when `scan_time` is given) a scan, each
+/// counted for the lockstep members.
+fn publish_state(sim: &mut Simulator, p: &StatePubs, odom_frame: &str, base_frame: &str, stamp: rosrust::Time, scan_time: Option<f64>, mut c: Option<&mut Coordinator>) {
+    let mut sent = |topic: &str, r: rosrust::error::Result<()>| match r {
+        Ok(()) => {
+            if let Some(c) = c.as_deref_mut() {
+                c.published(topic);
+            }
+        }
+        Err(e) => {
+            rosrust::ros_warn_throttle!(5.0, "pepper_sim: cannot publish {topic}: {e}");
+        }
+    };
+    let odom = sim.odom();
+    let mut msg = nav_msgs::Odometry { header: header(odom_frame, stamp.clone()), child_frame_id: base_frame.to_string(), ..Default::default() };
+    msg.pose.pose = ros_pose(&odom, 0.0);
+    msg.twist.twist = ros_twist(&sim.velocity());
+    sent(p.odom.topic(), p.odom.send(msg.clone()));
+    sent(p.tf.topic(), p.tf.send(tf_message(transform(odom_frame, base_frame, stamp.clone(), &odom, 0.0))));
+    msg.header.frame_id = "map".into();
+    msg.pose.pose = ros_pose(&sim.ground_truth(), 0.0);
+    sent(p.ground_truth.topic(), p.ground_truth.send(msg));
+    if let Some(period) = scan_time {
+        let scan = sim.scan();
+        sent(p.scan.topic(), p.scan.send(ros_scan(&scan, base_frame, stamp, period)));
+    }
+}
+
+/// The movable obstacles by the ids tests give them.
+#[derive(Default)]
+struct Obstacles {
+    ids: BTreeMap<i32, u32>,
+    shapes: BTreeMap<i32, Shape>,
+}
+
+impl Obstacles {
+    fn apply(&mut self, sim: &mut Simulator, c: Command, markers: &rosrust::Publisher<visualization_msgs::MarkerArray>, stamp: rosrust::Time) {
+        match c {
+            Command::Cmd(t) => {
+                if let Err(e) = sim.set_cmd_vel(t) {
+                    rosrust::ros_warn!("pepper_sim: cmd_vel ({}, {}, {}) refused ({e:?}); stopping", t.vx, t.vy, t.wz);
+                }
+                return;
+            }
+            Command::Add(id, s) => {
+                if let Some(old) = self.ids.remove(&id) {
+                    sim.remove_obstacle(old);
+                }
+                match sim.add_obstacle(s) {
+                    Ok(h) => {
+                        self.ids.insert(id, h);
+                        self.shapes.insert(id, s);
+                    }
+                    Err(e) => {
+            rosrust::ros_warn!("pepper_sim: obstacle {id} refused ({e:?})");
+        }
+                }
+            }
+            Command::Delete(id) => {
+                if let Some(h) = self.ids.remove(&id) {
+                    sim.remove_obstacle(h);
+                }
+                self.shapes.remove(&id);
+            }
+            Command::DeleteAll => {
+                for (_, h) in std::mem::take(&mut self.ids) {
+                    sim.remove_obstacle(h);
+                }
+                self.shapes.clear();
+            }
+            Command::Teleport(p) => {
+                sim.teleport(p);
+                rosrust::ros_info!("pepper_sim: teleported to ({:.2}, {:.2}, {:.2})", p.x, p.y, p.theta);
+                return;
+            }
+        }
+        let mut list = vec![visualization_msgs::Marker { ns: "pepper_sim_obstacles".into(), action: visualization_msgs::Marker::DELETEALL as i32, ..Default::default() }];
+        list.extend(self.shapes.iter().map(|(id, s)| marker_of(*id, s, stamp.clone())));
+        warn_err("~obstacles", markers.send(visualization_msgs::MarkerArray { markers: list }));
+    }
+}
+
+/// ~status once per simulated second, with the real-time factor over that second.
+struct StatusClock {
+    next: f64,
+    last: (f64, Instant),
+}
+
+impl StatusClock {
+    fn new(t0: f64) -> Self {
+        StatusClock { next: t0, last: (t0, Instant::now()) }
+    }
+
+    fn due(&mut self, sim: &Simulator, t_offset: f64, steps: u64, c: Option<&Coordinator>, late_commands: u64) -> Option<SimStatus> {
+        let now = t_offset + sim.time();
+        if now + 1e-9 < self.next {
+            return None;
+        }
+        self.next = now + 1.0;
+        let wall = self.last.1.elapsed().as_secs_f64();
+        let rtf = if wall > 0.0 { (now - self.last.0) / wall } else { 0.0 };
+        self.last = (now, Instant::now());
+        Some(SimStatus {
+            header: header("map", time_from_sec(now)),
+            real_time_factor: rtf,
+            lockstep: c.is_some(),
+            members: c.map(|c| c.member_names()).unwrap_or_default(),
+            missing: c.map(|c| c.missing()).unwrap_or_default(),
+            steps,
+            late_answers: c.map(|c| c.late_answers()).unwrap_or(0),
+            late_commands,
+            collisions: sim.collisions().len() as u32,
+            clearance: sim.clearance(),
+            min_clearance: sim.min_clearance(),
+            trajectory_digest: format!("{:016x}", sim.trajectory_digest()),
+            distance_travelled: sim.travelled(),
+        })
     }
 }

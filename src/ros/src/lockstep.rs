@@ -1,0 +1,295 @@
+//! The lockstep protocol on ROS topics (docs/ros.md, "Lockstep"); the bookkeeping is
+//! considerate_nav::sim::lockstep's.
+//!
+//! * [`Loop`]: counted subscriptions and publishers. Every node of the loop (the simulator
+//!   and its members) counts, per publisher and topic, what it received, and per topic what
+//!   it sent. The counting costs nothing worth measuring, so nodes use it in free-running
+//!   mode too.
+//! * [`Member`]: a node's turns. `next_turn` blocks until the simulator gives this node a
+//!   turn *and* everything counted for the topics it reads has arrived; the node then runs
+//!   and calls `done`.
+//!
+//! `/lockstep` (bool, default false) switches it on for every node of the launch;
+//! `/lockstep_timeout` (wall seconds, default 5) bounds every wait, and a wait that runs out
+//! is reported.
+use considerate_nav::sim::lockstep::{remaps_from_args, resolve_name, Counts, InputTracker, Wake};
+use rosrust_msg::considerate_msgs::{LockstepAck, LockstepStep};
+use std::collections::{BTreeMap, BTreeSet};
+use std::sync::mpsc::{channel, Receiver, RecvTimeoutError};
+use std::sync::{Arc, Condvar, Mutex, MutexGuard};
+use std::time::{Duration, Instant};
+
+pub const STEP_TOPIC: &str = "/lockstep/step";
+pub const ACK_TOPIC: &str = "/lockstep/ack";
+
+/// Whether this launch runs the simulation in lockstep (`/lockstep`).
+pub fn enabled() -> bool {
+    crate::params::param("/lockstep", false)
+}
+
+/// The bound on every lockstep wait (`/lockstep_timeout`, wall seconds).
+pub fn timeout() -> Duration {
+    Duration::from_secs_f64(crate::params::param_f64("/lockstep_timeout", 5.0).clamp(0.05, 600.0))
+}
+
+type ConnectedCheck = Box<dyn Fn(&rosrust::api::SystemState) -> bool + Send>;
+
+#[derive(Default)]
+struct Shared {
+    tracker: InputTracker,
+    inputs: BTreeSet<String>,
+    sent: BTreeMap<String, u64>,
+    /// per counted topic: are all its subscribers connected
+    checks: Vec<(String, ConnectedCheck)>,
+}
+
+fn lock<T>(m: &Mutex<T>) -> MutexGuard<'_, T> {
+    // a panicking callback must not take the whole node down with a poisoned lock
+    m.lock().unwrap_or_else(|e| e.into_inner())
+}
+
+/// Counted subscriptions and publishers of one node.
+#[derive(Clone)]
+pub struct Loop {
+    node: String,
+    remaps: Arc<Vec<(String, String)>>,
+    shared: Arc<(Mutex<Shared>, Condvar)>,
+}
+
+impl Loop {
+    /// For this node (call after `rosrust::init`).
+    pub fn new() -> Loop {
+        let node = rosrust::name();
+        let args: Vec<String> = std::env::args().skip(1).collect();
+        Loop { remaps: Arc::new(remaps_from_args(&args, &node)), node, shared: Arc::default() }
+    }
+
+    pub fn node(&self) -> &str {
+        &self.node
+    }
+
+    /// A topic name as every node of the loop writes it in its counts.
+    pub fn resolve(&self, name: &str) -> String {
+        resolve_name(name, &self.node, &self.remaps)
+    }
+
+    /// Subscribe and count each message once `callback` has handled it.
+    pub fn subscribe<T, F>(&self, topic: &str, queue: usize, callback: F) -> rosrust::error::Result<rosrust::Subscriber>
+    where
+        T: rosrust::Message,
+        F: Fn(T) + Send + 'static,
+    {
+        let resolved = self.resolve(topic);
+        lock(&self.shared.0).inputs.insert(resolved.clone());
+        let shared = self.shared.clone();
+        rosrust::subscribe_with_ids(topic, queue, move |m: T, caller: &str| {
+            callback(m);
+            lock(&shared.0).tracker.received(caller, &resolved);
+            shared.1.notify_all();
+        })
+    }
+
+    /// Advertise a topic whose messages are counted.
+    pub fn publish<T: rosrust::Message>(&self, topic: &str, queue: usize) -> rosrust::error::Result<Counted<T>> {
+        let resolved = self.resolve(topic);
+        let publisher: rosrust::Publisher<T> = rosrust::publish(topic, queue)?;
+        let mut s = lock(&self.shared.0);
+        s.sent.entry(resolved.clone()).or_insert(0);
+        let (p, t) = (publisher.clone(), resolved.clone());
+        s.checks.push((resolved.clone(), Box::new(move |state| all_connected(&p, &t, state))));
+        drop(s);
+        Ok(Counted { publisher, topic: resolved, shared: self.shared.clone() })
+    }
+
+    /// The first counted topic of this node with a subscriber (known to the master) that is
+    /// not connected yet; None when everything sent from now on reaches every subscriber.
+    pub fn unconnected(&self, state: &rosrust::api::SystemState) -> Option<String> {
+        lock(&self.shared.0).checks.iter().find(|(_, c)| !c(state)).map(|(t, _)| t.clone())
+    }
+
+    /// Wait (at most `timeout`) until `unconnected` is None; Err names the topic left.
+    pub fn wait_connected(&self, timeout: Duration) -> Result<(), String> {
+        let deadline = Instant::now() + timeout;
+        loop {
+            let pending = match rosrust::state() {
+                Ok(s) => self.unconnected(&s),
+                Err(e) => Some(format!("(the master's system state: {e})")),
+            };
+            match pending {
+                None => return Ok(()),
+                Some(p) if Instant::now() >= deadline || !rosrust::is_ok() => return Err(p),
+                Some(_) => std::thread::sleep(Duration::from_millis(20)),
+            }
+        }
+    }
+
+    /// What this node has sent so far, per topic.
+    pub fn totals(&self) -> Vec<(String, u64)> {
+        lock(&self.shared.0).sent.iter().map(|(t, n)| (t.clone(), *n)).collect()
+    }
+
+    /// Start counting `publisher` afresh (it restarted).
+    pub fn forget(&self, publisher: &str) {
+        lock(&self.shared.0).tracker.forget(publisher);
+    }
+
+    /// Everything `sent` counts for the topics this node reads is in: the baseline.
+    pub fn join(&self, sent: &Counts) {
+        lock(&self.shared.0).tracker.join(sent);
+    }
+
+    /// Wait until everything `sent` counts on the topics this node reads has arrived; Err
+    /// with what is still missing when `timeout` runs out.
+    pub fn wait_for(&self, sent: &Counts, timeout: Duration) -> Result<(), Vec<(String, String, u64)>> {
+        let deadline = Instant::now() + timeout;
+        let mut s = lock(&self.shared.0);
+        loop {
+            let missing = s.tracker.missing(sent, &s.inputs, &self.node);
+            if missing.is_empty() {
+                return Ok(());
+            }
+            let now = Instant::now();
+            if now >= deadline || !rosrust::is_ok() {
+                return Err(missing);
+            }
+            s = self.shared.1.wait_timeout(s, (deadline - now).min(Duration::from_millis(100))).unwrap_or_else(|e| e.into_inner()).0;
+        }
+    }
+}
+
+/// A publisher whose messages are counted.
+pub struct Counted<T: rosrust::Message> {
+    publisher: rosrust::Publisher<T>,
+    topic: String,
+    shared: Arc<(Mutex<Shared>, Condvar)>,
+}
+
+impl<T: rosrust::Message> Counted<T> {
+    pub fn send(&self, msg: T) -> rosrust::error::Result<()> {
+        self.publisher.send(msg)?;
+        *lock(&self.shared.0).sent.entry(self.topic.clone()).or_insert(0) += 1;
+        Ok(())
+    }
+    pub fn set_latching(&mut self, latching: bool) {
+        self.publisher.set_latching(latching);
+    }
+    pub fn topic(&self) -> &str {
+        &self.topic
+    }
+}
+
+/// Whether every subscriber of `topic` that the master knows of is connected to `p`.
+fn all_connected<T: rosrust::Message>(p: &rosrust::Publisher<T>, topic: &str, state: &rosrust::api::SystemState) -> bool {
+    let attached = p.subscriber_names();
+    let me = rosrust::name();
+    state
+        .subscribers
+        .iter()
+        .filter(|t| t.name == topic)
+        .flat_map(|t| t.connections.iter())
+        .all(|n| *n == me || attached.iter().any(|a| a == n))
+}
+
+/// One turn of a member: the step's simulated time.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct TurnAt {
+    pub stamp: f64,
+}
+
+/// A node's part in the lockstep loop.
+pub struct Member {
+    lp: Loop,
+    steps: Receiver<LockstepStep>,
+    _step_sub: rosrust::Subscriber,
+    ack: rosrust::Publisher<LockstepAck>,
+    joined: bool,
+    first: Wake,
+    triggers: Vec<String>,
+    timeout: Duration,
+}
+
+impl Member {
+    /// `first`: when it runs after joining; `triggers`: topics whose messages from the
+    /// simulator give it a turn. Create it after the node's counted subscriptions and
+    /// publishers.
+    pub fn new(lp: &Loop, first: Wake, triggers: &[&str]) -> rosrust::error::Result<Member> {
+        let (tx, rx) = channel();
+        let tx = Mutex::new(tx);
+        let step_sub = rosrust::subscribe(STEP_TOPIC, 100, move |m: LockstepStep| {
+            let _ = lock(&tx).send(m);
+        })?;
+        let ack = rosrust::publish(ACK_TOPIC, 100)?;
+        Ok(Member {
+            lp: lp.clone(),
+            steps: rx,
+            _step_sub: step_sub,
+            ack,
+            joined: false,
+            first,
+            triggers: triggers.iter().map(|t| lp.resolve(t)).collect(),
+            timeout: timeout(),
+        })
+    }
+
+    fn answer(&self, stamp: f64, next: Wake) {
+        let (topics, counts): (Vec<String>, Vec<u64>) = self.lp.totals().into_iter().unzip();
+        let msg = LockstepAck { stamp, node: self.lp.node().to_string(), next: next.to_f64(), triggers: self.triggers.clone(), topics, counts };
+        if let Err(e) = self.ack.send(msg) {
+            rosrust::ros_err!("lockstep: {} cannot answer on {ACK_TOPIC}: {e}", self.lp.node());
+        }
+    }
+
+    /// Block until this node's next turn with all its inputs in; None when ROS shuts down.
+    /// Says hello (every 0.5 s) until the simulator lets it join.
+    pub fn next_turn(&mut self) -> Option<TurnAt> {
+        let mut last_hello: Option<Instant> = None;
+        while rosrust::is_ok() {
+            if !self.joined && last_hello.is_none_or(|t| t.elapsed() > Duration::from_millis(500)) {
+                self.answer(-1.0, self.first);
+                last_hello = Some(Instant::now());
+            }
+            let step = match self.steps.recv_timeout(Duration::from_millis(100)) {
+                Ok(s) => s,
+                Err(RecvTimeoutError::Timeout) => continue,
+                Err(RecvTimeoutError::Disconnected) => return None,
+            };
+            if step.turn != self.lp.node() {
+                continue;
+            }
+            let Some(sent) = Counts::from_lists(&step.publishers, &step.topics, &step.counts) else {
+                rosrust::ros_err!("lockstep: a step whose publishers, topics and counts differ in length; ignored");
+                continue;
+            };
+            if step.join {
+                if let Err(p) = self.lp.wait_connected(self.timeout) {
+                    rosrust::ros_warn!("lockstep: {} joins with {p} still connecting: its first messages may be lost", self.lp.node());
+                }
+                self.lp.join(&sent);
+                self.joined = true;
+                self.answer(step.stamp, self.first);
+                rosrust::ros_info!("lockstep: {} joined at t = {:.3}", self.lp.node(), step.stamp);
+                continue;
+            }
+            if !self.joined {
+                // the simulator still counts on an earlier run of this node: answer, then
+                // join properly (the hello above resets it there)
+                self.answer(step.stamp, self.first);
+                continue;
+            }
+            if let Err(missing) = self.lp.wait_for(&sent, self.timeout) {
+                let list: Vec<String> = missing.iter().map(|(p, t, n)| format!("{n} on {t} from {p}")).collect();
+                rosrust::ros_warn!(
+                    "lockstep: {} runs step t = {:.3} without {} (waited {:.1} s; /lockstep_timeout)",
+                    self.lp.node(), step.stamp, list.join(", "), self.timeout.as_secs_f64()
+                );
+            }
+            return Some(TurnAt { stamp: step.stamp });
+        }
+        None
+    }
+
+    /// The turn is over: everything it publishes has been sent; `next` is when it runs next.
+    pub fn done(&self, turn: TurnAt, next: Wake) {
+        self.answer(turn.stamp, next);
+    }
+}
