@@ -36,8 +36,11 @@ pub const WIDTH_M: f64 = 6.8;
 pub const DEPTH_M: f64 = 11.8;
 /// unknown space drawn around the house
 pub const MARGIN_M: f64 = 0.5;
-/// Pepper's footprint radius used to inflate obstacles before A*
-pub const ROBOT_RADIUS: f64 = 0.30;
+/// The radius obstacles are inflated by before A*: Pepper's circumscribed footprint (0.265 m,
+/// the URDF's base disc) plus the 0.05 m safety margin navigation keeps (considerate_nav's
+/// pepper::INSCRIBED_RADIUS, a test there keeps them equal). An edge the generator accepts is
+/// drivable with that margin; one it cannot drive so is an error naming the edge.
+pub const ROBOT_RADIUS: f64 = 0.315;
 
 pub const FREE: u8 = 254;
 pub const OCCUPIED: u8 = 0;
@@ -152,8 +155,9 @@ fn draw() -> Canvas {
     c.wall(1.4, 4.0, 2.0, 5.0); // coffee table
     c.wall(3.4, 2.7, 3.8, 3.7); // TV cabinet
     c.wall(2.6, 5.9, 3.3, 6.6); // armchair
-    c.wall(4.5, 4.2, 5.9, 5.4); // dining table
-    for x in [4.7, 5.3] {
+    // the table leaves a 0.9 m passage from the living-room opening to the kitchen door
+    c.wall(4.8, 4.2, 5.9, 5.4); // dining table
+    for x in [4.95, 5.45] {
         c.wall(x, 3.85, x + 0.4, 4.2); // chairs, south side
         c.wall(x, 5.4, x + 0.4, 5.75); // chairs, north side
     }
@@ -249,7 +253,7 @@ pub fn generate() -> Result<Household, MapError> {
          `cargo run -p considerate_map -- generate maps` (src/map/src/household.rs); do not edit.\n\
          Node x, y: metres in the map frame of {MAP_YAML_NAME}. Edges are undirected; length is the\n\
          shortest drivable path in metres: 8-connected A* on the map with obstacles inflated by\n\
-         {ROBOT_RADIUS:.2} m (Pepper's radius), shortened by line-of-sight shortcutting."
+         {ROBOT_RADIUS:.3} m (Pepper's footprint + 0.05 m margin), shortened by line-of-sight shortcutting."
     ));
 
     let mut rooms_yaml = String::from(

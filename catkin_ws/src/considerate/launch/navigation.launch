@@ -13,6 +13,10 @@
   <arg name="initial_cov_yy" default="0.01"/>
   <arg name="initial_cov_aa" default="0.01"/>
   <arg name="speed_up" default="1.0"/>
+  <!-- lockstep: the simulated clock steps only when amcl and move_base have answered each
+       step (docs/ros.md, "Lockstep"); speed_up is then a cap (0: as fast as they answer) -->
+  <arg name="lockstep" default="false"/>
+  <param name="/lockstep" value="$(arg lockstep)"/>
   <arg name="simulator" default="true"/>
   <node if="$(arg simulator)" pkg="considerate" type="pepper_sim" name="pepper_sim" required="true" output="screen">
     <param name="initial_pose_x" value="$(arg start_x)"/>

@@ -14,6 +14,7 @@ from geometry_msgs.msg import PoseStamped, PoseWithCovarianceStamped
 from move_base_msgs.msg import MoveBaseAction, MoveBaseGoal
 from nav_msgs.msg import Odometry
 from visualization_msgs.msg import Marker
+from considerate_msgs.msg import SimStatus
 
 PKG = rospkg.RosPack().get_path("considerate")
 GRAPH = os.path.join(PKG, "maps", "household_graph.yaml")
@@ -56,6 +57,8 @@ class Nav:
         self.amcl = None
         self.collisions = []
         self.feedback = []
+        self.status = None
+        rospy.Subscriber("/pepper_sim/status", SimStatus, self._status)
         rospy.Subscriber("/base_pose_ground_truth", Odometry, self._truth)
         rospy.Subscriber("/amcl_pose", PoseWithCovarianceStamped, self._amcl)
         rospy.Subscriber("/pepper_sim/collision", PoseStamped, self._collision)
@@ -70,6 +73,22 @@ class Nav:
             if time.monotonic() > deadline:
                 raise RuntimeError("pepper_sim topics did not connect")
             time.sleep(0.05)
+
+    def _status(self, m):
+        with self.lock:
+            self.status = m
+
+    def sim_status(self, newer_than=None):
+        """pepper_sim's ~status (considerate_msgs/SimStatus); with `newer_than` (simulated s),
+        waits (60 s wall at most) for one stamped after it."""
+        deadline = time.monotonic() + 60
+        while time.monotonic() < deadline and not rospy.is_shutdown():
+            with self.lock:
+                s = self.status
+            if s is not None and (newer_than is None or s.header.stamp.to_sec() > newer_than):
+                return s
+            time.sleep(0.05)
+        raise RuntimeError("no /pepper_sim/status")
 
     def _truth(self, m):
         p = m.pose.pose

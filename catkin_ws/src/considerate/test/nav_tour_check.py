@@ -57,8 +57,16 @@ class Tour(unittest.TestCase):
                                 (a, b, state, text, err, len(nav.collisions) - before))
         rospy.loginfo("nav_tour: 72 goals, %d failed, time to goal mean %.1f s max %.1f s (simulated)",
                       len(failures), sum(times) / len(times), max(times))
+        status = nav.sim_status(newer_than=rospy.get_time())
+        rospy.loginfo("nav_tour: simulator: %d collisions, footprint clearance min %.3f m over %.1f m driven, "
+                      "trajectory %s, lockstep %s, %d late answers, real-time factor %.1f",
+                      status.collisions, status.min_clearance, status.distance_travelled, status.trajectory_digest,
+                      status.lockstep, status.late_answers, status.real_time_factor)
         self.assertEqual(failures, [])
         self.assertEqual(nav.collisions, [])
+        self.assertEqual(status.collisions, 0)
+        # the configured safety margin (pepper::SAFETY_MARGIN) kept everywhere
+        self.assertGreaterEqual(status.min_clearance, 0.05)
 
 
 if __name__ == "__main__":

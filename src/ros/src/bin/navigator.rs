@@ -339,7 +339,8 @@ fn main() {
     .expect("advertise ~clear_costmaps");
 
     // the control loop on the ROS clock (simulated when /use_sim_time is true)
-    let rate = rosrust::rate(p.controller_frequency);
+    // free-running only: a sim-time Rate waits for the first /clock
+    let rate = (!lockstep_on).then(|| rosrust::rate(p.controller_frequency));
     let period = 1.0 / p.controller_frequency;
     let mut member = lockstep_on.then(|| Member::new(&lp, Wake::NextStep, &[]).expect("join the lockstep loop"));
     let status_period = 0.2; // actionlib's status_frequency 5 Hz
@@ -419,7 +420,11 @@ fn main() {
         }
         match (member.as_ref(), turn) {
             (Some(m), Some(t)) => m.done(t, Wake::At(t.stamp + period)),
-            _ => rate.sleep(),
+            _ => {
+                if let Some(r) = &rate {
+                    r.sleep();
+                }
+            }
         }
     }
 }

@@ -289,7 +289,7 @@ fn main() {
         warn_err("/clock", p.send(rosgraph_msgs::Clock { clock: time_from_sec(t_offset) }));
     }
     if let Some(l) = ls.as_mut() {
-        wait_for_members(l, &lp);
+        wait_for_members(l, &lp, clock_pub.as_ref(), t_offset);
     }
     let mut wall_next = Instant::now();
     while rosrust::is_ok() {
@@ -357,7 +357,7 @@ fn main() {
 
 /// Hold the clock until every member has said hello (reported every 5 s), at most
 /// `~lockstep_join_timeout` wall seconds; late members join when they say hello.
-fn wait_for_members(l: &mut Lockstep, lp: &Loop) {
+fn wait_for_members(l: &mut Lockstep, lp: &Loop, clock: Option<&rosrust::Publisher<rosgraph_msgs::Clock>>, t0: f64) {
     let limit = Duration::from_secs_f64(param_f64("~lockstep_join_timeout", 60.0).max(0.0));
     let started = Instant::now();
     let mut reported = Instant::now();
@@ -377,6 +377,10 @@ fn wait_for_members(l: &mut Lockstep, lp: &Loop) {
         if reported.elapsed() >= Duration::from_secs(5) {
             rosrust::ros_info!("lockstep: the clock waits for {}", not_heard.join(", "));
             reported = Instant::now();
+        }
+        // nodes that start meanwhile need a first clock value
+        if let Some(p) = clock {
+            warn_err("/clock", p.send(rosgraph_msgs::Clock { clock: time_from_sec(t0) }));
         }
         std::thread::sleep(Duration::from_millis(20));
     }
