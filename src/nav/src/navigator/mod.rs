@@ -9,11 +9,13 @@
 //! oscillation_timeout, goes to CLEARING), CLEARING (run the next recovery behaviour, then
 //! PLANNING; with none left, abort with move_base's reason text).
 
+pub mod collision_monitor;
 pub mod state_machine;
 pub mod params;
 pub mod recovery;
 pub mod status;
 
+pub use collision_monitor::{CollisionMonitor, MonitorParams, Verdict};
 pub use state_machine::{NavOutput, Navigator};
 pub use params::NavParams;
 pub use recovery::RecoveryBehavior;

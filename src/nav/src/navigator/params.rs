@@ -27,6 +27,8 @@ pub struct NavParams {
     pub costmap: CostmapParams,
     pub planner: PlannerParams,
     pub dwa: DwaParams,
+    /// the last-line check on every command (collision_monitor)
+    pub monitor: crate::navigator::MonitorParams,
 }
 
 impl Default for NavParams {
@@ -47,6 +49,7 @@ impl Default for NavParams {
             costmap: CostmapParams::default(),
             planner: PlannerParams::default(),
             dwa: DwaParams { sim_period: 1.0 / 20.0, ..DwaParams::default() },
+            monitor: crate::navigator::MonitorParams::default(),
         }
     }
 }

@@ -2,6 +2,7 @@
 use crate::costmap::Costmap;
 use crate::dwa::{ControlError, LocalPlanner, Trajectory};
 use crate::geometry::{Pose2D, Twist};
+use crate::navigator::{CollisionMonitor, Verdict};
 use crate::navigator::params::NavParams;
 use crate::navigator::recovery::{RecoveryBehavior, Rotation};
 use crate::navigator::status::{GoalError, GoalStatus, NavState, RecoveryTrigger};
@@ -42,6 +43,9 @@ pub struct Navigator {
     recoveries_run: Vec<&'static str>,
     /// the robot's smallest distance to the goal so far
     closest_to_goal: f64,
+    monitor: CollisionMonitor,
+    last_verdict: Verdict,
+    last_now: f64,
 }
 
 impl Navigator {
@@ -54,6 +58,7 @@ impl Navigator {
     pub fn with_costmap(params: NavParams, costmap: Costmap) -> Self {
         let local = LocalPlanner::new(params.dwa.clone());
         let behaviors = params.recovery_behaviors();
+        let monitor = CollisionMonitor::new(params.monitor.clone());
         Navigator {
             params,
             costmap,
@@ -76,6 +81,9 @@ impl Navigator {
             rotation: None,
             recoveries_run: vec![],
             closest_to_goal: f64::INFINITY,
+            monitor,
+            last_verdict: Verdict::Pass,
+            last_now: 0.0,
         }
     }
 
@@ -162,7 +170,13 @@ impl Navigator {
     pub fn update_scan(&mut self, pose: &Pose2D, scan: &LaserScan) {
         if pose.is_finite() {
             self.costmap.update_with_scan(pose, scan);
+            self.monitor.add_scan(self.last_now, pose, scan);
         }
+    }
+
+    /// What the collision monitor did to the last command.
+    pub fn monitor_verdict(&self) -> Verdict {
+        self.last_verdict
     }
 
     /// The ~make_plan service: a plan on the current costmap, without executing it.
@@ -177,6 +191,7 @@ impl Navigator {
 
     /// One control period at time `now` with the robot's map-frame pose and body velocity.
     pub fn step(&mut self, now: f64, pose: &Pose2D, vel: &Twist) -> NavOutput {
+        self.last_now = now;
         let mut out = NavOutput { cmd_vel: Twist::ZERO, state: self.state, status: self.status.clone(), recovery_started: None };
         let Some(goal) = self.goal else { return out };
         if self.status != GoalStatus::Active || !pose.is_finite() || !vel.is_finite() {
@@ -209,6 +224,10 @@ impl Navigator {
                 out.recovery_started = started;
             }
         }
+        // the last line: never a command whose stop would end inside the margin
+        let (cmd, verdict) = self.monitor.check(pose, &out.cmd_vel);
+        out.cmd_vel = cmd;
+        self.last_verdict = verdict;
         out.state = self.state;
         out.status = self.status.clone();
         out
