@@ -24,6 +24,24 @@ source catkin_ws/env.sh
 [ "$(rospack find considerate)" = "$ROOT/catkin_ws/src/considerate" ] || fail "rospack does not find the considerate package"
 export ROS_HOME="${ROS_HOME_FOR_TESTS:-$(mktemp -d "${TMPDIR:-/tmp}/considerate-tests.XXXXXX")}"
 echo "test.sh: ROS logs and results in $ROS_HOME"
+# Every process the suite starts inherits this ROS_HOME; whatever is still running when the
+# suite ends (a master a launch left behind, a node of a failed test) is named and ended.
+leftovers() {
+  local pid self=$$ found=()
+  for pid in /proc/[0-9]*; do
+    pid=${pid#/proc/}
+    [ "$pid" = "$self" ] && continue
+    tr '\0' '\n' < "/proc/$pid/environ" 2>/dev/null | grep -qxF "ROS_HOME=$ROS_HOME" || continue
+    # not this script's own subshells
+    [ "$(tr '\0' ' ' < "/proc/$pid/cmdline" 2>/dev/null)" = "$(tr '\0' ' ' < "/proc/$self/cmdline")" ] && continue
+    found+=("$pid")
+  done
+  ((${#found[@]})) || return 0
+  echo "test.sh: ending ${#found[@]} processes the tests left running:" >&2
+  for pid in "${found[@]}"; do echo "  $pid $(tr '\0' ' ' < "/proc/$pid/cmdline" 2>/dev/null)" >&2; done
+  kill -9 "${found[@]}" 2>/dev/null || true
+}
+trap leftovers EXIT
 
 echo "=== cargo test --workspace"
 export CARGO_BUILD_JOBS="${CARGO_BUILD_JOBS:-2}"

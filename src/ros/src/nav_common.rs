@@ -210,3 +210,20 @@ impl OdomHistory {
             .map(|(_, p, _)| *p)
     }
 }
+
+/// The robot's footprint from the `robot_description` URDF (considerate_nav::footprint), or
+/// Pepper's built-in numbers when there is none or it cannot be read (said once, by `node`).
+pub fn robot_footprint(node: &str) -> considerate_nav::footprint::Footprint {
+    use considerate_nav::footprint::{from_urdf, Footprint};
+    let urdf: String = param("robot_description", String::new());
+    if urdf.is_empty() {
+        return Footprint::default();
+    }
+    match from_urdf(&urdf) {
+        Ok(f) => f,
+        Err(e) => {
+            rosrust::ros_err!("{node}: robot_description: {e}; using Pepper's built-in footprint");
+            Footprint::default()
+        }
+    }
+}

@@ -55,11 +55,14 @@ class BadInput(unittest.TestCase):
                 try:
                     p.wait(timeout=60)
                 finally:
-                    # Whatever roslaunch left behind in its session (a master) goes too.
+                    # Whatever roslaunch left behind goes too: its session, and the master,
+                    # which roslaunch starts in a process group of its own (so killpg
+                    # misses it; a passing suite once left it running)
                     try:
                         os.killpg(p.pid, signal.SIGKILL)
                     except ProcessLookupError:
                         pass
+                    kill_master_on(port)
                 log.seek(0)
                 out = log.read()
             error_lines = [l for l in out.splitlines() if all(w in l for w in words)]
@@ -68,6 +71,27 @@ class BadInput(unittest.TestCase):
             # roslaunch reports the required node's death and exit status, then shuts down
             self.assertIn("REQUIRED process", out)
             self.assertIn("Initiating shutdown", out)
+
+
+def kill_master_on(port):
+    """SIGKILL every process that runs a ROS master on `port` or talks to one there."""
+    uri = ("ROS_MASTER_URI=http://localhost:%s" % port).encode()
+    for pid in os.listdir("/proc"):
+        if not pid.isdigit() or int(pid) == os.getpid():
+            continue
+        try:
+            with open("/proc/%s/cmdline" % pid, "rb") as f:
+                cmd = f.read().split(b"\0")
+            with open("/proc/%s/environ" % pid, "rb") as f:
+                env = f.read().split(b"\0")
+        except OSError:
+            continue
+        master = any(b"rosmaster" in c for c in cmd) and port.encode() in cmd
+        if master or uri in env:
+            try:
+                os.kill(int(pid), signal.SIGKILL)
+            except ProcessLookupError:
+                pass
 
 
 if __name__ == "__main__":

@@ -54,6 +54,12 @@ fn params() -> NavParams {
         clearing_rotation_allowed: b("clearing_rotation_allowed", d.clearing_rotation_allowed),
         recovery_behavior_enabled: b("recovery_behavior_enabled", d.recovery_behavior_enabled),
         circumscribed_radius: gc("circumscribed_radius", d.circumscribed_radius),
+        monitor: considerate_nav::navigator::MonitorParams {
+            footprint: robot_footprint("move_base"),
+            margin: f("collision_monitor/margin", d.monitor.margin),
+            reaction_time: f("collision_monitor/reaction_time", d.monitor.reaction_time),
+            ..d.monitor.clone()
+        },
         costmap: considerate_nav::costmap::CostmapParams {
             robot_radius: gc("robot_radius", c.robot_radius),
             inflation_radius: gc("inflation_radius", c.inflation_radius),

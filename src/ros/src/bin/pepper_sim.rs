@@ -23,7 +23,6 @@
 //! `~obstacle` (visualization_msgs/Marker: ADD a CYLINDER (scale.x = diameter) or CUBE at
 //! pose, DELETE by id, DELETEALL) and `~teleport` (geometry_msgs/PoseStamped in map: the
 //! ground truth jumps, odometry does not notice: a kidnap).
-use considerate_nav::footprint::{self, Footprint};
 use considerate_nav::sim::{Coordinator, Governor, LaserParams, Shape, SimParams, Simulator, StaticWorld, Wake};
 use considerate_nav::{Pose2D, Twist};
 use considerate_ros::lockstep::{self, Counted, Loop, ACK_TOPIC, STEP_TOPIC};
@@ -72,24 +71,9 @@ fn marker_of(id: i32, s: &Shape, stamp: rosrust::Time) -> visualization_msgs::Ma
     m
 }
 
-/// The footprint from `robot_description` when there is one.
-fn footprint() -> Footprint {
-    let urdf: String = param("robot_description", String::new());
-    if urdf.is_empty() {
-        return Footprint::default();
-    }
-    match footprint::from_urdf(&urdf) {
-        Ok(f) => f,
-        Err(e) => {
-            rosrust::ros_err!("pepper_sim: robot_description: {e}; using Pepper's built-in footprint");
-            Footprint::default()
-        }
-    }
-}
-
 fn sim_params() -> SimParams {
     let d = SimParams::default();
-    let fp = footprint();
+    let fp = robot_footprint("pepper_sim");
     let beams: i32 = param("~laser_beams", 61);
     let laser = if beams == 61 { LaserParams::default() } else { LaserParams::dense(beams.max(2) as usize) };
     SimParams {
