@@ -26,8 +26,8 @@ APT_PKGS=(
   libmove-base-msgs-dev libmap-msgs-dev
   # headless rviz check
   xvfb xauth libgl1-mesa-dri imagemagick fonts-dejavu-core
-  # used by the test scripts
-  python3-yaml
+  # used by the test scripts; stress-ng loads the cores in bench/nav_stress.sh
+  python3-yaml stress-ng
   # visual perception: OpenCV for the opencv crate (its binding generator needs clang), the
   # model set-up's virtual environment, and the package-shipped photos of the evaluation
   libopencv-dev clang libclang-dev pkg-config python3-venv darknet opencv-doc

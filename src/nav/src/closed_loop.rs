@@ -149,7 +149,7 @@ impl ClosedLoop {
             let pose = self.estimated_pose();
             self.localization_error.add(pose.distance(&self.sim.ground_truth()), self.sim.ground_truth());
             let t0 = Instant::now();
-            self.navigator.update_scan(&pose, &scan);
+            self.navigator.update_scan(now, &pose, &scan);
             self.cpu.navigator += t0.elapsed();
         }
         if now + 1e-9 >= self.next_control {

@@ -31,6 +31,12 @@
     <param name="initial_cov_xx" value="$(arg initial_cov_xx)"/>
     <param name="initial_cov_yy" value="$(arg initial_cov_yy)"/>
     <param name="initial_cov_aa" value="$(arg initial_cov_aa)"/>
+    <!-- global_localization spreads max_particles over the free space: with amcl's 5000 a
+         20-seed kidnap loop (nav_bench) found the bedroom 15 of 20 times, with 10000 20 of 20
+         (all rooms 120/140 -> 133/140). The filter shrinks back to a few hundred once it has
+         converged (KLD); in lockstep the extra cost only slows the clock, it cannot change
+         the outcome as it could on a free-running clock. -->
+    <param name="max_particles" value="10000"/>
   </node>
   <node pkg="considerate" type="navigator" name="move_base" required="true" output="screen"/>
 </launch>

@@ -18,6 +18,9 @@
   <!-- simulated clock: pepper_sim publishes /clock, speed_up times faster than real time -->
   <arg name="use_sim_time" default="false"/>
   <arg name="speed_up" default="1.0"/>
+  <!-- on a simulated clock the simulation runs in lockstep (docs/ros.md, "Lockstep"): a loaded
+       machine slows the day down instead of changing how the robot drives; speed_up is a cap -->
+  <arg name="lockstep" default="$(arg use_sim_time)"/>
 
   <param name="robot_description" textfile="$(find considerate)/urdf/pepper.urdf"/>
 
@@ -36,6 +39,7 @@
     <arg name="start_y" value="$(arg start_y)"/>
     <arg name="start_yaw" value="$(arg start_yaw)"/>
     <arg name="speed_up" value="$(arg speed_up)"/>
+    <arg name="lockstep" value="$(arg lockstep)"/>
   </include>
 
   <!-- ===== task planning: the design card's centre ===== -->

@@ -58,6 +58,7 @@ class Nav:
         self.collisions = []
         self.feedback = []
         self.status = None
+        self.moving = True
         rospy.Subscriber("/pepper_sim/status", SimStatus, self._status)
         rospy.Subscriber("/base_pose_ground_truth", Odometry, self._truth)
         rospy.Subscriber("/amcl_pose", PoseWithCovarianceStamped, self._amcl)
@@ -94,6 +95,8 @@ class Nav:
         p = m.pose.pose
         with self.lock:
             self.truth = (p.position.x, p.position.y, yaw_of(p.orientation))
+            t = m.twist.twist
+            self.moving = (t.linear.x, t.linear.y, t.angular.z) != (0.0, 0.0, 0.0)
             # every ground-truth pose, not just the newest: a test that polls can
             # be starved for longer than the robot takes to cross a spot
             self.track.append(self.truth[:2])
@@ -134,7 +137,21 @@ class Nav:
             self.client.cancel_goal()
             self.client.wait_for_result(rospy.Duration(10))
             return ("timeout", self.client.get_goal_status_text(), rospy.get_time() - t0)
-        return (self.client.get_state(), self.client.get_goal_status_text(), rospy.get_time() - t0)
+        result = (self.client.get_state(), self.client.get_goal_status_text(), rospy.get_time() - t0)
+        self.wait_at_rest()
+        return result
+
+    def wait_at_rest(self, timeout=3.0):
+        """Wait (simulated seconds) until the base stands still: move_base reports success
+        below its stopped velocities, and a goal sent while the base still slows down would
+        start from a state that depends on when this test got the result."""
+        end = rospy.get_time() + timeout
+        while rospy.get_time() < end and not rospy.is_shutdown():
+            with self.lock:
+                if not self.moving:
+                    return True
+            time.sleep(0.002)
+        return False
 
     def add_obstacle(self, id, x, y, radius=None, size=None, yaw=0.0):
         m = Marker()

@@ -50,8 +50,8 @@ class Tour(unittest.TestCase):
             px, py, _ = nav.pose()
             err = math.hypot(px - bx, py - by)
             times.append(secs)
-            rospy.loginfo("nav_tour: %d -> %d (%s): state %s in %.1f s, %.2f m off%s", a, b, name, state, secs, err,
-                          " " + text if text else "")
+            rospy.loginfo("nav_tour: %d -> %d (%s): state %s in %.1f s, %.2f m off, at (%.9f, %.9f)%s", a, b, name, state,
+                          secs, err, px, py, " " + text if text else "")
             if state != GoalStatus.SUCCEEDED or err > 0.25 or len(nav.collisions) != before:
                 failures.append("%d->%d: state %s '%s', %.2f m off, %d collisions" %
                                 (a, b, state, text, err, len(nav.collisions) - before))

@@ -47,6 +47,7 @@ fn main() -> ExitCode {
     let (mut ratios, mut times) = (vec![], vec![]);
     let mut cpu = CpuTime::default();
     let mut sim_time = 0.0;
+    let mut min_clearance = f64::INFINITY;
     for (i, (from, a)) in nodes.iter().enumerate() {
         for (j, (to, b)) in nodes.iter().enumerate() {
             if i == j {
@@ -57,6 +58,7 @@ fn main() -> ExitCode {
             let r = l.drive_to(*b, 240.0);
             add(&mut cpu, &l.cpu);
             sim_time += l.time();
+            min_clearance = min_clearance.min(l.sim.min_clearance());
             if !r.collisions.is_empty() {
                 collided += 1;
             }
@@ -117,6 +119,7 @@ fn main() -> ExitCode {
     let (time_mean, time_max) = stat(&times);
     println!("considerate_nav benchmark on {} ({} nodes), {} simulated s in {:.1} s wall", map_path.display(), nodes.len(), sim_time.round(), wall.elapsed().as_secs_f64());
     println!("success rate:        {ok}/{runs} goals ({:.1} %), {collided} runs with a collision", 100.0 * ok as f64 / runs.max(1) as f64);
+    println!("min clearance:       {min_clearance:.3} m (the footprint to the nearest obstacle over all {runs} runs; margin {:.2} m)", considerate_nav::pepper::SAFETY_MARGIN);
     println!("path length ratio:   mean {ratio_mean:.3}, max {ratio_max:.3} (driven / shortest drivable path)");
     println!("time to goal:        mean {time_mean:.1} s, max {time_max:.1} s");
     println!("localization (tour): mean {:.3} m, max {:.3} m over {tour_len:.1} m ({} scans){}", tour_err.mean(), tour_err.max, tour_err.count, if tour_ok { "" } else { ", TOUR INCOMPLETE" });

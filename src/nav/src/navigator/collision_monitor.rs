@@ -2,8 +2,8 @@
 //! monitor): the newest laser points, the footprint disc plus the safety margin, and the
 //! command rolled out over the time the base needs to stop. A command whose roll-out would
 //! bring the footprint closer than `margin` to a point is scaled down until it does not (or,
-//! already closer, until it does not get closer, and never below 3/4 of the margin); none
-//! is left: stop.
+//! already closer, until it does not get closer, and never below 3/4 of the margin unless it
+//! moves away); none is left: stop.
 //!
 //! It knows only the scan, in the robot's own frame, so a localization error cannot fool it
 //! the way it fools a check against the map.
@@ -63,10 +63,11 @@ impl CollisionMonitor {
         &self.params
     }
 
-    /// A scan taken at `pose` at time `now`: its hits join the memory (older points leave).
+    /// A scan taken at `pose` at time `now`: its hits join the memory (older points, and
+    /// those of an earlier scan with the same stamp, leave).
     pub fn add_scan(&mut self, now: f64, pose: &Pose2D, scan: &LaserScan) {
         let keep = now - self.params.memory;
-        self.points.retain(|p| p.2 >= keep && p.2 <= now);
+        self.points.retain(|p| p.2 >= keep && p.2 < now);
         for i in 0..scan.ranges.len() {
             if let Beam::Hit(r) = scan.beam(i) {
                 let a = pose.theta + scan.angle(i);
@@ -108,7 +109,7 @@ impl CollisionMonitor {
             // outside the margin: keep out of it; inside: do not get closer (1 cm for the gaps
             // between beams, which make a wall look scalloped), and never below 3/4 of it
             let m = self.params.margin;
-            let ok = ahead >= m || (ahead >= now - 0.01 && ahead >= 0.75 * m);
+            let ok = ahead >= m || ahead >= now || (ahead >= now - 0.01 && ahead >= 0.75 * m);
             if ok {
                 return (c, if s == 1.0 { Verdict::Pass } else { Verdict::Slowed(s) });
             }
@@ -162,6 +163,12 @@ mod tests {
         // sideways along the wall does not get closer
         let side = Twist::new(0.0, 0.2, 0.0);
         assert_eq!(m.check(&at, &side).1, Verdict::Pass);
+        // deep inside the margin (a localization error pushed it there): moving away passes,
+        // so the robot can never be locked in
+        m.forget();
+        m.add_scan(0.0, &at, &wall_scan(0.225 + 0.01));
+        assert_eq!(m.check(&at, &side).1, Verdict::Stopped);
+        assert_eq!(m.check(&at, &back), (back, Verdict::Pass));
     }
 
     #[test]

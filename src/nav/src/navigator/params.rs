@@ -57,8 +57,8 @@ impl Default for NavParams {
 impl NavParams {
     /// What Considerate runs on Pepper in the household: 10 Hz control (Pepper's laser
     /// rate), replanning at 1 Hz so obstacles the laser finds bend the global plan, a 10 s
-    /// oscillation check, and costs tuned for its tight passages (the dining room door
-    /// leaves 0.31 m of clearance to a 0.30 m robot): inflation falls off twice as fast
+    /// oscillation check, and costs tuned for its tight passages (the doors leave a few
+    /// centimetres more than the footprint and its margin): inflation falls off twice as fast
     /// (cost_scaling_factor 20) and the global planner weighs it by 1 instead of 3, so
     /// plans take the narrow short cuts the household graph's edge lengths assume, while
     /// the local planner weighs clearance five times more (occdist_scale 0.05) to pass

@@ -45,7 +45,6 @@ pub struct Navigator {
     closest_to_goal: f64,
     monitor: CollisionMonitor,
     last_verdict: Verdict,
-    last_now: f64,
 }
 
 impl Navigator {
@@ -83,7 +82,6 @@ impl Navigator {
             closest_to_goal: f64::INFINITY,
             monitor,
             last_verdict: Verdict::Pass,
-            last_now: 0.0,
         }
     }
 
@@ -166,11 +164,12 @@ impl Navigator {
         self.rotation = None;
     }
 
-    /// Feed a laser scan taken at `pose` (map frame) to the costmap.
-    pub fn update_scan(&mut self, pose: &Pose2D, scan: &LaserScan) {
-        if pose.is_finite() {
+    /// Feed a laser scan taken at time `stamp` at `pose` (map frame) to the costmap and the
+    /// collision monitor.
+    pub fn update_scan(&mut self, stamp: f64, pose: &Pose2D, scan: &LaserScan) {
+        if pose.is_finite() && stamp.is_finite() {
             self.costmap.update_with_scan(pose, scan);
-            self.monitor.add_scan(self.last_now, pose, scan);
+            self.monitor.add_scan(stamp, pose, scan);
         }
     }
 
@@ -191,7 +190,6 @@ impl Navigator {
 
     /// One control period at time `now` with the robot's map-frame pose and body velocity.
     pub fn step(&mut self, now: f64, pose: &Pose2D, vel: &Twist) -> NavOutput {
-        self.last_now = now;
         let mut out = NavOutput { cmd_vel: Twist::ZERO, state: self.state, status: self.status.clone(), recovery_started: None };
         let Some(goal) = self.goal else { return out };
         if self.status != GoalStatus::Active || !pose.is_finite() || !vel.is_finite() {

@@ -220,6 +220,13 @@ impl Simulator {
             ramp(self.velocity.wz, self.cmd.wz, p.acc_lim_theta),
         );
         self.time += dt;
+        if v == Twist::ZERO {
+            // at rest nothing moves and nothing is drawn from the noise generator, so how
+            // long the robot waits (for a goal, say) never changes what happens after (the
+            // pose algebra of a zero step is not exactly zero: test the twist, not the delta)
+            self.velocity = v;
+            return None;
+        }
         let next = integrate(&self.truth, &v, dt);
         if let Some(obstacle) = self.collides(&next) {
             self.velocity = Twist::ZERO;
@@ -230,11 +237,6 @@ impl Simulator {
         }
         let delta = self.truth.relative(&next);
         self.velocity = v;
-        if delta == Pose2D::default() {
-            // at rest nothing is drawn from the noise generator, so how long the robot
-            // waits (for a goal, say) never changes what happens after
-            return None;
-        }
         self.travelled += delta.x.hypot(delta.y);
         self.truth = next;
         self.min_clearance = self.min_clearance.min(self.clearance_of(&next));
@@ -410,7 +412,8 @@ mod tests {
     #[test]
     fn waiting_changes_nothing_that_follows() {
         let run = |idle: usize| {
-            let mut s = Simulator::new(corridor(), SimParams::default(), Pose2D::new(1.0, 1.0, 0.0));
+            // a heading whose zero step is not exactly zero in pose algebra
+            let mut s = Simulator::new(corridor(), SimParams::default(), Pose2D::new(1.0, 1.0, 0.7));
             for _ in 0..idle {
                 s.step(0.05);
                 let _ = s.scan();

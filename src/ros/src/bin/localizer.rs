@@ -11,7 +11,8 @@
 //! scan, stamped scan time + `~transform_tolerance`. Services `global_localization` and
 //! `request_nomotion_update` (std_srvs/Empty). Parameters: amcl's names (see docs/ros.md).
 //! With `/lockstep` true it is a lockstep member woken by each scan: the scan is processed in
-//! its turn, once the odometry of the scan's step is in (docs/ros.md, "Lockstep").
+//! its turn, once the odometry of the scan's step is in, and so are initial poses and the
+//! services' requests (answered at once, applied at the next turn) (docs/ros.md, "Lockstep").
 use considerate_nav::amcl::{AmclParams, LikelihoodField, Localizer};
 use considerate_nav::sim::Wake;
 use considerate_ros::lockstep::{self, Counted, Loop, Member};
@@ -60,8 +61,22 @@ struct State {
     odom: OdomHistory,
     expected_beams: Option<usize>,
     last_stamp: rosrust::Time,
-    /// lockstep: scans received, processed in the next turn
-    pending: Vec<sensor_msgs::LaserScan>,
+    /// lockstep: what arrived since the last turn (scans, initial poses, service requests),
+    /// applied in order at the next turn
+    pending: Vec<Job>,
+    lockstep: bool,
+}
+
+type Job = Box<dyn FnOnce(&mut State) + Send>;
+
+/// Do `job` now (free-running) or at the next turn (lockstep).
+fn run_or_defer(st: &Mutex<State>, job: impl FnOnce(&mut State) + Send + 'static) {
+    let mut s = st.lock().unwrap_or_else(|e| e.into_inner());
+    if s.lockstep {
+        s.pending.push(Box::new(job));
+    } else {
+        job(&mut s);
+    }
 }
 
 type Pubs = (rosrust::Publisher<geometry_msgs::PoseWithCovarianceStamped>, rosrust::Publisher<geometry_msgs::PoseArray>, Counted<tf2_msgs::TFMessage>);
@@ -128,7 +143,7 @@ fn main() {
         grid.width, grid.height, p.min_particles, p.max_particles, p.initial_pose_x, p.initial_pose_y, p.initial_pose_a
     );
     let lockstep_on = lockstep::enabled();
-    let state = Arc::new(Mutex::new(State { loc, odom: OdomHistory::default(), expected_beams: None, last_stamp: rosrust::Time::default(), pending: vec![] }));
+    let state = Arc::new(Mutex::new(State { loc, odom: OdomHistory::default(), expected_beams: None, last_stamp: rosrust::Time::default(), pending: vec![], lockstep: lockstep_on }));
     let lp = Loop::new();
 
     let mut pose_pub = rosrust::publish::<geometry_msgs::PoseWithCovarianceStamped>("amcl_pose", 2).expect("advertise amcl_pose");
@@ -151,12 +166,8 @@ fn main() {
     let (gf, of) = (global_frame.clone(), odom_frame.clone());
     let _scan_sub = lp
         .subscribe("scan", 100, move |m: sensor_msgs::LaserScan| {
-            let mut s = st.lock().unwrap();
-            if lockstep_on {
-                s.pending.push(m);
-            } else {
-                process_scan(&mut s, &m, &pb, (&gf, &of), tolerance, tf_broadcast);
-            }
+            let (pb, gf, of) = (pb.clone(), gf.clone(), of.clone());
+            run_or_defer(&st, move |s| process_scan(s, &m, &pb, (&gf, &of), tolerance, tf_broadcast));
         })
         .expect("subscribe scan");
 
@@ -181,31 +192,33 @@ fn main() {
             return;
         }
         let cov = [[c[0], c[1], c[5]], [c[6], c[7], c[11]], [c[30], c[31], c[35]]];
-        let mut s = st.lock().unwrap();
-        match s.loc.set_initial_pose(pose, cov) {
+        let (pb, gf) = (pb.clone(), gf.clone());
+        run_or_defer(&st, move |s| match s.loc.set_initial_pose(pose, cov) {
             Ok(()) => {
                 rosrust::ros_info!("localizer: initial pose ({:.2}, {:.2}, {:.2})", pose.x, pose.y, pose.theta);
-                publish_estimate(&s, &gf, rosrust::now(), &pb);
+                publish_estimate(s, &gf, rosrust::now(), &pb);
             }
             Err(e) => {
- rosrust::ros_warn!("localizer: {e}");
- },
-        }
+                rosrust::ros_warn!("localizer: {e}");
+            }
+        });
     })
     .expect("subscribe initialpose");
 
     let (st, pb, gf) = (state.clone(), pubs.clone(), global_frame.clone());
     let _gl = rosrust::service::<std_srvs::Empty, _>("global_localization", move |_| {
-        let mut s = st.lock().unwrap();
-        s.loc.global_localization();
-        rosrust::ros_info!("localizer: global localization, {} particles spread over the free space", s.loc.particles().len());
-        publish_estimate(&s, &gf, rosrust::now(), &pb);
+        let (pb, gf) = (pb.clone(), gf.clone());
+        run_or_defer(&st, move |s| {
+            s.loc.global_localization();
+            rosrust::ros_info!("localizer: global localization, {} particles spread over the free space", s.loc.particles().len());
+            publish_estimate(s, &gf, rosrust::now(), &pb);
+        });
         Ok(std_srvs::EmptyRes {})
     })
     .expect("advertise global_localization");
     let st = state.clone();
     let _nm = rosrust::service::<std_srvs::Empty, _>("request_nomotion_update", move |_| {
-        st.lock().unwrap().loc.request_nomotion_update();
+        run_or_defer(&st, |s| s.loc.request_nomotion_update());
         Ok(std_srvs::EmptyRes {})
     })
     .expect("advertise request_nomotion_update");
@@ -218,9 +231,12 @@ fn main() {
     }
     let mut member = Member::new(&lp, Wake::OnTrigger, &["scan"]).expect("join the lockstep loop");
     while let Some(turn) = member.next_turn() {
-        let mut s = state.lock().unwrap();
-        for m in std::mem::take(&mut s.pending) {
-            process_scan(&mut s, &m, &pubs, (&global_frame, &odom_frame), tolerance, tf_broadcast);
+        let mut s = state.lock().unwrap_or_else(|e| e.into_inner());
+        for job in std::mem::take(&mut s.pending) {
+            job(&mut s);
+        }
+        if std::env::var_os("CONSIDERATE_LOCKSTEP_TRACE").is_some() {
+            eprintln!("LOCTRACE {:.3} est {:?} m2o {:?}", turn.stamp, s.loc.estimate().pose, s.loc.map_to_odom());
         }
         drop(s);
         member.done(turn, Wake::OnTrigger);

@@ -235,7 +235,7 @@ fn main() {
                 // the robot's pose when the scan was taken, not now
                 let at_scan = s.odom.at(sec(&m.header.stamp), 0.2);
                 if let (Some(o), Some((m2o, _))) = (at_scan, mo.get()) {
-                    s.nav.update_scan(&m2o.compose(&o), &nav_scan(&m));
+                    s.nav.update_scan(sec(&m.header.stamp), &m2o.compose(&o), &nav_scan(&m));
                 }
             });
         })
@@ -279,7 +279,11 @@ fn main() {
                         t.status = RosStatus::ACTIVE;
                     }
                     s.active = Some(id_s);
-                    rosrust::ros_info!("move_base: goal ({:.2}, {:.2}, {:.2})", g.x, g.y, g.theta);
+                    rosrust::ros_info!(
+                        "move_base: goal ({:.2}, {:.2}, {:.2}) at t = {now:.2}, from ({})",
+                        g.x, g.y, g.theta,
+                        s.robot_pose(&mo).map(|(p, _)| format!("{:.6}, {:.6}, {:.6}", p.x, p.y, p.theta)).unwrap_or_else(|| "no pose yet".into())
+                    );
                 }
                 Err(e) => {
                     // move_base aborts goals it cannot use (e.g. an invalid quaternion)
@@ -376,6 +380,9 @@ fn main() {
  },
                     Some((pose, vel)) => {
                         let out = s.nav.step(now, &pose, &vel);
+                        if std::env::var_os("CONSIDERATE_LOCKSTEP_TRACE").is_some() {
+                            eprintln!("NAVTRACE {now:.3} pose {:?} m2o {:?} odom {:?} vel {:?} cmd {:?}", pose, m2o.get(), s.odom.latest(), vel, out.cmd_vel);
+                        }
                         match &out.status {
                             GoalStatus::Active => {
                                 send_cmd(&pubs, &out.cmd_vel);

@@ -311,8 +311,16 @@ fn main() {
             obstacles.apply(&mut sim, c, &obs_pub, stamp.clone());
         }
 
+        let was_moving = sim.velocity() != Twist::ZERO;
         let collision = sim.step(dt);
         steps += 1;
+        if was_moving && sim.velocity() == Twist::ZERO {
+            let p = sim.ground_truth();
+            rosrust::ros_info!(
+                "pepper_sim: at rest at t = {:.2} at ({:.6}, {:.6}, {:.6}), trajectory {:016x}",
+                t_offset + sim.time(), p.x, p.y, p.theta, sim.trajectory_digest()
+            );
+        }
         match collision {
             Some(c) if !in_collision => {
                 in_collision = true;
