@@ -31,14 +31,15 @@ leftovers() {
   for pid in /proc/[0-9]*; do
     pid=${pid#/proc/}
     [ "$pid" = "$self" ] && continue
-    tr '\0' '\n' < "/proc/$pid/environ" 2>/dev/null | grep -qxF "ROS_HOME=$ROS_HOME" || continue
+    # (a process may end while it is looked at: every read is quiet)
+    { tr '\0' '\n' < "/proc/$pid/environ"; } 2>/dev/null | grep -qxF "ROS_HOME=$ROS_HOME" || continue
     # not this script's own subshells
-    [ "$(tr '\0' ' ' < "/proc/$pid/cmdline" 2>/dev/null)" = "$(tr '\0' ' ' < "/proc/$self/cmdline")" ] && continue
+    [ "$({ tr '\0' ' ' < "/proc/$pid/cmdline"; } 2>/dev/null)" = "$(tr '\0' ' ' < "/proc/$self/cmdline")" ] && continue
     found+=("$pid")
   done
   ((${#found[@]})) || return 0
   echo "test.sh: ending ${#found[@]} processes the tests left running:" >&2
-  for pid in "${found[@]}"; do echo "  $pid $(tr '\0' ' ' < "/proc/$pid/cmdline" 2>/dev/null)" >&2; done
+  for pid in "${found[@]}"; do echo "  $pid $({ tr '\0' ' ' < "/proc/$pid/cmdline"; } 2>/dev/null)" >&2; done
   kill -9 "${found[@]}" 2>/dev/null || true
 }
 trap leftovers EXIT
