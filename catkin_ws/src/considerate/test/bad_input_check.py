@@ -75,7 +75,8 @@ class BadInput(unittest.TestCase):
 
 def kill_master_on(port):
     """SIGKILL every process that runs a ROS master on `port` or talks to one there."""
-    uri = ("ROS_MASTER_URI=http://localhost:%s" % port).encode()
+    # roslaunch gives its nodes the URI with a trailing slash
+    uris = {("ROS_MASTER_URI=http://localhost:%s%s" % (port, end)).encode() for end in ("", "/")}
     for pid in os.listdir("/proc"):
         if not pid.isdigit() or int(pid) == os.getpid():
             continue
@@ -87,7 +88,7 @@ def kill_master_on(port):
         except OSError:
             continue
         master = any(b"rosmaster" in c for c in cmd) and port.encode() in cmd
-        if master or uri in env:
+        if master or uris & set(env):
             try:
                 os.kill(int(pid), signal.SIGKILL)
             except ProcessLookupError:

@@ -11,8 +11,8 @@
 //! scan, stamped scan time + `~transform_tolerance`. Services `global_localization` and
 //! `request_nomotion_update` (std_srvs/Empty). Parameters: amcl's names (see docs/ros.md).
 //! With `/lockstep` true it is a lockstep member woken by each scan: the scan is processed in
-//! its turn, once the odometry of the scan's step is in, and so are initial poses and the
-//! services' requests (answered at once, applied at the next turn) (docs/ros.md, "Lockstep").
+//! its turn, once the odometry of the scan's step is in, and so is an initial pose; the
+//! services act at once, as amcl's do (docs/ros.md, "Lockstep").
 use considerate_nav::amcl::{AmclParams, LikelihoodField, Localizer};
 use considerate_nav::sim::Wake;
 use considerate_ros::lockstep::{self, Counted, Loop, Member};
@@ -206,19 +206,19 @@ fn main() {
     .expect("subscribe initialpose");
 
     let (st, pb, gf) = (state.clone(), pubs.clone(), global_frame.clone());
+    // services act at once, as amcl's do (their callers expect the effect when the call
+    // returns; in lockstep the filter only changes in turns, so the next turn sees it)
     let _gl = rosrust::service::<std_srvs::Empty, _>("global_localization", move |_| {
-        let (pb, gf) = (pb.clone(), gf.clone());
-        run_or_defer(&st, move |s| {
-            s.loc.global_localization();
-            rosrust::ros_info!("localizer: global localization, {} particles spread over the free space", s.loc.particles().len());
-            publish_estimate(s, &gf, rosrust::now(), &pb);
-        });
+        let mut s = st.lock().unwrap_or_else(|e| e.into_inner());
+        s.loc.global_localization();
+        rosrust::ros_info!("localizer: global localization, {} particles spread over the free space", s.loc.particles().len());
+        publish_estimate(&s, &gf, rosrust::now(), &pb);
         Ok(std_srvs::EmptyRes {})
     })
     .expect("advertise global_localization");
     let st = state.clone();
     let _nm = rosrust::service::<std_srvs::Empty, _>("request_nomotion_update", move |_| {
-        run_or_defer(&st, |s| s.loc.request_nomotion_update());
+        st.lock().unwrap_or_else(|e| e.into_inner()).loc.request_nomotion_update();
         Ok(std_srvs::EmptyRes {})
     })
     .expect("advertise request_nomotion_update");
