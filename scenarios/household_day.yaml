@@ -17,18 +17,18 @@ graph:
     - {id: 7, name: kitchen, x: 5.00, y: 1.60}
     - {id: 8, name: caregiver_place, x: 2.80, y: 3.30}
   edges:
-    - {from: 0, to: 1, length: 6.19}
-    - {from: 0, to: 3, length: 2.60}
+    - {from: 0, to: 1, length: 6.25}
+    - {from: 0, to: 3, length: 2.61}
     - {from: 1, to: 2, length: 3.25}
-    - {from: 1, to: 3, length: 3.86}
+    - {from: 1, to: 3, length: 3.81}
     - {from: 2, to: 3, length: 2.90}
-    - {from: 3, to: 4, length: 3.47}
-    - {from: 4, to: 5, length: 3.09}
+    - {from: 3, to: 4, length: 3.50}
+    - {from: 4, to: 5, length: 3.13}
     - {from: 4, to: 6, length: 3.73}
     - {from: 4, to: 8, length: 1.32}
     - {from: 5, to: 7, length: 1.72}
-    - {from: 6, to: 8, length: 2.76}
-    - {from: 7, to: 8, length: 4.61}
+    - {from: 6, to: 8, length: 2.78}
+    - {from: 7, to: 8, length: 4.70}
 robot:
   start_node: 2          # the charging place
   speed: 0.35            # Pepper's top base speed, m/s

@@ -37,10 +37,10 @@ pub const DEPTH_M: f64 = 11.8;
 /// unknown space drawn around the house
 pub const MARGIN_M: f64 = 0.5;
 /// The radius obstacles are inflated by before A*: Pepper's circumscribed footprint (0.265 m,
-/// the URDF's base disc) plus the 0.05 m safety margin navigation keeps (considerate_nav's
+/// the URDF's base disc) plus the 0.07 m margin the planners keep (considerate_nav's
 /// pepper::INSCRIBED_RADIUS, a test there keeps them equal). An edge the generator accepts is
 /// drivable with that margin; one it cannot drive so is an error naming the edge.
-pub const ROBOT_RADIUS: f64 = 0.315;
+pub const ROBOT_RADIUS: f64 = 0.335;
 
 pub const FREE: u8 = 254;
 pub const OCCUPIED: u8 = 0;
@@ -253,7 +253,7 @@ pub fn generate() -> Result<Household, MapError> {
          `cargo run -p considerate_map -- generate maps` (src/map/src/household.rs); do not edit.\n\
          Node x, y: metres in the map frame of {MAP_YAML_NAME}. Edges are undirected; length is the\n\
          shortest drivable path in metres: 8-connected A* on the map with obstacles inflated by\n\
-         {ROBOT_RADIUS:.3} m (Pepper's footprint + 0.05 m margin), shortened by line-of-sight shortcutting."
+         {ROBOT_RADIUS:.3} m (Pepper's footprint + 0.07 m margin), shortened by line-of-sight shortcutting."
     ));
 
     let mut rooms_yaml = String::from(

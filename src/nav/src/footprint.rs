@@ -119,7 +119,9 @@ mod tests {
         let d = Footprint::default();
         assert!((d.radius - fp.radius).abs() < 1e-12 && (d.offset_x - fp.offset_x).abs() < 1e-4);
         assert!((fp.circumscribed_radius() - pepper::CIRCUMSCRIBED_RADIUS).abs() < 1e-4);
-        assert!((pepper::INSCRIBED_RADIUS - pepper::CIRCUMSCRIBED_RADIUS - pepper::SAFETY_MARGIN).abs() < 1e-12);
+        assert!((pepper::INSCRIBED_RADIUS - pepper::CIRCUMSCRIBED_RADIUS - pepper::PLANNING_MARGIN).abs() < 1e-12);
+        assert!(pepper::PLANNING_MARGIN > pepper::SAFETY_MARGIN);
+        assert_eq!(considerate_map::household::ROBOT_RADIUS, pepper::INSCRIBED_RADIUS, "the map generator inflates by what the costmap keeps");
     }
 
     #[test]

@@ -19,12 +19,16 @@ pub const FOOTPRINT_RADIUS: f64 = 0.245;
 pub const FOOTPRINT_OFFSET_X: f64 = -0.02;
 /// The disc about base_footprint's origin that holds the footprint in every heading, m.
 pub const CIRCUMSCRIBED_RADIUS: f64 = 0.265;
-/// The clearance navigation keeps between the footprint and any obstacle, m.
+/// The clearance the robot always keeps between its footprint and any obstacle, m: the
+/// collision monitor's floor.
 pub const SAFETY_MARGIN: f64 = 0.05;
+/// The clearance the planners keep, m: the safety margin plus 2 cm for what localization
+/// error and the local planner's sampling take from it, so the monitor rarely has to act.
+pub const PLANNING_MARGIN: f64 = 0.07;
 /// The radius the household map and the costmap keep the robot's centre away from
-/// obstacles, m: the circumscribed footprint plus the safety margin (considerate_map's
-/// ROBOT_RADIUS).
-pub const INSCRIBED_RADIUS: f64 = CIRCUMSCRIBED_RADIUS + SAFETY_MARGIN;
+/// obstacles, m: the circumscribed footprint plus the planning margin (considerate_map's
+/// ROBOT_RADIUS; a test keeps them equal).
+pub const INSCRIBED_RADIUS: f64 = CIRCUMSCRIBED_RADIUS + PLANNING_MARGIN;
 
 /// naoqi_driver's laser: 61 ranges over +-2.0944 rad (240 deg), frame base_footprint.
 pub const LASER_BEAMS: usize = 61;

@@ -2,7 +2,7 @@
 # `cargo run -p considerate_map -- generate maps` (src/map/src/household.rs); do not edit.
 # Node x, y: metres in the map frame of household.yaml. Edges are undirected; length is the
 # shortest drivable path in metres: 8-connected A* on the map with obstacles inflated by
-# 0.315 m (Pepper's footprint + 0.05 m margin), shortened by line-of-sight shortcutting.
+# 0.335 m (Pepper's footprint + 0.07 m margin), shortened by line-of-sight shortcutting.
 nodes:
   - {id: 0, name: office, x: 1.90, y: 9.60}
   - {id: 1, name: bedroom, x: 4.40, y: 9.90}
@@ -14,15 +14,15 @@ nodes:
   - {id: 7, name: kitchen, x: 5.00, y: 1.60}
   - {id: 8, name: caregiver_place, x: 2.80, y: 3.30}
 edges:
-  - {from: 0, to: 1, length: 6.19}
-  - {from: 0, to: 3, length: 2.60}
+  - {from: 0, to: 1, length: 6.25}
+  - {from: 0, to: 3, length: 2.61}
   - {from: 1, to: 2, length: 3.25}
-  - {from: 1, to: 3, length: 3.86}
+  - {from: 1, to: 3, length: 3.81}
   - {from: 2, to: 3, length: 2.90}
-  - {from: 3, to: 4, length: 3.47}
-  - {from: 4, to: 5, length: 3.09}
+  - {from: 3, to: 4, length: 3.50}
+  - {from: 4, to: 5, length: 3.13}
   - {from: 4, to: 6, length: 3.73}
   - {from: 4, to: 8, length: 1.32}
   - {from: 5, to: 7, length: 1.72}
-  - {from: 6, to: 8, length: 2.76}
-  - {from: 7, to: 8, length: 4.61}
+  - {from: 6, to: 8, length: 2.78}
+  - {from: 7, to: 8, length: 4.70}

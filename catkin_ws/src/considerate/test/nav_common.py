@@ -139,6 +139,9 @@ class Nav:
             return ("timeout", self.client.get_goal_status_text(), rospy.get_time() - t0)
         result = (self.client.get_state(), self.client.get_goal_status_text(), rospy.get_time() - t0)
         self.wait_at_rest()
+        # and a little longer than the collision monitor remembers laser points (1 s) plus a
+        # scan, so the next goal starts from a state that does not depend on this test's speed
+        self.sleep_sim(1.5)
         return result
 
     def wait_at_rest(self, timeout=3.0):

@@ -2,8 +2,7 @@
 //! monitor): the newest laser points, the footprint disc plus the safety margin, and the
 //! command rolled out over the time the base needs to stop. A command whose roll-out would
 //! bring the footprint closer than `margin` to a point is scaled down until it does not (or,
-//! already closer, until it does not get closer, and never below 3/4 of the margin unless it
-//! moves away); none is left: stop.
+//! already closer, until it does not get closer); none is left: stop.
 //!
 //! It knows only the scan, in the robot's own frame, so a localization error cannot fool it
 //! the way it fools a check against the map.
@@ -106,10 +105,11 @@ impl CollisionMonitor {
         for &s in &SCALES {
             let c = Twist::new(cmd.vx * s, cmd.vy * s, cmd.wz * s);
             let ahead = self.rollout_clearance(pose, &c);
-            // outside the margin: keep out of it; inside: do not get closer (1 cm for the gaps
-            // between beams, which make a wall look scalloped), and never below 3/4 of it
+            // never into the margin; within 1 cm of it, sliding along a wall may lose up to
+            // 1 cm to the gaps between beams (a wall looks scalloped) but not the margin;
+            // already inside (a localization jump), only what does not close in
             let m = self.params.margin;
-            let ok = ahead >= m || ahead >= now || (ahead >= now - 0.01 && ahead >= 0.75 * m);
+            let ok = ahead >= m + 0.01 || ahead >= now || (ahead >= now - 0.01 && ahead >= m);
             if ok {
                 return (c, if s == 1.0 { Verdict::Pass } else { Verdict::Slowed(s) });
             }
@@ -156,7 +156,7 @@ mod tests {
         assert!(c.vx < fast.vx && c.vx > 0.0);
         // at the margin: forward stops, backing off and turning away pass
         m.forget();
-        m.add_scan(0.0, &at, &wall_scan(0.225 + 0.045));
+        m.add_scan(0.0, &at, &wall_scan(0.225 + 0.055));
         assert_eq!(m.check(&at, &fast).1, Verdict::Stopped);
         let back = Twist::new(-0.2, 0.0, 0.0);
         assert_eq!(m.check(&at, &back), (back, Verdict::Pass));
