@@ -11,6 +11,7 @@
 //! * [`dwa`]: DWA-style local planner for a holonomic base.
 //! * [`navigator`]: move_base's state machine (planning, controlling, clearing,
 //!   patience, recovery behaviours, oscillation detection).
+//! * [`time`]: comparing stamps a period apart without rounding deciding the branch.
 //! * [`closed_loop`]: simulator + localizer + navigator wired together, for tests and
 //!   the `nav_bench` binary.
 //!
@@ -34,6 +35,7 @@ pub mod planner;
 pub mod rng;
 pub mod scan;
 pub mod sim;
+pub mod time;
 
 pub use geometry::{Pose2D, Twist};
 pub use scan::LaserScan;

@@ -13,8 +13,10 @@ pub fn header(frame: &str, stamp: rosrust::Time) -> std_msgs::Header {
 }
 
 pub fn time_from_sec(t: f64) -> rosrust::Time {
-    let t = t.max(0.0);
-    rosrust::Time { sec: t.floor() as u32, nsec: ((t - t.floor()) * 1e9).min(999_999_999.0) as u32 }
+    // to the nearest nanosecond: truncating made 45.3 s read 45.299999999 s, and periods
+    // measured between such stamps then fell short of their length by a nanosecond
+    let ns = considerate_nav::time::to_nanos(t.max(0.0)).min(u32::MAX as i64 * 1_000_000_000 + 999_999_999);
+    rosrust::Time { sec: (ns / 1_000_000_000) as u32, nsec: (ns % 1_000_000_000) as u32 }
 }
 
 pub fn sec(t: &rosrust::Time) -> f64 {

@@ -9,6 +9,7 @@
 use crate::footprint::Footprint;
 use crate::geometry::{integrate, Pose2D, Twist};
 use crate::scan::{Beam, LaserScan};
+use crate::time;
 
 #[derive(Debug, Clone, PartialEq)]
 pub struct MonitorParams {
@@ -65,8 +66,8 @@ impl CollisionMonitor {
     /// A scan taken at `pose` at time `now`: its hits join the memory (older points, and
     /// those of an earlier scan with the same stamp, leave).
     pub fn add_scan(&mut self, now: f64, pose: &Pose2D, scan: &LaserScan) {
-        let keep = now - self.params.memory;
-        self.points.retain(|p| p.2 >= keep && p.2 < now);
+        let memory = self.params.memory;
+        self.points.retain(|p| !time::exceeded(now - p.2, memory) && time::exceeded(now, p.2));
         for i in 0..scan.ranges.len() {
             if let Beam::Hit(r) = scan.beam(i) {
                 let a = pose.theta + scan.angle(i);

@@ -8,6 +8,7 @@ use crate::navigator::recovery::{RecoveryBehavior, Rotation};
 use crate::navigator::status::{GoalError, GoalStatus, NavState, RecoveryTrigger};
 use crate::planner::{make_plan, Plan, PlanError};
 use crate::scan::LaserScan;
+use crate::time;
 use considerate_map::OccupancyGrid;
 
 /// What one step decided.
@@ -240,7 +241,7 @@ impl Navigator {
                 self.last_plan_error = Some(e);
                 self.planning_retries += 1;
                 let retries_out = self.params.max_planning_retries >= 0 && self.planning_retries > self.params.max_planning_retries as u32;
-                if now - self.last_valid_plan > self.params.planner_patience || retries_out {
+                if time::exceeded(now - self.last_valid_plan, self.params.planner_patience) || retries_out {
                     self.enter_clearing(RecoveryTrigger::Planning);
                 }
             }
@@ -260,13 +261,13 @@ impl Navigator {
 
     fn control_step(&mut self, now: f64, pose: &Pose2D, vel: &Twist, goal: &Pose2D) -> Twist {
         let f = self.params.planner_frequency;
-        if f > 0.0 && now - self.last_plan_time >= 1.0 / f - 1e-9 {
+        if f > 0.0 && time::reached(now - self.last_plan_time, 1.0 / f) {
             self.last_plan_time = now;
             match make_plan(&self.costmap, &self.params.planner, pose, goal) {
                 Ok(plan) => self.accept_plan(now, plan),
                 Err(e) => {
                     self.last_plan_error = Some(e);
-                    if now - self.last_valid_plan > self.params.planner_patience {
+                    if time::exceeded(now - self.last_valid_plan, self.params.planner_patience) {
                         self.enter_clearing(RecoveryTrigger::Planning);
                         return Twist::ZERO;
                     }
@@ -279,7 +280,7 @@ impl Navigator {
             self.goal = None;
             return Twist::ZERO;
         }
-        if self.params.oscillation_timeout > 0.0 && now - self.last_oscillation_reset > self.params.oscillation_timeout {
+        if self.params.oscillation_timeout > 0.0 && time::exceeded(now - self.last_oscillation_reset, self.params.oscillation_timeout) {
             self.enter_clearing(RecoveryTrigger::Oscillation);
             return Twist::ZERO;
         }
@@ -290,7 +291,7 @@ impl Navigator {
             }
             Err(e) => {
                 self.last_control_error = Some(e);
-                if now - self.last_valid_control > self.params.controller_patience {
+                if time::exceeded(now - self.last_valid_control, self.params.controller_patience) {
                     self.enter_clearing(RecoveryTrigger::Controlling);
                 } else {
                     // replan on the updated costmap, then try again

@@ -90,7 +90,8 @@ pub struct Simulator {
     odom: Pose2D,
     velocity: Twist,
     cmd: Twist,
-    time: f64,
+    /// whole nanoseconds, so the clock reads the same at step k whatever came before
+    time_ns: i64,
     collisions: Vec<Collision>,
     travelled: f64,
     min_clearance: f64,
@@ -121,7 +122,7 @@ impl Simulator {
             odom: Pose2D::default(),
             velocity: Twist::ZERO,
             cmd: Twist::ZERO,
-            time: 0.0,
+            time_ns: 0,
             collisions: vec![],
             travelled: 0.0,
             min_clearance: f64::INFINITY,
@@ -136,7 +137,7 @@ impl Simulator {
         &self.world
     }
     pub fn time(&self) -> f64 {
-        self.time
+        self.time_ns as f64 * 1e-9
     }
     pub fn ground_truth(&self) -> Pose2D {
         self.truth
@@ -219,7 +220,7 @@ impl Simulator {
             ramp(self.velocity.vy, self.cmd.vy, p.acc_lim_y),
             ramp(self.velocity.wz, self.cmd.wz, p.acc_lim_theta),
         );
-        self.time += dt;
+        self.time_ns += crate::time::to_nanos(dt);
         if v == Twist::ZERO {
             // at rest nothing moves and nothing is drawn from the noise generator, so how
             // long the robot waits (for a goal, say) never changes what happens after (the
@@ -231,7 +232,7 @@ impl Simulator {
         if let Some(obstacle) = self.collides(&next) {
             self.velocity = Twist::ZERO;
             self.cmd = Twist::ZERO;
-            let c = Collision { time: self.time, pose: self.truth, obstacle };
+            let c = Collision { time: self.time(), pose: self.truth, obstacle };
             self.collisions.push(c);
             return Some(c);
         }

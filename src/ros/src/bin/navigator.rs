@@ -423,7 +423,7 @@ fn main() {
                     let _ = pubs.local_plan.send(plan_msg(&local.poses, &global_frame, now_t.clone()));
                 }
             }
-            if now - last_status >= status_period || now < last_status {
+            if considerate_nav::time::reached(now - last_status, status_period) || now < last_status {
                 last_status = now;
                 // actionlib keeps finished goals in the list for status_list_timeout (5 s)
                 s.goals.retain(|t| t.ended_at.map_or(true, |e| now - e < 5.0 && now >= e));

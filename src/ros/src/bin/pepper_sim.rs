@@ -286,7 +286,7 @@ fn main() {
             }
         }
         // the state of this step, then the clock
-        let scan_due = sim.time() + 1e-9 >= next_scan;
+        let scan_due = considerate_nav::time::reached(sim.time(), next_scan);
         publish_state(&mut sim, &pubs, &odom_frame, &base_frame, stamp.clone(), scan_due.then_some(scan_period), ls.as_mut().map(|l| &mut l.coordinator));
         if scan_due {
             next_scan += scan_period;
