@@ -94,6 +94,13 @@ for t in "${rostests[@]}"; do
   # each file starts from a fresh robot: no Human database, task buffer or outbox of an earlier one
   rm -rf "$ROS_HOME/considerate"
   /usr/bin/rostest considerate "$(basename "$t")" || fail "rostest $(basename "$t") failed (logs in $ROS_HOME/log)"
+  # the robot's state folder holds personal data: private whichever node made it first
+  private="$ROS_HOME/considerate"
+  if [ -d "$private" ]; then
+    [ "$(stat -c %a "$private")" = 700 ] || fail "$(basename "$t"): $private is $(stat -c %a "$private"), not 700"
+    open=$(find "$private" -mindepth 1 \( -type d ! -perm 700 -o -type f ! -perm 600 \) -printf '%m %P\n')
+    [ -z "$open" ] || fail "$(basename "$t"): not private in $private: $open"
+  fi
 done
 read -r ros_tests ros_failures < <(/usr/bin/python3 - "$ROS_HOME/test_results/considerate" <<'PY'
 import glob, sys, xml.etree.ElementTree as ET

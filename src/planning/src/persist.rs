@@ -49,3 +49,63 @@ fn write_then_rename(tmp: &Path, path: &Path, dir: &Path, bytes: &[u8], mode: u3
     }
     Ok(())
 }
+
+/// Make `dir` (and any missing parents) for files that hold personal data: the folders this
+/// creates are 0700, and `dir` itself is narrowed to 0700 when it allows group or others in
+/// (it may have been made by an older version, or by a tool with the default umask). Every
+/// node that writes into the state folder calls this first, so the folder is private
+/// whichever node creates it.
+pub fn create_private_dir(dir: &Path) -> std::io::Result<()> {
+    #[cfg(unix)]
+    {
+        use std::os::unix::fs::{DirBuilderExt, PermissionsExt};
+        fs::DirBuilder::new().recursive(true).mode(0o700).create(dir)?;
+        let mode = fs::metadata(dir)?.permissions().mode();
+        if mode & 0o077 != 0 {
+            fs::set_permissions(dir, fs::Permissions::from_mode(mode & 0o700 | 0o700))?;
+        }
+        Ok(())
+    }
+    #[cfg(not(unix))]
+    {
+        fs::create_dir_all(dir)
+    }
+}
+
+#[cfg(all(test, unix))]
+mod tests {
+    use super::*;
+    use std::os::unix::fs::PermissionsExt;
+
+    fn mode(p: &Path) -> u32 {
+        fs::metadata(p).unwrap().permissions().mode() & 0o777
+    }
+
+    fn scratch(name: &str) -> std::path::PathBuf {
+        let d = std::env::temp_dir().join(format!("considerate-persist-{name}-{}", std::process::id()));
+        let _ = fs::remove_dir_all(&d);
+        d
+    }
+
+    #[test]
+    fn private_folders_are_0700_and_their_files_0600() {
+        let root = scratch("fresh");
+        let dir = root.join("ros_home").join("considerate");
+        create_private_dir(&dir).unwrap();
+        assert_eq!(mode(&dir), 0o700);
+        assert_eq!(mode(&root.join("ros_home")), 0o700);
+        atomic_write(&dir.join("people.yaml"), b"[]", 0o600).unwrap();
+        assert_eq!(mode(&dir.join("people.yaml")), 0o600);
+        fs::remove_dir_all(&root).unwrap();
+    }
+
+    #[test]
+    fn a_folder_open_to_others_is_narrowed() {
+        let dir = scratch("wide");
+        fs::create_dir_all(&dir).unwrap();
+        fs::set_permissions(&dir, fs::Permissions::from_mode(0o755)).unwrap();
+        create_private_dir(&dir).unwrap();
+        assert_eq!(mode(&dir), 0o700);
+        fs::remove_dir_all(&dir).unwrap();
+    }
+}

@@ -95,7 +95,7 @@ impl BufferStore {
             }
         }
         if let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
-            std::fs::create_dir_all(dir).map_err(|e| io("cannot create the folder", e))?;
+            crate::persist::create_private_dir(dir).map_err(|e| io("cannot create the folder", e))?;
         }
         let mut opts = OpenOptions::new();
         opts.create(true).append(true);

@@ -1,7 +1,9 @@
 //! Shared helpers of the Considerate ROS nodes (rosrust).
+pub mod deferred;
 pub mod instruction_msg;
 pub mod junit;
 pub mod lockstep;
+pub mod lockstep_stepper;
 pub mod move_base_client;
 pub mod nav_common;
 pub mod params;

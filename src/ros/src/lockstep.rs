@@ -27,6 +27,13 @@ pub fn enabled() -> bool {
     crate::params::param("/lockstep", false)
 }
 
+/// Whether `CONSIDERATE_LOCKSTEP_TRACE` is set: members then print every turn's inputs
+/// and outputs on stderr (for finding what makes two runs differ; read once).
+pub fn trace() -> bool {
+    static TRACE: std::sync::OnceLock<bool> = std::sync::OnceLock::new();
+    *TRACE.get_or_init(|| std::env::var_os("CONSIDERATE_LOCKSTEP_TRACE").is_some())
+}
+
 /// The bound on every lockstep wait (`/lockstep_timeout`, wall seconds).
 pub fn timeout() -> Duration {
     Duration::from_secs_f64(crate::params::param_f64("/lockstep_timeout", 5.0).clamp(0.05, 600.0))

@@ -15,6 +15,7 @@
 //! services act at once, as amcl's do (docs/ros.md, "Lockstep").
 use considerate_nav::amcl::{AmclParams, LikelihoodField, Localizer};
 use considerate_nav::sim::Wake;
+use considerate_ros::deferred::{run_deferred, run_or_defer, Deferred, Defers};
 use considerate_ros::lockstep::{self, Counted, Loop, Member};
 use considerate_ros::nav_common::*;
 use rosrust_msg::{geometry_msgs, nav_msgs, sensor_msgs, std_srvs, tf2_msgs};
@@ -61,21 +62,13 @@ struct State {
     odom: OdomHistory,
     expected_beams: Option<usize>,
     last_stamp: rosrust::Time,
-    /// lockstep: what arrived since the last turn (scans, initial poses, service requests),
-    /// applied in order at the next turn
-    pending: Vec<Job>,
-    lockstep: bool,
+    /// lockstep: the scans and initial poses that arrived since the last turn
+    pending: Deferred<State>,
 }
 
-type Job = Box<dyn FnOnce(&mut State) + Send>;
-
-/// Do `job` now (free-running) or at the next turn (lockstep).
-fn run_or_defer(st: &Mutex<State>, job: impl FnOnce(&mut State) + Send + 'static) {
-    let mut s = st.lock().unwrap_or_else(|e| e.into_inner());
-    if s.lockstep {
-        s.pending.push(Box::new(job));
-    } else {
-        job(&mut s);
+impl Defers for State {
+    fn deferred(&mut self) -> &mut Deferred<State> {
+        &mut self.pending
     }
 }
 
@@ -143,7 +136,7 @@ fn main() {
         grid.width, grid.height, p.min_particles, p.max_particles, p.initial_pose_x, p.initial_pose_y, p.initial_pose_a
     );
     let lockstep_on = lockstep::enabled();
-    let state = Arc::new(Mutex::new(State { loc, odom: OdomHistory::default(), expected_beams: None, last_stamp: rosrust::Time::default(), pending: vec![], lockstep: lockstep_on }));
+    let state = Arc::new(Mutex::new(State { loc, odom: OdomHistory::default(), expected_beams: None, last_stamp: rosrust::Time::default(), pending: Deferred::new(lockstep_on) }));
     let lp = Loop::new();
 
     let mut pose_pub = rosrust::publish::<geometry_msgs::PoseWithCovarianceStamped>("amcl_pose", 2).expect("advertise amcl_pose");
@@ -167,7 +160,7 @@ fn main() {
     let _scan_sub = lp
         .subscribe("scan", 100, move |m: sensor_msgs::LaserScan| {
             let (pb, gf, of) = (pb.clone(), gf.clone(), of.clone());
-            run_or_defer(&st, move |s| process_scan(s, &m, &pb, (&gf, &of), tolerance, tf_broadcast));
+            run_or_defer(&st, move |s, _| process_scan(s, &m, &pb, (&gf, &of), tolerance, tf_broadcast));
         })
         .expect("subscribe scan");
 
@@ -193,7 +186,7 @@ fn main() {
         }
         let cov = [[c[0], c[1], c[5]], [c[6], c[7], c[11]], [c[30], c[31], c[35]]];
         let (pb, gf) = (pb.clone(), gf.clone());
-        run_or_defer(&st, move |s| match s.loc.set_initial_pose(pose, cov) {
+        run_or_defer(&st, move |s, _| match s.loc.set_initial_pose(pose, cov) {
             Ok(()) => {
                 rosrust::ros_info!("localizer: initial pose ({:.2}, {:.2}, {:.2})", pose.x, pose.y, pose.theta);
                 publish_estimate(s, &gf, rosrust::now(), &pb);
@@ -232,10 +225,8 @@ fn main() {
     let mut member = Member::new(&lp, Wake::OnTrigger, &["scan"]).expect("join the lockstep loop");
     while let Some(turn) = member.next_turn() {
         let mut s = state.lock().unwrap_or_else(|e| e.into_inner());
-        for job in std::mem::take(&mut s.pending) {
-            job(&mut s);
-        }
-        if std::env::var_os("CONSIDERATE_LOCKSTEP_TRACE").is_some() {
+        run_deferred(&mut *s, turn.stamp);
+        if lockstep::trace() {
             eprintln!("LOCTRACE {:.3} est {:?} m2o {:?}", turn.stamp, s.loc.estimate().pose, s.loc.map_to_odom());
         }
         drop(s);

@@ -24,6 +24,7 @@
 use considerate_nav::navigator::{GoalStatus, NavParams, Navigator};
 use considerate_nav::sim::Wake;
 use considerate_nav::{Pose2D, Twist};
+use considerate_ros::deferred::{run_deferred, run_or_defer, Deferred, Defers};
 use considerate_ros::lockstep::{self, Counted, Loop, Member};
 use considerate_ros::nav_common::*;
 use rosrust_msg::actionlib_msgs::{GoalID, GoalStatus as RosStatus, GoalStatusArray};
@@ -116,14 +117,10 @@ struct Tracked {
     ended_at: Option<f64>,
 }
 
-/// Work a callback hands to the control loop (lockstep) or does at once: (state, now).
-type Job = Box<dyn FnOnce(&mut State, f64) + Send>;
-
 struct State {
     nav: Navigator,
-    /// lockstep: what arrived since the last turn, in order
-    deferred: Vec<Job>,
-    lockstep: bool,
+    /// lockstep: the goals, cancels and scans that arrived since the last turn
+    deferred: Deferred<State>,
     goals: Vec<Tracked>,
     /// index into goals of the goal the navigator drives
     active: Option<String>,
@@ -141,13 +138,9 @@ struct Pubs {
     local_plan: rosrust::Publisher<nav_msgs::Path>,
 }
 
-/// Run `job` now (free-running) or in the next turn (lockstep).
-fn run_or_defer(st: &Mutex<State>, job: impl FnOnce(&mut State, f64) + Send + 'static) {
-    let mut s = st.lock().unwrap_or_else(|e| e.into_inner());
-    if s.lockstep {
-        s.deferred.push(Box::new(job));
-    } else {
-        job(&mut s, sec(&rosrust::now()));
+impl Defers for State {
+    fn deferred(&mut self) -> &mut Deferred<State> {
+        &mut self.deferred
     }
 }
 
@@ -207,7 +200,7 @@ fn main() {
     );
     let lockstep_on = lockstep::enabled();
     let lp = Loop::new();
-    let state = Arc::new(Mutex::new(State { nav, deferred: vec![], lockstep: lockstep_on, goals: vec![], active: None, odom: OdomHistory::default(), counter: 0, was_active: false }));
+    let state = Arc::new(Mutex::new(State { nav, deferred: Deferred::new(lockstep_on), goals: vec![], active: None, odom: OdomHistory::default(), counter: 0, was_active: false }));
     let pubs = Arc::new(Pubs {
         status: rosrust::publish("move_base/status", 10).expect("advertise status"),
         feedback: rosrust::publish("move_base/feedback", 10).expect("advertise feedback"),
@@ -370,9 +363,7 @@ fn main() {
         {
             let mut guard = state.lock().unwrap_or_else(|e| e.into_inner());
             let s = &mut *guard;
-            for job in std::mem::take(&mut s.deferred) {
-                job(s, now);
-            }
+            run_deferred(s, now);
             if let Some(active) = s.active.clone() {
                 match s.robot_pose(&m2o) {
                     None => {
@@ -380,7 +371,7 @@ fn main() {
  },
                     Some((pose, vel)) => {
                         let out = s.nav.step(now, &pose, &vel);
-                        if std::env::var_os("CONSIDERATE_LOCKSTEP_TRACE").is_some() {
+                        if lockstep::trace() {
                             eprintln!("NAVTRACE {now:.3} pose {:?} m2o {:?} odom {:?} vel {:?} cmd {:?}", pose, m2o.get(), s.odom.latest(), vel, out.cmd_vel);
                         }
                         match &out.status {

@@ -23,14 +23,14 @@
 //! `~obstacle` (visualization_msgs/Marker: ADD a CYLINDER (scale.x = diameter) or CUBE at
 //! pose, DELETE by id, DELETEALL) and `~teleport` (geometry_msgs/PoseStamped in map: the
 //! ground truth jumps, odometry does not notice: a kidnap).
-use considerate_nav::sim::{Coordinator, Governor, LaserParams, Shape, SimParams, Simulator, StaticWorld, Wake};
+use considerate_nav::sim::{Coordinator, Governor, LaserParams, Shape, SimParams, Simulator, StaticWorld};
 use considerate_nav::{Pose2D, Twist};
-use considerate_ros::lockstep::{self, Counted, Loop, ACK_TOPIC, STEP_TOPIC};
+use considerate_ros::lockstep::{self, Counted, Loop};
+use considerate_ros::lockstep_stepper::Stepper;
 use considerate_ros::nav_common::*;
-use rosrust_msg::considerate_msgs::{LockstepAck, LockstepStep, SimStatus};
+use rosrust_msg::considerate_msgs::SimStatus;
 use rosrust_msg::{geometry_msgs, nav_msgs, rosgraph_msgs, sensor_msgs, tf2_msgs, visualization_msgs};
 use std::collections::BTreeMap;
-use std::sync::mpsc::{channel, Receiver};
 use std::sync::{Arc, Mutex};
 use std::time::{Duration, Instant};
 
@@ -100,83 +100,6 @@ struct StatePubs {
     ground_truth: Counted<nav_msgs::Odometry>,
     scan: Counted<sensor_msgs::LaserScan>,
     tf: Counted<tf2_msgs::TFMessage>,
-}
-
-/// The lockstep side of the simulator: the members' turns and answers.
-struct Lockstep {
-    coordinator: Coordinator,
-    acks: Receiver<LockstepAck>,
-    _ack_sub: rosrust::Subscriber,
-    step_pub: rosrust::Publisher<LockstepStep>,
-    timeout: Duration,
-}
-
-impl Lockstep {
-    fn new(lp: &Loop) -> Lockstep {
-        let names: Vec<String> = param("~lockstep_members", vec!["amcl".to_string(), "move_base".to_string()]);
-        let members: Vec<String> = names.iter().map(|n| lp.resolve(n)).collect();
-        let (tx, acks) = channel();
-        let tx = Mutex::new(tx);
-        let ack_sub = rosrust::subscribe(ACK_TOPIC, 1000, move |m: LockstepAck| {
-            let _ = tx.lock().unwrap_or_else(|e| e.into_inner()).send(m);
-        })
-        .expect("subscribe /lockstep/ack");
-        let step_pub = rosrust::publish(STEP_TOPIC, 100).expect("advertise /lockstep/step");
-        Lockstep { coordinator: Coordinator::new(lp.node(), &members), acks, _ack_sub: ack_sub, step_pub, timeout: lockstep::timeout() }
-    }
-
-    /// Handle an answer that is not the one awaited: hellos, and late answers.
-    fn other_answer(&mut self, lp: &Loop, a: &LockstepAck) {
-        if a.stamp < 0.0 {
-            if self.coordinator.hello(&a.node) {
-                lp.forget(&a.node);
-            }
-        } else {
-            let totals: Vec<(String, u64)> = a.topics.iter().cloned().zip(a.counts.iter().copied()).collect();
-            self.coordinator.rejoin(&a.node, &totals);
-        }
-    }
-
-    fn drain(&mut self, lp: &Loop) {
-        while let Ok(a) = self.acks.try_recv() {
-            self.other_answer(lp, &a);
-        }
-    }
-
-    /// Give `member` its turn at `t` and wait for the answer.
-    fn turn(&mut self, lp: &Loop, t: f64, member: &str, join: bool) {
-        if join {
-            if let Err(topic) = lp.wait_connected(self.timeout) {
-                rosrust::ros_warn!("lockstep: {member} joins while {topic} still has a subscriber connecting");
-            }
-        }
-        let (publishers, topics, counts) = self.coordinator.counts().to_lists();
-        let step = LockstepStep { stamp: t, turn: member.to_string(), join, publishers, topics, counts };
-        if let Err(e) = self.step_pub.send(step) {
-            rosrust::ros_err!("lockstep: cannot publish {STEP_TOPIC}: {e}");
-        }
-        let deadline = Instant::now() + self.timeout;
-        while rosrust::is_ok() {
-            let left = deadline.saturating_duration_since(Instant::now());
-            match self.acks.recv_timeout(left.min(Duration::from_millis(200))) {
-                Ok(a) if a.node == member && (a.stamp - t).abs() < 1e-9 => {
-                    let totals: Vec<(String, u64)> = a.topics.iter().cloned().zip(a.counts.iter().copied()).collect();
-                    self.coordinator.answered(member, join, Wake::from_f64(a.next), a.triggers, &totals);
-                    return;
-                }
-                Ok(a) => self.other_answer(lp, &a),
-                Err(_) if Instant::now() < deadline => {}
-                Err(_) => {
-                    self.coordinator.timed_out(member);
-                    rosrust::ros_warn!(
-                        "lockstep: {member} did not answer its turn at t = {t:.3} within {:.1} s (/lockstep_timeout); going on without it until it answers",
-                        self.timeout.as_secs_f64()
-                    );
-                    return;
-                }
-            }
-        }
-    }
 }
 
 fn main() {
@@ -250,7 +173,8 @@ fn main() {
     let status_pub = rosrust::publish::<SimStatus>("~status", 10).expect("advertise ~status");
     let mut obs_pub = rosrust::publish::<visualization_msgs::MarkerArray>("~obstacles", 1).expect("advertise ~obstacles");
     obs_pub.set_latching(true);
-    let mut ls = lockstep_on.then(|| Lockstep::new(&lp));
+    let members: Vec<String> = param("~lockstep_members", vec!["amcl".to_string(), "move_base".to_string()]);
+    let mut ls = lockstep_on.then(|| Stepper::new(&lp, &members).expect("set up the lockstep topics"));
 
     // simulated time starts at 1 s on a fresh clock (0 means "no time yet" to ROS nodes)
     let t_offset = if use_sim_time { 1.0 } else { sec(&rosrust::now()) };
@@ -273,7 +197,13 @@ fn main() {
         warn_err("/clock", p.send(rosgraph_msgs::Clock { clock: time_from_sec(t_offset) }));
     }
     if let Some(l) = ls.as_mut() {
-        wait_for_members(l, &lp, clock_pub.as_ref(), t_offset);
+        let join_limit = Duration::from_secs_f64(param_f64("~lockstep_join_timeout", 60.0).max(0.0));
+        // nodes that start meanwhile need a first clock value
+        l.wait_for_members(&lp, join_limit, || {
+            if let Some(p) = &clock_pub {
+                warn_err("/clock", p.send(rosgraph_msgs::Clock { clock: time_from_sec(t_offset) }));
+            }
+        });
     }
     let mut wall_next = Instant::now();
     while rosrust::is_ok() {
@@ -344,37 +274,6 @@ fn main() {
                 wall_next = now_wall; // do not race to catch up after a stall
             }
         }
-    }
-}
-
-/// Hold the clock until every member has said hello (reported every 5 s), at most
-/// `~lockstep_join_timeout` wall seconds; late members join when they say hello.
-fn wait_for_members(l: &mut Lockstep, lp: &Loop, clock: Option<&rosrust::Publisher<rosgraph_msgs::Clock>>, t0: f64) {
-    let limit = Duration::from_secs_f64(param_f64("~lockstep_join_timeout", 60.0).max(0.0));
-    let started = Instant::now();
-    let mut reported = Instant::now();
-    while rosrust::is_ok() {
-        l.drain(lp);
-        let missing = l.coordinator.missing();
-        let waiting = l.coordinator.waiting_to_join();
-        if missing.len() == waiting.len() {
-            rosrust::ros_info!("lockstep: {} answered; the clock starts", l.coordinator.member_names().join(", "));
-            return;
-        }
-        let not_heard: Vec<String> = missing.into_iter().filter(|m| !waiting.contains(m)).collect();
-        if started.elapsed() >= limit {
-            rosrust::ros_warn!("lockstep: no hello from {} within {:.0} s; the clock starts without them", not_heard.join(", "), limit.as_secs_f64());
-            return;
-        }
-        if reported.elapsed() >= Duration::from_secs(5) {
-            rosrust::ros_info!("lockstep: the clock waits for {}", not_heard.join(", "));
-            reported = Instant::now();
-        }
-        // nodes that start meanwhile need a first clock value
-        if let Some(p) = clock {
-            warn_err("/clock", p.send(rosgraph_msgs::Clock { clock: time_from_sec(t0) }));
-        }
-        std::thread::sleep(Duration::from_millis(20));
     }
 }
 

@@ -192,13 +192,8 @@ fn malformed(out: &Outputs, topic: &str, device: &str, problem: String) {
 
 /// Create the database's folder (mode 0700: it holds personal data) if it is missing.
 fn ensure_folder(path: &Path) -> Result<(), String> {
-    use std::os::unix::fs::DirBuilderExt;
-    match path.parent().filter(|d| !d.as_os_str().is_empty() && !d.exists()) {
-        Some(dir) => std::fs::DirBuilder::new()
-            .recursive(true)
-            .mode(0o700)
-            .create(dir)
-            .map_err(|e| format!("{}: cannot create the folder: {e}", dir.display())),
+    match path.parent().filter(|d| !d.as_os_str().is_empty()) {
+        Some(dir) => considerate_planning::persist::create_private_dir(dir).map_err(|e| format!("{}: cannot create the folder: {e}", dir.display())),
         None => Ok(()),
     }
 }

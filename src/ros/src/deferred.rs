@@ -1,0 +1,101 @@
+//! Work that subscriber callbacks hand to a lockstep member's turn.
+//!
+//! In lockstep a node acts on its inputs at the simulated time of its turn, not whenever a
+//! callback thread happens to run (docs/ros.md, "Lockstep"), so callbacks queue their work
+//! and the turn runs it, in arrival order. Free-running, the work runs at once, at the ROS
+//! clock's time. One queue per node state, behind the same mutex as the state.
+use std::sync::{Mutex, MutexGuard};
+
+/// A callback's work: (node state, the time it acts at).
+pub type Job<S> = Box<dyn FnOnce(&mut S, f64) + Send>;
+
+pub struct Deferred<S> {
+    lockstep: bool,
+    jobs: Vec<Job<S>>,
+}
+
+impl<S> Deferred<S> {
+    pub fn new(lockstep: bool) -> Self {
+        Deferred { lockstep, jobs: vec![] }
+    }
+
+    pub fn lockstep(&self) -> bool {
+        self.lockstep
+    }
+
+    pub fn len(&self) -> usize {
+        self.jobs.len()
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.jobs.is_empty()
+    }
+}
+
+/// A node state that owns a queue.
+pub trait Defers: Sized {
+    fn deferred(&mut self) -> &mut Deferred<Self>;
+}
+
+fn lock<S>(state: &Mutex<S>) -> MutexGuard<'_, S> {
+    // a panicking job must not take the node down with a poisoned lock
+    state.lock().unwrap_or_else(|e| e.into_inner())
+}
+
+/// Run `job` now (free-running) or at the start of the next turn (lockstep).
+pub fn run_or_defer<S: Defers>(state: &Mutex<S>, job: impl FnOnce(&mut S, f64) + Send + 'static) {
+    run_or_defer_at(state, || crate::nav_common::sec(&rosrust::now()), job)
+}
+
+fn run_or_defer_at<S: Defers>(state: &Mutex<S>, now: impl FnOnce() -> f64, job: impl FnOnce(&mut S, f64) + Send + 'static) {
+    let mut s = lock(state);
+    if s.deferred().lockstep {
+        s.deferred().jobs.push(Box::new(job));
+    } else {
+        job(&mut s, now());
+    }
+}
+
+/// Run what was queued since the last turn, in order, at the turn's time `now`.
+pub fn run_deferred<S: Defers>(s: &mut S, now: f64) {
+    for job in std::mem::take(&mut s.deferred().jobs) {
+        job(s, now);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    struct Log {
+        q: Deferred<Log>,
+        seen: Vec<(u32, f64)>,
+    }
+    impl Defers for Log {
+        fn deferred(&mut self) -> &mut Deferred<Log> {
+            &mut self.q
+        }
+    }
+
+    #[test]
+    fn lockstep_runs_the_work_at_the_turn_in_arrival_order() {
+        let st = Mutex::new(Log { q: Deferred::new(true), seen: vec![] });
+        for i in 0..3 {
+            run_or_defer_at(&st, || panic!("no clock is read in lockstep"), move |s: &mut Log, t| s.seen.push((i, t)));
+        }
+        assert!(st.lock().unwrap().seen.is_empty());
+        let mut s = st.lock().unwrap();
+        assert_eq!(s.q.len(), 3);
+        run_deferred(&mut *s, 2.5);
+        assert_eq!(s.seen, vec![(0, 2.5), (1, 2.5), (2, 2.5)]);
+        assert!(s.q.is_empty());
+    }
+
+    #[test]
+    fn free_running_work_runs_at_once_at_the_clock() {
+        let st = Mutex::new(Log { q: Deferred::new(false), seen: vec![] });
+        run_or_defer_at(&st, || 7.0, |s: &mut Log, t| s.seen.push((9, t)));
+        assert_eq!(st.lock().unwrap().seen, vec![(9, 7.0)]);
+        assert!(st.lock().unwrap().q.is_empty());
+    }
+}
