@@ -9,6 +9,9 @@ use crate::pepper;
 use std::collections::HashMap;
 use std::fmt;
 
+// navigation plans farther off obstacles than the collision monitor lets it come
+const _: () = assert!(crate::pepper::PLANNING_MARGIN > crate::pepper::SAFETY_MARGIN);
+
 /// Collision shapes whose bottom is at most this high above the floor belong to the base, m.
 pub const BASE_HEIGHT: f64 = 0.4;
 
@@ -120,7 +123,6 @@ mod tests {
         assert!((d.radius - fp.radius).abs() < 1e-12 && (d.offset_x - fp.offset_x).abs() < 1e-4);
         assert!((fp.circumscribed_radius() - pepper::CIRCUMSCRIBED_RADIUS).abs() < 1e-4);
         assert!((pepper::INSCRIBED_RADIUS - pepper::CIRCUMSCRIBED_RADIUS - pepper::PLANNING_MARGIN).abs() < 1e-12);
-        assert!(pepper::PLANNING_MARGIN > pepper::SAFETY_MARGIN);
         assert_eq!(considerate_map::household::ROBOT_RADIUS, pepper::INSCRIBED_RADIUS, "the map generator inflates by what the costmap keeps");
     }
 

@@ -99,6 +99,16 @@ pub fn integrate(pose: &Pose2D, twist: &Twist, dt: f64) -> Pose2D {
     pose.compose(&Pose2D::new(dx, dy, dth))
 }
 
+/// The 8-connected neighbours of cell `i` in a row-major `w` x `h` grid,
+/// each with whether the step is diagonal (grid searches share this).
+pub fn neighbours8(i: usize, w: usize, h: usize) -> impl Iterator<Item = (usize, bool)> {
+    let (x, y) = ((i % w) as i64, (i / w) as i64);
+    [(1, 0), (-1, 0), (0, 1), (0, -1), (1, 1), (1, -1), (-1, 1), (-1, -1)].into_iter().filter_map(move |(dx, dy): (i64, i64)| {
+        let (nx, ny) = (x + dx, y + dy);
+        (nx >= 0 && ny >= 0 && nx < w as i64 && ny < h as i64).then(|| (ny as usize * w + nx as usize, dx != 0 && dy != 0))
+    })
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -141,14 +151,4 @@ mod tests {
         let one = integrate(&Pose2D::default(), &t, 1.0);
         assert!(q.distance(&one) < 1e-9);
     }
-}
-
-/// The 8-connected neighbours of cell `i` in a row-major `w` x `h` grid,
-/// each with whether the step is diagonal (grid searches share this).
-pub fn neighbours8(i: usize, w: usize, h: usize) -> impl Iterator<Item = (usize, bool)> {
-    let (x, y) = ((i % w) as i64, (i / w) as i64);
-    [(1, 0), (-1, 0), (0, 1), (0, -1), (1, 1), (1, -1), (-1, 1), (-1, -1)].into_iter().filter_map(move |(dx, dy): (i64, i64)| {
-        let (nx, ny) = (x + dx, y + dy);
-        (nx >= 0 && ny >= 0 && nx < w as i64 && ny < h as i64).then(|| (ny as usize * w + nx as usize, dx != 0 && dy != 0))
-    })
 }

@@ -30,9 +30,10 @@ mod tests {
     #[test]
     fn a_period_apart_is_reached_whatever_the_offset() {
         // in f64, 16.4 - 15.9 is below 0.5 and 16.1 - 15.6 above it
-        assert!(16.4 - 15.9 < 0.5 && 16.1 - 15.6 > 0.5);
-        assert!(reached(16.4 - 15.9, 0.5) && reached(16.1 - 15.6, 0.5));
-        assert!(!exceeded(16.4 - 15.9, 0.5) && !exceeded(16.1 - 15.6, 0.5));
+        let (below, above) = (std::hint::black_box(16.4) - 15.9, std::hint::black_box(16.1) - 15.6);
+        assert!(below < 0.5 && above > 0.5);
+        assert!(reached(below, 0.5) && reached(above, 0.5));
+        assert!(!exceeded(below, 0.5) && !exceeded(above, 0.5));
         assert!(!reached(0.49, 0.5) && exceeded(0.51, 0.5));
     }
 

@@ -51,18 +51,18 @@ fn a_valid_scenario_loads_with_every_table_4_1_field() {
 #[test]
 fn every_kind_of_bad_instruction_is_named() {
     let cases: Vec<(String, &str)> = vec![
-        (format!("  - {{id: 1, gamma: 8, beta: 1.0, duration: 5, destination: 1}}\n"), "instructions[0].beta"),
-        (format!("  - {{id: 1, gamma: 8, beta: 0.0, duration: 5, destination: 1}}\n"), "instructions[0].beta"),
-        (format!("  - {{id: 1, gamma: 0, beta: 0.5, duration: 5, destination: 1}}\n"), "instructions[0].gamma"),
-        (format!("  - {{id: 1, gamma: .nan, beta: 0.5, duration: 5, destination: 1}}\n"), "instructions[0].gamma"),
-        (format!("  - {{id: 1, gamma: 3, beta: 0.5, duration: -1, destination: 1}}\n"), "instructions[0].duration"),
-        (format!("  - {{id: 1, gamma: 3, beta: 0.5, duration: 1, destination: 9}}\n"), "instructions[0].destination"),
-        (format!("  - {{id: 1, gamma: 3, beta: 0.5, duration: 1, destination: 1, start_time: -4}}\n"), "instructions[0].start_time"),
+        ("  - {id: 1, gamma: 8, beta: 1.0, duration: 5, destination: 1}\n".to_string(), "instructions[0].beta"),
+        ("  - {id: 1, gamma: 8, beta: 0.0, duration: 5, destination: 1}\n".to_string(), "instructions[0].beta"),
+        ("  - {id: 1, gamma: 0, beta: 0.5, duration: 5, destination: 1}\n".to_string(), "instructions[0].gamma"),
+        ("  - {id: 1, gamma: .nan, beta: 0.5, duration: 5, destination: 1}\n".to_string(), "instructions[0].gamma"),
+        ("  - {id: 1, gamma: 3, beta: 0.5, duration: -1, destination: 1}\n".to_string(), "instructions[0].duration"),
+        ("  - {id: 1, gamma: 3, beta: 0.5, duration: 1, destination: 9}\n".to_string(), "instructions[0].destination"),
+        ("  - {id: 1, gamma: 3, beta: 0.5, duration: 1, destination: 1, start_time: -4}\n".to_string(), "instructions[0].start_time"),
         (line(1, "") + &line(1, ""), "instructions[1].id"),
         (line(1, ", previous_id: 5"), "instructions[0].previous_id"),
         (line(1, ", previous_id: 1"), "instructions[0].previous_id"),
         (line(1, ", previous_id: 3") + &line(2, ", previous_id: 1") + &line(3, ", previous_id: 2"), "cyclic"),
-        (format!("  - {{id: 1, duration: 1, destination: 1}}\n"), "instructions[0].gamma"),
+        ("  - {id: 1, duration: 1, destination: 1}\n".to_string(), "instructions[0].gamma"),
     ];
     for (yaml, want) in cases {
         let e = scenario(&yaml).unwrap_err();

@@ -64,7 +64,8 @@ pub struct Loop {
 }
 
 impl Loop {
-    /// For this node (call after `rosrust::init`).
+    /// For this node (call after `rosrust::init`; no Default, which would hide that).
+    #[allow(clippy::new_without_default)]
     pub fn new() -> Loop {
         let node = rosrust::name();
         let args: Vec<String> = std::env::args().skip(1).collect();

@@ -7,6 +7,7 @@
 //! - "plan": the planned sequence as a line from the robot through the
 //!   destinations in order; "target": the instruction driven to or executed;
 //! - "done": completed instructions, fading out over a minute.
+//!
 //! Marker ids are fixed per node or per instruction so updates replace
 //! markers in place; nothing here deletes the graph's markers.
 

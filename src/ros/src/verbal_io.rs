@@ -259,6 +259,22 @@ pub fn excerpt(bytes: &[u8], max_chars: usize) -> String {
     out
 }
 
+/// A database record as considerate_msgs/Human (its activity class id is
+/// unknown here: ListHumans carries the activity by name beside it).
+pub fn human_to_msg(h: &Human) -> rosrust_msg::considerate_msgs::Human {
+    use rosrust_msg::considerate_msgs::Human as M;
+    M {
+        name: h.name.clone(),
+        device_address: h.device_address.clone(),
+        gender: matches!(h.gender, Some(Gender::Male)),
+        age: h.age.map_or(0, |a| a.min(127) as i8),
+        shirt_color: h.shirt_color.clone(),
+        location: h.location.map_or(M::LOCATION_UNKNOWN, |l| l as i32),
+        activity: M::ACTIVITY_UNKNOWN,
+        schedules: h.schedules.clone(),
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -403,21 +419,5 @@ mod tests {
         assert_eq!(excerpt(b"hi\nthere", 20), "hi there");
         assert_eq!(excerpt(&[b'a'; 100], 5), "aaaaa...");
         assert_eq!(excerpt(&[0xff, b'a'], 5), "\u{fffd}a");
-    }
-}
-
-/// A database record as considerate_msgs/Human (its activity class id is
-/// unknown here: ListHumans carries the activity by name beside it).
-pub fn human_to_msg(h: &Human) -> rosrust_msg::considerate_msgs::Human {
-    use rosrust_msg::considerate_msgs::Human as M;
-    M {
-        name: h.name.clone(),
-        device_address: h.device_address.clone(),
-        gender: matches!(h.gender, Some(Gender::Male)),
-        age: h.age.map_or(0, |a| a.min(127) as i8),
-        shirt_color: h.shirt_color.clone(),
-        location: h.location.map_or(M::LOCATION_UNKNOWN, |l| l as i32),
-        activity: M::ACTIVITY_UNKNOWN,
-        schedules: h.schedules.clone(),
     }
 }

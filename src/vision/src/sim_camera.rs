@@ -724,7 +724,7 @@ impl Scene {
         for p in &self.people {
             let Some(sprite) = p.outfit.and_then(|i| self.outfits.get(i)).or(self.sprite.as_ref()) else { continue };
             if let Some((t, c)) = self.person(p, sprite, o, d) {
-                if best.map_or(true, |b| t < b.t) {
+                if best.is_none_or(|b| t < b.t) {
                     best = Some(Hit { t, surface: Surface::Person(c) });
                 }
             }
@@ -1071,7 +1071,7 @@ mod tests {
                 if jacket[y * 20 + x] {
                     // Red now, as bright relative to the jacket as before.
                     let (h, sat, _) = hsv(b);
-                    assert!((h < 10.0 || h > 350.0) && sat > 0.7, "({x}, {y}): {b:?}");
+                    assert!(!(10.0..=350.0).contains(&h) && sat > 0.7, "({x}, {y}): {b:?}");
                 } else {
                     assert_eq!(a, b, "({x}, {y}) is not the jacket's and must not change");
                 }

@@ -76,7 +76,7 @@ type Pubs = (rosrust::Publisher<geometry_msgs::PoseWithCovarianceStamped>, rosru
 
 fn publish_estimate(s: &State, frame: &str, stamp: rosrust::Time, pubs: &Pubs) {
     let e = s.loc.estimate();
-    let mut msg = geometry_msgs::PoseWithCovarianceStamped { header: header(frame, stamp.clone()), ..Default::default() };
+    let mut msg = geometry_msgs::PoseWithCovarianceStamped { header: header(frame, stamp), ..Default::default() };
     msg.pose.pose = ros_pose(&e.pose, 0.0);
     msg.pose.covariance = e.covariance_6x6();
     let _ = pubs.0.send(msg);
@@ -105,13 +105,13 @@ fn process_scan(s: &mut State, m: &sensor_msgs::LaserScan, pubs: &Pubs, frames: 
         _ => {}
     }
     match s.loc.update(odom, &nav_scan(m)) {
-        Ok(true) => publish_estimate(s, frames.0, m.header.stamp.clone(), pubs),
+        Ok(true) => publish_estimate(s, frames.0, m.header.stamp, pubs),
         Ok(false) => {}
         Err(e) => {
             rosrust::ros_warn!("localizer: {e}");
         }
     }
-    s.last_stamp = m.header.stamp.clone();
+    s.last_stamp = m.header.stamp;
     if tf_broadcast {
         let stamp = time_from_sec(sec(&m.header.stamp) + tolerance);
         if let Err(e) = pubs.2.send(tf_message(transform(frames.0, frames.1, stamp, &s.loc.map_to_odom(), 0.0))) {

@@ -181,8 +181,8 @@ impl State {
 
 fn plan_msg(poses: &[Pose2D], frame: &str, stamp: rosrust::Time) -> nav_msgs::Path {
     nav_msgs::Path {
-        header: header(frame, stamp.clone()),
-        poses: poses.iter().map(|p| geometry_msgs::PoseStamped { header: header(frame, stamp.clone()), pose: ros_pose(p, 0.0) }).collect(),
+        header: header(frame, stamp),
+        poses: poses.iter().map(|p| geometry_msgs::PoseStamped { header: header(frame, stamp), pose: ros_pose(p, 0.0) }).collect(),
     }
 }
 
@@ -243,7 +243,7 @@ fn main() {
         if id.id.is_empty() {
             s.counter += 1;
             let t = rosrust::now();
-            id = GoalID { stamp: t.clone(), id: format!("/move_base-{}-{}.{:09}", s.counter, t.sec, t.nsec) };
+            id = GoalID { stamp: t, id: format!("/move_base-{}-{}.{:09}", s.counter, t.sec, t.nsec) };
         }
         s.goals.push(Tracked { id: id.clone(), status: RosStatus::PENDING, text: String::new(), ended_at: None });
         if let Some(old) = s.active.clone() {
@@ -311,7 +311,7 @@ fn main() {
     let simple_pub: rosrust::Publisher<MoveBaseActionGoal> = rosrust::publish("move_base/goal", 10).expect("advertise move_base/goal");
     let _simple_sub = rosrust::subscribe("move_base_simple/goal", 1, move |m: geometry_msgs::PoseStamped| {
         let t = rosrust::now();
-        let _ = simple_pub.send(MoveBaseActionGoal { header: header("", t.clone()), goal_id: GoalID { stamp: t, id: String::new() }, goal: MoveBaseGoal { target_pose: m } });
+        let _ = simple_pub.send(MoveBaseActionGoal { header: header("", t), goal_id: GoalID { stamp: t, id: String::new() }, goal: MoveBaseGoal { target_pose: m } });
     })
     .expect("subscribe move_base_simple/goal");
 
@@ -377,11 +377,11 @@ fn main() {
                         match &out.status {
                             GoalStatus::Active => {
                                 send_cmd(&pubs, &out.cmd_vel);
-                                let mut fb = MoveBaseActionFeedback { header: header("", now_t.clone()), ..Default::default() };
+                                let mut fb = MoveBaseActionFeedback { header: header("", now_t), ..Default::default() };
                                 if let Some(t) = s.goals.iter().find(|t| t.id.id == active) {
                                     fb.status = ros_status(t);
                                 }
-                                fb.feedback = MoveBaseFeedback { base_position: geometry_msgs::PoseStamped { header: header(&global_frame, now_t.clone()), pose: ros_pose(&pose, 0.0) } };
+                                fb.feedback = MoveBaseFeedback { base_position: geometry_msgs::PoseStamped { header: header(&global_frame, now_t), pose: ros_pose(&pose, 0.0) } };
                                 let _ = pubs.feedback.send(fb);
                                 if let Some((i, r)) = out.recovery_started {
                                     rosrust::ros_warn!("move_base: recovery behaviour {} ({})", i, r.name(p.conservative_reset_dist));
@@ -406,20 +406,20 @@ fn main() {
                 if plan.poses.len() != last_plan_len || end != last_plan_end {
                     last_plan_len = plan.poses.len();
                     last_plan_end = end;
-                    let _ = pubs.global_plan.send(plan_msg(&plan.poses, &global_frame, now_t.clone()));
+                    let _ = pubs.global_plan.send(plan_msg(&plan.poses, &global_frame, now_t));
                 }
             }
             if s.active.is_some() {
                 if let Some(local) = s.nav.local_plan() {
-                    let _ = pubs.local_plan.send(plan_msg(&local.poses, &global_frame, now_t.clone()));
+                    let _ = pubs.local_plan.send(plan_msg(&local.poses, &global_frame, now_t));
                 }
             }
             if considerate_nav::time::reached(now - last_status, status_period) || now < last_status {
                 last_status = now;
                 // actionlib keeps finished goals in the list for status_list_timeout (5 s)
-                s.goals.retain(|t| t.ended_at.map_or(true, |e| now - e < 5.0 && now >= e));
+                s.goals.retain(|t| t.ended_at.is_none_or(|e| now - e < 5.0 && now >= e));
                 let status_list = s.goals.iter().map(ros_status).collect();
-                let _ = pubs.status.send(GoalStatusArray { header: header("", now_t.clone()), status_list });
+                let _ = pubs.status.send(GoalStatusArray { header: header("", now_t), status_list });
             }
         }
         match (member.as_ref(), turn) {

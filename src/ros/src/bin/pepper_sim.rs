@@ -116,7 +116,7 @@ fn main() {
         lockstep_on = false;
     }
     let speed_up = param_f64("~speed_up", 1.0);
-    let start = Pose2D::new(param_f64("~initial_pose_x", 4.6), param_f64("~initial_pose_y", 7.1), param_f64("~initial_pose_a", 3.14159));
+    let start = Pose2D::new(param_f64("~initial_pose_x", 4.6), param_f64("~initial_pose_y", 7.1), param_f64("~initial_pose_a", std::f64::consts::PI));
     let dt = param_f64("~sim_dt", 0.05).clamp(0.005, 0.2);
     let scan_period = 1.0 / param_f64("~laser_frequency", 10.0).max(0.1);
     let odom_frame: String = param("~odom_frame_id", "odom".to_string());
@@ -217,12 +217,12 @@ fn main() {
         }
         // the state of this step, then the clock
         let scan_due = considerate_nav::time::reached(sim.time(), next_scan);
-        publish_state(&mut sim, &pubs, &odom_frame, &base_frame, stamp.clone(), scan_due.then_some(scan_period), ls.as_mut().map(|l| &mut l.coordinator));
+        publish_state(&mut sim, &pubs, &odom_frame, &base_frame, stamp, scan_due.then_some(scan_period), ls.as_mut().map(|l| &mut l.coordinator));
         if scan_due {
             next_scan += scan_period;
         }
         if let Some(p) = &clock_pub {
-            warn_err("/clock", p.send(rosgraph_msgs::Clock { clock: stamp.clone() }));
+            warn_err("/clock", p.send(rosgraph_msgs::Clock { clock: stamp }));
         }
         if let Some(l) = ls.as_mut() {
             for t in l.coordinator.turns(now).into_iter().filter(|t| !t.join) {
@@ -238,7 +238,7 @@ fn main() {
             if let Command::Cmd(t) = &c {
                 governor.command(now, t.speed() > 1e-6 || t.wz.abs() > 1e-6);
             }
-            obstacles.apply(&mut sim, c, &obs_pub, stamp.clone());
+            obstacles.apply(&mut sim, c, &obs_pub, stamp);
         }
 
         let was_moving = sim.velocity() != Twist::ZERO;
@@ -297,11 +297,11 @@ fn publish_state(sim: &mut Simulator, p: &StatePubs, odom_frame: &str, base_fram
         }
     };
     let odom = sim.odom();
-    let mut msg = nav_msgs::Odometry { header: header(odom_frame, stamp.clone()), child_frame_id: base_frame.to_string(), ..Default::default() };
+    let mut msg = nav_msgs::Odometry { header: header(odom_frame, stamp), child_frame_id: base_frame.to_string(), ..Default::default() };
     msg.pose.pose = ros_pose(&odom, 0.0);
     msg.twist.twist = ros_twist(&sim.velocity());
     sent(p.odom.topic(), p.odom.send(msg.clone()));
-    sent(p.tf.topic(), p.tf.send(tf_message(transform(odom_frame, base_frame, stamp.clone(), &odom, 0.0))));
+    sent(p.tf.topic(), p.tf.send(tf_message(transform(odom_frame, base_frame, stamp, &odom, 0.0))));
     msg.header.frame_id = "map".into();
     msg.pose.pose = ros_pose(&sim.ground_truth(), 0.0);
     sent(p.ground_truth.topic(), p.ground_truth.send(msg));
@@ -360,7 +360,7 @@ impl Obstacles {
             }
         }
         let mut list = vec![visualization_msgs::Marker { ns: "pepper_sim_obstacles".into(), action: visualization_msgs::Marker::DELETEALL as i32, ..Default::default() }];
-        list.extend(self.shapes.iter().map(|(id, s)| marker_of(*id, s, stamp.clone())));
+        list.extend(self.shapes.iter().map(|(id, s)| marker_of(*id, s, stamp)));
         warn_err("~obstacles", markers.send(visualization_msgs::MarkerArray { markers: list }));
     }
 }

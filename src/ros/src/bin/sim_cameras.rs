@@ -38,7 +38,7 @@ fn people_markers(people: &[SimPerson], stamp: rosrust::Time) -> visualization_m
     let mut markers = vec![visualization_msgs::Marker { ns: "sim_people".into(), action: visualization_msgs::Marker::DELETEALL as i32, ..Default::default() }];
     for (i, p) in people.iter().enumerate() {
         let colour = std_msgs::ColorRGBA { r: p.shirt[0] as f32 / 255.0, g: p.shirt[1] as f32 / 255.0, b: p.shirt[2] as f32 / 255.0, a: 0.9 };
-        let mut body = visualization_msgs::Marker { header: header("map", stamp.clone()), ns: "sim_people".into(), id: 2 * i as i32, ..Default::default() };
+        let mut body = visualization_msgs::Marker { header: header("map", stamp), ns: "sim_people".into(), id: 2 * i as i32, ..Default::default() };
         body.type_ = visualization_msgs::Marker::CYLINDER as i32;
         body.pose.position = geometry_msgs::Point { x: p.x, y: p.y, z: 0.85 };
         body.pose.orientation.w = 1.0;
@@ -129,7 +129,7 @@ fn main() {
         }
         // Behind (a slow render, a suspended process): start again from now, no burst.
         next = (next + period).max(Instant::now());
-        let Some((p, stamp)) = pose.lock().unwrap_or_else(|e| e.into_inner()).clone() else {
+        let Some((p, stamp)) = *pose.lock().unwrap_or_else(|e| e.into_inner()) else {
             if !warned_pose && report.elapsed() > Duration::from_secs(5) {
                 rosrust::ros_warn!("sim_cameras: no pose on {pose_topic} yet; nothing rendered");
                 warned_pose = true;
@@ -138,7 +138,7 @@ fn main() {
         };
         let t = Instant::now();
         let base = p.isometry();
-        let mk = |frame: &str| std_msgs::Header { seq: 0, stamp: stamp.clone(), frame_id: frame.to_string() };
+        let mk = |frame: &str| std_msgs::Header { seq: 0, stamp, frame_id: frame.to_string() };
         // Render every camera somebody listens to, then publish them together, so
         // the three images of a frame arrive close to one another.
         let seed = frames as i64 * 3;

@@ -49,6 +49,9 @@ fn fail(msg: String) -> ! {
     std::process::exit(1);
 }
 
+/// The newest unrecognised face crop and when it was seen (what ~enrol names).
+type LastUnknown = Arc<Mutex<Option<(Vec<u8>, Instant)>>>;
+
 #[derive(Default)]
 struct Inbox {
     top: Option<sensor_msgs::Image>,
@@ -106,7 +109,7 @@ struct Node {
     recent: VecDeque<Instant>,
     last_reason: String,
     warnings: Warnings,
-    last_unknown: Arc<Mutex<Option<(Vec<u8>, Instant)>>>,
+    last_unknown: LastUnknown,
     last_times: StageTimes,
     warned_colocated: bool,
 }
@@ -443,7 +446,7 @@ fn main() {
         );
     }
 
-    let last_unknown: Arc<Mutex<Option<(Vec<u8>, Instant)>>> = Arc::new(Mutex::new(None));
+    let last_unknown: LastUnknown = Arc::new(Mutex::new(None));
     let lu = Arc::clone(&last_unknown);
     let _enrol = rosrust::service::<EnrolPerson, _>("/considerate/vision/enrol", move |req| {
         let refuse = |reason: String| Ok(EnrolPersonRes { ok: false, reason, shirt_color: Vec::new() });
