@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# The whole test suite: `cargo test --workspace` (ROS crate included), then every rostest
-# under test/, parse checks of the launch files, and the headless rviz check.
+# The whole test suite: rustfmt and clippy checks, `cargo test --workspace` (ROS crate
+# included), then every rostest under test/, parse checks of the launch files, and the
+# headless rviz check.
 # Fails loudly (non-zero) when a tool is missing; nothing is ever skipped.
 # Run ./setup.sh first (once). Logs and JUnit results go to $ROS_HOME (a fresh temp dir).
 set -euo pipefail
@@ -13,6 +14,9 @@ for tool in cargo roscore rosmaster rostest roslaunch rosrun rostopic xvfb-run i
   command -v "$tool" >/dev/null || fail "$tool not found; run ./setup.sh"
 done
 [ -x /usr/bin/python3 ] || fail "/usr/bin/python3 not found; run ./setup.sh"
+for c in fmt clippy; do
+  cargo $c --version > /dev/null 2>&1 || fail "cargo $c not found (the Rust toolchain's rustfmt/clippy component: rustup component add ${c/fmt/rustfmt})"
+done
 [ -x /usr/lib/robot_state_publisher/robot_state_publisher ] || fail "robot_state_publisher missing; run ./setup.sh"
 [ -x /usr/lib/tf2_ros/static_transform_publisher ] || fail "tf2_ros missing; run ./setup.sh"
 /usr/bin/python3 -c "import rospy, rostest, tf2_ros, nav_msgs.srv, yaml" || fail "ROS Python modules missing; run ./setup.sh"
@@ -44,8 +48,12 @@ leftovers() {
 }
 trap leftovers EXIT
 
-echo "=== cargo test --workspace"
 export CARGO_BUILD_JOBS="${CARGO_BUILD_JOBS:-2}"
+echo "=== cargo fmt --check, cargo clippy -D warnings"
+cargo fmt --all -- --check || fail "the code is not formatted as rustfmt.toml says: run cargo fmt --all"
+cargo clippy --workspace --all-targets --quiet -- -D warnings || fail "clippy has warnings (see above)"
+
+echo "=== cargo test --workspace"
 cargo test --workspace 2>&1 | tee "$ROS_HOME/cargo-test.log"
 cargo_tests=$(awk '/^test result: /{for(i=1;i<=NF;i++) if($(i+1) ~ /^passed/) n+=$i} END{print n+0}' "$ROS_HOME/cargo-test.log")
 

@@ -4,8 +4,8 @@
 
 use crate::args::Args;
 use considerate_planning::eval::{random_graph, random_scenario, RandomSpec};
-use considerate_planning::graph::thesis_graph_spec;
 use considerate_planning::executive::{Executive, ExecutiveConfig};
+use considerate_planning::graph::thesis_graph_spec;
 use considerate_planning::planners::{by_name, Decision, State};
 use considerate_planning::position::Position;
 use considerate_planning::rng::SplitMix64;
@@ -34,7 +34,14 @@ fn decision_ms(s: &Scenario, planner: &str, reps: usize) -> Result<f64, String> 
     let mut times = Vec::with_capacity(reps);
     for r in 0..reps {
         let mut p = by_name(planner, r as u64).map_err(|e| e.to_string())?;
-        let state = State { scenario: s, time: 0.0, position: mid_edge(s), done: &done, released: &released, pending: &pending };
+        let state = State {
+            scenario: s,
+            time: 0.0,
+            position: mid_edge(s),
+            done: &done,
+            released: &released,
+            pending: &pending,
+        };
         let t = Instant::now();
         let d = p.decide(&state).map_err(|e| e.to_string())?;
         times.push(t.elapsed().as_secs_f64() * 1e3);
@@ -61,7 +68,10 @@ pub fn run(argv: &[String]) -> Result<(), String> {
         let s = random_scenario(&graph, &RandomSpec::thesis(n), &mut rng);
         let mut row = format!("| {n} |");
         for p in planners {
-            row += &format!(" {:.3} |", decision_ms(&s, p, if n >= 1000 { reps.min(5) } else { reps })?);
+            row += &format!(
+                " {:.3} |",
+                decision_ms(&s, p, if n >= 1000 { reps.min(5) } else { reps })?
+            );
         }
         println!("{row}");
     }
@@ -75,22 +85,35 @@ pub fn run(argv: &[String]) -> Result<(), String> {
     for p in ["fcfs", "pf", "sf", "thesis", "best"] {
         let mut planner = by_name(p, 1).map_err(|e| e.to_string())?;
         let o = simulate(&s, planner.as_mut()).map_err(|e| e.to_string())?;
-        println!("| {p} | {} | {:.2} | {:.4} | {:.4} |", o.decisions, o.decision_time_ms, o.decision_time_ms / o.decisions as f64, o.decision_time_ms / 200.0);
+        println!(
+            "| {p} | {} | {:.2} | {:.4} | {:.4} |",
+            o.decisions,
+            o.decision_time_ms,
+            o.decision_time_ms / o.decisions as f64,
+            o.decision_time_ms / 200.0
+        );
     }
 
     println!("\n## Executive (the task planner node's core): a new instruction arrives with N pending; time from `add` to the move_base goal (ms, median)\n");
     println!("| pending | add + replan ms |");
     println!("|---:|---:|");
-    let household = Graph::from_spec(&considerate_planning::eval::random_graph(9, &mut rng), "graph").expect("valid");
+    let household =
+        Graph::from_spec(&considerate_planning::eval::random_graph(9, &mut rng), "graph")
+            .expect("valid");
     for &n in &[10usize, 200, 1000, 3000] {
         // None at the start node, so the robot is driving (not executing, which
         // is never interrupted) when the new instruction arrives.
-        let mut xs = considerate_planning::eval::random_instructions(&household, &RandomSpec::thesis(n + 20), &mut rng);
+        let mut xs = considerate_planning::eval::random_instructions(
+            &household,
+            &RandomSpec::thesis(n + 20),
+            &mut rng,
+        );
         for (k, x) in xs.iter_mut().enumerate() {
             x.destination = household.node(1 + k % (household.len() - 1)).id;
         }
         let cfg = ExecutiveConfig { replan_interval: 0.0, ..Default::default() };
-        let mut exec = Executive::new(household.clone(), household.node(0).id, cfg, None).map_err(|e| e.to_string())?;
+        let mut exec = Executive::new(household.clone(), household.node(0).id, cfg, None)
+            .map_err(|e| e.to_string())?;
         for x in &xs[..n] {
             exec.add(x.clone(), 0.0).map_err(|e| e.to_string())?;
         }
@@ -107,7 +130,9 @@ pub fn run(argv: &[String]) -> Result<(), String> {
         println!("| {n} | {:.3} |", median(times));
     }
 
-    println!("\n## Exact solver (`optimal`) time, thesis graph, all launched at t = 0 (ms, median)\n");
+    println!(
+        "\n## Exact solver (`optimal`) time, thesis graph, all launched at t = 0 (ms, median)\n"
+    );
     println!("| instructions | median ms | max ms |");
     println!("|---:|---:|---:|");
     let thesis = Graph::from_spec(&thesis_graph_spec(), "graph").expect("valid");
@@ -119,7 +144,14 @@ pub fn run(argv: &[String]) -> Result<(), String> {
             let done = vec![false; n];
             let released = vec![true; n];
             let pending: Vec<usize> = (0..n).collect();
-            let state = State { scenario: &s, time: 0.0, position: Position::Node(s.start), done: &done, released: &released, pending: &pending };
+            let state = State {
+                scenario: &s,
+                time: 0.0,
+                position: Position::Node(s.start),
+                done: &done,
+                released: &released,
+                pending: &pending,
+            };
             let t = Instant::now();
             let mut p = by_name("optimal", 0).map_err(|e| e.to_string())?;
             p.decide(&state).map_err(|e| e.to_string())?;

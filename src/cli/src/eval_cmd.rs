@@ -4,7 +4,9 @@
 
 use crate::args::Args;
 use crate::plot::{line_chart, Series};
-use considerate_planning::eval::{compare, random_graph, random_scenario, PlannerStats, RandomSpec};
+use considerate_planning::eval::{
+    compare, random_graph, random_scenario, PlannerStats, RandomSpec,
+};
 use considerate_planning::graph::thesis_graph_spec;
 use considerate_planning::rng::SplitMix64;
 use considerate_planning::{Graph, Scenario};
@@ -18,7 +20,12 @@ fn thesis_graph() -> Graph {
     Graph::from_spec(&thesis_graph_spec(), "graph").expect("the thesis graph is valid")
 }
 
-fn scenarios_on(graphs: &mut dyn FnMut(&mut SplitMix64) -> Graph, spec: &RandomSpec, runs: usize, seed: u64) -> Vec<Scenario> {
+fn scenarios_on(
+    graphs: &mut dyn FnMut(&mut SplitMix64) -> Graph,
+    spec: &RandomSpec,
+    runs: usize,
+    seed: u64,
+) -> Vec<Scenario> {
     let mut rng = SplitMix64::new(seed);
     (0..runs)
         .map(|_| {
@@ -48,7 +55,11 @@ fn table(title: &str, stats: &[PlannerStats], out: &mut String) {
             opt(s.similarity_mean, 2),
             s.time_ratio_mean,
             s.decision_ms_mean,
-            if s.planner == "thesis" || s.livelocked_runs > 0 { format!("{} (incomplete {})", s.livelocked_runs, s.incomplete_runs) } else { "-".into() },
+            if s.planner == "thesis" || s.livelocked_runs > 0 {
+                format!("{} (incomplete {})", s.livelocked_runs, s.incomplete_runs)
+            } else {
+                "-".into()
+            },
         );
     }
 }
@@ -65,16 +76,28 @@ pub fn run(argv: &[String]) -> Result<(), String> {
     std::fs::create_dir_all(&out_dir).map_err(|e| format!("{}: {e}", out_dir.display()))?;
     let e = |x: considerate_planning::PlanError| x.to_string();
     let mut md = String::new();
-    let _ = writeln!(md, "## Evaluation (Section 5.3), seed {seed}, {runs} random scenarios per row set");
+    let _ = writeln!(
+        md,
+        "## Evaluation (Section 5.3), seed {seed}, {runs} random scenarios per row set"
+    );
 
     // Table 5-7 / 5-9: ten instructions, all known at once, Fig. 4-7 graph.
     let thesis = thesis_graph();
     let spec10 = RandomSpec::thesis(10);
     let s = scenarios_on(&mut |_| thesis.clone(), &spec10, runs, seed);
     let stats = compare(&s, SMALL_PLANNERS, seed).map_err(e)?;
-    table("Tables 5-7 and 5-9: 10 instructions on the thesis graph (Fig. 4-7), all launched at t = 0", &stats, &mut md);
+    table(
+        "Tables 5-7 and 5-9: 10 instructions on the thesis graph (Fig. 4-7), all launched at t = 0",
+        &stats,
+        &mut md,
+    );
 
-    let s = scenarios_on(&mut |r| Graph::from_spec(&random_graph(12, r), "graph").expect("valid"), &spec10, runs, seed + 1);
+    let s = scenarios_on(
+        &mut |r| Graph::from_spec(&random_graph(12, r), "graph").expect("valid"),
+        &spec10,
+        runs,
+        seed + 1,
+    );
     let stats = compare(&s, SMALL_PLANNERS, seed).map_err(e)?;
     table("10 instructions on random 12-node graphs, all launched at t = 0", &stats, &mut md);
 
@@ -92,15 +115,31 @@ pub fn run(argv: &[String]) -> Result<(), String> {
     // Figs. 5-8 / 5-9: scaling with the number of instructions.
     let sizes: &[usize] = if quick { &[10, 50, 100] } else { &[10, 25, 50, 100, 150, 200] };
     let big_runs = if quick { 2 } else { runs.min(10) };
-    let mut completion: Vec<Series> = LARGE_PLANNERS.iter().map(|p| Series { name: p.to_string(), points: vec![] }).collect();
-    let mut ratio: Vec<Series> = LARGE_PLANNERS.iter().map(|p| Series { name: p.to_string(), points: vec![] }).collect();
-    let mut reward: Vec<Series> = LARGE_PLANNERS.iter().map(|p| Series { name: p.to_string(), points: vec![] }).collect();
+    let mut completion: Vec<Series> =
+        LARGE_PLANNERS.iter().map(|p| Series { name: p.to_string(), points: vec![] }).collect();
+    let mut ratio: Vec<Series> =
+        LARGE_PLANNERS.iter().map(|p| Series { name: p.to_string(), points: vec![] }).collect();
+    let mut reward: Vec<Series> =
+        LARGE_PLANNERS.iter().map(|p| Series { name: p.to_string(), points: vec![] }).collect();
     let _ = writeln!(md, "\n### Figs. 5-8 and 5-9: completion time and time ratio against the number of instructions (thesis graph, all launched at t = 0, {big_runs} runs each)\n");
-    let _ = writeln!(md, "| instructions | {} |", LARGE_PLANNERS.iter().map(|p| format!("{p} time (s) / ratio / reward")).collect::<Vec<_>>().join(" | "));
+    let _ = writeln!(
+        md,
+        "| instructions | {} |",
+        LARGE_PLANNERS
+            .iter()
+            .map(|p| format!("{p} time (s) / ratio / reward"))
+            .collect::<Vec<_>>()
+            .join(" | ")
+    );
     let _ = writeln!(md, "|---:|{}", "---|".repeat(LARGE_PLANNERS.len()));
     let mut stuck = vec![false; LARGE_PLANNERS.len()];
     for &n in sizes {
-        let s = scenarios_on(&mut |_| thesis.clone(), &RandomSpec::thesis(n), big_runs, seed + 10 + n as u64);
+        let s = scenarios_on(
+            &mut |_| thesis.clone(),
+            &RandomSpec::thesis(n),
+            big_runs,
+            seed + 10 + n as u64,
+        );
         let stats = compare(&s, LARGE_PLANNERS, seed).map_err(e)?;
         let mut row = format!("| {n} |");
         for (k, st) in stats.iter().enumerate() {
@@ -108,7 +147,18 @@ pub fn run(argv: &[String]) -> Result<(), String> {
             ratio[k].points.push((n as f64, st.time_ratio_mean));
             reward[k].points.push((n as f64, st.reward_mean));
             stuck[k] |= st.incomplete_runs > 0;
-            let _ = write!(row, " {:.0} / {:.3} / {:.2}{} |", st.makespan_mean, st.time_ratio_mean, st.reward_mean, if st.incomplete_runs > 0 { format!(" ({} livelocked)", st.incomplete_runs) } else { String::new() });
+            let _ = write!(
+                row,
+                " {:.0} / {:.3} / {:.2}{} |",
+                st.makespan_mean,
+                st.time_ratio_mean,
+                st.reward_mean,
+                if st.incomplete_runs > 0 {
+                    format!(" ({} livelocked)", st.incomplete_runs)
+                } else {
+                    String::new()
+                }
+            );
         }
         let _ = writeln!(md, "{row}");
     }
@@ -121,18 +171,45 @@ pub fn run(argv: &[String]) -> Result<(), String> {
             }
         }
     }
-    line_chart(&out_dir.join("fig5-8_completion_time.png"), "Fig. 5-8: completion time of all instructions", "instructions", "completion time (s)", &completion)?;
-    line_chart(&out_dir.join("fig5-9_time_ratio.png"), "Fig. 5-9: time ratio (Eq. 5-2)", "instructions", "processing / (processing + navigation + decision)", &ratio)?;
-    line_chart(&out_dir.join("reward_vs_instructions.png"), "Accumulated reward", "instructions", "reward", &reward)?;
+    line_chart(
+        &out_dir.join("fig5-8_completion_time.png"),
+        "Fig. 5-8: completion time of all instructions",
+        "instructions",
+        "completion time (s)",
+        &completion,
+    )?;
+    line_chart(
+        &out_dir.join("fig5-9_time_ratio.png"),
+        "Fig. 5-9: time ratio (Eq. 5-2)",
+        "instructions",
+        "processing / (processing + navigation + decision)",
+        &ratio,
+    )?;
+    line_chart(
+        &out_dir.join("reward_vs_instructions.png"),
+        "Accumulated reward",
+        "instructions",
+        "reward",
+        &reward,
+    )?;
 
     // The scale target: 200 instructions arriving over time on 40-node graphs.
     let mut scale = RandomSpec::thesis(200);
     scale.mean_gap = Some(6.0);
     scale.chain_probability = 0.1;
-    let s = scenarios_on(&mut |r| Graph::from_spec(&random_graph(40, r), "graph").expect("valid"), &scale, big_runs, seed + 3);
+    let s = scenarios_on(
+        &mut |r| Graph::from_spec(&random_graph(40, r), "graph").expect("valid"),
+        &scale,
+        big_runs,
+        seed + 3,
+    );
     let stats = compare(&s, &["fcfs", "pf", "sf", "thesis", "best"], seed).map_err(e)?;
     table(&format!("200 instructions arriving over time (mean gap 6 s, 10 % chained) on random 40-node graphs, {big_runs} runs"), &stats, &mut md);
-    let baseline = stats.iter().filter(|s| ["fcfs", "pf", "sf"].contains(&s.planner.as_str())).map(|s| s.reward_mean).fold(0.0, f64::max);
+    let baseline = stats
+        .iter()
+        .filter(|s| ["fcfs", "pf", "sf"].contains(&s.planner.as_str()))
+        .map(|s| s.reward_mean)
+        .fold(0.0, f64::max);
     let best = stats.iter().find(|s| s.planner == "best").expect("best ran");
     let _ = writeln!(
         md,
@@ -143,6 +220,7 @@ pub fn run(argv: &[String]) -> Result<(), String> {
     let _ = writeln!(md, "\nA livelocked run (planner `thesis`) counts with what it completed before the loop; its completion time is that of its last completion.");
     let _ = writeln!(md, "\nPlots: `{0}/fig5-8_completion_time.png`, `{0}/fig5-9_time_ratio.png`, `{0}/reward_vs_instructions.png`.", out_dir.display());
     print!("{md}");
-    std::fs::write(out_dir.join("eval.md"), &md).map_err(|e| format!("{}: {e}", out_dir.display()))?;
+    std::fs::write(out_dir.join("eval.md"), &md)
+        .map_err(|e| format!("{}: {e}", out_dir.display()))?;
     Ok(())
 }

@@ -15,19 +15,22 @@ pub fn graph_arg(arg: &str, rng: &mut SplitMix64) -> Result<GraphSpec, String> {
         return Ok(thesis_graph_spec());
     }
     if let Some(n) = arg.strip_prefix("random:") {
-        let n: usize = n.parse().map_err(|_| format!("--graph: {arg:?}: random:N needs a node count"))?;
+        let n: usize =
+            n.parse().map_err(|_| format!("--graph: {arg:?}: random:N needs a node count"))?;
         if n < 2 {
             return Err(format!("--graph: {arg:?}: a random graph needs at least 2 nodes"));
         }
         return Ok(random_graph(n, rng));
     }
-    let text = std::fs::read_to_string(arg).map_err(|e| format!("{arg}: cannot read the graph file: {e}"))?;
+    let text = std::fs::read_to_string(arg)
+        .map_err(|e| format!("{arg}: cannot read the graph file: {e}"))?;
     let g = Graph::from_yaml_str(&text).map_err(|e| format!("{arg}: {e}"))?;
     Ok(g.to_spec())
 }
 
 pub fn run(argv: &[String]) -> Result<(), String> {
-    let args = Args::parse(argv, &["--graph", "--instructions", "--seed", "--mean-gap", "--chains"], &[])?;
+    let args =
+        Args::parse(argv, &["--graph", "--instructions", "--seed", "--mean-gap", "--chains"], &[])?;
     let seed: u64 = args.get("--seed", 1)?;
     let mut rng = SplitMix64::new(seed);
     let spec_graph = graph_arg(args.string("--graph").unwrap_or("thesis"), &mut rng)?;

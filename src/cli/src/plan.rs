@@ -30,7 +30,8 @@ struct CompletionOut {
 }
 
 pub fn load_scenario(path: &str) -> Result<Scenario, String> {
-    let text = std::fs::read_to_string(path).map_err(|e| format!("{path}: cannot read the scenario file: {e}"))?;
+    let text = std::fs::read_to_string(path)
+        .map_err(|e| format!("{path}: cannot read the scenario file: {e}"))?;
     Scenario::from_yaml_str(&text).map_err(|e| format!("{path}: {e}"))
 }
 
@@ -51,13 +52,20 @@ pub fn run(argv: &[String]) -> Result<(), String> {
         }
     }
     if out.clairvoyant && !args.flag("--json") {
-        eprintln!("note: planner {} is clairvoyant: it sees every instruction from time 0", out.planner);
+        eprintln!(
+            "note: planner {} is clairvoyant: it sees every instruction from time 0",
+            out.planner
+        );
     }
     if args.flag("--json") {
         let o = Output {
             planner: &out.planner,
             order: &out.order,
-            completions: out.completions.iter().map(|c| CompletionOut { id: c.id, completed_at: c.completed_at, reward: c.reward }).collect(),
+            completions: out
+                .completions
+                .iter()
+                .map(|c| CompletionOut { id: c.id, completed_at: c.completed_at, reward: c.reward })
+                .collect(),
             total_reward: out.total_reward,
             makespan: out.makespan,
             navigation_time: out.navigation_time,

@@ -35,7 +35,8 @@ fn find_font() -> Option<PathBuf> {
 fn ensure_font() -> Result<(), String> {
     static DONE: OnceLock<Result<(), String>> = OnceLock::new();
     DONE.get_or_init(|| {
-        let path = find_font().ok_or("no TrueType font found for plot labels (install fonts-dejavu-core)")?;
+        let path = find_font()
+            .ok_or("no TrueType font found for plot labels (install fonts-dejavu-core)")?;
         let bytes = std::fs::read(&path).map_err(|e| format!("{}: {e}", path.display()))?;
         plotters::style::register_font(FONT, FontStyle::Normal, Box::leak(bytes.into_boxed_slice()))
             .map_err(|_| format!("{}: not a usable font", path.display()))
@@ -49,7 +50,13 @@ pub struct Series {
 }
 
 /// Draw `series` as lines with markers into a PNG at `path`.
-pub fn line_chart(path: &Path, title: &str, x_label: &str, y_label: &str, series: &[Series]) -> Result<(), String> {
+pub fn line_chart(
+    path: &Path,
+    title: &str,
+    x_label: &str,
+    y_label: &str,
+    series: &[Series],
+) -> Result<(), String> {
     ensure_font()?;
     let err = |e: &dyn std::fmt::Display| format!("{}: {e}", path.display());
     let xs = series.iter().flat_map(|s| s.points.iter().map(|p| p.0));
@@ -79,7 +86,9 @@ pub fn line_chart(path: &Path, title: &str, x_label: &str, y_label: &str, series
             .draw_series(LineSeries::new(s.points.iter().copied(), color.stroke_width(2)))
             .map_err(|e| err(&e))?
             .label(s.name.clone())
-            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 18, y)], color.stroke_width(3)));
+            .legend(move |(x, y)| {
+                PathElement::new(vec![(x, y), (x + 18, y)], color.stroke_width(3))
+            });
         chart
             .draw_series(s.points.iter().map(|&p| Circle::new(p, 3, color.filled())))
             .map_err(|e| err(&e))?;

@@ -129,17 +129,38 @@ fn malformed_yaml() {
 
 #[test]
 fn unknown_node() {
-    rejects("unknown_node.yaml", &format!("{G}instructions:\n  - {{id: 1, gamma: 3, beta: 0.9, duration: 2, destination: 42}}\n"), "instructions[0].destination", "unknown node id 42");
+    rejects(
+        "unknown_node.yaml",
+        &format!(
+            "{G}instructions:\n  - {{id: 1, gamma: 3, beta: 0.9, duration: 2, destination: 42}}\n"
+        ),
+        "instructions[0].destination",
+        "unknown node id 42",
+    );
 }
 
 #[test]
 fn beta_not_below_one() {
-    rejects("beta.yaml", &format!("{G}instructions:\n  - {{id: 1, gamma: 3, beta: 1.0, duration: 2, destination: 1}}\n"), "instructions[0].beta", "strictly between 0 and 1");
+    rejects(
+        "beta.yaml",
+        &format!(
+            "{G}instructions:\n  - {{id: 1, gamma: 3, beta: 1.0, duration: 2, destination: 1}}\n"
+        ),
+        "instructions[0].beta",
+        "strictly between 0 and 1",
+    );
 }
 
 #[test]
 fn negative_duration() {
-    rejects("duration.yaml", &format!("{G}instructions:\n  - {{id: 1, gamma: 3, beta: 0.9, duration: -2, destination: 1}}\n"), "instructions[0].duration", ">= 0");
+    rejects(
+        "duration.yaml",
+        &format!(
+            "{G}instructions:\n  - {{id: 1, gamma: 3, beta: 0.9, duration: -2, destination: 1}}\n"
+        ),
+        "instructions[0].duration",
+        ">= 0",
+    );
 }
 
 #[test]
@@ -187,13 +208,24 @@ fn missing_file_unknown_planner_and_bad_flags() {
 #[test]
 fn eval_prints_the_tables_and_writes_the_plots() {
     let out = std::env::temp_dir().join(format!("considerate-eval-test-{}", std::process::id()));
-    let o = bin().args(["eval", "--quick", "--runs", "3", "--out", out.to_str().unwrap()]).output().unwrap();
+    let o = bin()
+        .args(["eval", "--quick", "--runs", "3", "--out", out.to_str().unwrap()])
+        .output()
+        .unwrap();
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let text = String::from_utf8_lossy(&o.stdout);
-    for want in ["Tables 5-7 and 5-9", "similarity cost", "Figs. 5-8 and 5-9", "| optimal |", "| thesis |", "| best |"] {
+    for want in [
+        "Tables 5-7 and 5-9",
+        "similarity cost",
+        "Figs. 5-8 and 5-9",
+        "| optimal |",
+        "| thesis |",
+        "| best |",
+    ] {
         assert!(text.contains(want), "missing {want:?}");
     }
-    for png in ["fig5-8_completion_time.png", "fig5-9_time_ratio.png", "reward_vs_instructions.png"] {
+    for png in ["fig5-8_completion_time.png", "fig5-9_time_ratio.png", "reward_vs_instructions.png"]
+    {
         let bytes = std::fs::read(out.join(png)).unwrap();
         assert_eq!(&bytes[1..4], b"PNG", "{png} is a PNG");
         assert!(bytes.len() > 10_000, "{png} has content");
@@ -202,7 +234,22 @@ fn eval_prints_the_tables_and_writes_the_plots() {
 
 #[test]
 fn generate_writes_a_scenario_that_plan_accepts() {
-    let o = bin().args(["generate", "--graph", "random:12", "--instructions", "15", "--mean-gap", "5", "--chains", "0.3", "--seed", "3"]).output().unwrap();
+    let o = bin()
+        .args([
+            "generate",
+            "--graph",
+            "random:12",
+            "--instructions",
+            "15",
+            "--mean-gap",
+            "5",
+            "--chains",
+            "0.3",
+            "--seed",
+            "3",
+        ])
+        .output()
+        .unwrap();
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let f = write_temp("generated.yaml", &String::from_utf8_lossy(&o.stdout));
     let v = json(&plan(&["--scenario", f.to_str().unwrap(), "--json"]));

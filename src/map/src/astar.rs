@@ -16,7 +16,9 @@ impl Eq for Open {}
 impl Ord for Open {
     fn cmp(&self, o: &Self) -> Ordering {
         // min-heap on f, ties broken towards larger g (deeper nodes)
-        o.f.partial_cmp(&self.f).unwrap_or(Ordering::Equal).then(self.g.partial_cmp(&o.g).unwrap_or(Ordering::Equal))
+        o.f.partial_cmp(&self.f)
+            .unwrap_or(Ordering::Equal)
+            .then(self.g.partial_cmp(&o.g).unwrap_or(Ordering::Equal))
     }
 }
 impl PartialOrd for Open {
@@ -35,7 +37,9 @@ fn octile(a: Cell, b: Cell) -> f64 {
 /// an obstacle corner. Returns the cells from `start` to `goal`, or None.
 pub fn astar(free: &[bool], width: u32, height: u32, start: Cell, goal: Cell) -> Option<Vec<Cell>> {
     let (w, h) = (width as i64, height as i64);
-    let at = |x: i64, y: i64| -> bool { x >= 0 && y >= 0 && x < w && y < h && free[(y * w + x) as usize] };
+    let at = |x: i64, y: i64| -> bool {
+        x >= 0 && y >= 0 && x < w && y < h && free[(y * w + x) as usize]
+    };
     if !at(start.0 as i64, start.1 as i64) || !at(goal.0 as i64, goal.1 as i64) {
         return None;
     }
@@ -135,7 +139,10 @@ pub fn shortcut(free: &[bool], width: u32, height: u32, path: &[Cell]) -> Vec<Ce
 /// Length of a polyline of cell centres, in cells.
 pub fn length_cells(path: &[Cell]) -> f64 {
     path.windows(2)
-        .map(|p| ((p[1].0 as f64 - p[0].0 as f64).powi(2) + (p[1].1 as f64 - p[0].1 as f64).powi(2)).sqrt())
+        .map(|p| {
+            ((p[1].0 as f64 - p[0].0 as f64).powi(2) + (p[1].1 as f64 - p[0].1 as f64).powi(2))
+                .sqrt()
+        })
         .sum()
 }
 

@@ -12,7 +12,11 @@ pub struct MapError {
 
 impl MapError {
     pub fn new(file: &Path, field: Option<&str>, problem: impl Into<String>) -> Self {
-        MapError { file: file.to_path_buf(), field: field.map(str::to_string), problem: problem.into() }
+        MapError {
+            file: file.to_path_buf(),
+            field: field.map(str::to_string),
+            problem: problem.into(),
+        }
     }
     pub fn field(file: &Path, field: &str, problem: impl Into<String>) -> Self {
         Self::new(file, Some(field), problem)

@@ -50,17 +50,29 @@ impl Graph {
         let mut names = HashMap::new();
         for (i, n) in self.nodes.iter().enumerate() {
             if !ids.insert(n.id) {
-                return Err(MapError::field(file, &format!("nodes[{i}].id"), format!("duplicate node id {}", n.id)));
+                return Err(MapError::field(
+                    file,
+                    &format!("nodes[{i}].id"),
+                    format!("duplicate node id {}", n.id),
+                ));
             }
             if n.name.trim().is_empty() {
                 return Err(MapError::field(file, &format!("nodes[{i}].name"), "empty node name"));
             }
             if let Some(j) = names.insert(n.name.clone(), i) {
-                return Err(MapError::field(file, &format!("nodes[{i}].name"), format!("name '{}' already used by nodes[{j}]", n.name)));
+                return Err(MapError::field(
+                    file,
+                    &format!("nodes[{i}].name"),
+                    format!("name '{}' already used by nodes[{j}]", n.name),
+                ));
             }
             for (c, v) in [("x", n.x), ("y", n.y)] {
                 if matches!(v, Some(v) if !v.is_finite()) {
-                    return Err(MapError::field(file, &format!("nodes[{i}].{c}"), "must be finite"));
+                    return Err(MapError::field(
+                        file,
+                        &format!("nodes[{i}].{c}"),
+                        "must be finite",
+                    ));
                 }
             }
         }
@@ -68,17 +80,33 @@ impl Graph {
         for (i, e) in self.edges.iter().enumerate() {
             for (end, id) in [("from", e.from), ("to", e.to)] {
                 if !ids.contains(&id) {
-                    return Err(MapError::field(file, &format!("edges[{i}].{end}"), format!("unknown node id {id} (not in nodes)")));
+                    return Err(MapError::field(
+                        file,
+                        &format!("edges[{i}].{end}"),
+                        format!("unknown node id {id} (not in nodes)"),
+                    ));
                 }
             }
             if e.from == e.to {
-                return Err(MapError::field(file, &format!("edges[{i}]"), format!("edge from node {} to itself", e.from)));
+                return Err(MapError::field(
+                    file,
+                    &format!("edges[{i}]"),
+                    format!("edge from node {} to itself", e.from),
+                ));
             }
             if !(e.length.is_finite() && e.length > 0.0) {
-                return Err(MapError::field(file, &format!("edges[{i}].length"), format!("must be a positive number of metres, found {}", e.length)));
+                return Err(MapError::field(
+                    file,
+                    &format!("edges[{i}].length"),
+                    format!("must be a positive number of metres, found {}", e.length),
+                ));
             }
             if !seen.insert((e.from.min(e.to), e.from.max(e.to))) {
-                return Err(MapError::field(file, &format!("edges[{i}]"), format!("duplicate edge between nodes {} and {}", e.from, e.to)));
+                return Err(MapError::field(
+                    file,
+                    &format!("edges[{i}]"),
+                    format!("duplicate edge between nodes {} and {}", e.from, e.to),
+                ));
             }
         }
         Ok(())
@@ -108,14 +136,16 @@ impl Graph {
 
 /// Parse and validate graph YAML text.
 pub fn parse_graph(file: &Path, text: &str) -> Result<Graph, MapError> {
-    let g: Graph = serde_yaml_ng::from_str(text).map_err(|e| MapError::file(file, format!("not a valid graph: {e}")))?;
+    let g: Graph = serde_yaml_ng::from_str(text)
+        .map_err(|e| MapError::file(file, format!("not a valid graph: {e}")))?;
     g.validate(file)?;
     Ok(g)
 }
 
 /// Read, parse and validate a graph file.
 pub fn load_graph(file: &Path) -> Result<Graph, MapError> {
-    let text = std::fs::read_to_string(file).map_err(|e| MapError::file(file, format!("cannot read graph: {e}")))?;
+    let text = std::fs::read_to_string(file)
+        .map_err(|e| MapError::file(file, format!("cannot read graph: {e}")))?;
     parse_graph(file, &text)
 }
 
@@ -144,6 +174,9 @@ mod tests {
         assert_eq!(e.field.as_deref(), Some("edges[0].length"));
         let e = parse_graph(f, &G.replace("id: 1", "id: 0")).unwrap_err();
         assert_eq!(e.field.as_deref(), Some("nodes[1].id"));
-        assert!(parse_graph(f, "nodes: 3").unwrap_err().to_string().starts_with("g.yaml: not a valid graph"));
+        assert!(parse_graph(f, "nodes: 3")
+            .unwrap_err()
+            .to_string()
+            .starts_with("g.yaml: not a valid graph"));
     }
 }

@@ -14,7 +14,13 @@ pub struct OccupancyGrid {
 
 impl OccupancyGrid {
     pub fn new(width: u32, height: u32, resolution: f64, origin: [f64; 3], fill: i8) -> Self {
-        OccupancyGrid { width, height, resolution, origin, data: vec![fill; width as usize * height as usize] }
+        OccupancyGrid {
+            width,
+            height,
+            resolution,
+            origin,
+            data: vec![fill; width as usize * height as usize],
+        }
     }
 
     pub fn index(&self, x: u32, y: u32) -> usize {

@@ -62,8 +62,20 @@ pub const NODES: [(i64, &str, f64, f64); 9] = [
 ];
 
 /// The edges of Fig. 4-7 (node numbering as there).
-pub const EDGES: [(i64, i64); 12] =
-    [(0, 1), (0, 3), (1, 2), (1, 3), (2, 3), (3, 4), (4, 5), (4, 6), (4, 8), (5, 7), (6, 8), (7, 8)];
+pub const EDGES: [(i64, i64); 12] = [
+    (0, 1),
+    (0, 3),
+    (1, 2),
+    (1, 3),
+    (2, 3),
+    (3, 4),
+    (4, 5),
+    (4, 6),
+    (4, 8),
+    (5, 7),
+    (6, 8),
+    (7, 8),
+];
 
 /// Room areas: name, rectangle [x0, y0, x1, y1] (interior, walls excluded), node ids inside.
 pub const ROOMS: [(&str, [f64; 4], &[i64]); 7] = [
@@ -130,14 +142,14 @@ fn draw() -> Canvas {
     // alley | living and dining rooms
     c.wall(OUTER_WALL, 6.6, x1, 6.7);
     c.open(0.9, 6.6, 2.3, 6.7); // archway alley -> living room
-    // living | dining
+                                // living | dining
     c.wall(3.8, 2.6, 3.9, 6.6);
     c.open(3.8, 4.0, 3.9, 5.4);
     // living/dining | entrance/kitchen
     c.wall(OUTER_WALL, 2.5, x1, 2.6);
     c.open(1.2, 2.5, 2.3, 2.6); // entrance hall -> living room
     c.open(4.8, 2.5, 5.7, 2.6); // kitchen -> dining room
-    // entrance | kitchen
+                                // entrance | kitchen
     c.wall(3.8, OUTER_WALL, 3.9, 2.5);
     c.open(3.8, 0.9, 3.9, 1.8);
     // front door (closed): a thinner leaf in the outer wall
@@ -155,7 +167,7 @@ fn draw() -> Canvas {
     c.wall(1.4, 4.0, 2.0, 5.0); // coffee table
     c.wall(3.4, 2.7, 3.8, 3.7); // TV cabinet
     c.wall(2.6, 5.9, 3.3, 6.6); // armchair
-    // the table leaves a 0.9 m passage from the living-room opening to the kitchen door
+                                // the table leaves a 0.9 m passage from the living-room opening to the kitchen door
     c.wall(4.8, 4.2, 5.9, 5.4); // dining table
     for x in [4.95, 5.45] {
         c.wall(x, 3.85, x + 0.4, 4.2); // chairs, south side
@@ -193,7 +205,12 @@ fn map_yaml() -> String {
 }
 
 /// Shortest drivable path length between two map points, in metres.
-pub fn path_length(grid: &OccupancyGrid, free: &[bool], a: (f64, f64), b: (f64, f64)) -> Option<f64> {
+pub fn path_length(
+    grid: &OccupancyGrid,
+    free: &[bool],
+    a: (f64, f64),
+    b: (f64, f64),
+) -> Option<f64> {
     let ca = grid.world_to_cell(a.0, a.1)?;
     let cb = grid.world_to_cell(b.0, b.1)?;
     let path = astar::astar(free, grid.width, grid.height, ca, cb)?;
@@ -203,7 +220,11 @@ pub fn path_length(grid: &OccupancyGrid, free: &[bool], a: (f64, f64), b: (f64, 
     let last = pts.len() - 1;
     pts[0] = a;
     pts[last] = b;
-    Some(pts.windows(2).map(|p| ((p[1].0 - p[0].0).powi(2) + (p[1].1 - p[0].1).powi(2)).sqrt()).sum())
+    Some(
+        pts.windows(2)
+            .map(|p| ((p[1].0 - p[0].0).powi(2) + (p[1].1 - p[0].1).powi(2)).sqrt())
+            .sum(),
+    )
 }
 
 /// Draw the household and compute its graph.
@@ -221,10 +242,13 @@ pub fn generate() -> Result<Household, MapError> {
     let grid = grid_from_image(&img, &meta);
     let free = inflate::traversable(&grid, ROBOT_RADIUS);
 
-    let nodes: Vec<Node> =
-        NODES.iter().map(|&(id, name, x, y)| Node { id, name: name.to_string(), x: Some(x), y: Some(y) }).collect();
+    let nodes: Vec<Node> = NODES
+        .iter()
+        .map(|&(id, name, x, y)| Node { id, name: name.to_string(), x: Some(x), y: Some(y) })
+        .collect();
     for n in &nodes {
-        let ok = grid.world_to_cell(n.x.unwrap(), n.y.unwrap()).map(|(x, y)| free[grid.index(x, y)]);
+        let ok =
+            grid.world_to_cell(n.x.unwrap(), n.y.unwrap()).map(|(x, y)| free[grid.index(x, y)]);
         if ok != Some(true) {
             return Err(MapError::field(
                 Path::new(GRAPH_NAME),
@@ -236,14 +260,19 @@ pub fn generate() -> Result<Household, MapError> {
     let mut edges = vec![];
     for (i, &(a, b)) in EDGES.iter().enumerate() {
         let (na, nb) = (&nodes[a as usize], &nodes[b as usize]);
-        let length = path_length(&grid, &free, (na.x.unwrap(), na.y.unwrap()), (nb.x.unwrap(), nb.y.unwrap()))
-            .ok_or_else(|| {
-                MapError::field(
-                    Path::new(GRAPH_NAME),
-                    &format!("edges[{i}]"),
-                    format!("no drivable path from {} to {}", na.name, nb.name),
-                )
-            })?;
+        let length = path_length(
+            &grid,
+            &free,
+            (na.x.unwrap(), na.y.unwrap()),
+            (nb.x.unwrap(), nb.y.unwrap()),
+        )
+        .ok_or_else(|| {
+            MapError::field(
+                Path::new(GRAPH_NAME),
+                &format!("edges[{i}]"),
+                format!("no drivable path from {} to {}", na.name, nb.name),
+            )
+        })?;
         edges.push(Edge { from: a, to: b, length: (length * 100.0).round() / 100.0 });
     }
     let graph = Graph { nodes, edges };

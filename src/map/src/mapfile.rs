@@ -35,7 +35,11 @@ pub struct MapMeta {
 fn number(file: &Path, field: &str, v: &Value) -> Result<f64, MapError> {
     match v {
         Value::Number(n) => n.as_f64().ok_or_else(|| MapError::field(file, field, "not a number")),
-        other => Err(MapError::field(file, field, format!("expected a number, found {}", describe(other)))),
+        other => Err(MapError::field(
+            file,
+            field,
+            format!("expected a number, found {}", describe(other)),
+        )),
     }
 }
 
@@ -56,17 +60,24 @@ fn describe(v: &Value) -> String {
 pub fn parse_map_yaml(file: &Path, text: &str) -> Result<MapMeta, MapError> {
     let doc: Value = serde_yaml_ng::from_str(text)
         .map_err(|e| MapError::file(file, format!("not valid YAML: {e}")))?;
-    let map = doc
-        .as_mapping()
-        .ok_or_else(|| MapError::file(file, format!("expected a mapping of map fields, found {}", describe(&doc))))?;
+    let map = doc.as_mapping().ok_or_else(|| {
+        MapError::file(file, format!("expected a mapping of map fields, found {}", describe(&doc)))
+    })?;
     let get = |field: &str| -> Result<&Value, MapError> {
-        map.get(field).ok_or_else(|| MapError::field(file, field, "missing (required by map_server)"))
+        map.get(field)
+            .ok_or_else(|| MapError::field(file, field, "missing (required by map_server)"))
     };
 
     let image = match get("image")? {
         Value::String(s) if !s.trim().is_empty() => s.trim().to_string(),
         Value::String(_) => return Err(MapError::field(file, "image", "empty image path")),
-        other => return Err(MapError::field(file, "image", format!("expected a file name, found {}", describe(other)))),
+        other => {
+            return Err(MapError::field(
+                file,
+                "image",
+                format!("expected a file name, found {}", describe(other)),
+            ))
+        }
     };
     let image_path = Path::new(&image);
     let image = if image_path.is_absolute() {
@@ -77,7 +88,11 @@ pub fn parse_map_yaml(file: &Path, text: &str) -> Result<MapMeta, MapError> {
 
     let resolution = number(file, "resolution", get("resolution")?)?;
     if !(resolution.is_finite() && resolution > 0.0) {
-        return Err(MapError::field(file, "resolution", format!("must be a positive number of metres per cell, found {resolution}")));
+        return Err(MapError::field(
+            file,
+            "resolution",
+            format!("must be a positive number of metres per cell, found {resolution}"),
+        ));
     }
 
     let origin = match get("origin")? {
@@ -91,14 +106,26 @@ pub fn parse_map_yaml(file: &Path, text: &str) -> Result<MapMeta, MapError> {
             }
             o
         }
-        other => return Err(MapError::field(file, "origin", format!("expected [x, y, yaw], found {}", describe(other)))),
+        other => {
+            return Err(MapError::field(
+                file,
+                "origin",
+                format!("expected [x, y, yaw], found {}", describe(other)),
+            ))
+        }
     };
 
     let negate = match get("negate")? {
         Value::Bool(b) => *b,
         Value::Number(n) if n.as_i64() == Some(0) => false,
         Value::Number(n) if n.as_i64() == Some(1) => true,
-        other => return Err(MapError::field(file, "negate", format!("expected 0 or 1, found {}", describe(other)))),
+        other => {
+            return Err(MapError::field(
+                file,
+                "negate",
+                format!("expected 0 or 1, found {}", describe(other)),
+            ))
+        }
     };
 
     let thresh = |field: &str| -> Result<f64, MapError> {
@@ -124,9 +151,21 @@ pub fn parse_map_yaml(file: &Path, text: &str) -> Result<MapMeta, MapError> {
             "trinary" => Mode::Trinary,
             "scale" => Mode::Scale,
             "raw" => Mode::Raw,
-            other => return Err(MapError::field(file, "mode", format!("unknown mode '{other}' (trinary, scale or raw)"))),
+            other => {
+                return Err(MapError::field(
+                    file,
+                    "mode",
+                    format!("unknown mode '{other}' (trinary, scale or raw)"),
+                ))
+            }
         },
-        Some(other) => return Err(MapError::field(file, "mode", format!("expected trinary, scale or raw, found {}", describe(other)))),
+        Some(other) => {
+            return Err(MapError::field(
+                file,
+                "mode",
+                format!("expected trinary, scale or raw, found {}", describe(other)),
+            ))
+        }
     };
 
     Ok(MapMeta { image, resolution, origin, negate, occupied_thresh, free_thresh, mode })
@@ -134,15 +173,18 @@ pub fn parse_map_yaml(file: &Path, text: &str) -> Result<MapMeta, MapError> {
 
 /// Read and validate a map YAML file.
 pub fn load_map_yaml(file: &Path) -> Result<MapMeta, MapError> {
-    let text = std::fs::read_to_string(file).map_err(|e| MapError::file(file, format!("cannot read map YAML: {e}")))?;
+    let text = std::fs::read_to_string(file)
+        .map_err(|e| MapError::file(file, format!("cannot read map YAML: {e}")))?;
     parse_map_yaml(file, &text)
 }
 
 /// Read the image named by `meta`; errors name the YAML file and its `image` field.
 pub fn load_image(yaml: &Path, meta: &MapMeta) -> Result<Image, MapError> {
-    let bytes = std::fs::read(&meta.image)
-        .map_err(|e| MapError::field(yaml, "image", format!("cannot read '{}': {e}", meta.image.display())))?;
-    pnm::decode(&bytes).map_err(|e| MapError::field(yaml, "image", format!("'{}': {e}", meta.image.display())))
+    let bytes = std::fs::read(&meta.image).map_err(|e| {
+        MapError::field(yaml, "image", format!("cannot read '{}': {e}", meta.image.display()))
+    })?;
+    pnm::decode(&bytes)
+        .map_err(|e| MapError::field(yaml, "image", format!("'{}': {e}", meta.image.display())))
 }
 
 /// Convert an image to an occupancy grid with map_server's rules.
@@ -168,7 +210,8 @@ pub fn grid_from_image(img: &Image, meta: &MapMeta) -> OccupancyGrid {
                 } else if meta.mode == Mode::Trinary {
                     -1
                 } else {
-                    let ratio = (occ - meta.free_thresh) / (meta.occupied_thresh - meta.free_thresh);
+                    let ratio =
+                        (occ - meta.free_thresh) / (meta.occupied_thresh - meta.free_thresh);
                     (1.0 + 98.0 * ratio) as i32
                 }
             };
@@ -219,14 +262,17 @@ mod tests {
         let e = parse_map_yaml(f, &GOOD.replace("0.05", "-0.05")).unwrap_err();
         assert_eq!(e.field.as_deref(), Some("resolution"));
         let e = parse_map_yaml(f, &GOOD.replace("0.05", "fine")).unwrap_err();
-        assert!(e.to_string().contains("field 'resolution': expected a number, found the string 'fine'"));
+        assert!(e
+            .to_string()
+            .contains("field 'resolution': expected a number, found the string 'fine'"));
         let e = parse_map_yaml(f, &format!("{GOOD}mode: fancy\n")).unwrap_err();
         assert_eq!(e.field.as_deref(), Some("mode"));
         let e = parse_map_yaml(f, &GOOD.replace("[-1.0, -2.0, 0.0]", "[1, 2]")).unwrap_err();
         assert_eq!(e.field.as_deref(), Some("origin"));
         let e = parse_map_yaml(f, &GOOD.replace("negate: 0", "negate: 2")).unwrap_err();
         assert_eq!(e.field.as_deref(), Some("negate"));
-        let e = parse_map_yaml(f, &GOOD.replace("free_thresh: 0.196", "free_thresh: 0.9")).unwrap_err();
+        let e =
+            parse_map_yaml(f, &GOOD.replace("free_thresh: 0.196", "free_thresh: 0.9")).unwrap_err();
         assert_eq!(e.field.as_deref(), Some("free_thresh"));
     }
 
@@ -243,7 +289,10 @@ mod tests {
         assert_eq!(s[2] as i32, (1.0 + 98.0 * (occ128 - 0.196) / (0.65 - 0.196)) as i32);
         assert_eq!(grid_from_image(&img, &meta(Mode::Trinary, true)).data, vec![0, 100, -1, 100]);
         // raw keeps the value; above 127 wraps like map_server's int8 store
-        assert_eq!(grid_from_image(&img, &meta(Mode::Raw, false)).data, vec![0, 205u8 as i8, 128u8 as i8, 254u8 as i8]);
+        assert_eq!(
+            grid_from_image(&img, &meta(Mode::Raw, false)).data,
+            vec![0, 205u8 as i8, 128u8 as i8, 254u8 as i8]
+        );
     }
 
     #[test]

@@ -12,8 +12,12 @@ fn repo() -> PathBuf {
 fn committed_maps_match_the_generator() {
     let h = household::generate().unwrap();
     let maps = repo().join("maps");
-    let read = |name: &str| std::fs::read(maps.join(name)).unwrap_or_else(|e| panic!("maps/{name}: {e}"));
-    assert!(read(household::MAP_PGM_NAME) == h.pgm, "maps/household.pgm is stale: run `cargo run -p considerate_map -- generate maps`");
+    let read =
+        |name: &str| std::fs::read(maps.join(name)).unwrap_or_else(|e| panic!("maps/{name}: {e}"));
+    assert!(
+        read(household::MAP_PGM_NAME) == h.pgm,
+        "maps/household.pgm is stale: run `cargo run -p considerate_map -- generate maps`"
+    );
     assert_eq!(String::from_utf8(read(household::MAP_YAML_NAME)).unwrap(), h.yaml);
     assert_eq!(String::from_utf8(read(household::GRAPH_NAME)).unwrap(), h.graph_yaml);
     assert_eq!(String::from_utf8(read(household::ROOMS_NAME)).unwrap(), h.rooms_yaml);
@@ -22,10 +26,23 @@ fn committed_maps_match_the_generator() {
 #[test]
 fn generator_binary_writes_the_same_files() {
     let dir = std::env::temp_dir().join(format!("considerate_map_gen_{}", std::process::id()));
-    let out = Command::new(env!("CARGO_BIN_EXE_considerate_map")).arg("generate").arg(&dir).output().unwrap();
+    let out = Command::new(env!("CARGO_BIN_EXE_considerate_map"))
+        .arg("generate")
+        .arg(&dir)
+        .output()
+        .unwrap();
     assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
-    for name in [household::MAP_PGM_NAME, household::MAP_YAML_NAME, household::GRAPH_NAME, household::ROOMS_NAME] {
-        assert_eq!(std::fs::read(dir.join(name)).unwrap(), std::fs::read(repo().join("maps").join(name)).unwrap(), "{name}");
+    for name in [
+        household::MAP_PGM_NAME,
+        household::MAP_YAML_NAME,
+        household::GRAPH_NAME,
+        household::ROOMS_NAME,
+    ] {
+        assert_eq!(
+            std::fs::read(dir.join(name)).unwrap(),
+            std::fs::read(repo().join("maps").join(name)).unwrap(),
+            "{name}"
+        );
     }
     std::fs::remove_dir_all(&dir).unwrap();
 }
@@ -44,19 +61,43 @@ fn household_map_has_thesis_dimensions_and_fig_4_7_topology() {
     assert_eq!(grid.get(cx as i64, cy as i64), Some(0));
     let g = graph::load_graph(&repo().join("maps/household_graph.yaml")).unwrap();
     assert_eq!(g.nodes.len(), 9);
-    let mut pairs: Vec<(i64, i64)> = g.edges.iter().map(|e| (e.from.min(e.to), e.from.max(e.to))).collect();
+    let mut pairs: Vec<(i64, i64)> =
+        g.edges.iter().map(|e| (e.from.min(e.to), e.from.max(e.to))).collect();
     pairs.sort();
     assert_eq!(pairs, household::EDGES.to_vec());
-    for name in ["office", "bedroom", "charging_place", "alley", "living_room", "dining_room", "welcome_place", "caregiver_place"] {
+    for name in [
+        "office",
+        "bedroom",
+        "charging_place",
+        "alley",
+        "living_room",
+        "dining_room",
+        "welcome_place",
+        "caregiver_place",
+    ] {
         assert!(g.nodes.iter().any(|n| n.name == name), "{name} missing");
     }
     // every edge is at least the straight-line distance and drivable
     let free = inflate::traversable(&grid, household::ROBOT_RADIUS);
     for e in &g.edges {
         let (a, b) = (g.node(e.from).unwrap(), g.node(e.to).unwrap());
-        let straight = ((a.x.unwrap() - b.x.unwrap()).powi(2) + (a.y.unwrap() - b.y.unwrap()).powi(2)).sqrt();
-        assert!(e.length + 0.01 >= straight, "{} -- {}: {} < {}", a.name, b.name, e.length, straight);
-        let l = household::path_length(&grid, &free, (a.x.unwrap(), a.y.unwrap()), (b.x.unwrap(), b.y.unwrap())).unwrap();
+        let straight =
+            ((a.x.unwrap() - b.x.unwrap()).powi(2) + (a.y.unwrap() - b.y.unwrap()).powi(2)).sqrt();
+        assert!(
+            e.length + 0.01 >= straight,
+            "{} -- {}: {} < {}",
+            a.name,
+            b.name,
+            e.length,
+            straight
+        );
+        let l = household::path_length(
+            &grid,
+            &free,
+            (a.x.unwrap(), a.y.unwrap()),
+            (b.x.unwrap(), b.y.unwrap()),
+        )
+        .unwrap();
         assert!((l - e.length).abs() < 0.006, "{} -- {}: {l} vs {}", a.name, b.name, e.length);
     }
     // the office reaches the bedroom only through the alley: longer than the straight line
@@ -65,19 +106,39 @@ fn household_map_has_thesis_dimensions_and_fig_4_7_topology() {
 }
 
 fn check(args: &[&str]) -> (bool, String) {
-    let out = Command::new(env!("CARGO_BIN_EXE_considerate_map")).args(args).current_dir(repo()).output().unwrap();
+    let out = Command::new(env!("CARGO_BIN_EXE_considerate_map"))
+        .args(args)
+        .current_dir(repo())
+        .output()
+        .unwrap();
     (out.status.success(), String::from_utf8(out.stderr).unwrap())
 }
 
 #[test]
 fn bad_inputs_give_one_clear_line() {
     let cases = [
-        ("check-map", "test/bad/missing_image.yaml", "field 'image': cannot read 'test/bad/does_not_exist.pgm'"),
+        (
+            "check-map",
+            "test/bad/missing_image.yaml",
+            "field 'image': cannot read 'test/bad/does_not_exist.pgm'",
+        ),
         ("check-map", "test/bad/no_image_field.yaml", "field 'image': missing"),
-        ("check-map", "test/bad/bad_resolution.yaml", "field 'resolution': must be a positive number"),
-        ("check-map", "test/bad/unreadable_pgm.yaml", "field 'image': 'test/bad/not_a_pgm.pgm': not a PGM/PPM image"),
+        (
+            "check-map",
+            "test/bad/bad_resolution.yaml",
+            "field 'resolution': must be a positive number",
+        ),
+        (
+            "check-map",
+            "test/bad/unreadable_pgm.yaml",
+            "field 'image': 'test/bad/not_a_pgm.pgm': not a PGM/PPM image",
+        ),
         ("check-map", "test/bad/nope.yaml", "test/bad/nope.yaml: cannot read map YAML"),
-        ("check-graph", "test/bad/unknown_node_graph.yaml", "field 'edges[1].to': unknown node id 9"),
+        (
+            "check-graph",
+            "test/bad/unknown_node_graph.yaml",
+            "field 'edges[1].to': unknown node id 9",
+        ),
     ];
     for (cmd, file, want) in cases {
         let (ok, err) = check(&[cmd, file]);

@@ -43,8 +43,19 @@ pub struct LoopConfig {
 impl Default for LoopConfig {
     fn default() -> Self {
         // the runs start where the test put the robot, known to about 10 cm / 0.1 rad
-        let amcl = AmclParams { initial_cov_xx: 0.01, initial_cov_yy: 0.01, initial_cov_aa: 0.01, ..AmclParams::pepper() };
-        LoopConfig { sim: SimParams::default(), amcl, nav: NavParams::pepper(), sim_dt: 0.05, scan_period: 0.1 }
+        let amcl = AmclParams {
+            initial_cov_xx: 0.01,
+            initial_cov_yy: 0.01,
+            initial_cov_aa: 0.01,
+            ..AmclParams::pepper()
+        };
+        LoopConfig {
+            sim: SimParams::default(),
+            amcl,
+            nav: NavParams::pepper(),
+            sim_dt: 0.05,
+            scan_period: 0.1,
+        }
     }
 }
 
@@ -115,11 +126,30 @@ impl ClosedLoop {
     /// The robot at `start` (ground truth), the localizer told so with amcl's initial covariance.
     pub fn new(res: &MapResources, config: LoopConfig, start: Pose2D) -> Self {
         let sim = Simulator::new(res.world.clone(), config.sim.clone(), start);
-        let amcl = AmclParams { initial_pose_x: start.x, initial_pose_y: start.y, initial_pose_a: start.theta, ..config.amcl.clone() };
+        let amcl = AmclParams {
+            initial_pose_x: start.x,
+            initial_pose_y: start.y,
+            initial_pose_a: start.theta,
+            ..config.amcl.clone()
+        };
         let localizer = Localizer::new(amcl, res.field.clone());
-        let costmap = if res.costmap.params() == &config.nav.costmap { res.costmap.clone() } else { Costmap::new(&res.grid, config.nav.costmap.clone()) };
+        let costmap = if res.costmap.params() == &config.nav.costmap {
+            res.costmap.clone()
+        } else {
+            Costmap::new(&res.grid, config.nav.costmap.clone())
+        };
         let navigator = Navigator::with_costmap(config.nav.clone(), costmap);
-        ClosedLoop { sim, localizer, navigator, config, next_scan: 0.0, next_control: 0.0, cpu: CpuTime::default(), localization_error: ErrorStats::default(), nav_was_active: false }
+        ClosedLoop {
+            sim,
+            localizer,
+            navigator,
+            config,
+            next_scan: 0.0,
+            next_control: 0.0,
+            cpu: CpuTime::default(),
+            localization_error: ErrorStats::default(),
+            nav_was_active: false,
+        }
     }
 
     pub fn time(&self) -> f64 {
@@ -147,7 +177,8 @@ impl ClosedLoop {
             let _ = self.localizer.update(self.sim.odom(), &scan);
             self.cpu.localizer += t0.elapsed();
             let pose = self.estimated_pose();
-            self.localization_error.add(pose.distance(&self.sim.ground_truth()), self.sim.ground_truth());
+            self.localization_error
+                .add(pose.distance(&self.sim.ground_truth()), self.sim.ground_truth());
             let t0 = Instant::now();
             self.navigator.update_scan(now, &pose, &scan);
             self.cpu.navigator += t0.elapsed();

@@ -27,7 +27,9 @@ pub fn distance_field(obstacle: &[bool], width: usize, height: usize, resolution
             sq[y * width + x] = d[y];
         }
     }
-    sq.iter().map(|&s| if s >= FAR / 2.0 { f32::INFINITY } else { (s.sqrt() * resolution) as f32 }).collect()
+    sq.iter()
+        .map(|&s| if s >= FAR / 2.0 { f32::INFINITY } else { (s.sqrt() * resolution) as f32 })
+        .collect()
 }
 
 /// 1-D squared distance transform of the sampled function `f` into `d`.
@@ -85,11 +87,16 @@ mod tests {
                     for (j, &o) in obst.iter().enumerate() {
                         if o {
                             let (ox, oy) = ((j % w) as f64, (j / w) as f64);
-                            best = best.min(((x as f64 - ox).powi(2) + (y as f64 - oy).powi(2)).sqrt() * 0.05);
+                            best = best.min(
+                                ((x as f64 - ox).powi(2) + (y as f64 - oy).powi(2)).sqrt() * 0.05,
+                            );
                         }
                     }
                     let got = field[y * w + x] as f64;
-                    assert!((got - best).abs() < 1e-5 || (got.is_infinite() && best.is_infinite()), "({x},{y}) {got} vs {best}");
+                    assert!(
+                        (got - best).abs() < 1e-5 || (got.is_infinite() && best.is_infinite()),
+                        "({x},{y}) {got} vs {best}"
+                    );
                 }
             }
         }

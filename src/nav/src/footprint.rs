@@ -26,7 +26,11 @@ pub struct Footprint {
 impl Default for Footprint {
     /// Pepper's (pepper::FOOTPRINT_*), equal to what `from_urdf` reads from urdf/pepper.urdf.
     fn default() -> Self {
-        Footprint { radius: pepper::FOOTPRINT_RADIUS, offset_x: pepper::FOOTPRINT_OFFSET_X, offset_y: 0.0 }
+        Footprint {
+            radius: pepper::FOOTPRINT_RADIUS,
+            offset_x: pepper::FOOTPRINT_OFFSET_X,
+            offset_y: 0.0,
+        }
     }
 }
 
@@ -67,11 +71,18 @@ fn compose(a: Frame, xyz: [f64; 3], yaw: f64) -> Frame {
 
 /// The footprint of the URDF `text`.
 pub fn from_urdf(text: &str) -> Result<Footprint, FootprintError> {
-    let robot = urdf_rs::read_from_string(text).map_err(|e| FootprintError::Parse(e.to_string()))?;
-    let children: std::collections::HashSet<&str> = robot.joints.iter().map(|j| j.child.link.as_str()).collect();
-    let root = robot.links.iter().find(|l| !children.contains(l.name.as_str())).ok_or(FootprintError::NoBaseCylinder)?;
+    let robot =
+        urdf_rs::read_from_string(text).map_err(|e| FootprintError::Parse(e.to_string()))?;
+    let children: std::collections::HashSet<&str> =
+        robot.joints.iter().map(|j| j.child.link.as_str()).collect();
+    let root = robot
+        .links
+        .iter()
+        .find(|l| !children.contains(l.name.as_str()))
+        .ok_or(FootprintError::NoBaseCylinder)?;
     // link frames at the zero pose, breadth first from the root
-    let mut frames: HashMap<String, Frame> = HashMap::from([(root.name.clone(), (0.0, 0.0, 0.0, 0.0))]);
+    let mut frames: HashMap<String, Frame> =
+        HashMap::from([(root.name.clone(), (0.0, 0.0, 0.0, 0.0))]);
     let mut grew = true;
     while grew {
         grew = false;
@@ -80,7 +91,10 @@ pub fn from_urdf(text: &str) -> Result<Footprint, FootprintError> {
                 continue;
             }
             if let Some(&parent) = frames.get(&j.parent.link) {
-                frames.insert(j.child.link.clone(), compose(parent, j.origin.xyz.0, j.origin.rpy.0[2]));
+                frames.insert(
+                    j.child.link.clone(),
+                    compose(parent, j.origin.xyz.0, j.origin.rpy.0[2]),
+                );
                 grew = true;
             }
         }
@@ -118,12 +132,25 @@ mod tests {
     fn pepper_footprint_is_the_urdf_bumper_and_the_constants_agree() {
         let fp = from_urdf(PEPPER).unwrap();
         // HipRoll sits 2e-05 m forward of the trunk
-        assert!((fp.radius - 0.245).abs() < 1e-12 && (fp.offset_x + 0.02).abs() < 1e-4 && fp.offset_y.abs() < 1e-9, "{fp:?}");
+        assert!(
+            (fp.radius - 0.245).abs() < 1e-12
+                && (fp.offset_x + 0.02).abs() < 1e-4
+                && fp.offset_y.abs() < 1e-9,
+            "{fp:?}"
+        );
         let d = Footprint::default();
         assert!((d.radius - fp.radius).abs() < 1e-12 && (d.offset_x - fp.offset_x).abs() < 1e-4);
         assert!((fp.circumscribed_radius() - pepper::CIRCUMSCRIBED_RADIUS).abs() < 1e-4);
-        assert!((pepper::INSCRIBED_RADIUS - pepper::CIRCUMSCRIBED_RADIUS - pepper::PLANNING_MARGIN).abs() < 1e-12);
-        assert_eq!(considerate_map::household::ROBOT_RADIUS, pepper::INSCRIBED_RADIUS, "the map generator inflates by what the costmap keeps");
+        assert!(
+            (pepper::INSCRIBED_RADIUS - pepper::CIRCUMSCRIBED_RADIUS - pepper::PLANNING_MARGIN)
+                .abs()
+                < 1e-12
+        );
+        assert_eq!(
+            considerate_map::household::ROBOT_RADIUS,
+            pepper::INSCRIBED_RADIUS,
+            "the map generator inflates by what the costmap keeps"
+        );
     }
 
     #[test]

@@ -30,7 +30,11 @@ impl Pose2D {
 
     pub fn inverse(&self) -> Pose2D {
         let (s, c) = self.theta.sin_cos();
-        Pose2D { x: -c * self.x - s * self.y, y: s * self.x - c * self.y, theta: normalize_angle(-self.theta) }
+        Pose2D {
+            x: -c * self.x - s * self.y,
+            y: s * self.x - c * self.y,
+            theta: normalize_angle(-self.theta),
+        }
     }
 
     /// `self^-1 * other`: `other` seen from `self`.
@@ -103,10 +107,13 @@ pub fn integrate(pose: &Pose2D, twist: &Twist, dt: f64) -> Pose2D {
 /// each with whether the step is diagonal (grid searches share this).
 pub fn neighbours8(i: usize, w: usize, h: usize) -> impl Iterator<Item = (usize, bool)> {
     let (x, y) = ((i % w) as i64, (i / w) as i64);
-    [(1, 0), (-1, 0), (0, 1), (0, -1), (1, 1), (1, -1), (-1, 1), (-1, -1)].into_iter().filter_map(move |(dx, dy): (i64, i64)| {
-        let (nx, ny) = (x + dx, y + dy);
-        (nx >= 0 && ny >= 0 && nx < w as i64 && ny < h as i64).then(|| (ny as usize * w + nx as usize, dx != 0 && dy != 0))
-    })
+    [(1, 0), (-1, 0), (0, 1), (0, -1), (1, 1), (1, -1), (-1, 1), (-1, -1)].into_iter().filter_map(
+        move |(dx, dy): (i64, i64)| {
+            let (nx, ny) = (x + dx, y + dy);
+            (nx >= 0 && ny >= 0 && nx < w as i64 && ny < h as i64)
+                .then(|| (ny as usize * w + nx as usize, dx != 0 && dy != 0))
+        },
+    )
 }
 
 #[cfg(test)]
@@ -128,7 +135,11 @@ mod tests {
         let b = Pose2D::new(-0.3, 0.5, -2.0);
         let c = a.compose(&b);
         let back = a.relative(&c);
-        assert!((back.x - b.x).abs() < 1e-12 && (back.y - b.y).abs() < 1e-12 && angle_diff(back.theta, b.theta).abs() < 1e-12);
+        assert!(
+            (back.x - b.x).abs() < 1e-12
+                && (back.y - b.y).abs() < 1e-12
+                && angle_diff(back.theta, b.theta).abs() < 1e-12
+        );
         let id = a.compose(&a.inverse());
         assert!(id.x.abs() < 1e-12 && id.y.abs() < 1e-12 && id.theta.abs() < 1e-12);
     }
@@ -141,7 +152,11 @@ mod tests {
         assert!((p.y - 1.0).abs() < 1e-12);
         // a quarter circle of radius 1
         let p = integrate(&Pose2D::default(), &Twist::new(PI / 2.0, 0.0, PI / 2.0), 1.0);
-        assert!((p.x - 1.0).abs() < 1e-9 && (p.y - 1.0).abs() < 1e-9 && (p.theta - PI / 2.0).abs() < 1e-12);
+        assert!(
+            (p.x - 1.0).abs() < 1e-9
+                && (p.y - 1.0).abs() < 1e-9
+                && (p.theta - PI / 2.0).abs() < 1e-12
+        );
         // many small steps agree with one big one
         let t = Twist::new(0.3, -0.1, 0.8);
         let mut q = Pose2D::default();

@@ -27,32 +27,58 @@ impl Default for PlannerParams {
     /// global_planner's defaults, except default_tolerance (0 there): half a metre, so a
     /// goal just inside an inflated zone is still approached.
     fn default() -> Self {
-        PlannerParams { lethal_cost: 253, neutral_cost: 50.0, cost_factor: 3.0, default_tolerance: 0.5, allow_unknown: true }
+        PlannerParams {
+            lethal_cost: 253,
+            neutral_cost: 50.0,
+            cost_factor: 3.0,
+            default_tolerance: 0.5,
+            allow_unknown: true,
+        }
     }
 }
 
 #[derive(Debug, Clone, PartialEq)]
 pub enum PlanError {
     NonFinite,
-    StartOffMap { x: f64, y: f64 },
-    GoalOffMap { x: f64, y: f64 },
+    StartOffMap {
+        x: f64,
+        y: f64,
+    },
+    GoalOffMap {
+        x: f64,
+        y: f64,
+    },
     /// the goal is on a lethal cell of the static map (a wall, furniture)
-    GoalInObstacle { x: f64, y: f64 },
+    GoalInObstacle {
+        x: f64,
+        y: f64,
+    },
     /// nothing reachable within default_tolerance of the goal
-    NoPath { closest: f64 },
+    NoPath {
+        closest: f64,
+    },
 }
 
 impl fmt::Display for PlanError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
             PlanError::NonFinite => write!(f, "start or goal has a non-finite coordinate"),
-            PlanError::StartOffMap { x, y } => write!(f, "the robot ({x:.2}, {y:.2}) is off the costmap"),
-            PlanError::GoalOffMap { x, y } => write!(f, "the goal ({x:.2}, {y:.2}) is off the map"),
-            PlanError::GoalInObstacle { x, y } => write!(f, "the goal ({x:.2}, {y:.2}) is inside an obstacle of the map"),
-            PlanError::NoPath { closest } if closest.is_finite() => {
-                write!(f, "no path to the goal: the closest reachable point is {closest:.2} m from it")
+            PlanError::StartOffMap { x, y } => {
+                write!(f, "the robot ({x:.2}, {y:.2}) is off the costmap")
             }
-            PlanError::NoPath { .. } => write!(f, "no path to the goal: nothing is reachable from the robot"),
+            PlanError::GoalOffMap { x, y } => write!(f, "the goal ({x:.2}, {y:.2}) is off the map"),
+            PlanError::GoalInObstacle { x, y } => {
+                write!(f, "the goal ({x:.2}, {y:.2}) is inside an obstacle of the map")
+            }
+            PlanError::NoPath { closest } if closest.is_finite() => {
+                write!(
+                    f,
+                    "no path to the goal: the closest reachable point is {closest:.2} m from it"
+                )
+            }
+            PlanError::NoPath { .. } => {
+                write!(f, "no path to the goal: nothing is reachable from the robot")
+            }
         }
     }
 }
@@ -92,12 +118,21 @@ impl PartialOrd for Open {
 }
 
 /// Plan from `start` to `goal` (map frame).
-pub fn make_plan(costmap: &Costmap, params: &PlannerParams, start: &Pose2D, goal: &Pose2D) -> Result<Plan, PlanError> {
+pub fn make_plan(
+    costmap: &Costmap,
+    params: &PlannerParams,
+    start: &Pose2D,
+    goal: &Pose2D,
+) -> Result<Plan, PlanError> {
     if !start.is_finite() || !goal.is_finite() {
         return Err(PlanError::NonFinite);
     }
-    let s = costmap.world_to_map(start.x, start.y).ok_or(PlanError::StartOffMap { x: start.x, y: start.y })?;
-    let g = costmap.world_to_map(goal.x, goal.y).ok_or(PlanError::GoalOffMap { x: goal.x, y: goal.y })?;
+    let s = costmap
+        .world_to_map(start.x, start.y)
+        .ok_or(PlanError::StartOffMap { x: start.x, y: start.y })?;
+    let g = costmap
+        .world_to_map(goal.x, goal.y)
+        .ok_or(PlanError::GoalOffMap { x: goal.x, y: goal.y })?;
     if costmap.is_static_obstacle(g.0, g.1) {
         return Err(PlanError::GoalInObstacle { x: goal.x, y: goal.y });
     }
@@ -106,8 +141,14 @@ pub fn make_plan(costmap: &Costmap, params: &PlannerParams, start: &Pose2D, goal
     // a robot that ended up inside the inscribed zone may leave it: those cells are
     // passable within one robot radius of the start, as a way out, never as a destination
     let start_inscribed = data[s.1 * w + s.0] >= params.lethal_cost;
-    let escape = if start_inscribed { (costmap.params().robot_radius / costmap.resolution).ceil() as i64 + 1 } else { -1 };
-    let fits = |i: usize| data[i] < params.lethal_cost || (data[i] == NO_INFORMATION && params.allow_unknown);
+    let escape = if start_inscribed {
+        (costmap.params().robot_radius / costmap.resolution).ceil() as i64 + 1
+    } else {
+        -1
+    };
+    let fits = |i: usize| {
+        data[i] < params.lethal_cost || (data[i] == NO_INFORMATION && params.allow_unknown)
+    };
     let passable_cost = |x: usize, y: usize| -> Option<f64> {
         let c = data[y * w + x];
         if c == NO_INFORMATION {
@@ -116,7 +157,8 @@ pub fn make_plan(costmap: &Costmap, params: &PlannerParams, start: &Pose2D, goal
         if c < params.lethal_cost {
             return Some(c as f64);
         }
-        let near_start = (x as i64 - s.0 as i64).abs() <= escape && (y as i64 - s.1 as i64).abs() <= escape;
+        let near_start =
+            (x as i64 - s.0 as i64).abs() <= escape && (y as i64 - s.1 as i64).abs() <= escape;
         (c < LETHAL_OBSTACLE && near_start).then_some((INSCRIBED_INFLATED_OBSTACLE - 1) as f64)
     };
     let heuristic = |i: usize| -> f64 {
@@ -160,12 +202,26 @@ pub fn make_plan(costmap: &Costmap, params: &PlannerParams, start: &Pose2D, goal
     } else {
         // the reached cell closest to the goal (ties: the cheaper one), among those whose
         // neighbours were all reached too, so the robot can stop on it with some margin
-        let reached = |x: i64, y: i64| x >= 0 && y >= 0 && x < w as i64 && y < h as i64 && cost[y as usize * w + x as usize].is_finite();
+        let reached = |x: i64, y: i64| {
+            x >= 0
+                && y >= 0
+                && x < w as i64
+                && y < h as i64
+                && cost[y as usize * w + x as usize].is_finite()
+        };
         let mut best = (f64::INFINITY, f64::INFINITY, usize::MAX);
         for (i, &c) in cost.iter().enumerate() {
             let (x, y) = ((i % w) as i64, (i / w) as i64);
-            if c.is_finite() && fits(i) && [(1, 0), (-1, 0), (0, 1), (0, -1)].iter().all(|&(dx, dy)| reached(x + dx, y + dy)) {
-                let d = (((i % w) as f64 - g.0 as f64).powi(2) + ((i / w) as f64 - g.1 as f64).powi(2)).sqrt() * costmap.resolution;
+            if c.is_finite()
+                && fits(i)
+                && [(1, 0), (-1, 0), (0, 1), (0, -1)]
+                    .iter()
+                    .all(|&(dx, dy)| reached(x + dx, y + dy))
+            {
+                let d = (((i % w) as f64 - g.0 as f64).powi(2)
+                    + ((i / w) as f64 - g.1 as f64).powi(2))
+                .sqrt()
+                    * costmap.resolution;
                 if (d, c) < (best.0, best.1) {
                     best = (d, c, i);
                 }
@@ -229,7 +285,13 @@ mod tests {
     #[test]
     fn goes_round_the_wall_through_the_gap() {
         let c = costmap();
-        let p = make_plan(&c, &PlannerParams::default(), &Pose2D::new(1.5, 1.0, 0.0), &Pose2D::new(4.5, 1.0, 1.0)).unwrap();
+        let p = make_plan(
+            &c,
+            &PlannerParams::default(),
+            &Pose2D::new(1.5, 1.0, 0.0),
+            &Pose2D::new(4.5, 1.0, 1.0),
+        )
+        .unwrap();
         assert!(p.reaches_goal);
         assert_eq!(*p.poses.last().unwrap(), Pose2D::new(4.5, 1.0, 1.0));
         assert!(p.poses.iter().all(|q| c.cost_at(q.x, q.y) < 253));
@@ -249,7 +311,10 @@ mod tests {
         let e = make_plan(&c, &pp, &start, &Pose2D::new(3.02, 1.0, 0.0)).unwrap_err();
         assert_eq!(e, PlanError::GoalInObstacle { x: 3.02, y: 1.0 });
         assert!(e.to_string().contains("inside an obstacle"));
-        assert!(matches!(make_plan(&c, &pp, &start, &Pose2D::new(9.0, 1.0, 0.0)), Err(PlanError::GoalOffMap { .. })));
+        assert!(matches!(
+            make_plan(&c, &pp, &start, &Pose2D::new(9.0, 1.0, 0.0)),
+            Err(PlanError::GoalOffMap { .. })
+        ));
         // 0.15 m from the wall: inside the inscribed zone, planned to the closest point
         let p = make_plan(&c, &pp, &start, &Pose2D::new(2.85, 1.0, 0.0)).unwrap();
         assert!(!p.reaches_goal);
@@ -257,11 +322,15 @@ mod tests {
         assert!((end.x - 2.625).abs() < 0.06 && (end.y - 1.0).abs() < 0.06, "{end:?}");
         // with no tolerance it is an error
         let strict = PlannerParams { default_tolerance: 0.0, ..pp };
-        assert!(matches!(make_plan(&c, &strict, &start, &Pose2D::new(2.85, 1.0, 0.0)), Err(PlanError::NoPath { .. })));
+        assert!(matches!(
+            make_plan(&c, &strict, &start, &Pose2D::new(2.85, 1.0, 0.0)),
+            Err(PlanError::NoPath { .. })
+        ));
         // a robot that slipped into the inscribed zone can still plan out of it
         assert!(make_plan(&c, &pp, &Pose2D::new(2.8, 1.0, 0.0), &start).is_ok());
         // ... but the inscribed zone is no destination, even right next to the robot
-        let p = make_plan(&c, &pp, &Pose2D::new(2.6, 1.0, 0.0), &Pose2D::new(2.8, 1.0, 0.0)).unwrap();
+        let p =
+            make_plan(&c, &pp, &Pose2D::new(2.6, 1.0, 0.0), &Pose2D::new(2.8, 1.0, 0.0)).unwrap();
         assert!(!p.reaches_goal);
     }
 }

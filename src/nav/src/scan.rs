@@ -58,7 +58,17 @@ mod tests {
             ranges: vec![1.0, -1.0, f32::INFINITY, 0.05, f32::NAN, 3.0],
         };
         let b: Vec<Beam> = s.beams().map(|(_, b)| b).collect();
-        assert_eq!(b, [Beam::Hit(1.0), Beam::Invalid, Beam::NoReturn, Beam::Invalid, Beam::Invalid, Beam::NoReturn]);
+        assert_eq!(
+            b,
+            [
+                Beam::Hit(1.0),
+                Beam::Invalid,
+                Beam::NoReturn,
+                Beam::Invalid,
+                Beam::Invalid,
+                Beam::NoReturn
+            ]
+        );
         assert_eq!(s.angle(4), 1.0);
     }
 }

@@ -24,9 +24,22 @@ fn from_node(from: usize) {
         // the local planner stops within xy_goal_tolerance of its estimate of the goal
         let miss = r.final_pose.distance(&b);
         assert!(miss < 0.2, "{name}: stopped {miss:.3} m from the goal");
-        assert!(ratio <= 1.2, "{name}: drove {:.2} m, shortest {shortest:.2} m (x{ratio:.3})", r.travelled);
-        assert!(l.localization_error.mean() < 0.1, "{name}: mean localization error {:.3}", l.localization_error.mean());
-        report.push(format!("{name}: {:.1} s, x{ratio:.3}, localization mean {:.3} max {:.3}", r.time, l.localization_error.mean(), l.localization_error.max));
+        assert!(
+            ratio <= 1.2,
+            "{name}: drove {:.2} m, shortest {shortest:.2} m (x{ratio:.3})",
+            r.travelled
+        );
+        assert!(
+            l.localization_error.mean() < 0.1,
+            "{name}: mean localization error {:.3}",
+            l.localization_error.mean()
+        );
+        report.push(format!(
+            "{name}: {:.1} s, x{ratio:.3}, localization mean {:.3} max {:.3}",
+            r.time,
+            l.localization_error.mean(),
+            l.localization_error.max
+        ));
     }
     eprintln!("{}", report.join("\n"));
 }
@@ -50,5 +63,18 @@ from! {
 #[test]
 fn the_graph_has_nine_nodes_in_the_expected_order() {
     let names: Vec<&str> = common::household().nodes.iter().map(|n| n.0.as_str()).collect();
-    assert_eq!(names, ["office", "bedroom", "charging_place", "alley", "living_room", "dining_room", "welcome_place", "kitchen", "caregiver_place"]);
+    assert_eq!(
+        names,
+        [
+            "office",
+            "bedroom",
+            "charging_place",
+            "alley",
+            "living_room",
+            "dining_room",
+            "welcome_place",
+            "kitchen",
+            "caregiver_place"
+        ]
+    );
 }

@@ -20,7 +20,11 @@ fn an_obstacle_dropped_in_the_alley_is_driven_around() {
     let mut l = run_from(a);
     // the static plan runs straight along the alley (y = 7.35)
     let plan = l.navigator.make_plan(&a, &b).unwrap();
-    assert!(plan.poses.iter().filter(|p| (p.x - 4.2).abs() < 0.1).all(|p| (p.y - 7.35).abs() < 0.1));
+    assert!(plan
+        .poses
+        .iter()
+        .filter(|p| (p.x - 4.2).abs() < 0.1)
+        .all(|p| (p.y - 7.35).abs() < 0.1));
     l.navigator.set_goal(b, 0.0).unwrap();
     l.run_for(1.0);
     // a box on that line, 0.3 m x 0.3 m, leaving 0.75 m free below it
@@ -41,7 +45,8 @@ fn an_obstacle_dropped_in_the_alley_is_driven_around() {
     assert!(lowest_near_box < 7.45 - 0.24, "passed the box at y = {lowest_near_box:.2}");
     // the laser put the box into the costmap, which the static map does not have
     assert!(l.navigator.costmap().cost_at(4.2, 7.5) >= 253);
-    let fresh = considerate_nav::costmap::Costmap::new(common::grid(), LoopConfig::default().nav.costmap);
+    let fresh =
+        considerate_nav::costmap::Costmap::new(common::grid(), LoopConfig::default().nav.costmap);
     assert!(fresh.cost_at(4.2, 7.5) < 253);
 }
 
@@ -51,15 +56,26 @@ fn goals_in_walls_off_the_map_or_not_finite_are_refused_with_a_reason() {
     // the wall between the living and the dining room, at x = 3.8 .. 3.9
     let r = l.drive_to(Pose2D::new(3.85, 3.0, 0.0), 10.0);
     match &r.status {
-        GoalStatus::Aborted(why) => assert!(why.contains("inside an obstacle of the map") && why.contains("(3.85, 3.00)"), "{why}"),
+        GoalStatus::Aborted(why) => assert!(
+            why.contains("inside an obstacle of the map") && why.contains("(3.85, 3.00)"),
+            "{why}"
+        ),
         s => panic!("{s:?}"),
     }
     assert_eq!(r.status.code(), 4);
     assert!(r.time < 1e-9 && r.travelled == 0.0, "refused at once");
     let r = l.drive_to(Pose2D::new(40.0, 3.0, 0.0), 10.0);
-    assert!(matches!(&r.status, GoalStatus::Aborted(w) if w.contains("off the map")), "{:?}", r.status);
+    assert!(
+        matches!(&r.status, GoalStatus::Aborted(w) if w.contains("off the map")),
+        "{:?}",
+        r.status
+    );
     let r = l.drive_to(Pose2D::new(f64::NAN, 3.0, 0.0), 10.0);
-    assert!(matches!(&r.status, GoalStatus::Rejected(w) if w.contains("non-finite")), "{:?}", r.status);
+    assert!(
+        matches!(&r.status, GoalStatus::Rejected(w) if w.contains("non-finite")),
+        "{:?}",
+        r.status
+    );
     assert_eq!(r.status.code(), 5);
     // the make_plan service says the same
     let e = l.navigator.make_plan(&node("living_room"), &Pose2D::new(3.85, 3.0, 0.0)).unwrap_err();
@@ -87,16 +103,26 @@ fn a_goal_just_off_a_wall_is_approached_as_close_as_the_robot_fits() {
 fn a_blocked_door_runs_the_recoveries_then_aborts_with_move_base_s_reason() {
     let mut l = run_from(node("alley"));
     // close the office door (x 1.8 .. 2.7 at y 8.0 .. 8.1) with a board in front of it
-    l.sim.add_obstacle(Shape::Box { x: 2.25, y: 7.9, half_x: 0.55, half_y: 0.05, yaw: 0.0 }).unwrap();
+    l.sim
+        .add_obstacle(Shape::Box { x: 2.25, y: 7.9, half_x: 0.55, half_y: 0.05, yaw: 0.0 })
+        .unwrap();
     let r = l.drive_to(node("office"), 200.0);
     match &r.status {
         GoalStatus::Aborted(why) => {
-            assert!(why.starts_with("Failed to find a valid plan. Even after executing recovery behaviors."), "{why}");
+            assert!(
+                why.starts_with(
+                    "Failed to find a valid plan. Even after executing recovery behaviors."
+                ),
+                "{why}"
+            );
             assert!(why.contains("no path to the goal"), "{why}");
         }
         s => panic!("{s:?} after {:.1} s", r.time),
     }
-    assert_eq!(l.navigator.recoveries_run(), ["conservative_reset", "rotate_recovery", "aggressive_reset", "rotate_recovery"]);
+    assert_eq!(
+        l.navigator.recoveries_run(),
+        ["conservative_reset", "rotate_recovery", "aggressive_reset", "rotate_recovery"]
+    );
     assert!(r.collisions.is_empty());
     // planner_patience (5 s) and two full turns at most 1 rad/s
     assert!(r.time > 5.0 + 2.0 * std::f64::consts::TAU, "{:.1}", r.time);
@@ -146,7 +172,11 @@ fn oscillation_is_detected_when_the_robot_cannot_make_progress() {
     // oscillation_timeout is 10 s in the Pepper set-up
     let t = clearing_at.expect("went to CLEARING");
     assert!(t > 9.9 && t < 10.5, "clearing started at {t}");
-    assert!(matches!(l.navigator.status(), GoalStatus::Aborted(w) if w.starts_with("Robot is oscillating. Even after executing recovery behaviors.")), "{:?}", l.navigator.status());
+    assert!(
+        matches!(l.navigator.status(), GoalStatus::Aborted(w) if w.starts_with("Robot is oscillating. Even after executing recovery behaviors.")),
+        "{:?}",
+        l.navigator.status()
+    );
     assert_eq!(l.navigator.recoveries_run().len(), 4);
 }
 

@@ -84,18 +84,27 @@ impl TaskBuffer {
         self.tasks.iter().filter(|t| t.is_open())
     }
     pub fn accumulated_reward(&self) -> f64 {
-        self.tasks.iter().filter(|t| t.state == TaskState::Done).map(|t| t.reward).sum::<f64>() + 0.0
+        self.tasks.iter().filter(|t| t.state == TaskState::Done).map(|t| t.reward).sum::<f64>()
+            + 0.0
     }
 
     /// Accept a new instruction, or say why not (and change nothing).
     pub fn add(&mut self, x: Instruction) -> Result<()> {
         check_instruction(&x, &self.graph, "instruction")?;
         if self.by_id.contains_key(&x.id) {
-            return Err(PlanError::invalid("instruction.id", format!("duplicate id {}: the buffer already has it", x.id)));
+            return Err(PlanError::invalid(
+                "instruction.id",
+                format!("duplicate id {}: the buffer already has it", x.id),
+            ));
         }
         if let Some(p) = x.previous_id {
             match self.get(p) {
-                None => return Err(PlanError::invalid("instruction.previous_id", format!("unknown instruction id {p}"))),
+                None => {
+                    return Err(PlanError::invalid(
+                        "instruction.previous_id",
+                        format!("unknown instruction id {p}"),
+                    ))
+                }
                 Some(t) if t.state == TaskState::Cancelled => {
                     return Err(PlanError::invalid(
                         "instruction.previous_id",
@@ -106,16 +115,27 @@ impl TaskBuffer {
             }
         }
         self.by_id.insert(x.id, self.tasks.len());
-        self.tasks.push(Task { instruction: x, state: TaskState::Pending, reward: 0.0, completed_at: None, reason: String::new() });
+        self.tasks.push(Task {
+            instruction: x,
+            state: TaskState::Pending,
+            reward: 0.0,
+            completed_at: None,
+            reason: String::new(),
+        });
         Ok(())
     }
 
     /// Cancel an open instruction and, transitively, its chain successors.
     /// Returns the ids cancelled.
     pub fn cancel(&mut self, id: i64, reason: &str) -> Result<Vec<i64>> {
-        let t = self.get(id).ok_or_else(|| PlanError::invalid("id", format!("unknown instruction id {id}")))?;
+        let t = self
+            .get(id)
+            .ok_or_else(|| PlanError::invalid("id", format!("unknown instruction id {id}")))?;
         if !t.is_open() {
-            return Err(PlanError::invalid("id", format!("instruction {id} is already {:?}", t.state).to_lowercase()));
+            return Err(PlanError::invalid(
+                "id",
+                format!("instruction {id} is already {:?}", t.state).to_lowercase(),
+            ));
         }
         let mut cancelled = Vec::new();
         let mut queue = vec![(id, reason.to_string())];
@@ -127,8 +147,13 @@ impl TaskBuffer {
             self.tasks[k].state = TaskState::Cancelled;
             self.tasks[k].reason = why;
             cancelled.push(cid);
-            for s in self.tasks.iter().filter(|s| s.instruction.previous_id == Some(cid) && s.is_open()) {
-                queue.push((s.instruction.id, format!("its previous instruction {cid} was cancelled")));
+            for s in
+                self.tasks.iter().filter(|s| s.instruction.previous_id == Some(cid) && s.is_open())
+            {
+                queue.push((
+                    s.instruction.id,
+                    format!("its previous instruction {cid} was cancelled"),
+                ));
             }
         }
         Ok(cancelled)
@@ -137,7 +162,10 @@ impl TaskBuffer {
     /// Mark the one instruction being driven to or executed (others that
     /// were active go back to pending: the plan changed).
     pub fn activate(&mut self, id: i64) -> Result<()> {
-        let k = *self.by_id.get(&id).ok_or_else(|| PlanError::invalid("id", format!("unknown instruction id {id}")))?;
+        let k = *self
+            .by_id
+            .get(&id)
+            .ok_or_else(|| PlanError::invalid("id", format!("unknown instruction id {id}")))?;
         if !self.tasks[k].is_open() {
             return Err(PlanError::invalid("id", format!("instruction {id} is not open")));
         }
@@ -150,15 +178,24 @@ impl TaskBuffer {
 
     /// Record completion at time `at`; returns the reward earned.
     pub fn complete(&mut self, id: i64, at: f64) -> Result<f64> {
-        let k = *self.by_id.get(&id).ok_or_else(|| PlanError::invalid("id", format!("unknown instruction id {id}")))?;
+        let k = *self
+            .by_id
+            .get(&id)
+            .ok_or_else(|| PlanError::invalid("id", format!("unknown instruction id {id}")))?;
         let t = &mut self.tasks[k];
         if !t.is_open() {
-            return Err(PlanError::invalid("id", format!("instruction {id} is not open (it is {:?})", t.state).to_lowercase()));
+            return Err(PlanError::invalid(
+                "id",
+                format!("instruction {id} is not open (it is {:?})", t.state).to_lowercase(),
+            ));
         }
         if let Some(p) = t.instruction.previous_id {
             let pk = self.by_id[&p];
             if self.tasks[pk].state != TaskState::Done {
-                return Err(PlanError::invalid("id", format!("instruction {id} cannot complete before instruction {p}")));
+                return Err(PlanError::invalid(
+                    "id",
+                    format!("instruction {id} cannot complete before instruction {p}"),
+                ));
             }
         }
         let t = &mut self.tasks[k];
@@ -193,7 +230,8 @@ impl TaskBuffer {
     }
 
     pub fn to_json_with_seq(&self, seq: u64) -> String {
-        serde_json::to_string_pretty(&Saved { version: 1, seq, tasks: self.tasks.clone() }).expect("tasks serialise")
+        serde_json::to_string_pretty(&Saved { version: 1, seq, tasks: self.tasks.clone() })
+            .expect("tasks serialise")
     }
 
     /// Save atomically (see `persist::atomic_write`).
@@ -204,7 +242,8 @@ impl TaskBuffer {
     /// Load a saved buffer, checking it against the graph. Active tasks
     /// become pending again (see the module docs).
     pub fn load(path: &Path, graph: Graph) -> Result<TaskBuffer> {
-        let text = std::fs::read_to_string(path).map_err(|e| PlanError::Parse(format!("cannot read: {e}")))?;
+        let text = std::fs::read_to_string(path)
+            .map_err(|e| PlanError::Parse(format!("cannot read: {e}")))?;
         TaskBuffer::from_json(&text, graph)
     }
 
@@ -214,15 +253,22 @@ impl TaskBuffer {
 
     /// Load, also returning the journal sequence number the text includes.
     pub fn from_json_with_seq(text: &str, graph: Graph) -> Result<(TaskBuffer, u64)> {
-        let saved: Saved = serde_json::from_str(text).map_err(|e| PlanError::Parse(e.to_string()))?;
+        let saved: Saved =
+            serde_json::from_str(text).map_err(|e| PlanError::Parse(e.to_string()))?;
         if saved.version != 1 {
-            return Err(PlanError::invalid("version", format!("unsupported task buffer version {}", saved.version)));
+            return Err(PlanError::invalid(
+                "version",
+                format!("unsupported task buffer version {}", saved.version),
+            ));
         }
         let mut buffer = TaskBuffer::new(graph);
         for (i, mut t) in saved.tasks.into_iter().enumerate() {
             check_instruction(&t.instruction, &buffer.graph, &format!("tasks[{i}].instruction"))?;
             if buffer.by_id.insert(t.instruction.id, i).is_some() {
-                return Err(PlanError::invalid(format!("tasks[{i}].instruction.id"), format!("duplicate id {}", t.instruction.id)));
+                return Err(PlanError::invalid(
+                    format!("tasks[{i}].instruction.id"),
+                    format!("duplicate id {}", t.instruction.id),
+                ));
             }
             if t.state == TaskState::Active {
                 t.state = TaskState::Pending;

@@ -28,7 +28,13 @@ impl RandomSpec {
     /// The Section 5.3 setting: all instructions known at once, priority
     /// classes equally likely, durations 2..=8 s, no chains.
     pub fn thesis(instructions: usize) -> RandomSpec {
-        RandomSpec { instructions, mean_gap: None, chain_probability: 0.0, duration: (2, 8), priorities: PriorityTable::default() }
+        RandomSpec {
+            instructions,
+            mean_gap: None,
+            chain_probability: 0.0,
+            duration: (2, 8),
+            priorities: PriorityTable::default(),
+        }
     }
 }
 
@@ -45,7 +51,11 @@ fn function_for(p: Priority, rng: &mut SplitMix64) -> &'static str {
 }
 
 /// Random instructions with ids 1..=n on random nodes of `graph`.
-pub fn random_instructions(graph: &Graph, spec: &RandomSpec, rng: &mut SplitMix64) -> Vec<Instruction> {
+pub fn random_instructions(
+    graph: &Graph,
+    spec: &RandomSpec,
+    rng: &mut SplitMix64,
+) -> Vec<Instruction> {
     const PEOPLE: [&str; 5] = ["alex", "bob", "carol", "dana", "eli"];
     let mut t = 0.0;
     let mut out: Vec<Instruction> = Vec::with_capacity(spec.instructions);
@@ -57,7 +67,8 @@ pub fn random_instructions(graph: &Graph, spec: &RandomSpec, rng: &mut SplitMix6
         }
         let p = Priority::ALL[rng.below(Priority::ALL.len())];
         let m = spec.priorities.get(p);
-        let previous_id = (k > 0 && rng.unit() < spec.chain_probability).then(|| 1 + rng.below(k) as i64);
+        let previous_id =
+            (k > 0 && rng.unit() < spec.chain_probability).then(|| 1 + rng.below(k) as i64);
         let (lo, hi) = spec.duration;
         let person = PEOPLE[rng.below(PEOPLE.len())];
         out.push(Instruction {
@@ -65,7 +76,11 @@ pub fn random_instructions(graph: &Graph, spec: &RandomSpec, rng: &mut SplitMix6
             previous_id,
             gamma: m.gamma,
             beta: m.beta,
-            kind: if p == Priority::SelfGenerated { InstructionType::Robot } else { InstructionType::Human },
+            kind: if p == Priority::SelfGenerated {
+                InstructionType::Robot
+            } else {
+                InstructionType::Human
+            },
             start_time: (t * 1000.0).round() / 1000.0,
             duration: (lo + rng.below((hi - lo + 1) as usize) as u32) as f64,
             source: if p == Priority::SelfGenerated { "robot".into() } else { person.into() },
@@ -83,8 +98,10 @@ pub fn random_instructions(graph: &Graph, spec: &RandomSpec, rng: &mut SplitMix6
 /// spanning tree) and to one more near neighbour; lengths are distances.
 pub fn random_graph(nodes: usize, rng: &mut SplitMix64) -> GraphSpec {
     let side = (nodes as f64).sqrt() * 4.0;
-    let pts: Vec<(f64, f64)> = (0..nodes).map(|_| (rng.range(0.0, side), rng.range(0.0, side))).collect();
-    let d = |a: usize, b: usize| ((pts[a].0 - pts[b].0).powi(2) + (pts[a].1 - pts[b].1).powi(2)).sqrt();
+    let pts: Vec<(f64, f64)> =
+        (0..nodes).map(|_| (rng.range(0.0, side), rng.range(0.0, side))).collect();
+    let d =
+        |a: usize, b: usize| ((pts[a].0 - pts[b].0).powi(2) + (pts[a].1 - pts[b].1).powi(2)).sqrt();
     let mut edges: Vec<(usize, usize)> = Vec::new();
     for b in 1..nodes {
         let a = (0..b).min_by(|&x, &y| d(x, b).total_cmp(&d(y, b))).expect("b >= 1");
@@ -101,8 +118,24 @@ pub fn random_graph(nodes: usize, rng: &mut SplitMix64) -> GraphSpec {
     }
     let r = |v: f64| (v * 100.0).round() / 100.0;
     GraphSpec {
-        nodes: pts.iter().enumerate().map(|(i, p)| NodeSpec { id: i as i64, name: format!("n{i}"), x: Some(r(p.0)), y: Some(r(p.1)) }).collect(),
-        edges: edges.iter().map(|&(a, b)| EdgeSpec { from: a as i64, to: b as i64, length: Some(r(d(a, b)).max(0.01)) }).collect(),
+        nodes: pts
+            .iter()
+            .enumerate()
+            .map(|(i, p)| NodeSpec {
+                id: i as i64,
+                name: format!("n{i}"),
+                x: Some(r(p.0)),
+                y: Some(r(p.1)),
+            })
+            .collect(),
+        edges: edges
+            .iter()
+            .map(|&(a, b)| EdgeSpec {
+                from: a as i64,
+                to: b as i64,
+                length: Some(r(d(a, b)).max(0.01)),
+            })
+            .collect(),
     }
 }
 
@@ -156,7 +189,8 @@ pub fn compare(scenarios: &[Scenario], planners: &[&str], seed: u64) -> Result<V
         .iter()
         .zip(&outcomes)
         .map(|(&name, runs)| {
-            let mean = |f: &dyn Fn(&crate::sim::Outcome) -> f64| runs.iter().map(f).sum::<f64>() / m;
+            let mean =
+                |f: &dyn Fn(&crate::sim::Outcome) -> f64| runs.iter().map(f).sum::<f64>() / m;
             let mut st = PlannerStats {
                 planner: name.to_string(),
                 reward_mean: mean(&|o| o.total_reward),
@@ -164,16 +198,27 @@ pub fn compare(scenarios: &[Scenario], planners: &[&str], seed: u64) -> Result<V
                 time_ratio_mean: mean(&|o| o.time_ratio),
                 decision_ms_mean: mean(&|o| o.decision_time_ms),
                 livelocked_runs: runs.iter().filter(|o| o.livelock.is_some()).count(),
-                incomplete_runs: runs.iter().zip(scenarios).filter(|(o, s)| o.completions.len() < s.len()).count(),
+                incomplete_runs: runs
+                    .iter()
+                    .zip(scenarios)
+                    .filter(|(o, s)| o.completions.len() < s.len())
+                    .count(),
                 ..Default::default()
             };
             if let Some(oi) = opt {
-                let ratios: Vec<f64> =
-                    runs.iter().zip(&outcomes[oi]).map(|(o, best)| o.total_reward / best.total_reward).collect();
+                let ratios: Vec<f64> = runs
+                    .iter()
+                    .zip(&outcomes[oi])
+                    .map(|(o, best)| o.total_reward / best.total_reward)
+                    .collect();
                 st.ratio_mean = Some(ratios.iter().sum::<f64>() / m);
                 st.ratio_worst = Some(ratios.iter().copied().fold(f64::INFINITY, f64::min));
                 st.similarity_mean = Some(
-                    runs.iter().zip(&outcomes[oi]).map(|(o, best)| similarity_cost(&best.order, &o.order) as f64).sum::<f64>() / m,
+                    runs.iter()
+                        .zip(&outcomes[oi])
+                        .map(|(o, best)| similarity_cost(&best.order, &o.order) as f64)
+                        .sum::<f64>()
+                        / m,
                 );
             }
             st

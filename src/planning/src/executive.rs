@@ -24,8 +24,8 @@ use crate::error::{PlanError, Result};
 use crate::graph::{Graph, GraphSpec};
 use crate::instruction::Instruction;
 use crate::planners::{by_name, Decision, Planner, State};
-use crate::store::{BufferStore, Op};
 use crate::position::Position;
+use crate::store::{BufferStore, Op};
 use std::path::Path;
 use std::time::Instant;
 
@@ -45,7 +45,14 @@ pub struct ExecutiveConfig {
 
 impl Default for ExecutiveConfig {
     fn default() -> Self {
-        ExecutiveConfig { planner: "best".into(), seed: 0, speed: 0.3, max_retries: 2, block_seconds: 60.0, replan_interval: 0.25 }
+        ExecutiveConfig {
+            planner: "best".into(),
+            seed: 0,
+            speed: 0.3,
+            max_retries: 2,
+            block_seconds: 60.0,
+            replan_interval: 0.25,
+        }
     }
 }
 
@@ -125,16 +132,27 @@ pub struct Executive {
 impl Executive {
     /// `start_node`: where the robot is (node id). `path`: where the task
     /// buffer is kept; what is there already is loaded and continued.
-    pub fn new(graph: Graph, start_node: i64, config: ExecutiveConfig, path: Option<&Path>) -> Result<Executive> {
-        let at_node = graph
-            .index(start_node)
-            .ok_or_else(|| PlanError::invalid("start_node", format!("unknown node id {start_node}")))?;
+    pub fn new(
+        graph: Graph,
+        start_node: i64,
+        config: ExecutiveConfig,
+        path: Option<&Path>,
+    ) -> Result<Executive> {
+        let at_node = graph.index(start_node).ok_or_else(|| {
+            PlanError::invalid("start_node", format!("unknown node id {start_node}"))
+        })?;
         if !(config.speed.is_finite() && config.speed > 0.0) {
-            return Err(PlanError::invalid("speed", format!("{} must be a finite number > 0", config.speed)));
+            return Err(PlanError::invalid(
+                "speed",
+                format!("{} must be a finite number > 0", config.speed),
+            ));
         }
         let planner = by_name(&config.planner, config.seed)?;
         if planner.clairvoyant() {
-            return Err(PlanError::invalid("planner", format!("{} sees the future and cannot run on a robot", config.planner)));
+            return Err(PlanError::invalid(
+                "planner",
+                format!("{} sees the future and cannot run on a robot", config.planner),
+            ));
         }
         let (store, buffer) = match path {
             Some(p) => {
@@ -203,7 +221,8 @@ impl Executive {
     fn record(&mut self, op: Op, out: &mut Vec<Command>) {
         if let Some(store) = &mut self.store {
             if let Err(e) = store.record(op, &self.buffer) {
-                let msg = format!("{}: cannot save the task buffer: {e}", store.journal_path().display());
+                let msg =
+                    format!("{}: cannot save the task buffer: {e}", store.journal_path().display());
                 self.last_error = msg.clone();
                 out.push(Command::Warn(msg));
             }
@@ -257,7 +276,10 @@ impl Executive {
         let node_id = self.graph().node(goal).id;
         if attempts < self.config.max_retries {
             self.mode = Mode::Driving { target, from, goal, attempts: attempts + 1, since };
-            out.push(Command::Warn(format!("navigation to node {node_id} failed ({reason}); retry {}", attempts + 1)));
+            out.push(Command::Warn(format!(
+                "navigation to node {node_id} failed ({reason}); retry {}",
+                attempts + 1
+            )));
             out.push(self.goal_command(from, goal));
             return out;
         }
@@ -275,7 +297,12 @@ impl Executive {
                 format!("navigation to node {node_id} failed {} times ({reason}); avoiding edge {fa}-{ga} for {:.0} s", attempts + 1, self.config.block_seconds)
             }
             None => {
-                let here: Vec<i64> = self.buffer.open().filter(|t| t.instruction.destination == node_id).map(|t| t.instruction.id).collect();
+                let here: Vec<i64> = self
+                    .buffer
+                    .open()
+                    .filter(|t| t.instruction.destination == node_id)
+                    .map(|t| t.instruction.id)
+                    .collect();
                 for &id in &here {
                     self.deferred.push((id, until));
                 }
@@ -304,7 +331,9 @@ impl Executive {
     /// limit allows it): lets the node tick at once instead of at its next
     /// period, so a lone new instruction is acted on within milliseconds.
     pub fn replan_due(&self, now: f64) -> bool {
-        self.needs_replan && !matches!(self.mode, Mode::Executing { .. }) && now - self.last_replan >= self.config.replan_interval
+        self.needs_replan
+            && !matches!(self.mode, Mode::Executing { .. })
+            && now - self.last_replan >= self.config.replan_interval
     }
 
     /// Advance the clock: finish an execution whose duration is over, lift
@@ -312,7 +341,8 @@ impl Executive {
     /// often (the node does at 10 Hz).
     pub fn tick(&mut self, now: f64) -> Vec<Command> {
         let mut out = Vec::new();
-        let expired = self.blocked_edges.iter().any(|b| b.2 <= now) || self.deferred.iter().any(|d| d.1 <= now);
+        let expired = self.blocked_edges.iter().any(|b| b.2 <= now)
+            || self.deferred.iter().any(|d| d.1 <= now);
         if expired {
             self.blocked_edges.retain(|b| b.2 > now);
             self.deferred.retain(|d| d.1 > now);
@@ -349,9 +379,14 @@ impl Executive {
 
     fn rebuild_planning_graph(&mut self) {
         let mut spec: GraphSpec = self.graph().to_spec();
-        let ids: Vec<(i64, i64)> =
-            self.blocked_edges.iter().map(|&(a, b, _)| (self.graph().node(a).id, self.graph().node(b).id)).collect();
-        spec.edges.retain(|e| !ids.iter().any(|&(a, b)| (e.from == a && e.to == b) || (e.from == b && e.to == a)));
+        let ids: Vec<(i64, i64)> = self
+            .blocked_edges
+            .iter()
+            .map(|&(a, b, _)| (self.graph().node(a).id, self.graph().node(b).id))
+            .collect();
+        spec.edges.retain(|e| {
+            !ids.iter().any(|&(a, b)| (e.from == a && e.to == b) || (e.from == b && e.to == a))
+        });
         self.planning_graph = Graph::from_spec(&spec, "").unwrap_or_else(|_| self.graph().clone());
     }
 
@@ -370,17 +405,24 @@ impl Executive {
     /// Where the robot is for planning: at its last node, or part-way along
     /// the edge it is driving (from the pose, else from elapsed time).
     fn position(&self, now: f64) -> Position {
-        let Mode::Driving { from, goal, since, .. } = self.mode else { return Position::Node(self.at_node) };
+        let Mode::Driving { from, goal, since, .. } = self.mode else {
+            return Position::Node(self.at_node);
+        };
         let g = &self.planning_graph;
         let Some(len) = g.edge(from, goal) else { return Position::Node(from) };
-        let along = match (self.pose, g.node(from).x, g.node(from).y, g.node(goal).x, g.node(goal).y) {
-            (Some((px, py)), Some(ax), Some(ay), Some(bx), Some(by)) => {
-                let (dx, dy) = (bx - ax, by - ay);
-                let d2 = dx * dx + dy * dy;
-                if d2 > 0.0 { ((px - ax) * dx + (py - ay) * dy) / d2 } else { 0.0 }
-            }
-            _ => (now - since) * self.config.speed / len.max(1e-9),
-        };
+        let along =
+            match (self.pose, g.node(from).x, g.node(from).y, g.node(goal).x, g.node(goal).y) {
+                (Some((px, py)), Some(ax), Some(ay), Some(bx), Some(by)) => {
+                    let (dx, dy) = (bx - ax, by - ay);
+                    let d2 = dx * dx + dy * dy;
+                    if d2 > 0.0 {
+                        ((px - ax) * dx + (py - ay) * dy) / d2
+                    } else {
+                        0.0
+                    }
+                }
+                _ => (now - since) * self.config.speed / len.max(1e-9),
+            };
         Position::Edge { a: from, b: goal, from_a: along.clamp(0.0, 1.0) * len }.normalised(g)
     }
 
@@ -393,10 +435,15 @@ impl Executive {
         let deferred: Vec<i64> = self.deferred.iter().map(|d| d.0).collect();
         let n = scenario.len();
         let launched = |i: usize| scenario.instructions[i].start_time <= now;
-        self.next_launch =
-            scenario.instructions.iter().map(|x| x.start_time).filter(|&t| t > now).min_by(f64::total_cmp);
-        let pending: Vec<usize> =
-            (0..n).filter(|&i| launched(i) && !deferred.contains(&scenario.instructions[i].id)).collect();
+        self.next_launch = scenario
+            .instructions
+            .iter()
+            .map(|x| x.start_time)
+            .filter(|&t| t > now)
+            .min_by(f64::total_cmp);
+        let pending: Vec<usize> = (0..n)
+            .filter(|&i| launched(i) && !deferred.contains(&scenario.instructions[i].id))
+            .collect();
         let any_eligible = pending.iter().any(|&i| scenario.pred[i].is_none());
         if !any_eligible {
             if matches!(self.mode, Mode::Driving { .. }) {
@@ -411,7 +458,14 @@ impl Executive {
         }
         let position = self.position(now);
         let (done, released) = (vec![false; n], vec![true; n]);
-        let state = State { scenario: &scenario, time: now, position, done: &done, released: &released, pending: &pending };
+        let state = State {
+            scenario: &scenario,
+            time: now,
+            position,
+            done: &done,
+            released: &released,
+            pending: &pending,
+        };
         let started = Instant::now();
         let decision = self.planner.decide(&state);
         self.decision_time += started.elapsed().as_secs_f64();
@@ -419,9 +473,15 @@ impl Executive {
         let (target, dest) = match decision {
             Ok(Decision::Go(i)) => (scenario.instructions[i].id, scenario.dest[i]),
             // Node-by-node driving: head for the node the step leads towards.
-            Ok(Decision::Step { to, .. }) => (self.plan.first().copied().unwrap_or(-1), step_heading(position, to)),
+            Ok(Decision::Step { to, .. }) => {
+                (self.plan.first().copied().unwrap_or(-1), step_heading(position, to))
+            }
             Ok(Decision::Livelock) => {
-                let msg = format!("planner {} is livelocked near node {}; waiting for new instructions", self.planner.name(), self.graph().node(self.at_node).id);
+                let msg = format!(
+                    "planner {} is livelocked near node {}; waiting for new instructions",
+                    self.planner.name(),
+                    self.graph().node(self.at_node).id
+                );
                 self.last_error = msg.clone();
                 out.push(Command::Warn(msg));
                 if matches!(self.mode, Mode::Driving { .. }) {
@@ -440,7 +500,12 @@ impl Executive {
         match position {
             Position::Node(at) if at == dest => {
                 // Here already: execute (the thesis planner names no target).
-                if let Some(i) = (0..n).find(|&i| scenario.dest[i] == at && pending.contains(&i) && scenario.pred[i].is_none() && (target < 0 || scenario.instructions[i].id == target)) {
+                if let Some(i) = (0..n).find(|&i| {
+                    scenario.dest[i] == at
+                        && pending.contains(&i)
+                        && scenario.pred[i].is_none()
+                        && (target < 0 || scenario.instructions[i].id == target)
+                }) {
                     let x = scenario.instructions[i].clone();
                     if matches!(self.mode, Mode::Driving { .. }) {
                         out.push(Command::CancelGoal);
@@ -478,7 +543,14 @@ impl Executive {
     }
 
     pub fn status(&self) -> Status {
-        let ids = |s: TaskState| self.buffer.tasks().iter().filter(|t| t.state == s).map(|t| t.instruction.id).collect::<Vec<_>>();
+        let ids = |s: TaskState| {
+            self.buffer
+                .tasks()
+                .iter()
+                .filter(|t| t.state == s)
+                .map(|t| t.instruction.id)
+                .collect::<Vec<_>>()
+        };
         let busy = self.processing_time + self.navigation_time + self.decision_time;
         let (goal_node, target) = match self.mode {
             Mode::Idle => (None, None),

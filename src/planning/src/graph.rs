@@ -63,12 +63,18 @@ impl Graph {
         let mut index_of = HashMap::new();
         for (i, n) in spec.nodes.iter().enumerate() {
             if index_of.insert(n.id, i).is_some() {
-                return Err(PlanError::invalid(f(format!("nodes[{i}].id")), format!("duplicate node id {}", n.id)));
+                return Err(PlanError::invalid(
+                    f(format!("nodes[{i}].id")),
+                    format!("duplicate node id {}", n.id),
+                ));
             }
             for (axis, v) in [("x", n.x), ("y", n.y)] {
                 if let Some(v) = v {
                     if !v.is_finite() {
-                        return Err(PlanError::invalid(f(format!("nodes[{i}].{axis}")), format!("{v} is not a finite number")));
+                        return Err(PlanError::invalid(
+                            f(format!("nodes[{i}].{axis}")),
+                            format!("{v} is not a finite number"),
+                        ));
                     }
                 }
             }
@@ -77,20 +83,39 @@ impl Graph {
         let mut adjacency = vec![vec![f64::INFINITY; n]; n];
         for (k, e) in spec.edges.iter().enumerate() {
             let field = |name: &str| f(format!("edges[{k}].{name}"));
-            let a = *index_of.get(&e.from).ok_or_else(|| PlanError::invalid(field("from"), format!("unknown node id {}", e.from)))?;
-            let b = *index_of.get(&e.to).ok_or_else(|| PlanError::invalid(field("to"), format!("unknown node id {}", e.to)))?;
+            let a = *index_of.get(&e.from).ok_or_else(|| {
+                PlanError::invalid(field("from"), format!("unknown node id {}", e.from))
+            })?;
+            let b = *index_of.get(&e.to).ok_or_else(|| {
+                PlanError::invalid(field("to"), format!("unknown node id {}", e.to))
+            })?;
             if a == b {
-                return Err(PlanError::invalid(field("to"), format!("edge joins node {} to itself", e.from)));
+                return Err(PlanError::invalid(
+                    field("to"),
+                    format!("edge joins node {} to itself", e.from),
+                ));
             }
             let len = match e.length {
                 Some(l) => l,
-                None => match (spec.nodes[a].x, spec.nodes[a].y, spec.nodes[b].x, spec.nodes[b].y) {
-                    (Some(ax), Some(ay), Some(bx), Some(by)) => ((ax - bx).powi(2) + (ay - by).powi(2)).sqrt(),
-                    _ => return Err(PlanError::invalid(field("length"), "missing, and the nodes have no x, y to measure it from")),
-                },
+                None => {
+                    match (spec.nodes[a].x, spec.nodes[a].y, spec.nodes[b].x, spec.nodes[b].y) {
+                        (Some(ax), Some(ay), Some(bx), Some(by)) => {
+                            ((ax - bx).powi(2) + (ay - by).powi(2)).sqrt()
+                        }
+                        _ => {
+                            return Err(PlanError::invalid(
+                                field("length"),
+                                "missing, and the nodes have no x, y to measure it from",
+                            ))
+                        }
+                    }
+                }
             };
             if !len.is_finite() || len < 0.0 {
-                return Err(PlanError::invalid(field("length"), format!("{len} is not a finite length >= 0")));
+                return Err(PlanError::invalid(
+                    field("length"),
+                    format!("{len} is not a finite length >= 0"),
+                ));
             }
             // Parallel edges: the shorter one is the one a robot would take.
             if len < adjacency[a][b] {
@@ -140,7 +165,8 @@ impl Graph {
 
     /// Load a stand-alone graph YAML file (`nodes:` / `edges:`).
     pub fn from_yaml_str(text: &str) -> Result<Graph> {
-        let spec: GraphSpec = serde_yaml_ng::from_str(text).map_err(|e| PlanError::Parse(e.to_string()))?;
+        let spec: GraphSpec =
+            serde_yaml_ng::from_str(text).map_err(|e| PlanError::Parse(e.to_string()))?;
         Graph::from_spec(&spec, "")
     }
 
@@ -191,7 +217,11 @@ impl Graph {
         let mut edges = Vec::new();
         for a in 0..self.len() {
             for &b in self.neighbours(a).iter().filter(|&&b| b > a) {
-                edges.push(EdgeSpec { from: self.nodes[a].id, to: self.nodes[b].id, length: Some(self.adjacency[a][b]) });
+                edges.push(EdgeSpec {
+                    from: self.nodes[a].id,
+                    to: self.nodes[b].id,
+                    length: Some(self.adjacency[a][b]),
+                });
             }
         }
         GraphSpec { nodes: self.nodes.clone(), edges }
@@ -205,7 +235,11 @@ impl Graph {
                 m = m.min(self.adjacency[a][b]);
             }
         }
-        if m.is_finite() { m } else { 0.0 }
+        if m.is_finite() {
+            m
+        } else {
+            0.0
+        }
     }
 }
 
@@ -214,11 +248,26 @@ impl Graph {
 pub fn thesis_graph_spec() -> GraphSpec {
     // The thesis does not name the nine nodes of Fig. 4-7, so neither do we.
     const EDGES: [(i64, i64, f64); 12] = [
-        (0, 1, 12.0), (0, 3, 9.0), (1, 2, 2.0), (1, 3, 5.0), (2, 3, 4.0), (3, 4, 6.0), (4, 5, 8.0),
-        (4, 6, 4.0), (4, 8, 2.0), (5, 7, 2.0), (6, 8, 4.0), (7, 8, 8.0),
+        (0, 1, 12.0),
+        (0, 3, 9.0),
+        (1, 2, 2.0),
+        (1, 3, 5.0),
+        (2, 3, 4.0),
+        (3, 4, 6.0),
+        (4, 5, 8.0),
+        (4, 6, 4.0),
+        (4, 8, 2.0),
+        (5, 7, 2.0),
+        (6, 8, 4.0),
+        (7, 8, 8.0),
     ];
     GraphSpec {
-        nodes: (0..9).map(|i| NodeSpec { id: i, name: format!("n{i}"), x: None, y: None }).collect(),
-        edges: EDGES.iter().map(|&(a, b, l)| EdgeSpec { from: a, to: b, length: Some(l) }).collect(),
+        nodes: (0..9)
+            .map(|i| NodeSpec { id: i, name: format!("n{i}"), x: None, y: None })
+            .collect(),
+        edges: EDGES
+            .iter()
+            .map(|&(a, b, l)| EdgeSpec { from: a, to: b, length: Some(l) })
+            .collect(),
     }
 }

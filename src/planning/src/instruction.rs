@@ -89,10 +89,16 @@ pub fn validate_instruction(
 ) -> Result<Instruction> {
     let defaults = spec.priority.map(|p| priorities.get(p));
     let gamma = spec.gamma.or(defaults.map(|d| d.gamma)).ok_or_else(|| {
-        PlanError::invalid(format!("{field}.gamma"), "missing (give gamma and beta, or a priority class)")
+        PlanError::invalid(
+            format!("{field}.gamma"),
+            "missing (give gamma and beta, or a priority class)",
+        )
     })?;
     let beta = spec.beta.or(defaults.map(|d| d.beta)).ok_or_else(|| {
-        PlanError::invalid(format!("{field}.beta"), "missing (give gamma and beta, or a priority class)")
+        PlanError::invalid(
+            format!("{field}.beta"),
+            "missing (give gamma and beta, or a priority class)",
+        )
     })?;
     Ok(Instruction {
         id: spec.id,
@@ -117,7 +123,10 @@ pub fn check_instruction(x: &Instruction, graph: &Graph, field: &str) -> Result<
     check_gamma(x.gamma, &format!("{field}.gamma"))?;
     check_beta(x.beta, &format!("{field}.beta"))?;
     if !(x.duration.is_finite() && x.duration >= 0.0) {
-        return Err(PlanError::invalid(format!("{field}.duration"), format!("{} must be a finite number >= 0", x.duration)));
+        return Err(PlanError::invalid(
+            format!("{field}.duration"),
+            format!("{} must be a finite number >= 0", x.duration),
+        ));
     }
     if !(x.start_time.is_finite() && x.start_time >= 0.0) {
         return Err(PlanError::invalid(
@@ -132,7 +141,10 @@ pub fn check_instruction(x: &Instruction, graph: &Graph, field: &str) -> Result<
         ));
     }
     if x.previous_id == Some(x.id) {
-        return Err(PlanError::invalid(format!("{field}.previous_id"), format!("instruction {} names itself", x.id)));
+        return Err(PlanError::invalid(
+            format!("{field}.previous_id"),
+            format!("instruction {} names itself", x.id),
+        ));
     }
     Ok(())
 }
@@ -164,7 +176,8 @@ pub fn validate_instructions(
 /// Every previous id exists and following previous ids never comes back
 /// to where it started.
 pub fn check_chains(instructions: &[Instruction], prefix: &str) -> Result<()> {
-    let position: HashMap<i64, usize> = instructions.iter().enumerate().map(|(i, x)| (x.id, i)).collect();
+    let position: HashMap<i64, usize> =
+        instructions.iter().enumerate().map(|(i, x)| (x.id, i)).collect();
     for (i, x) in instructions.iter().enumerate() {
         if let Some(p) = x.previous_id {
             if !position.contains_key(&p) {

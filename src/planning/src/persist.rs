@@ -25,7 +25,13 @@ pub fn atomic_write(path: &Path, bytes: &[u8], mode: u32) -> std::io::Result<()>
     result
 }
 
-fn write_then_rename(tmp: &Path, path: &Path, dir: &Path, bytes: &[u8], mode: u32) -> std::io::Result<()> {
+fn write_then_rename(
+    tmp: &Path,
+    path: &Path,
+    dir: &Path,
+    bytes: &[u8],
+    mode: u32,
+) -> std::io::Result<()> {
     let mut opts = OpenOptions::new();
     opts.write(true).create(true).truncate(true);
     #[cfg(unix)]
@@ -82,7 +88,8 @@ mod tests {
     }
 
     fn scratch(name: &str) -> std::path::PathBuf {
-        let d = std::env::temp_dir().join(format!("considerate-persist-{name}-{}", std::process::id()));
+        let d =
+            std::env::temp_dir().join(format!("considerate-persist-{name}-{}", std::process::id()));
         let _ = fs::remove_dir_all(&d);
         d
     }

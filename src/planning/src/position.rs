@@ -8,7 +8,11 @@ use crate::graph::Graph;
 pub enum Position {
     Node(usize),
     /// On the edge a–b, `from_a` along it from a (0 < from_a < length).
-    Edge { a: usize, b: usize, from_a: f64 },
+    Edge {
+        a: usize,
+        b: usize,
+        from_a: f64,
+    },
 }
 
 impl Position {

@@ -20,8 +20,13 @@ pub enum Priority {
 }
 
 impl Priority {
-    pub const ALL: [Priority; 5] =
-        [Priority::Physical, Priority::Negative, Priority::Neutral, Priority::Positive, Priority::SelfGenerated];
+    pub const ALL: [Priority; 5] = [
+        Priority::Physical,
+        Priority::Negative,
+        Priority::Neutral,
+        Priority::Positive,
+        Priority::SelfGenerated,
+    ];
 
     pub fn name(self) -> &'static str {
         match self {
@@ -34,7 +39,9 @@ impl Priority {
     }
 
     pub fn from_name(s: &str) -> Option<Priority> {
-        Priority::ALL.into_iter().find(|p| p.name() == s || (s == "self-generated" && *p == Priority::SelfGenerated))
+        Priority::ALL
+            .into_iter()
+            .find(|p| p.name() == s || (s == "self-generated" && *p == Priority::SelfGenerated))
     }
 }
 
@@ -90,7 +97,8 @@ impl PriorityTable {
     }
 
     pub fn from_yaml_str(text: &str) -> Result<PriorityTable> {
-        let t: PriorityTable = serde_yaml_ng::from_str(text).map_err(|e| PlanError::Parse(e.to_string()))?;
+        let t: PriorityTable =
+            serde_yaml_ng::from_str(text).map_err(|e| PlanError::Parse(e.to_string()))?;
         t.validate("priorities")?;
         Ok(t)
     }

@@ -48,7 +48,8 @@ pub struct Scenario {
 
 impl Scenario {
     pub fn from_yaml_str(text: &str) -> Result<Scenario> {
-        let spec: ScenarioSpec = serde_yaml_ng::from_str(text).map_err(|e| PlanError::Parse(e.to_string()))?;
+        let spec: ScenarioSpec =
+            serde_yaml_ng::from_str(text).map_err(|e| PlanError::Parse(e.to_string()))?;
         Scenario::from_spec(&spec)
     }
 
@@ -57,15 +58,25 @@ impl Scenario {
         let priorities = spec.priorities.unwrap_or_default();
         priorities.validate("priorities")?;
         let start = graph.index(spec.robot.start_node).ok_or_else(|| {
-            PlanError::invalid("robot.start_node", format!("unknown node id {}", spec.robot.start_node))
+            PlanError::invalid(
+                "robot.start_node",
+                format!("unknown node id {}", spec.robot.start_node),
+            )
         })?;
         if !(spec.robot.speed.is_finite() && spec.robot.speed > 0.0) {
-            return Err(PlanError::invalid("robot.speed", format!("{} must be a finite number > 0", spec.robot.speed)));
+            return Err(PlanError::invalid(
+                "robot.speed",
+                format!("{} must be a finite number > 0", spec.robot.speed),
+            ));
         }
         if spec.instructions.is_empty() {
-            return Err(PlanError::invalid("instructions", "the instruction list is empty: nothing to plan"));
+            return Err(PlanError::invalid(
+                "instructions",
+                "the instruction list is empty: nothing to plan",
+            ));
         }
-        let instructions = validate_instructions(&spec.instructions, &graph, &priorities, "instructions")?;
+        let instructions =
+            validate_instructions(&spec.instructions, &graph, &priorities, "instructions")?;
         Ok(Scenario::new(graph, start, spec.robot.speed, instructions))
     }
 
@@ -74,7 +85,10 @@ impl Scenario {
     pub fn new(graph: Graph, start: usize, speed: f64, instructions: Vec<Instruction>) -> Scenario {
         let index: std::collections::HashMap<i64, usize> =
             instructions.iter().enumerate().map(|(i, x)| (x.id, i)).collect();
-        let dest = instructions.iter().map(|x| graph.index(x.destination).expect("validated destination")).collect();
+        let dest = instructions
+            .iter()
+            .map(|x| graph.index(x.destination).expect("validated destination"))
+            .collect();
         let pred: Vec<Option<usize>> =
             instructions.iter().map(|x| x.previous_id.map(|p| index[&p])).collect();
         let mut succ = vec![Vec::new(); instructions.len()];

@@ -75,7 +75,9 @@ pub fn simulate(scenario: &Scenario, planner: &mut dyn Planner) -> Result<Outcom
     let mut decisions = 0usize;
     // Unreleased instructions in order of arrival.
     let mut arrivals: Vec<usize> = (0..n).collect();
-    arrivals.sort_by(|&a, &b| scenario.instructions[a].start_time.total_cmp(&scenario.instructions[b].start_time));
+    arrivals.sort_by(|&a, &b| {
+        scenario.instructions[a].start_time.total_cmp(&scenario.instructions[b].start_time)
+    });
     let mut next_arrival = 0usize;
     let mut pending: Vec<usize> = Vec::new();
     if clairvoyant {
@@ -90,11 +92,15 @@ pub fn simulate(scenario: &Scenario, planner: &mut dyn Planner) -> Result<Outcom
             pending.push(i);
             next_arrival += 1;
         }
-        let next_release = (next_arrival < n).then(|| scenario.instructions[arrivals[next_arrival]].start_time);
+        let next_release =
+            (next_arrival < n).then(|| scenario.instructions[arrivals[next_arrival]].start_time);
         let any_eligible = pending.iter().any(|&i| scenario.pred[i].is_none_or(|p| done[p]));
         if !any_eligible {
             let Some(next) = next_release else {
-                return Err(PlanError::Planner { planner: planner.name().into(), problem: "nothing can be done yet nothing is left to arrive".into() });
+                return Err(PlanError::Planner {
+                    planner: planner.name().into(),
+                    problem: "nothing can be done yet nothing is left to arrive".into(),
+                });
             };
             idle += next - t;
             t = next;
@@ -102,9 +108,19 @@ pub fn simulate(scenario: &Scenario, planner: &mut dyn Planner) -> Result<Outcom
         }
         decisions += 1;
         if decisions > MAX_DECISIONS {
-            return Err(PlanError::Planner { planner: planner.name().into(), problem: format!("gave up after {MAX_DECISIONS} decisions") });
+            return Err(PlanError::Planner {
+                planner: planner.name().into(),
+                problem: format!("gave up after {MAX_DECISIONS} decisions"),
+            });
         }
-        let state = State { scenario, time: t, position: pos, done: &done, released: &released, pending: &pending };
+        let state = State {
+            scenario,
+            time: t,
+            position: pos,
+            done: &done,
+            released: &released,
+            pending: &pending,
+        };
         let started = Instant::now();
         let decision = planner.decide(&state)?;
         decision_s += started.elapsed().as_secs_f64();
@@ -114,7 +130,10 @@ pub fn simulate(scenario: &Scenario, planner: &mut dyn Planner) -> Result<Outcom
                 if !pending.contains(&i) || !scenario.pred[i].is_none_or(|p| done[p]) {
                     return Err(PlanError::Planner {
                         planner: planner.name().into(),
-                        problem: format!("chose instruction {} which cannot be executed now", scenario.instructions[i].id),
+                        problem: format!(
+                            "chose instruction {} which cannot be executed now",
+                            scenario.instructions[i].id
+                        ),
                     });
                 }
                 let dest = scenario.dest[i];
@@ -153,10 +172,13 @@ pub fn simulate(scenario: &Scenario, planner: &mut dyn Planner) -> Result<Outcom
             Decision::Livelock => {
                 let near_nodes = match pos {
                     Position::Node(a) => vec![scenario.graph.node(a).id],
-                    Position::Edge { a, b, .. } => vec![scenario.graph.node(a).id, scenario.graph.node(b).id],
+                    Position::Edge { a, b, .. } => {
+                        vec![scenario.graph.node(a).id, scenario.graph.node(b).id]
+                    }
                 };
                 let loops = livelock.as_ref().map_or(0, |l| l.loops_detected) + 1;
-                let mut l = Livelock { time: t, near_nodes, stuck_ids: Vec::new(), loops_detected: loops };
+                let mut l =
+                    Livelock { time: t, near_nodes, stuck_ids: Vec::new(), loops_detected: loops };
                 match next_release {
                     // The robot would oscillate until the next arrival; skip ahead to it.
                     Some(r) => {
@@ -165,7 +187,8 @@ pub fn simulate(scenario: &Scenario, planner: &mut dyn Planner) -> Result<Outcom
                         livelock = Some(l);
                     }
                     None => {
-                        l.stuck_ids = pending.iter().map(|&k| scenario.instructions[k].id).collect();
+                        l.stuck_ids =
+                            pending.iter().map(|&k| scenario.instructions[k].id).collect();
                         livelock = Some(l);
                         break;
                     }

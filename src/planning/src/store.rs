@@ -60,11 +60,15 @@ fn journal_of(path: &Path) -> PathBuf {
 impl BufferStore {
     /// Open (or create) the store at `path` and rebuild the buffer from it.
     pub fn open(path: &Path, graph: Graph) -> Result<(BufferStore, TaskBuffer)> {
-        let io = |what: &str, e: std::io::Error| PlanError::invalid(path.display().to_string(), format!("{what}: {e}"));
+        let io = |what: &str, e: std::io::Error| {
+            PlanError::invalid(path.display().to_string(), format!("{what}: {e}"))
+        };
         let (mut buffer, snap_seq) = if path.exists() {
-            let text = std::fs::read_to_string(path).map_err(|e| io("cannot read the snapshot", e))?;
-            TaskBuffer::from_json_with_seq(&text, graph)
-                .map_err(|e| PlanError::invalid(path.display().to_string(), format!("bad snapshot: {e}")))?
+            let text =
+                std::fs::read_to_string(path).map_err(|e| io("cannot read the snapshot", e))?;
+            TaskBuffer::from_json_with_seq(&text, graph).map_err(|e| {
+                PlanError::invalid(path.display().to_string(), format!("bad snapshot: {e}"))
+            })?
         } else {
             (TaskBuffer::new(graph), 0)
         };
@@ -72,7 +76,8 @@ impl BufferStore {
         let mut seq = snap_seq;
         let mut since_snapshot = 0;
         if journal_path.exists() {
-            let text = std::fs::read_to_string(&journal_path).map_err(|e| io("cannot read the journal", e))?;
+            let text = std::fs::read_to_string(&journal_path)
+                .map_err(|e| io("cannot read the journal", e))?;
             let lines: Vec<&str> = text.split_inclusive('\n').collect();
             for (k, line) in lines.iter().enumerate() {
                 let complete = line.ends_with('\n');
@@ -81,21 +86,28 @@ impl BufferStore {
                     // A torn final line: that change was never acknowledged.
                     Err(_) if k + 1 == lines.len() && !complete => break,
                     Err(e) => {
-                        return Err(PlanError::invalid(journal_path.display().to_string(), format!("line {}: {e}", k + 1)));
+                        return Err(PlanError::invalid(
+                            journal_path.display().to_string(),
+                            format!("line {}: {e}", k + 1),
+                        ));
                     }
                 };
                 if rec.seq <= seq {
                     continue; // already in the snapshot
                 }
                 apply(&mut buffer, &rec.op).map_err(|e| {
-                    PlanError::invalid(journal_path.display().to_string(), format!("line {}: cannot replay: {e}", k + 1))
+                    PlanError::invalid(
+                        journal_path.display().to_string(),
+                        format!("line {}: cannot replay: {e}", k + 1),
+                    )
                 })?;
                 seq = rec.seq;
                 since_snapshot += 1;
             }
         }
         if let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
-            crate::persist::create_private_dir(dir).map_err(|e| io("cannot create the folder", e))?;
+            crate::persist::create_private_dir(dir)
+                .map_err(|e| io("cannot create the folder", e))?;
         }
         let mut opts = OpenOptions::new();
         opts.create(true).append(true);
@@ -105,7 +117,13 @@ impl BufferStore {
             opts.mode(0o600);
         }
         let journal = opts.open(&journal_path).map_err(|e| io("cannot open the journal", e))?;
-        let mut store = BufferStore { snapshot: path.to_path_buf(), journal_path, journal, seq, since_snapshot };
+        let mut store = BufferStore {
+            snapshot: path.to_path_buf(),
+            journal_path,
+            journal,
+            seq,
+            since_snapshot,
+        };
         // Start from a clean snapshot (this also drops a torn last line).
         store.compact(&buffer).map_err(|e| io("cannot write the snapshot", e))?;
         Ok((store, buffer))
@@ -115,7 +133,8 @@ impl BufferStore {
     /// the buffer.
     pub fn record(&mut self, op: Op, buffer: &TaskBuffer) -> std::io::Result<()> {
         self.seq += 1;
-        let mut line = serde_json::to_string(&Record { seq: self.seq, op }).expect("records serialise");
+        let mut line =
+            serde_json::to_string(&Record { seq: self.seq, op }).expect("records serialise");
         line.push('\n');
         self.journal.write_all(line.as_bytes())?;
         self.journal.sync_data()?;

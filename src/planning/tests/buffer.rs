@@ -89,7 +89,10 @@ fn saves_and_loads_atomically_and_reopens_active_work() {
     }
     let again = TaskBuffer::load(&path, common::thesis_graph()).unwrap();
     let states: Vec<TaskState> = again.tasks().iter().map(|t| t.state).collect();
-    assert_eq!(states, vec![TaskState::Done, TaskState::Pending, TaskState::Pending, TaskState::Cancelled]);
+    assert_eq!(
+        states,
+        vec![TaskState::Done, TaskState::Pending, TaskState::Pending, TaskState::Cancelled]
+    );
     assert_eq!(again.get(1).unwrap().reward, b.get(1).unwrap().reward);
     // No temporary files are left behind.
     assert_eq!(std::fs::read_dir(&dir).unwrap().count(), 1);
@@ -99,11 +102,17 @@ fn saves_and_loads_atomically_and_reopens_active_work() {
 fn corrupt_or_inconsistent_files_are_errors() {
     let g = common::thesis_graph;
     assert!(TaskBuffer::from_json("{not json", g()).is_err());
-    assert!(TaskBuffer::from_json(r#"{"version": 7, "tasks": []}"#, g()).unwrap_err().to_string().contains("version"));
+    assert!(TaskBuffer::from_json(r#"{"version": 7, "tasks": []}"#, g())
+        .unwrap_err()
+        .to_string()
+        .contains("version"));
     let mut b = buffer();
     b.add(x(1, None, 8)).unwrap();
     let text = b.to_json().replace("\"destination\": 8", "\"destination\": 80");
-    assert!(TaskBuffer::from_json(&text, g()).unwrap_err().to_string().contains("tasks[0].instruction.destination"));
+    assert!(TaskBuffer::from_json(&text, g())
+        .unwrap_err()
+        .to_string()
+        .contains("tasks[0].instruction.destination"));
 }
 
 #[test]
@@ -118,7 +127,14 @@ fn planners_work_on_the_buffer_view() {
     let (done, rel) = (vec![false; n], vec![true; n]);
     let pending: Vec<usize> = (0..n).collect();
     let mut p = by_name("best", 0).unwrap();
-    let st = State { scenario: &s, time: 20.0, position: Position::Node(0), done: &done, released: &rel, pending: &pending };
+    let st = State {
+        scenario: &s,
+        time: 20.0,
+        position: Position::Node(0),
+        done: &done,
+        released: &rel,
+        pending: &pending,
+    };
     let Decision::Go(i) = p.decide(&st).unwrap() else { panic!("best goes somewhere") };
     assert!(s.pred[i].is_none());
     let plan = p.plan();

@@ -12,7 +12,11 @@ use considerate_planning::{by_name, simulate, Graph, Scenario, TaskState};
 use std::collections::HashMap;
 
 fn household() -> Graph {
-    let text = std::fs::read_to_string(format!("{}/../../maps/household_graph.yaml", env!("CARGO_MANIFEST_DIR"))).unwrap();
+    let text = std::fs::read_to_string(format!(
+        "{}/../../maps/household_graph.yaml",
+        env!("CARGO_MANIFEST_DIR")
+    ))
+    .unwrap();
     Graph::from_yaml_str(&text).unwrap()
 }
 
@@ -141,7 +145,11 @@ fn completes_everything_once_in_the_order_the_core_plans() {
         let o = simulate(&s, p.as_mut()).unwrap();
         assert_eq!(order, o.order, "seed {seed}");
         let reward: f64 = w.exec.status().accumulated_reward;
-        assert!((reward - o.total_reward).abs() <= 0.02 * o.total_reward, "seed {seed}: {reward} vs {}", o.total_reward);
+        assert!(
+            (reward - o.total_reward).abs() <= 0.02 * o.total_reward,
+            "seed {seed}: {reward} vs {}",
+            o.total_reward
+        );
     }
 }
 

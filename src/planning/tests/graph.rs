@@ -33,7 +33,10 @@ fn reconstructed_paths_are_shortest_and_walk_edges() {
         for b in 0..9 {
             let p = g.path(a, b);
             assert_eq!((p[0], *p.last().unwrap()), (a, b));
-            let len: f64 = p.windows(2).map(|w| g.edge(w[0], w[1]).expect("consecutive nodes are adjacent")).sum();
+            let len: f64 = p
+                .windows(2)
+                .map(|w| g.edge(w[0], w[1]).expect("consecutive nodes are adjacent"))
+                .sum();
             assert_eq!(len, g.distance(a, b));
         }
     }

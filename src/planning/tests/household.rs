@@ -11,7 +11,16 @@ fn read(path: &str) -> String {
 fn household_graph_loads_and_is_connected() {
     let g = Graph::from_yaml_str(&read("maps/household_graph.yaml")).unwrap();
     assert!(g.len() >= 8, "the thesis household has at least eight places");
-    for name in ["office", "bedroom", "charging_place", "alley", "living_room", "dining_room", "welcome_place", "caregiver_place"] {
+    for name in [
+        "office",
+        "bedroom",
+        "charging_place",
+        "alley",
+        "living_room",
+        "dining_room",
+        "welcome_place",
+        "caregiver_place",
+    ] {
         assert!(g.nodes().iter().any(|n| n.name == name), "{name}");
     }
 }
@@ -20,5 +29,9 @@ fn household_graph_loads_and_is_connected() {
 fn demo_scenario_uses_the_household_graph() {
     let g = Graph::from_yaml_str(&read("maps/household_graph.yaml")).unwrap();
     let s = Scenario::from_yaml_str(&read("scenarios/household_day.yaml")).unwrap();
-    assert_eq!(s.graph.to_spec(), g.to_spec(), "scenarios/household_day.yaml must embed maps/household_graph.yaml");
+    assert_eq!(
+        s.graph.to_spec(),
+        g.to_spec(),
+        "scenarios/household_day.yaml must embed maps/household_graph.yaml"
+    );
 }

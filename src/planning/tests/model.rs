@@ -11,7 +11,8 @@ fn reward_follows_eq_4_2() {
 #[test]
 fn priority_defaults_are_table_5_5() {
     let t = PriorityTable::default();
-    let got: Vec<(f64, f64)> = Priority::ALL.iter().map(|&p| (t.get(p).gamma, t.get(p).beta)).collect();
+    let got: Vec<(f64, f64)> =
+        Priority::ALL.iter().map(|&p| (t.get(p).gamma, t.get(p).beta)).collect();
     assert_eq!(got, vec![(8.0, 0.98), (5.0, 0.96), (3.0, 0.94), (2.0, 0.92), (1.0, 0.90)]);
     let custom = PriorityTable::from_yaml_str(
         "physical: {gamma: 13, beta: 0.99}\nnegative: {gamma: 8, beta: 0.97}\nneutral: {gamma: 5, beta: 0.95}\npositive: {gamma: 3, beta: 0.93}\nself_generated: {gamma: 1, beta: 0.9}\n",
@@ -28,7 +29,8 @@ fn priority_defaults_are_table_5_5() {
 const GRAPH: &str = "graph:\n  nodes: [{id: 0, name: office}, {id: 1, name: bedroom}]\n  edges: [{from: 0, to: 1, length: 4}]\nrobot: {start_node: 0, speed: 1.0}\n";
 
 fn scenario(instructions: &str) -> Result<Scenario, String> {
-    Scenario::from_yaml_str(&format!("{GRAPH}instructions:\n{instructions}")).map_err(|e| e.to_string())
+    Scenario::from_yaml_str(&format!("{GRAPH}instructions:\n{instructions}"))
+        .map_err(|e| e.to_string())
 }
 
 fn line(id: i64, extra: &str) -> String {
@@ -43,7 +45,11 @@ fn a_valid_scenario_loads_with_every_table_4_1_field() {
     .unwrap();
     assert_eq!(s.len(), 2);
     assert_eq!(s.instructions[0].function, "chat");
-    assert_eq!((s.instructions[1].gamma, s.instructions[1].beta), (8.0, 0.98), "filled from the priority class");
+    assert_eq!(
+        (s.instructions[1].gamma, s.instructions[1].beta),
+        (8.0, 0.98),
+        "filled from the priority class"
+    );
     assert_eq!(s.pred[1], Some(0));
     assert_eq!(s.succ[0], vec![1]);
 }
@@ -51,17 +57,44 @@ fn a_valid_scenario_loads_with_every_table_4_1_field() {
 #[test]
 fn every_kind_of_bad_instruction_is_named() {
     let cases: Vec<(String, &str)> = vec![
-        ("  - {id: 1, gamma: 8, beta: 1.0, duration: 5, destination: 1}\n".to_string(), "instructions[0].beta"),
-        ("  - {id: 1, gamma: 8, beta: 0.0, duration: 5, destination: 1}\n".to_string(), "instructions[0].beta"),
-        ("  - {id: 1, gamma: 0, beta: 0.5, duration: 5, destination: 1}\n".to_string(), "instructions[0].gamma"),
-        ("  - {id: 1, gamma: .nan, beta: 0.5, duration: 5, destination: 1}\n".to_string(), "instructions[0].gamma"),
-        ("  - {id: 1, gamma: 3, beta: 0.5, duration: -1, destination: 1}\n".to_string(), "instructions[0].duration"),
-        ("  - {id: 1, gamma: 3, beta: 0.5, duration: 1, destination: 9}\n".to_string(), "instructions[0].destination"),
-        ("  - {id: 1, gamma: 3, beta: 0.5, duration: 1, destination: 1, start_time: -4}\n".to_string(), "instructions[0].start_time"),
+        (
+            "  - {id: 1, gamma: 8, beta: 1.0, duration: 5, destination: 1}\n".to_string(),
+            "instructions[0].beta",
+        ),
+        (
+            "  - {id: 1, gamma: 8, beta: 0.0, duration: 5, destination: 1}\n".to_string(),
+            "instructions[0].beta",
+        ),
+        (
+            "  - {id: 1, gamma: 0, beta: 0.5, duration: 5, destination: 1}\n".to_string(),
+            "instructions[0].gamma",
+        ),
+        (
+            "  - {id: 1, gamma: .nan, beta: 0.5, duration: 5, destination: 1}\n".to_string(),
+            "instructions[0].gamma",
+        ),
+        (
+            "  - {id: 1, gamma: 3, beta: 0.5, duration: -1, destination: 1}\n".to_string(),
+            "instructions[0].duration",
+        ),
+        (
+            "  - {id: 1, gamma: 3, beta: 0.5, duration: 1, destination: 9}\n".to_string(),
+            "instructions[0].destination",
+        ),
+        (
+            "  - {id: 1, gamma: 3, beta: 0.5, duration: 1, destination: 1, start_time: -4}\n"
+                .to_string(),
+            "instructions[0].start_time",
+        ),
         (line(1, "") + &line(1, ""), "instructions[1].id"),
         (line(1, ", previous_id: 5"), "instructions[0].previous_id"),
         (line(1, ", previous_id: 1"), "instructions[0].previous_id"),
-        (line(1, ", previous_id: 3") + &line(2, ", previous_id: 1") + &line(3, ", previous_id: 2"), "cyclic"),
+        (
+            line(1, ", previous_id: 3")
+                + &line(2, ", previous_id: 1")
+                + &line(3, ", previous_id: 2"),
+            "cyclic",
+        ),
         ("  - {id: 1, duration: 1, destination: 1}\n".to_string(), "instructions[0].gamma"),
     ];
     for (yaml, want) in cases {
@@ -70,12 +103,24 @@ fn every_kind_of_bad_instruction_is_named() {
     }
     let e = Scenario::from_yaml_str(&format!("{GRAPH}instructions: []\n")).unwrap_err().to_string();
     assert!(e.contains("instructions") && e.contains("empty"), "{e}");
-    let e = Scenario::from_yaml_str(&(GRAPH.replace("start_node: 0", "start_node: 4") + "instructions:\n" + &line(1, ""))).unwrap_err().to_string();
+    let e = Scenario::from_yaml_str(
+        &(GRAPH.replace("start_node: 0", "start_node: 4") + "instructions:\n" + &line(1, "")),
+    )
+    .unwrap_err()
+    .to_string();
     assert!(e.contains("robot.start_node"), "{e}");
-    let e = Scenario::from_yaml_str(&(GRAPH.replace("speed: 1.0", "speed: 0") + "instructions:\n" + &line(1, ""))).unwrap_err().to_string();
+    let e = Scenario::from_yaml_str(
+        &(GRAPH.replace("speed: 1.0", "speed: 0") + "instructions:\n" + &line(1, "")),
+    )
+    .unwrap_err()
+    .to_string();
     assert!(e.contains("robot.speed"), "{e}");
     let e = Scenario::from_yaml_str("graph: [\n").unwrap_err().to_string();
     assert!(!e.is_empty());
-    let e = Scenario::from_yaml_str(&format!("{GRAPH}instructions:\n  - {{id: 1, gamma: 8, beta: high, duration: 5, destination: 1}}\n")).unwrap_err().to_string();
+    let e = Scenario::from_yaml_str(&format!(
+        "{GRAPH}instructions:\n  - {{id: 1, gamma: 8, beta: high, duration: 5, destination: 1}}\n"
+    ))
+    .unwrap_err()
+    .to_string();
     assert!(e.contains("instructions[0].beta"), "{e}");
 }

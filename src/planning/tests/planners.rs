@@ -22,21 +22,39 @@ fn check_complete(s: &Scenario, o: &Outcome) {
     assert_eq!(o.completions.len(), s.len(), "{}: every instruction completed", o.planner);
     let mut at: HashMap<i64, f64> = HashMap::new();
     for c in &o.completions {
-        assert!(at.insert(c.id, c.completed_at).is_none(), "{}: {} completed twice", o.planner, c.id);
+        assert!(
+            at.insert(c.id, c.completed_at).is_none(),
+            "{}: {} completed twice",
+            o.planner,
+            c.id
+        );
     }
     let mut total = 0.0;
     for x in &s.instructions {
         let t = at[&x.id];
-        assert!(t + 1e-9 >= x.start_time + x.duration, "{}: {} done before it could be", o.planner, x.id);
+        assert!(
+            t + 1e-9 >= x.start_time + x.duration,
+            "{}: {} done before it could be",
+            o.planner,
+            x.id
+        );
         if let Some(p) = x.previous_id {
-            assert!(at[&p] <= t - x.duration + 1e-9, "{}: {} before its predecessor {}", o.planner, x.id, p);
+            assert!(
+                at[&p] <= t - x.duration + 1e-9,
+                "{}: {} before its predecessor {}",
+                o.planner,
+                x.id,
+                p
+            );
         }
         total += x.reward_at(t);
     }
     assert!((total - o.total_reward).abs() <= 1e-9 * total.max(1.0));
     let makespan = at.values().copied().fold(0.0, f64::max);
     assert!((makespan - o.makespan).abs() < 1e-9);
-    assert!((o.processing_time - s.instructions.iter().map(|x| x.duration).sum::<f64>()).abs() < 1e-6);
+    assert!(
+        (o.processing_time - s.instructions.iter().map(|x| x.duration).sum::<f64>()).abs() < 1e-6
+    );
 }
 
 #[test]
@@ -67,11 +85,17 @@ fn optimal_is_an_upper_bound_and_best_matches_it_when_small() {
         check_complete(&s, &opt);
         for name in ["fcfs", "rand", "pf", "sf", "ls", "best", "thesis"] {
             let o = run(&s, name, seed);
-            assert!(o.total_reward <= opt.total_reward * (1.0 + 1e-9), "{name} beat the optimum on seed {seed}");
+            assert!(
+                o.total_reward <= opt.total_reward * (1.0 + 1e-9),
+                "{name} beat the optimum on seed {seed}"
+            );
         }
         if s.instructions.iter().all(|x| x.start_time == 0.0) {
             let b = run(&s, "best", 0);
-            assert!(b.total_reward >= opt.total_reward * (1.0 - 1e-9), "best is exact when all is known, seed {seed}");
+            assert!(
+                b.total_reward >= opt.total_reward * (1.0 - 1e-9),
+                "best is exact when all is known, seed {seed}"
+            );
         }
     }
 }
@@ -105,11 +129,22 @@ fn exact_solver_equals_brute_force() {
         let n = s.len();
         let (done, released) = (vec![false; n], vec![true; n]);
         let pending: Vec<usize> = (0..n).collect();
-        let state = State { scenario: &s, time: 0.0, position: Position::Node(s.start), done: &done, released: &released, pending: &pending };
+        let state = State {
+            scenario: &s,
+            time: 0.0,
+            position: Position::Node(s.start),
+            done: &done,
+            released: &released,
+            pending: &pending,
+        };
         let jobs = Jobs::from_state(&state, &pending);
         let opt = run(&s, "optimal", 0);
         let bf = brute_force(&jobs);
-        assert!((opt.total_reward - bf).abs() <= 1e-9 * bf.max(1.0), "seed {seed}: dp {} vs brute force {bf}", opt.total_reward);
+        assert!(
+            (opt.total_reward - bf).abs() <= 1e-9 * bf.max(1.0),
+            "seed {seed}: dp {} vs brute force {bf}",
+            opt.total_reward
+        );
     }
 }
 
@@ -147,7 +182,11 @@ fn baselines_follow_their_rules() {
     assert_eq!(run(&s, "fcfs", 0).order, (1..=10).collect::<Vec<i64>>());
     // PF completes in non-increasing gamma.
     let pf = run(&s, "pf", 0);
-    let gam: Vec<f64> = pf.order.iter().map(|id| s.instructions.iter().find(|x| x.id == *id).unwrap().gamma).collect();
+    let gam: Vec<f64> = pf
+        .order
+        .iter()
+        .map(|id| s.instructions.iter().find(|x| x.id == *id).unwrap().gamma)
+        .collect();
     assert!(gam.windows(2).all(|w| w[0] >= w[1]), "{gam:?}");
 }
 

@@ -8,8 +8,18 @@ use std::path::PathBuf;
 
 fn x(id: i64) -> Instruction {
     Instruction {
-        id, previous_id: None, gamma: 3.0, beta: 0.94, kind: InstructionType::Human, start_time: 1.0, duration: 2.0,
-        source: "a".into(), target: "b".into(), status: "neutral".into(), function: "chat".into(), destination: id % 9,
+        id,
+        previous_id: None,
+        gamma: 3.0,
+        beta: 0.94,
+        kind: InstructionType::Human,
+        start_time: 1.0,
+        duration: 2.0,
+        source: "a".into(),
+        target: "b".into(),
+        status: "neutral".into(),
+        function: "chat".into(),
+        destination: id % 9,
     }
 }
 
@@ -50,11 +60,17 @@ fn a_torn_last_line_is_ignored_and_a_corrupt_middle_line_is_an_error() {
     let journal = s.journal_path().to_path_buf();
     drop(s);
     // A crash in the middle of appending a third record.
-    std::fs::OpenOptions::new().append(true).open(&journal).unwrap().write_all(br#"{"seq":3,"op":"add","instr"#).unwrap();
+    std::fs::OpenOptions::new()
+        .append(true)
+        .open(&journal)
+        .unwrap()
+        .write_all(br#"{"seq":3,"op":"add","instr"#)
+        .unwrap();
     let (_, again) = BufferStore::open(&path, common::thesis_graph()).unwrap();
     assert_eq!(again.tasks().len(), 2);
     // Garbage followed by a complete record is real corruption.
-    std::fs::write(&journal, "garbage\n{\"seq\":9,\"op\":\"cancel\",\"id\":1,\"reason\":\"x\"}\n").unwrap();
+    std::fs::write(&journal, "garbage\n{\"seq\":9,\"op\":\"cancel\",\"id\":1,\"reason\":\"x\"}\n")
+        .unwrap();
     let e = BufferStore::open(&path, common::thesis_graph()).err().unwrap().to_string();
     assert!(e.contains(".journal") && e.contains("line 1"), "{e}");
 }

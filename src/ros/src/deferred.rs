@@ -47,7 +47,11 @@ pub fn run_or_defer<S: Defers>(state: &Mutex<S>, job: impl FnOnce(&mut S, f64) +
     run_or_defer_at(state, || crate::nav_common::sec(&rosrust::now()), job)
 }
 
-fn run_or_defer_at<S: Defers>(state: &Mutex<S>, now: impl FnOnce() -> f64, job: impl FnOnce(&mut S, f64) + Send + 'static) {
+fn run_or_defer_at<S: Defers>(
+    state: &Mutex<S>,
+    now: impl FnOnce() -> f64,
+    job: impl FnOnce(&mut S, f64) + Send + 'static,
+) {
     let mut s = lock(state);
     if s.deferred().lockstep {
         s.deferred().jobs.push(Box::new(job));
@@ -81,7 +85,11 @@ mod tests {
     fn lockstep_runs_the_work_at_the_turn_in_arrival_order() {
         let st = Mutex::new(Log { q: Deferred::new(true), seen: vec![] });
         for i in 0..3 {
-            run_or_defer_at(&st, || panic!("no clock is read in lockstep"), move |s: &mut Log, t| s.seen.push((i, t)));
+            run_or_defer_at(
+                &st,
+                || panic!("no clock is read in lockstep"),
+                move |s: &mut Log, t| s.seen.push((i, t)),
+            );
         }
         assert!(st.lock().unwrap().seen.is_empty());
         let mut s = st.lock().unwrap();

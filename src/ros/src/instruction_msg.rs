@@ -14,12 +14,20 @@ pub fn from_msg(m: &Msg, now: f64) -> Result<Instruction, String> {
     let previous_id = match m.previous_id {
         Msg::NONE => None,
         p if p >= 0 => Some(p as i64),
-        p => return Err(format!("instruction.previous_id: {p} is neither NONE (-1) nor an instruction id")),
+        p => {
+            return Err(format!(
+                "instruction.previous_id: {p} is neither NONE (-1) nor an instruction id"
+            ))
+        }
     };
     let kind = match m.type_ {
         Msg::TYPE_HUMAN => InstructionType::Human,
         Msg::TYPE_ROBOT => InstructionType::Robot,
-        t => return Err(format!("instruction.type: {t} is neither TYPE_HUMAN (0) nor TYPE_ROBOT (1)")),
+        t => {
+            return Err(format!(
+                "instruction.type: {t} is neither TYPE_HUMAN (0) nor TYPE_ROBOT (1)"
+            ))
+        }
     };
     Ok(Instruction {
         id: m.id as i64,
@@ -89,7 +97,12 @@ pub fn performance(x: &Instruction) -> (String, String) {
         "" => format!("Hello {who}."),
         f => format!("{who}, I am here to help: {}.", f.replace('_', " ")),
     };
-    let tablet = format!("{} for {who} (request {}, from {})", x.function.replace('_', " "), x.id, if x.source.is_empty() { "unknown" } else { &x.source });
+    let tablet = format!(
+        "{} for {who} (request {}, from {})",
+        x.function.replace('_', " "),
+        x.id,
+        if x.source.is_empty() { "unknown" } else { &x.source }
+    );
     (say, tablet)
 }
 
@@ -98,23 +111,47 @@ mod tests {
     use super::*;
 
     fn msg() -> Msg {
-        Msg { id: 3, previous_id: Msg::NONE, gamma: 8.0, beta: 0.98, destination: 4, duration: 5.0, function: "chat".into(), target: "alex".into(), ..Default::default() }
+        Msg {
+            id: 3,
+            previous_id: Msg::NONE,
+            gamma: 8.0,
+            beta: 0.98,
+            destination: 4,
+            duration: 5.0,
+            function: "chat".into(),
+            target: "alex".into(),
+            ..Default::default()
+        }
     }
 
     #[test]
     fn maps_every_field_and_back() {
-        let x = from_msg(&Msg { start_time: 12.5, previous_id: 1, type_: Msg::TYPE_ROBOT, ..msg() }, 99.0).unwrap();
-        assert_eq!((x.id, x.previous_id, x.kind, x.start_time, x.destination), (3, Some(1), InstructionType::Robot, 12.5, 4));
+        let x = from_msg(
+            &Msg { start_time: 12.5, previous_id: 1, type_: Msg::TYPE_ROBOT, ..msg() },
+            99.0,
+        )
+        .unwrap();
+        assert_eq!(
+            (x.id, x.previous_id, x.kind, x.start_time, x.destination),
+            (3, Some(1), InstructionType::Robot, 12.5, 4)
+        );
         let m = to_msg(&x, Msg::DONE, 1.5, 20.0, "");
-        assert_eq!((m.id, m.previous_id, m.type_, m.state, m.reward), (3, 1, Msg::TYPE_ROBOT, Msg::DONE, 1.5));
+        assert_eq!(
+            (m.id, m.previous_id, m.type_, m.state, m.reward),
+            (3, 1, Msg::TYPE_ROBOT, Msg::DONE, 1.5)
+        );
     }
 
     #[test]
     fn zero_start_time_means_now_and_bad_codes_are_named() {
         assert_eq!(from_msg(&msg(), 42.0).unwrap().start_time, 42.0);
         assert!(from_msg(&Msg { id: -2, ..msg() }, 0.0).unwrap_err().contains("instruction.id"));
-        assert!(from_msg(&Msg { previous_id: -7, ..msg() }, 0.0).unwrap_err().contains("previous_id"));
-        assert!(from_msg(&Msg { type_: 9, ..msg() }, 0.0).unwrap_err().contains("instruction.type"));
+        assert!(from_msg(&Msg { previous_id: -7, ..msg() }, 0.0)
+            .unwrap_err()
+            .contains("previous_id"));
+        assert!(from_msg(&Msg { type_: 9, ..msg() }, 0.0)
+            .unwrap_err()
+            .contains("instruction.type"));
     }
 
     #[test]

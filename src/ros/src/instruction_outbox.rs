@@ -31,8 +31,14 @@ impl Outbox {
     /// `id_base` is added to the ids `ids` hands out (a range of this node's own). `file`
     /// keeps the unanswered instructions across restarts (none: in memory only); the ones
     /// found there are sent again.
-    pub fn new(ids: PersistentIds, id_base: i64, file: Option<PathBuf>, log: &'static str) -> Result<Outbox, String> {
-        let publisher = rosrust::publish("/instructions", 100).map_err(|e| format!("advertise /instructions: {e}"))?;
+    pub fn new(
+        ids: PersistentIds,
+        id_base: i64,
+        file: Option<PathBuf>,
+        log: &'static str,
+    ) -> Result<Outbox, String> {
+        let publisher = rosrust::publish("/instructions", 100)
+            .map_err(|e| format!("advertise /instructions: {e}"))?;
         let acks: Arc<Mutex<HashMap<i32, Ack>>> = Arc::new(Mutex::new(HashMap::new()));
         let answers = |topic: &str, accepted: bool| {
             let a = Arc::clone(&acks);
@@ -49,9 +55,23 @@ impl Outbox {
             rosrust::ros_err!("{log}: {p}");
         }
         if !queue.is_empty() {
-            rosrust::ros_info!("{log}: {} instruction(s) the planner has not answered yet, sent again: {:?}", queue.len(), queue.ids());
+            rosrust::ros_info!(
+                "{log}: {} instruction(s) the planner has not answered yet, sent again: {:?}",
+                queue.len(),
+                queue.ids()
+            );
         }
-        Ok(Outbox { queue, ids, id_base, publisher, acks, accepted, _rejected: rejected, resend_after: Duration::from_secs(3), log })
+        Ok(Outbox {
+            queue,
+            ids,
+            id_base,
+            publisher,
+            acks,
+            accepted,
+            _rejected: rejected,
+            resend_after: Duration::from_secs(3),
+            log,
+        })
     }
 
     pub fn next_id(&mut self) -> Result<i32, String> {
@@ -85,7 +105,9 @@ impl Outbox {
         // A planner is there to answer when it publishes the answers' topic.
         let answerer = self.accepted.publisher_count() > 0;
         let publisher = &self.publisher;
-        if let Err(e) = self.queue.send_due(Instant::now(), self.resend_after, answerer, |m| publisher.send(m.clone()).is_ok()) {
+        if let Err(e) = self.queue.send_due(Instant::now(), self.resend_after, answerer, |m| {
+            publisher.send(m.clone()).is_ok()
+        }) {
             rosrust::ros_err!("{}: {e}", self.log);
         }
     }
@@ -94,7 +116,13 @@ impl Outbox {
         let log = self.log;
         match s {
             Settled::Accepted(m) => {
-                rosrust::ros_info!("{log}: the planner accepted #{} {} for {} at node {}", m.id, m.function, m.target, m.destination);
+                rosrust::ros_info!(
+                    "{log}: the planner accepted #{} {} for {} at node {}",
+                    m.id,
+                    m.function,
+                    m.target,
+                    m.destination
+                );
             }
             Settled::AlreadyHeld(m) => {
                 rosrust::ros_info!("{log}: the planner already holds #{} {}", m.id, m.function);
@@ -103,7 +131,9 @@ impl Outbox {
                 rosrust::ros_warn!("{log}: the planner rejected #{} {}: {r}", m.id, m.function);
             }
             Settled::Renumbered { old, new } => {
-                rosrust::ros_warn!("{log}: instruction id {old} was taken; sending it again as #{new}");
+                rosrust::ros_warn!(
+                    "{log}: instruction id {old} was taken; sending it again as #{new}"
+                );
             }
             Settled::Dropped(m, e) => {
                 rosrust::ros_err!("{log}: {e}; dropping #{} {}", m.id, m.function);
@@ -120,13 +150,26 @@ fn take_id(ids: &mut PersistentIds, base: i64) -> Result<i32, String> {
 
 /// Where a node keeps its outbox: `~outbox_file` when set (empty: in memory only), else
 /// `<node>_outbox.yaml` in the folder of its id file (the node's state folder).
-pub fn outbox_path(param: Option<String>, id_file: &str, ros_home: &str, node: &str) -> Option<PathBuf> {
+pub fn outbox_path(
+    param: Option<String>,
+    id_file: &str,
+    ros_home: &str,
+    node: &str,
+) -> Option<PathBuf> {
     match param {
         Some(p) if p.is_empty() => None,
         Some(p) => Some(PathBuf::from(p)),
         None => {
-            let dir = std::path::Path::new(id_file).parent().filter(|d| !id_file.is_empty() && !d.as_os_str().is_empty());
-            Some(dir.map_or_else(|| PathBuf::from(format!("{ros_home}/considerate")), |d| d.to_path_buf()).join(format!("{node}_outbox.yaml")))
+            let dir = std::path::Path::new(id_file)
+                .parent()
+                .filter(|d| !id_file.is_empty() && !d.as_os_str().is_empty());
+            Some(
+                dir.map_or_else(
+                    || PathBuf::from(format!("{ros_home}/considerate")),
+                    |d| d.to_path_buf(),
+                )
+                .join(format!("{node}_outbox.yaml")),
+            )
         }
     }
 }
@@ -137,9 +180,18 @@ mod tests {
 
     #[test]
     fn the_outbox_lives_beside_the_id_file_unless_told() {
-        assert_eq!(outbox_path(None, "/s/next_id", "/h", "verbal"), Some(PathBuf::from("/s/verbal_outbox.yaml")));
-        assert_eq!(outbox_path(None, "", "/h", "vision"), Some(PathBuf::from("/h/considerate/vision_outbox.yaml")));
-        assert_eq!(outbox_path(Some("/x/o.yaml".into()), "/s/next_id", "/h", "v"), Some(PathBuf::from("/x/o.yaml")));
+        assert_eq!(
+            outbox_path(None, "/s/next_id", "/h", "verbal"),
+            Some(PathBuf::from("/s/verbal_outbox.yaml"))
+        );
+        assert_eq!(
+            outbox_path(None, "", "/h", "vision"),
+            Some(PathBuf::from("/h/considerate/vision_outbox.yaml"))
+        );
+        assert_eq!(
+            outbox_path(Some("/x/o.yaml".into()), "/s/next_id", "/h", "v"),
+            Some(PathBuf::from("/x/o.yaml"))
+        );
         assert_eq!(outbox_path(Some(String::new()), "/s/next_id", "/h", "v"), None);
     }
 }

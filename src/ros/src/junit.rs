@@ -26,10 +26,21 @@ pub fn render(suite: &str, cases: &[Case]) -> String {
         esc(suite), cases.len(), failures, total
     );
     for c in cases {
-        s += &format!("  <testcase classname=\"{}\" name=\"{}\" time=\"{:.3}\"", esc(suite), esc(&c.name), c.seconds);
+        s += &format!(
+            "  <testcase classname=\"{}\" name=\"{}\" time=\"{:.3}\"",
+            esc(suite),
+            esc(&c.name),
+            c.seconds
+        );
         match &c.failure {
             None => s += "/>\n",
-            Some(m) => s += &format!(">\n    <failure message=\"{}\">{}</failure>\n  </testcase>\n", esc(m), esc(m)),
+            Some(m) => {
+                s += &format!(
+                    ">\n    <failure message=\"{}\">{}</failure>\n  </testcase>\n",
+                    esc(m),
+                    esc(m)
+                )
+            }
         }
     }
     s += "</testsuite>\n";
@@ -55,7 +66,11 @@ pub fn finish(suite: &str, cases: &[Case]) -> i32 {
             return 1;
         }
     }
-    if cases.iter().all(|c| c.failure.is_none()) { 0 } else { 1 }
+    if cases.iter().all(|c| c.failure.is_none()) {
+        0
+    } else {
+        1
+    }
 }
 
 /// Run a named check, timing it and catching panics as failures.
@@ -66,7 +81,10 @@ pub fn run(name: &str, f: impl FnOnce() -> Result<(), String>) -> Case {
         Ok(Ok(())) => None,
         Ok(Err(e)) => Some(e),
         Err(p) => Some(
-            p.downcast_ref::<String>().cloned().or_else(|| p.downcast_ref::<&str>().map(|s| s.to_string())).unwrap_or_else(|| "panic".into()),
+            p.downcast_ref::<String>()
+                .cloned()
+                .or_else(|| p.downcast_ref::<&str>().map(|s| s.to_string()))
+                .unwrap_or_else(|| "panic".into()),
         ),
     };
     Case { name: name.to_string(), failure, seconds: t.elapsed().as_secs_f64() }

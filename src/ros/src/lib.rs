@@ -24,7 +24,11 @@ pub fn yaw_quaternion(yaw: f64) -> geometry_msgs::Quaternion {
 }
 
 /// nav_msgs/OccupancyGrid for a grid, as map_server fills it.
-pub fn ros_grid(grid: &OccupancyGrid, frame_id: &str, stamp: rosrust::Time) -> nav_msgs::OccupancyGrid {
+pub fn ros_grid(
+    grid: &OccupancyGrid,
+    frame_id: &str,
+    stamp: rosrust::Time,
+) -> nav_msgs::OccupancyGrid {
     let info = nav_msgs::MapMetaData {
         map_load_time: stamp,
         resolution: grid.resolution as f32,
@@ -41,9 +45,9 @@ pub fn ros_grid(grid: &OccupancyGrid, frame_id: &str, stamp: rosrust::Time) -> n
         data: grid.data.clone(),
     }
 }
-pub mod vision_io;
 pub mod instruction_outbox;
 pub mod outbox_queue;
+pub mod vision_io;
 pub mod vision_people_db;
 
 /// rosrust's TCPROS sockets keep Nagle's algorithm on: a small message sent while the
@@ -56,7 +60,9 @@ pub fn keep_sockets_low_latency() {
     std::thread::spawn(|| loop {
         if let Ok(dir) = std::fs::read_dir("/proc/self/fd") {
             for e in dir.flatten() {
-                let Some(fd) = e.file_name().to_str().and_then(|s| s.parse::<i32>().ok()) else { continue };
+                let Some(fd) = e.file_name().to_str().and_then(|s| s.parse::<i32>().ok()) else {
+                    continue;
+                };
                 let one: libc::c_int = 1;
                 // SAFETY: setsockopt only reads `one`; on a descriptor that is not a TCP
                 // socket (or was closed meanwhile) it returns an error and changes nothing.

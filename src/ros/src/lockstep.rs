@@ -82,7 +82,12 @@ impl Loop {
     }
 
     /// Subscribe and count each message once `callback` has handled it.
-    pub fn subscribe<T, F>(&self, topic: &str, queue: usize, callback: F) -> rosrust::error::Result<rosrust::Subscriber>
+    pub fn subscribe<T, F>(
+        &self,
+        topic: &str,
+        queue: usize,
+        callback: F,
+    ) -> rosrust::error::Result<rosrust::Subscriber>
     where
         T: rosrust::Message,
         F: Fn(T) + Send + 'static,
@@ -98,7 +103,11 @@ impl Loop {
     }
 
     /// Advertise a topic whose messages are counted.
-    pub fn publish<T: rosrust::Message>(&self, topic: &str, queue: usize) -> rosrust::error::Result<Counted<T>> {
+    pub fn publish<T: rosrust::Message>(
+        &self,
+        topic: &str,
+        queue: usize,
+    ) -> rosrust::error::Result<Counted<T>> {
         let resolved = self.resolve(topic);
         let publisher: rosrust::Publisher<T> = rosrust::publish(topic, queue)?;
         let mut s = lock(&self.shared.0);
@@ -148,7 +157,11 @@ impl Loop {
 
     /// Wait until everything `sent` counts on the topics this node reads has arrived; Err
     /// with what is still missing when `timeout` runs out.
-    pub fn wait_for(&self, sent: &Counts, timeout: Duration) -> Result<(), Vec<(String, String, u64)>> {
+    pub fn wait_for(
+        &self,
+        sent: &Counts,
+        timeout: Duration,
+    ) -> Result<(), Vec<(String, String, u64)>> {
         let deadline = Instant::now() + timeout;
         let mut s = lock(&self.shared.0);
         loop {
@@ -160,7 +173,12 @@ impl Loop {
             if now >= deadline || !rosrust::is_ok() {
                 return Err(missing);
             }
-            s = self.shared.1.wait_timeout(s, (deadline - now).min(Duration::from_millis(100))).unwrap_or_else(|e| e.into_inner()).0;
+            s = self
+                .shared
+                .1
+                .wait_timeout(s, (deadline - now).min(Duration::from_millis(100)))
+                .unwrap_or_else(|e| e.into_inner())
+                .0;
         }
     }
 }
@@ -187,7 +205,11 @@ impl<T: rosrust::Message> Counted<T> {
 }
 
 /// Whether every subscriber of `topic` that the master knows of is connected to `p`.
-fn all_connected<T: rosrust::Message>(p: &rosrust::Publisher<T>, topic: &str, state: &rosrust::api::SystemState) -> bool {
+fn all_connected<T: rosrust::Message>(
+    p: &rosrust::Publisher<T>,
+    topic: &str,
+    state: &rosrust::api::SystemState,
+) -> bool {
     let attached = p.subscriber_names();
     let me = rosrust::name();
     state
@@ -241,7 +263,14 @@ impl Member {
 
     fn answer(&self, stamp: f64, next: Wake) {
         let (topics, counts): (Vec<String>, Vec<u64>) = self.lp.totals().into_iter().unzip();
-        let msg = LockstepAck { stamp, node: self.lp.node().to_string(), next: next.to_f64(), triggers: self.triggers.clone(), topics, counts };
+        let msg = LockstepAck {
+            stamp,
+            node: self.lp.node().to_string(),
+            next: next.to_f64(),
+            triggers: self.triggers.clone(),
+            topics,
+            counts,
+        };
         if let Err(e) = self.ack.send(msg) {
             rosrust::ros_err!("lockstep: {} cannot answer on {ACK_TOPIC}: {e}", self.lp.node());
         }
@@ -264,7 +293,8 @@ impl Member {
             if step.turn != self.lp.node() {
                 continue;
             }
-            let Some(sent) = Counts::from_lists(&step.publishers, &step.topics, &step.counts) else {
+            let Some(sent) = Counts::from_lists(&step.publishers, &step.topics, &step.counts)
+            else {
                 rosrust::ros_err!("lockstep: a step whose publishers, topics and counts differ in length; ignored");
                 continue;
             };
@@ -285,7 +315,8 @@ impl Member {
                 continue;
             }
             if let Err(missing) = self.lp.wait_for(&sent, self.timeout) {
-                let list: Vec<String> = missing.iter().map(|(p, t, n)| format!("{n} on {t} from {p}")).collect();
+                let list: Vec<String> =
+                    missing.iter().map(|(p, t, n)| format!("{n} on {t} from {p}")).collect();
                 rosrust::ros_warn!(
                     "lockstep: {} runs step t = {:.3} without {} (waited {:.1} s; /lockstep_timeout)",
                     self.lp.node(), step.stamp, list.join(", "), self.timeout.as_secs_f64()

@@ -35,7 +35,13 @@ impl Stepper {
             let _ = tx.lock().unwrap_or_else(|e| e.into_inner()).send(m);
         })?;
         let step_pub = rosrust::publish(STEP_TOPIC, 100)?;
-        Ok(Stepper { coordinator: Coordinator::new(lp.node(), &members), acks, _ack_sub: ack_sub, step_pub, timeout: crate::lockstep::timeout() })
+        Ok(Stepper {
+            coordinator: Coordinator::new(lp.node(), &members),
+            acks,
+            _ack_sub: ack_sub,
+            step_pub,
+            timeout: crate::lockstep::timeout(),
+        })
     }
 
     /// Handle an answer that is not the one awaited: hellos, and late answers.
@@ -61,11 +67,14 @@ impl Stepper {
     pub fn turn(&mut self, lp: &Loop, t: f64, member: &str, join: bool) {
         if join {
             if let Err(topic) = lp.wait_connected(self.timeout) {
-                rosrust::ros_warn!("lockstep: {member} joins while {topic} still has a subscriber connecting");
+                rosrust::ros_warn!(
+                    "lockstep: {member} joins while {topic} still has a subscriber connecting"
+                );
             }
         }
         let (publishers, topics, counts) = self.coordinator.counts().to_lists();
-        let step = LockstepStep { stamp: t, turn: member.to_string(), join, publishers, topics, counts };
+        let step =
+            LockstepStep { stamp: t, turn: member.to_string(), join, publishers, topics, counts };
         if let Err(e) = self.step_pub.send(step) {
             rosrust::ros_err!("lockstep: cannot publish {STEP_TOPIC}: {e}");
         }
@@ -75,7 +84,13 @@ impl Stepper {
             match self.acks.recv_timeout(left.min(Duration::from_millis(200))) {
                 Ok(a) if a.node == member && (a.stamp - t).abs() < 1e-9 => {
                     let totals = sent_totals(&a);
-                    self.coordinator.answered(member, join, Wake::from_f64(a.next), a.triggers, &totals);
+                    self.coordinator.answered(
+                        member,
+                        join,
+                        Wake::from_f64(a.next),
+                        a.triggers,
+                        &totals,
+                    );
                     return;
                 }
                 Ok(a) => self.other_answer(lp, &a),
@@ -104,12 +119,20 @@ impl Stepper {
             let missing = self.coordinator.missing();
             let waiting = self.coordinator.waiting_to_join();
             if missing.len() == waiting.len() {
-                rosrust::ros_info!("lockstep: {} answered; the clock starts", self.coordinator.member_names().join(", "));
+                rosrust::ros_info!(
+                    "lockstep: {} answered; the clock starts",
+                    self.coordinator.member_names().join(", ")
+                );
                 return;
             }
-            let not_heard: Vec<String> = missing.into_iter().filter(|m| !waiting.contains(m)).collect();
+            let not_heard: Vec<String> =
+                missing.into_iter().filter(|m| !waiting.contains(m)).collect();
             if started.elapsed() >= join_limit {
-                rosrust::ros_warn!("lockstep: no hello from {} within {:.0} s; the clock starts without them", not_heard.join(", "), join_limit.as_secs_f64());
+                rosrust::ros_warn!(
+                    "lockstep: no hello from {} within {:.0} s; the clock starts without them",
+                    not_heard.join(", "),
+                    join_limit.as_secs_f64()
+                );
                 return;
             }
             if reported.elapsed() >= Duration::from_secs(5) {

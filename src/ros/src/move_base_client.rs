@@ -10,7 +10,9 @@
 
 use rosrust_msg::actionlib_msgs::{GoalID, GoalStatus, GoalStatusArray};
 use rosrust_msg::geometry_msgs::{Point, Pose, PoseStamped, Quaternion};
-use rosrust_msg::move_base_msgs::{MoveBaseActionFeedback, MoveBaseActionGoal, MoveBaseActionResult, MoveBaseGoal};
+use rosrust_msg::move_base_msgs::{
+    MoveBaseActionFeedback, MoveBaseActionGoal, MoveBaseActionResult, MoveBaseGoal,
+};
 use rosrust_msg::std_msgs::Header;
 use std::collections::VecDeque;
 use std::sync::{Arc, Mutex};
@@ -59,7 +61,11 @@ fn status_text(s: &GoalStatus) -> String {
         GoalStatus::LOST => "lost",
         _ => "unknown status",
     };
-    if s.text.is_empty() { name.to_string() } else { format!("{name}: {}", s.text) }
+    if s.text.is_empty() {
+        name.to_string()
+    } else {
+        format!("{name}: {}", s.text)
+    }
 }
 
 impl MoveBaseClient {
@@ -67,36 +73,39 @@ impl MoveBaseClient {
     pub fn new(ns: &str) -> rosrust::error::Result<MoveBaseClient> {
         let shared = Arc::new(Mutex::new(Shared::default()));
         let s1 = shared.clone();
-        let status_sub = rosrust::subscribe(&format!("{ns}/status"), 10, move |m: GoalStatusArray| {
-            let mut s = s1.lock().expect("client state");
-            s.status_seen = true;
-            if let Some(id) = s.current.clone() {
-                if m.status_list.iter().any(|g| g.goal_id.id == id) {
-                    s.acknowledged = true;
+        let status_sub =
+            rosrust::subscribe(&format!("{ns}/status"), 10, move |m: GoalStatusArray| {
+                let mut s = s1.lock().expect("client state");
+                s.status_seen = true;
+                if let Some(id) = s.current.clone() {
+                    if m.status_list.iter().any(|g| g.goal_id.id == id) {
+                        s.acknowledged = true;
+                    }
                 }
-            }
-        })?;
+            })?;
         let s2 = shared.clone();
-        let result_sub = rosrust::subscribe(&format!("{ns}/result"), 10, move |m: MoveBaseActionResult| {
-            let mut s = s2.lock().expect("client state");
-            if s.current.as_deref() != Some(m.status.goal_id.id.as_str()) {
-                return; // a goal we replaced
-            }
-            let event = match m.status.status {
-                GoalStatus::SUCCEEDED => GoalEvent::Succeeded,
-                GoalStatus::PREEMPTED | GoalStatus::RECALLED => GoalEvent::Cancelled,
-                _ => GoalEvent::Failed(status_text(&m.status)),
-            };
-            s.current = None;
-            s.events.push_back(event);
-        })?;
+        let result_sub =
+            rosrust::subscribe(&format!("{ns}/result"), 10, move |m: MoveBaseActionResult| {
+                let mut s = s2.lock().expect("client state");
+                if s.current.as_deref() != Some(m.status.goal_id.id.as_str()) {
+                    return; // a goal we replaced
+                }
+                let event = match m.status.status {
+                    GoalStatus::SUCCEEDED => GoalEvent::Succeeded,
+                    GoalStatus::PREEMPTED | GoalStatus::RECALLED => GoalEvent::Cancelled,
+                    _ => GoalEvent::Failed(status_text(&m.status)),
+                };
+                s.current = None;
+                s.events.push_back(event);
+            })?;
         let s3 = shared.clone();
-        let feedback_sub = rosrust::subscribe(&format!("{ns}/feedback"), 10, move |m: MoveBaseActionFeedback| {
-            let mut s = s3.lock().expect("client state");
-            if s.current.as_deref() == Some(m.status.goal_id.id.as_str()) {
-                s.feedback = Some(m.feedback.base_position);
-            }
-        })?;
+        let feedback_sub =
+            rosrust::subscribe(&format!("{ns}/feedback"), 10, move |m: MoveBaseActionFeedback| {
+                let mut s = s3.lock().expect("client state");
+                if s.current.as_deref() == Some(m.status.goal_id.id.as_str()) {
+                    s.feedback = Some(m.feedback.base_position);
+                }
+            })?;
         Ok(MoveBaseClient {
             goal_pub: rosrust::publish(&format!("{ns}/goal"), 10)?,
             cancel_pub: rosrust::publish(&format!("{ns}/cancel"), 10)?,
@@ -108,7 +117,8 @@ impl MoveBaseClient {
 
     /// The server listens to our goals and has sent at least one status.
     pub fn server_ready(&self) -> bool {
-        self.goal_pub.subscriber_count() > 0 && self.shared.lock().expect("client state").status_seen
+        self.goal_pub.subscriber_count() > 0
+            && self.shared.lock().expect("client state").status_seen
     }
 
     /// Send a goal (replacing any current one, which the server preempts).
@@ -131,7 +141,12 @@ impl MoveBaseClient {
             header: Header { seq: 0, stamp: now, frame_id: frame_id.to_string() },
             pose: Pose {
                 position: Point { x, y, z: 0.0 },
-                orientation: Quaternion { x: 0.0, y: 0.0, z: (yaw / 2.0).sin(), w: (yaw / 2.0).cos() },
+                orientation: Quaternion {
+                    x: 0.0,
+                    y: 0.0,
+                    z: (yaw / 2.0).sin(),
+                    w: (yaw / 2.0).cos(),
+                },
             },
         };
         let goal = MoveBaseActionGoal {
@@ -163,9 +178,15 @@ impl MoveBaseClient {
         if let Some(e) = s.events.pop_front() {
             return Some(e);
         }
-        if s.current.is_some() && !s.acknowledged && s.sent_at.is_some_and(|t| t.elapsed() > LOST_AFTER) {
+        if s.current.is_some()
+            && !s.acknowledged
+            && s.sent_at.is_some_and(|t| t.elapsed() > LOST_AFTER)
+        {
             s.current = None;
-            return Some(GoalEvent::Failed(format!("lost: the server did not acknowledge the goal within {} s", LOST_AFTER.as_secs())));
+            return Some(GoalEvent::Failed(format!(
+                "lost: the server did not acknowledge the goal within {} s",
+                LOST_AFTER.as_secs()
+            )));
         }
         None
     }

@@ -15,7 +15,8 @@ pub fn header(frame: &str, stamp: rosrust::Time) -> std_msgs::Header {
 pub fn time_from_sec(t: f64) -> rosrust::Time {
     // to the nearest nanosecond: truncating made 45.3 s read 45.299999999 s, and periods
     // measured between such stamps then fell short of their length by a nanosecond
-    let ns = considerate_nav::time::to_nanos(t.max(0.0)).min(u32::MAX as i64 * 1_000_000_000 + 999_999_999);
+    let ns = considerate_nav::time::to_nanos(t.max(0.0))
+        .min(u32::MAX as i64 * 1_000_000_000 + 999_999_999);
     rosrust::Time { sec: (ns / 1_000_000_000) as u32, nsec: (ns % 1_000_000_000) as u32 }
 }
 
@@ -59,7 +60,13 @@ pub fn twist2d(t: &geometry_msgs::Twist) -> Twist {
     Twist { vx: t.linear.x, vy: t.linear.y, wz: t.angular.z }
 }
 
-pub fn transform(parent: &str, child: &str, stamp: rosrust::Time, p: &Pose2D, z: f64) -> geometry_msgs::TransformStamped {
+pub fn transform(
+    parent: &str,
+    child: &str,
+    stamp: rosrust::Time,
+    p: &Pose2D,
+    z: f64,
+) -> geometry_msgs::TransformStamped {
     geometry_msgs::TransformStamped {
         header: header(parent, stamp),
         child_frame_id: child.to_string(),
@@ -74,7 +81,12 @@ pub fn tf_message(t: geometry_msgs::TransformStamped) -> tf2_msgs::TFMessage {
     tf2_msgs::TFMessage { transforms: vec![t] }
 }
 
-pub fn ros_scan(s: &LaserScan, frame: &str, stamp: rosrust::Time, scan_time: f64) -> sensor_msgs::LaserScan {
+pub fn ros_scan(
+    s: &LaserScan,
+    frame: &str,
+    stamp: rosrust::Time,
+    scan_time: f64,
+) -> sensor_msgs::LaserScan {
     let n = s.ranges.len();
     sensor_msgs::LaserScan {
         header: header(frame, stamp),
@@ -131,7 +143,9 @@ pub fn wait_for_map(use_map_topic: bool) -> Option<OccupancyGrid> {
         None
     } else {
         while rosrust::is_ok() {
-            if rosrust::wait_for_service("static_map", Some(std::time::Duration::from_secs(5))).is_ok() {
+            if rosrust::wait_for_service("static_map", Some(std::time::Duration::from_secs(5)))
+                .is_ok()
+            {
                 if let Ok(client) = rosrust::client::<nav_msgs::GetMap>("static_map") {
                     if let Ok(Ok(res)) = client.req(&nav_msgs::GetMapReq {}) {
                         return Some(grid_of(&res.map));
@@ -156,21 +170,32 @@ impl MapToOdom {
     }
 
     /// The same, counted for the lockstep loop.
-    pub fn listen_in(lp: &crate::lockstep::Loop, global_frame: &str, odom_frame: &str) -> (Self, rosrust::Subscriber) {
+    pub fn listen_in(
+        lp: &crate::lockstep::Loop,
+        global_frame: &str,
+        odom_frame: &str,
+    ) -> (Self, rosrust::Subscriber) {
         let (me, cb) = Self::callback(global_frame, odom_frame);
         (me, lp.subscribe("/tf", 1000, cb).expect("subscribe /tf"))
     }
 
-    fn callback(global_frame: &str, odom_frame: &str) -> (Self, impl Fn(tf2_msgs::TFMessage) + Send + 'static) {
+    fn callback(
+        global_frame: &str,
+        odom_frame: &str,
+    ) -> (Self, impl Fn(tf2_msgs::TFMessage) + Send + 'static) {
         let me = MapToOdom::default();
         let slot = me.0.clone();
         let (g, o) = (global_frame.to_string(), odom_frame.to_string());
         let cb = move |m: tf2_msgs::TFMessage| {
             for t in &m.transforms {
-                if t.header.frame_id.trim_start_matches('/') == g && t.child_frame_id.trim_start_matches('/') == o {
+                if t.header.frame_id.trim_start_matches('/') == g
+                    && t.child_frame_id.trim_start_matches('/') == o
+                {
                     if let Some(yaw) = yaw_of(&t.transform.rotation) {
-                        let p = Pose2D::new(t.transform.translation.x, t.transform.translation.y, yaw);
-                        *slot.lock().unwrap_or_else(|e| e.into_inner()) = Some((p, sec(&t.header.stamp)));
+                        let p =
+                            Pose2D::new(t.transform.translation.x, t.transform.translation.y, yaw);
+                        *slot.lock().unwrap_or_else(|e| e.into_inner()) =
+                            Some((p, sec(&t.header.stamp)));
                     }
                 }
             }

@@ -27,7 +27,10 @@ pub enum Settled {
     AlreadyHeld(Instruction),
     Rejected(Instruction, String),
     /// Its id was somebody else's: it goes out again under `new`.
-    Renumbered { old: i32, new: i32 },
+    Renumbered {
+        old: i32,
+        new: i32,
+    },
     /// It needed a new id and none could be had.
     Dropped(Instruction, String),
 }
@@ -62,7 +65,14 @@ impl OutboxQueue {
         }
         match load(&path) {
             Ok(stored) => {
-                q.queue = stored.into_iter().map(|s| Pending { msg: to_msg(&s.instruction, Instruction::PENDING, 0.0, 0.0, ""), sends: s.sends, last: None }).collect();
+                q.queue = stored
+                    .into_iter()
+                    .map(|s| Pending {
+                        msg: to_msg(&s.instruction, Instruction::PENDING, 0.0, 0.0, ""),
+                        sends: s.sends,
+                        last: None,
+                    })
+                    .collect();
                 (q, None)
             }
             Err(e) => {
@@ -71,7 +81,12 @@ impl OutboxQueue {
                     Ok(()) => format!("moved aside to {}", aside.display()),
                     Err(m) => format!("could not be moved aside ({m}); it will be overwritten"),
                 };
-                (q, Some(format!("{e}; the unsent instructions in it are not resent, the file {moved}")))
+                (
+                    q,
+                    Some(format!(
+                        "{e}; the unsent instructions in it are not resent, the file {moved}"
+                    )),
+                )
             }
         }
     }
@@ -99,7 +114,11 @@ impl OutboxQueue {
 
     /// Apply the planner's answers. `next_id` hands out a fresh id for one whose id was
     /// taken; instructions chained to it (previous_id) follow it to the new id.
-    pub fn settle(&mut self, acks: &HashMap<i32, Ack>, mut next_id: impl FnMut() -> Result<i32, String>) -> Result<Vec<Settled>, String> {
+    pub fn settle(
+        &mut self,
+        acks: &HashMap<i32, Ack>,
+        mut next_id: impl FnMut() -> Result<i32, String>,
+    ) -> Result<Vec<Settled>, String> {
         let mut out = Vec::new();
         let mut keep = VecDeque::new();
         while let Some(mut p) = self.queue.pop_front() {
@@ -108,7 +127,9 @@ impl OutboxQueue {
             match ack {
                 None => keep.push_back(p),
                 Some(Ack::Accepted) => out.push(Settled::Accepted(p.msg)),
-                Some(Ack::Rejected(r)) if r.contains("duplicate id") && p.sends > 1 => out.push(Settled::AlreadyHeld(p.msg)),
+                Some(Ack::Rejected(r)) if r.contains("duplicate id") && p.sends > 1 => {
+                    out.push(Settled::AlreadyHeld(p.msg))
+                }
                 Some(Ack::Rejected(r)) if r.contains("duplicate id") => match next_id() {
                     Ok(new) => {
                         let old = p.msg.id;
@@ -138,7 +159,13 @@ impl OutboxQueue {
     /// Publish (through `send`) each instruction never sent, and, when `answerer_present`,
     /// each sent more than `resend_after` ago without an answer. Without a planner to
     /// answer, a re-send would only repeat the message to other listeners.
-    pub fn send_due(&mut self, now: Instant, resend_after: Duration, answerer_present: bool, mut send: impl FnMut(&Instruction) -> bool) -> Result<usize, String> {
+    pub fn send_due(
+        &mut self,
+        now: Instant,
+        resend_after: Duration,
+        answerer_present: bool,
+        mut send: impl FnMut(&Instruction) -> bool,
+    ) -> Result<usize, String> {
         let mut sent = 0;
         for p in self.queue.iter_mut() {
             let due = match p.last {
@@ -162,19 +189,24 @@ impl OutboxQueue {
         let stored: Vec<Stored> = self
             .queue
             .iter()
-            .map(|p| Ok(Stored { sends: p.sends, instruction: from_msg(&p.msg, p.msg.start_time)? }))
+            .map(|p| {
+                Ok(Stored { sends: p.sends, instruction: from_msg(&p.msg, p.msg.start_time)? })
+            })
             .collect::<Result<_, String>>()?;
-        let text = serde_yaml_ng::to_string(&stored).map_err(|e| format!("{}: cannot encode: {e}", path.display()))?;
+        let text = serde_yaml_ng::to_string(&stored)
+            .map_err(|e| format!("{}: cannot encode: {e}", path.display()))?;
         crate::verbal_io::write_atomic(path, text.as_bytes())
     }
 }
 
 fn load(path: &Path) -> Result<Vec<Stored>, String> {
-    let text = std::fs::read_to_string(path).map_err(|e| format!("{}: cannot read: {e}", path.display()))?;
+    let text = std::fs::read_to_string(path)
+        .map_err(|e| format!("{}: cannot read: {e}", path.display()))?;
     if text.trim().is_empty() {
         return Ok(Vec::new());
     }
-    serde_yaml_ng::from_str(&text).map_err(|e| format!("{}: not an instruction outbox: {e}", path.display()))
+    serde_yaml_ng::from_str(&text)
+        .map_err(|e| format!("{}: not an instruction outbox: {e}", path.display()))
 }
 
 #[cfg(test)]
@@ -182,11 +214,27 @@ mod tests {
     use super::*;
 
     fn msg(id: i32, previous_id: i32) -> Instruction {
-        Instruction { id, previous_id, gamma: 1.0, beta: 0.9, destination: 3, duration: 30.0, start_time: 100.0, function: "remind".into(), target: "bob".into(), type_: Instruction::TYPE_ROBOT, ..Default::default() }
+        Instruction {
+            id,
+            previous_id,
+            gamma: 1.0,
+            beta: 0.9,
+            destination: 3,
+            duration: 30.0,
+            start_time: 100.0,
+            function: "remind".into(),
+            target: "bob".into(),
+            type_: Instruction::TYPE_ROBOT,
+            ..Default::default()
+        }
     }
 
     fn folder() -> PathBuf {
-        let d = std::env::temp_dir().join(format!("outbox-test-{}-{:?}", std::process::id(), std::thread::current().id()));
+        let d = std::env::temp_dir().join(format!(
+            "outbox-test-{}-{:?}",
+            std::process::id(),
+            std::thread::current().id()
+        ));
         let _ = std::fs::remove_dir_all(&d);
         d
     }
@@ -236,9 +284,17 @@ mod tests {
         send_all(&mut q, t0, true);
         send_all(&mut q, t0 + Duration::from_secs(5), true); // 9 now sent twice
         let mut fresh = 100;
-        let acks = HashMap::from([(7, Ack::Rejected("duplicate id 7".into())), (9, Ack::Rejected("duplicate id 9".into()))]);
+        let acks = HashMap::from([
+            (7, Ack::Rejected("duplicate id 7".into())),
+            (9, Ack::Rejected("duplicate id 9".into())),
+        ]);
         // both were sent twice: the planner holds them
-        let settled = q.settle(&acks, || { fresh += 1; Ok(fresh) }).unwrap();
+        let settled = q
+            .settle(&acks, || {
+                fresh += 1;
+                Ok(fresh)
+            })
+            .unwrap();
         assert_eq!(settled.len(), 2);
         assert!(settled.iter().all(|s| matches!(s, Settled::AlreadyHeld(_))));
         assert_eq!(q.ids(), vec![8]);
@@ -247,10 +303,15 @@ mod tests {
         q.push(msg(7, Instruction::NONE)).unwrap();
         q.push(msg(8, 7)).unwrap();
         send_all(&mut q, t0, true);
-        let acks = HashMap::from([(7, Ack::Rejected("duplicate id 7".into())), (8, Ack::Rejected("bad destination".into()))]);
+        let acks = HashMap::from([
+            (7, Ack::Rejected("duplicate id 7".into())),
+            (8, Ack::Rejected("bad destination".into())),
+        ]);
         let settled = q.settle(&acks, || Ok(500)).unwrap();
         assert!(settled.contains(&Settled::Renumbered { old: 7, new: 500 }));
-        assert!(settled.iter().any(|s| matches!(s, Settled::Rejected(m, r) if m.id == 8 && r == "bad destination")));
+        assert!(settled
+            .iter()
+            .any(|s| matches!(s, Settled::Rejected(m, r) if m.id == 8 && r == "bad destination")));
         assert_eq!(q.ids(), vec![500]);
         // renumbered: sent again at once
         assert_eq!(send_all(&mut q, t0, false), vec![500]);

@@ -46,12 +46,19 @@ fn heat(v: f64) -> ColorRGBA {
 
 fn marker(v: &View, ns: &str, id: i32, kind: i32, x: f64, y: f64, z: f64) -> Marker {
     Marker {
-        header: Header { seq: 0, stamp: rosrust::Time::from_nanos((v.now.max(0.0) * 1e9) as i64), frame_id: v.frame_id.to_string() },
+        header: Header {
+            seq: 0,
+            stamp: rosrust::Time::from_nanos((v.now.max(0.0) * 1e9) as i64),
+            frame_id: v.frame_id.to_string(),
+        },
         ns: ns.into(),
         id,
         type_: kind,
         action: Marker::ADD as i32,
-        pose: Pose { position: Point { x, y, z }, orientation: Quaternion { x: 0.0, y: 0.0, z: 0.0, w: 1.0 } },
+        pose: Pose {
+            position: Point { x, y, z },
+            orientation: Quaternion { x: 0.0, y: 0.0, z: 0.0, w: 1.0 },
+        },
         scale: Vector3 { x: 0.3, y: 0.3, z: 0.3 },
         color: rgba(1.0, 1.0, 1.0, 1.0),
         frame_locked: false,
@@ -60,7 +67,10 @@ fn marker(v: &View, ns: &str, id: i32, kind: i32, x: f64, y: f64, z: f64) -> Mar
 }
 
 fn delete(v: &View, ns: &str, id: i32) -> Marker {
-    Marker { action: Marker::DELETE as i32, ..marker(v, ns, id, Marker::SPHERE as i32, 0.0, 0.0, 0.0) }
+    Marker {
+        action: Marker::DELETE as i32,
+        ..marker(v, ns, id, Marker::SPHERE as i32, 0.0, 0.0, 0.0)
+    }
 }
 
 /// The expected reward at each node (Eq. 4-4 at the nodes).
@@ -68,14 +78,18 @@ pub fn ripple(graph: &Graph, tasks: &[Task], speed: f64) -> Vec<f64> {
     let finished: std::collections::HashSet<i64> =
         tasks.iter().filter(|t| t.state == TaskState::Done).map(|t| t.instruction.id).collect();
     let done = |id: i64| finished.contains(&id);
-    let eligible: Vec<&Task> =
-        tasks.iter().filter(|t| t.is_open() && t.instruction.previous_id.is_none_or(done)).collect();
+    let eligible: Vec<&Task> = tasks
+        .iter()
+        .filter(|t| t.is_open() && t.instruction.previous_id.is_none_or(done))
+        .collect();
     (0..graph.len())
         .map(|n| {
             eligible
                 .iter()
                 .filter_map(|t| graph.index(t.instruction.destination).map(|m| (t, m)))
-                .map(|(t, m)| reward(t.instruction.gamma, t.instruction.beta, graph.distance(n, m) / speed))
+                .map(|(t, m)| {
+                    reward(t.instruction.gamma, t.instruction.beta, graph.distance(n, m) / speed)
+                })
                 .sum()
         })
         .collect()
@@ -111,13 +125,22 @@ pub fn build(v: &View) -> MarkerArray {
             .tasks
             .iter()
             .filter(|t| t.is_open() && t.instruction.destination == node_id)
-            .map(|t| format!("#{} {} {} {:.2}", t.instruction.id, t.instruction.function, t.instruction.target, t.instruction.reward_at(v.now)))
+            .map(|t| {
+                format!(
+                    "#{} {} {} {:.2}",
+                    t.instruction.id,
+                    t.instruction.function,
+                    t.instruction.target,
+                    t.instruction.reward_at(v.now)
+                )
+            })
             .collect();
         if here.is_empty() {
             out.push(delete(v, "pending", n as i32));
         } else {
             let (x, y) = xy(g, n);
-            let mut t = marker(v, "pending", n as i32, Marker::TEXT_VIEW_FACING as i32, x, y - 0.35, 0.6);
+            let mut t =
+                marker(v, "pending", n as i32, Marker::TEXT_VIEW_FACING as i32, x, y - 0.35, 0.6);
             t.scale.z = 0.16;
             t.color = rgba(1.0, 0.85, 0.2, 1.0);
             t.text = here.join("\n");
@@ -125,13 +148,18 @@ pub fn build(v: &View) -> MarkerArray {
         }
     }
     // The planned sequence.
-    let dest_of: std::collections::HashMap<i64, i64> = v.tasks.iter().map(|t| (t.instruction.id, t.instruction.destination)).collect();
+    let dest_of: std::collections::HashMap<i64, i64> =
+        v.tasks.iter().map(|t| (t.instruction.id, t.instruction.destination)).collect();
     let dest_xy = |id: i64| dest_of.get(&id).and_then(|&d| g.index(d)).map(|i| xy(g, i));
     let mut pts: Vec<Point> = Vec::new();
     if let Some((x, y)) = v.robot {
         pts.push(Point { x, y, z: 0.05 });
     }
-    pts.extend(v.status.plan.iter().filter_map(|&id| dest_xy(id)).map(|(x, y)| Point { x, y, z: 0.05 }));
+    pts.extend(v.status.plan.iter().filter_map(|&id| dest_xy(id)).map(|(x, y)| Point {
+        x,
+        y,
+        z: 0.05,
+    }));
     if pts.len() >= 2 {
         let mut l = marker(v, "plan", 0, Marker::LINE_STRIP as i32, 0.0, 0.0, 0.0);
         l.scale = Vector3 { x: 0.06, y: 0.0, z: 0.0 };
@@ -180,16 +208,30 @@ mod tests {
     fn task(id: i64, dest: i64, state: TaskState) -> Task {
         Task {
             instruction: Instruction {
-                id, previous_id: None, gamma: 8.0, beta: 0.9, kind: InstructionType::Human, start_time: 0.0, duration: 1.0,
-                source: "a".into(), target: "b".into(), status: String::new(), function: "chat".into(), destination: dest,
+                id,
+                previous_id: None,
+                gamma: 8.0,
+                beta: 0.9,
+                kind: InstructionType::Human,
+                start_time: 0.0,
+                duration: 1.0,
+                source: "a".into(),
+                target: "b".into(),
+                status: String::new(),
+                function: "chat".into(),
+                destination: dest,
             },
-            state, reward: 0.0, completed_at: (state == TaskState::Done).then_some(5.0), reason: String::new(),
+            state,
+            reward: 0.0,
+            completed_at: (state == TaskState::Done).then_some(5.0),
+            reason: String::new(),
         }
     }
 
     #[test]
     fn ripple_peaks_at_the_instruction_and_decays_with_distance() {
-        let r = ripple(&graph(), &[task(1, 2, TaskState::Pending), task(2, 0, TaskState::Done)], 1.0);
+        let r =
+            ripple(&graph(), &[task(1, 2, TaskState::Pending), task(2, 0, TaskState::Done)], 1.0);
         assert_eq!(r[2], 8.0);
         assert!((r[1] - 8.0 * 0.9f64.powi(2)).abs() < 1e-12);
         assert!(r[0] < r[1]);
@@ -198,11 +240,41 @@ mod tests {
     #[test]
     fn markers_cover_ripple_pending_plan_target_and_done() {
         let g = graph();
-        let tasks = vec![task(1, 2, TaskState::Active), task(2, 1, TaskState::Pending), task(3, 0, TaskState::Done)];
-        let status = Status { plan: vec![1, 2], target: Some(1), ..Status { pending: vec![], active: vec![], done: vec![], accumulated_reward: 0.0, navigation_time: 0.0, processing_time: 0.0, decision_time: 0.0, time_ratio: 0.0, last_error: String::new(), plan: vec![], goal_node: None, target: None } };
-        let v = View { graph: &g, tasks: &tasks, status: &status, now: 10.0, speed: 1.0, frame_id: "map", robot: Some((0.0, 0.0)) };
+        let tasks = vec![
+            task(1, 2, TaskState::Active),
+            task(2, 1, TaskState::Pending),
+            task(3, 0, TaskState::Done),
+        ];
+        let status = Status {
+            plan: vec![1, 2],
+            target: Some(1),
+            ..Status {
+                pending: vec![],
+                active: vec![],
+                done: vec![],
+                accumulated_reward: 0.0,
+                navigation_time: 0.0,
+                processing_time: 0.0,
+                decision_time: 0.0,
+                time_ratio: 0.0,
+                last_error: String::new(),
+                plan: vec![],
+                goal_node: None,
+                target: None,
+            }
+        };
+        let v = View {
+            graph: &g,
+            tasks: &tasks,
+            status: &status,
+            now: 10.0,
+            speed: 1.0,
+            frame_id: "map",
+            robot: Some((0.0, 0.0)),
+        };
         let m = build(&v).markers;
-        let added = |ns: &str| m.iter().filter(|x| x.ns == ns && x.action == Marker::ADD as i32).count();
+        let added =
+            |ns: &str| m.iter().filter(|x| x.ns == ns && x.action == Marker::ADD as i32).count();
         assert_eq!(added("ripple"), 3);
         assert_eq!(added("pending"), 2);
         assert_eq!(added("plan"), 1);

@@ -126,7 +126,9 @@ pub fn parse_string(bytes: &[u8]) -> Result<&[u8], String> {
 /// The message for an instruction the analyser produced (report-back fields empty).
 pub fn instruction_msg(x: &InstructionSpec) -> Result<InstructionMsg, String> {
     let fits = |v: i64, field: &str| {
-        i32::try_from(v).map(|_| ()).map_err(|_| format!("instruction {}: {field} {v} does not fit an int32", x.id))
+        i32::try_from(v)
+            .map(|_| ())
+            .map_err(|_| format!("instruction {}: {field} {v} does not fit an int32", x.id))
     };
     let (Some(gamma), Some(beta)) = (x.gamma, x.beta) else {
         return Err(format!("instruction {}: gamma and beta must be set", x.id));
@@ -191,11 +193,11 @@ impl PersistentIds {
         let from_clock = (unix_s.saturating_sub(ID_EPOCH_S) as i64) * IDS_PER_SECOND + 1;
         let stored = match &file {
             Some(f) if f.exists() => {
-                let text = std::fs::read_to_string(f).map_err(|e| format!("{}: cannot read: {e}", f.display()))?;
-                let v: i64 = text
-                    .trim()
-                    .parse()
-                    .map_err(|_| format!("{}: {:?} is not the next instruction id", f.display(), text.trim()))?;
+                let text = std::fs::read_to_string(f)
+                    .map_err(|e| format!("{}: cannot read: {e}", f.display()))?;
+                let v: i64 = text.trim().parse().map_err(|_| {
+                    format!("{}: {:?} is not the next instruction id", f.display(), text.trim())
+                })?;
                 v
             }
             _ => 0,
@@ -212,7 +214,9 @@ impl PersistentIds {
         let first = self.next;
         let after = first + n as i64;
         if after > i32::MAX as i64 {
-            return Err(format!("instruction ids are exhausted (next {first} does not fit an int32)"));
+            return Err(format!(
+                "instruction ids are exhausted (next {first} does not fit an int32)"
+            ));
         }
         if let Some(f) = &self.file {
             write_atomic(f, format!("{after}\n").as_bytes())?;
@@ -227,9 +231,11 @@ impl PersistentIds {
 /// private (0700) when missing.
 pub(crate) fn write_atomic(path: &Path, bytes: &[u8]) -> Result<(), String> {
     if let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
-        considerate_planning::persist::create_private_dir(dir).map_err(|err| format!("{}: cannot create its folder: {err}", path.display()))?;
+        considerate_planning::persist::create_private_dir(dir)
+            .map_err(|err| format!("{}: cannot create its folder: {err}", path.display()))?;
     }
-    considerate_planning::persist::atomic_write(path, bytes, 0o600).map_err(|err| format!("{}: cannot write: {err}", path.display()))
+    considerate_planning::persist::atomic_write(path, bytes, 0o600)
+        .map_err(|err| format!("{}: cannot write: {err}", path.display()))
 }
 
 /// Topic name for a per-device topic: relative names go under `/speech/`.
@@ -252,7 +258,8 @@ pub fn device_topic(name: &str) -> Result<String, String> {
 /// Printable and short: for log lines that quote user text.
 pub fn excerpt(bytes: &[u8], max_chars: usize) -> String {
     let s = String::from_utf8_lossy(&bytes[..bytes.len().min(max_chars * 4)]);
-    let mut out: String = s.chars().take(max_chars).map(|c| if c.is_control() { ' ' } else { c }).collect();
+    let mut out: String =
+        s.chars().take(max_chars).map(|c| if c.is_control() { ' ' } else { c }).collect();
     if s.chars().count() > max_chars || bytes.len() > max_chars * 4 {
         out.push_str("...");
     }
@@ -291,7 +298,11 @@ mod tests {
     #[test]
     fn spoken_text_is_parsed_from_its_bytes_like_the_generated_type() {
         let m = SpokenText {
-            header: Header { seq: 3, stamp: rosrust::Time { sec: 7, nsec: 9 }, frame_id: "phone".into() },
+            header: Header {
+                seq: 3,
+                stamp: rosrust::Time { sec: 7, nsec: 9 },
+                frame_id: "phone".into(),
+            },
             device_address: "10.0.0.11".into(),
             text: "Chat with me, I feel bad.".into(),
         };
@@ -303,7 +314,10 @@ mod tests {
         // the raw wrapper decodes the same bytes without looking at them
         let raw = Raw::<SpokenText>::decode_slice(&m.encode_vec().unwrap()).unwrap();
         assert_eq!(raw.bytes, b);
-        assert_eq!(<Raw<SpokenText> as rosrust::Message>::md5sum(), <SpokenText as rosrust::Message>::md5sum());
+        assert_eq!(
+            <Raw<SpokenText> as rosrust::Message>::md5sum(),
+            <SpokenText as rosrust::Message>::md5sum()
+        );
         assert_eq!(<Raw<StringMsg> as rosrust::Message>::msg_type(), "std_msgs/String");
     }
 
@@ -314,7 +328,11 @@ mod tests {
         assert_eq!(parse_string(&b).unwrap(), &[0xff, b'b']);
         assert!(parse_string(&b[..5]).unwrap_err().contains("malformed"));
         assert!(parse_spoken_text(&[1, 2, 3]).unwrap_err().contains("header.seq"));
-        let mut s = body(&SpokenText { device_address: "x".into(), text: "hello".into(), ..Default::default() });
+        let mut s = body(&SpokenText {
+            device_address: "x".into(),
+            text: "hello".into(),
+            ..Default::default()
+        });
         let n = s.len();
         s[n - 9] = 200; // text length larger than what follows
         assert!(parse_spoken_text(&s).unwrap_err().contains("text"));
@@ -338,10 +356,20 @@ mod tests {
             destination: 8,
         };
         let m = instruction_msg(&spec).unwrap();
-        assert_eq!((m.id, m.previous_id, m.gamma, m.beta, m.type_), (12, 11, 3.0, 0.94, InstructionMsg::TYPE_HUMAN));
-        assert_eq!((m.start_time, m.duration, m.destination, m.state), (100.5, 4.0, 8, InstructionMsg::PENDING));
-        assert_eq!((m.source.as_str(), m.target.as_str(), m.status.as_str(), m.function.as_str()), ("Carol", "Carol", "neutral", "report"));
-        let first = instruction_msg(&InstructionSpec { previous_id: None, ..spec.clone() }).unwrap();
+        assert_eq!(
+            (m.id, m.previous_id, m.gamma, m.beta, m.type_),
+            (12, 11, 3.0, 0.94, InstructionMsg::TYPE_HUMAN)
+        );
+        assert_eq!(
+            (m.start_time, m.duration, m.destination, m.state),
+            (100.5, 4.0, 8, InstructionMsg::PENDING)
+        );
+        assert_eq!(
+            (m.source.as_str(), m.target.as_str(), m.status.as_str(), m.function.as_str()),
+            ("Carol", "Carol", "neutral", "report")
+        );
+        let first =
+            instruction_msg(&InstructionSpec { previous_id: None, ..spec.clone() }).unwrap();
         assert_eq!(first.previous_id, InstructionMsg::NONE);
         assert!(instruction_msg(&InstructionSpec { id: 1 << 40, ..spec.clone() }).is_err());
         assert!(instruction_msg(&InstructionSpec { gamma: None, ..spec }).is_err());
@@ -364,14 +392,20 @@ mod tests {
             activity: " ".into(),
         };
         let h = human_from_request(&req);
-        assert_eq!((h.gender, h.age, h.location, h.room, h.activity.clone()), (Some(Gender::Female), None, None, Some(5), None));
+        assert_eq!(
+            (h.gender, h.age, h.location, h.room, h.activity.clone()),
+            (Some(Gender::Female), None, None, Some(5), None)
+        );
         assert_eq!(h.shirt_color, [1, 2, 3]);
         let h2 = human_from_request(&RegisterHumanReq {
             human: HumanMsg { age: 70, location: 4, gender: true, ..req.human.clone() },
             room: RegisterHumanReq::ROOM_UNKNOWN,
             activity: "reading".into(),
         });
-        assert_eq!((h2.gender, h2.age, h2.location, h2.room), (Some(Gender::Male), Some(70), Some(4), None));
+        assert_eq!(
+            (h2.gender, h2.age, h2.location, h2.room),
+            (Some(Gender::Male), Some(70), Some(4), None)
+        );
         assert_eq!(h2.activity.as_deref(), Some("reading"));
     }
 
@@ -406,7 +440,9 @@ mod tests {
         sorted.dedup();
         assert_eq!(sorted.len(), seen.len());
         std::fs::write(&file, "garbage").unwrap();
-        assert!(PersistentIds::open(Some(file.clone()), t).unwrap_err().contains("not the next instruction id"));
+        assert!(PersistentIds::open(Some(file.clone()), t)
+            .unwrap_err()
+            .contains("not the next instruction id"));
         let _ = std::fs::remove_dir_all(&dir);
     }
 

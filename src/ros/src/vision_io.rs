@@ -2,18 +2,23 @@
 //! Every conversion checks what it is given and says what is wrong, so the
 //! node can skip a bad frame with a reason instead of misreading it.
 
+use considerate_planning::priority::RewardModel;
 use considerate_vision::activity::ACTIVITIES;
 use considerate_vision::detector::Detection;
 use considerate_vision::image::{DepthImage, RgbImage};
 use considerate_vision::localize::Intrinsics;
 use considerate_vision::pipeline::FrameResult;
-use considerate_planning::priority::RewardModel;
 use considerate_vision::selfgen::Suggestion;
 use nalgebra::{Isometry3, Quaternion, Translation3, UnitQuaternion};
-use rosrust_msg::considerate_msgs::{BoundingBox, Instruction, PersonPercept, Skeleton as SkeletonMsg};
+use rosrust_msg::considerate_msgs::{
+    BoundingBox, Instruction, PersonPercept, Skeleton as SkeletonMsg,
+};
 use rosrust_msg::{geometry_msgs, sensor_msgs, std_msgs};
 
-fn check_layout(m: &sensor_msgs::Image, bytes_per_pixel: usize) -> Result<(usize, usize, usize), String> {
+fn check_layout(
+    m: &sensor_msgs::Image,
+    bytes_per_pixel: usize,
+) -> Result<(usize, usize, usize), String> {
     let (w, h, step) = (m.width as usize, m.height as usize, m.step as usize);
     if w == 0 || h == 0 {
         return Err(format!("{}x{} image is empty", w, h));
@@ -22,7 +27,13 @@ fn check_layout(m: &sensor_msgs::Image, bytes_per_pixel: usize) -> Result<(usize
         return Err(format!("step {step} is less than width {w} x {bytes_per_pixel} bytes"));
     }
     if m.data.len() < step * h {
-        return Err(format!("data has {} bytes, {}x{} with step {step} needs {}", m.data.len(), w, h, step * h));
+        return Err(format!(
+            "data has {} bytes, {}x{} with step {step} needs {}",
+            m.data.len(),
+            w,
+            h,
+            step * h
+        ));
     }
     Ok((w, h, step))
 }
@@ -72,7 +83,8 @@ pub fn depth_from_msg(m: &sensor_msgs::Image) -> Result<DepthImage, String> {
                 for x in 0..w {
                     let o = y * step + 4 * x;
                     let b = [m.data[o], m.data[o + 1], m.data[o + 2], m.data[o + 3]];
-                    d.data[y * w + x] = if big { f32::from_be_bytes(b) } else { f32::from_le_bytes(b) };
+                    d.data[y * w + x] =
+                        if big { f32::from_be_bytes(b) } else { f32::from_le_bytes(b) };
                 }
             }
             Ok(d)
@@ -87,20 +99,34 @@ pub fn intrinsics(info: &sensor_msgs::CameraInfo) -> Result<Intrinsics, String> 
 
 /// The K of `info`, rescaled when its image size differs from the image's
 /// (a camera_info for 640x480 with a 320x240 image).
-pub fn intrinsics_for(info: &sensor_msgs::CameraInfo, width: usize, height: usize) -> Result<Intrinsics, String> {
+pub fn intrinsics_for(
+    info: &sensor_msgs::CameraInfo,
+    width: usize,
+    height: usize,
+) -> Result<Intrinsics, String> {
     let k = intrinsics(info)?;
     if k.width == width && k.height == height {
         return Ok(k);
     }
     let (sx, sy) = (width as f64 / k.width as f64, height as f64 / k.height as f64);
     if (sx - sy).abs() > 0.02 {
-        return Err(format!("camera_info is for {}x{}, the image is {}x{}: not the same aspect", k.width, k.height, width, height));
+        return Err(format!(
+            "camera_info is for {}x{}, the image is {}x{}: not the same aspect",
+            k.width, k.height, width, height
+        ));
     }
     Ok(Intrinsics { fx: k.fx * sx, fy: k.fy * sy, cx: k.cx * sx, cy: k.cy * sy, width, height })
 }
 
 /// A little-endian, tightly packed sensor_msgs/Image.
-fn image_msg(header: std_msgs::Header, width: usize, height: usize, encoding: &str, bytes_per_pixel: usize, data: Vec<u8>) -> sensor_msgs::Image {
+fn image_msg(
+    header: std_msgs::Header,
+    width: usize,
+    height: usize,
+    encoding: &str,
+    bytes_per_pixel: usize,
+    data: Vec<u8>,
+) -> sensor_msgs::Image {
     sensor_msgs::Image {
         header,
         height: height as u32,
@@ -119,7 +145,11 @@ pub fn rgb_to_msg(img: &RgbImage, header: std_msgs::Header) -> sensor_msgs::Imag
 /// A depth image as 16UC1 (millimetres, 0 = no reading, as naoqi_driver
 /// publishes it) or 32FC1 (metres); little-endian. Readings beyond 65.535 m
 /// or not finite are no reading.
-pub fn depth_to_msg(d: &DepthImage, encoding: &str, header: std_msgs::Header) -> Result<sensor_msgs::Image, String> {
+pub fn depth_to_msg(
+    d: &DepthImage,
+    encoding: &str,
+    header: std_msgs::Header,
+) -> Result<sensor_msgs::Image, String> {
     let (bpp, data): (usize, Vec<u8>) = match encoding {
         "16UC1" => (
             2,
@@ -127,11 +157,18 @@ pub fn depth_to_msg(d: &DepthImage, encoding: &str, header: std_msgs::Header) ->
                 .iter()
                 .flat_map(|&z| {
                     let mm = (z as f64 * 1000.0).round();
-                    (if z.is_finite() && z > 0.0 && mm <= u16::MAX as f64 { mm as u16 } else { 0 }).to_le_bytes()
+                    (if z.is_finite() && z > 0.0 && mm <= u16::MAX as f64 { mm as u16 } else { 0 })
+                        .to_le_bytes()
                 })
                 .collect(),
         ),
-        "32FC1" => (4, d.data.iter().flat_map(|&z| (if z.is_finite() { z } else { 0.0 }).to_le_bytes()).collect()),
+        "32FC1" => (
+            4,
+            d.data
+                .iter()
+                .flat_map(|&z| (if z.is_finite() { z } else { 0.0 }).to_le_bytes())
+                .collect(),
+        ),
         e => return Err(format!("depth encoding {e:?} is neither 16UC1 (mm) nor 32FC1 (m)")),
     };
     Ok(image_msg(header, d.width, d.height, encoding, bpp, data))
@@ -185,13 +222,21 @@ pub fn percept_msgs(r: &FrameResult) -> Vec<PersonPercept> {
         .iter()
         .map(|p| {
             let d = &r.detections[p.detection];
-            let classes = |v: &[usize]| v.iter().map(|&i| r.detections[i].class.to_string()).collect::<Vec<_>>();
-            let pos = p.position.map(|q| geometry_msgs::Point { x: q.x, y: q.y, z: q.z }).unwrap_or_default();
+            let classes = |v: &[usize]| {
+                v.iter().map(|&i| r.detections[i].class.to_string()).collect::<Vec<_>>()
+            };
+            let pos = p
+                .position
+                .map(|q| geometry_msgs::Point { x: q.x, y: q.y, z: q.z })
+                .unwrap_or_default();
             PersonPercept {
                 box_: box_msg(d),
                 name: p.identity.as_ref().map(|i| i.name.clone()).unwrap_or_default(),
                 identity_distance: p.identity.as_ref().map_or(-1.0, |i| i.distance as f32),
-                shirt_color: p.shirt.map(|s| s.iter().flatten().copied().collect()).unwrap_or_default(),
+                shirt_color: p
+                    .shirt
+                    .map(|s| s.iter().flatten().copied().collect())
+                    .unwrap_or_default(),
                 localized: p.position.is_some(),
                 position: pos,
                 room: p.place.as_ref().map(|pl| pl.room.clone()).unwrap_or_default(),
@@ -199,7 +244,12 @@ pub fn percept_msgs(r: &FrameResult) -> Vec<PersonPercept> {
                 activity: p.activity.label.clone(),
                 detailed: p.activity.detailed,
                 activity_labels: ACTIVITIES.iter().map(|a| a.to_string()).collect(),
-                activity_probabilities: p.activity.probabilities.iter().map(|&v| v as f32).collect(),
+                activity_probabilities: p
+                    .activity
+                    .probabilities
+                    .iter()
+                    .map(|&v| v as f32)
+                    .collect(),
                 near_hands: classes(&p.activity.relations.near_hands),
                 in_sight: classes(&p.activity.relations.in_sight),
                 looking_at_hands: p.activity.relations.looking_at_hands,
@@ -210,7 +260,9 @@ pub fn percept_msgs(r: &FrameResult) -> Vec<PersonPercept> {
 
 /// The local clock's minute of the day (0..1440).
 pub fn minute_of_day() -> u32 {
-    let t = std::time::SystemTime::now().duration_since(std::time::UNIX_EPOCH).map_or(0, |d| d.as_secs()) as libc::time_t;
+    let t = std::time::SystemTime::now()
+        .duration_since(std::time::UNIX_EPOCH)
+        .map_or(0, |d| d.as_secs()) as libc::time_t;
     // SAFETY: localtime_r writes only into `tm`.
     let mut tm: libc::tm = unsafe { std::mem::zeroed() };
     let ok = unsafe { !libc::localtime_r(&t, &mut tm).is_null() };
@@ -230,7 +282,9 @@ pub fn parse_hhmm(s: &str) -> Option<u32> {
 pub fn iso(t: &geometry_msgs::Transform) -> Option<Isometry3<f64>> {
     let q = &t.rotation;
     let q = Quaternion::new(q.w, q.x, q.y, q.z);
-    if !(q.norm() > 1e-9) || ![t.translation.x, t.translation.y, t.translation.z].iter().all(|v| v.is_finite()) {
+    if !(q.norm() > 1e-9)
+        || ![t.translation.x, t.translation.y, t.translation.z].iter().all(|v| v.is_finite())
+    {
         return None;
     }
     Some(Isometry3::from_parts(
@@ -239,13 +293,24 @@ pub fn iso(t: &geometry_msgs::Transform) -> Option<Isometry3<f64>> {
     ))
 }
 
-
 /// The instruction for one of the robot's own suggestions (4.2.1): priority
 /// "self-generated" (`model`), TYPE_ROBOT, at the room node where the person is.
-pub fn suggestion_msg(s: &Suggestion, id: i32, node: i64, now: f64, model: RewardModel, duration: f64) -> Instruction {
+pub fn suggestion_msg(
+    s: &Suggestion,
+    id: i32,
+    node: i64,
+    now: f64,
+    model: RewardModel,
+    duration: f64,
+) -> Instruction {
     let status = match s {
         Suggestion::OfferMusic { .. } => "reading".to_string(),
-        Suggestion::Remind { observed, entry, .. } => format!("{observed}; schedule: {:02}:{:02} {}", entry.minute / 60, entry.minute % 60, entry.text),
+        Suggestion::Remind { observed, entry, .. } => format!(
+            "{observed}; schedule: {:02}:{:02} {}",
+            entry.minute / 60,
+            entry.minute % 60,
+            entry.text
+        ),
     };
     Instruction {
         id,
@@ -272,7 +337,11 @@ mod tests {
     fn depth_and_camera_info_round_trip() {
         let mut d = DepthImage::new(4, 2);
         d.data = vec![0.0, 0.4, 1.2344, 8.0, f32::NAN, 70.0, -1.0, 2.0];
-        let h = std_msgs::Header { seq: 0, stamp: rosrust::Time { sec: 3, nsec: 0 }, frame_id: "CameraDepth_optical_frame".into() };
+        let h = std_msgs::Header {
+            seq: 0,
+            stamp: rosrust::Time { sec: 3, nsec: 0 },
+            frame_id: "CameraDepth_optical_frame".into(),
+        };
         let mm = depth_to_msg(&d, "16UC1", h.clone()).unwrap();
         assert_eq!((mm.width, mm.height, mm.step, mm.data.len()), (4, 2, 8, 16));
         let back = depth_from_msg(&mm).unwrap();
@@ -292,13 +361,36 @@ mod tests {
     fn suggestions_become_self_generated_robot_instructions() {
         use considerate_vision::schedule::ScheduleEntry;
         let model = RewardModel { gamma: 1.0, beta: 0.9 };
-        let m = suggestion_msg(&Suggestion::OfferMusic { person: "Alex".into() }, 1_000_000_007, 0, 50.0, model, 30.0);
-        assert_eq!((m.id, m.previous_id, m.type_, m.destination), (1_000_000_007, Instruction::NONE, Instruction::TYPE_ROBOT, 0));
-        assert_eq!((m.function.as_str(), m.status.as_str(), m.target.as_str(), m.source.as_str()), ("play_music", "reading", "Alex", "robot"));
+        let m = suggestion_msg(
+            &Suggestion::OfferMusic { person: "Alex".into() },
+            1_000_000_007,
+            0,
+            50.0,
+            model,
+            30.0,
+        );
+        assert_eq!(
+            (m.id, m.previous_id, m.type_, m.destination),
+            (1_000_000_007, Instruction::NONE, Instruction::TYPE_ROBOT, 0)
+        );
+        assert_eq!(
+            (m.function.as_str(), m.status.as_str(), m.target.as_str(), m.source.as_str()),
+            ("play_music", "reading", "Alex", "robot")
+        );
         assert_eq!((m.gamma, m.beta, m.start_time, m.duration), (1.0, 0.9, 50.0, 30.0));
         let entry = ScheduleEntry { minute: 14 * 60, text: "nap".into(), activity: Some("sleep") };
-        let r = suggestion_msg(&Suggestion::Remind { person: "Dana".into(), observed: "standing".into(), entry }, 9, 1, 0.0, model, 30.0);
-        assert_eq!((r.function.as_str(), r.status.as_str(), r.destination), ("remind", "standing; schedule: 14:00 nap", 1));
+        let r = suggestion_msg(
+            &Suggestion::Remind { person: "Dana".into(), observed: "standing".into(), entry },
+            9,
+            1,
+            0.0,
+            model,
+            30.0,
+        );
+        assert_eq!(
+            (r.function.as_str(), r.status.as_str(), r.destination),
+            ("remind", "standing; schedule: 14:00 nap", 1)
+        );
     }
 
     #[test]

@@ -46,28 +46,50 @@ impl PeopleDb {
             self.warn_once(&format!("{LIST} is not available (verbal_perception owns the Human database); nobody can be recognised until it is"));
             return;
         }
-        let res = rosrust::client::<ListHumans>(LIST).map_err(|e| e.to_string()).and_then(|c| c.req(&ListHumansReq {}).map_err(|e| e.to_string()));
+        let res = rosrust::client::<ListHumans>(LIST)
+            .map_err(|e| e.to_string())
+            .and_then(|c| c.req(&ListHumansReq {}).map_err(|e| e.to_string()));
         match res.and_then(|r| r) {
             Ok(r) => {
-                self.shirts = r.people.iter().filter_map(|h| Some(KnownShirt { name: h.name.clone(), colors: colors_from_flat(&h.shirt_color)? })).collect();
-                self.schedules = r.people.iter().map(|h| (h.name.clone(), h.schedules.clone())).collect();
+                self.shirts = r
+                    .people
+                    .iter()
+                    .filter_map(|h| {
+                        Some(KnownShirt {
+                            name: h.name.clone(),
+                            colors: colors_from_flat(&h.shirt_color)?,
+                        })
+                    })
+                    .collect();
+                self.schedules =
+                    r.people.iter().map(|h| (h.name.clone(), h.schedules.clone())).collect();
                 self.warned = false;
             }
-            Err(e) => self.warn_once(&format!("{LIST}: {e}; nobody can be recognised until it answers")),
+            Err(e) => {
+                self.warn_once(&format!("{LIST}: {e}; nobody can be recognised until it answers"))
+            }
         }
     }
 
     /// Tell the database where `name` is (`location`: a graph node, or LOCATION_KEEP) and
     /// what they do, when that changed; a refusal is logged, an absent service retried later.
     pub fn report(&mut self, name: &str, location: i32, activity: &str) {
-        let changed = self.sent.get(name).is_none_or(|(l, a, t)| (*l != location || a != activity) && t.elapsed() > MIN_UPDATE_INTERVAL);
+        let changed = self.sent.get(name).is_none_or(|(l, a, t)| {
+            (*l != location || a != activity) && t.elapsed() > MIN_UPDATE_INTERVAL
+        });
         if !changed || !service_up(UPDATE) {
             return;
         }
-        let req = UpdateHumanReq { name: name.to_string(), location, activity: activity.to_string(), shirt_color: Vec::new() };
+        let req = UpdateHumanReq {
+            name: name.to_string(),
+            location,
+            activity: activity.to_string(),
+            shirt_color: Vec::new(),
+        };
         match rosrust::client::<UpdateHuman>(UPDATE).map(|c| c.req(&req)) {
             Ok(Ok(Ok(res))) if res.ok => {
-                self.sent.insert(name.to_string(), (location, activity.to_string(), Instant::now()));
+                self.sent
+                    .insert(name.to_string(), (location, activity.to_string(), Instant::now()));
             }
             Ok(Ok(Ok(res))) => {
                 rosrust::ros_warn!("vision_perception: update_human {name}: {}", res.reason);

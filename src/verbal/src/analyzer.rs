@@ -97,7 +97,11 @@ impl VerbalAnalyzer {
     ) -> Result<Analysis> {
         let text = check_text(text)?;
         if !(time.is_finite() && time >= 0.0) {
-            return Err(VerbalError::invalid("request", "time", format!("{time} must be a finite number >= 0")));
+            return Err(VerbalError::invalid(
+                "request",
+                "time",
+                format!("{time} must be a finite number >= 0"),
+            ));
         }
         let sentiment = self.sentiment.score(text)?;
         let dict = &self.dictionary;
@@ -105,7 +109,10 @@ impl VerbalAnalyzer {
         let names: Vec<NameKey> = people
             .iter()
             .enumerate()
-            .map(|(i, h)| NameKey { words: words(&h.name).into_iter().map(|w| w.stem).collect(), person: i })
+            .map(|(i, h)| NameKey {
+                words: words(&h.name).into_iter().map(|w| w.stem).collect(),
+                person: i,
+            })
             .filter(|k| !k.words.is_empty())
             .collect();
         let matched = find(dict, words(text), &names);
@@ -123,8 +130,9 @@ impl VerbalAnalyzer {
                     StepPlace::Target => p.target,
                     StepPlace::Source => speaker,
                 };
-                let destination =
-                    person.whereabouts().ok_or_else(|| VerbalError::NoDestination { person: person.name.clone() })?;
+                let destination = person
+                    .whereabouts()
+                    .ok_or_else(|| VerbalError::NoDestination { person: person.name.clone() })?;
                 steps.push((p, step, person, destination));
             }
         }
@@ -148,7 +156,11 @@ impl VerbalAnalyzer {
                 duration: step.duration,
                 source: speaker.name.clone(),
                 target: person.name.clone(),
-                status: if p.priority == Priority::Physical { "physical".into() } else { sentiment.mood.name().into() },
+                status: if p.priority == Priority::Physical {
+                    "physical".into()
+                } else {
+                    sentiment.mood.name().into()
+                },
                 function: step.function,
                 destination,
             });
@@ -161,7 +173,12 @@ impl VerbalAnalyzer {
                 .iter()
                 .map(|p| {
                     let state = reply::target_state(&p.target.name, &p.states);
-                    reply::fill(&dict.function(p.function).reply, &speaker.name, &p.target.name, &state)
+                    reply::fill(
+                        &dict.function(p.function).reply,
+                        &speaker.name,
+                        &p.target.name,
+                        &state,
+                    )
                 })
                 .collect();
             parts.join(" ")

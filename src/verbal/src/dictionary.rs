@@ -177,7 +177,8 @@ const REPLY_PLACEHOLDERS: [&str; 3] = ["{source}", "{target}", "{target_state}"]
 impl Dictionary {
     /// The compiled-in default dictionary.
     pub fn default_dictionary() -> Dictionary {
-        Dictionary::from_yaml_str(DEFAULT_YAML, "keywords.yaml (built in)").expect("the shipped dictionary is valid")
+        Dictionary::from_yaml_str(DEFAULT_YAML, "keywords.yaml (built in)")
+            .expect("the shipped dictionary is valid")
     }
 
     pub fn load(path: &Path) -> Result<Dictionary> {
@@ -187,14 +188,16 @@ impl Dictionary {
 
     /// Parse and validate; `origin` names the source in errors.
     pub fn from_yaml_str(text: &str, origin: &str) -> Result<Dictionary> {
-        let spec: DictionarySpec = serde_yaml_ng::from_str(text)
-            .map_err(|e| VerbalError::Parse { origin: origin.to_string(), problem: e.to_string() })?;
+        let spec: DictionarySpec = serde_yaml_ng::from_str(text).map_err(|e| {
+            VerbalError::Parse { origin: origin.to_string(), problem: e.to_string() }
+        })?;
         Dictionary::from_spec(spec, origin)
     }
 
     pub fn from_spec(spec: DictionarySpec, origin: &str) -> Result<Dictionary> {
         let bad = |field: String, problem: String| VerbalError::invalid(origin, field, problem);
-        let stems = |list: &[String]| list.iter().map(|w| stem(&w.to_lowercase())).collect::<HashSet<_>>();
+        let stems =
+            |list: &[String]| list.iter().map(|w| stem(&w.to_lowercase())).collect::<HashSet<_>>();
         let ignore = stems(&spec.ignore_words);
         let clause_words = stems(&spec.clause_words);
 
@@ -205,21 +208,33 @@ impl Dictionary {
                 return Err(bad(format!("functions[{i}].name"), "must not be empty".into()));
             }
             if let Some(j) = function_index.insert(f.name.as_str(), i) {
-                return Err(bad(format!("functions[{i}].name"), format!("{:?} is also functions[{j}]", f.name)));
+                return Err(bad(
+                    format!("functions[{i}].name"),
+                    format!("{:?} is also functions[{j}]", f.name),
+                ));
             }
             check_function(f, &format!("functions[{i}]")).map_err(|(fld, p)| bad(fld, p))?;
         }
         let lookup = |name: &str, field: String| {
-            function_index.get(name).copied().ok_or_else(|| bad(field, format!("unknown function {name:?}")))
+            function_index
+                .get(name)
+                .copied()
+                .ok_or_else(|| bad(field, format!("unknown function {name:?}")))
         };
         let mut condition_function = Vec::new();
         let mut condition_names = HashSet::new();
         for (i, c) in spec.conditions.iter().enumerate() {
             if c.name.trim().is_empty() || !condition_names.insert(c.name.as_str()) {
-                return Err(bad(format!("conditions[{i}].name"), format!("{:?} must be non-empty and unique", c.name)));
+                return Err(bad(
+                    format!("conditions[{i}].name"),
+                    format!("{:?} must be non-empty and unique", c.name),
+                ));
             }
             if c.phrases.is_empty() {
-                return Err(bad(format!("conditions[{i}].phrases"), "needs at least one phrase".into()));
+                return Err(bad(
+                    format!("conditions[{i}].phrases"),
+                    "needs at least one phrase".into(),
+                ));
             }
             condition_function.push(lookup(&c.function, format!("conditions[{i}].function"))?);
         }
@@ -231,9 +246,13 @@ impl Dictionary {
         .map(|(name, mood)| name.map(|n| lookup(n, format!("fallback.{mood}"))).transpose());
         let [n, z, p] = fallback;
         let fallback = [n?, z?, p?];
-        check_template(&spec.no_request_reply, &["{source}"]).map_err(|p| bad("no_request_reply".into(), p))?;
+        check_template(&spec.no_request_reply, &["{source}"])
+            .map_err(|p| bad("no_request_reply".into(), p))?;
         if spec.negation_window == 0 || spec.negation_window > 10 {
-            return Err(bad("negation_window".into(), format!("{} must be 1..=10", spec.negation_window)));
+            return Err(bad(
+                "negation_window".into(),
+                format!("{} must be 1..=10", spec.negation_window),
+            ));
         }
 
         // Phrases: tokenised like sentences; each may belong to one entry only.
@@ -242,20 +261,29 @@ impl Dictionary {
         // and are kept once; the same words under two entries are ambiguous.
         let mut seen: HashMap<Vec<String>, (Owner, String)> = HashMap::new();
         let mut add = |text: &str, owner: Owner, field: String| -> Result<()> {
-            let ws: Vec<String> = words(text).into_iter().map(|w| w.stem).filter(|w| !ignore.contains(w)).collect();
+            let ws: Vec<String> =
+                words(text).into_iter().map(|w| w.stem).filter(|w| !ignore.contains(w)).collect();
             if ws.is_empty() {
-                return Err(bad(field, format!("phrase {text:?} has no words left after ignore_words")));
+                return Err(bad(
+                    field,
+                    format!("phrase {text:?} has no words left after ignore_words"),
+                ));
             }
             if let Some(w) = ws.iter().find(|w| clause_words.contains(*w)) {
                 return Err(bad(
                     field,
-                    format!("phrase {text:?} contains the clause word {w:?}, so it could never match"),
+                    format!(
+                        "phrase {text:?} contains the clause word {w:?}, so it could never match"
+                    ),
                 ));
             }
             match seen.get(&ws) {
                 Some((o, _)) if *o == owner => return Ok(()),
                 Some((_, other)) => {
-                    return Err(bad(field, format!("phrase {text:?} matches the same words as {other}")));
+                    return Err(bad(
+                        field,
+                        format!("phrase {text:?} matches the same words as {other}"),
+                    ));
                 }
                 None => {}
             }
@@ -306,7 +334,11 @@ impl Dictionary {
     pub fn steps(&self, i: usize) -> Vec<Step> {
         let f = self.function(i);
         if f.steps.is_empty() {
-            vec![Step { function: f.name.clone(), at: StepPlace::Target, duration: f.duration.unwrap_or(0.0) }]
+            vec![Step {
+                function: f.name.clone(),
+                at: StepPlace::Target,
+                duration: f.duration.unwrap_or(0.0),
+            }]
         } else {
             f.steps.clone()
         }
@@ -318,13 +350,25 @@ impl Dictionary {
 fn check_function(f: &FunctionEntry, field: &str) -> std::result::Result<(), (String, String)> {
     match (f.duration, f.steps.is_empty()) {
         (Some(_), false) => {
-            return Err((format!("{field}.duration"), "give either duration or steps, not both".into()))
+            return Err((
+                format!("{field}.duration"),
+                "give either duration or steps, not both".into(),
+            ))
         }
-        (None, true) => return Err((format!("{field}.steps"), "give steps, or a duration for a single step".into())),
+        (None, true) => {
+            return Err((
+                format!("{field}.steps"),
+                "give steps, or a duration for a single step".into(),
+            ))
+        }
         _ => {}
     }
     let durations = f.duration.into_iter().map(|d| (format!("{field}.duration"), d));
-    let step_durations = f.steps.iter().enumerate().map(|(k, s)| (format!("{field}.steps[{k}].duration"), s.duration));
+    let step_durations = f
+        .steps
+        .iter()
+        .enumerate()
+        .map(|(k, s)| (format!("{field}.steps[{k}].duration"), s.duration));
     for (fld, d) in durations.chain(step_durations) {
         if !(d.is_finite() && d >= 0.0) {
             return Err((fld, format!("{d} must be a finite number of seconds >= 0")));
@@ -342,10 +386,14 @@ fn check_function(f: &FunctionEntry, field: &str) -> std::result::Result<(), (St
 pub(crate) fn check_template(template: &str, allowed: &[&str]) -> std::result::Result<(), String> {
     let mut rest = template;
     while let Some(open) = rest.find('{') {
-        let close = rest[open..].find('}').ok_or_else(|| format!("{template:?}: unclosed '{{'"))? + open;
+        let close =
+            rest[open..].find('}').ok_or_else(|| format!("{template:?}: unclosed '{{'"))? + open;
         let placeholder = &rest[open..=close];
         if !allowed.contains(&placeholder) {
-            return Err(format!("{template:?}: unknown placeholder {placeholder} (known: {})", allowed.join(", ")));
+            return Err(format!(
+                "{template:?}: unknown placeholder {placeholder} (known: {})",
+                allowed.join(", ")
+            ));
         }
         rest = &rest[close + 1..];
     }

@@ -37,7 +37,11 @@ pub enum VerbalError {
 }
 
 impl VerbalError {
-    pub fn invalid(origin: impl Into<String>, field: impl Into<String>, problem: impl Into<String>) -> Self {
+    pub fn invalid(
+        origin: impl Into<String>,
+        field: impl Into<String>,
+        problem: impl Into<String>,
+    ) -> Self {
         VerbalError::Invalid { origin: origin.into(), field: field.into(), problem: problem.into() }
     }
 
@@ -49,7 +53,9 @@ impl VerbalError {
     pub fn spoken(&self) -> &'static str {
         match self {
             VerbalError::EmptyText => "Sorry, I did not hear anything.",
-            VerbalError::TextTooLong { .. } => "Sorry, that was too long for me. Please say it in a shorter way.",
+            VerbalError::TextTooLong { .. } => {
+                "Sorry, that was too long for me. Please say it in a shorter way."
+            }
             VerbalError::InvalidUtf8 { .. } => "Sorry, I could not read that message.",
             VerbalError::UnknownDevice { .. } => {
                 "Sorry, I do not know this phone yet. Please introduce yourself to me first."

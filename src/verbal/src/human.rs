@@ -70,11 +70,17 @@ impl Human {
     /// Check every field on its own; `origin` names the file or operation,
     /// `field` is this record's path (`people[2]`).
     pub fn validate(&self, origin: &str, field: &str) -> Result<()> {
-        let bad = |f: &str, problem: String| Err(VerbalError::invalid(origin, format!("{field}.{f}"), problem));
+        let bad = |f: &str, problem: String| {
+            Err(VerbalError::invalid(origin, format!("{field}.{f}"), problem))
+        };
         check_label(&self.name, "name").or_else(|p| bad("name", p))?;
-        check_label(&self.device_address, "device address").or_else(|p| bad("device_address", p))?;
+        check_label(&self.device_address, "device address")
+            .or_else(|p| bad("device_address", p))?;
         if self.device_address.chars().any(char::is_whitespace) {
-            return bad("device_address", format!("{:?} must not contain whitespace", self.device_address));
+            return bad(
+                "device_address",
+                format!("{:?} must not contain whitespace", self.device_address),
+            );
         }
         if let Some(age) = self.age {
             if age > 127 {
@@ -84,13 +90,19 @@ impl Human {
         for (name, node) in [("location", self.location), ("room", self.room)] {
             if let Some(n) = node {
                 if n < 0 {
-                    return bad(name, format!("{n} must be a node id >= 0 (leave it out when unknown)"));
+                    return bad(
+                        name,
+                        format!("{n} must be a node id >= 0 (leave it out when unknown)"),
+                    );
                 }
             }
         }
         if let Some(a) = &self.activity {
             if a.trim().is_empty() || a.contains('\n') {
-                return bad("activity", "must be a one-line name (leave it out when unknown)".into());
+                return bad(
+                    "activity",
+                    "must be a one-line name (leave it out when unknown)".into(),
+                );
             }
         }
         if let Some(i) = self.schedules.iter().position(|s| s.trim().is_empty()) {

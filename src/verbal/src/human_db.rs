@@ -56,8 +56,10 @@ impl HumanDb {
         }
         let bytes = std::fs::read(path).map_err(|e| VerbalError::io(path, e))?;
         let origin = path.display().to_string();
-        let text = std::str::from_utf8(&bytes)
-            .map_err(|e| VerbalError::Parse { origin: origin.clone(), problem: format!("not UTF-8 text: {e}") })?;
+        let text = std::str::from_utf8(&bytes).map_err(|e| VerbalError::Parse {
+            origin: origin.clone(),
+            problem: format!("not UTF-8 text: {e}"),
+        })?;
         HumanDb::from_yaml_str(text, &origin)
     }
 
@@ -66,8 +68,10 @@ impl HumanDb {
         let file: DbFile = if text.trim().is_empty() {
             DbFile::default()
         } else {
-            serde_yaml_ng::from_str(text)
-                .map_err(|e| VerbalError::Parse { origin: origin.to_string(), problem: e.to_string() })?
+            serde_yaml_ng::from_str(text).map_err(|e| VerbalError::Parse {
+                origin: origin.to_string(),
+                problem: e.to_string(),
+            })?
         };
         let mut db = HumanDb::new();
         for (i, person) in file.people.into_iter().enumerate() {
@@ -147,10 +151,9 @@ impl HumanDb {
     }
 
     fn update(&mut self, name: &str, change: impl FnOnce(&mut Human)) -> Result<()> {
-        let i = *self
-            .by_name
-            .get(&key(name))
-            .ok_or_else(|| VerbalError::invalid("update", "name", format!("no person named {name:?}")))?;
+        let i = *self.by_name.get(&key(name)).ok_or_else(|| {
+            VerbalError::invalid("update", "name", format!("no person named {name:?}"))
+        })?;
         let mut h = self.people[i].clone();
         change(&mut h);
         self.insert(h, "update", &format!("person {name:?}"), false).map(|_| ())
@@ -158,7 +161,13 @@ impl HumanDb {
 
     /// Validate and store; `strict` (loading a file) also refuses a repeated
     /// name, where `register` treats it as an update.
-    fn insert(&mut self, person: Human, origin: &str, field: &str, strict: bool) -> Result<Registered> {
+    fn insert(
+        &mut self,
+        person: Human,
+        origin: &str,
+        field: &str,
+        strict: bool,
+    ) -> Result<Registered> {
         person.validate(origin, field)?;
         let existing = self.by_name.get(&key(&person.name)).copied();
         if strict {
@@ -175,7 +184,10 @@ impl HumanDb {
                 return Err(VerbalError::invalid(
                     origin,
                     format!("{field}.device_address"),
-                    format!("{:?} already belongs to {}", person.device_address, self.people[owner].name),
+                    format!(
+                        "{:?} already belongs to {}",
+                        person.device_address, self.people[owner].name
+                    ),
                 ));
             }
         }

@@ -11,7 +11,8 @@ pub const MAX_TEXT_BYTES: usize = 8 * 1024;
 /// a phone app may send anything).
 pub fn text_from_bytes(bytes: &[u8]) -> Result<&str> {
     check_len(bytes.len())?;
-    let text = std::str::from_utf8(bytes).map_err(|e| VerbalError::InvalidUtf8 { valid_up_to: e.valid_up_to() })?;
+    let text = std::str::from_utf8(bytes)
+        .map_err(|e| VerbalError::InvalidUtf8 { valid_up_to: e.valid_up_to() })?;
     check_text(text)
 }
 
@@ -41,7 +42,10 @@ mod tests {
     fn limits() {
         assert_eq!(check_text("  hi  "), Ok("hi"));
         assert_eq!(check_text(" ?! "), Err(VerbalError::EmptyText));
-        assert_eq!(text_from_bytes(&[b'a', 0xff]), Err(VerbalError::InvalidUtf8 { valid_up_to: 1 }));
+        assert_eq!(
+            text_from_bytes(&[b'a', 0xff]),
+            Err(VerbalError::InvalidUtf8 { valid_up_to: 1 })
+        );
         let long = "a".repeat(MAX_TEXT_BYTES + 1);
         assert!(matches!(check_text(&long), Err(VerbalError::TextTooLong { .. })));
         assert_eq!(check_text(&long[..MAX_TEXT_BYTES]).map(str::len), Ok(MAX_TEXT_BYTES));

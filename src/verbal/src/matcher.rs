@@ -79,7 +79,11 @@ impl Matched {
                 m.at.saturating_sub(hit.start + hit.len)
             }
         };
-        let nearest = self.mentions.iter().filter(|m| Some(m.clause) == clause).min_by_key(|m| distance(m))?;
+        let nearest = self
+            .mentions
+            .iter()
+            .filter(|m| Some(m.clause) == clause)
+            .min_by_key(|m| distance(m))?;
         Some(match nearest.who {
             Who::Speaker => speaker,
             Who::Person(p) => p,
@@ -111,7 +115,8 @@ pub fn find(dict: &Dictionary, sentence: Vec<Word>, names: &[NameKey]) -> Matche
             let phrase = &dict.phrases[p];
             let len = phrase.words.len();
             let fits = i + len <= words.len()
-                && (1..len).all(|k| words[i + k].stem == phrase.words[k] && !words[i + k].break_before);
+                && (1..len)
+                    .all(|k| words[i + k].stem == phrase.words[k] && !words[i + k].break_before);
             if fits {
                 candidates.push((len, i, phrase.owner));
             }
@@ -134,7 +139,12 @@ pub fn find(dict: &Dictionary, sentence: Vec<Word>, names: &[NameKey]) -> Matche
 
 /// Drop names (recording who was named), ignored words and clause words,
 /// keeping the clause breaks they stood for.
-fn filter(dict: &Dictionary, sentence: Vec<Word>, names: &[NameKey], mentions: &mut Vec<Mention>) -> Vec<Word> {
+fn filter(
+    dict: &Dictionary,
+    sentence: Vec<Word>,
+    names: &[NameKey],
+    mentions: &mut Vec<Mention>,
+) -> Vec<Word> {
     let mut out: Vec<Word> = Vec::with_capacity(sentence.len());
     let mut pending_break = false;
     // Clause breaks among the words kept so far.
@@ -146,7 +156,8 @@ fn filter(dict: &Dictionary, sentence: Vec<Word>, names: &[NameKey], mentions: &
         let name = names
             .iter()
             .filter(|n| {
-                i + n.words.len() <= sentence.len() && n.words.iter().zip(&sentence[i..]).all(|(a, b)| *a == b.stem)
+                i + n.words.len() <= sentence.len()
+                    && n.words.iter().zip(&sentence[i..]).all(|(a, b)| *a == b.stem)
             })
             .max_by_key(|n| n.words.len());
         if let Some(n) = name {
@@ -162,7 +173,11 @@ fn filter(dict: &Dictionary, sentence: Vec<Word>, names: &[NameKey], mentions: &
         if dict.speaker_words.contains(&w.stem) {
             // Kept as a word too: phrases such as "talk to me" contain it.
             let starts_clause = pending_break && !out.is_empty();
-            mentions.push(Mention { who: Who::Speaker, at: out.len(), clause: clause + usize::from(starts_clause) });
+            mentions.push(Mention {
+                who: Who::Speaker,
+                at: out.len(),
+                clause: clause + usize::from(starts_clause),
+            });
         }
         if dict.clause_words.contains(&w.stem) {
             pending_break = true;
@@ -187,7 +202,8 @@ fn negated(dict: &Dictionary, words: &[Word], start: usize) -> bool {
         j -= 1;
         let w = &words[j].stem;
         let is_negation = dict.negations.contains(w) || w.ends_with("n't");
-        let excepted = words.get(j + 1).is_some_and(|next| dict.negation_exceptions.contains(&next.stem));
+        let excepted =
+            words.get(j + 1).is_some_and(|next| dict.negation_exceptions.contains(&next.stem));
         if is_negation && !excepted {
             return true;
         }
@@ -205,7 +221,11 @@ mod tests {
     }
 
     fn names() -> Vec<NameKey> {
-        ["bob", "dana"].iter().enumerate().map(|(i, n)| NameKey { words: vec![n.to_string()], person: i }).collect()
+        ["bob", "dana"]
+            .iter()
+            .enumerate()
+            .map(|(i, n)| NameKey { words: vec![n.to_string()], person: i })
+            .collect()
     }
 
     /// (owner name, negated) for each hit.
@@ -230,7 +250,10 @@ mod tests {
         assert_eq!(hits("I don't need medicine"), [("bring_medicine".into(), true)]);
         assert_eq!(hits("I do not really need any medicine"), [("bring_medicine".into(), true)]);
         // Five words back is beyond the window of four.
-        assert_eq!(hits("not that I think I would need medicine"), [("bring_medicine".into(), false)]);
+        assert_eq!(
+            hits("not that I think I would need medicine"),
+            [("bring_medicine".into(), false)]
+        );
         // A comma or "but" ends the negation.
         assert_eq!(hits("no, medicine"), [("bring_medicine".into(), false)]);
         assert_eq!(hits("not tired but my head hurts"), [("headache".into(), false)]);

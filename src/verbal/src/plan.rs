@@ -49,7 +49,9 @@ pub(crate) fn plan<'a>(
     for (f, hit) in &selection.functions {
         let target = match dict.function(*f).target {
             TargetRule::Speaker => speaker,
-            TargetRule::Mentioned => person(hit.and_then(|h| matched.person_for(&h, speaker)).or(first_other)),
+            TargetRule::Mentioned => {
+                person(hit.and_then(|h| matched.person_for(&h, speaker)).or(first_other))
+            }
         };
         out.push((*f, target));
     }
@@ -64,11 +66,17 @@ pub(crate) fn plan<'a>(
     }
     out.into_iter()
         .map(|(function, target)| {
-            let conditions: Vec<&str> =
-                owned.iter().filter(|&&(_, o)| o == target).map(|&(c, _)| dict.condition(c).says.as_str()).collect();
+            let conditions: Vec<&str> = owned
+                .iter()
+                .filter(|&&(_, o)| o == target)
+                .map(|&(c, _)| dict.condition(c).says.as_str())
+                .collect();
             let fixed = dict.function(function).priority;
-            let priority =
-                fixed.unwrap_or(if conditions.is_empty() { mood_priority(mood) } else { Priority::Physical });
+            let priority = fixed.unwrap_or(if conditions.is_empty() {
+                mood_priority(mood)
+            } else {
+                Priority::Physical
+            });
             let states = if !conditions.is_empty() {
                 conditions
             } else if fixed.is_none() && target == speaker {

@@ -10,11 +10,12 @@ pub fn fill(template: &str, source: &str, target: &str, target_state: &str) -> S
     while let Some(open) = rest.find('{') {
         out.push_str(&rest[..open]);
         let after = &rest[open..];
-        let (value, len) = [("{target_state}", target_state), ("{source}", source), ("{target}", target)]
-            .into_iter()
-            .find(|(p, _)| after.starts_with(p))
-            .map(|(p, v)| (v, p.len()))
-            .unwrap_or(("{", 1));
+        let (value, len) =
+            [("{target_state}", target_state), ("{source}", source), ("{target}", target)]
+                .into_iter()
+                .find(|(p, _)| after.starts_with(p))
+                .map(|(p, v)| (v, p.len()))
+                .unwrap_or(("{", 1));
         out.push_str(value);
         rest = &after[len..];
     }
@@ -39,11 +40,22 @@ mod tests {
     #[test]
     fn states_read_naturally() {
         assert_eq!(
-            fill("{target_state} may need to chat.", "Alex", "Alex", &target_state("Alex", &["feels bad"])),
+            fill(
+                "{target_state} may need to chat.",
+                "Alex",
+                "Alex",
+                &target_state("Alex", &["feels bad"])
+            ),
             "Alex feels bad and may need to chat."
         );
         assert_eq!(target_state("Bob", &[]), "Bob");
-        assert_eq!(fill("{source} asks about {target}.", "{target}", "Bob", ""), "{target} asks about Bob.");
-        assert_eq!(target_state("Bob", &["has a fever", "", "has a cough"]), "Bob has a fever, has a cough and");
+        assert_eq!(
+            fill("{source} asks about {target}.", "{target}", "Bob", ""),
+            "{target} asks about Bob."
+        );
+        assert_eq!(
+            target_state("Bob", &["has a fever", "", "has a cough"]),
+            "Bob has a fever, has a cough and"
+        );
     }
 }

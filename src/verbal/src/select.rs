@@ -22,7 +22,9 @@ pub(crate) fn select(dict: &Dictionary, matched: &Matched, mood: Mood) -> Select
     let mut conditions: Vec<(usize, Hit)> = Vec::new();
     for h in matched.hits.iter().filter(|h| !h.negated) {
         match h.owner {
-            Owner::Function(f) if !functions.iter().any(|(g, _)| *g == f) => functions.push((f, Some(*h))),
+            Owner::Function(f) if !functions.iter().any(|(g, _)| *g == f) => {
+                functions.push((f, Some(*h)))
+            }
             Owner::Condition(c) => conditions.push((c, *h)),
             _ => {}
         }

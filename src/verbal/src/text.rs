@@ -22,7 +22,10 @@ pub fn words(text: &str) -> Vec<Word> {
         // Apostrophes only count inside a word ("don't", "bob's").
         let w = current.trim_matches('\'');
         if !w.is_empty() {
-            out.push(Word { stem: stem(w), break_before: std::mem::take(pending_break) && !out.is_empty() });
+            out.push(Word {
+                stem: stem(w),
+                break_before: std::mem::take(pending_break) && !out.is_empty(),
+            });
         }
         current.clear();
     };
@@ -77,7 +80,11 @@ pub fn stem(word: &str) -> String {
 fn undouble(s: &mut String) {
     let b = s.as_bytes();
     let n = b.len();
-    if n >= 3 && b[n - 1] == b[n - 2] && b[n - 1].is_ascii_alphabetic() && !b"aeiouslz".contains(&b[n - 1]) {
+    if n >= 3
+        && b[n - 1] == b[n - 2]
+        && b[n - 1].is_ascii_alphabetic()
+        && !b"aeiouslz".contains(&b[n - 1])
+    {
         s.truncate(n - 1);
     }
 }
@@ -114,7 +121,10 @@ mod tests {
     #[test]
     fn punctuation_breaks_clauses() {
         let w = words("No, I  FELL\u{2019}s down!  Sore-throat");
-        assert_eq!(stems("No, I  FELL down!  Sore-throat"), ["no", "i", "fell", "down", "sor", "throat"]);
+        assert_eq!(
+            stems("No, I  FELL down!  Sore-throat"),
+            ["no", "i", "fell", "down", "sor", "throat"]
+        );
         assert!(w[1].break_before && !w[2].break_before && w[4].break_before && !w[0].break_before);
         assert_eq!(stems("don't 'hello'"), ["don't", "hello"]);
         assert!(words("?!").is_empty());

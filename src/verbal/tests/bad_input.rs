@@ -2,7 +2,9 @@
 
 mod common;
 
-use considerate_verbal::{Dictionary, HumanDb, SequentialIds, VerbalAnalyzer, VerbalError, MAX_TEXT_BYTES};
+use considerate_verbal::{
+    Dictionary, HumanDb, SequentialIds, VerbalAnalyzer, VerbalError, MAX_TEXT_BYTES,
+};
 use std::time::{Duration, Instant};
 
 const ALEX: &str = "10.0.0.11";
@@ -45,7 +47,8 @@ fn invalid_utf8_bytes() {
     let e = a.analyze_bytes(&db, ALEX, &bytes, 0.0, &mut ids).unwrap_err();
     assert_eq!(e, VerbalError::InvalidUtf8 { valid_up_to: 13 });
     // Good bytes go through the same path.
-    let ok = a.analyze_bytes(&db, ALEX, "Chat with me, I feel bad.".as_bytes(), 0.0, &mut ids).unwrap();
+    let ok =
+        a.analyze_bytes(&db, ALEX, "Chat with me, I feel bad.".as_bytes(), 0.0, &mut ids).unwrap();
     assert_eq!(ok.functions, vec!["chat".to_string()]);
 }
 
@@ -60,7 +63,10 @@ fn unknown_device_is_rejected_before_anything_else() {
         assert!(matches!(e, VerbalError::UnknownDevice { .. }), "{e}");
     }
     let empty = HumanDb::new();
-    assert!(matches!(a.analyze(&empty, ALEX, "hi", 0.0, &mut ids), Err(VerbalError::UnknownDevice { .. })));
+    assert!(matches!(
+        a.analyze(&empty, ALEX, "hi", 0.0, &mut ids),
+        Err(VerbalError::UnknownDevice { .. })
+    ));
     assert_eq!(ids.peek(), 1);
 }
 
@@ -69,7 +75,10 @@ fn bad_time_is_rejected() {
     let (db, a) = (common::household(), VerbalAnalyzer::default());
     let mut ids = SequentialIds::starting_at(1);
     for t in [f64::NAN, -1.0, f64::INFINITY] {
-        assert!(matches!(a.analyze(&db, ALEX, "chat", t, &mut ids), Err(VerbalError::Invalid { .. })));
+        assert!(matches!(
+            a.analyze(&db, ALEX, "chat", t, &mut ids),
+            Err(VerbalError::Invalid { .. })
+        ));
     }
 }
 
@@ -79,7 +88,9 @@ fn odd_text_never_panics() {
     let mut ids = SequentialIds::starting_at(1);
     // A fixed pseudo-random walk over characters VADER and the matcher treat specially.
     let alphabet: Vec<char> =
-        "aZ ,.!?'’-:;()\n\t0 n't NOT but kind of at least 😀 🙁 é ß İ ﬁ \u{0}\u{7f}\u{feff}".chars().collect();
+        "aZ ,.!?'’-:;()\n\t0 n't NOT but kind of at least 😀 🙁 é ß İ ﬁ \u{0}\u{7f}\u{feff}"
+            .chars()
+            .collect();
     let mut state: u64 = 0x9e3779b97f4a7c15;
     for n in 0..2000 {
         let len = n % 40;
@@ -142,14 +153,23 @@ fn bad_dictionary_files_name_file_and_field() {
     check("functions: [".into(), "my_keywords.yaml");
     check(base.replace("negation_window: 4", "negation_window: 0"), "negation_window");
     check(base.replace("duration: 60", "duration: -60"), "functions[0].duration");
-    check(base.replace("{target_state} may need to chat.", "{who} may need to chat."), "functions[0].reply");
+    check(
+        base.replace("{target_state} may need to chat.", "{who} may need to chat."),
+        "functions[0].reply",
+    );
     check(
         base.replace("function: bring_water\n  - name: cough", "function: fly\n  - name: cough"),
         "conditions[2].function",
     );
-    check(base.replace("[chat, talk to me", "[chat, headache, talk to me"), "conditions[0].phrases[0]");
     check(
-        base.replace("reply: \"I will remind {target}.\"", "reply: \"I will remind {target}.\"\n    colour: red"),
+        base.replace("[chat, talk to me", "[chat, headache, talk to me"),
+        "conditions[0].phrases[0]",
+    );
+    check(
+        base.replace(
+            "reply: \"I will remind {target}.\"",
+            "reply: \"I will remind {target}.\"\n    colour: red",
+        ),
         "colour",
     );
     check(
@@ -164,7 +184,9 @@ fn bad_dictionary_files_name_file_and_field() {
     let e = Dictionary::load(std::path::Path::new("no/such/keywords.yaml")).unwrap_err();
     assert!(matches!(e, VerbalError::Io { .. }) && e.to_string().contains("keywords.yaml"));
     // The shipped file on disk is the built-in one.
-    let on_disk =
-        Dictionary::load(&std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("data/keywords.yaml")).unwrap();
+    let on_disk = Dictionary::load(
+        &std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("data/keywords.yaml"),
+    )
+    .unwrap();
     assert_eq!(on_disk.spec, Dictionary::default_dictionary().spec);
 }

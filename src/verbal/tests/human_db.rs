@@ -56,7 +56,8 @@ fn saved_file_is_private_and_replaced_atomically() {
     let mode = std::fs::metadata(&path).unwrap().permissions().mode() & 0o777;
     assert_eq!(mode, 0o600);
     // No temporary file is left behind.
-    let names: Vec<_> = std::fs::read_dir(dir.path()).unwrap().map(|e| e.unwrap().file_name()).collect();
+    let names: Vec<_> =
+        std::fs::read_dir(dir.path()).unwrap().map(|e| e.unwrap().file_name()).collect();
     assert_eq!(names, vec![std::ffi::OsString::from("people.yaml")]);
     assert_eq!(HumanDb::load(&path).unwrap().by_device("10.0.0.20").unwrap().name, "Fay");
 }
@@ -83,16 +84,21 @@ fn corrupt_files_name_file_and_field() {
     assert!(m.contains("people[0].age"), "{m}");
     let m = load_err("people:\n  - {name: Alex, device_address: 10.0.0.1, location: -3}\n");
     assert!(m.contains("people[0].location"), "{m}");
-    let m = load_err("people:\n  - {name: Alex, device_address: 10.0.0.1, shirt_color: [1, 300]}\n");
+    let m =
+        load_err("people:\n  - {name: Alex, device_address: 10.0.0.1, shirt_color: [1, 300]}\n");
     assert!(m.contains("shirt_color"), "{m}");
     let m = load_err("people:\n  - {name: '', device_address: 10.0.0.1}\n");
     assert!(m.contains("people[0].name"), "{m}");
     let m = load_err("people:\n  - {name: Alex, device_address: '10.0.0.1 x'}\n");
     assert!(m.contains("people[0].device_address"), "{m}");
     // Duplicates.
-    let m = load_err("people:\n  - {name: Alex, device_address: a}\n  - {name: alex, device_address: b}\n");
+    let m = load_err(
+        "people:\n  - {name: Alex, device_address: a}\n  - {name: alex, device_address: b}\n",
+    );
     assert!(m.contains("people[1].name") && m.contains("people[0]"), "{m}");
-    let m = load_err("people:\n  - {name: Alex, device_address: a}\n  - {name: Bob, device_address: A}\n");
+    let m = load_err(
+        "people:\n  - {name: Alex, device_address: a}\n  - {name: Bob, device_address: A}\n",
+    );
     assert!(m.contains("people[1].device_address") && m.contains("Alex"), "{m}");
     // Not text, not a mapping, not there.
     let dir = tempfile::tempdir().unwrap();
@@ -156,7 +162,10 @@ fn register_and_save_keeps_memory_and_file_in_step() {
     let dir = tempfile::tempdir().unwrap();
     let path = dir.path().join("people.yaml");
     let mut db = common::household();
-    assert_eq!(db.register_and_save(Human::new("Fay", "10.0.0.20"), &path).unwrap(), Registered::Added);
+    assert_eq!(
+        db.register_and_save(Human::new("Fay", "10.0.0.20"), &path).unwrap(),
+        Registered::Added
+    );
     assert_eq!(HumanDb::load(&path).unwrap(), db);
     // The file cannot be written: the record is not kept in memory either.
     let unwritable = dir.path().join("missing/people.yaml");

@@ -28,7 +28,12 @@ fn rows() -> Vec<Row> {
                 line: i + 1,
                 device: cols[0].trim().into(),
                 // Keep the sentence as written: leading spaces are part of some rows.
-                sentence: cols[1].strip_prefix(' ').unwrap_or(cols[1]).strip_suffix(' ').unwrap_or(cols[1]).into(),
+                sentence: cols[1]
+                    .strip_prefix(' ')
+                    .unwrap_or(cols[1])
+                    .strip_suffix(' ')
+                    .unwrap_or(cols[1])
+                    .into(),
                 expected: cols[2].trim().into(),
                 reply: cols.get(3).map(|r| r.trim().to_string()),
             }
@@ -43,7 +48,8 @@ fn describe(specs: &[InstructionSpec]) -> String {
     }
     let mut chains: Vec<String> = Vec::new();
     for (k, s) in specs.iter().enumerate() {
-        let step = format!("{}/{}/{}@{}", s.function, s.priority.unwrap().name(), s.target, s.destination);
+        let step =
+            format!("{}/{}/{}@{}", s.function, s.priority.unwrap().name(), s.target, s.destination);
         match s.previous_id {
             Some(p) => {
                 assert_eq!(p, specs[k - 1].id, "a chained step follows the step it waits for");
@@ -81,21 +87,39 @@ fn sentence_table() {
         let time = 10.0 * row.line as f64;
         let got = match analyzer.analyze(&db, &row.device, &row.sentence, time, &mut ids) {
             Err(e) => {
-                assert_eq!(ids.peek(), first_id, "line {}: a rejected sentence takes no ids", row.line);
+                assert_eq!(
+                    ids.peek(),
+                    first_id,
+                    "line {}: a rejected sentence takes no ids",
+                    row.line
+                );
                 assert!(!e.to_string().is_empty());
                 (error_name(&e).to_string(), None)
             }
             Ok(a) => {
                 let speaker = db.by_device(&row.device).unwrap();
                 for (k, s) in a.instructions.iter().enumerate() {
-                    assert_eq!(s.id, first_id + k as i64, "line {}: ids in order from the allocator", row.line);
+                    assert_eq!(
+                        s.id,
+                        first_id + k as i64,
+                        "line {}: ids in order from the allocator",
+                        row.line
+                    );
                     let model = table.get(s.priority.unwrap());
-                    assert_eq!((s.gamma, s.beta), (Some(model.gamma), Some(model.beta)), "line {}", row.line);
+                    assert_eq!(
+                        (s.gamma, s.beta),
+                        (Some(model.gamma), Some(model.beta)),
+                        "line {}",
+                        row.line
+                    );
                     assert_eq!(s.source, speaker.name, "line {}", row.line);
                     assert_eq!(s.kind, InstructionType::Human);
                     assert_eq!(s.start_time, time);
-                    let status =
-                        if s.priority == Some(Priority::Physical) { "physical" } else { a.sentiment.mood.name() };
+                    let status = if s.priority == Some(Priority::Physical) {
+                        "physical"
+                    } else {
+                        a.sentiment.mood.name()
+                    };
                     assert_eq!(s.status, status, "line {}", row.line);
                     assert!(s.duration > 0.0);
                 }
@@ -121,5 +145,11 @@ fn sentence_table() {
             ));
         }
     }
-    assert!(failures.is_empty(), "{} of {} rows differ:\n{}", failures.len(), rows.len(), failures.join("\n"));
+    assert!(
+        failures.is_empty(),
+        "{} of {} rows differ:\n{}",
+        failures.len(),
+        rows.len(),
+        failures.join("\n")
+    );
 }

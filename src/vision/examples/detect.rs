@@ -1,12 +1,21 @@
 //! Print the detector's boxes for images: `cargo run --release -p considerate_vision --example detect -- IMAGE...`
-use considerate_vision::{cv::read_image, detector::Thresholds, models, runtime::{Networks, Options}};
+use considerate_vision::{
+    cv::read_image,
+    detector::Thresholds,
+    models,
+    runtime::{Networks, Options},
+};
 fn main() {
-    let mut n = Networks::load(&models::default_dir(), &Options::default()).unwrap_or_else(|e| panic!("{e}"));
+    let mut n = Networks::load(&models::default_dir(), &Options::default())
+        .unwrap_or_else(|e| panic!("{e}"));
     for p in std::env::args().skip(1) {
         let img = read_image(std::path::Path::new(&p)).unwrap_or_else(|e| panic!("{e}"));
         println!("{p} ({}x{})", img.width, img.height);
         for d in n.detect(&img, &Thresholds { confidence: 0.1, nms_iou: 0.45 }).unwrap() {
-            println!("  {:>12} {:.3} [{:.0} {:.0} {:.0} {:.0}]", d.class, d.confidence, d.bbox.xmin, d.bbox.ymin, d.bbox.xmax, d.bbox.ymax);
+            println!(
+                "  {:>12} {:.3} [{:.0} {:.0} {:.0} {:.0}]",
+                d.class, d.confidence, d.bbox.xmin, d.bbox.ymin, d.bbox.xmax, d.bbox.ymax
+            );
         }
     }
 }

@@ -23,8 +23,10 @@ use crate::posture::{posture, Posture};
 use crate::skeleton::*;
 
 /// The thesis's categories (Section 3.2.4), in its order.
-pub const ACTIVITIES: [&str; 12] =
-    ["eat", "drink", "watch_tv", "chat", "call", "read", "work", "store", "sleep", "go_out", "wash", "others"];
+pub const ACTIVITIES: [&str; 12] = [
+    "eat", "drink", "watch_tv", "chat", "call", "read", "work", "store", "sleep", "go_out", "wash",
+    "others",
+];
 
 #[derive(Debug, Clone, PartialEq)]
 pub struct SeenObject {
@@ -69,14 +71,16 @@ pub struct AffordanceTable {
 
 impl AffordanceTable {
     pub fn from_yaml(origin: &str, text: &str) -> Result<AffordanceTable, String> {
-        let mut t: AffordanceTable = serde_yaml_ng::from_str(text).map_err(|e| format!("{origin}: {e}"))?;
+        let mut t: AffordanceTable =
+            serde_yaml_ng::from_str(text).map_err(|e| format!("{origin}: {e}"))?;
         t.validate(origin)?;
         t.normalise();
         Ok(t)
     }
 
     pub fn load(path: &std::path::Path) -> Result<AffordanceTable, String> {
-        let text = std::fs::read_to_string(path).map_err(|e| format!("{}: cannot read: {e}", path.display()))?;
+        let text = std::fs::read_to_string(path)
+            .map_err(|e| format!("{}: cannot read: {e}", path.display()))?;
         AffordanceTable::from_yaml(&path.display().to_string(), &text)
     }
 
@@ -90,7 +94,10 @@ impl AffordanceTable {
         };
         pos(self.alpha_hand, "alpha_hand")?;
         if !(self.delta_eye_deg > 0.0 && self.delta_eye_deg <= 180.0) {
-            return Err(format!("{origin}: delta_eye_deg: {} must be in (0, 180]", self.delta_eye_deg));
+            return Err(format!(
+                "{origin}: delta_eye_deg: {} must be in (0, 180]",
+                self.delta_eye_deg
+            ));
         }
         if !(0.0..=1.0).contains(&self.p_threshold) {
             return Err(format!("{origin}: p_threshold: {} must be in [0, 1]", self.p_threshold));
@@ -101,7 +108,10 @@ impl AffordanceTable {
         let row = |m: &BTreeMap<String, f64>, what: &str| -> Result<(), String> {
             for (a, v) in m {
                 if !ACTIVITIES.contains(&a.as_str()) {
-                    return Err(format!("{origin}: {what}: unknown activity {a:?} (known: {})", ACTIVITIES.join(", ")));
+                    return Err(format!(
+                        "{origin}: {what}: unknown activity {a:?} (known: {})",
+                        ACTIVITIES.join(", ")
+                    ));
                 }
                 pos(*v, &format!("{what}.{a}"))?;
             }
@@ -159,7 +169,8 @@ fn gaze_rays(s: &Skeleton) -> Vec<((f32, f32), (f32, f32))> {
     let mut rays = Vec::new();
     for ear in [R_EAR, L_EAR] {
         if let Some(e) = s.get(ear) {
-            let toward = s.get(NOSE).or_else(|| if ear == R_EAR { s.get(R_EYE) } else { s.get(L_EYE) });
+            let toward =
+                s.get(NOSE).or_else(|| if ear == R_EAR { s.get(R_EYE) } else { s.get(L_EYE) });
             if let Some(t) = toward {
                 rays.push((e, t));
             }
@@ -189,7 +200,12 @@ fn same_body(own: &BBox, other: &BBox) -> bool {
 }
 
 /// Algorithm 3-2. `own` is the index of this person's box in `objects`, skipped.
-pub fn relations(s: &Skeleton, objects: &[SeenObject], own: Option<usize>, t: &AffordanceTable) -> Relations {
+pub fn relations(
+    s: &Skeleton,
+    objects: &[SeenObject],
+    own: Option<usize>,
+    t: &AffordanceTable,
+) -> Relations {
     let wrists: Vec<(f32, f32)> = [R_WRIST, L_WRIST].iter().filter_map(|&i| s.get(i)).collect();
     let forearm = [(R_ELBOW, R_WRIST), (L_ELBOW, L_WRIST)]
         .iter()
@@ -206,7 +222,10 @@ pub fn relations(s: &Skeleton, objects: &[SeenObject], own: Option<usize>, t: &A
     r.looking_at_hands = wrists.iter().filter_map(|&w| sight(w)).any(|a| a < delta);
     let own_box = own.and_then(|i| objects.get(i)).map(|o| o.bbox);
     for (i, o) in objects.iter().enumerate() {
-        if Some(i) == own || own_box.is_some_and(|b| coco::canonical(&o.class) == "person" && same_body(&b, &o.bbox)) {
+        if Some(i) == own
+            || own_box
+                .is_some_and(|b| coco::canonical(&o.class) == "person" && same_body(&b, &o.bbox))
+        {
             continue;
         }
         if reach > 0.0 && wrists.iter().any(|&w| box_distance(w, &o.bbox) < reach) {
@@ -233,7 +252,12 @@ pub struct ActivityEstimate {
     pub relations: Relations,
 }
 
-fn source(indices: &[usize], objects: &[SeenObject], t: &AffordanceTable, hand: bool) -> Option<[f64; 12]> {
+fn source(
+    indices: &[usize],
+    objects: &[SeenObject],
+    t: &AffordanceTable,
+    hand: bool,
+) -> Option<[f64; 12]> {
     let mut p = [0.0; 12];
     for &i in indices {
         if let Some(row) = t.row(&objects[i].class, hand) {
@@ -248,7 +272,12 @@ fn source(indices: &[usize], objects: &[SeenObject], t: &AffordanceTable, hand: 
 }
 
 /// Algorithm 3-3 with the hierarchical fall-back.
-pub fn score(rel: Relations, objects: &[SeenObject], s: &Skeleton, t: &AffordanceTable) -> ActivityEstimate {
+pub fn score(
+    rel: Relations,
+    objects: &[SeenObject],
+    s: &Skeleton,
+    t: &AffordanceTable,
+) -> ActivityEstimate {
     let ph = source(&rel.near_hands, objects, t, true);
     let pe = source(&rel.in_sight, objects, t, false);
     let pl = rel.looking_at_hands.then(|| {
@@ -271,7 +300,11 @@ pub fn score(rel: Relations, objects: &[SeenObject], s: &Skeleton, t: &Affordanc
     if wsum > 0.0 {
         total.iter_mut().for_each(|v| *v /= wsum);
     }
-    let (best, pbest) = total.iter().enumerate().fold((11, 0.0), |acc, (k, &v)| if v > acc.1 { (k, v) } else { acc });
+    let (best, pbest) =
+        total
+            .iter()
+            .enumerate()
+            .fold((11, 0.0), |acc, (k, &v)| if v > acc.1 { (k, v) } else { acc });
     let pose = posture(s);
     let detailed = pbest > 0.0 && pbest >= t.p_threshold && best != 11;
     let label = if detailed {
@@ -279,11 +312,24 @@ pub fn score(rel: Relations, objects: &[SeenObject], s: &Skeleton, t: &Affordanc
     } else {
         pose.map(|p| p.name().to_string()).unwrap_or_else(|| "others".to_string())
     };
-    ActivityEstimate { label, probabilities: total, p_hand: ph.unwrap_or([0.0; 12]), p_eye: pe.unwrap_or([0.0; 12]), detailed, posture: pose, relations: rel }
+    ActivityEstimate {
+        label,
+        probabilities: total,
+        p_hand: ph.unwrap_or([0.0; 12]),
+        p_eye: pe.unwrap_or([0.0; 12]),
+        detailed,
+        posture: pose,
+        relations: rel,
+    }
 }
 
 /// Algorithms 3-2 then 3-3 for one person.
-pub fn recognise(s: &Skeleton, objects: &[SeenObject], own: Option<usize>, t: &AffordanceTable) -> ActivityEstimate {
+pub fn recognise(
+    s: &Skeleton,
+    objects: &[SeenObject],
+    own: Option<usize>,
+    t: &AffordanceTable,
+) -> ActivityEstimate {
     let rel = relations(s, objects, own, t);
     score(rel, objects, s, t)
 }
@@ -293,7 +339,10 @@ mod tests {
     use super::*;
 
     fn table() -> AffordanceTable {
-        let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../../catkin_ws/src/considerate/config/affordances.yaml");
+        let path = concat!(
+            env!("CARGO_MANIFEST_DIR"),
+            "/../../catkin_ws/src/considerate/config/affordances.yaml"
+        );
         AffordanceTable::load(std::path::Path::new(path)).unwrap()
     }
 
@@ -310,7 +359,10 @@ mod tests {
     #[test]
     fn eq_3_14_mouse_and_monitor() {
         let t = table();
-        let objects = [obj("mouse", 0.9, BBox::new(0.0, 0.0, 1.0, 1.0)), obj("tvmonitor", 0.8, BBox::new(0.0, 0.0, 1.0, 1.0))];
+        let objects = [
+            obj("mouse", 0.9, BBox::new(0.0, 0.0, 1.0, 1.0)),
+            obj("tvmonitor", 0.8, BBox::new(0.0, 0.0, 1.0, 1.0)),
+        ];
         let rel = Relations { near_hands: vec![0], in_sight: vec![1], ..Default::default() };
         let e = score(rel, &objects, &Skeleton::empty(0.3), &t);
         assert!((p(&e, "work") - 0.75).abs() < 1e-9, "{:?}", e.probabilities);
@@ -327,14 +379,24 @@ mod tests {
     fn table_5_3_watch_tv() {
         let t = table();
         let b = BBox::new(0.0, 0.0, 1.0, 1.0);
-        let objects = [obj("sofa", 0.45, b), obj("remote", 0.80, b), obj("chair", 0.7, b), obj("chair", 0.6, b)];
-        let rel = Relations { near_hands: vec![0, 1], in_sight: vec![2, 3, 0, 1], ..Default::default() };
+        let objects = [
+            obj("sofa", 0.45, b),
+            obj("remote", 0.80, b),
+            obj("chair", 0.7, b),
+            obj("chair", 0.6, b),
+        ];
+        let rel =
+            Relations { near_hands: vec![0, 1], in_sight: vec![2, 3, 0, 1], ..Default::default() };
         let e = score(rel, &objects, &Skeleton::empty(0.3), &t);
         let close = |a: f64, b: f64| (a - b).abs() < 0.005;
         assert!(close(e.p_hand[2], 0.70), "{:?}", e.p_hand);
         for a in ["chat", "call", "read", "work", "sleep"] {
             let k = ACTIVITIES.iter().position(|x| *x == a).unwrap();
-            assert!(close(e.p_hand[k], 0.06) && close(e.probabilities[k], 0.03), "{a}: {:?}", e.probabilities);
+            assert!(
+                close(e.p_hand[k], 0.06) && close(e.probabilities[k], 0.03),
+                "{a}: {:?}",
+                e.probabilities
+            );
         }
         assert!(close(e.p_eye[2], 1.0));
         assert!(close(p(&e, "watch_tv"), 0.85));
@@ -389,22 +451,38 @@ mod tests {
     fn facing_the_robot_sees_no_objects() {
         let t = table();
         let mut s = Skeleton::empty(0.3);
-        for (i, x, y) in [(NOSE, 50.0, 20.0), (R_EAR, 40.0, 20.0), (L_EAR, 60.0, 20.0), (R_ELBOW, 40.0, 60.0), (R_WRIST, 45.0, 80.0)] {
+        for (i, x, y) in [
+            (NOSE, 50.0, 20.0),
+            (R_EAR, 40.0, 20.0),
+            (L_EAR, 60.0, 20.0),
+            (R_ELBOW, 40.0, 60.0),
+            (R_WRIST, 45.0, 80.0),
+        ] {
             s.joints[i] = Joint { x, y, score: 0.9 };
         }
-        let rel = relations(&s, &[obj("tvmonitor", 0.9, BBox::new(45.0, 0.0, 55.0, 5.0))], None, &t);
+        let rel =
+            relations(&s, &[obj("tvmonitor", 0.9, BBox::new(45.0, 0.0, 55.0, 5.0))], None, &t);
         assert!(rel.facing_camera && rel.in_sight.is_empty() && !rel.looking_at_hands);
     }
 
     #[test]
     fn bad_tables_are_refused() {
-        let good = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/../../catkin_ws/src/considerate/config/affordances.yaml")).unwrap();
+        let good = std::fs::read_to_string(concat!(
+            env!("CARGO_MANIFEST_DIR"),
+            "/../../catkin_ws/src/considerate/config/affordances.yaml"
+        ))
+        .unwrap();
         assert!(AffordanceTable::from_yaml("t", &good).is_ok());
-        let e = AffordanceTable::from_yaml("t", &good.replace("p_threshold:", "p_threshold: 2 #")).unwrap_err();
+        let e = AffordanceTable::from_yaml("t", &good.replace("p_threshold:", "p_threshold: 2 #"))
+            .unwrap_err();
         assert!(e.contains("p_threshold"), "{e}");
-        let e = AffordanceTable::from_yaml("t", &format!("{good}\n  unicorn: {{hand: {{eat: 1}}}}\n")).unwrap_err();
+        let e =
+            AffordanceTable::from_yaml("t", &format!("{good}\n  unicorn: {{hand: {{eat: 1}}}}\n"))
+                .unwrap_err();
         assert!(e.contains("unicorn"), "{e}");
-        let e = AffordanceTable::from_yaml("t", &format!("{good}\n  cup: {{hand: {{dance: 1}}}}\n")).unwrap_err();
+        let e =
+            AffordanceTable::from_yaml("t", &format!("{good}\n  cup: {{hand: {{dance: 1}}}}\n"))
+                .unwrap_err();
         assert!(e.contains("dance") || e.contains("duplicate"), "{e}");
     }
 }

@@ -27,11 +27,20 @@ pub fn read_image(path: &std::path::Path) -> Result<RgbImage, String> {
 }
 
 /// With a Mat header over our own buffer (no copy).
-fn with_mat<R>(img: &mut RgbImage, f: impl FnOnce(&mut Mat) -> opencv::Result<R>) -> Result<R, String> {
+fn with_mat<R>(
+    img: &mut RgbImage,
+    f: impl FnOnce(&mut Mat) -> opencv::Result<R>,
+) -> Result<R, String> {
     // SAFETY: the Mat borrows img.data, which outlives it and has exactly
     // rows x cols x 3 bytes (checked by RgbImage's constructors).
     let mut m = unsafe {
-        Mat::new_rows_cols_with_data_unsafe(img.height as i32, img.width as i32, CV_8UC3, img.data.as_mut_ptr().cast(), img.width * 3)
+        Mat::new_rows_cols_with_data_unsafe(
+            img.height as i32,
+            img.width as i32,
+            CV_8UC3,
+            img.data.as_mut_ptr().cast(),
+            img.width * 3,
+        )
     }
     .map_err(e)?;
     f(&mut m).map_err(e)
@@ -44,13 +53,33 @@ pub fn write_png(path: &std::path::Path, img: &RgbImage) -> Result<(), String> {
         imgproc::cvt_color_def(m, &mut bgr, imgproc::COLOR_RGB2BGR)?;
         imgcodecs::imwrite(path, &bgr, &Vector::new())
     })
-    .and_then(|ok| if ok { Ok(()) } else { Err(format!("{}: OpenCV could not write it", path.display())) })
+    .and_then(|ok| {
+        if ok {
+            Ok(())
+        } else {
+            Err(format!("{}: OpenCV could not write it", path.display()))
+        }
+    })
 }
 
 const BONES: [(usize, usize); 17] = [
-    (NECK, R_SHOULDER), (R_SHOULDER, R_ELBOW), (R_ELBOW, R_WRIST), (NECK, L_SHOULDER), (L_SHOULDER, L_ELBOW), (L_ELBOW, L_WRIST),
-    (NECK, R_HIP), (R_HIP, R_KNEE), (R_KNEE, R_ANKLE), (NECK, L_HIP), (L_HIP, L_KNEE), (L_KNEE, L_ANKLE), (NECK, NOSE),
-    (NOSE, R_EYE), (R_EYE, R_EAR), (NOSE, L_EYE), (L_EYE, L_EAR),
+    (NECK, R_SHOULDER),
+    (R_SHOULDER, R_ELBOW),
+    (R_ELBOW, R_WRIST),
+    (NECK, L_SHOULDER),
+    (L_SHOULDER, L_ELBOW),
+    (L_ELBOW, L_WRIST),
+    (NECK, R_HIP),
+    (R_HIP, R_KNEE),
+    (R_KNEE, R_ANKLE),
+    (NECK, L_HIP),
+    (L_HIP, L_KNEE),
+    (L_KNEE, L_ANKLE),
+    (NECK, NOSE),
+    (NOSE, R_EYE),
+    (R_EYE, R_EAR),
+    (NOSE, L_EYE),
+    (L_EYE, L_EAR),
 ];
 
 fn rgb(c: [f64; 3]) -> Scalar {
@@ -63,26 +92,65 @@ pub fn annotate(result: &FrameResult) -> Result<RgbImage, String> {
     let mut img = result.image.clone();
     with_mat(&mut img, |m| {
         let y = result.layout.top_height as i32;
-        imgproc::line(m, Point::new(0, y), Point::new(result.layout.width as i32, y), rgb([90.0, 90.0, 90.0]), 1, imgproc::LINE_8, 0)?;
+        imgproc::line(
+            m,
+            Point::new(0, y),
+            Point::new(result.layout.width as i32, y),
+            rgb([90.0, 90.0, 90.0]),
+            1,
+            imgproc::LINE_8,
+            0,
+        )?;
         for d in &result.detections {
             let person = d.class_id == crate::coco::PERSON;
             let c = if person { [255.0, 200.0, 0.0] } else { [0.0, 220.0, 255.0] };
             let b = d.bbox;
-            let r = Rect::new(b.xmin as i32, b.ymin as i32, b.width().max(1.0) as i32, b.height().max(1.0) as i32);
+            let r = Rect::new(
+                b.xmin as i32,
+                b.ymin as i32,
+                b.width().max(1.0) as i32,
+                b.height().max(1.0) as i32,
+            );
             imgproc::rectangle(m, r, rgb(c), 1, imgproc::LINE_8, 0)?;
             let label = format!("{} {:.2}", d.class, d.confidence);
-            imgproc::put_text(m, &label, Point::new(r.x + 2, (r.y + 10).max(10)), imgproc::FONT_HERSHEY_SIMPLEX, 0.33, rgb(c), 1, imgproc::LINE_AA, false)?;
+            imgproc::put_text(
+                m,
+                &label,
+                Point::new(r.x + 2, (r.y + 10).max(10)),
+                imgproc::FONT_HERSHEY_SIMPLEX,
+                0.33,
+                rgb(c),
+                1,
+                imgproc::LINE_AA,
+                false,
+            )?;
         }
         for p in &result.people {
             if let Some(s) = &p.skeleton {
                 for (a, b) in BONES {
                     if let (Some(pa), Some(pb)) = (s.get(a), s.get(b)) {
-                        imgproc::line(m, Point::new(pa.0 as i32, pa.1 as i32), Point::new(pb.0 as i32, pb.1 as i32), rgb([60.0, 255.0, 60.0]), 1, imgproc::LINE_AA, 0)?;
+                        imgproc::line(
+                            m,
+                            Point::new(pa.0 as i32, pa.1 as i32),
+                            Point::new(pb.0 as i32, pb.1 as i32),
+                            rgb([60.0, 255.0, 60.0]),
+                            1,
+                            imgproc::LINE_AA,
+                            0,
+                        )?;
                     }
                 }
                 for i in 0..COUNT {
                     if let Some(q) = s.get(i) {
-                        imgproc::circle(m, Point::new(q.0 as i32, q.1 as i32), 2, rgb([255.0, 40.0, 40.0]), -1, imgproc::LINE_AA, 0)?;
+                        imgproc::circle(
+                            m,
+                            Point::new(q.0 as i32, q.1 as i32),
+                            2,
+                            rgb([255.0, 40.0, 40.0]),
+                            -1,
+                            imgproc::LINE_AA,
+                            0,
+                        )?;
                     }
                 }
             }
@@ -91,7 +159,17 @@ pub fn annotate(result: &FrameResult) -> Result<RgbImage, String> {
             let room = p.place.as_ref().map(|pl| format!(" @{}", pl.room)).unwrap_or_default();
             let text = format!("{who}: {}{room}", p.activity.label);
             let y = (d.bbox.ymax as i32 - 4).max(12);
-            imgproc::put_text(m, &text, Point::new(d.bbox.xmin as i32 + 2, y), imgproc::FONT_HERSHEY_SIMPLEX, 0.38, rgb([255.0, 255.0, 255.0]), 1, imgproc::LINE_AA, false)?;
+            imgproc::put_text(
+                m,
+                &text,
+                Point::new(d.bbox.xmin as i32 + 2, y),
+                imgproc::FONT_HERSHEY_SIMPLEX,
+                0.38,
+                rgb([255.0, 255.0, 255.0]),
+                1,
+                imgproc::LINE_AA,
+                false,
+            )?;
         }
         Ok(())
     })?;

@@ -30,7 +30,10 @@ pub struct Letterbox {
 /// (0.5): NCHW float RGB in 0..1.
 pub fn letterbox(img: &RgbImage) -> (Vec<f32>, Letterbox) {
     let scale = (INPUT as f32 / img.width as f32).min(INPUT as f32 / img.height as f32);
-    let (w, h) = (((img.width as f32 * scale).round() as usize).max(1), ((img.height as f32 * scale).round() as usize).max(1));
+    let (w, h) = (
+        ((img.width as f32 * scale).round() as usize).max(1),
+        ((img.height as f32 * scale).round() as usize).max(1),
+    );
     let (px, py) = ((INPUT - w) / 2, (INPUT - h) / 2);
     let small = img.resize(w, h);
     let mut t = vec![0.5f32; 3 * INPUT * INPUT];
@@ -62,7 +65,13 @@ impl Default for Thresholds {
 }
 
 /// Rows of the `detections` output to boxes in the original image's pixels.
-pub fn decode(rows: &[f32], lb: &Letterbox, width: usize, height: usize, th: &Thresholds) -> Vec<Detection> {
+pub fn decode(
+    rows: &[f32],
+    lb: &Letterbox,
+    width: usize,
+    height: usize,
+    th: &Thresholds,
+) -> Vec<Detection> {
     let stride = 5 + coco::CLASSES.len();
     let mut out = Vec::new();
     for r in rows.chunks_exact(stride) {
@@ -70,14 +79,22 @@ pub fn decode(rows: &[f32], lb: &Letterbox, width: usize, height: usize, th: &Th
         if !(obj >= th.confidence) {
             continue;
         }
-        let (k, p) = r[5..].iter().enumerate().fold((0, 0.0f32), |a, (i, &v)| if v > a.1 { (i, v) } else { a });
+        let (k, p) = r[5..]
+            .iter()
+            .enumerate()
+            .fold((0, 0.0f32), |a, (i, &v)| if v > a.1 { (i, v) } else { a });
         let conf = obj * p;
         if !(conf >= th.confidence) {
             continue;
         }
         let un = |v: f32, pad: f32| (v - pad) / lb.scale;
-        let bbox = BBox::new(un(r[0] - r[2] / 2.0, lb.pad_x), un(r[1] - r[3] / 2.0, lb.pad_y), un(r[0] + r[2] / 2.0, lb.pad_x), un(r[1] + r[3] / 2.0, lb.pad_y))
-            .clip(width as f32, height as f32);
+        let bbox = BBox::new(
+            un(r[0] - r[2] / 2.0, lb.pad_x),
+            un(r[1] - r[3] / 2.0, lb.pad_y),
+            un(r[0] + r[2] / 2.0, lb.pad_x),
+            un(r[1] + r[3] / 2.0, lb.pad_y),
+        )
+        .clip(width as f32, height as f32);
         if bbox.area() > 0.0 {
             out.push(Detection { class_id: k, class: coco::CLASSES[k], confidence: conf, bbox });
         }

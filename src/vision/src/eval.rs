@@ -101,7 +101,11 @@ impl Counts {
 
 /// Greedy matching by confidence (VOC): returns per-truth the matched
 /// detection index, and the counts. `truth`: (box, class, difficult).
-pub fn match_boxes(dets: &[&Detection], truth: &[(BBox, usize, bool)], iou: f32) -> (Vec<Option<usize>>, Counts) {
+pub fn match_boxes(
+    dets: &[&Detection],
+    truth: &[(BBox, usize, bool)],
+    iou: f32,
+) -> (Vec<Option<usize>>, Counts) {
     let mut order: Vec<usize> = (0..dets.len()).collect();
     order.sort_by(|&a, &b| dets[b].confidence.total_cmp(&dets[a].confidence));
     let mut taken = vec![None; truth.len()];
@@ -131,7 +135,12 @@ pub fn match_boxes(dets: &[&Detection], truth: &[(BBox, usize, bool)], iou: f32)
 }
 
 /// PCK of one skeleton against labelled COCO keypoints: (correct, labelled).
-pub fn pck(s: &Skeleton, labels: &BTreeMap<String, [f32; 2]>, person_box: &BBox, alpha: f32) -> (usize, usize) {
+pub fn pck(
+    s: &Skeleton,
+    labels: &BTreeMap<String, [f32; 2]>,
+    person_box: &BBox,
+    alpha: f32,
+) -> (usize, usize) {
     let thr = alpha * person_box.width().max(person_box.height());
     let mut ok = 0;
     let mut n = 0;
@@ -156,11 +165,16 @@ pub fn activity_agrees(e: &ActivityEstimate, label: &str) -> bool {
     if e.label == label {
         return true;
     }
-    matches!(label, "standing" | "sitting" | "lying") && !e.detailed && e.posture.map(|p| p.name()) == Some(label)
+    matches!(label, "standing" | "sitting" | "lying")
+        && !e.detailed
+        && e.posture.map(|p| p.name()) == Some(label)
 }
 
 pub fn truth_objects(img: &Image) -> Vec<(BBox, usize, bool)> {
-    img.objects.iter().filter_map(|o| Some((bbox(&o.bbox), coco::class_id(&o.class)?, o.difficult))).collect()
+    img.objects
+        .iter()
+        .filter_map(|o| Some((bbox(&o.bbox), coco::class_id(&o.class)?, o.difficult)))
+        .collect()
 }
 
 #[cfg(test)]
@@ -173,8 +187,17 @@ mod tests {
 
     #[test]
     fn voc_matching_with_difficult_boxes() {
-        let truth = vec![(bbox(&[0.0, 0.0, 10.0, 10.0]), 0, false), (bbox(&[20.0, 0.0, 30.0, 10.0]), 0, true), (bbox(&[40.0, 0.0, 50.0, 10.0]), 0, false)];
-        let d = [det(0, 0.9, [0.0, 0.0, 10.0, 11.0]), det(0, 0.8, [0.5, 0.0, 10.0, 10.0]), det(0, 0.7, [20.0, 0.0, 30.0, 10.0]), det(56, 0.9, [40.0, 0.0, 50.0, 10.0])];
+        let truth = vec![
+            (bbox(&[0.0, 0.0, 10.0, 10.0]), 0, false),
+            (bbox(&[20.0, 0.0, 30.0, 10.0]), 0, true),
+            (bbox(&[40.0, 0.0, 50.0, 10.0]), 0, false),
+        ];
+        let d = [
+            det(0, 0.9, [0.0, 0.0, 10.0, 11.0]),
+            det(0, 0.8, [0.5, 0.0, 10.0, 10.0]),
+            det(0, 0.7, [20.0, 0.0, 30.0, 10.0]),
+            det(56, 0.9, [40.0, 0.0, 50.0, 10.0]),
+        ];
         let refs: Vec<&Detection> = d.iter().collect();
         let (m, c) = match_boxes(&refs, &truth, 0.5);
         assert_eq!(m, vec![Some(0), Some(2), None]);
@@ -187,7 +210,10 @@ mod tests {
     fn pck_counts_labelled_points() {
         let mut s = Skeleton::empty(0.2);
         s.joints[crate::skeleton::NOSE] = crate::skeleton::Joint { x: 10.0, y: 10.0, score: 0.9 };
-        let labels: BTreeMap<String, [f32; 2]> = [("nose".to_string(), [12.0, 10.0]), ("left_knee".to_string(), [0.0, 0.0])].into_iter().collect();
+        let labels: BTreeMap<String, [f32; 2]> =
+            [("nose".to_string(), [12.0, 10.0]), ("left_knee".to_string(), [0.0, 0.0])]
+                .into_iter()
+                .collect();
         assert_eq!(pck(&s, &labels, &bbox(&[0.0, 0.0, 30.0, 100.0]), 0.1), (1, 2));
         assert_eq!(pck(&s, &labels, &bbox(&[0.0, 0.0, 10.0, 10.0]), 0.1), (0, 2));
     }

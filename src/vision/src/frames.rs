@@ -65,9 +65,20 @@ impl FrameTree {
     /// Add a transform of `child` in `parent`. A dynamic link keeps its samples in stamp
     /// order for `HISTORY_S`; a new parent, a static transform or time jumping back (a
     /// restarted bag or simulator) starts its history afresh.
-    pub fn set(&mut self, parent: &str, child: &str, tf: Isometry3<f64>, stamp: f64, is_static: bool) {
+    pub fn set(
+        &mut self,
+        parent: &str,
+        child: &str,
+        tf: Isometry3<f64>,
+        stamp: f64,
+        is_static: bool,
+    ) {
         let (parent, child) = (clean(parent), clean(child));
-        let link = self.links.entry(child.to_string()).or_insert_with(|| Link { parent: parent.to_string(), samples: VecDeque::new(), is_static });
+        let link = self.links.entry(child.to_string()).or_insert_with(|| Link {
+            parent: parent.to_string(),
+            samples: VecDeque::new(),
+            is_static,
+        });
         let jumped_back = link.samples.back().is_some_and(|(t, _)| stamp < *t - HISTORY_S);
         if link.parent != parent || is_static || link.is_static || jumped_back {
             link.parent = parent.to_string();
@@ -88,7 +99,11 @@ impl FrameTree {
 
     /// The chain from `frame` up to its root at `stamp`: (frame -> root transform, oldest
     /// dynamic sample stamp on the way, root name).
-    fn to_root(&self, frame: &str, stamp: Option<f64>) -> Result<(Isometry3<f64>, Option<f64>, String), String> {
+    fn to_root(
+        &self,
+        frame: &str,
+        stamp: Option<f64>,
+    ) -> Result<(Isometry3<f64>, Option<f64>, String), String> {
         let mut tf = Isometry3::identity();
         let mut oldest: Option<f64> = None;
         let mut f = clean(frame).to_string();
@@ -110,12 +125,21 @@ impl FrameTree {
 
     /// Transform taking points in `source` to `target` from the newest samples, and the
     /// oldest dynamic stamp used (None if the chain is all static).
-    pub fn lookup(&self, target: &str, source: &str) -> Result<(Isometry3<f64>, Option<f64>), String> {
+    pub fn lookup(
+        &self,
+        target: &str,
+        source: &str,
+    ) -> Result<(Isometry3<f64>, Option<f64>), String> {
         self.lookup_at(target, source, None)
     }
 
     /// The same at `stamp` (None: the newest samples): each dynamic link interpolated there.
-    pub fn lookup_at(&self, target: &str, source: &str, stamp: Option<f64>) -> Result<(Isometry3<f64>, Option<f64>), String> {
+    pub fn lookup_at(
+        &self,
+        target: &str,
+        source: &str,
+        stamp: Option<f64>,
+    ) -> Result<(Isometry3<f64>, Option<f64>), String> {
         let (s, so, sr) = self.to_root(source, stamp)?;
         let (t, to, tr) = self.to_root(target, stamp)?;
         if sr != tr {
@@ -135,16 +159,37 @@ mod tests {
     use nalgebra::{Point3, Translation3, UnitQuaternion};
 
     fn at(x: f64, y: f64, yaw: f64) -> Isometry3<f64> {
-        Isometry3::from_parts(Translation3::new(x, y, 0.0), UnitQuaternion::from_euler_angles(0.0, 0.0, yaw))
+        Isometry3::from_parts(
+            Translation3::new(x, y, 0.0),
+            UnitQuaternion::from_euler_angles(0.0, 0.0, yaw),
+        )
     }
 
     #[test]
     fn chains_compose() {
         let mut t = FrameTree::default();
         let yaw = UnitQuaternion::from_euler_angles(0.0, 0.0, std::f64::consts::FRAC_PI_2);
-        t.set("map", "odom", Isometry3::from_parts(Translation3::new(1.0, 0.0, 0.0), UnitQuaternion::identity()), 5.0, false);
-        t.set("/odom", "base_footprint", Isometry3::from_parts(Translation3::new(0.0, 2.0, 0.0), yaw), 4.0, false);
-        t.set("base_footprint", "cam", Isometry3::from_parts(Translation3::new(0.5, 0.0, 1.0), UnitQuaternion::identity()), 0.0, true);
+        t.set(
+            "map",
+            "odom",
+            Isometry3::from_parts(Translation3::new(1.0, 0.0, 0.0), UnitQuaternion::identity()),
+            5.0,
+            false,
+        );
+        t.set(
+            "/odom",
+            "base_footprint",
+            Isometry3::from_parts(Translation3::new(0.0, 2.0, 0.0), yaw),
+            4.0,
+            false,
+        );
+        t.set(
+            "base_footprint",
+            "cam",
+            Isometry3::from_parts(Translation3::new(0.5, 0.0, 1.0), UnitQuaternion::identity()),
+            0.0,
+            true,
+        );
         let (tf, oldest) = t.lookup("map", "cam").unwrap();
         let p = tf * Point3::new(1.0, 0.0, 0.0);
         // cam x=1 -> base (1.5, 0, 1) -> rotated 90 deg (0, 1.5, 1) + (0, 2) -> (1, 3.5, 1) in map after +1 in x.
@@ -173,13 +218,16 @@ mod tests {
         assert!((x.translation.vector - want.translation.vector).norm() < 1e-9, "{x}");
         assert!(x.rotation.angle_to(&want.rotation) < 1e-9);
         assert_eq!(oldest, Some(0.0)); // map->odom rests on its one sample at 0
-        // newer than the newest: the newest; the plain lookup is the newest too
+                                       // newer than the newest: the newest; the plain lookup is the newest too
         let (late, _) = t.lookup_at("map", "cam", Some(9.0)).unwrap();
         let (newest, _) = t.lookup("map", "cam").unwrap();
         assert!((late.translation.vector - newest.translation.vector).norm() < 1e-12);
         assert!((newest.translation.vector.x - (2.0 + 0.1 * 1f64.cos())).abs() < 1e-9);
         // older than the history: refused, naming the link
-        assert!(t.lookup_at("map", "cam", Some(-1.0)).unwrap_err().contains("odom->base_footprint"));
+        assert!(t
+            .lookup_at("map", "cam", Some(-1.0))
+            .unwrap_err()
+            .contains("odom->base_footprint"));
     }
 
     #[test]

@@ -17,7 +17,8 @@ pub fn color_metric(c1: [u8; 3], c2: [u8; 3]) -> f64 {
     let dr = c1[0] as f64 - c2[0] as f64;
     let dg = c1[1] as f64 - c2[1] as f64;
     let db = c1[2] as f64 - c2[2] as f64;
-    ((2.0 + r_mean / 256.0) * dr * dr + 4.0 * dg * dg + (2.0 + (255.0 - r_mean) / 256.0) * db * db).sqrt()
+    ((2.0 + r_mean / 256.0) * dr * dr + 4.0 * dg * dg + (2.0 + (255.0 - r_mean) / 256.0) * db * db)
+        .sqrt()
 }
 
 /// Mean metric over corresponding joints (the "color metric" of Table 5-1).
@@ -82,14 +83,21 @@ pub struct Identity {
 pub fn recall(observed: &[[u8; 3]], known: &[KnownShirt], threshold: f64) -> Option<Identity> {
     known
         .iter()
-        .filter_map(|k| shirt_distance(observed, &k.colors).map(|d| Identity { name: k.name.clone(), distance: d }))
+        .filter_map(|k| {
+            shirt_distance(observed, &k.colors)
+                .map(|d| Identity { name: k.name.clone(), distance: d })
+        })
         .filter(|i| i.distance < threshold)
         .min_by(|a, b| a.distance.total_cmp(&b.distance))
 }
 
 /// Several people in one frame may not all be the same person: assign
 /// identities greedily by distance, each known person at most once.
-pub fn recall_all(observed: &[Option<[[u8; 3]; 3]>], known: &[KnownShirt], threshold: f64) -> Vec<Option<Identity>> {
+pub fn recall_all(
+    observed: &[Option<[[u8; 3]; 3]>],
+    known: &[KnownShirt],
+    threshold: f64,
+) -> Vec<Option<Identity>> {
     let mut pairs = Vec::new();
     for (i, o) in observed.iter().enumerate() {
         if let Some(o) = o {
@@ -143,10 +151,15 @@ mod tests {
         let id = recall(&seen, &known, DEFAULT_THRESHOLD).unwrap();
         assert_eq!(id.name, "Alex");
         assert!(recall(&[[120, 220, 120]; 3], &known, DEFAULT_THRESHOLD).is_none());
-        let both = recall_all(&[Some([[35, 30, 190]; 3]), Some([[195, 35, 30]; 3]), None], &known, 200.0);
-        assert_eq!(both.iter().map(|i| i.as_ref().map(|i| i.name.as_str())).collect::<Vec<_>>(), [Some("Bob"), Some("Alex"), None]);
+        let both =
+            recall_all(&[Some([[35, 30, 190]; 3]), Some([[195, 35, 30]; 3]), None], &known, 200.0);
+        assert_eq!(
+            both.iter().map(|i| i.as_ref().map(|i| i.name.as_str())).collect::<Vec<_>>(),
+            [Some("Bob"), Some("Alex"), None]
+        );
         // Two observations of one person's shirt: only the nearer one gets the name.
-        let twice = recall_all(&[Some([[190, 40, 35]; 3]), Some([[200, 30, 30]; 3])], &known[..1], 200.0);
+        let twice =
+            recall_all(&[Some([[190, 40, 35]; 3]), Some([[200, 30, 30]; 3])], &known[..1], 200.0);
         assert_eq!((twice[0].is_none(), twice[1].as_ref().unwrap().name.as_str()), (true, "Alex"));
         assert_eq!(colors_from_flat(&[1, 2, 3, 4, 5, 6]), Some(vec![[1, 2, 3], [4, 5, 6]]));
         assert_eq!(colors_from_flat(&[1, 2]), None);

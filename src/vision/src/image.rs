@@ -16,7 +16,13 @@ impl RgbImage {
 
     pub fn from_raw(width: usize, height: usize, data: Vec<u8>) -> Result<RgbImage, String> {
         if data.len() != width * height * 3 {
-            return Err(format!("{}x{} RGB needs {} bytes, got {}", width, height, width * height * 3, data.len()));
+            return Err(format!(
+                "{}x{} RGB needs {} bytes, got {}",
+                width,
+                height,
+                width * height * 3,
+                data.len()
+            ));
         }
         Ok(RgbImage { width, height, data })
     }
@@ -81,7 +87,12 @@ impl RgbImage {
                 let fx = ((x as f32 + 0.5) * sx - 0.5).clamp(0.0, (self.width - 1) as f32);
                 let (x0, tx) = (fx as usize, fx.fract());
                 let x1 = (x0 + 1).min(self.width - 1);
-                let (a, b, c, d) = (self.pixel(x0, y0), self.pixel(x1, y0), self.pixel(x0, y1), self.pixel(x1, y1));
+                let (a, b, c, d) = (
+                    self.pixel(x0, y0),
+                    self.pixel(x1, y0),
+                    self.pixel(x0, y1),
+                    self.pixel(x1, y1),
+                );
                 let mut px = [0u8; 3];
                 for k in 0..3 {
                     let top = a[k] as f32 * (1.0 - tx) + b[k] as f32 * tx;

@@ -25,8 +25,17 @@ impl Intrinsics {
             return Err(format!("K has {} values, expected 9", k.len()));
         }
         let i = Intrinsics { fx: k[0], fy: k[4], cx: k[2], cy: k[5], width, height };
-        if !(i.fx > 0.0 && i.fy > 0.0 && i.fx.is_finite() && i.fy.is_finite() && i.cx.is_finite() && i.cy.is_finite()) {
-            return Err(format!("K has focal lengths fx={} fy={}: not a calibrated camera", i.fx, i.fy));
+        if !(i.fx > 0.0
+            && i.fy > 0.0
+            && i.fx.is_finite()
+            && i.fy.is_finite()
+            && i.cx.is_finite()
+            && i.cy.is_finite())
+        {
+            return Err(format!(
+                "K has focal lengths fx={} fy={}: not a calibrated camera",
+                i.fx, i.fy
+            ));
         }
         if width == 0 || height == 0 {
             return Err("camera_info has a zero image size".into());
@@ -160,11 +169,18 @@ pub struct DepthView<'a> {
 /// the depth is read where the ray's point at the current depth estimate
 /// projects, twice over (the second pass moves it by well under a pixel).
 /// Returns the point in the depth optical frame, the body radius added.
-pub fn locate_in_depth(top_box: &BBox, v: &DepthView, window: &DepthWindow, radius: f64) -> Option<Point3<f64>> {
+pub fn locate_in_depth(
+    top_box: &BBox,
+    v: &DepthView,
+    window: &DepthWindow,
+    radius: f64,
+) -> Option<Point3<f64>> {
     let (cx, cy) = top_box.center();
     let scale = (v.depth_k.fx / v.top_k.fx) as f32;
     let (w, h) = (top_box.width() * scale, top_box.height() * scale);
-    let at = |u: f64, vv: f64| BBox::new(u as f32 - w / 2.0, vv as f32 - h / 2.0, u as f32 + w / 2.0, vv as f32 + h / 2.0);
+    let at = |u: f64, vv: f64| {
+        BBox::new(u as f32 - w / 2.0, vv as f32 - h / 2.0, u as f32 + w / 2.0, vv as f32 + h / 2.0)
+    };
     let ray = v.top_k.deproject(cx as f64, cy as f64, 1.0); // z = 1 in the top frame
     let (mut u, mut vv) = v.top_k.to_other(cx as f64, cy as f64, &v.depth_k);
     let mut d = box_depth(v.depth, &at(u, vv), window)?.0;
@@ -188,14 +204,20 @@ mod tests {
 
     #[test]
     fn pinhole_round_trip() {
-        let k = Intrinsics::from_k(&[300.0, 0.0, 160.0, 0.0, 310.0, 120.0, 0.0, 0.0, 1.0], 320, 240).unwrap();
+        let k =
+            Intrinsics::from_k(&[300.0, 0.0, 160.0, 0.0, 310.0, 120.0, 0.0, 0.0, 1.0], 320, 240)
+                .unwrap();
         let p = k.deproject(220.0, 60.0, 2.0);
-        assert!((p.x - 0.4).abs() < 1e-12 && (p.y - (-60.0 / 310.0 * 2.0)).abs() < 1e-12 && p.z == 2.0);
+        assert!(
+            (p.x - 0.4).abs() < 1e-12 && (p.y - (-60.0 / 310.0 * 2.0)).abs() < 1e-12 && p.z == 2.0
+        );
         let (u, v) = k.project(&p).unwrap();
         assert!((u - 220.0).abs() < 1e-9 && (v - 60.0).abs() < 1e-9);
         assert!(Intrinsics::from_k(&[0.0; 9], 320, 240).is_err());
         assert!(Intrinsics::from_k(&[1.0; 4], 320, 240).is_err());
-        let half = Intrinsics::from_k(&[150.0, 0.0, 80.0, 0.0, 155.0, 60.0, 0.0, 0.0, 1.0], 160, 120).unwrap();
+        let half =
+            Intrinsics::from_k(&[150.0, 0.0, 80.0, 0.0, 155.0, 60.0, 0.0, 0.0, 1.0], 160, 120)
+                .unwrap();
         let (u, v) = k.to_other(220.0, 60.0, &half);
         assert!((u - 110.0).abs() < 1e-9 && (v - 30.0).abs() < 1e-9);
     }
@@ -249,15 +271,28 @@ mod tests {
     #[test]
     fn locate_in_map_frame() {
         // Optical frame of a camera at (1, 2, 1.1) looking along map +x.
-        let rot = UnitQuaternion::from_basis_unchecked(&[Vector3::new(0.0, -1.0, 0.0), Vector3::new(0.0, 0.0, -1.0), Vector3::new(1.0, 0.0, 0.0)]);
+        let rot = UnitQuaternion::from_basis_unchecked(&[
+            Vector3::new(0.0, -1.0, 0.0),
+            Vector3::new(0.0, 0.0, -1.0),
+            Vector3::new(1.0, 0.0, 0.0),
+        ]);
         let tf = Isometry3::from_parts(Translation3::new(1.0, 2.0, 1.1), rot);
         let k = Intrinsics::from_fov(320, 240, 57.2);
         let mut d = DepthImage::new(320, 240);
         d.data.iter_mut().for_each(|v| *v = 2.5);
         let b = BBox::new(150.0, 60.0, 170.0, 180.0);
-        let v = DepthView { depth: &d, depth_k: k, top_k: k, optical_to_map: tf, top_to_depth: Isometry3::identity() };
+        let v = DepthView {
+            depth: &d,
+            depth_k: k,
+            top_k: k,
+            optical_to_map: tf,
+            top_to_depth: Isometry3::identity(),
+        };
         let p = tf * locate_in_depth(&b, &v, &DepthWindow::default(), 0.0).unwrap();
-        assert!((p.x - 3.5).abs() < 1e-9 && (p.y - 2.0).abs() < 1e-9 && (p.z - 1.1).abs() < 1e-9, "{p}");
+        assert!(
+            (p.x - 3.5).abs() < 1e-9 && (p.y - 2.0).abs() < 1e-9 && (p.z - 1.1).abs() < 1e-9,
+            "{p}"
+        );
         let p = tf * locate_in_depth(&b, &v, &DepthWindow::default(), 0.15).unwrap();
         assert!((p.x - 3.65).abs() < 1e-9, "{p}");
     }
@@ -267,7 +302,8 @@ mod tests {
         // A flat wall 2 m ahead with a person-sized patch at 1.5 m, seen by a
         // depth camera 5 cm to the right of the colour camera.
         let k = Intrinsics::from_fov(320, 240, 57.2);
-        let top_to_depth = Isometry3::from_parts(Translation3::new(-0.05, 0.0, 0.0), Default::default());
+        let top_to_depth =
+            Isometry3::from_parts(Translation3::new(-0.05, 0.0, 0.0), Default::default());
         let mut depth = DepthImage::new(320, 240);
         for y in 0..240 {
             for x in 0..320 {
@@ -285,10 +321,15 @@ mod tests {
         }
         let u = |x: f64| (k.fx * x / 1.5 + k.cx) as f32;
         let top_box = BBox::new(u(-0.2), 60.0, u(0.2), 200.0);
-        let v = DepthView { depth: &depth, depth_k: k, top_k: k, optical_to_map: Isometry3::identity(), top_to_depth };
+        let v = DepthView {
+            depth: &depth,
+            depth_k: k,
+            top_k: k,
+            optical_to_map: Isometry3::identity(),
+            top_to_depth,
+        };
         let p = locate_in_depth(&top_box, &v, &DepthWindow::default(), 0.0).unwrap();
         // In the depth frame the person's centre is 5 cm to the left (x = -0.05).
         assert!((p.z - 1.5).abs() < 1e-6 && (p.x + 0.05).abs() < 0.01, "{p}");
     }
-
 }

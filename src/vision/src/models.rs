@@ -12,7 +12,8 @@ pub const ORT_LIBRARY: &str = "libonnxruntime.so.1.31.1";
 pub const DETECTOR: &str = "yolov3-tiny.onnx";
 pub const KEYPOINTS: &str = "movenet-lightning.onnx";
 pub const CLASS_NAMES: &str = "coco.names";
-pub const FETCH_HINT: &str = "run scripts/fetch_models.sh (or ./setup.sh) to fetch and convert the models";
+pub const FETCH_HINT: &str =
+    "run scripts/fetch_models.sh (or ./setup.sh) to fetch and convert the models";
 
 /// Default model folder: $CONSIDERATE_MODELS, else ~/.cache/considerate/models.
 pub fn default_dir() -> PathBuf {
@@ -26,18 +27,25 @@ pub fn default_dir() -> PathBuf {
 /// (name, sha256) pairs of the lock file. It may be a list of entries or a
 /// map of name -> entry, at the top or under `files:`.
 pub fn expected_hashes(lock: &str) -> Result<Vec<(String, String)>, String> {
-    let v: serde_yaml_ng::Value = serde_yaml_ng::from_str(lock).map_err(|e| format!("models.lock.yaml: {e}"))?;
+    let v: serde_yaml_ng::Value =
+        serde_yaml_ng::from_str(lock).map_err(|e| format!("models.lock.yaml: {e}"))?;
     let v = v.get("files").cloned().unwrap_or(v);
     let mut out = Vec::new();
     let entry = |name: Option<&str>, e: &serde_yaml_ng::Value, out: &mut Vec<(String, String)>| {
-        let name = name.or_else(|| e.get("name").and_then(|n| n.as_str()).or_else(|| e.get("file").and_then(|n| n.as_str())));
+        let name = name.or_else(|| {
+            e.get("name")
+                .and_then(|n| n.as_str())
+                .or_else(|| e.get("file").and_then(|n| n.as_str()))
+        });
         if let (Some(n), Some(h)) = (name, e.get("sha256").and_then(|h| h.as_str())) {
             out.push((n.to_string(), h.to_ascii_lowercase()));
         }
     };
     match &v {
         serde_yaml_ng::Value::Sequence(s) => s.iter().for_each(|e| entry(None, e, &mut out)),
-        serde_yaml_ng::Value::Mapping(m) => m.iter().for_each(|(k, e)| entry(k.as_str(), e, &mut out)),
+        serde_yaml_ng::Value::Mapping(m) => {
+            m.iter().for_each(|(k, e)| entry(k.as_str(), e, &mut out))
+        }
         _ => {}
     }
     if out.is_empty() {
@@ -73,7 +81,8 @@ pub fn verified(dir: &Path, name: &str) -> Result<PathBuf, String> {
     if !path.exists() {
         return Err(format!("{}: model file missing; {FETCH_HINT}", path.display()));
     }
-    let got = sha256_file(&path).map_err(|e| format!("{}: cannot read: {e}; {FETCH_HINT}", path.display()))?;
+    let got = sha256_file(&path)
+        .map_err(|e| format!("{}: cannot read: {e}; {FETCH_HINT}", path.display()))?;
     if got != want {
         return Err(format!("{}: sha256 {got} is not the expected {want} (corrupt or a different version); {FETCH_HINT}", path.display()));
     }
@@ -86,7 +95,8 @@ mod tests {
 
     #[test]
     fn lock_lists_the_models() {
-        let names: Vec<String> = expected_hashes(LOCK).unwrap().into_iter().map(|(n, _)| n).collect();
+        let names: Vec<String> =
+            expected_hashes(LOCK).unwrap().into_iter().map(|(n, _)| n).collect();
         for n in [ORT_LIBRARY, DETECTOR, KEYPOINTS, CLASS_NAMES] {
             assert!(names.iter().any(|x| x == n), "{n} missing from the lock: {names:?}");
         }

@@ -31,10 +31,19 @@ pub struct Report {
 
 /// The labels under `root` (the considerate package folder) and the photos in
 /// `dir`; `png`: write each photo annotated there.
-pub fn run(nets: &mut Networks, root: &Path, dir: &Path, png: Option<&Path>) -> Result<Report, String> {
+pub fn run(
+    nets: &mut Networks,
+    root: &Path,
+    dir: &Path,
+    png: Option<&Path>,
+) -> Result<Report, String> {
     let read = |p: &Path| std::fs::read_to_string(p).map_err(|e| format!("{}: {e}", p.display()));
-    let gt: GroundTruth = serde_yaml_ng::from_str(&read(&root.join("test/vision/ground_truth.yaml"))?).map_err(|e| format!("ground_truth.yaml: {e}"))?;
-    let cases: Cases = serde_yaml_ng::from_str(&read(&root.join("test/vision/activity_cases.yaml"))?).map_err(|e| format!("activity_cases.yaml: {e}"))?;
+    let gt: GroundTruth =
+        serde_yaml_ng::from_str(&read(&root.join("test/vision/ground_truth.yaml"))?)
+            .map_err(|e| format!("ground_truth.yaml: {e}"))?;
+    let cases: Cases =
+        serde_yaml_ng::from_str(&read(&root.join("test/vision/activity_cases.yaml"))?)
+            .map_err(|e| format!("activity_cases.yaml: {e}"))?;
     let table = AffordanceTable::load(&root.join("config/affordances.yaml"))?;
     let config = Config::default();
     let th = Thresholds::default();
@@ -44,35 +53,56 @@ pub fn run(nets: &mut Networks, root: &Path, dir: &Path, png: Option<&Path>) -> 
     let (mut act_ok, mut act_n) = (0usize, 0usize);
     let mut rows = String::new();
     let mut activity_rows = String::new();
-    let mut estimates: std::collections::HashMap<(String, usize), (String, bool)> = Default::default();
+    let mut estimates: std::collections::HashMap<(String, usize), (String, bool)> =
+        Default::default();
     let mut found_people: std::collections::HashMap<String, usize> = Default::default();
     for img in &gt.images {
         let path = dir.join(&img.file);
-        let sum = models::sha256_file(&path).map_err(|e| format!("{}: {e}; run scripts/fetch_test_images.sh", path.display()))?;
+        let sum = models::sha256_file(&path)
+            .map_err(|e| format!("{}: {e}; run scripts/fetch_test_images.sh", path.display()))?;
         if sum != img.sha256 {
-            return Err(format!("{}: sha256 {sum} is not the labelled image's; run scripts/fetch_test_images.sh", path.display()));
+            return Err(format!(
+                "{}: sha256 {sum} is not the labelled image's; run scripts/fetch_test_images.sh",
+                path.display()
+            ));
         }
         let photo = read_image(&path)?;
         if (photo.width, photo.height) != (img.width, img.height) {
-            return Err(format!("{}: {}x{}, labelled as {}x{}", img.file, photo.width, photo.height, img.width, img.height));
+            return Err(format!(
+                "{}: {}x{}, labelled as {}x{}",
+                img.file, photo.width, photo.height, img.width, img.height
+            ));
         }
         let dets = nets.detect(&photo, &th)?;
-        let persons: Vec<&Detection> = dets.iter().filter(|d| d.class_id == coco::PERSON && d.confidence >= config.person_confidence).collect();
+        let persons: Vec<&Detection> = dets
+            .iter()
+            .filter(|d| d.class_id == coco::PERSON && d.confidence >= config.person_confidence)
+            .collect();
         let others: Vec<&Detection> = dets.iter().filter(|d| d.class_id != coco::PERSON).collect();
-        let truth_p: Vec<_> = img.people.iter().map(|p| (bbox(&p.bbox), coco::PERSON, p.difficult)).collect();
+        let truth_p: Vec<_> =
+            img.people.iter().map(|p| (bbox(&p.bbox), coco::PERSON, p.difficult)).collect();
         let (pm, pc) = match_boxes(&persons, &truth_p, 0.5);
         let (_, oc) = match_boxes(&others, &truth_objects(img), 0.5);
         people.add(pc);
         objects.add(oc);
         found_people.insert(img.file.clone(), persons.len());
-        let seen: Vec<SeenObject> = dets.iter().map(|d| SeenObject { class: d.class.to_string(), confidence: d.confidence, bbox: d.bbox }).collect();
+        let seen: Vec<SeenObject> = dets
+            .iter()
+            .map(|d| SeenObject {
+                class: d.class.to_string(),
+                confidence: d.confidence,
+                bbox: d.bbox,
+            })
+            .collect();
         let mut img_pck = (0, 0);
         let mut drawn: Vec<PersonResult> = Vec::new();
         for (k, p) in img.people.iter().enumerate() {
             let Some(di) = pm[k] else { continue };
             let d = persons[di];
             let own = dets.iter().position(|x| std::ptr::eq(x, d));
-            let s = nets.skeleton(&photo, &d.bbox, config.keypoint_score)?.unwrap_or_else(|| Skeleton::empty(1.0));
+            let s = nets
+                .skeleton(&photo, &d.bbox, config.keypoint_score)?
+                .unwrap_or_else(|| Skeleton::empty(1.0));
             let b = bbox(&p.bbox);
             let (ok10, n) = pck(&s, &p.keypoints, &b, 0.1);
             let (ok05, _) = pck(&s, &p.keypoints, &b, 0.05);
@@ -83,7 +113,15 @@ pub fn run(nets: &mut Networks, root: &Path, dir: &Path, png: Option<&Path>) -> 
             img_pck.1 += n;
             let e = recognise(&s, &seen, own, &table);
             if let Some(i) = own {
-                drawn.push(PersonResult { detection: i, skeleton: Some(s.clone()), shirt: None, identity: None, position: None, place: None, activity: e.clone() });
+                drawn.push(PersonResult {
+                    detection: i,
+                    skeleton: Some(s.clone()),
+                    shirt: None,
+                    identity: None,
+                    position: None,
+                    place: None,
+                    activity: e.clone(),
+                });
             }
             estimates.insert((img.file.clone(), k), (e.label.clone(), e.detailed));
             if let Some(label) = &p.activity {
@@ -101,8 +139,16 @@ pub fn run(nets: &mut Networks, root: &Path, dir: &Path, png: Option<&Path>) -> 
         }
         if let Some(dir) = png {
             let layout = Layout { width: photo.width, top_height: photo.height, bottom_height: 0 };
-            let r = FrameResult { image: photo.clone(), layout, detections: dets.clone(), people: drawn, times: Default::default() };
-            let out = dir.join(img.file.rsplit_once('.').map_or(img.file.as_str(), |x| x.0).to_string() + ".png");
+            let r = FrameResult {
+                image: photo.clone(),
+                layout,
+                detections: dets.clone(),
+                people: drawn,
+                times: Default::default(),
+            };
+            let out = dir.join(
+                img.file.rsplit_once('.').map_or(img.file.as_str(), |x| x.0).to_string() + ".png",
+            );
             crate::cv::annotate(&r).and_then(|a| crate::cv::write_png(&out, &a))?;
         }
         let _ = writeln!(
@@ -110,7 +156,14 @@ pub fn run(nets: &mut Networks, root: &Path, dir: &Path, png: Option<&Path>) -> 
             "| {} | {} | {} / {} / {} | {} / {} / {} | {} / {} |",
             img.file,
             img.people.iter().filter(|p| !p.difficult).count(),
-            pc.tp, pc.fp, pc.fn_, oc.tp, oc.fp, oc.fn_, img_pck.0, img_pck.1
+            pc.tp,
+            pc.fp,
+            pc.fn_,
+            oc.tp,
+            oc.fp,
+            oc.fn_,
+            img_pck.0,
+            img_pck.1
         );
     }
     let mut case_rows = String::new();
@@ -124,36 +177,77 @@ pub fn run(nets: &mut Networks, root: &Path, dir: &Path, png: Option<&Path>) -> 
             match estimates.get(&(c.image.clone(), k)) {
                 None => false, // the person was not detected
                 Some((label, _)) => {
-                    let gt_person = gt.images.iter().find(|i| i.file == c.image).and_then(|i| i.people.get(k));
+                    let gt_person =
+                        gt.images.iter().find(|i| i.file == c.image).and_then(|i| i.people.get(k));
                     let _ = gt_person;
-                    c.expect.as_ref().is_none_or(|x| x == label || (matches!(x.as_str(), "standing" | "sitting" | "lying") && label == "others"))
-                        && !c.expect_not.iter().any(|x| x == label)
+                    c.expect.as_ref().is_none_or(|x| {
+                        x == label
+                            || (matches!(x.as_str(), "standing" | "sitting" | "lying")
+                                && label == "others")
+                    }) && !c.expect_not.iter().any(|x| x == label)
                 }
             }
         };
         case_ok += ok as usize;
-        let got = match (c.expect_people, estimates.get(&(c.image.clone(), c.person.unwrap_or(0)))) {
+        let got = match (c.expect_people, estimates.get(&(c.image.clone(), c.person.unwrap_or(0))))
+        {
             (Some(_), _) => format!("{} people", found_people.get(&c.image).copied().unwrap_or(0)),
             (None, Some((l, _))) => l.clone(),
             (None, None) => "not detected".into(),
         };
-        let want = c.expect_people.map(|n| format!("{n} people")).or(c.expect.clone()).unwrap_or_else(|| format!("not {}", c.expect_not.join("/")));
-        let _ = writeln!(case_rows, "| {} | {} | {want} | {got} | {} |", c.image, c.person.map_or("-".into(), |p| p.to_string()), if ok { "yes" } else { "no" });
+        let want = c
+            .expect_people
+            .map(|n| format!("{n} people"))
+            .or(c.expect.clone())
+            .unwrap_or_else(|| format!("not {}", c.expect_not.join("/")));
+        let _ = writeln!(
+            case_rows,
+            "| {} | {} | {want} | {got} | {} |",
+            c.image,
+            c.person.map_or("-".into(), |p| p.to_string()),
+            if ok { "yes" } else { "no" }
+        );
     }
 
     let mut out = String::new();
     let _ = writeln!(out, "# Visual perception on package-shipped photos\n");
     let _ = writeln!(out, "`cargo run --release -p considerate_vision --bin vision_eval` on {} hand-labelled photos (catkin_ws/src/considerate/test/vision/ground_truth.yaml). YOLOv3-tiny at 416x416, confidence >= {}, NMS IoU {}; people count from confidence >= {}. Matching at IoU >= 0.5; \"difficult\" boxes neither count nor are missed.\n", gt.images.len(), th.confidence, th.nms_iou, config.person_confidence);
     let _ = writeln!(out, "| figure | value |\n|---|---|");
-    let _ = writeln!(out, "| person detection: precision / recall | {:.3} / {:.3} ({} TP, {} FP, {} FN) |", people.precision(), people.recall(), people.tp, people.fp, people.fn_);
-    let _ = writeln!(out, "| other COCO objects: precision / recall | {:.3} / {:.3} ({} TP, {} FP, {} FN) |", objects.precision(), objects.recall(), objects.tp, objects.fp, objects.fn_);
+    let _ = writeln!(
+        out,
+        "| person detection: precision / recall | {:.3} / {:.3} ({} TP, {} FP, {} FN) |",
+        people.precision(),
+        people.recall(),
+        people.tp,
+        people.fp,
+        people.fn_
+    );
+    let _ = writeln!(
+        out,
+        "| other COCO objects: precision / recall | {:.3} / {:.3} ({} TP, {} FP, {} FN) |",
+        objects.precision(),
+        objects.recall(),
+        objects.tp,
+        objects.fp,
+        objects.fn_
+    );
     let _ = writeln!(out, "| keypoint PCK@0.1 (MoveNet on detected people) | {:.3} ({pck10} of {labelled} labelled points) |", pck10 as f64 / labelled.max(1) as f64);
     let _ = writeln!(out, "| keypoint PCK@0.05 | {:.3} |", pck05 as f64 / labelled.max(1) as f64);
-    let _ = writeln!(out, "| activity accuracy (labelled, detected people) | {:.3} ({act_ok} of {act_n}) |", act_ok as f64 / act_n.max(1) as f64);
+    let _ = writeln!(
+        out,
+        "| activity accuracy (labelled, detected people) | {:.3} ({act_ok} of {act_n}) |",
+        act_ok as f64 / act_n.max(1) as f64
+    );
     let _ = writeln!(out, "| activity cases (activity_cases.yaml) | {case_ok} of {case_n} |\n");
     let _ = writeln!(out, "| image | people | persons TP / FP / FN | objects TP / FP / FN | PCK@0.1 |\n|---|---|---|---|---|\n{rows}");
-    let _ = writeln!(out, "| image | person | label | estimate | agrees |\n|---|---|---|---|---|\n{activity_rows}");
-    let _ = writeln!(out, "| case image | person | expected | got | ok |\n|---|---|---|---|---|\n{case_rows}");
+    let _ = writeln!(
+        out,
+        "| image | person | label | estimate | agrees |\n|---|---|---|---|---|\n{activity_rows}"
+    );
+    let _ = writeln!(
+        out,
+        "| case image | person | expected | got | ok |\n|---|---|---|---|---|\n{case_rows}"
+    );
     let labelled = labelled.max(1) as f64;
     Ok(Report {
         people,

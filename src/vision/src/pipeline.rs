@@ -109,11 +109,17 @@ pub fn merge_across_seam(dets: &mut Vec<Detection>, layout: &Layout) {
     let mut i = 0;
     while i < dets.len() {
         let d = &dets[i];
-        let starts_at_seam = d.class_id == coco::PERSON && d.bbox.ymin >= seam - 2.0 && d.bbox.ymin <= seam + 0.1 * layout.bottom_height as f32;
+        let starts_at_seam = d.class_id == coco::PERSON
+            && d.bbox.ymin >= seam - 2.0
+            && d.bbox.ymin <= seam + 0.1 * layout.bottom_height as f32;
         let above = starts_at_seam.then(|| {
             dets.iter().position(|t| {
-                let overlap = (t.bbox.xmax.min(d.bbox.xmax) - t.bbox.xmin.max(d.bbox.xmin)).max(0.0);
-                t.class_id == coco::PERSON && t.bbox.ymax <= seam + 2.0 && t.bbox.ymin < seam - 0.25 * layout.top_height as f32 && overlap >= 0.5 * d.bbox.width().min(t.bbox.width())
+                let overlap =
+                    (t.bbox.xmax.min(d.bbox.xmax) - t.bbox.xmin.max(d.bbox.xmin)).max(0.0);
+                t.class_id == coco::PERSON
+                    && t.bbox.ymax <= seam + 2.0
+                    && t.bbox.ymin < seam - 0.25 * layout.top_height as f32
+                    && overlap >= 0.5 * d.bbox.width().min(t.bbox.width())
             })
         });
         if let Some(Some(k)) = above {
@@ -149,18 +155,32 @@ impl Perception {
 
         let t = Instant::now();
         let persons: Vec<usize> = (0..detections.len())
-            .filter(|&i| detections[i].class_id == coco::PERSON && detections[i].confidence >= self.config.person_confidence)
+            .filter(|&i| {
+                detections[i].class_id == coco::PERSON
+                    && detections[i].confidence >= self.config.person_confidence
+            })
             .collect();
         let mut skeletons = Vec::with_capacity(persons.len());
         for &i in &persons {
-            skeletons.push(self.networks.skeleton(&image, &detections[i].bbox, self.config.keypoint_score)?);
+            skeletons.push(self.networks.skeleton(
+                &image,
+                &detections[i].bbox,
+                self.config.keypoint_score,
+            )?);
         }
         times.keypoints_ms = ms(t);
 
         let t = Instant::now();
-        let objects: Vec<SeenObject> =
-            detections.iter().map(|d| SeenObject { class: d.class.to_string(), confidence: d.confidence, bbox: d.bbox }).collect();
-        let shirts: Vec<Option<[[u8; 3]; 3]>> = skeletons.iter().map(|s| s.as_ref().and_then(|s| shirt_colors(&image, s))).collect();
+        let objects: Vec<SeenObject> = detections
+            .iter()
+            .map(|d| SeenObject {
+                class: d.class.to_string(),
+                confidence: d.confidence,
+                bbox: d.bbox,
+            })
+            .collect();
+        let shirts: Vec<Option<[[u8; 3]; 3]>> =
+            skeletons.iter().map(|s| s.as_ref().and_then(|s| shirt_colors(&image, s))).collect();
         let identities = recall_all(&shirts, known, self.config.identity_threshold);
         let mut people = Vec::with_capacity(persons.len());
         for (k, &i) in persons.iter().enumerate() {
@@ -178,7 +198,15 @@ impl Perception {
                 (Some(r), Some(p)) => r.place(p.x, p.y, self.config.room_tolerance, node_xy),
                 _ => None,
             };
-            people.push(PersonResult { detection: i, skeleton, shirt: shirts[k], identity: identities[k].clone(), position, place, activity });
+            people.push(PersonResult {
+                detection: i,
+                skeleton,
+                shirt: shirts[k],
+                identity: identities[k].clone(),
+                position,
+                place,
+                activity,
+            });
         }
         times.heuristics_ms = ms(t);
         Ok(FrameResult { image, layout, detections, people, times })
@@ -191,13 +219,22 @@ mod tests {
     use crate::detector::Detection;
 
     fn person(b: [f32; 4]) -> Detection {
-        Detection { class_id: 0, class: "person", confidence: 0.9, bbox: BBox::new(b[0], b[1], b[2], b[3]) }
+        Detection {
+            class_id: 0,
+            class: "person",
+            confidence: 0.9,
+            bbox: BBox::new(b[0], b[1], b[2], b[3]),
+        }
     }
 
     #[test]
     fn feet_below_the_seam_join_their_body() {
         let layout = Layout { width: 320, top_height: 240, bottom_height: 240 };
-        let mut d = vec![person([100.0, 40.0, 160.0, 238.0]), person([105.0, 241.0, 150.0, 290.0]), person([250.0, 245.0, 300.0, 400.0])];
+        let mut d = vec![
+            person([100.0, 40.0, 160.0, 238.0]),
+            person([105.0, 241.0, 150.0, 290.0]),
+            person([250.0, 245.0, 300.0, 400.0]),
+        ];
         merge_across_seam(&mut d, &layout);
         assert_eq!(d.len(), 2, "{d:?}");
         assert_eq!(d[0].bbox, BBox::new(100.0, 40.0, 160.0, 290.0));

@@ -37,7 +37,8 @@ pub fn input_tensor(img: &RgbImage, c: &Crop) -> Vec<i32> {
             let (x0, y0) = (fx as usize, fy as usize);
             let (x1, y1) = ((x0 + 1).min(img.width - 1), (y0 + 1).min(img.height - 1));
             let (tx, ty) = (fx - x0 as f32, fy - y0 as f32);
-            let (a, b, cc, d) = (img.pixel(x0, y0), img.pixel(x1, y0), img.pixel(x0, y1), img.pixel(x1, y1));
+            let (a, b, cc, d) =
+                (img.pixel(x0, y0), img.pixel(x1, y0), img.pixel(x0, y1), img.pixel(x1, y1));
             let o = (j * INPUT + i) * 3;
             for k in 0..3 {
                 let top = a[k] as f32 * (1.0 - tx) + b[k] as f32 * tx;
@@ -57,7 +58,11 @@ pub fn decode(out: &[f32], c: &Crop, min_score: f32) -> Option<Skeleton> {
     let mut kp = [Joint::default(); 17];
     for (i, j) in kp.iter_mut().enumerate() {
         let (y, x, s) = (out[i * 3], out[i * 3 + 1], out[i * 3 + 2]);
-        *j = Joint { x: c.x0 + x * c.side, y: c.y0 + y * c.side, score: if s.is_finite() { s } else { 0.0 } };
+        *j = Joint {
+            x: c.x0 + x * c.side,
+            y: c.y0 + y * c.side,
+            score: if s.is_finite() { s } else { 0.0 },
+        };
     }
     Some(Skeleton::from_coco17(&kp, min_score))
 }

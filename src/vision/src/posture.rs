@@ -72,11 +72,28 @@ mod tests {
 
     #[test]
     fn standing_sitting_lying() {
-        let standing = person(&[(NECK, 50.0, 20.0), (R_HIP, 45.0, 60.0), (L_HIP, 55.0, 60.0), (R_KNEE, 45.0, 90.0), (L_KNEE, 55.0, 90.0)]);
+        let standing = person(&[
+            (NECK, 50.0, 20.0),
+            (R_HIP, 45.0, 60.0),
+            (L_HIP, 55.0, 60.0),
+            (R_KNEE, 45.0, 90.0),
+            (L_KNEE, 55.0, 90.0),
+        ]);
         assert_eq!(posture(&standing), Some(Posture::Standing));
-        let sitting = person(&[(NECK, 50.0, 20.0), (R_HIP, 45.0, 60.0), (L_HIP, 55.0, 60.0), (R_KNEE, 80.0, 65.0), (L_KNEE, 85.0, 66.0)]);
+        let sitting = person(&[
+            (NECK, 50.0, 20.0),
+            (R_HIP, 45.0, 60.0),
+            (L_HIP, 55.0, 60.0),
+            (R_KNEE, 80.0, 65.0),
+            (L_KNEE, 85.0, 66.0),
+        ]);
         assert_eq!(posture(&sitting), Some(Posture::Sitting));
-        let facing_seated = person(&[(NECK, 50.0, 20.0), (R_HIP, 45.0, 60.0), (L_HIP, 55.0, 60.0), (R_KNEE, 45.0, 66.0)]);
+        let facing_seated = person(&[
+            (NECK, 50.0, 20.0),
+            (R_HIP, 45.0, 60.0),
+            (L_HIP, 55.0, 60.0),
+            (R_KNEE, 45.0, 66.0),
+        ]);
         assert_eq!(posture(&facing_seated), Some(Posture::Sitting));
         let lying = person(&[(NECK, 10.0, 50.0), (R_HIP, 50.0, 52.0), (L_HIP, 50.0, 58.0)]);
         assert_eq!(posture(&lying), Some(Posture::Lying));

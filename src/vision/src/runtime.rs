@@ -27,7 +27,9 @@ fn environment(dir: &Path) -> Result<Environment, String> {
     }
     let lib = models::verified(dir, models::ORT_LIBRARY)?;
     let e = ort::init_from(&lib)
-        .map_err(|e| format!("{}: cannot load ONNX Runtime: {e}; {}", lib.display(), models::FETCH_HINT))?
+        .map_err(|e| {
+            format!("{}: cannot load ONNX Runtime: {e}; {}", lib.display(), models::FETCH_HINT)
+        })?
         .with_name("considerate_vision")
         .build()
         .map_err(|e| format!("ONNX Runtime environment: {e}"))?;
@@ -68,7 +70,8 @@ impl Networks {
     /// Verify (sha256) and load everything from `dir`.
     pub fn load(dir: &Path, o: &Options) -> Result<Networks, String> {
         let names = models::verified(dir, models::CLASS_NAMES)?;
-        let text = std::fs::read_to_string(&names).map_err(|e| format!("{}: {e}", names.display()))?;
+        let text =
+            std::fs::read_to_string(&names).map_err(|e| format!("{}: {e}", names.display()))?;
         crate::coco::check_names(&text).map_err(|e| format!("{}: {e}", names.display()))?;
         let det = models::verified(dir, models::DETECTOR)?;
         let kp = models::verified(dir, models::KEYPOINTS)?;
@@ -79,9 +82,11 @@ impl Networks {
     /// YOLO on one image: boxes in its pixels after thresholds and NMS.
     pub fn detect(&mut self, img: &RgbImage, th: &Thresholds) -> Result<Vec<Detection>, String> {
         let (input, lb) = detector::letterbox(img);
-        let t = Tensor::from_array(([1usize, 3, detector::INPUT, detector::INPUT], input)).map_err(|e| e.to_string())?;
+        let t = Tensor::from_array(([1usize, 3, detector::INPUT, detector::INPUT], input))
+            .map_err(|e| e.to_string())?;
         let out = self.detector.run(ort::inputs![t]).map_err(|e| format!("detector: {e}"))?;
-        let (shape, rows) = out[0].try_extract_tensor::<f32>().map_err(|e| format!("detector output: {e}"))?;
+        let (shape, rows) =
+            out[0].try_extract_tensor::<f32>().map_err(|e| format!("detector output: {e}"))?;
         if shape.len() != 3 || shape[2] != 85 {
             return Err(format!("detector output has shape {shape:?}, expected [1, N, 85]"));
         }
@@ -89,11 +94,21 @@ impl Networks {
     }
 
     /// MoveNet on one person box.
-    pub fn skeleton(&mut self, img: &RgbImage, person: &BBox, min_score: f32) -> Result<Option<Skeleton>, String> {
+    pub fn skeleton(
+        &mut self,
+        img: &RgbImage,
+        person: &BBox,
+        min_score: f32,
+    ) -> Result<Option<Skeleton>, String> {
         let crop = pose::crop_for(person);
-        let t = Tensor::from_array(([1usize, pose::INPUT, pose::INPUT, 3], pose::input_tensor(img, &crop))).map_err(|e| e.to_string())?;
+        let t = Tensor::from_array((
+            [1usize, pose::INPUT, pose::INPUT, 3],
+            pose::input_tensor(img, &crop),
+        ))
+        .map_err(|e| e.to_string())?;
         let out = self.keypoints.run(ort::inputs![t]).map_err(|e| format!("keypoints: {e}"))?;
-        let (_, v) = out[0].try_extract_tensor::<f32>().map_err(|e| format!("keypoints output: {e}"))?;
+        let (_, v) =
+            out[0].try_extract_tensor::<f32>().map_err(|e| format!("keypoints output: {e}"))?;
         Ok(pose::decode(v, &crop, min_score))
     }
 }

@@ -29,7 +29,8 @@ const WORDS: [(&str, &[&str]); 11] = [
 
 pub fn activity_of(text: &str) -> Option<&'static str> {
     let t = text.to_lowercase();
-    let words: Vec<&str> = t.split(|c: char| !c.is_alphanumeric()).filter(|w| !w.is_empty()).collect();
+    let words: Vec<&str> =
+        t.split(|c: char| !c.is_alphanumeric()).filter(|w| !w.is_empty()).collect();
     for (a, keys) in WORDS {
         for k in keys {
             let hit = if k.contains(' ') { t.contains(k) } else { words.iter().any(|w| w == k) };
@@ -70,7 +71,13 @@ pub fn current(schedules: &[String], minute: u32, window: u32) -> Option<Schedul
 /// with sleep; a posture alone never contradicts a quiet activity that it
 /// cannot show (reading on a sofa looks like sitting when the book is missed).
 pub fn agrees(observed: &str, scheduled: &str) -> bool {
-    observed == scheduled || (observed == "lying" && scheduled == "sleep") || (observed == "sitting" && matches!(scheduled, "read" | "work" | "watch_tv" | "eat" | "drink" | "chat" | "call"))
+    observed == scheduled
+        || (observed == "lying" && scheduled == "sleep")
+        || (observed == "sitting"
+            && matches!(
+                scheduled,
+                "read" | "work" | "watch_tv" | "eat" | "drink" | "chat" | "call"
+            ))
 }
 
 #[cfg(test)]
@@ -79,7 +86,10 @@ mod tests {
 
     #[test]
     fn entries_and_the_one_in_force() {
-        assert_eq!(parse("08:00 breakfast"), Some(ScheduleEntry { minute: 480, text: "breakfast".into(), activity: Some("eat") }));
+        assert_eq!(
+            parse("08:00 breakfast"),
+            Some(ScheduleEntry { minute: 480, text: "breakfast".into(), activity: Some("eat") })
+        );
         assert_eq!(parse("16:00 homework").unwrap().activity, Some("work"));
         assert_eq!(parse("14:00 nap").unwrap().activity, Some("sleep"));
         assert_eq!(parse("12:30 lunch in the dining room").unwrap().activity, Some("eat"));
@@ -91,6 +101,11 @@ mod tests {
         assert_eq!(current(&s, 9 * 60 + 5, 60), None);
         assert_eq!(current(&s, 14 * 60, 60).unwrap().text, "nap");
         assert_eq!(current(&["23:30 sleep".to_string()], 10, 60).unwrap().minute, 23 * 60 + 30);
-        assert!(agrees("lying", "sleep") && agrees("eat", "eat") && !agrees("watch_tv", "sleep") && !agrees("standing", "sleep"));
+        assert!(
+            agrees("lying", "sleep")
+                && agrees("eat", "eat")
+                && !agrees("watch_tv", "sleep")
+                && !agrees("standing", "sleep")
+        );
     }
 }

@@ -59,7 +59,13 @@ impl Generator {
 
     /// One frame's observation of a known person at time `now_s`.
     /// `scheduled`: the person's schedule entry in force now, if any.
-    pub fn observe(&mut self, now_s: f64, person: &str, activity: &str, scheduled: Option<&ScheduleEntry>) -> Vec<Suggestion> {
+    pub fn observe(
+        &mut self,
+        now_s: f64,
+        person: &str,
+        activity: &str,
+        scheduled: Option<&ScheduleEntry>,
+    ) -> Vec<Suggestion> {
         let s = self.streak.entry(person.to_string()).or_insert_with(|| (activity.to_string(), 0));
         if s.0 == activity {
             s.1 += 1;
@@ -75,7 +81,11 @@ impl Generator {
         }
         if let Some(e) = scheduled {
             if e.activity.is_some_and(|a| !agrees(activity, a)) {
-                out.push(Suggestion::Remind { person: person.to_string(), observed: activity.to_string(), entry: e.clone() });
+                out.push(Suggestion::Remind {
+                    person: person.to_string(),
+                    observed: activity.to_string(),
+                    entry: e.clone(),
+                });
             }
         }
         out.retain(|sug| {
@@ -102,7 +112,10 @@ mod tests {
         let mut g = Generator::new(Policy { stable_frames: 3, min_interval_s: 600.0 });
         assert!(g.observe(0.0, "Dana", "read", None).is_empty());
         assert!(g.observe(0.2, "Dana", "read", None).is_empty());
-        assert_eq!(g.observe(0.4, "Dana", "read", None), [Suggestion::OfferMusic { person: "Dana".into() }]);
+        assert_eq!(
+            g.observe(0.4, "Dana", "read", None),
+            [Suggestion::OfferMusic { person: "Dana".into() }]
+        );
         for k in 0..1000 {
             assert!(g.observe(1.0 + k as f64 * 0.2, "Dana", "read", None).is_empty());
         }
@@ -120,7 +133,9 @@ mod tests {
         let mut g = Generator::new(Policy { stable_frames: 1, min_interval_s: 600.0 });
         let s = g.observe(0.0, "Bob", "watch_tv", Some(&nap));
         assert_eq!(s.len(), 1);
-        assert!(matches!(&s[0], Suggestion::Remind { person, observed, .. } if person == "Bob" && observed == "watch_tv"));
+        assert!(
+            matches!(&s[0], Suggestion::Remind { person, observed, .. } if person == "Bob" && observed == "watch_tv")
+        );
         assert!(g.observe(10.0, "Bob", "watch_tv", Some(&nap)).is_empty());
         assert!(g.observe(0.0, "Eli", "lying", Some(&nap)).is_empty());
         // Another person is rate-limited on their own.

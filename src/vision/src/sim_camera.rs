@@ -30,8 +30,8 @@ use nalgebra::{Isometry3, Point3, Translation3, UnitQuaternion, Vector3};
 
 use crate::geometry::BBox;
 use crate::image::{DepthImage, RgbImage};
-use crate::localize::Intrinsics;
 use crate::localize::DepthView;
+use crate::localize::Intrinsics;
 
 pub const WIDTH: usize = 320;
 pub const HEIGHT: usize = 240;
@@ -118,7 +118,11 @@ fn tag<'a>(body: &'a str, name: &str) -> Option<&'a str> {
 
 fn three(s: Option<&str>, what: &str, joint: &str) -> Result<[f64; 3], String> {
     let Some(s) = s else { return Ok([0.0; 3]) };
-    let v: Vec<f64> = s.split_whitespace().map(|x| x.parse::<f64>()).collect::<Result<_, _>>().map_err(|e| format!("joint {joint}: {what}={s:?}: {e}"))?;
+    let v: Vec<f64> = s
+        .split_whitespace()
+        .map(|x| x.parse::<f64>())
+        .collect::<Result<_, _>>()
+        .map_err(|e| format!("joint {joint}: {what}={s:?}: {e}"))?;
     match v[..] {
         [a, b, c] if v.iter().all(|x| x.is_finite()) => Ok([a, b, c]),
         _ => Err(format!("joint {joint}: {what}={s:?}: expected three numbers")),
@@ -144,13 +148,21 @@ pub fn urdf_joints(text: &str) -> Result<Vec<Joint>, String> {
         }
         let close = rest.find("</joint>").ok_or_else(|| format!("joint {name}: no </joint>"))?;
         let body = &rest[head_end + 1..close];
-        let link = |t: &str| tag(body, t).and_then(|t| attr(t, "link")).map(str::to_string).ok_or_else(|| format!("joint {name}: no <{t} link=...>"));
+        let link = |t: &str| {
+            tag(body, t)
+                .and_then(|t| attr(t, "link"))
+                .map(str::to_string)
+                .ok_or_else(|| format!("joint {name}: no <{t} link=...>"))
+        };
         let (parent, child) = (link("parent")?, link("child")?);
         let origin = tag(body, "origin");
         let xyz = three(origin.and_then(|o| attr(o, "xyz")), "xyz", &name)?;
         let rpy = three(origin.and_then(|o| attr(o, "rpy")), "rpy", &name)?;
         // URDF rpy: fixed axes x, y, z, i.e. R = Rz(yaw) Ry(pitch) Rx(roll), as nalgebra's.
-        let origin = Isometry3::from_parts(Translation3::new(xyz[0], xyz[1], xyz[2]), UnitQuaternion::from_euler_angles(rpy[0], rpy[1], rpy[2]));
+        let origin = Isometry3::from_parts(
+            Translation3::new(xyz[0], xyz[1], xyz[2]),
+            UnitQuaternion::from_euler_angles(rpy[0], rpy[1], rpy[2]),
+        );
         out.push(Joint { name, parent, child, origin });
         rest = &rest[close..];
     }
@@ -167,7 +179,9 @@ pub fn frame_in(text: &str, root: &str, frame: &str) -> Result<Isometry3<f64>, S
         if f == root {
             return Ok(tf);
         }
-        let j = by_child.get(f).ok_or_else(|| format!("URDF: frame {frame:?} is not below {root:?} (stopped at {f:?})"))?;
+        let j = by_child.get(f).ok_or_else(|| {
+            format!("URDF: frame {frame:?} is not below {root:?} (stopped at {f:?})")
+        })?;
         tf = j.origin * tf;
         f = &j.parent;
     }
@@ -208,7 +222,10 @@ impl Rig {
     /// below base_footprint) with Pepper's fields of view at 320x240.
     pub fn from_urdf(text: &str) -> Result<Rig, String> {
         let cam = |frame: &str, fov| -> Result<Camera, String> {
-            Ok(Camera { k: intrinsics(WIDTH, HEIGHT, fov), optical_in_base: frame_in(text, "base_footprint", frame)? })
+            Ok(Camera {
+                k: intrinsics(WIDTH, HEIGHT, fov),
+                optical_in_base: frame_in(text, "base_footprint", frame)?,
+            })
         };
         Ok(Rig {
             top: cam("CameraTop_optical_frame", COLOUR_FOV_DEG)?,
@@ -238,7 +255,10 @@ impl Pose2 {
 
     /// base_footprint -> map.
     pub fn isometry(&self) -> Isometry3<f64> {
-        Isometry3::from_parts(Translation3::new(self.x, self.y, 0.0), UnitQuaternion::from_euler_angles(0.0, 0.0, self.yaw))
+        Isometry3::from_parts(
+            Translation3::new(self.x, self.y, 0.0),
+            UnitQuaternion::from_euler_angles(0.0, 0.0, self.yaw),
+        )
     }
 
     /// A point given in the robot's frame (x ahead, y left) in the map.
@@ -314,7 +334,9 @@ impl Garment {
     pub fn colour_matches(&self, c: [u8; 3]) -> bool {
         let (h, s, v) = hsv(c);
         let dh = (h - self.hue_deg).rem_euclid(360.0);
-        dh.min(360.0 - dh) <= self.hue_tolerance_deg && s >= self.min_saturation && v >= self.min_value
+        dh.min(360.0 - dh) <= self.hue_tolerance_deg
+            && s >= self.min_saturation
+            && v >= self.min_value
     }
 }
 
@@ -327,7 +349,14 @@ impl Sprite {
     pub fn solid(width: usize, height: usize, colour: [u8; 3]) -> Sprite {
         let mut image = RgbImage::new(width, height);
         image.data.chunks_mut(3).for_each(|p| p.copy_from_slice(&colour));
-        Sprite { image, mask: vec![true; width * height], head_row: 0.0, foot_row: height as f64, centre_col: width as f64 / 2.0, origin: (0, 0) }
+        Sprite {
+            image,
+            mask: vec![true; width * height],
+            head_row: 0.0,
+            foot_row: height as f64,
+            centre_col: width as f64 / 2.0,
+            origin: (0, 0),
+        }
     }
 
     /// The garment's pixels (row-major, as `mask`).
@@ -371,7 +400,8 @@ impl Sprite {
         let mut out = self.clone();
         for (i, l) in lumas {
             for k in 0..3 {
-                out.image.data[3 * i + k] = (colour[k] as f64 * l / mean).round().clamp(0.0, 255.0) as u8;
+                out.image.data[3 * i + k] =
+                    (colour[k] as f64 * l / mean).round().clamp(0.0, 255.0) as u8;
             }
         }
         Ok(out)
@@ -384,14 +414,23 @@ impl Sprite {
     /// it lies in one of the `exclude` boxes (another object touching the
     /// person); holes are filled and the largest connected part kept. The
     /// height is the box's, the body axis the mask's mean column.
-    pub fn from_photo(photo: &RgbImage, person: BBox, margin: usize, exclude: &[BBox], threshold: f64) -> Result<Sprite, String> {
+    pub fn from_photo(
+        photo: &RgbImage,
+        person: BBox,
+        margin: usize,
+        exclude: &[BBox],
+        threshold: f64,
+    ) -> Result<Sprite, String> {
         let m = margin as f32;
         let x0 = (person.xmin - m).max(0.0) as usize;
         let y0 = (person.ymin - m).max(0.0) as usize;
         let x1 = ((person.xmax + m).ceil() as usize).min(photo.width);
         let y1 = ((person.ymax + m).ceil() as usize).min(photo.height);
         if x1 <= x0 + 4 || y1 <= y0 + 4 {
-            return Err(format!("person box {person:?} is empty in a {}x{} photo", photo.width, photo.height));
+            return Err(format!(
+                "person box {person:?} is empty in a {}x{} photo",
+                photo.width, photo.height
+            ));
         }
         let image = photo.crop(x0, y0, x1, y1);
         let (w, h) = (image.width, image.height);
@@ -417,12 +456,17 @@ impl Sprite {
                 }
             }
             for x in 0..w {
-                like_border[y * w + x] = excluded(x, y) || palette.iter().any(|q| dist2(*q, image.pixel(x, y)) <= t2);
+                like_border[y * w + x] =
+                    excluded(x, y) || palette.iter().any(|q| dist2(*q, image.pixel(x, y)) <= t2);
             }
         }
         // Background: border-like pixels reachable from the border.
         let mut background = vec![false; w * h];
-        let mut stack: Vec<usize> = (0..w * h).filter(|&i| (i % w == 0 || i / w == 0 || i % w == w - 1 || i / w == h - 1) && like_border[i]).collect();
+        let mut stack: Vec<usize> = (0..w * h)
+            .filter(|&i| {
+                (i % w == 0 || i / w == 0 || i % w == w - 1 || i / w == h - 1) && like_border[i]
+            })
+            .collect();
         stack.iter().for_each(|&i| background[i] = true);
         while let Some(i) = stack.pop() {
             let (x, y) = (i % w, i / w);
@@ -460,7 +504,12 @@ impl Sprite {
             while let Some(i) = stack.pop() {
                 n += 1;
                 let (x, y) = (i % w, i / w);
-                for (ok, j) in [(x > 0, i.wrapping_sub(1)), (x + 1 < w, i + 1), (y > 0, i.wrapping_sub(w)), (y + 1 < h, i + w)] {
+                for (ok, j) in [
+                    (x > 0, i.wrapping_sub(1)),
+                    (x + 1 < w, i + 1),
+                    (y > 0, i.wrapping_sub(w)),
+                    (y + 1 < h, i + w),
+                ] {
                     if ok && !background[j] && !excluded(j % w, j / w) && label[j] == 0 {
                         label[j] = next;
                         stack.push(j);
@@ -472,7 +521,10 @@ impl Sprite {
             }
         }
         if best.1 < 100 {
-            return Err(format!("no person found in {person:?} (largest foreground part {} px)", best.1));
+            return Err(format!(
+                "no person found in {person:?} (largest foreground part {} px)",
+                best.1
+            ));
         }
         let mask: Vec<bool> = label.iter().map(|&l| l == best.0).collect();
         let count = mask.iter().filter(|&&m| m).count();
@@ -499,7 +551,12 @@ impl Sprite {
         let (tx, ty) = (fx - x0 as f64, fy - y0 as f64);
         let mut acc = [0.0f64; 3];
         let mut wsum = 0.0;
-        for (dx, dy, wt) in [(0, 0, (1.0 - tx) * (1.0 - ty)), (1, 0, tx * (1.0 - ty)), (0, 1, (1.0 - tx) * ty), (1, 1, tx * ty)] {
+        for (dx, dy, wt) in [
+            (0, 0, (1.0 - tx) * (1.0 - ty)),
+            (1, 0, tx * (1.0 - ty)),
+            (0, 1, (1.0 - tx) * ty),
+            (1, 1, tx * ty),
+        ] {
             let (x, y) = ((x0 + dx).min(w - 1), (y0 + dy).min(h - 1));
             if self.mask[y * w + x] && wt > 0.0 {
                 let p = self.image.pixel(x, y);
@@ -584,7 +641,9 @@ impl Views {
 }
 
 fn hash(a: i64, b: i64, c: i64) -> u64 {
-    let mut z = (a as u64).wrapping_mul(0x9E37_79B9_7F4A_7C15) ^ (b as u64).wrapping_mul(0xC2B2_AE3D_27D4_EB4F) ^ (c as u64).wrapping_mul(0x1656_67B1_9E37_79F9);
+    let mut z = (a as u64).wrapping_mul(0x9E37_79B9_7F4A_7C15)
+        ^ (b as u64).wrapping_mul(0xC2B2_AE3D_27D4_EB4F)
+        ^ (c as u64).wrapping_mul(0x1656_67B1_9E37_79F9);
     z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
     z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
     z ^ (z >> 31)
@@ -599,7 +658,9 @@ enum Surface {
     Floor,
     Ceiling,
     /// A wall face; `x_face`: its normal is along map x.
-    Wall { x_face: bool },
+    Wall {
+        x_face: bool,
+    },
     Person([f32; 3]),
 }
 
@@ -613,7 +674,14 @@ struct Hit {
 
 impl Scene {
     pub fn new(grid: OccupancyGrid) -> Scene {
-        Scene { grid, wall_height: WALL_HEIGHT, sprite: None, outfits: Vec::new(), people: Vec::new(), depth_noise: true }
+        Scene {
+            grid,
+            wall_height: WALL_HEIGHT,
+            sprite: None,
+            outfits: Vec::new(),
+            people: Vec::new(),
+            depth_noise: true,
+        }
     }
 
     /// Occupied, unknown or outside the grid: something the camera cannot see through.
@@ -643,8 +711,20 @@ impl Scene {
         let (sx, sy) = (if dx > 0.0 { 1 } else { -1 }, if dy > 0.0 { 1 } else { -1 });
         let inv = |v: f64| if v != 0.0 { 1.0 / v.abs() } else { f64::INFINITY };
         let (ddx, ddy) = (inv(dx), inv(dy));
-        let mut tx = if dx > 0.0 { (ix as f64 + 1.0 - gx) * ddx } else if dx < 0.0 { (gx - ix as f64) * ddx } else { f64::INFINITY };
-        let mut ty = if dy > 0.0 { (iy as f64 + 1.0 - gy) * ddy } else if dy < 0.0 { (gy - iy as f64) * ddy } else { f64::INFINITY };
+        let mut tx = if dx > 0.0 {
+            (ix as f64 + 1.0 - gx) * ddx
+        } else if dx < 0.0 {
+            (gx - ix as f64) * ddx
+        } else {
+            f64::INFINITY
+        };
+        let mut ty = if dy > 0.0 {
+            (iy as f64 + 1.0 - gy) * ddy
+        } else if dy < 0.0 {
+            (gy - iy as f64) * ddy
+        } else {
+            f64::INFINITY
+        };
         loop {
             let (t, x_face) = if tx < ty {
                 ix += sx;
@@ -669,7 +749,13 @@ impl Scene {
     /// The person billboard (sprite on the vertical plane through the body
     /// centre, facing the camera at `o`) along the ray, and where the depth
     /// camera would read that body: the front of its elliptic cross-section.
-    fn person(&self, p: &Person, sprite: &Sprite, o: &Point3<f64>, d: &Vector3<f64>) -> Option<(f64, [f32; 3])> {
+    fn person(
+        &self,
+        p: &Person,
+        sprite: &Sprite,
+        o: &Point3<f64>,
+        d: &Vector3<f64>,
+    ) -> Option<(f64, [f32; 3])> {
         let (vx, vy) = (p.x - o.x, p.y - o.y);
         let range = vx.hypot(vy);
         if range < 1e-6 {
@@ -688,9 +774,11 @@ impl Scene {
         }
         let s = (hit.x - p.x) * l.0 + (hit.y - p.y) * l.1;
         let scale = (sprite.foot_row - sprite.head_row) / p.height; // sprite px per metre
-        let colour = sprite.sample(sprite.centre_col - s * scale, sprite.foot_row - hit.z * scale)?;
+        let colour =
+            sprite.sample(sprite.centre_col - s * scale, sprite.foot_row - hit.z * scale)?;
         // The ray against the ellipse (s/a)^2 + (q/b)^2 = 1, q along n from the centre.
-        let (os, oq) = ((o.x - p.x) * l.0 + (o.y - p.y) * l.1, (o.x - p.x) * n.0 + (o.y - p.y) * n.1);
+        let (os, oq) =
+            ((o.x - p.x) * l.0 + (o.y - p.y) * l.1, (o.x - p.x) * n.0 + (o.y - p.y) * n.1);
         let (ds, dq) = (d.x * l.0 + d.y * l.1, dn);
         let (a2, b2) = (p.half_width * p.half_width, p.half_depth * p.half_depth);
         let qa = ds * ds / a2 + dq * dq / b2;
@@ -722,7 +810,10 @@ impl Scene {
             best = Some(Hit { t, surface: Surface::Wall { x_face } });
         }
         for p in &self.people {
-            let Some(sprite) = p.outfit.and_then(|i| self.outfits.get(i)).or(self.sprite.as_ref()) else { continue };
+            let Some(sprite) = p.outfit.and_then(|i| self.outfits.get(i)).or(self.sprite.as_ref())
+            else {
+                continue;
+            };
             if let Some((t, c)) = self.person(p, sprite, o, d) {
                 if best.is_none_or(|b| t < b.t) {
                     best = Some(Hit { t, surface: Surface::Person(c) });
@@ -760,7 +851,10 @@ impl Scene {
                 } else {
                     let along = if x_face { q.y } else { q.x };
                     let stripe = if (along / 0.25).rem_euclid(1.0) < 0.5 { 1.0 } else { 0.95 };
-                    let f = (if x_face { 0.82 } else { 1.0 }) * stripe * (0.88 + 0.12 * (q.z / self.wall_height)) * (0.6 + 0.4 * fade);
+                    let f = (if x_face { 0.82 } else { 1.0 })
+                        * stripe
+                        * (0.88 + 0.12 * (q.z / self.wall_height))
+                        * (0.6 + 0.4 * fade);
                     [228.0 * f, 218.0 * f, 196.0 * f]
                 }
             }
@@ -809,7 +903,9 @@ impl Scene {
                         // Box-Muller from two hashed uniforms, then millimetres.
                         let r = hash(u as i64, v as i64, seed);
                         let (a, b) = (unit(r).max(1e-12), unit(r.rotate_left(29)));
-                        z += depth_sigma(z) * (-2.0 * a.ln()).sqrt() * (std::f64::consts::TAU * b).cos();
+                        z += depth_sigma(z)
+                            * (-2.0 * a.ln()).sqrt()
+                            * (std::f64::consts::TAU * b).cos();
                         z = (z * 1000.0).round() / 1000.0;
                     }
                     if z >= DEPTH_RANGE.0 && z <= DEPTH_RANGE.1 {
@@ -823,7 +919,8 @@ impl Scene {
 
     /// A number that differs between views (pose, people) for the noise.
     fn view_seed(&self, pose: &Pose2) -> i64 {
-        let mut h = hash(pose.x.to_bits() as i64, pose.y.to_bits() as i64, pose.yaw.to_bits() as i64);
+        let mut h =
+            hash(pose.x.to_bits() as i64, pose.y.to_bits() as i64, pose.yaw.to_bits() as i64);
         for p in &self.people {
             h = hash(h as i64, p.x.to_bits() as i64, p.y.to_bits() as i64);
         }
@@ -833,7 +930,11 @@ impl Scene {
     /// The three head cameras with the robot's base_footprint at `pose`.
     pub fn render(&self, rig: &Rig, pose: &Pose2) -> Views {
         let base = pose.isometry();
-        let (top_to_map, bottom_to_map, depth_to_map) = (base * rig.top.optical_in_base, base * rig.bottom.optical_in_base, base * rig.depth.optical_in_base);
+        let (top_to_map, bottom_to_map, depth_to_map) = (
+            base * rig.top.optical_in_base,
+            base * rig.bottom.optical_in_base,
+            base * rig.depth.optical_in_base,
+        );
         let seed = self.view_seed(pose);
         Views {
             top: self.render_colour(&rig.top.k, &top_to_map, seed.wrapping_add(1)),
@@ -853,7 +954,11 @@ impl Scene {
 pub fn depth_to_grey(d: &DepthImage, max: f32) -> RgbImage {
     let mut img = RgbImage::new(d.width, d.height);
     for (i, &v) in d.data.iter().enumerate() {
-        let g = if v > 0.0 && v.is_finite() { (255.0 * (1.0 - (v / max).min(1.0)) + 20.0).min(255.0) as u8 } else { 0 };
+        let g = if v > 0.0 && v.is_finite() {
+            (255.0 * (1.0 - (v / max).min(1.0)) + 20.0).min(255.0) as u8
+        } else {
+            0
+        };
         img.data[i * 3..i * 3 + 3].copy_from_slice(&[g, g, g]);
     }
     img
@@ -904,7 +1009,8 @@ mod tests {
         assert!((deg((-z.z).atan2(z.x)) - 40.0).abs() < 0.01, "{z}");
         assert!((axis(&r.bottom, Vector3::x()) + Vector3::y()).norm() < 1e-6);
         // Fields of view.
-        let fov = |k: &Intrinsics| (deg(2.0 * (k.cx / k.fx).atan()), deg(2.0 * (k.cy / k.fy).atan()));
+        let fov =
+            |k: &Intrinsics| (deg(2.0 * (k.cx / k.fx).atan()), deg(2.0 * (k.cy / k.fy).atan()));
         let (h, v) = fov(&r.top.k);
         assert!((h - 57.2).abs() < 1e-9 && (v - 44.3).abs() < 1e-9);
         let (h, v) = fov(&r.depth.k);
@@ -922,7 +1028,9 @@ mod tests {
         // leaf at (0, 2) in mid, mid turned 90 degrees: (-2, 0) + (1, 0).
         assert!((tf.translation.vector - Vector3::new(-1.0, 0.0, 0.0)).norm() < 1e-9, "{tf}");
         assert!(frame_in(text, "root", "nowhere").unwrap_err().contains("not below"));
-        assert!(urdf_joints("<joint name=\"x\"><parent link=\"p\"/></joint>").unwrap_err().contains("child"));
+        assert!(urdf_joints("<joint name=\"x\"><parent link=\"p\"/></joint>")
+            .unwrap_err()
+            .contains("child"));
         assert!(urdf_joints("<joint name=\"x\"><parent link=\"p\"/><child link=\"c\"/><origin xyz=\"1 2\"/></joint>").is_err());
     }
 
@@ -967,17 +1075,25 @@ mod tests {
         let want = 3.0 - views.depth_to_map.translation.vector.x;
         let d = &views.depth;
         for (u, v) in [(160, 120), (0, 120), (319, 120), (160, 60), (40, 20)] {
-            assert!((d.at(u, v) as f64 - want).abs() < 1e-4, "({u}, {v}): {} vs {want}", d.at(u, v));
+            assert!(
+                (d.at(u, v) as f64 - want).abs() < 1e-4,
+                "({u}, {v}): {} vs {want}",
+                d.at(u, v)
+            );
         }
         // The lowest rows see the floor nearer than the wall; nothing beyond the range.
         assert!((d.at(160, 239) as f64) < want - 0.2 && d.at(160, 239) > 0.0);
-        assert!(d.data.iter().all(|&v| v == 0.0 || (DEPTH_RANGE.0 as f32..=DEPTH_RANGE.1 as f32).contains(&v)));
+        assert!(d
+            .data
+            .iter()
+            .all(|&v| v == 0.0 || (DEPTH_RANGE.0 as f32..=DEPTH_RANGE.1 as f32).contains(&v)));
         assert!((scene.free_distance(0.0, 0.0, 0.0, 9.0) - 3.0).abs() < 1e-9);
         // Colour: the wall in the top camera's middle, the floor at the bottom
         // camera's centre, and the image is not flat.
         let (wall, floor) = (views.top.pixel(160, 120), views.bottom.pixel(160, 120));
         assert!(wall[0] > 120 && floor[0] < 220 && floor[0] > floor[2] + 40, "{wall:?} {floor:?}");
-        let distinct: std::collections::HashSet<[u8; 3]> = views.bottom.data.chunks(3).map(|p| [p[0], p[1], p[2]]).collect();
+        let distinct: std::collections::HashSet<[u8; 3]> =
+            views.bottom.data.chunks(3).map(|p| [p[0], p[1], p[2]]).collect();
         assert!(distinct.len() > 200);
         // Deterministic.
         assert_eq!(scene.render(&r, &Pose2::new(0.0, 0.0, 0.0)).top, views.top);
@@ -990,7 +1106,11 @@ mod tests {
         let mean = row.iter().sum::<f64>() / 320.0;
         let sd = (row.iter().map(|z| (z - mean).powi(2)).sum::<f64>() / 319.0).sqrt();
         assert!((mean - want).abs() < 0.002, "{mean} vs {want}");
-        assert!((sd / depth_sigma(want) - 1.0).abs() < 0.25, "sd {sd}, model {}", depth_sigma(want));
+        assert!(
+            (sd / depth_sigma(want) - 1.0).abs() < 0.25,
+            "sd {sd}, model {}",
+            depth_sigma(want)
+        );
     }
 
     #[test]
@@ -1017,8 +1137,10 @@ mod tests {
         // Feet on the floor: in the bottom camera the person's lowest row is
         // where the floor point under the body centre projects.
         let btf = views.bottom_to_map;
-        let (_, foot_v) = r.bottom.k.project(&(btf.inverse() * Point3::new(top.x + dist, top.y, 0.0))).unwrap();
-        let lowest = (0..240).rev().find(|&v| red(views.bottom.pixel(160, v))).unwrap() as f64 + 0.5;
+        let (_, foot_v) =
+            r.bottom.k.project(&(btf.inverse() * Point3::new(top.x + dist, top.y, 0.0))).unwrap();
+        let lowest =
+            (0..240).rev().find(|&v| red(views.bottom.pixel(160, v))).unwrap() as f64 + 0.5;
         assert!((lowest - foot_v).abs() <= 1.5, "{lowest} vs {foot_v}");
         // Depth: the chest, half the body depth in front of the centre.
         let dz = views.depth.at(160, 100) as f64;
@@ -1059,7 +1181,13 @@ mod tests {
         }
         // The torso rows 3..24 of the sprite, in photo pixels: the hat's lowest
         // rows and the trousers' top are in the area but not of the jacket's hue.
-        let g = Garment { area: BBox::new(100.0, 53.0, 120.0, 74.0), hue_deg: 217.0, hue_tolerance_deg: 25.0, min_saturation: 0.5, min_value: 0.2 };
+        let g = Garment {
+            area: BBox::new(100.0, 53.0, 120.0, 74.0),
+            hue_deg: 217.0,
+            hue_tolerance_deg: 25.0,
+            min_saturation: 0.5,
+            min_value: 0.2,
+        };
         let jacket = s.garment_mask(&g);
         assert_eq!(jacket.iter().filter(|&&j| j).count(), 19 * 16);
         let red = [200, 30, 40];
@@ -1078,14 +1206,24 @@ mod tests {
             }
         }
         let l = |c: [u8; 3]| luma([c[0] as f64, c[1] as f64, c[2] as f64]);
-        let (plain, fold, light) = (t.image.pixel(7, 12), t.image.pixel(10, 12), t.image.pixel(4, 12));
-        assert!(l(fold) < 0.6 * l(plain) && l(light) > 1.2 * l(plain), "{fold:?} {plain:?} {light:?}");
+        let (plain, fold, light) =
+            (t.image.pixel(7, 12), t.image.pixel(10, 12), t.image.pixel(4, 12));
+        assert!(
+            l(fold) < 0.6 * l(plain) && l(light) > 1.2 * l(plain),
+            "{fold:?} {plain:?} {light:?}"
+        );
         let ratio = |a: [u8; 3], b: [u8; 3]| l(a) / l(b);
-        assert!((ratio(fold, plain) - ratio(s.image.pixel(10, 12), s.image.pixel(7, 12))).abs() < 0.05);
+        assert!(
+            (ratio(fold, plain) - ratio(s.image.pixel(10, 12), s.image.pixel(7, 12))).abs() < 0.05
+        );
         // The jacket's mean is the colour asked for.
         let n = jacket.iter().filter(|&&j| j).count() as f64;
         for k in 0..3 {
-            let mean = (0..800).filter(|&i| jacket[i]).map(|i| t.image.data[3 * i + k] as f64).sum::<f64>() / n;
+            let mean = (0..800)
+                .filter(|&i| jacket[i])
+                .map(|i| t.image.data[3 * i + k] as f64)
+                .sum::<f64>()
+                / n;
             assert!((mean - red[k] as f64).abs() < 3.0, "channel {k}: {mean}");
         }
         // No jacket in the area: an error, not a silent no-op.
@@ -1096,7 +1234,9 @@ mod tests {
         let (h, _, _) = hsv([0, 0, 255]);
         assert!((h - 240.0).abs() < 1e-9);
         let (h, s2, v) = hsv([0, 128, 0]);
-        assert!((h - 120.0).abs() < 1e-9 && (s2 - 1.0).abs() < 1e-9 && (v - 128.0 / 255.0).abs() < 1e-9);
+        assert!(
+            (h - 120.0).abs() < 1e-9 && (s2 - 1.0).abs() < 1e-9 && (v - 128.0 / 255.0).abs() < 1e-9
+        );
     }
 
     #[test]
@@ -1142,7 +1282,14 @@ mod tests {
                 photo.set(x, y, [10, 10, 10]);
             }
         }
-        let s = Sprite::from_photo(&photo, BBox::new(22.0, 30.0, 38.0, 70.0), 4, &[BBox::new(0.0, 55.0, 25.0, 80.0)], 40.0).unwrap();
+        let s = Sprite::from_photo(
+            &photo,
+            BBox::new(22.0, 30.0, 38.0, 70.0),
+            4,
+            &[BBox::new(0.0, 55.0, 25.0, 80.0)],
+            40.0,
+        )
+        .unwrap();
         assert_eq!((s.head_row, s.foot_row), (4.0, 44.0));
         assert!((s.centre_col - 12.0).abs() < 1e-9, "{}", s.centre_col);
         let fg = s.mask.iter().filter(|&&m| m).count();

@@ -49,7 +49,8 @@ pub const PHOTO_JACKET: Garment = Garment {
 
 /// The person of Debian's photo as a sprite (PHOTO, PHOTO_PERSON, PHOTO_DOG).
 pub fn photo_sprite() -> Result<Sprite, String> {
-    let photo = crate::cv::read_image(Path::new(PHOTO)).map_err(|e| format!("{e} (apt install darknet)"))?;
+    let photo = crate::cv::read_image(Path::new(PHOTO))
+        .map_err(|e| format!("{e} (apt install darknet)"))?;
     Sprite::from_photo(&photo, PHOTO_PERSON, PHOTO_MARGIN, &[PHOTO_DOG], PHOTO_THRESHOLD)
 }
 
@@ -71,7 +72,8 @@ pub fn repo_path(rel: &str) -> PathBuf {
 /// at the front-right corner: the front edge right to left, the left edge
 /// away from the robot, the back edge, the right edge back.
 pub fn square(n: usize) -> Vec<(f64, f64)> {
-    let (x0, x1, y0, y1) = (SQUARE_NEAR, SQUARE_NEAR + SQUARE_SIDE, -SQUARE_SIDE / 2.0, SQUARE_SIDE / 2.0);
+    let (x0, x1, y0, y1) =
+        (SQUARE_NEAR, SQUARE_NEAR + SQUARE_SIDE, -SQUARE_SIDE / 2.0, SQUARE_SIDE / 2.0);
     let corners = [(x0, y0), (x0, y1), (x1, y1), (x1, y0)];
     (0..n)
         .map(|i| {
@@ -101,11 +103,14 @@ impl Household {
         let sprite = photo_sprite()?;
         let mut scene = Scene::new(grid);
         scene.sprite = Some(sprite);
-        let table = AffordanceTable::load(&repo_path("catkin_ws/src/considerate/config/affordances.yaml"))?;
+        let table =
+            AffordanceTable::load(&repo_path("catkin_ws/src/considerate/config/affordances.yaml"))?;
         let rooms = Rooms::load(&repo_path("catkin_ws/src/considerate/maps/household_rooms.yaml"))?;
         let gpath = repo_path("catkin_ws/src/considerate/maps/household_graph.yaml");
-        let text = std::fs::read_to_string(&gpath).map_err(|e| format!("{}: {e}", gpath.display()))?;
-        let graph = considerate_planning::graph::Graph::from_yaml_str(&text).map_err(|e| format!("{}: {e}", gpath.display()))?;
+        let text =
+            std::fs::read_to_string(&gpath).map_err(|e| format!("{}: {e}", gpath.display()))?;
+        let graph = considerate_planning::graph::Graph::from_yaml_str(&text)
+            .map_err(|e| format!("{}: {e}", gpath.display()))?;
         Ok(Household { scene, rig: Rig::pepper(), table, rooms, graph })
     }
 
@@ -134,7 +139,12 @@ pub struct PointResult {
 }
 
 /// Render the view of one person at `robot_xy` (robot frame) and run the pipeline on it.
-pub fn run_point(p: &mut Perception, h: &mut Household, pose: &Pose2, robot_xy: (f64, f64)) -> Result<(PointResult, Views, FrameResult), String> {
+pub fn run_point(
+    p: &mut Perception,
+    h: &mut Household,
+    pose: &Pose2,
+    robot_xy: (f64, f64),
+) -> Result<(PointResult, Views, FrameResult), String> {
     let truth = pose.to_map(robot_xy.0, robot_xy.1);
     h.scene.people = vec![Person::at(truth.0, truth.1)];
     let t = Instant::now();
@@ -144,11 +154,9 @@ pub fn run_point(p: &mut Perception, h: &mut Household, pose: &Pose2, robot_xy: 
     let node_xy = |id: i64| h.node_xy(id);
     let r = p.process(&views.top, &views.bottom, Some(&views.depth_view()), &[], &node_xy)?;
     let process_ms = t.elapsed().as_secs_f64() * 1000.0;
-    let best = r
-        .people
-        .iter()
-        .filter(|q| q.position.is_some())
-        .max_by(|a, b| r.detections[a.detection].confidence.total_cmp(&r.detections[b.detection].confidence));
+    let best = r.people.iter().filter(|q| q.position.is_some()).max_by(|a, b| {
+        r.detections[a.detection].confidence.total_cmp(&r.detections[b.detection].confidence)
+    });
     let estimate = best.and_then(|q| q.position);
     let error = estimate.map(|e| (e.x - truth.0).hypot(e.y - truth.1));
     let res = PointResult {
@@ -175,8 +183,14 @@ pub struct Summary {
 
 pub fn summarize(results: &[PointResult]) -> Summary {
     let errors: Vec<f64> = results.iter().filter_map(|r| r.error).collect();
-    let mean_error = if errors.is_empty() { f64::NAN } else { errors.iter().sum::<f64>() / errors.len() as f64 };
-    Summary { points: results.len(), detected: errors.len(), mean_error, max_error: errors.iter().copied().fold(f64::NAN, f64::max) }
+    let mean_error =
+        if errors.is_empty() { f64::NAN } else { errors.iter().sum::<f64>() / errors.len() as f64 };
+    Summary {
+        points: results.len(),
+        detected: errors.len(),
+        mean_error,
+        max_error: errors.iter().copied().fold(f64::NAN, f64::max),
+    }
 }
 
 #[cfg(test)]
@@ -201,7 +215,9 @@ mod tests {
 
     #[test]
     fn robot_spot_is_open() {
-        let (_, grid) = considerate_map::load_map(&repo_path("catkin_ws/src/considerate/maps/household.yaml")).unwrap();
+        let (_, grid) =
+            considerate_map::load_map(&repo_path("catkin_ws/src/considerate/maps/household.yaml"))
+                .unwrap();
         let scene = Scene::new(grid);
         assert!(scene.free_distance(ROBOT.x, ROBOT.y, ROBOT.yaw, 10.0) >= 3.5);
         // The square and 0.25 m around each of its points is free floor.

@@ -42,7 +42,9 @@ pub fn from_yaml(origin: &str, text: &str) -> Result<Vec<SimPerson>, String> {
         if !(p.x.is_finite() && p.y.is_finite()) {
             return Err(format!("{origin}: people[{i}] ({}): x and y must be finite", p.name));
         }
-        if let Some(j) = f.people[..i].iter().position(|q| q.name.to_lowercase() == p.name.to_lowercase()) {
+        if let Some(j) =
+            f.people[..i].iter().position(|q| q.name.to_lowercase() == p.name.to_lowercase())
+        {
             return Err(format!("{origin}: people[{i}].name: {:?} is also people[{j}]", p.name));
         }
     }
@@ -50,7 +52,8 @@ pub fn from_yaml(origin: &str, text: &str) -> Result<Vec<SimPerson>, String> {
 }
 
 pub fn load(path: &Path) -> Result<Vec<SimPerson>, String> {
-    let text = std::fs::read_to_string(path).map_err(|e| format!("{}: cannot read: {e}", path.display()))?;
+    let text = std::fs::read_to_string(path)
+        .map_err(|e| format!("{}: cannot read: {e}", path.display()))?;
     from_yaml(&path.display().to_string(), &text)
 }
 
@@ -58,15 +61,27 @@ pub fn load(path: &Path) -> Result<Vec<SimPerson>, String> {
 /// database YAML (`maps/household_people.yaml`'s format; people without
 /// shirt colours are left out): what vision_perception recognises people by.
 pub fn database_shirts(path: &Path) -> Result<Vec<KnownShirt>, String> {
-    let text = std::fs::read_to_string(path).map_err(|e| format!("{}: cannot read: {e}", path.display()))?;
-    let v: serde_yaml_ng::Value = serde_yaml_ng::from_str(&text).map_err(|e| format!("{}: {e}", path.display()))?;
-    let people = v.get("people").and_then(|p| p.as_sequence()).ok_or_else(|| format!("{}: no people list", path.display()))?;
+    let text = std::fs::read_to_string(path)
+        .map_err(|e| format!("{}: cannot read: {e}", path.display()))?;
+    let v: serde_yaml_ng::Value =
+        serde_yaml_ng::from_str(&text).map_err(|e| format!("{}: {e}", path.display()))?;
+    let people = v
+        .get("people")
+        .and_then(|p| p.as_sequence())
+        .ok_or_else(|| format!("{}: no people list", path.display()))?;
     let mut out = Vec::new();
     for (i, p) in people.iter().enumerate() {
         let Some(flat) = p.get("shirt_color") else { continue };
-        let name = p.get("name").and_then(|n| n.as_str()).ok_or_else(|| format!("{}: people[{i}]: no name", path.display()))?;
-        let flat: Option<Vec<u8>> = flat.as_sequence().and_then(|s| s.iter().map(|c| c.as_u64().and_then(|c| u8::try_from(c).ok())).collect());
-        let colors = flat.as_deref().and_then(colors_from_flat).ok_or_else(|| format!("{}: people[{i}].shirt_color: not RGB triples 0..255", path.display()))?;
+        let name = p
+            .get("name")
+            .and_then(|n| n.as_str())
+            .ok_or_else(|| format!("{}: people[{i}]: no name", path.display()))?;
+        let flat: Option<Vec<u8>> = flat.as_sequence().and_then(|s| {
+            s.iter().map(|c| c.as_u64().and_then(|c| u8::try_from(c).ok())).collect()
+        });
+        let colors = flat.as_deref().and_then(colors_from_flat).ok_or_else(|| {
+            format!("{}: people[{i}].shirt_color: not RGB triples 0..255", path.display())
+        })?;
         out.push(KnownShirt { name: name.to_string(), colors });
     }
     Ok(out)
@@ -74,7 +89,12 @@ pub fn database_shirts(path: &Path) -> Result<Vec<KnownShirt>, String> {
 
 /// Put `people` into the scene, each in `base` with `garment` re-tinted to
 /// their shirt colour (one outfit per person, in the same order).
-pub fn dress(scene: &mut Scene, base: &Sprite, garment: &Garment, people: &[SimPerson]) -> Result<(), String> {
+pub fn dress(
+    scene: &mut Scene,
+    base: &Sprite,
+    garment: &Garment,
+    people: &[SimPerson],
+) -> Result<(), String> {
     let mut outfits = Vec::with_capacity(people.len());
     for p in people {
         outfits.push(base.retint(garment, p.shirt).map_err(|e| format!("{}: {e}", p.name))?);
@@ -90,7 +110,9 @@ pub fn dress(scene: &mut Scene, base: &Sprite, garment: &Garment, people: &[SimP
 
 /// Free floor around (x, y): the shortest free distance over 16 directions, up to `max` metres.
 pub fn clearance(scene: &Scene, x: f64, y: f64, max: f64) -> f64 {
-    (0..16).map(|k| scene.free_distance(x, y, k as f64 * std::f64::consts::PI / 8.0, max)).fold(max, f64::min)
+    (0..16)
+        .map(|k| scene.free_distance(x, y, k as f64 * std::f64::consts::PI / 8.0, max))
+        .fold(max, f64::min)
 }
 
 /// Where the robot can stand `distance` metres from (x, y) looking straight
@@ -98,7 +120,13 @@ pub fn clearance(scene: &Scene, x: f64, y: f64, max: f64) -> f64 {
 /// clear of walls. Of 72 directions the one with the most free floor around
 /// the robot (`clearance` up to 3 m; the first of equals); None when no
 /// direction works.
-pub fn viewpoint(scene: &Scene, x: f64, y: f64, distance: f64, robot_clearance: f64) -> Option<Pose2> {
+pub fn viewpoint(
+    scene: &Scene,
+    x: f64,
+    y: f64,
+    distance: f64,
+    robot_clearance: f64,
+) -> Option<Pose2> {
     (0..72)
         .filter_map(|k| {
             let a = k as f64 * std::f64::consts::PI / 36.0;
@@ -107,9 +135,19 @@ pub fn viewpoint(scene: &Scene, x: f64, y: f64, distance: f64, robot_clearance: 
             let yaw = if yaw > std::f64::consts::PI { yaw - std::f64::consts::TAU } else { yaw };
             let room = clearance(scene, rx, ry, 3.0);
             let sight = scene.free_distance(rx, ry, yaw, distance + 0.5);
-            (room >= robot_clearance && sight >= distance + 0.3).then_some((room, Pose2::new(rx, ry, yaw)))
+            (room >= robot_clearance && sight >= distance + 0.3)
+                .then_some((room, Pose2::new(rx, ry, yaw)))
         })
-        .fold(None, |best: Option<(f64, Pose2)>, c| if best.is_some_and(|b| b.0 >= c.0) { best } else { Some(c) })
+        .fold(
+            None,
+            |best: Option<(f64, Pose2)>, c| {
+                if best.is_some_and(|b| b.0 >= c.0) {
+                    best
+                } else {
+                    Some(c)
+                }
+            },
+        )
         .map(|(_, p)| p)
 }
 
@@ -125,11 +163,14 @@ mod tests {
         assert_eq!(p[0], SimPerson { name: "Alex".into(), x: 1.2, y: 10.5, shirt: [200, 30, 30] });
         assert!(from_yaml("t", "people:\n  - {name: A, x: 1, y: 1, shirt: [300, 0, 0]}\n").is_err());
         assert!(from_yaml("t", "people:\n  - {name: A, x: 1, y: 1, shirt: [1, 2]}\n").is_err());
-        assert!(from_yaml("t", "people:\n  - {name: A, x: 1, y: 1, shirt: [1, 2, 3], age: 4}\n").is_err());
+        assert!(from_yaml("t", "people:\n  - {name: A, x: 1, y: 1, shirt: [1, 2, 3], age: 4}\n")
+            .is_err());
         let dup = from_yaml("t", "people:\n  - {name: Ann, x: 1, y: 1, shirt: [1, 2, 3]}\n  - {name: ann, x: 2, y: 1, shirt: [1, 2, 3]}\n");
         assert!(dup.unwrap_err().contains("people[1].name"));
         assert!(from_yaml("t", "people:\n  - {name: ' ', x: 1, y: 1, shirt: [1, 2, 3]}\n").is_err());
-        assert!(from_yaml("t", "people:\n  - {name: A, x: .nan, y: 1, shirt: [1, 2, 3]}\n").is_err());
+        assert!(
+            from_yaml("t", "people:\n  - {name: A, x: .nan, y: 1, shirt: [1, 2, 3]}\n").is_err()
+        );
     }
 
     #[test]
@@ -151,7 +192,13 @@ mod tests {
         let mut scene = Scene::new(g);
         let people = from_yaml("t", "people:\n  - {name: A, x: 1.0, y: 2.0, shirt: [200, 30, 30]}\n  - {name: B, x: 5.0, y: 2.0, shirt: [30, 200, 30]}\n").unwrap();
         let base = Sprite::solid(10, 20, [5, 86, 206]);
-        let jacket = Garment { area: crate::geometry::BBox::new(0.0, 5.0, 10.0, 12.0), hue_deg: 217.0, hue_tolerance_deg: 30.0, min_saturation: 0.4, min_value: 0.1 };
+        let jacket = Garment {
+            area: crate::geometry::BBox::new(0.0, 5.0, 10.0, 12.0),
+            hue_deg: 217.0,
+            hue_tolerance_deg: 30.0,
+            min_saturation: 0.4,
+            min_value: 0.1,
+        };
         dress(&mut scene, &base, &jacket, &people).unwrap();
         assert_eq!(scene.outfits.len(), 2);
         assert_eq!((scene.people[1].x, scene.people[1].outfit), (5.0, Some(1)));

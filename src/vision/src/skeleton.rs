@@ -25,21 +25,52 @@ pub const L_EAR: usize = 17;
 pub const COUNT: usize = 18;
 
 pub const NAMES: [&str; COUNT] = [
-    "nose", "neck", "right_shoulder", "right_elbow", "right_wrist", "left_shoulder", "left_elbow",
-    "left_wrist", "right_hip", "right_knee", "right_ankle", "left_hip", "left_knee", "left_ankle",
-    "right_eye", "left_eye", "right_ear", "left_ear",
+    "nose",
+    "neck",
+    "right_shoulder",
+    "right_elbow",
+    "right_wrist",
+    "left_shoulder",
+    "left_elbow",
+    "left_wrist",
+    "right_hip",
+    "right_knee",
+    "right_ankle",
+    "left_hip",
+    "left_knee",
+    "left_ankle",
+    "right_eye",
+    "left_eye",
+    "right_ear",
+    "left_ear",
 ];
 
 /// COCO-17 keypoint names in MoveNet's output order.
 pub const COCO17: [&str; 17] = [
-    "nose", "left_eye", "right_eye", "left_ear", "right_ear", "left_shoulder", "right_shoulder",
-    "left_elbow", "right_elbow", "left_wrist", "right_wrist", "left_hip", "right_hip", "left_knee",
-    "right_knee", "left_ankle", "right_ankle",
+    "nose",
+    "left_eye",
+    "right_eye",
+    "left_ear",
+    "right_ear",
+    "left_shoulder",
+    "right_shoulder",
+    "left_elbow",
+    "right_elbow",
+    "left_wrist",
+    "right_wrist",
+    "left_hip",
+    "right_hip",
+    "left_knee",
+    "right_knee",
+    "left_ankle",
+    "right_ankle",
 ];
 
 /// OpenPose-18 index of each COCO-17 keypoint.
-const COCO17_TO_OP18: [usize; 17] =
-    [NOSE, L_EYE, R_EYE, L_EAR, R_EAR, L_SHOULDER, R_SHOULDER, L_ELBOW, R_ELBOW, L_WRIST, R_WRIST, L_HIP, R_HIP, L_KNEE, R_KNEE, L_ANKLE, R_ANKLE];
+const COCO17_TO_OP18: [usize; 17] = [
+    NOSE, L_EYE, R_EYE, L_EAR, R_EAR, L_SHOULDER, R_SHOULDER, L_ELBOW, R_ELBOW, L_WRIST, R_WRIST,
+    L_HIP, R_HIP, L_KNEE, R_KNEE, L_ANKLE, R_ANKLE,
+];
 
 /// One joint: pixel position in the stitched image and the model's score.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
@@ -69,7 +100,8 @@ impl Skeleton {
             s.joints[COCO17_TO_OP18[i]] = *j;
         }
         let (l, r) = (s.joints[L_SHOULDER], s.joints[R_SHOULDER]);
-        s.joints[NECK] = Joint { x: (l.x + r.x) / 2.0, y: (l.y + r.y) / 2.0, score: l.score.min(r.score) };
+        s.joints[NECK] =
+            Joint { x: (l.x + r.x) / 2.0, y: (l.y + r.y) / 2.0, score: l.score.min(r.score) };
         s
     }
 

@@ -31,7 +31,10 @@ impl Layout {
 
 pub fn stitch(top: &RgbImage, bottom: &RgbImage) -> Result<(RgbImage, Layout), String> {
     if top.width != bottom.width {
-        return Err(format!("top image is {} px wide, bottom {} px: cannot stitch", top.width, bottom.width));
+        return Err(format!(
+            "top image is {} px wide, bottom {} px: cannot stitch",
+            top.width, bottom.width
+        ));
     }
     if top.width == 0 || top.height == 0 || bottom.height == 0 {
         return Err("an empty camera image".into());

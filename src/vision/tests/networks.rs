@@ -12,13 +12,21 @@ const PHOTO: &str = "/usr/share/darknet/data/person.jpg";
 
 #[test]
 fn yolo_and_movenet_on_person_jpg() {
-    let mut n = Networks::load(&models::default_dir(), &Options::default()).unwrap_or_else(|e| panic!("{e}"));
-    let img = read_image(std::path::Path::new(PHOTO)).unwrap_or_else(|e| panic!("{e} (apt install darknet)"));
+    let mut n = Networks::load(&models::default_dir(), &Options::default())
+        .unwrap_or_else(|e| panic!("{e}"));
+    let img = read_image(std::path::Path::new(PHOTO))
+        .unwrap_or_else(|e| panic!("{e} (apt install darknet)"));
     let dets = n.detect(&img, &Thresholds::default()).unwrap();
-    let best = |class: &str| dets.iter().filter(|d| d.class == class).map(|d| d.confidence).fold(0.0f32, f32::max);
+    let best = |class: &str| {
+        dets.iter().filter(|d| d.class == class).map(|d| d.confidence).fold(0.0f32, f32::max)
+    };
     assert!(best("person") > 0.9, "{dets:?}");
     assert!(best("dog") > 0.5 && best("horse") > 0.5, "{dets:?}");
-    assert_eq!(dets.iter().filter(|d| d.class == "person").count(), 1, "NMS leaves one person: {dets:?}");
+    assert_eq!(
+        dets.iter().filter(|d| d.class == "person").count(),
+        1,
+        "NMS leaves one person: {dets:?}"
+    );
     let person = dets.iter().find(|d| d.class == "person").unwrap();
     // The woman stands at the left-centre of the 640x424 photo.
     let (cx, cy) = person.bbox.center();
@@ -32,7 +40,11 @@ fn yolo_and_movenet_on_person_jpg() {
     let b = person.bbox;
     for i in 0..COUNT {
         if let Some((x, y)) = s.get(i) {
-            assert!(x > b.xmin - 20.0 && x < b.xmax + 20.0 && y > b.ymin - 20.0 && y < b.ymax + 20.0, "{} at ({x}, {y}) outside {b:?}", NAMES[i]);
+            assert!(
+                x > b.xmin - 20.0 && x < b.xmax + 20.0 && y > b.ymin - 20.0 && y < b.ymax + 20.0,
+                "{} at ({x}, {y}) outside {b:?}",
+                NAMES[i]
+            );
         }
     }
 }
@@ -41,7 +53,8 @@ fn yolo_and_movenet_on_person_jpg() {
 fn a_corrupt_model_is_refused_with_the_hint() {
     let dir = tempfile::tempdir().unwrap();
     for f in [models::ORT_LIBRARY, models::DETECTOR, models::KEYPOINTS, models::CLASS_NAMES] {
-        std::fs::copy(models::default_dir().join(f), dir.path().join(f)).unwrap_or_else(|e| panic!("{f}: {e}; {}", models::FETCH_HINT));
+        std::fs::copy(models::default_dir().join(f), dir.path().join(f))
+            .unwrap_or_else(|e| panic!("{f}: {e}; {}", models::FETCH_HINT));
     }
     let det = dir.path().join(models::DETECTOR);
     let len = std::fs::metadata(&det).unwrap().len();

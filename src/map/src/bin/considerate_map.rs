@@ -10,7 +10,8 @@ use considerate_map::{graph, household, load_map};
 use std::path::Path;
 use std::process::ExitCode;
 
-const USAGE: &str = "usage: considerate_map generate [DIR] | check-map MAP.yaml | check-graph GRAPH.yaml";
+const USAGE: &str =
+    "usage: considerate_map generate [DIR] | check-map MAP.yaml | check-graph GRAPH.yaml";
 
 fn main() -> ExitCode {
     let args: Vec<String> = std::env::args().skip(1).collect();
@@ -47,6 +48,13 @@ fn generate(dir: &Path) -> Result<(), String> {
         let name = |id| &h.graph.node(id).unwrap().name;
         println!("{:>16} -- {:<16} {:6.2} m", name(e.from), name(e.to), e.length);
     }
-    println!("wrote {}/{{{}, {}, {}, {}}}", dir.display(), household::MAP_PGM_NAME, household::MAP_YAML_NAME, household::GRAPH_NAME, household::ROOMS_NAME);
+    println!(
+        "wrote {}/{{{}, {}, {}, {}}}",
+        dir.display(),
+        household::MAP_PGM_NAME,
+        household::MAP_YAML_NAME,
+        household::GRAPH_NAME,
+        household::ROOMS_NAME
+    );
     Ok(())
 }

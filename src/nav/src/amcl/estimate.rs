@@ -98,7 +98,10 @@ pub fn estimate(poses: &[Pose2D], weights: &[f64]) -> Option<PoseEstimate> {
     }
     if w <= 0.0 {
         // all weights zero: treat the cluster as uniform
-        return estimate(&best.iter().map(|&i| poses[i]).collect::<Vec<_>>(), &vec![1.0; best.len()]);
+        return estimate(
+            &best.iter().map(|&i| poses[i]).collect::<Vec<_>>(),
+            &vec![1.0; best.len()],
+        );
     }
     let mean = Pose2D::new(mx / w, my / w, sc.atan2(cc));
     let mut cov = [[0.0; 3]; 3];
@@ -110,7 +113,12 @@ pub fn estimate(poses: &[Pose2D], weights: &[f64]) -> Option<PoseEstimate> {
             }
         }
     }
-    Some(PoseEstimate { pose: mean, covariance: cov, weight: if total > 0.0 { w / total } else { 1.0 }, clusters: clusters.len() })
+    Some(PoseEstimate {
+        pose: mean,
+        covariance: cov,
+        weight: if total > 0.0 { w / total } else { 1.0 },
+        clusters: clusters.len(),
+    })
 }
 
 #[cfg(test)]
@@ -124,7 +132,11 @@ mod tests {
         let mut poses = vec![];
         let mut w = vec![];
         for _ in 0..300 {
-            poses.push(Pose2D::new(1.0 + rng.gaussian(0.1), 2.0 + rng.gaussian(0.1), 3.1 + rng.gaussian(0.05)));
+            poses.push(Pose2D::new(
+                1.0 + rng.gaussian(0.1),
+                2.0 + rng.gaussian(0.1),
+                3.1 + rng.gaussian(0.05),
+            ));
             w.push(2.0);
         }
         for _ in 0..300 {

@@ -26,9 +26,21 @@ impl LikelihoodField {
     pub fn new(grid: &OccupancyGrid, max_dist: f64) -> Self {
         let (width, height) = (grid.width as usize, grid.height as usize);
         let obstacle: Vec<bool> = grid.data.iter().map(|&v| v != 0).collect();
-        let dist = distance_field(&obstacle, width, height, grid.resolution).into_iter().map(|d| d.min(max_dist as f32)).collect();
-        let free_cells = grid.data.iter().enumerate().filter(|(_, &v)| v == 0).map(|(i, _)| i as u32).collect();
-        LikelihoodField { width, height, resolution: grid.resolution, origin: (grid.origin[0], grid.origin[1]), dist, max_dist, free_cells }
+        let dist = distance_field(&obstacle, width, height, grid.resolution)
+            .into_iter()
+            .map(|d| d.min(max_dist as f32))
+            .collect();
+        let free_cells =
+            grid.data.iter().enumerate().filter(|(_, &v)| v == 0).map(|(i, _)| i as u32).collect();
+        LikelihoodField {
+            width,
+            height,
+            resolution: grid.resolution,
+            origin: (grid.origin[0], grid.origin[1]),
+            dist,
+            max_dist,
+            free_cells,
+        }
     }
 
     /// Distance to the nearest obstacle from the point, or None off the map.

@@ -34,7 +34,9 @@ impl fmt::Display for AmclError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
             AmclError::NonFinite(what) => write!(f, "ignoring {what} with a non-finite value"),
-            AmclError::PoseOffMap { x, y } => write!(f, "ignoring initial pose ({x:.2}, {y:.2}): not on a free cell of the map"),
+            AmclError::PoseOffMap { x, y } => {
+                write!(f, "ignoring initial pose ({x:.2}, {y:.2}): not on a free cell of the map")
+            }
             AmclError::InvalidScan(why) => write!(f, "ignoring scan: {why}"),
         }
     }
@@ -78,7 +80,11 @@ impl Localizer {
     pub fn new(params: AmclParams, field: Arc<LikelihoodField>) -> Self {
         let rng = Rng::new(params.seed);
         let pose = Pose2D::new(params.initial_pose_x, params.initial_pose_y, params.initial_pose_a);
-        let cov = [[params.initial_cov_xx, 0.0, 0.0], [0.0, params.initial_cov_yy, 0.0], [0.0, 0.0, params.initial_cov_aa]];
+        let cov = [
+            [params.initial_cov_xx, 0.0, 0.0],
+            [0.0, params.initial_cov_yy, 0.0],
+            [0.0, 0.0, params.initial_cov_aa],
+        ];
         let estimate = PoseEstimate { pose, covariance: cov, weight: 1.0, clusters: 1 };
         let mut l = Localizer {
             params,
@@ -146,7 +152,8 @@ impl Localizer {
     /// The global_localization service: particles spread uniformly over the free space.
     pub fn global_localization(&mut self) {
         let n = self.params.max_particles;
-        self.particles = (0..n).map(|_| Particle { pose: self.random_pose(), weight: 1.0 / n as f64 }).collect();
+        self.particles =
+            (0..n).map(|_| Particle { pose: self.random_pose(), weight: 1.0 / n as f64 }).collect();
         self.reset_averages();
         self.searching = true;
         self.tight_runs = 0;
@@ -162,8 +169,19 @@ impl Localizer {
         if !odom.is_finite() {
             return Err(AmclError::NonFinite("odometry"));
         }
-        if scan.ranges.is_empty() || !scan.angle_min.is_finite() || !scan.angle_increment.is_finite() || scan.range_max.is_nan() || scan.range_max <= 0.0 {
-            return Err(AmclError::InvalidScan(format!("{} ranges, angle_min {}, increment {}, range_max {}", scan.ranges.len(), scan.angle_min, scan.angle_increment, scan.range_max)));
+        if scan.ranges.is_empty()
+            || !scan.angle_min.is_finite()
+            || !scan.angle_increment.is_finite()
+            || scan.range_max.is_nan()
+            || scan.range_max <= 0.0
+        {
+            return Err(AmclError::InvalidScan(format!(
+                "{} ranges, angle_min {}, increment {}, range_max {}",
+                scan.ranges.len(),
+                scan.angle_min,
+                scan.angle_increment,
+                scan.range_max
+            )));
         }
         let last = match self.last_odom {
             Some(l) => l,
@@ -174,7 +192,8 @@ impl Localizer {
             }
         };
         let d = last.relative(&odom);
-        let moved = d.x.hypot(d.y) >= self.params.update_min_d || d.theta.abs() >= self.params.update_min_a;
+        let moved =
+            d.x.hypot(d.y) >= self.params.update_min_d || d.theta.abs() >= self.params.update_min_a;
         if !moved && !self.force_update {
             return Ok(false);
         }
@@ -218,7 +237,14 @@ impl Localizer {
             .map(|_| {
                 let z = [self.rng.normal(), self.rng.normal(), self.rng.normal()];
                 let e: Vec<f64> = (0..3).map(|r| (0..=r).map(|c| l[r][c] * z[c]).sum()).collect();
-                Particle { pose: Pose2D::new(pose.x + e[0], pose.y + e[1], crate::geometry::normalize_angle(pose.theta + e[2])), weight: 1.0 / n as f64 }
+                Particle {
+                    pose: Pose2D::new(
+                        pose.x + e[0],
+                        pose.y + e[1],
+                        crate::geometry::normalize_angle(pose.theta + e[2]),
+                    ),
+                    weight: 1.0 / n as f64,
+                }
             })
             .collect();
         self.reset_averages();
@@ -228,7 +254,11 @@ impl Localizer {
         let k = self.rng.below(self.field.free_cells.len());
         let (cx, cy) = self.field.free_cell_centre(k);
         let h = 0.5 * self.field.resolution;
-        Pose2D::new(cx + self.rng.range(-h, h), cy + self.rng.range(-h, h), self.rng.range(-std::f64::consts::PI, std::f64::consts::PI))
+        Pose2D::new(
+            cx + self.rng.range(-h, h),
+            cy + self.rng.range(-h, h),
+            self.rng.range(-std::f64::consts::PI, std::f64::consts::PI),
+        )
     }
 
     fn apply_motion(&mut self, d: &Pose2D) {
@@ -246,7 +276,8 @@ impl Localizer {
         let range_min = if p.laser_min_range > 0.0 { p.laser_min_range } else { scan.range_min };
         let range_max = if p.laser_max_range > 0.0 { p.laser_max_range } else { scan.range_max };
         let n = scan.ranges.len();
-        let step = if p.laser_max_beams > 1 { ((n - 1) / (p.laser_max_beams - 1)).max(1) } else { n };
+        let step =
+            if p.laser_max_beams > 1 { ((n - 1) / (p.laser_max_beams - 1)).max(1) } else { n };
         let beams: Vec<(f64, f64)> = (0..n)
             .step_by(step)
             .filter_map(|i| match scan.beam(i) {
@@ -259,7 +290,8 @@ impl Localizer {
         }
         let nb = beams.len() as f64;
         let z_rand = p.laser_z_rand / range_max;
-        let sigma = if self.searching { p.laser_sigma_hit.max(SEARCH_SIGMA) } else { p.laser_sigma_hit };
+        let sigma =
+            if self.searching { p.laser_sigma_hit.max(SEARCH_SIGMA) } else { p.laser_sigma_hit };
         let two_s2 = 2.0 * sigma * sigma;
         let far = self.field.max_dist;
         let log_l: Vec<f64> = self
@@ -273,7 +305,10 @@ impl Localizer {
                         let (sa, ca) = a.sin_cos();
                         // beam direction = particle heading + beam angle
                         let (dx, dy) = (c * ca - s * sa, s * ca + c * sa);
-                        let z = self.field.distance(pt.pose.x + r * dx, pt.pose.y + r * dy).unwrap_or(far);
+                        let z = self
+                            .field
+                            .distance(pt.pose.x + r * dx, pt.pose.y + r * dy)
+                            .unwrap_or(far);
                         (p.laser_z_hit * (-z * z / two_s2).exp() + z_rand).ln()
                     })
                     .sum()
@@ -286,11 +321,16 @@ impl Localizer {
         // a wider sigma and roughening the resampled particles keep the near misses alive
         // until motion and resampling refine them; the search ends after SEARCH_HOLD runs
         // with one tight cluster.
-        let log_l: Vec<f64> = if self.searching { log_l.iter().map(|l| l * SEARCH_BEAMS / nb).collect() } else { log_l };
+        let log_l: Vec<f64> = if self.searching {
+            log_l.iter().map(|l| l * SEARCH_BEAMS / nb).collect()
+        } else {
+            log_l
+        };
         let max_l = log_l.iter().cloned().fold(f64::NEG_INFINITY, f64::max);
         // measurement likelihood per beam (geometric mean), weighted by the prior weights:
         // comparable between scans with different numbers of usable beams
-        let w_avg: f64 = self.particles.iter().zip(&log_l).map(|(pt, l)| pt.weight * (l / nb).exp()).sum();
+        let w_avg: f64 =
+            self.particles.iter().zip(&log_l).map(|(pt, l)| pt.weight * (l / nb).exp()).sum();
         let mut total = 0.0;
         for (pt, l) in self.particles.iter_mut().zip(&log_l) {
             pt.weight *= (l - max_l).exp();
@@ -316,14 +356,19 @@ impl Localizer {
     /// KLD-sampling resampling with augmented-MCL random particles.
     fn resample(&mut self) {
         let p = &self.params;
-        let w_diff = if p.recovery_alpha_slow > 0.0 && self.w_slow > 0.0 { (1.0 - self.w_fast / self.w_slow).max(0.0) } else { 0.0 };
+        let w_diff = if p.recovery_alpha_slow > 0.0 && self.w_slow > 0.0 {
+            (1.0 - self.w_fast / self.w_slow).max(0.0)
+        } else {
+            0.0
+        };
         let mut cumulative = Vec::with_capacity(self.particles.len());
         let mut acc = 0.0;
         for pt in &self.particles {
             acc += pt.weight;
             cumulative.push(acc);
         }
-        let (min, max, err, z) = (p.min_particles.max(1), p.max_particles.max(1), p.kld_err, p.kld_z);
+        let (min, max, err, z) =
+            (p.min_particles.max(1), p.max_particles.max(1), p.kld_err, p.kld_z);
         let mut out: Vec<Particle> = Vec::with_capacity(max);
         let mut bins = BinCounter::default();
         let mut randoms = 0usize;
@@ -349,7 +394,8 @@ impl Localizer {
             for pt in &mut out {
                 pt.pose.x += self.rng.gaussian(jx);
                 pt.pose.y += self.rng.gaussian(jx);
-                pt.pose.theta = crate::geometry::normalize_angle(pt.pose.theta + self.rng.gaussian(ja));
+                pt.pose.theta =
+                    crate::geometry::normalize_angle(pt.pose.theta + self.rng.gaussian(ja));
             }
         }
         self.random_share = randoms as f64 / out.len() as f64;
@@ -358,7 +404,10 @@ impl Localizer {
 
     /// Distance of the estimate from a reference pose: (position error m, heading error rad).
     pub fn error_to(&self, truth: &Pose2D) -> (f64, f64) {
-        (self.estimate.pose.distance(truth), angle_diff(self.estimate.pose.theta, truth.theta).abs())
+        (
+            self.estimate.pose.distance(truth),
+            angle_diff(self.estimate.pose.theta, truth.theta).abs(),
+        )
     }
 }
 
@@ -389,8 +438,8 @@ fn cholesky(cov: &[[f64; 3]; 3]) -> [[f64; 3]; 3] {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::sim::{SimParams, Simulator, StaticWorld};
     use crate::geometry::Twist;
+    use crate::sim::{SimParams, Simulator, StaticWorld};
     use considerate_map::OccupancyGrid;
 
     /// A 5 m x 4 m room with an off-centre pillar and a shelf, so the pose is unambiguous.
@@ -413,7 +462,12 @@ mod tests {
     fn setup(start: Pose2D, init: Pose2D) -> (Simulator, Localizer) {
         let g = room();
         let sim = Simulator::new(Arc::new(StaticWorld::from_grid(&g)), SimParams::default(), start);
-        let params = AmclParams { initial_pose_x: init.x, initial_pose_y: init.y, initial_pose_a: init.theta, ..AmclParams::default() };
+        let params = AmclParams {
+            initial_pose_x: init.x,
+            initial_pose_y: init.y,
+            initial_pose_a: init.theta,
+            ..AmclParams::default()
+        };
         let loc = Localizer::new(params, Arc::new(LikelihoodField::new(&g, 2.0)));
         (sim, loc)
     }
@@ -488,7 +542,13 @@ mod tests {
         assert!(loc.update(sim.odom(), &s).unwrap());
         // a denser laser, then one without blanks and few beams: all weigh the particles
         for beams in [240, 7] {
-            let dense = crate::sim::laser::cast(&crate::sim::LaserParams::dense(beams), sim.world(), &[], &sim.ground_truth(), &mut Rng::new(3));
+            let dense = crate::sim::laser::cast(
+                &crate::sim::LaserParams::dense(beams),
+                sim.world(),
+                &[],
+                &sim.ground_truth(),
+                &mut Rng::new(3),
+            );
             loc.request_nomotion_update();
             assert!(loc.update(sim.odom(), &dense).unwrap());
             assert!(loc.error_to(&truth).0 < 0.1);
@@ -503,11 +563,20 @@ mod tests {
     fn bad_input_is_refused() {
         let (_, mut loc) = setup(Pose2D::new(1.0, 1.0, 0.0), Pose2D::new(1.0, 1.0, 0.0));
         let cov = [[0.1, 0.0, 0.0], [0.0, 0.1, 0.0], [0.0, 0.0, 0.1]];
-        assert_eq!(loc.set_initial_pose(Pose2D::new(-3.0, 1.0, 0.0), cov), Err(AmclError::PoseOffMap { x: -3.0, y: 1.0 }));
+        assert_eq!(
+            loc.set_initial_pose(Pose2D::new(-3.0, 1.0, 0.0), cov),
+            Err(AmclError::PoseOffMap { x: -3.0, y: 1.0 })
+        );
         assert!(loc.set_initial_pose(Pose2D::new(0.02, 1.0, 0.0), cov).is_err(), "inside the wall");
         assert!(loc.set_initial_pose(Pose2D::new(f64::NAN, 1.0, 0.0), cov).is_err());
         assert!(loc.set_initial_pose(Pose2D::new(3.0, 2.0, 0.0), cov).is_ok());
-        let scan = LaserScan { angle_min: 0.0, angle_increment: 0.1, range_min: 0.1, range_max: 3.0, ranges: vec![] };
+        let scan = LaserScan {
+            angle_min: 0.0,
+            angle_increment: 0.1,
+            range_min: 0.1,
+            range_max: 3.0,
+            ranges: vec![],
+        };
         assert!(matches!(loc.update(Pose2D::default(), &scan), Err(AmclError::InvalidScan(_))));
         assert!(loc.update(Pose2D::new(f64::INFINITY, 0.0, 0.0), &scan).is_err());
     }

@@ -54,7 +54,11 @@ mod tests {
             vx += (s.x - d.x).powi(2);
         }
         let kf = k as f64;
-        assert!((mx / kf - d.x).abs() < 0.005 && (my / kf - d.y).abs() < 0.005 && (mt / kf - d.theta).abs() < 0.005);
+        assert!(
+            (mx / kf - d.x).abs() < 0.005
+                && (my / kf - d.y).abs() < 0.005
+                && (mt / kf - d.theta).abs() < 0.005
+        );
         assert!(vx / kf > 1e-4);
         let still = noise(&p, &Pose2D::default());
         let s = sample(&still, &Pose2D::default(), &mut rng);

@@ -15,7 +15,8 @@ use std::time::{Duration, Instant};
 fn main() -> ExitCode {
     let args: Vec<String> = std::env::args().skip(1).collect();
     let map_path = PathBuf::from(args.first().map(String::as_str).unwrap_or("maps/household.yaml"));
-    let graph_path = PathBuf::from(args.get(1).map(String::as_str).unwrap_or("maps/household_graph.yaml"));
+    let graph_path =
+        PathBuf::from(args.get(1).map(String::as_str).unwrap_or("maps/household_graph.yaml"));
     let (_, grid) = match load_map(&map_path) {
         Ok(m) => m,
         Err(e) => {
@@ -30,7 +31,12 @@ fn main() -> ExitCode {
             return ExitCode::FAILURE;
         }
     };
-    let nodes: Vec<(String, Pose2D)> = match g.nodes.iter().map(|n| Some((n.name.clone(), Pose2D::new(n.x?, n.y?, 0.0)))).collect() {
+    let nodes: Vec<(String, Pose2D)> = match g
+        .nodes
+        .iter()
+        .map(|n| Some((n.name.clone(), Pose2D::new(n.x?, n.y?, 0.0))))
+        .collect()
+    {
         Some(n) => n,
         None => {
             eprintln!("nav_bench: {}: every node needs x and y", graph_path.display());
@@ -68,13 +74,26 @@ fn main() -> ExitCode {
                     ratios.push(r.travelled / shortest);
                     times.push(r.time);
                 }
-                (s, _) => println!("FAILED {from} -> {to}: {s:?}, {} collisions", r.collisions.len()),
+                (s, _) => {
+                    println!("FAILED {from} -> {to}: {s:?}, {} collisions", r.collisions.len())
+                }
             }
         }
     }
 
     // a tour of every room: localization against ground truth
-    let order = ["welcome_place", "caregiver_place", "kitchen", "dining_room", "living_room", "alley", "office", "bedroom", "charging_place", "welcome_place"];
+    let order = [
+        "welcome_place",
+        "caregiver_place",
+        "kitchen",
+        "dining_room",
+        "living_room",
+        "alley",
+        "office",
+        "bedroom",
+        "charging_place",
+        "welcome_place",
+    ];
     let find = |n: &str| nodes.iter().find(|(name, _)| name == n).map(|(_, p)| *p);
     let mut tour_err = ErrorStats::default();
     let mut tour_ok = true;
@@ -92,7 +111,15 @@ fn main() -> ExitCode {
     }
 
     // kidnaps into every room, recovered by global_localization and one turn in place
-    let spots = [(4.2, 10.2, -2.0), (1.5, 9.0, 1.0), (5.0, 1.4, 0.5), (5.2, 3.1, 3.0), (2.0, 1.5, -1.0), (4.0, 7.3, 0.0), (2.5, 5.2, 2.0)];
+    let spots = [
+        (4.2, 10.2, -2.0),
+        (1.5, 9.0, 1.0),
+        (5.0, 1.4, 0.5),
+        (5.2, 3.1, 3.0),
+        (2.0, 1.5, -1.0),
+        (4.0, 7.3, 0.0),
+        (2.5, 5.2, 2.0),
+    ];
     let (mut kidnaps, mut found) = (0, 0);
     if let Some(start) = find("living_room") {
         for seed in [1u64, 2, 3] {
@@ -114,20 +141,43 @@ fn main() -> ExitCode {
         }
     }
 
-    let stat = |v: &[f64]| -> (f64, f64) { (v.iter().sum::<f64>() / v.len().max(1) as f64, v.iter().cloned().fold(0.0, f64::max)) };
+    let stat = |v: &[f64]| -> (f64, f64) {
+        (v.iter().sum::<f64>() / v.len().max(1) as f64, v.iter().cloned().fold(0.0, f64::max))
+    };
     let (ratio_mean, ratio_max) = stat(&ratios);
     let (time_mean, time_max) = stat(&times);
-    println!("considerate_nav benchmark on {} ({} nodes), {} simulated s in {:.1} s wall", map_path.display(), nodes.len(), sim_time.round(), wall.elapsed().as_secs_f64());
-    println!("success rate:        {ok}/{runs} goals ({:.1} %), {collided} runs with a collision", 100.0 * ok as f64 / runs.max(1) as f64);
+    println!(
+        "considerate_nav benchmark on {} ({} nodes), {} simulated s in {:.1} s wall",
+        map_path.display(),
+        nodes.len(),
+        sim_time.round(),
+        wall.elapsed().as_secs_f64()
+    );
+    println!(
+        "success rate:        {ok}/{runs} goals ({:.1} %), {collided} runs with a collision",
+        100.0 * ok as f64 / runs.max(1) as f64
+    );
     println!("min clearance:       {min_clearance:.3} m (the footprint to the nearest obstacle over all {runs} runs; margin {:.2} m)", considerate_nav::pepper::SAFETY_MARGIN);
     println!("path length ratio:   mean {ratio_mean:.3}, max {ratio_max:.3} (driven / shortest drivable path)");
     println!("time to goal:        mean {time_mean:.1} s, max {time_max:.1} s");
-    println!("localization (tour): mean {:.3} m, max {:.3} m over {tour_len:.1} m ({} scans){}", tour_err.mean(), tour_err.max, tour_err.count, if tour_ok { "" } else { ", TOUR INCOMPLETE" });
+    println!(
+        "localization (tour): mean {:.3} m, max {:.3} m over {tour_len:.1} m ({} scans){}",
+        tour_err.mean(),
+        tour_err.max,
+        tour_err.count,
+        if tour_ok { "" } else { ", TOUR INCOMPLETE" }
+    );
     println!("kidnap recovery:     {found}/{kidnaps} found within 0.15 m / 0.15 rad after global_localization and one turn (7 rooms x 3 seeds)");
     let per_s = |d: Duration| d.as_secs_f64() * 1000.0 / sim_time.max(1e-9);
-    for (name, d) in [("simulator", cpu.simulator), ("localizer", cpu.localizer), ("navigator", cpu.navigator)] {
+    for (name, d) in
+        [("simulator", cpu.simulator), ("localizer", cpu.localizer), ("navigator", cpu.navigator)]
+    {
         // ms per simulated second / 10 = per cent of one core when running at 1x real time
-        println!("CPU {name:<10} {:6.2} ms per simulated s ({:.2} % of one core at 1x)", per_s(d), per_s(d) / 10.0);
+        println!(
+            "CPU {name:<10} {:6.2} ms per simulated s ({:.2} % of one core at 1x)",
+            per_s(d),
+            per_s(d) / 10.0
+        );
     }
     if ok == runs && tour_ok {
         ExitCode::SUCCESS

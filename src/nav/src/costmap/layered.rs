@@ -99,7 +99,10 @@ impl Costmap {
     }
 
     pub fn map_to_world(&self, cx: usize, cy: usize) -> (f64, f64) {
-        (self.origin.0 + (cx as f64 + 0.5) * self.resolution, self.origin.1 + (cy as f64 + 0.5) * self.resolution)
+        (
+            self.origin.0 + (cx as f64 + 0.5) * self.resolution,
+            self.origin.1 + (cy as f64 + 0.5) * self.resolution,
+        )
     }
 
     pub fn cost(&self, cx: usize, cy: usize) -> u8 {
@@ -121,7 +124,9 @@ impl Costmap {
     pub fn obstacle_distance_at(&self, x: f64, y: f64) -> f64 {
         self.world_to_map(x, y).map_or(0.0, |(cx, cy)| {
             let i = cy * self.width + cx;
-            self.static_dist[i].min(self.obstacle_dist[i]).min((self.params.inflation_radius + self.resolution) as f32) as f64
+            self.static_dist[i]
+                .min(self.obstacle_dist[i])
+                .min((self.params.inflation_radius + self.resolution) as f32) as f64
         })
     }
 
@@ -152,7 +157,8 @@ impl Costmap {
         } else if d <= r {
             INSCRIBED_INFLATED_OBSTACLE
         } else if d <= self.params.inflation_radius {
-            let c = (INSCRIBED_INFLATED_OBSTACLE - 1) as f64 * (-self.params.cost_scaling_factor * (d - r)).exp();
+            let c = (INSCRIBED_INFLATED_OBSTACLE - 1) as f64
+                * (-self.params.cost_scaling_factor * (d - r)).exp();
             c as u8
         } else {
             FREE_SPACE
@@ -178,7 +184,11 @@ impl Costmap {
             let end = self.cell_unclamped(cx, cy);
             let cells = line(origin, end);
             // the endpoint's own cell holds the obstacle: clear up to the one before it
-            let n = if matches!(beam, Beam::Hit(_)) && clear_to >= range { cells.len() - 1 } else { cells.len() };
+            let n = if matches!(beam, Beam::Hit(_)) && clear_to >= range {
+                cells.len() - 1
+            } else {
+                cells.len()
+            };
             for &(x, y) in &cells[..n] {
                 if let Some(i) = self.index(x, y) {
                     self.obstacle_layer[i] = false;
@@ -206,7 +216,12 @@ impl Costmap {
             }
         }
         let half = (p.raytrace_range.max(p.obstacle_range) / self.resolution).ceil() as i64 + 1;
-        self.recompute((origin.0 - half, origin.1 - half, origin.0 + half + 1, origin.1 + half + 1));
+        self.recompute((
+            origin.0 - half,
+            origin.1 - half,
+            origin.0 + half + 1,
+            origin.1 + half + 1,
+        ));
     }
 
     /// ClearCostmapRecovery: forget the obstacle layer outside the square of side `side`
@@ -248,11 +263,20 @@ impl Costmap {
         for row in y0..y1 {
             data.extend_from_slice(&self.master[row * self.width + x0..row * self.width + x1]);
         }
-        (self.origin.0 + x0 as f64 * self.resolution, self.origin.1 + y0 as f64 * self.resolution, x1 - x0, y1 - y0, data)
+        (
+            self.origin.0 + x0 as f64 * self.resolution,
+            self.origin.1 + y0 as f64 * self.resolution,
+            x1 - x0,
+            y1 - y0,
+            data,
+        )
     }
 
     fn cell_unclamped(&self, x: f64, y: f64) -> (i64, i64) {
-        (((x - self.origin.0) / self.resolution).floor() as i64, ((y - self.origin.1) / self.resolution).floor() as i64)
+        (
+            ((x - self.origin.0) / self.resolution).floor() as i64,
+            ((y - self.origin.1) / self.resolution).floor() as i64,
+        )
     }
 
     fn cell_i64(&self, x: f64, y: f64) -> Option<(i64, i64)> {
@@ -261,7 +285,8 @@ impl Costmap {
     }
 
     fn index(&self, x: i64, y: i64) -> Option<usize> {
-        (x >= 0 && y >= 0 && x < self.width as i64 && y < self.height as i64).then(|| y as usize * self.width + x as usize)
+        (x >= 0 && y >= 0 && x < self.width as i64 && y < self.height as i64)
+            .then(|| y as usize * self.width + x as usize)
     }
 
     /// Re-inflate the obstacle layer and recompute the master costs inside `b`.
@@ -302,7 +327,13 @@ impl Costmap {
                 let i = (y * w + x) as usize;
                 let d = self.static_dist[i].min(self.obstacle_dist[i]) as f64;
                 let inflated = self.inflation_cost(d);
-                self.master[i] = if self.static_layer[i] == NO_INFORMATION && inflated < INSCRIBED_INFLATED_OBSTACLE { NO_INFORMATION } else { inflated };
+                self.master[i] = if self.static_layer[i] == NO_INFORMATION
+                    && inflated < INSCRIBED_INFLATED_OBSTACLE
+                {
+                    NO_INFORMATION
+                } else {
+                    inflated
+                };
             }
         }
     }
@@ -337,7 +368,10 @@ mod tests {
         assert_eq!(c.cost_at(-1.0, 2.0), LETHAL_OBSTACLE);
         // untracked unknown is free; tracked it is NO_INFORMATION
         assert_eq!(c.cost_at(0.27, 0.27), FREE_SPACE);
-        let t = Costmap::new(&grid(), CostmapParams { track_unknown_space: true, ..CostmapParams::default() });
+        let t = Costmap::new(
+            &grid(),
+            CostmapParams { track_unknown_space: true, ..CostmapParams::default() },
+        );
         assert_eq!(t.cost_at(0.27, 0.27), NO_INFORMATION);
         assert_eq!(occupancy_value(LETHAL_OBSTACLE), 100);
         assert_eq!(occupancy_value(NO_INFORMATION), -1);
@@ -346,7 +380,13 @@ mod tests {
     }
 
     fn scan_with(range: f32) -> LaserScan {
-        LaserScan { angle_min: -0.1, angle_increment: 0.01, range_min: 0.1, range_max: 3.0, ranges: vec![range; 21] }
+        LaserScan {
+            angle_min: -0.1,
+            angle_increment: 0.01,
+            range_min: 0.1,
+            range_max: 3.0,
+            ranges: vec![range; 21],
+        }
     }
 
     #[test]

@@ -40,8 +40,17 @@ impl DistanceMap {
         let x1 = (c + half + 1).clamp(0, costmap.width as i64) as usize;
         let y1 = (r + half + 1).clamp(0, costmap.height as i64) as usize;
         let (w, h) = (x1 - x0, y1 - y0);
-        let mut m = DistanceMap { x0, y0, w, h, resolution: costmap.resolution, origin: costmap.origin, dist: vec![f32::INFINITY; w * h] };
-        let open_cell = |i: usize| costmap.cost(x0 + i % w, y0 + i / w) < INSCRIBED_INFLATED_OBSTACLE;
+        let mut m = DistanceMap {
+            x0,
+            y0,
+            w,
+            h,
+            resolution: costmap.resolution,
+            origin: costmap.origin,
+            dist: vec![f32::INFINITY; w * h],
+        };
+        let open_cell =
+            |i: usize| costmap.cost(x0 + i % w, y0 + i / w) < INSCRIBED_INFLATED_OBSTACLE;
         let mut heap = BinaryHeap::new();
         for &(sx, sy) in seeds {
             if let Some(i) = m.local_index(sx, sy) {
@@ -70,7 +79,8 @@ impl DistanceMap {
     fn local_index(&self, x: f64, y: f64) -> Option<usize> {
         let cx = ((x - self.origin.0) / self.resolution).floor() as i64 - self.x0 as i64;
         let cy = ((y - self.origin.1) / self.resolution).floor() as i64 - self.y0 as i64;
-        (cx >= 0 && cy >= 0 && cx < self.w as i64 && cy < self.h as i64).then(|| cy as usize * self.w + cx as usize)
+        (cx >= 0 && cy >= 0 && cx < self.w as i64 && cy < self.h as i64)
+            .then(|| cy as usize * self.w + cx as usize)
     }
 
     /// Distance in metres from the point's cell to the nearest seed; None outside the

@@ -23,7 +23,9 @@ impl fmt::Display for ControlError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
             ControlError::NoPlan => write!(f, "the local planner has no plan"),
-            ControlError::NoValidTrajectory => write!(f, "no valid trajectory: every sampled velocity hits an obstacle"),
+            ControlError::NoValidTrajectory => {
+                write!(f, "no valid trajectory: every sampled velocity hits an obstacle")
+            }
         }
     }
 }
@@ -82,7 +84,12 @@ impl LocalPlanner {
     }
 
     /// The velocity command for this control period.
-    pub fn compute_velocity(&mut self, costmap: &Costmap, pose: &Pose2D, vel: &Twist) -> Result<Twist, ControlError> {
+    pub fn compute_velocity(
+        &mut self,
+        costmap: &Costmap,
+        pose: &Pose2D,
+        vel: &Twist,
+    ) -> Result<Twist, ControlError> {
         let goal = *self.plan.last().ok_or(ControlError::NoPlan)?;
         let p = self.params.clone();
         self.advance_progress(pose);
@@ -101,7 +108,13 @@ impl LocalPlanner {
         let seeds: Vec<(f64, f64)> = local.iter().filter(free).map(|q| (q.x, q.y)).collect();
         let local_goal = local.iter().rev().find(free).ok_or(ControlError::NoValidTrajectory)?;
         let path_map = DistanceMap::new(costmap, pose.x, pose.y, p.local_window, &seeds);
-        let goal_map = DistanceMap::new(costmap, pose.x, pose.y, p.local_window, &[(local_goal.x, local_goal.y)]);
+        let goal_map = DistanceMap::new(
+            costmap,
+            pose.x,
+            pose.y,
+            p.local_window,
+            &[(local_goal.x, local_goal.y)],
+        );
         // near the goal the forward point would reach the goal before the robot does and
         // make standing short of it as good as arriving: no alignment costs within one
         // trajectory length plus the forward point distance
@@ -109,7 +122,9 @@ impl LocalPlanner {
         let start_dist = costmap.interpolated_distance(pose.x, pose.y);
         let escaping = start_dist <= costmap.params().robot_radius;
 
-        let window = |v: f64, acc: f64, lo: f64, hi: f64| ((v - acc * p.sim_period).max(lo), (v + acc * p.sim_period).min(hi));
+        let window = |v: f64, acc: f64, lo: f64, hi: f64| {
+            ((v - acc * p.sim_period).max(lo), (v + acc * p.sim_period).min(hi))
+        };
         let (vx0, vx1) = window(vel.vx, p.acc_lim_x, p.min_vel_x, p.max_vel_x);
         let (vy0, vy1) = window(vel.vy, p.acc_lim_y, p.min_vel_y, p.max_vel_y);
         let (w0, w1) = window(vel.wz, p.acc_lim_theta, -p.max_vel_theta, p.max_vel_theta);
@@ -125,7 +140,10 @@ impl LocalPlanner {
                         continue;
                     }
                     let v = Twist::new(vx, vy, wz);
-                    let Some((poses, occ)) = simulate(&p, costmap, pose, &v, escaping, start_dist) else { continue };
+                    let Some((poses, occ)) = simulate(&p, costmap, pose, &v, escaping, start_dist)
+                    else {
+                        continue;
+                    };
                     let end = poses.last().unwrap();
                     let (dp, dg) = match (path_map.at(end.x, end.y), goal_map.at(end.x, end.y)) {
                         (Some(dp), Some(dg)) => (dp, dg),
@@ -134,9 +152,14 @@ impl LocalPlanner {
                         _ if escaping => (nearest(&seeds, end), end.distance(local_goal)),
                         _ => continue,
                     };
-                    let mut cost = p.path_distance_bias * dp + p.goal_distance_bias * dg + p.occdist_scale * occ;
+                    let mut cost = p.path_distance_bias * dp
+                        + p.goal_distance_bias * dg
+                        + p.occdist_scale * occ;
                     if align {
-                        let (fx, fy) = (end.x + p.forward_point_distance * end.theta.cos(), end.y + p.forward_point_distance * end.theta.sin());
+                        let (fx, fy) = (
+                            end.x + p.forward_point_distance * end.theta.cos(),
+                            end.y + p.forward_point_distance * end.theta.sin(),
+                        );
                         let fp = path_map.at(fx, fy).unwrap_or(dp + p.forward_point_distance);
                         let fg = goal_map.at(fx, fy).unwrap_or(dg + p.forward_point_distance);
                         cost += p.path_distance_bias * fp + p.goal_distance_bias * fg;
@@ -180,7 +203,10 @@ impl LocalPlanner {
             // the fastest rate that can still stop at the goal heading
             let stop = (2.0 * p.acc_lim_theta * err.abs()).sqrt();
             let w = stop.min(p.max_vel_theta).max(p.min_vel_theta) * err.signum();
-            w.clamp(vel.wz - p.acc_lim_theta * p.sim_period, vel.wz + p.acc_lim_theta * p.sim_period)
+            w.clamp(
+                vel.wz - p.acc_lim_theta * p.sim_period,
+                vel.wz + p.acc_lim_theta * p.sim_period,
+            )
         };
         let t = Twist::new(0.0, 0.0, wz);
         self.best = Some(Trajectory { vel: t, poses: vec![*pose], cost: 0.0 });
@@ -194,15 +220,31 @@ fn nearest(points: &[(f64, f64)], p: &Pose2D) -> f64 {
 
 /// `n` evenly spaced values from lo to hi (the middle one for n = 1).
 fn samples(lo: f64, hi: f64, n: usize) -> impl Iterator<Item = f64> {
-    (0..n.max(1)).map(move |i| if n <= 1 { 0.5 * (lo + hi) } else { lo + (hi - lo) * i as f64 / (n - 1) as f64 })
+    (0..n.max(1)).map(move |i| {
+        if n <= 1 {
+            0.5 * (lo + hi)
+        } else {
+            lo + (hi - lo) * i as f64 / (n - 1) as f64
+        }
+    })
 }
 
 /// Poses of the constant-velocity trajectory and its largest cost, or None if it is not
 /// allowed: it comes within the inscribed radius of a lethal cell (measured between cell
 /// centres, interpolated at the exact point), unless the robot is already that close and
 /// the trajectory does not get closer.
-fn simulate(p: &DwaParams, costmap: &Costmap, start: &Pose2D, v: &Twist, escaping: bool, start_dist: f64) -> Option<(Vec<Pose2D>, f64)> {
-    let steps = ((v.speed() * p.sim_time / p.sim_granularity).max(v.wz.abs() * p.sim_time / p.angular_sim_granularity).ceil() as usize).max(1);
+fn simulate(
+    p: &DwaParams,
+    costmap: &Costmap,
+    start: &Pose2D,
+    v: &Twist,
+    escaping: bool,
+    start_dist: f64,
+) -> Option<(Vec<Pose2D>, f64)> {
+    let steps = ((v.speed() * p.sim_time / p.sim_granularity)
+        .max(v.wz.abs() * p.sim_time / p.angular_sim_granularity)
+        .ceil() as usize)
+        .max(1);
     let dt = p.sim_time / steps as f64;
     let inscribed = costmap.params().robot_radius;
     let mut poses = Vec::with_capacity(steps + 1);
@@ -249,7 +291,12 @@ mod tests {
     }
 
     /// Drive with perfect control (the command becomes the velocity within acc limits).
-    fn drive(c: &Costmap, lp: &mut LocalPlanner, mut pose: Pose2D, secs: f64) -> (Pose2D, bool, f64) {
+    fn drive(
+        c: &Costmap,
+        lp: &mut LocalPlanner,
+        mut pose: Pose2D,
+        secs: f64,
+    ) -> (Pose2D, bool, f64) {
         let mut vel = Twist::ZERO;
         let mut travelled = 0.0;
         for _ in 0..(secs * 10.0) as usize {
@@ -258,11 +305,18 @@ mod tests {
             }
             let cmd = lp.compute_velocity(c, &pose, &vel).expect("a valid command");
             let ramp = |v: f64, t: f64, a: f64| v + (t - v).clamp(-a * 0.1, a * 0.1);
-            vel = Twist::new(ramp(vel.vx, cmd.vx, 0.6), ramp(vel.vy, cmd.vy, 0.6), ramp(vel.wz, cmd.wz, 1.5));
+            vel = Twist::new(
+                ramp(vel.vx, cmd.vx, 0.6),
+                ramp(vel.vy, cmd.vy, 0.6),
+                ramp(vel.wz, cmd.wz, 1.5),
+            );
             let next = integrate(&pose, &vel, 0.1);
             travelled += next.distance(&pose);
             pose = next;
-            assert!(c.cost_at(pose.x, pose.y) < INSCRIBED_INFLATED_OBSTACLE, "entered the inscribed zone at {pose:?}");
+            assert!(
+                c.cost_at(pose.x, pose.y) < INSCRIBED_INFLATED_OBSTACLE,
+                "entered the inscribed zone at {pose:?}"
+            );
         }
         (pose, false, travelled)
     }
@@ -285,10 +339,16 @@ mod tests {
     fn no_plan_and_blocked_robot_are_errors() {
         let c = open_room();
         let mut lp = LocalPlanner::new(DwaParams::default());
-        assert_eq!(lp.compute_velocity(&c, &Pose2D::new(1.0, 1.0, 0.0), &Twist::ZERO), Err(ControlError::NoPlan));
+        assert_eq!(
+            lp.compute_velocity(&c, &Pose2D::new(1.0, 1.0, 0.0), &Twist::ZERO),
+            Err(ControlError::NoPlan)
+        );
         // a plan whose every pose is inside the inscribed zone of the wall
         lp.set_plan(vec![Pose2D::new(2.85, 1.0, 0.0), Pose2D::new(2.85, 1.5, 0.0)]);
-        assert_eq!(lp.compute_velocity(&c, &Pose2D::new(1.0, 1.0, 0.0), &Twist::ZERO), Err(ControlError::NoValidTrajectory));
+        assert_eq!(
+            lp.compute_velocity(&c, &Pose2D::new(1.0, 1.0, 0.0), &Twist::ZERO),
+            Err(ControlError::NoValidTrajectory)
+        );
     }
 
     #[test]

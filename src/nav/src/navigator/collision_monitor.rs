@@ -84,8 +84,12 @@ impl CollisionMonitor {
     pub fn clearance(&self, pose: &Pose2D) -> f64 {
         let fp = &self.params.footprint;
         let (c, s) = (pose.theta.cos(), pose.theta.sin());
-        let (cx, cy) = (pose.x + c * fp.offset_x - s * fp.offset_y, pose.y + s * fp.offset_x + c * fp.offset_y);
-        self.points.iter().map(|p| (p.0 - cx).hypot(p.1 - cy)).fold(f64::INFINITY, f64::min) - fp.radius
+        let (cx, cy) = (
+            pose.x + c * fp.offset_x - s * fp.offset_y,
+            pose.y + s * fp.offset_x + c * fp.offset_y,
+        );
+        self.points.iter().map(|p| (p.0 - cx).hypot(p.1 - cy)).fold(f64::INFINITY, f64::min)
+            - fp.radius
     }
 
     /// The smallest clearance along the command's roll-out from `pose` (constant velocity
@@ -94,7 +98,9 @@ impl CollisionMonitor {
         let horizon = cmd.speed() / self.params.acc_lim_trans.max(1e-3) + self.params.reaction_time;
         let steps = (horizon / 0.05).ceil().max(1.0) as usize;
         let dt = horizon / steps as f64;
-        (1..=steps).map(|k| self.clearance(&integrate(pose, cmd, dt * k as f64))).fold(f64::INFINITY, f64::min)
+        (1..=steps)
+            .map(|k| self.clearance(&integrate(pose, cmd, dt * k as f64)))
+            .fold(f64::INFINITY, f64::min)
     }
 
     /// The command to send instead of `cmd` at `pose`.

@@ -10,13 +10,13 @@
 //! PLANNING; with none left, abort with move_base's reason text).
 
 pub mod collision_monitor;
-pub mod state_machine;
 pub mod params;
 pub mod recovery;
+pub mod state_machine;
 pub mod status;
 
 pub use collision_monitor::{CollisionMonitor, MonitorParams, Verdict};
-pub use state_machine::{NavOutput, Navigator};
 pub use params::NavParams;
 pub use recovery::RecoveryBehavior;
+pub use state_machine::{NavOutput, Navigator};
 pub use status::{GoalError, GoalStatus, NavState, RecoveryTrigger};

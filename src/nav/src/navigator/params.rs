@@ -80,7 +80,8 @@ impl NavParams {
     /// move_base's default recovery list: conservative reset, rotate, aggressive reset,
     /// rotate (the rotations only with clearing_rotation_allowed).
     pub fn recovery_behaviors(&self) -> Vec<RecoveryBehavior> {
-        let mut v = vec![RecoveryBehavior::ClearCostmap { reset_distance: self.conservative_reset_dist }];
+        let mut v =
+            vec![RecoveryBehavior::ClearCostmap { reset_distance: self.conservative_reset_dist }];
         if self.clearing_rotation_allowed {
             v.push(RecoveryBehavior::Rotate);
         }

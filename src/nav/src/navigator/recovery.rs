@@ -15,7 +15,11 @@ impl RecoveryBehavior {
     /// move_base's names for the default behaviours.
     pub fn name(&self, reset_distance_conservative: f64) -> &'static str {
         match self {
-            RecoveryBehavior::ClearCostmap { reset_distance } if *reset_distance == reset_distance_conservative => "conservative_reset",
+            RecoveryBehavior::ClearCostmap { reset_distance }
+                if *reset_distance == reset_distance_conservative =>
+            {
+                "conservative_reset"
+            }
             RecoveryBehavior::ClearCostmap { .. } => "aggressive_reset",
             RecoveryBehavior::Rotate => "rotate_recovery",
         }
@@ -35,7 +39,14 @@ impl Rotation {
     }
 
     /// The command for this period, or None once the full turn is done.
-    pub fn step(&mut self, pose: &Pose2D, max_vel_theta: f64, min_vel_theta: f64, acc_lim_theta: f64, tolerance: f64) -> Option<Twist> {
+    pub fn step(
+        &mut self,
+        pose: &Pose2D,
+        max_vel_theta: f64,
+        min_vel_theta: f64,
+        acc_lim_theta: f64,
+        tolerance: f64,
+    ) -> Option<Twist> {
         self.turned += angle_diff(pose.theta, self.last_yaw).abs();
         self.last_yaw = pose.theta;
         let left = std::f64::consts::TAU - self.turned;

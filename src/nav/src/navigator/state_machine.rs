@@ -2,10 +2,10 @@
 use crate::costmap::Costmap;
 use crate::dwa::{ControlError, LocalPlanner, Trajectory};
 use crate::geometry::{Pose2D, Twist};
-use crate::navigator::{CollisionMonitor, Verdict};
 use crate::navigator::params::NavParams;
 use crate::navigator::recovery::{RecoveryBehavior, Rotation};
 use crate::navigator::status::{GoalError, GoalStatus, NavState, RecoveryTrigger};
+use crate::navigator::{CollisionMonitor, Verdict};
 use crate::planner::{make_plan, Plan, PlanError};
 use crate::scan::LaserScan;
 use crate::time;
@@ -126,12 +126,28 @@ impl Navigator {
             Err(GoalError { status })
         };
         if !goal.is_finite() || !now.is_finite() {
-            return refuse(self, GoalStatus::Rejected(format!("goal ({}, {}, {}) has a non-finite value", goal.x, goal.y, goal.theta)));
+            return refuse(
+                self,
+                GoalStatus::Rejected(format!(
+                    "goal ({}, {}, {}) has a non-finite value",
+                    goal.x, goal.y, goal.theta
+                )),
+            );
         }
         match self.costmap.world_to_map(goal.x, goal.y) {
-            None => return refuse(self, GoalStatus::Aborted(PlanError::GoalOffMap { x: goal.x, y: goal.y }.to_string())),
+            None => {
+                return refuse(
+                    self,
+                    GoalStatus::Aborted(PlanError::GoalOffMap { x: goal.x, y: goal.y }.to_string()),
+                )
+            }
             Some((cx, cy)) if self.costmap.is_static_obstacle(cx, cy) => {
-                return refuse(self, GoalStatus::Aborted(PlanError::GoalInObstacle { x: goal.x, y: goal.y }.to_string()))
+                return refuse(
+                    self,
+                    GoalStatus::Aborted(
+                        PlanError::GoalInObstacle { x: goal.x, y: goal.y }.to_string(),
+                    ),
+                )
             }
             Some(_) => {}
         }
@@ -191,7 +207,12 @@ impl Navigator {
 
     /// One control period at time `now` with the robot's map-frame pose and body velocity.
     pub fn step(&mut self, now: f64, pose: &Pose2D, vel: &Twist) -> NavOutput {
-        let mut out = NavOutput { cmd_vel: Twist::ZERO, state: self.state, status: self.status.clone(), recovery_started: None };
+        let mut out = NavOutput {
+            cmd_vel: Twist::ZERO,
+            state: self.state,
+            status: self.status.clone(),
+            recovery_started: None,
+        };
         let Some(goal) = self.goal else { return out };
         if self.status != GoalStatus::Active || !pose.is_finite() || !vel.is_finite() {
             return out;
@@ -240,8 +261,11 @@ impl Navigator {
             Err(e) => {
                 self.last_plan_error = Some(e);
                 self.planning_retries += 1;
-                let retries_out = self.params.max_planning_retries >= 0 && self.planning_retries > self.params.max_planning_retries as u32;
-                if time::exceeded(now - self.last_valid_plan, self.params.planner_patience) || retries_out {
+                let retries_out = self.params.max_planning_retries >= 0
+                    && self.planning_retries > self.params.max_planning_retries as u32;
+                if time::exceeded(now - self.last_valid_plan, self.params.planner_patience)
+                    || retries_out
+                {
                     self.enter_clearing(RecoveryTrigger::Planning);
                 }
             }
@@ -280,7 +304,9 @@ impl Navigator {
             self.goal = None;
             return Twist::ZERO;
         }
-        if self.params.oscillation_timeout > 0.0 && time::exceeded(now - self.last_oscillation_reset, self.params.oscillation_timeout) {
+        if self.params.oscillation_timeout > 0.0
+            && time::exceeded(now - self.last_oscillation_reset, self.params.oscillation_timeout)
+        {
             self.enter_clearing(RecoveryTrigger::Oscillation);
             return Twist::ZERO;
         }
@@ -307,10 +333,20 @@ impl Navigator {
         self.recovery_trigger = trigger;
     }
 
-    fn clearing_step(&mut self, now: f64, pose: &Pose2D) -> (Twist, Option<(usize, RecoveryBehavior)>) {
+    fn clearing_step(
+        &mut self,
+        now: f64,
+        pose: &Pose2D,
+    ) -> (Twist, Option<(usize, RecoveryBehavior)>) {
         let d = &self.params.dwa;
         if let Some(rot) = self.rotation.as_mut() {
-            if let Some(cmd) = rot.step(pose, d.max_vel_theta, d.min_vel_theta.max(0.4), d.acc_lim_theta, d.yaw_goal_tolerance) {
+            if let Some(cmd) = rot.step(
+                pose,
+                d.max_vel_theta,
+                d.min_vel_theta.max(0.4),
+                d.acc_lim_theta,
+                d.yaw_goal_tolerance,
+            ) {
                 return (cmd, None);
             }
             self.rotation = None;
@@ -322,7 +358,10 @@ impl Navigator {
             let detail = match self.recovery_trigger {
                 RecoveryTrigger::Planning => self.last_plan_error.as_ref().map(|e| e.to_string()),
                 RecoveryTrigger::Controlling => self.last_control_error.map(|e| e.to_string()),
-                RecoveryTrigger::Oscillation => Some(format!("moved less than {} m in {} s", self.params.oscillation_distance, self.params.oscillation_timeout)),
+                RecoveryTrigger::Oscillation => Some(format!(
+                    "moved less than {} m in {} s",
+                    self.params.oscillation_distance, self.params.oscillation_timeout
+                )),
             };
             if let Some(d) = detail {
                 reason.push_str(&format!(" ({d})"));
@@ -341,7 +380,15 @@ impl Navigator {
             }
             RecoveryBehavior::Rotate => {
                 let mut rot = Rotation::start(pose);
-                let cmd = rot.step(pose, d.max_vel_theta, d.min_vel_theta.max(0.4), d.acc_lim_theta, d.yaw_goal_tolerance).unwrap_or(Twist::ZERO);
+                let cmd = rot
+                    .step(
+                        pose,
+                        d.max_vel_theta,
+                        d.min_vel_theta.max(0.4),
+                        d.acc_lim_theta,
+                        d.yaw_goal_tolerance,
+                    )
+                    .unwrap_or(Twist::ZERO);
                 self.rotation = Some(rot);
                 (cmd, Some((index, b)))
             }
@@ -374,7 +421,9 @@ mod tests {
         for y in 0..80u32 {
             for x in 0..120u32 {
                 let border = x == 0 || y == 0 || x == 119 || y == 79;
-                let boxed = (70..=110).contains(&x) && (20..=60).contains(&y) && (x == 70 || x == 110 || y == 20 || y == 60);
+                let boxed = (70..=110).contains(&x)
+                    && (20..=60).contains(&y)
+                    && (x == 70 || x == 110 || y == 20 || y == 60);
                 if border || boxed {
                     let i = g.index(x, y);
                     g.data[i] = 100;
@@ -407,7 +456,10 @@ mod tests {
         assert_eq!(started.iter().map(|s| s.1).collect::<Vec<_>>(), [0, 1, 2, 3]);
         assert_eq!(started[1].2, RecoveryBehavior::Rotate);
         match nav.status() {
-            GoalStatus::Aborted(w) => assert!(w.starts_with(RecoveryTrigger::Planning.abort_text()) && w.contains("no path"), "{w}"),
+            GoalStatus::Aborted(w) => assert!(
+                w.starts_with(RecoveryTrigger::Planning.abort_text()) && w.contains("no path"),
+                "{w}"
+            ),
             s => panic!("{s:?}"),
         }
     }
@@ -416,7 +468,14 @@ mod tests {
     fn controller_patience_then_abort_with_the_control_reason() {
         // a local planner allowed no motion at all: the plan is fine, no command is valid
         let mut params = NavParams { oscillation_timeout: 0.0, ..NavParams::pepper() };
-        params.dwa = crate::dwa::DwaParams { max_vel_x: 0.0, min_vel_x: 0.0, max_vel_y: 0.0, min_vel_y: 0.0, max_vel_theta: 0.0, ..params.dwa };
+        params.dwa = crate::dwa::DwaParams {
+            max_vel_x: 0.0,
+            min_vel_x: 0.0,
+            max_vel_y: 0.0,
+            min_vel_y: 0.0,
+            max_vel_theta: 0.0,
+            ..params.dwa
+        };
         let mut nav = Navigator::new(params, &map());
         let mut pose = Pose2D::new(1.0, 2.0, 0.0);
         nav.set_goal(Pose2D::new(2.5, 2.0, 0.0), 0.0).unwrap();
@@ -434,14 +493,23 @@ mod tests {
         assert!(c > 15.0 && c < 15.3, "{c}");
         assert_eq!(nav.recoveries_run().len(), 4);
         match nav.status() {
-            GoalStatus::Aborted(w) => assert!(w.starts_with("Failed to find a valid control. Even after executing recovery behaviors.") && w.contains("no valid trajectory"), "{w}"),
+            GoalStatus::Aborted(w) => assert!(
+                w.starts_with(
+                    "Failed to find a valid control. Even after executing recovery behaviors."
+                ) && w.contains("no valid trajectory"),
+                "{w}"
+            ),
             s => panic!("{s:?}"),
         }
     }
 
     #[test]
     fn retries_and_disabled_recoveries() {
-        let params = NavParams { max_planning_retries: 2, recovery_behavior_enabled: false, ..NavParams::pepper() };
+        let params = NavParams {
+            max_planning_retries: 2,
+            recovery_behavior_enabled: false,
+            ..NavParams::pepper()
+        };
         let mut nav = Navigator::new(params, &map());
         nav.set_goal(Pose2D::new(4.5, 2.0, 0.0), 0.0).unwrap();
         let pose = Pose2D::new(1.0, 2.0, 0.0);

@@ -59,9 +59,15 @@ impl RecoveryTrigger {
     /// move_base's abort text for each trigger.
     pub fn abort_text(&self) -> &'static str {
         match self {
-            RecoveryTrigger::Planning => "Failed to find a valid plan. Even after executing recovery behaviors.",
-            RecoveryTrigger::Controlling => "Failed to find a valid control. Even after executing recovery behaviors.",
-            RecoveryTrigger::Oscillation => "Robot is oscillating. Even after executing recovery behaviors.",
+            RecoveryTrigger::Planning => {
+                "Failed to find a valid plan. Even after executing recovery behaviors."
+            }
+            RecoveryTrigger::Controlling => {
+                "Failed to find a valid control. Even after executing recovery behaviors."
+            }
+            RecoveryTrigger::Oscillation => {
+                "Robot is oscillating. Even after executing recovery behaviors."
+            }
         }
     }
 }

@@ -23,7 +23,15 @@ impl Governor {
     /// `cap`: the requested speed-up; `period`: the controller's command period (s).
     pub fn new(cap: f64, period: f64) -> Self {
         let cap = if cap.is_finite() && cap > 0.0 { cap } else { 1.0 };
-        Governor { cap, min_factor: (0.05f64).min(cap), period: period.max(1e-3), factor: cap, last_command: None, driving: false, late_steps: 0 }
+        Governor {
+            cap,
+            min_factor: (0.05f64).min(cap),
+            period: period.max(1e-3),
+            factor: cap,
+            last_command: None,
+            driving: false,
+            late_steps: 0,
+        }
     }
 
     /// A velocity command arrived at simulated time `now`; `moving`: it asks for motion.

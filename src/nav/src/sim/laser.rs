@@ -47,12 +47,20 @@ impl LaserParams {
     }
 
     fn is_blank(&self, i: usize) -> bool {
-        self.naoqi_blanks && self.beams == pepper::LASER_BEAMS && pepper::LASER_BLANKS.iter().any(|r| r.contains(&i))
+        self.naoqi_blanks
+            && self.beams == pepper::LASER_BEAMS
+            && pepper::LASER_BLANKS.iter().any(|r| r.contains(&i))
     }
 }
 
 /// Cast every beam from `pose` (the laser sits at base_footprint, as naoqi reports it).
-pub fn cast(params: &LaserParams, world: &StaticWorld, obstacles: &[Shape], pose: &Pose2D, rng: &mut Rng) -> LaserScan {
+pub fn cast(
+    params: &LaserParams,
+    world: &StaticWorld,
+    obstacles: &[Shape],
+    pose: &Pose2D,
+    rng: &mut Rng,
+) -> LaserScan {
     let inc = params.angle_increment();
     let ranges = (0..params.beams)
         .map(|i| {
@@ -77,7 +85,13 @@ pub fn cast(params: &LaserParams, world: &StaticWorld, obstacles: &[Shape], pose
             }
         })
         .collect();
-    LaserScan { angle_min: params.angle_min, angle_increment: inc, range_min: params.range_min, range_max: params.range_max, ranges }
+    LaserScan {
+        angle_min: params.angle_min,
+        angle_increment: inc,
+        range_min: params.range_min,
+        range_max: params.range_max,
+        ranges,
+    }
 }
 
 #[cfg(test)]
@@ -111,7 +125,13 @@ mod tests {
         let o = [Shape::Circle { x: 0.5, y: 0.0, radius: 0.1 }];
         let s2 = cast(&p, &w, &o, &Pose2D::default(), &mut Rng::new(1));
         assert!(s2.ranges[30] < 0.45);
-        let dense = cast(&LaserParams { range_noise: 0.0, ..LaserParams::dense(240) }, &w, &[], &Pose2D::default(), &mut Rng::new(1));
+        let dense = cast(
+            &LaserParams { range_noise: 0.0, ..LaserParams::dense(240) },
+            &w,
+            &[],
+            &Pose2D::default(),
+            &mut Rng::new(1),
+        );
         assert_eq!(dense.ranges.len(), 240);
         assert!(dense.ranges.iter().all(|&r| r > 0.0));
     }

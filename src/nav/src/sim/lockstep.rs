@@ -126,9 +126,22 @@ impl Coordinator {
     pub fn new(simulator: &str, members: &[String]) -> Self {
         let members = members
             .iter()
-            .map(|n| Member { name: n.clone(), joined: false, hello: false, wake: Wake::NextStep, triggers: vec![], late: 0 })
+            .map(|n| Member {
+                name: n.clone(),
+                joined: false,
+                hello: false,
+                wake: Wake::NextStep,
+                triggers: vec![],
+                late: 0,
+            })
             .collect();
-        Coordinator { simulator: simulator.to_string(), members, counts: Counts::default(), published_now: BTreeSet::new(), late_answers: 0 }
+        Coordinator {
+            simulator: simulator.to_string(),
+            members,
+            counts: Counts::default(),
+            published_now: BTreeSet::new(),
+            late_answers: 0,
+        }
     }
 
     pub fn member_names(&self) -> Vec<String> {
@@ -207,7 +220,14 @@ impl Coordinator {
     }
 
     /// A member answered its turn: its totals, when it runs next, what wakes it.
-    pub fn answered(&mut self, name: &str, join: bool, wake: Wake, triggers: Vec<String>, totals: &[(String, u64)]) {
+    pub fn answered(
+        &mut self,
+        name: &str,
+        join: bool,
+        wake: Wake,
+        triggers: Vec<String>,
+        totals: &[(String, u64)],
+    ) {
         let Some(m) = self.members.iter_mut().find(|m| m.name == name) else { return };
         if join {
             m.joined = true;
@@ -265,7 +285,12 @@ impl InputTracker {
     }
     /// The (publisher, topic, missing) of every input not received yet, for topics in
     /// `inputs`, ignoring what `me` sent.
-    pub fn missing(&self, sent: &Counts, inputs: &BTreeSet<String>, me: &str) -> Vec<(String, String, u64)> {
+    pub fn missing(
+        &self,
+        sent: &Counts,
+        inputs: &BTreeSet<String>,
+        me: &str,
+    ) -> Vec<(String, String, u64)> {
         sent.0
             .iter()
             .filter(|((p, t), _)| p != me && inputs.contains(t))
@@ -321,7 +346,13 @@ mod tests {
         assert!(c.turns(1.0).is_empty(), "no turns before anyone said hello");
         assert!(c.hello("/move_base") && c.hello("/amcl") && !c.hello("/stranger"));
         let t = c.turns(1.0);
-        assert_eq!(t, vec![Turn { member: "/amcl".into(), join: true }, Turn { member: "/move_base".into(), join: true }]);
+        assert_eq!(
+            t,
+            vec![
+                Turn { member: "/amcl".into(), join: true },
+                Turn { member: "/move_base".into(), join: true }
+            ]
+        );
         c.answered("/amcl", true, Wake::OnTrigger, names(&["/scan"]), &[]);
         c.answered("/move_base", true, Wake::NextStep, vec![], &[]);
         assert!(c.all_joined());
@@ -380,7 +411,10 @@ mod tests {
         assert_eq!(m, vec![("/sim".into(), "/odom".into(), 1), ("/sim".into(), "/scan".into(), 1)]);
         tr.received("/sim", "/odom");
         tr.received("/sim", "/scan");
-        assert!(tr.missing(&sent, &inputs, "/amcl").is_empty(), "topics it does not read are not waited for");
+        assert!(
+            tr.missing(&sent, &inputs, "/amcl").is_empty(),
+            "topics it does not read are not waited for"
+        );
     }
 
     #[test]
@@ -402,7 +436,10 @@ mod tests {
         assert_eq!(resolve_name("scan", "/robot1/move_base", &[]), "/robot1/scan");
         assert_eq!(resolve_name("/tf", "/robot1/move_base", &[]), "/tf");
         assert_eq!(resolve_name("~collision", "/pepper_sim", &[]), "/pepper_sim/collision");
-        let remaps = remaps_from_args(&names(&["cmd_vel:=nav_vel", "_speed_up:=3", "__name:=x"]), "/move_base");
+        let remaps = remaps_from_args(
+            &names(&["cmd_vel:=nav_vel", "_speed_up:=3", "__name:=x"]),
+            "/move_base",
+        );
         assert_eq!(remaps, vec![("/cmd_vel".to_string(), "/nav_vel".to_string())]);
         assert_eq!(resolve_name("cmd_vel", "/move_base", &remaps), "/nav_vel");
     }

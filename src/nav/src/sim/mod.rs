@@ -15,9 +15,9 @@ pub mod obstacles;
 pub mod simulator;
 pub mod world;
 
+pub use governor::Governor;
 pub use laser::LaserParams;
+pub use lockstep::{Coordinator, Counts, InputTracker, Turn, Wake};
 pub use obstacles::{ObstacleId, Shape};
 pub use simulator::{Collision, SimError, SimParams, Simulator};
 pub use world::StaticWorld;
-pub use governor::Governor;
-pub use lockstep::{Coordinator, Counts, InputTracker, Turn, Wake};

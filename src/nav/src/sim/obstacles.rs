@@ -7,17 +7,31 @@ pub type ObstacleId = u32;
 
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum Shape {
-    Circle { x: f64, y: f64, radius: f64 },
+    Circle {
+        x: f64,
+        y: f64,
+        radius: f64,
+    },
     /// a rectangle centred on (x, y), half sizes along its own axes, rotated by `yaw`
-    Box { x: f64, y: f64, half_x: f64, half_y: f64, yaw: f64 },
+    Box {
+        x: f64,
+        y: f64,
+        half_x: f64,
+        half_y: f64,
+        yaw: f64,
+    },
 }
 
 impl Shape {
     pub fn is_valid(&self) -> bool {
         match *self {
-            Shape::Circle { x, y, radius } => x.is_finite() && y.is_finite() && radius.is_finite() && radius > 0.0,
+            Shape::Circle { x, y, radius } => {
+                x.is_finite() && y.is_finite() && radius.is_finite() && radius > 0.0
+            }
             Shape::Box { x, y, half_x, half_y, yaw } => {
-                [x, y, half_x, half_y, yaw].iter().all(|v| v.is_finite()) && half_x > 0.0 && half_y > 0.0
+                [x, y, half_x, half_y, yaw].iter().all(|v| v.is_finite())
+                    && half_x > 0.0
+                    && half_y > 0.0
             }
         }
     }

@@ -72,8 +72,12 @@ pub enum SimError {
 impl fmt::Display for SimError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
-            SimError::NonFiniteCommand(t) => write!(f, "ignoring cmd_vel with a non-finite value ({t:?}); stopping"),
-            SimError::InvalidObstacle(s) => write!(f, "ignoring obstacle with non-finite or non-positive size: {s:?}"),
+            SimError::NonFiniteCommand(t) => {
+                write!(f, "ignoring cmd_vel with a non-finite value ({t:?}); stopping")
+            }
+            SimError::InvalidObstacle(s) => {
+                write!(f, "ignoring obstacle with non-finite or non-positive size: {s:?}")
+            }
         }
     }
 }
@@ -184,7 +188,8 @@ impl Simulator {
         let r = self.params.footprint_radius;
         let (cx, cy) = self.disc_centre(pose);
         let map = self.world.clearance_at(cx, cy, r + 0.3);
-        let movable = self.obstacles.iter().map(|(_, s)| s.distance(cx, cy)).fold(f64::INFINITY, f64::min);
+        let movable =
+            self.obstacles.iter().map(|(_, s)| s.distance(cx, cy)).fold(f64::INFINITY, f64::min);
         map.min(movable) - r
     }
 
@@ -196,7 +201,11 @@ impl Simulator {
             return Err(SimError::NonFiniteCommand(cmd));
         }
         let p = &self.params;
-        let mut c = Twist::new(cmd.vx.clamp(-p.max_vel_x, p.max_vel_x), cmd.vy.clamp(-p.max_vel_y, p.max_vel_y), cmd.wz.clamp(-p.max_vel_theta, p.max_vel_theta));
+        let mut c = Twist::new(
+            cmd.vx.clamp(-p.max_vel_x, p.max_vel_x),
+            cmd.vy.clamp(-p.max_vel_y, p.max_vel_y),
+            cmd.wz.clamp(-p.max_vel_theta, p.max_vel_theta),
+        );
         let s = c.speed();
         if s > p.max_vel_trans {
             c.vx *= p.max_vel_trans / s;
@@ -256,7 +265,10 @@ impl Simulator {
         Pose2D::new(
             d.x * (1.0 + self.rng.gaussian(p.odom_noise_trans)),
             d.y * (1.0 + self.rng.gaussian(p.odom_noise_trans)),
-            d.theta + self.rng.gaussian(p.odom_noise_rot * d.theta.abs() + p.odom_noise_rot_per_m * dist),
+            d.theta
+                + self
+                    .rng
+                    .gaussian(p.odom_noise_rot * d.theta.abs() + p.odom_noise_rot_per_m * dist),
         )
     }
 
@@ -281,7 +293,9 @@ impl Simulator {
     pub fn scan(&mut self) -> LaserScan {
         let shapes: Vec<Shape> = self.obstacles.iter().map(|(_, s)| *s).collect();
         let t = &self.truth;
-        let key = [t.x.to_bits(), t.y.to_bits(), t.theta.to_bits()].into_iter().fold(fnv(FNV_OFFSET, self.params.seed), fnv);
+        let key = [t.x.to_bits(), t.y.to_bits(), t.theta.to_bits()]
+            .into_iter()
+            .fold(fnv(FNV_OFFSET, self.params.seed), fnv);
         let mut rng = Rng::new(key);
         laser::cast(&self.params.laser, &self.world, &shapes, &self.truth, &mut rng)
     }
@@ -334,7 +348,12 @@ mod tests {
     }
 
     fn exact() -> SimParams {
-        SimParams { odom_noise_trans: 0.0, odom_noise_rot: 0.0, odom_noise_rot_per_m: 0.0, ..SimParams::default() }
+        SimParams {
+            odom_noise_trans: 0.0,
+            odom_noise_rot: 0.0,
+            odom_noise_rot_per_m: 0.0,
+            ..SimParams::default()
+        }
     }
 
     #[test]
@@ -365,7 +384,8 @@ mod tests {
         let expect = start.compose(&s.odom());
         assert!(expect.distance(&s.ground_truth()) < 1e-9);
         let run = |seed| {
-            let mut s = Simulator::new(corridor(), SimParams { seed, ..SimParams::default() }, start);
+            let mut s =
+                Simulator::new(corridor(), SimParams { seed, ..SimParams::default() }, start);
             s.set_cmd_vel(Twist::new(0.3, 0.0, 0.0)).unwrap();
             for _ in 0..100 {
                 s.step(0.05);
@@ -414,7 +434,8 @@ mod tests {
     fn waiting_changes_nothing_that_follows() {
         let run = |idle: usize| {
             // a heading whose zero step is not exactly zero in pose algebra
-            let mut s = Simulator::new(corridor(), SimParams::default(), Pose2D::new(1.0, 1.0, 0.7));
+            let mut s =
+                Simulator::new(corridor(), SimParams::default(), Pose2D::new(1.0, 1.0, 0.7));
             for _ in 0..idle {
                 s.step(0.05);
                 let _ = s.scan();
@@ -429,7 +450,8 @@ mod tests {
         };
         let a = run(0);
         assert_eq!(a, run(57));
-        let mut still = Simulator::new(corridor(), SimParams::default(), Pose2D::new(1.0, 1.0, 0.0));
+        let mut still =
+            Simulator::new(corridor(), SimParams::default(), Pose2D::new(1.0, 1.0, 0.0));
         let d0 = still.trajectory_digest();
         still.step(0.05);
         assert_eq!(still.trajectory_digest(), d0, "standing still leaves the digest");
@@ -440,7 +462,11 @@ mod tests {
     #[test]
     fn clearance_is_the_footprint_to_the_nearest_surface() {
         // wall cells y < 0.05; the disc centre is at the pose (heading along y, offset -0.02 in y)
-        let mut s = Simulator::new(corridor(), exact(), Pose2D::new(3.0, 0.45, std::f64::consts::FRAC_PI_2));
+        let mut s = Simulator::new(
+            corridor(),
+            exact(),
+            Pose2D::new(3.0, 0.45, std::f64::consts::FRAC_PI_2),
+        );
         assert!((s.clearance() - (0.43 - 0.05 - 0.245)).abs() < 1e-6, "{}", s.clearance());
         s.add_obstacle(Shape::Circle { x: 3.5, y: 0.43, radius: 0.2 }).unwrap();
         assert!((s.clearance() - (0.5 - 0.2 - 0.245)).abs() < 1e-6, "{}", s.clearance());

@@ -23,7 +23,14 @@ impl StaticWorld {
         let (width, height) = (grid.width as usize, grid.height as usize);
         let solid: Vec<bool> = grid.data.iter().map(|&v| v != 0).collect();
         let clearance = distance_field(&solid, width, height, grid.resolution);
-        StaticWorld { width, height, resolution: grid.resolution, origin: (grid.origin[0], grid.origin[1]), solid, clearance }
+        StaticWorld {
+            width,
+            height,
+            resolution: grid.resolution,
+            origin: (grid.origin[0], grid.origin[1]),
+            solid,
+            clearance,
+        }
     }
 
     /// Cell containing (x, y), if inside the grid.
@@ -77,8 +84,20 @@ impl StaticWorld {
         let step_y = if dy > 0.0 { 1 } else { -1 };
         let delta_x = if dx != 0.0 { (1.0 / dx).abs() } else { f64::INFINITY };
         let delta_y = if dy != 0.0 { (1.0 / dy).abs() } else { f64::INFINITY };
-        let mut t_x = if dx > 0.0 { (cx as f64 + 1.0 - gx) * delta_x } else if dx < 0.0 { (gx - cx as f64) * delta_x } else { f64::INFINITY };
-        let mut t_y = if dy > 0.0 { (cy as f64 + 1.0 - gy) * delta_y } else if dy < 0.0 { (gy - cy as f64) * delta_y } else { f64::INFINITY };
+        let mut t_x = if dx > 0.0 {
+            (cx as f64 + 1.0 - gx) * delta_x
+        } else if dx < 0.0 {
+            (gx - cx as f64) * delta_x
+        } else {
+            f64::INFINITY
+        };
+        let mut t_y = if dy > 0.0 {
+            (cy as f64 + 1.0 - gy) * delta_y
+        } else if dy < 0.0 {
+            (gy - cy as f64) * delta_y
+        } else {
+            f64::INFINITY
+        };
         let mut t = 0.0;
         loop {
             if cx < 0 || cy < 0 || cx >= self.width as i64 || cy >= self.height as i64 {

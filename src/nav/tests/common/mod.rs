@@ -22,8 +22,13 @@ pub fn household() -> &'static Household {
     static H: OnceLock<Household> = OnceLock::new();
     H.get_or_init(|| {
         let (_, grid) = load_map(&repo().join("maps/household.yaml")).expect("maps/household.yaml");
-        let g = graph::load_graph(&repo().join("maps/household_graph.yaml")).expect("maps/household_graph.yaml");
-        let nodes = g.nodes.iter().map(|n| (n.name.clone(), Pose2D::new(n.x.unwrap(), n.y.unwrap(), 0.0))).collect();
+        let g = graph::load_graph(&repo().join("maps/household_graph.yaml"))
+            .expect("maps/household_graph.yaml");
+        let nodes = g
+            .nodes
+            .iter()
+            .map(|n| (n.name.clone(), Pose2D::new(n.x.unwrap(), n.y.unwrap(), 0.0)))
+            .collect();
         let free = inflate::traversable(&grid, household::ROBOT_RADIUS);
         let cfg = LoopConfig::default();
         Household { res: MapResources::new(grid, &cfg.nav.costmap, &cfg.amcl), nodes, free }

@@ -29,8 +29,12 @@ pub const BEST_BUDGET: usize = 20_000;
 /// rebuilding its scenario between decisions) restricted to the current
 /// jobs, with the jobs it lacks inserted at their best places.
 fn warm_order(state: &State, previous: &[i64], jobs: &Jobs) -> Vec<usize> {
-    let local: std::collections::HashMap<i64, usize> =
-        jobs.index.iter().enumerate().map(|(k, &i)| (state.scenario.instructions[i].id, k)).collect();
+    let local: std::collections::HashMap<i64, usize> = jobs
+        .index
+        .iter()
+        .enumerate()
+        .map(|(k, &i)| (state.scenario.instructions[i].id, k))
+        .collect();
     let kept: Vec<usize> = previous.iter().filter_map(|id| local.get(id).copied()).collect();
     // A kept order can only violate a chain if it was built without the
     // predecessor, which insertion never does; check anyway and rebuild.
@@ -111,7 +115,8 @@ impl Planner for LocalSearchPlanner {
             return Err(nothing("ls"));
         }
         let jobs = Jobs::from_state(state, &cand);
-        let order = iterated(&jobs, warm_order(state, &self.plan, &jobs), self.budget, &mut self.rng);
+        let order =
+            iterated(&jobs, warm_order(state, &self.plan, &jobs), self.budget, &mut self.rng);
         self.plan = order.iter().map(|&k| state.scenario.instructions[jobs.index[k]].id).collect();
         Ok(Decision::Go(jobs.index[order[0]]))
     }

@@ -38,11 +38,14 @@ pub fn solve(jobs: &Jobs, incumbent: &[usize]) -> std::result::Result<(Vec<usize
         return Ok((Vec::new(), 0.0));
     }
     if n > OPTIMAL_MAX_INSTRUCTIONS {
-        return Err(format!("{n} instructions is more than the exact limit of {OPTIMAL_MAX_INSTRUCTIONS}"));
+        return Err(format!(
+            "{n} instructions is more than the exact limit of {OPTIMAL_MAX_INSTRUCTIONS}"
+        ));
     }
     let full: usize = (1 << n) - 1;
     let pred_mask: Vec<usize> = (0..n).map(|k| jobs.pred[k].map_or(0, |p| 1 << p)).collect();
-    let mut best_reward = if incumbent.len() == n { jobs.evaluate(incumbent) } else { f64::NEG_INFINITY };
+    let mut best_reward =
+        if incumbent.len() == n { jobs.evaluate(incumbent) } else { f64::NEG_INFINITY };
     let mut best_order: Vec<usize> = incumbent.to_vec();
     // Optimistic reward still obtainable by the jobs not in `mask`, when the
     // last one finished at `time` at job `last`.
@@ -72,7 +75,8 @@ pub fn solve(jobs: &Jobs, incumbent: &[usize]) -> std::result::Result<(Vec<usize
             continue;
         }
         let c = (jobs.t0 + jobs.start_tt[k]).max(jobs.release[k]) + jobs.dur[k];
-        let l = Label { time: c, reward: jobs.reward(k, c), prev_last: u16::MAX, prev_idx: u32::MAX };
+        let l =
+            Label { time: c, reward: jobs.reward(k, c), prev_last: u16::MAX, prev_idx: u32::MAX };
         if !below(l.reward + bound(1 << k, Some(k), c), best_reward) {
             states[(1 << k) * n + k].push(l);
             total_labels += 1;
@@ -107,13 +111,15 @@ pub fn solve(jobs: &Jobs, incumbent: &[usize]) -> std::result::Result<(Vec<usize
                     if mask & bit != 0 || pred_mask[next] & mask != pred_mask[next] {
                         continue;
                     }
-                    let c = (l.time + jobs.travel(Some(last), next)).max(jobs.release[next]) + jobs.dur[next];
+                    let c = (l.time + jobs.travel(Some(last), next)).max(jobs.release[next])
+                        + jobs.dur[next];
                     let r = l.reward + jobs.reward(next, c);
                     let nmask = mask | bit;
                     if nmask != full && below(r + bound(nmask, Some(next), c), best_reward) {
                         continue;
                     }
-                    let nl = Label { time: c, reward: r, prev_last: last as u16, prev_idx: li as u32 };
+                    let nl =
+                        Label { time: c, reward: r, prev_last: last as u16, prev_idx: li as u32 };
                     if push(&mut states[nmask * n + next], nl) {
                         total_labels += 1;
                         if total_labels > MAX_LABELS {
@@ -176,7 +182,8 @@ impl Planner for OptimalPlanner {
             }
             let jobs = Jobs::from_state(state, &todo);
             let incumbent = local_search::construct(&jobs);
-            let (order, _) = solve(&jobs, &incumbent).map_err(|p| PlanError::Planner { planner: "optimal".into(), problem: p })?;
+            let (order, _) = solve(&jobs, &incumbent)
+                .map_err(|p| PlanError::Planner { planner: "optimal".into(), problem: p })?;
             self.plan = order.into_iter().map(|k| jobs.index[k]).collect();
         }
         Ok(Decision::Go(self.plan[0]))

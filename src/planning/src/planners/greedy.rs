@@ -18,7 +18,10 @@ fn pick_min<K: PartialOrd>(state: &State, key: impl Fn(usize) -> K) -> Result<De
             best = Some((k, ids(i), i));
         }
     }
-    best.map(|b| Decision::Go(b.2)).ok_or_else(|| PlanError::Planner { planner: "greedy".into(), problem: "asked with nothing eligible".into() })
+    best.map(|b| Decision::Go(b.2)).ok_or_else(|| PlanError::Planner {
+        planner: "greedy".into(),
+        problem: "asked with nothing eligible".into(),
+    })
 }
 
 /// First come first serve: the earliest launched (then lowest id).
@@ -53,7 +56,9 @@ impl Planner for ShortestFirst {
         "sf"
     }
     fn decide(&mut self, state: &State) -> Result<Decision> {
-        pick_min(state, |i| state.travel_to(state.scenario.dest[i]) + state.scenario.instructions[i].duration)
+        pick_min(state, |i| {
+            state.travel_to(state.scenario.dest[i]) + state.scenario.instructions[i].duration
+        })
     }
 }
 
@@ -81,7 +86,10 @@ impl Planner for RandomPlanner {
         }
         let choices: Vec<usize> = state.eligible_pending().collect();
         if choices.is_empty() {
-            return Err(PlanError::Planner { planner: "rand".into(), problem: "asked with nothing eligible".into() });
+            return Err(PlanError::Planner {
+                planner: "rand".into(),
+                problem: "asked with nothing eligible".into(),
+            });
         }
         let c = choices[self.rng.below(choices.len())];
         self.current = Some(c);

@@ -59,7 +59,16 @@ struct Eval<'a> {
 
 impl<'a> Eval<'a> {
     fn new(jobs: &'a Jobs, classes: &'a Classes, order: Vec<usize>) -> Eval<'a> {
-        let mut e = Eval { jobs, classes, order, pos: vec![usize::MAX; jobs.n], c: vec![], r: vec![], prefix: vec![], total: 0.0 };
+        let mut e = Eval {
+            jobs,
+            classes,
+            order,
+            pos: vec![usize::MAX; jobs.n],
+            c: vec![],
+            r: vec![],
+            prefix: vec![],
+            total: 0.0,
+        };
         e.recompute();
         e
     }
@@ -94,7 +103,11 @@ impl<'a> Eval<'a> {
     }
 
     fn completion_before(&self, k: usize) -> f64 {
-        if k == 0 { self.jobs.t0 } else { self.c[k - 1] }
+        if k == 0 {
+            self.jobs.t0
+        } else {
+            self.c[k - 1]
+        }
     }
     fn job_before(&self, k: usize) -> Option<usize> {
         (k > 0).then(|| self.order[k - 1])
@@ -110,13 +123,23 @@ impl<'a> Eval<'a> {
         }
         let nc = self.classes.ln_beta.len();
         if hi - lo <= nc {
-            (lo..hi).map(|k| self.r[k] * (delta * self.classes.ln_beta[self.classes.of_job[self.order[k]]]).exp_m1()).sum()
+            (lo..hi)
+                .map(|k| {
+                    self.r[k]
+                        * (delta * self.classes.ln_beta[self.classes.of_job[self.order[k]]])
+                            .exp_m1()
+                })
+                .sum()
         } else {
             let n1 = self.order.len() + 1;
             (0..nc)
                 .map(|cl| {
                     let s = self.prefix[cl * n1 + hi] - self.prefix[cl * n1 + lo];
-                    if s == 0.0 { 0.0 } else { s * (delta * self.classes.ln_beta[cl]).exp_m1() }
+                    if s == 0.0 {
+                        0.0
+                    } else {
+                        s * (delta * self.classes.ln_beta[cl]).exp_m1()
+                    }
                 })
                 .sum()
         }
@@ -142,7 +165,8 @@ impl<'a> Eval<'a> {
             let mut last = self.c[i + len - 1] + ds - self.c[n - 1];
             if g < n {
                 let b = self.order[g];
-                let d2 = d1 + self.tt(Some(a), s1) + span + self.tt(Some(sl), b) - self.tt(Some(a), b);
+                let d2 =
+                    d1 + self.tt(Some(a), s1) + span + self.tt(Some(sl), b) - self.tt(Some(a), b);
                 gain += self.shift(g, n, d2);
                 last = d2;
             }
@@ -158,7 +182,10 @@ impl<'a> Eval<'a> {
             if i + len < n {
                 let pj = self.order[i - 1];
                 let nx = self.order[i + len];
-                let d2 = d1 + self.tt(Some(pj), nx) - self.tt(Some(pj), s1) - span - self.tt(Some(sl), nx);
+                let d2 = d1 + self.tt(Some(pj), nx)
+                    - self.tt(Some(pj), s1)
+                    - span
+                    - self.tt(Some(sl), nx);
                 gain += self.shift(i + len, n, d2);
                 last = d2;
             }
@@ -219,8 +246,19 @@ impl<'a> Eval<'a> {
     }
 
     fn insertion_gaps(&self, x: usize) -> (usize, usize) {
-        let lo = self.jobs.pred[x].map_or(0, |p| if self.pos[p] == usize::MAX { 0 } else { self.pos[p] + 1 });
-        let hi = self.jobs.succ[x].iter().filter(|&&s| self.pos[s] != usize::MAX).map(|&s| self.pos[s]).min().unwrap_or(self.order.len());
+        let lo = self.jobs.pred[x].map_or(0, |p| {
+            if self.pos[p] == usize::MAX {
+                0
+            } else {
+                self.pos[p] + 1
+            }
+        });
+        let hi = self.jobs.succ[x]
+            .iter()
+            .filter(|&&s| self.pos[s] != usize::MAX)
+            .map(|&s| self.pos[s])
+            .min()
+            .unwrap_or(self.order.len());
         (lo, hi)
     }
 }
@@ -285,7 +323,8 @@ pub fn insert_jobs(jobs: &Jobs, order: Vec<usize>, new: &[usize]) -> Vec<usize> 
 /// A cold-start order: jobs inserted from the most valuable down.
 pub fn construct(jobs: &Jobs) -> Vec<usize> {
     let mut by_value: Vec<usize> = (0..jobs.n).collect();
-    let value = |k: usize| jobs.reward(k, (jobs.t0 + jobs.start_tt[k]).max(jobs.release[k]) + jobs.dur[k]);
+    let value =
+        |k: usize| jobs.reward(k, (jobs.t0 + jobs.start_tt[k]).max(jobs.release[k]) + jobs.dur[k]);
     by_value.sort_by(|&a, &b| value(b).total_cmp(&value(a)).then(a.cmp(&b)));
     insert_jobs(jobs, Vec::new(), &by_value)
 }
@@ -409,7 +448,14 @@ mod tests {
             let n = 2 + (seed as usize % 12);
             let (s, pending) = jobs_for(seed, n);
             let (done, rel) = (vec![false; n], vec![true; n]);
-            let st = State { scenario: &s, time: 3.0, position: Position::Node(1), done: &done, released: &rel, pending: &pending };
+            let st = State {
+                scenario: &s,
+                time: 3.0,
+                position: Position::Node(1),
+                done: &done,
+                released: &rel,
+                pending: &pending,
+            };
             let jobs = Jobs::from_state(&st, &pending);
             let classes = Classes::new(&jobs);
             let e = Eval::new(&jobs, &classes, construct(&jobs));
@@ -425,7 +471,10 @@ mod tests {
                         moved.apply_move(i, len, g);
                         let want = jobs.evaluate(&moved.order) - e.total;
                         let (got, dm) = e.move_gain(i, len, g);
-                        assert!((want - got).abs() < 1e-9 * e.total.max(1.0), "seed {seed} i {i} len {len} g {g}: {got} vs {want}");
+                        assert!(
+                            (want - got).abs() < 1e-9 * e.total.max(1.0),
+                            "seed {seed} i {i} len {len} g {g}: {got} vs {want}"
+                        );
                         let want_dm = moved.c[n - 1] - e.c[n - 1];
                         assert!((want_dm - dm).abs() < 1e-9, "makespan change: {dm} vs {want_dm}");
                     }
@@ -454,7 +503,14 @@ mod tests {
             let n = 3 + (seed as usize % 30);
             let (s, pending) = jobs_for(1000 + seed, n);
             let (done, rel) = (vec![false; n], vec![true; n]);
-            let st = State { scenario: &s, time: 0.0, position: Position::Node(0), done: &done, released: &rel, pending: &pending };
+            let st = State {
+                scenario: &s,
+                time: 0.0,
+                position: Position::Node(0),
+                done: &done,
+                released: &rel,
+                pending: &pending,
+            };
             let jobs = Jobs::from_state(&st, &pending);
             let start = construct(&jobs);
             let (better, _) = improve(&jobs, start.clone(), 1_000_000);

@@ -121,7 +121,10 @@ pub fn by_name(name: &str, seed: u64) -> Result<Box<dyn Planner>> {
         "sf" => Box::new(ShortestFirst),
         _ => {
             let names: Vec<&str> = PLANNERS.iter().map(|p| p.0).collect();
-            return Err(PlanError::invalid("--planner", format!("unknown planner {name:?}; choose one of {}", names.join(", "))));
+            return Err(PlanError::invalid(
+                "--planner",
+                format!("unknown planner {name:?}; choose one of {}", names.join(", ")),
+            ));
         }
     })
 }

@@ -99,15 +99,11 @@ impl Planner for ThesisPlanner {
         let eligible: Vec<usize> = state.eligible_pending().collect();
         // Execute on arrival.
         if let Position::Node(n) = state.position {
-            let here = eligible
-                .iter()
-                .copied()
-                .filter(|&i| s.dest[i] == n)
-                .max_by(|&x, &y| {
-                    let rx = s.instructions[x].reward_at(state.time);
-                    let ry = s.instructions[y].reward_at(state.time);
-                    rx.total_cmp(&ry).then(s.instructions[y].id.cmp(&s.instructions[x].id))
-                });
+            let here = eligible.iter().copied().filter(|&i| s.dest[i] == n).max_by(|&x, &y| {
+                let rx = s.instructions[x].reward_at(state.time);
+                let ry = s.instructions[y].reward_at(state.time);
+                rx.total_cmp(&ry).then(s.instructions[y].id.cmp(&s.instructions[x].id))
+            });
             if let Some(i) = here {
                 return Ok(Decision::Go(i));
             }

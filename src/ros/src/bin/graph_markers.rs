@@ -20,7 +20,8 @@ fn point(x: f64, y: f64, z: f64) -> geometry_msgs::Point {
 }
 
 fn markers(g: &Graph, frame_id: &str) -> visualization_msgs::MarkerArray {
-    let header = std_msgs::Header { seq: 0, stamp: rosrust::Time::new(), frame_id: frame_id.to_string() };
+    let header =
+        std_msgs::Header { seq: 0, stamp: rosrust::Time::new(), frame_id: frame_id.to_string() };
     let base = visualization_msgs::Marker {
         header,
         ns: "graph".into(),
@@ -42,7 +43,8 @@ fn markers(g: &Graph, frame_id: &str) -> visualization_msgs::MarkerArray {
     m.type_ = visualization_msgs::Marker::SPHERE_LIST as i32;
     m.scale = geometry_msgs::Vector3 { x: 0.25, y: 0.25, z: 0.25 };
     m.color = color(0.1, 0.45, 0.9, 0.9);
-    m.points = g.nodes.iter().map(|n| point(n.x.unwrap_or(0.0), n.y.unwrap_or(0.0), 0.05)).collect();
+    m.points =
+        g.nodes.iter().map(|n| point(n.x.unwrap_or(0.0), n.y.unwrap_or(0.0), 0.05)).collect();
     out.push(m);
     let mut m = base.clone();
     m.id = 1;
@@ -96,11 +98,18 @@ fn main() {
         }
     };
     rosrust::init("graph_markers");
-    let frame_id: String = rosrust::param("~frame_id").and_then(|p| p.get().ok()).unwrap_or_else(|| "map".into());
+    let frame_id: String =
+        rosrust::param("~frame_id").and_then(|p| p.get().ok()).unwrap_or_else(|| "map".into());
     let mut publisher =
-        rosrust::publish::<visualization_msgs::MarkerArray>("/considerate/markers", 1).expect("advertise markers");
+        rosrust::publish::<visualization_msgs::MarkerArray>("/considerate/markers", 1)
+            .expect("advertise markers");
     publisher.set_latching(true);
     publisher.send(markers(&graph, &frame_id)).expect("publish markers");
-    rosrust::ros_info!("graph_markers: {} nodes, {} edges from {}", graph.nodes.len(), graph.edges.len(), file);
+    rosrust::ros_info!(
+        "graph_markers: {} nodes, {} edges from {}",
+        graph.nodes.len(),
+        graph.edges.len(),
+        file
+    );
     rosrust::spin();
 }

@@ -6,10 +6,14 @@ use rosrust_msg::{sensor_msgs, std_msgs};
 use std::collections::HashMap;
 
 fn movable_joints(urdf: &str) -> Result<Vec<String>, String> {
-    let doc = roxmltree::Document::parse(urdf).map_err(|e| format!("robot_description is not valid XML: {e}"))?;
+    let doc = roxmltree::Document::parse(urdf)
+        .map_err(|e| format!("robot_description is not valid XML: {e}"))?;
     let robot = doc.root_element();
     if robot.tag_name().name() != "robot" {
-        return Err(format!("robot_description: root element is <{}>, expected <robot>", robot.tag_name().name()));
+        return Err(format!(
+            "robot_description: root element is <{}>, expected <robot>",
+            robot.tag_name().name()
+        ));
     }
     Ok(robot
         .children()
@@ -44,10 +48,12 @@ fn main() {
         }
     }
     let rate_hz: f64 = rosrust::param("~rate").and_then(|p| p.get().ok()).unwrap_or(10.0);
-    let publisher = rosrust::publish::<sensor_msgs::JointState>("joint_states", 10).expect("advertise joint_states");
+    let publisher = rosrust::publish::<sensor_msgs::JointState>("joint_states", 10)
+        .expect("advertise joint_states");
     rosrust::ros_info!("joint_states: publishing {} joints at {} Hz", joints.len(), rate_hz);
     let rate = rosrust::rate(rate_hz.max(0.1));
-    let position: Vec<f64> = joints.iter().map(|j| positions.get(j).copied().unwrap_or(0.0)).collect();
+    let position: Vec<f64> =
+        joints.iter().map(|j| positions.get(j).copied().unwrap_or(0.0)).collect();
     while rosrust::is_ok() {
         let msg = sensor_msgs::JointState {
             header: std_msgs::Header { seq: 0, stamp: rosrust::now(), frame_id: String::new() },

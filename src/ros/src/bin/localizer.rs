@@ -72,11 +72,18 @@ impl Defers for State {
     }
 }
 
-type Pubs = (rosrust::Publisher<geometry_msgs::PoseWithCovarianceStamped>, rosrust::Publisher<geometry_msgs::PoseArray>, Counted<tf2_msgs::TFMessage>);
+type Pubs = (
+    rosrust::Publisher<geometry_msgs::PoseWithCovarianceStamped>,
+    rosrust::Publisher<geometry_msgs::PoseArray>,
+    Counted<tf2_msgs::TFMessage>,
+);
 
 fn publish_estimate(s: &State, frame: &str, stamp: rosrust::Time, pubs: &Pubs) {
     let e = s.loc.estimate();
-    let mut msg = geometry_msgs::PoseWithCovarianceStamped { header: header(frame, stamp), ..Default::default() };
+    let mut msg = geometry_msgs::PoseWithCovarianceStamped {
+        header: header(frame, stamp),
+        ..Default::default()
+    };
     msg.pose.pose = ros_pose(&e.pose, 0.0);
     msg.pose.covariance = e.covariance_6x6();
     let _ = pubs.0.send(msg);
@@ -86,12 +93,22 @@ fn publish_estimate(s: &State, frame: &str, stamp: rosrust::Time, pubs: &Pubs) {
 
 /// amcl's laser callback: the filter update at the scan's odometry, the estimate when it ran,
 /// and tf map -> odom (on every scan, stamped scan time + tolerance).
-fn process_scan(s: &mut State, m: &sensor_msgs::LaserScan, pubs: &Pubs, frames: (&str, &str), tolerance: f64, tf_broadcast: bool) {
+fn process_scan(
+    s: &mut State,
+    m: &sensor_msgs::LaserScan,
+    pubs: &Pubs,
+    frames: (&str, &str),
+    tolerance: f64,
+    tf_broadcast: bool,
+) {
     // the odometry at the scan's time (amcl's tf lookup at the scan stamp)
     let odom = match s.odom.at(sec(&m.header.stamp), 0.2) {
         Some(o) => o,
         None => {
-            rosrust::ros_warn_throttle!(5.0, "localizer: no odometry within 0.2 s of the scan; scan ignored");
+            rosrust::ros_warn_throttle!(
+                5.0,
+                "localizer: no odometry within 0.2 s of the scan; scan ignored"
+            );
             return;
         }
     };
@@ -114,7 +131,9 @@ fn process_scan(s: &mut State, m: &sensor_msgs::LaserScan, pubs: &Pubs, frames: 
     s.last_stamp = m.header.stamp;
     if tf_broadcast {
         let stamp = time_from_sec(sec(&m.header.stamp) + tolerance);
-        if let Err(e) = pubs.2.send(tf_message(transform(frames.0, frames.1, stamp, &s.loc.map_to_odom(), 0.0))) {
+        if let Err(e) =
+            pubs.2.send(tf_message(transform(frames.0, frames.1, stamp, &s.loc.map_to_odom(), 0.0)))
+        {
             rosrust::ros_warn_throttle!(5.0, "localizer: cannot publish /tf: {e}");
         }
     }
@@ -133,15 +152,29 @@ fn main() {
     let loc = Localizer::new(p.clone(), field);
     rosrust::ros_info!(
         "localizer: map {}x{}, {}..{} particles, initial pose ({:.2}, {:.2}, {:.2})",
-        grid.width, grid.height, p.min_particles, p.max_particles, p.initial_pose_x, p.initial_pose_y, p.initial_pose_a
+        grid.width,
+        grid.height,
+        p.min_particles,
+        p.max_particles,
+        p.initial_pose_x,
+        p.initial_pose_y,
+        p.initial_pose_a
     );
     let lockstep_on = lockstep::enabled();
-    let state = Arc::new(Mutex::new(State { loc, odom: OdomHistory::default(), expected_beams: None, last_stamp: rosrust::Time::default(), pending: Deferred::new(lockstep_on) }));
+    let state = Arc::new(Mutex::new(State {
+        loc,
+        odom: OdomHistory::default(),
+        expected_beams: None,
+        last_stamp: rosrust::Time::default(),
+        pending: Deferred::new(lockstep_on),
+    }));
     let lp = Loop::new();
 
-    let mut pose_pub = rosrust::publish::<geometry_msgs::PoseWithCovarianceStamped>("amcl_pose", 2).expect("advertise amcl_pose");
+    let mut pose_pub = rosrust::publish::<geometry_msgs::PoseWithCovarianceStamped>("amcl_pose", 2)
+        .expect("advertise amcl_pose");
     pose_pub.set_latching(true);
-    let mut cloud_pub = rosrust::publish::<geometry_msgs::PoseArray>("particlecloud", 2).expect("advertise particlecloud");
+    let mut cloud_pub = rosrust::publish::<geometry_msgs::PoseArray>("particlecloud", 2)
+        .expect("advertise particlecloud");
     cloud_pub.set_latching(true);
     let tf_pub = lp.publish::<tf2_msgs::TFMessage>("/tf", 100).expect("advertise /tf");
     let pubs: Arc<Pubs> = Arc::new((pose_pub, cloud_pub, tf_pub));
@@ -160,43 +193,58 @@ fn main() {
     let _scan_sub = lp
         .subscribe("scan", 100, move |m: sensor_msgs::LaserScan| {
             let (pb, gf, of) = (pb.clone(), gf.clone(), of.clone());
-            run_or_defer(&st, move |s, _| process_scan(s, &m, &pb, (&gf, &of), tolerance, tf_broadcast));
+            run_or_defer(&st, move |s, _| {
+                process_scan(s, &m, &pb, (&gf, &of), tolerance, tf_broadcast)
+            });
         })
         .expect("subscribe scan");
 
     let (st, pb) = (state.clone(), pubs.clone());
     let gf = global_frame.clone();
-    let _init_sub = rosrust::subscribe("initialpose", 2, move |m: geometry_msgs::PoseWithCovarianceStamped| {
-        let frame = m.header.frame_id.trim_start_matches('/');
-        if frame != gf {
-            rosrust::ros_warn!("localizer: ignoring initial pose in frame '{frame}'; it must be '{gf}'");
-            return;
-        }
-        let pose = match pose2d(&m.pose.pose) {
-            Some(p) => p,
-            None => {
-                rosrust::ros_warn!("localizer: ignoring initial pose with NaN or an invalid quaternion");
+    let _init_sub =
+        rosrust::subscribe("initialpose", 2, move |m: geometry_msgs::PoseWithCovarianceStamped| {
+            let frame = m.header.frame_id.trim_start_matches('/');
+            if frame != gf {
+                rosrust::ros_warn!(
+                    "localizer: ignoring initial pose in frame '{frame}'; it must be '{gf}'"
+                );
                 return;
             }
-        };
-        let c = &m.pose.covariance;
-        if c.len() != 36 {
-            rosrust::ros_warn!("localizer: ignoring initial pose with {} covariance values", c.len());
-            return;
-        }
-        let cov = [[c[0], c[1], c[5]], [c[6], c[7], c[11]], [c[30], c[31], c[35]]];
-        let (pb, gf) = (pb.clone(), gf.clone());
-        run_or_defer(&st, move |s, _| match s.loc.set_initial_pose(pose, cov) {
-            Ok(()) => {
-                rosrust::ros_info!("localizer: initial pose ({:.2}, {:.2}, {:.2})", pose.x, pose.y, pose.theta);
-                publish_estimate(s, &gf, rosrust::now(), &pb);
+            let pose = match pose2d(&m.pose.pose) {
+                Some(p) => p,
+                None => {
+                    rosrust::ros_warn!(
+                        "localizer: ignoring initial pose with NaN or an invalid quaternion"
+                    );
+                    return;
+                }
+            };
+            let c = &m.pose.covariance;
+            if c.len() != 36 {
+                rosrust::ros_warn!(
+                    "localizer: ignoring initial pose with {} covariance values",
+                    c.len()
+                );
+                return;
             }
-            Err(e) => {
-                rosrust::ros_warn!("localizer: {e}");
-            }
-        });
-    })
-    .expect("subscribe initialpose");
+            let cov = [[c[0], c[1], c[5]], [c[6], c[7], c[11]], [c[30], c[31], c[35]]];
+            let (pb, gf) = (pb.clone(), gf.clone());
+            run_or_defer(&st, move |s, _| match s.loc.set_initial_pose(pose, cov) {
+                Ok(()) => {
+                    rosrust::ros_info!(
+                        "localizer: initial pose ({:.2}, {:.2}, {:.2})",
+                        pose.x,
+                        pose.y,
+                        pose.theta
+                    );
+                    publish_estimate(s, &gf, rosrust::now(), &pb);
+                }
+                Err(e) => {
+                    rosrust::ros_warn!("localizer: {e}");
+                }
+            });
+        })
+        .expect("subscribe initialpose");
 
     let (st, pb, gf) = (state.clone(), pubs.clone(), global_frame.clone());
     // services act at once, as amcl's do (their callers expect the effect when the call
@@ -204,7 +252,10 @@ fn main() {
     let _gl = rosrust::service::<std_srvs::Empty, _>("global_localization", move |_| {
         let mut s = st.lock().unwrap_or_else(|e| e.into_inner());
         s.loc.global_localization();
-        rosrust::ros_info!("localizer: global localization, {} particles spread over the free space", s.loc.particles().len());
+        rosrust::ros_info!(
+            "localizer: global localization, {} particles spread over the free space",
+            s.loc.particles().len()
+        );
         publish_estimate(&s, &gf, rosrust::now(), &pb);
         Ok(std_srvs::EmptyRes {})
     })
@@ -227,7 +278,12 @@ fn main() {
         let mut s = state.lock().unwrap_or_else(|e| e.into_inner());
         run_deferred(&mut *s, turn.stamp);
         if lockstep::trace() {
-            eprintln!("LOCTRACE {:.3} est {:?} m2o {:?}", turn.stamp, s.loc.estimate().pose, s.loc.map_to_odom());
+            eprintln!(
+                "LOCTRACE {:.3} est {:?} m2o {:?}",
+                turn.stamp,
+                s.loc.estimate().pose,
+                s.loc.map_to_odom()
+            );
         }
         drop(s);
         member.done(turn, Wake::OnTrigger);

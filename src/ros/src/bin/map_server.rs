@@ -29,12 +29,14 @@ fn main() {
     };
 
     rosrust::init("map_server");
-    let frame_id: String = rosrust::param("~frame_id").and_then(|p| p.get().ok()).unwrap_or_else(|| "map".into());
+    let frame_id: String =
+        rosrust::param("~frame_id").and_then(|p| p.get().ok()).unwrap_or_else(|| "map".into());
     let msg = ros_grid(&grid, &frame_id, rosrust::now());
 
     let mut map_pub = rosrust::publish::<nav_msgs::OccupancyGrid>("map", 1).expect("advertise map");
     map_pub.set_latching(true);
-    let mut meta_pub = rosrust::publish::<nav_msgs::MapMetaData>("map_metadata", 1).expect("advertise map_metadata");
+    let mut meta_pub = rosrust::publish::<nav_msgs::MapMetaData>("map_metadata", 1)
+        .expect("advertise map_metadata");
     meta_pub.set_latching(true);
     map_pub.send(msg.clone()).expect("publish map");
     meta_pub.send(msg.info.clone()).expect("publish map_metadata");
@@ -47,7 +49,11 @@ fn main() {
 
     rosrust::ros_info!(
         "map_server: {} ({} x {} cells at {} m/cell, frame '{}')",
-        yaml, grid.width, grid.height, grid.resolution, frame_id
+        yaml,
+        grid.width,
+        grid.height,
+        grid.resolution,
+        frame_id
     );
     rosrust::spin();
 }

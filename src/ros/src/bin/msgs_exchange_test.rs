@@ -49,7 +49,11 @@ fn human() -> Human {
 
 fn status() -> PlannerStatus {
     PlannerStatus {
-        header: Header { seq: 0, stamp: rosrust::Time { sec: 100, nsec: 5 }, frame_id: "map".into() },
+        header: Header {
+            seq: 0,
+            stamp: rosrust::Time { sec: 100, nsec: 5 },
+            frame_id: "map".into(),
+        },
         pending: vec![3, 4],
         active: vec![2],
         done: vec![1],
@@ -75,7 +79,8 @@ fn exchange<T: rosrust::Message + Clone>(name: &str, msg: T) -> Result<T, String
         let _ = tx.lock().unwrap().send(m);
     })
     .map_err(|e| format!("subscribe: {e}"))?;
-    let publisher = rosrust::publish::<T>(&format!("/exchange/rust/{name}"), 10).map_err(|e| format!("advertise: {e}"))?;
+    let publisher = rosrust::publish::<T>(&format!("/exchange/rust/{name}"), 10)
+        .map_err(|e| format!("advertise: {e}"))?;
     let start = Instant::now();
     while publisher.subscriber_count() == 0 || sub.publisher_count() == 0 {
         if start.elapsed() > TIMEOUT {
@@ -94,7 +99,11 @@ fn exchange<T: rosrust::Message + Clone>(name: &str, msg: T) -> Result<T, String
 }
 
 fn check(what: &str, ok: bool, detail: String) -> Result<(), String> {
-    if ok { Ok(()) } else { Err(format!("{what}: {detail}")) }
+    if ok {
+        Ok(())
+    } else {
+        Err(format!("{what}: {detail}"))
+    }
 }
 
 fn call_err<E: std::fmt::Display>(e: E) -> String {
@@ -102,7 +111,8 @@ fn call_err<E: std::fmt::Display>(e: E) -> String {
 }
 
 fn wait_service(name: &str) -> Result<(), String> {
-    rosrust::wait_for_service(name, Some(TIMEOUT)).map_err(|e| format!("service {name} not available: {e}"))
+    rosrust::wait_for_service(name, Some(TIMEOUT))
+        .map_err(|e| format!("service {name} not available: {e}"))
 }
 
 fn main() {
@@ -112,9 +122,19 @@ fn main() {
     cases.push(run("constants_match_the_msg_files", || {
         check("NONE", Instruction::NONE == -1, format!("{}", Instruction::NONE))?;
         check("TYPE", (Instruction::TYPE_HUMAN, Instruction::TYPE_ROBOT) == (0, 1), String::new())?;
-        let states = [Instruction::PENDING, Instruction::ACTIVE, Instruction::DONE, Instruction::REJECTED, Instruction::CANCELLED];
+        let states = [
+            Instruction::PENDING,
+            Instruction::ACTIVE,
+            Instruction::DONE,
+            Instruction::REJECTED,
+            Instruction::CANCELLED,
+        ];
         check("states", states == [0, 1, 2, 3, 4], format!("{states:?}"))?;
-        check("Human unknowns", (Human::LOCATION_UNKNOWN, Human::ACTIVITY_UNKNOWN) == (-1, -1), String::new())
+        check(
+            "Human unknowns",
+            (Human::LOCATION_UNKNOWN, Human::ACTIVITY_UNKNOWN) == (-1, -1),
+            String::new(),
+        )
     }));
 
     cases.push(run("instruction_round_trip", || {
@@ -126,7 +146,11 @@ fn main() {
         want.completed_at = sent.start_time + 10.0;
         want.reward = sent.gamma * sent.beta.powf(10.0);
         want.reason = "python saw: from rust".into();
-        check("reward", (got.reward - want.reward).abs() < 1e-9, format!("{} vs {}", got.reward, want.reward))?;
+        check(
+            "reward",
+            (got.reward - want.reward).abs() < 1e-9,
+            format!("{} vs {}", got.reward, want.reward),
+        )?;
         want.reward = got.reward;
         check("echo", got == want, format!("got {got:?}, want {want:?}"))
     }));
@@ -153,12 +177,19 @@ fn main() {
     }));
 
     cases.push(run("task_buffer_services", || {
-        for s in ["/exchange/add_instruction", "/exchange/cancel_instruction", "/exchange/list_instructions"] {
+        for s in [
+            "/exchange/add_instruction",
+            "/exchange/cancel_instruction",
+            "/exchange/list_instructions",
+        ] {
             wait_service(s)?;
         }
-        let add = rosrust::client::<AddInstruction>("/exchange/add_instruction").map_err(|e| e.to_string())?;
-        let cancel = rosrust::client::<CancelInstruction>("/exchange/cancel_instruction").map_err(|e| e.to_string())?;
-        let list = rosrust::client::<ListInstructions>("/exchange/list_instructions").map_err(|e| e.to_string())?;
+        let add = rosrust::client::<AddInstruction>("/exchange/add_instruction")
+            .map_err(|e| e.to_string())?;
+        let cancel = rosrust::client::<CancelInstruction>("/exchange/cancel_instruction")
+            .map_err(|e| e.to_string())?;
+        let list = rosrust::client::<ListInstructions>("/exchange/list_instructions")
+            .map_err(|e| e.to_string())?;
 
         let first = instruction();
         let r = add.req(&AddInstructionReq { instruction: first.clone() }).map_err(call_err)??;
@@ -176,13 +207,21 @@ fn main() {
         let r = add.req(&AddInstructionReq { instruction: bad }).map_err(call_err)??;
         check("reject bad beta", !r.accepted && r.reason.contains("beta"), format!("{r:?}"))?;
 
-        let r = cancel.req(&CancelInstructionReq { id: 8, reason: "not needed".into() }).map_err(call_err)??;
+        let r = cancel
+            .req(&CancelInstructionReq { id: 8, reason: "not needed".into() })
+            .map_err(call_err)??;
         check("cancel", r.cancelled, format!("{r:?}"))?;
-        let r = cancel.req(&CancelInstructionReq { id: 42, reason: String::new() }).map_err(call_err)??;
+        let r = cancel
+            .req(&CancelInstructionReq { id: 42, reason: String::new() })
+            .map_err(call_err)??;
         check("cancel unknown", !r.cancelled && r.reason.contains("42"), format!("{r:?}"))?;
 
         let r = list.req(&ListInstructionsReq { include_finished: false }).map_err(call_err)??;
-        check("list pending", r.instructions == vec![first.clone()], format!("{:?}", r.instructions))?;
+        check(
+            "list pending",
+            r.instructions == vec![first.clone()],
+            format!("{:?}", r.instructions),
+        )?;
         let r = list.req(&ListInstructionsReq { include_finished: true }).map_err(call_err)??;
         let mut cancelled = second.clone();
         cancelled.state = Instruction::CANCELLED;

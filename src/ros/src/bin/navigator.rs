@@ -28,7 +28,10 @@ use considerate_ros::deferred::{run_deferred, run_or_defer, Deferred, Defers};
 use considerate_ros::lockstep::{self, Counted, Loop, Member};
 use considerate_ros::nav_common::*;
 use rosrust_msg::actionlib_msgs::{GoalID, GoalStatus as RosStatus, GoalStatusArray};
-use rosrust_msg::move_base_msgs::{MoveBaseActionFeedback, MoveBaseActionGoal, MoveBaseActionResult, MoveBaseFeedback, MoveBaseGoal};
+use rosrust_msg::move_base_msgs::{
+    MoveBaseActionFeedback, MoveBaseActionGoal, MoveBaseActionResult, MoveBaseFeedback,
+    MoveBaseGoal,
+};
 use rosrust_msg::{geometry_msgs, nav_msgs, sensor_msgs, std_srvs};
 use std::sync::{Arc, Mutex};
 
@@ -41,7 +44,8 @@ fn params() -> NavParams {
     let w = &d.dwa;
     let gc = |n: &str, v: f64| f(&format!("global_costmap/{n}"), v);
     let dw = |n: &str, v: f64| f(&format!("DWAPlannerROS/{n}"), v);
-    let du = |n: &str, v: usize| param::<i32>(&format!("~DWAPlannerROS/{n}"), v as i32).max(1) as usize;
+    let du =
+        |n: &str, v: usize| param::<i32>(&format!("~DWAPlannerROS/{n}"), v as i32).max(1) as usize;
     let gp = |n: &str, v: f64| f(&format!("GlobalPlanner/{n}"), v);
     NavParams {
         planner_frequency: f("planner_frequency", d.planner_frequency),
@@ -68,11 +72,15 @@ fn params() -> NavParams {
             obstacle_range: gc("obstacle_range", c.obstacle_range),
             raytrace_range: gc("raytrace_range", c.raytrace_range),
             track_unknown_space: b("global_costmap/track_unknown_space", c.track_unknown_space),
-            footprint_clearing_enabled: b("global_costmap/footprint_clearing_enabled", c.footprint_clearing_enabled),
+            footprint_clearing_enabled: b(
+                "global_costmap/footprint_clearing_enabled",
+                c.footprint_clearing_enabled,
+            ),
             ..c.clone()
         },
         planner: considerate_nav::planner::PlannerParams {
-            lethal_cost: param::<i32>("~GlobalPlanner/lethal_cost", p.lethal_cost as i32).clamp(1, 254) as u8,
+            lethal_cost: param::<i32>("~GlobalPlanner/lethal_cost", p.lethal_cost as i32)
+                .clamp(1, 254) as u8,
             neutral_cost: gp("neutral_cost", p.neutral_cost),
             cost_factor: gp("cost_factor", p.cost_factor),
             default_tolerance: gp("default_tolerance", p.default_tolerance),
@@ -160,11 +168,17 @@ impl State {
             t.status = status;
             t.text = text.to_string();
             t.ended_at = Some(now);
-            let mut r = MoveBaseActionResult { header: header("", time_from_sec(now)), ..Default::default() };
+            let mut r = MoveBaseActionResult {
+                header: header("", time_from_sec(now)),
+                ..Default::default()
+            };
             r.status = ros_status(t);
             let _ = pubs.result.send(r);
             if status == RosStatus::ABORTED || status == RosStatus::REJECTED {
-                rosrust::ros_warn!("move_base: goal {id} {}: {text}", if status == RosStatus::ABORTED { "aborted" } else { "rejected" });
+                rosrust::ros_warn!(
+                    "move_base: goal {id} {}: {text}",
+                    if status == RosStatus::ABORTED { "aborted" } else { "rejected" }
+                );
             }
         }
         if self.active.as_deref() == Some(id) {
@@ -182,7 +196,13 @@ impl State {
 fn plan_msg(poses: &[Pose2D], frame: &str, stamp: rosrust::Time) -> nav_msgs::Path {
     nav_msgs::Path {
         header: header(frame, stamp),
-        poses: poses.iter().map(|p| geometry_msgs::PoseStamped { header: header(frame, stamp), pose: ros_pose(p, 0.0) }).collect(),
+        poses: poses
+            .iter()
+            .map(|p| geometry_msgs::PoseStamped {
+                header: header(frame, stamp),
+                pose: ros_pose(p, 0.0),
+            })
+            .collect(),
     }
 }
 
@@ -196,17 +216,30 @@ fn main() {
     let nav = Navigator::new(p.clone(), &grid);
     rosrust::ros_info!(
         "move_base: map {}x{}, controller {} Hz, planner {} Hz, robot_radius {} m",
-        grid.width, grid.height, p.controller_frequency, p.planner_frequency, p.costmap.robot_radius
+        grid.width,
+        grid.height,
+        p.controller_frequency,
+        p.planner_frequency,
+        p.costmap.robot_radius
     );
     let lockstep_on = lockstep::enabled();
     let lp = Loop::new();
-    let state = Arc::new(Mutex::new(State { nav, deferred: Deferred::new(lockstep_on), goals: vec![], active: None, odom: OdomHistory::default(), counter: 0, was_active: false }));
+    let state = Arc::new(Mutex::new(State {
+        nav,
+        deferred: Deferred::new(lockstep_on),
+        goals: vec![],
+        active: None,
+        odom: OdomHistory::default(),
+        counter: 0,
+        was_active: false,
+    }));
     let pubs = Arc::new(Pubs {
         status: rosrust::publish("move_base/status", 10).expect("advertise status"),
         feedback: rosrust::publish("move_base/feedback", 10).expect("advertise feedback"),
         result: rosrust::publish("move_base/result", 10).expect("advertise result"),
         cmd: lp.publish("cmd_vel", 10).expect("advertise cmd_vel"),
-        global_plan: rosrust::publish("/considerate/global_plan", 1).expect("advertise global_plan"),
+        global_plan: rosrust::publish("/considerate/global_plan", 1)
+            .expect("advertise global_plan"),
         local_plan: rosrust::publish("/considerate/local_plan", 1).expect("advertise local_plan"),
     });
     let (m2o, _tf_sub) = MapToOdom::listen_in(&lp, &global_frame, &odom_frame);
@@ -215,7 +248,11 @@ fn main() {
     let _odom_sub = lp
         .subscribe("odom", 100, move |m: nav_msgs::Odometry| {
             if let Some(p) = pose2d(&m.pose.pose) {
-                st.lock().unwrap_or_else(|e| e.into_inner()).odom.push(sec(&m.header.stamp), p, twist2d(&m.twist.twist));
+                st.lock().unwrap_or_else(|e| e.into_inner()).odom.push(
+                    sec(&m.header.stamp),
+                    p,
+                    twist2d(&m.twist.twist),
+                );
             }
         })
         .expect("subscribe odom");
@@ -235,7 +272,8 @@ fn main() {
         .expect("subscribe scan");
 
     // action goals
-    let (st, pb, mo, gf, of) = (state.clone(), pubs.clone(), m2o.clone(), global_frame.clone(), odom_frame.clone());
+    let (st, pb, mo, gf, of) =
+        (state.clone(), pubs.clone(), m2o.clone(), global_frame.clone(), odom_frame.clone());
     let _goal_sub = rosrust::subscribe("move_base/goal", 10, move |m: MoveBaseActionGoal| {
         let (pb, mo, gf, of) = (pb.clone(), mo.clone(), gf.clone(), of.clone());
         run_or_defer(&st, move |s, now| {
@@ -293,37 +331,50 @@ fn main() {
     let _cancel_sub = rosrust::subscribe("move_base/cancel", 10, move |m: GoalID| {
         let pb = pb.clone();
         run_or_defer(&st, move |s, now| {
-        let Some(active) = s.active.clone() else { return };
-        let stamp = s.goals.iter().find(|t| t.id.id == active).map(|t| sec(&t.id.stamp)).unwrap_or(0.0);
-        let all = m.id.is_empty() && m.stamp.sec == 0 && m.stamp.nsec == 0;
-        let by_stamp = m.id.is_empty() && (m.stamp.sec != 0 || m.stamp.nsec != 0) && stamp <= sec(&m.stamp);
-        if all || by_stamp || m.id == active {
-            s.nav.cancel();
-            s.finish(&active, RosStatus::PREEMPTED, "canceled", &pb, now);
-            send_cmd(&pb, &Twist::ZERO);
-            rosrust::ros_info!("move_base: goal {active} canceled");
-        }
+            let Some(active) = s.active.clone() else { return };
+            let stamp =
+                s.goals.iter().find(|t| t.id.id == active).map(|t| sec(&t.id.stamp)).unwrap_or(0.0);
+            let all = m.id.is_empty() && m.stamp.sec == 0 && m.stamp.nsec == 0;
+            let by_stamp = m.id.is_empty()
+                && (m.stamp.sec != 0 || m.stamp.nsec != 0)
+                && stamp <= sec(&m.stamp);
+            if all || by_stamp || m.id == active {
+                s.nav.cancel();
+                s.finish(&active, RosStatus::PREEMPTED, "canceled", &pb, now);
+                send_cmd(&pb, &Twist::ZERO);
+                rosrust::ros_info!("move_base: goal {active} canceled");
+            }
         });
     })
     .expect("subscribe move_base/cancel");
 
     // move_base_simple/goal -> an action goal on our own server
-    let simple_pub: rosrust::Publisher<MoveBaseActionGoal> = rosrust::publish("move_base/goal", 10).expect("advertise move_base/goal");
-    let _simple_sub = rosrust::subscribe("move_base_simple/goal", 1, move |m: geometry_msgs::PoseStamped| {
-        let t = rosrust::now();
-        let _ = simple_pub.send(MoveBaseActionGoal { header: header("", t), goal_id: GoalID { stamp: t, id: String::new() }, goal: MoveBaseGoal { target_pose: m } });
-    })
-    .expect("subscribe move_base_simple/goal");
+    let simple_pub: rosrust::Publisher<MoveBaseActionGoal> =
+        rosrust::publish("move_base/goal", 10).expect("advertise move_base/goal");
+    let _simple_sub =
+        rosrust::subscribe("move_base_simple/goal", 1, move |m: geometry_msgs::PoseStamped| {
+            let t = rosrust::now();
+            let _ = simple_pub.send(MoveBaseActionGoal {
+                header: header("", t),
+                goal_id: GoalID { stamp: t, id: String::new() },
+                goal: MoveBaseGoal { target_pose: m },
+            });
+        })
+        .expect("subscribe move_base_simple/goal");
 
     let (st, mo, gf) = (state.clone(), m2o.clone(), global_frame.clone());
     let _plan_srv = rosrust::service::<nav_msgs::GetPlan, _>("~make_plan", move |req| {
         let s = st.lock().unwrap();
         let start = if req.start.header.frame_id.is_empty() {
-            s.robot_pose(&mo).map(|(p, _)| p).ok_or_else(|| "no robot pose yet (tf map -> odom and odom)".to_string())?
+            s.robot_pose(&mo)
+                .map(|(p, _)| p)
+                .ok_or_else(|| "no robot pose yet (tf map -> odom and odom)".to_string())?
         } else {
-            pose2d(&req.start.pose).ok_or_else(|| "start has NaN or an invalid quaternion".to_string())?
+            pose2d(&req.start.pose)
+                .ok_or_else(|| "start has NaN or an invalid quaternion".to_string())?
         };
-        let goal = pose2d(&req.goal.pose).ok_or_else(|| "goal has NaN or an invalid quaternion".to_string())?;
+        let goal = pose2d(&req.goal.pose)
+            .ok_or_else(|| "goal has NaN or an invalid quaternion".to_string())?;
         let plan = match s.nav.make_plan(&start, &goal) {
             Ok(p) => p.poses,
             Err(e) => {
@@ -345,7 +396,8 @@ fn main() {
     // free-running only: a sim-time Rate waits for the first /clock
     let rate = (!lockstep_on).then(|| rosrust::rate(p.controller_frequency));
     let period = 1.0 / p.controller_frequency;
-    let mut member = lockstep_on.then(|| Member::new(&lp, Wake::NextStep, &[]).expect("join the lockstep loop"));
+    let mut member =
+        lockstep_on.then(|| Member::new(&lp, Wake::NextStep, &[]).expect("join the lockstep loop"));
     let status_period = 0.2; // actionlib's status_frequency 5 Hz
     let mut last_status = f64::NEG_INFINITY;
     let mut last_plan_len = usize::MAX;
@@ -367,24 +419,43 @@ fn main() {
             if let Some(active) = s.active.clone() {
                 match s.robot_pose(&m2o) {
                     None => {
- rosrust::ros_warn_throttle!(5.0, "move_base: no robot pose (tf {global_frame} -> {odom_frame} and odom); waiting");
- },
+                        rosrust::ros_warn_throttle!(5.0, "move_base: no robot pose (tf {global_frame} -> {odom_frame} and odom); waiting");
+                    }
                     Some((pose, vel)) => {
                         let out = s.nav.step(now, &pose, &vel);
                         if lockstep::trace() {
-                            eprintln!("NAVTRACE {now:.3} pose {:?} m2o {:?} odom {:?} vel {:?} cmd {:?}", pose, m2o.get(), s.odom.latest(), vel, out.cmd_vel);
+                            eprintln!(
+                                "NAVTRACE {now:.3} pose {:?} m2o {:?} odom {:?} vel {:?} cmd {:?}",
+                                pose,
+                                m2o.get(),
+                                s.odom.latest(),
+                                vel,
+                                out.cmd_vel
+                            );
                         }
                         match &out.status {
                             GoalStatus::Active => {
                                 send_cmd(&pubs, &out.cmd_vel);
-                                let mut fb = MoveBaseActionFeedback { header: header("", now_t), ..Default::default() };
+                                let mut fb = MoveBaseActionFeedback {
+                                    header: header("", now_t),
+                                    ..Default::default()
+                                };
                                 if let Some(t) = s.goals.iter().find(|t| t.id.id == active) {
                                     fb.status = ros_status(t);
                                 }
-                                fb.feedback = MoveBaseFeedback { base_position: geometry_msgs::PoseStamped { header: header(&global_frame, now_t), pose: ros_pose(&pose, 0.0) } };
+                                fb.feedback = MoveBaseFeedback {
+                                    base_position: geometry_msgs::PoseStamped {
+                                        header: header(&global_frame, now_t),
+                                        pose: ros_pose(&pose, 0.0),
+                                    },
+                                };
                                 let _ = pubs.feedback.send(fb);
                                 if let Some((i, r)) = out.recovery_started {
-                                    rosrust::ros_warn!("move_base: recovery behaviour {} ({})", i, r.name(p.conservative_reset_dist));
+                                    rosrust::ros_warn!(
+                                        "move_base: recovery behaviour {} ({})",
+                                        i,
+                                        r.name(p.conservative_reset_dist)
+                                    );
                                 }
                             }
                             st => {
@@ -414,12 +485,14 @@ fn main() {
                     let _ = pubs.local_plan.send(plan_msg(&local.poses, &global_frame, now_t));
                 }
             }
-            if considerate_nav::time::reached(now - last_status, status_period) || now < last_status {
+            if considerate_nav::time::reached(now - last_status, status_period) || now < last_status
+            {
                 last_status = now;
                 // actionlib keeps finished goals in the list for status_list_timeout (5 s)
                 s.goals.retain(|t| t.ended_at.is_none_or(|e| now - e < 5.0 && now >= e));
                 let status_list = s.goals.iter().map(ros_status).collect();
-                let _ = pubs.status.send(GoalStatusArray { header: header("", now_t), status_list });
+                let _ =
+                    pubs.status.send(GoalStatusArray { header: header("", now_t), status_list });
             }
         }
         match (member.as_ref(), turn) {

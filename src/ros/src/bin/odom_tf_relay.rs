@@ -34,7 +34,13 @@ fn main() {
             rosrust::ros_warn!("odom_tf_relay: odometry with NaN ignored");
             return;
         }
-        let _ = tf_pub.send(tf_message(transform(&odom_frame, &base_frame, m.header.stamp, &pose, 0.0)));
+        let _ = tf_pub.send(tf_message(transform(
+            &odom_frame,
+            &base_frame,
+            m.header.stamp,
+            &pose,
+            0.0,
+        )));
     })
     .expect("subscribe odom");
     rosrust::spin();

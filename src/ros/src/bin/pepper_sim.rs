@@ -23,13 +23,17 @@
 //! `~obstacle` (visualization_msgs/Marker: ADD a CYLINDER (scale.x = diameter) or CUBE at
 //! pose, DELETE by id, DELETEALL) and `~teleport` (geometry_msgs/PoseStamped in map: the
 //! ground truth jumps, odometry does not notice: a kidnap).
-use considerate_nav::sim::{Coordinator, Governor, LaserParams, Shape, SimParams, Simulator, StaticWorld};
+use considerate_nav::sim::{
+    Coordinator, Governor, LaserParams, Shape, SimParams, Simulator, StaticWorld,
+};
 use considerate_nav::{Pose2D, Twist};
 use considerate_ros::lockstep::{self, Counted, Loop};
 use considerate_ros::lockstep_stepper::Stepper;
 use considerate_ros::nav_common::*;
 use rosrust_msg::considerate_msgs::SimStatus;
-use rosrust_msg::{geometry_msgs, nav_msgs, rosgraph_msgs, sensor_msgs, tf2_msgs, visualization_msgs};
+use rosrust_msg::{
+    geometry_msgs, nav_msgs, rosgraph_msgs, sensor_msgs, tf2_msgs, visualization_msgs,
+};
 use std::collections::BTreeMap;
 use std::sync::{Arc, Mutex};
 use std::time::{Duration, Instant};
@@ -46,15 +50,25 @@ fn shape_of(m: &visualization_msgs::Marker) -> Option<Shape> {
     let yaw = yaw_of(&m.pose.orientation).unwrap_or(0.0);
     let (x, y) = (m.pose.position.x, m.pose.position.y);
     let s = match m.type_ as u8 {
-        visualization_msgs::Marker::CYLINDER | visualization_msgs::Marker::SPHERE => Shape::Circle { x, y, radius: m.scale.x / 2.0 },
-        visualization_msgs::Marker::CUBE => Shape::Box { x, y, half_x: m.scale.x / 2.0, half_y: m.scale.y / 2.0, yaw },
+        visualization_msgs::Marker::CYLINDER | visualization_msgs::Marker::SPHERE => {
+            Shape::Circle { x, y, radius: m.scale.x / 2.0 }
+        }
+        visualization_msgs::Marker::CUBE => {
+            Shape::Box { x, y, half_x: m.scale.x / 2.0, half_y: m.scale.y / 2.0, yaw }
+        }
         _ => return None,
     };
     s.is_valid().then_some(s)
 }
 
 fn marker_of(id: i32, s: &Shape, stamp: rosrust::Time) -> visualization_msgs::Marker {
-    let mut m = visualization_msgs::Marker { header: header("map", stamp), ns: "pepper_sim_obstacles".into(), id, action: 0, ..Default::default() };
+    let mut m = visualization_msgs::Marker {
+        header: header("map", stamp),
+        ns: "pepper_sim_obstacles".into(),
+        id,
+        action: 0,
+        ..Default::default()
+    };
     m.color = rosrust_msg::std_msgs::ColorRGBA { r: 0.9, g: 0.4, b: 0.1, a: 0.9 };
     match *s {
         Shape::Circle { x, y, radius } => {
@@ -75,7 +89,11 @@ fn sim_params() -> SimParams {
     let d = SimParams::default();
     let fp = robot_footprint("pepper_sim");
     let beams: i32 = param("~laser_beams", 61);
-    let laser = if beams == 61 { LaserParams::default() } else { LaserParams::dense(beams.max(2) as usize) };
+    let laser = if beams == 61 {
+        LaserParams::default()
+    } else {
+        LaserParams::dense(beams.max(2) as usize)
+    };
     SimParams {
         max_vel_x: param_f64("~max_vel_x", d.max_vel_x),
         max_vel_y: param_f64("~max_vel_y", d.max_vel_y),
@@ -89,7 +107,10 @@ fn sim_params() -> SimParams {
         odom_noise_trans: param_f64("~odom_noise_trans", d.odom_noise_trans),
         odom_noise_rot: param_f64("~odom_noise_rot", d.odom_noise_rot),
         odom_noise_rot_per_m: param_f64("~odom_noise_rot_per_m", d.odom_noise_rot_per_m),
-        laser: LaserParams { range_noise: param_f64("~laser_range_noise", LaserParams::default().range_noise), ..laser },
+        laser: LaserParams {
+            range_noise: param_f64("~laser_range_noise", LaserParams::default().range_noise),
+            ..laser
+        },
         seed: param::<i32>("~seed", d.seed as i32) as u64,
     }
 }
@@ -116,7 +137,11 @@ fn main() {
         lockstep_on = false;
     }
     let speed_up = param_f64("~speed_up", 1.0);
-    let start = Pose2D::new(param_f64("~initial_pose_x", 4.6), param_f64("~initial_pose_y", 7.1), param_f64("~initial_pose_a", std::f64::consts::PI));
+    let start = Pose2D::new(
+        param_f64("~initial_pose_x", 4.6),
+        param_f64("~initial_pose_y", 7.1),
+        param_f64("~initial_pose_a", std::f64::consts::PI),
+    );
     let dt = param_f64("~sim_dt", 0.05).clamp(0.005, 0.2);
     let scan_period = 1.0 / param_f64("~laser_frequency", 10.0).max(0.1);
     let odom_frame: String = param("~odom_frame_id", "odom".to_string());
@@ -154,31 +179,49 @@ fn main() {
     })
     .expect("subscribe ~obstacle");
     let q = inbox.clone();
-    let _tp_sub = rosrust::subscribe("~teleport", 5, move |m: geometry_msgs::PoseStamped| match pose2d(&m.pose) {
-        Some(p) if m.header.frame_id.trim_start_matches('/') == "map" => q.lock().unwrap_or_else(|e| e.into_inner()).push(Command::Teleport(p)),
-        _ => {
-            rosrust::ros_warn!("pepper_sim: teleport refused: needs a finite pose in frame 'map' (got '{}')", m.header.frame_id);
+    let _tp_sub = rosrust::subscribe("~teleport", 5, move |m: geometry_msgs::PoseStamped| {
+        match pose2d(&m.pose) {
+            Some(p) if m.header.frame_id.trim_start_matches('/') == "map" => {
+                q.lock().unwrap_or_else(|e| e.into_inner()).push(Command::Teleport(p))
+            }
+            _ => {
+                rosrust::ros_warn!(
+                    "pepper_sim: teleport refused: needs a finite pose in frame 'map' (got '{}')",
+                    m.header.frame_id
+                );
+            }
         }
     })
     .expect("subscribe ~teleport");
 
-    let clock_pub = if use_sim_time { Some(rosrust::publish::<rosgraph_msgs::Clock>("/clock", 1).expect("advertise /clock")) } else { None };
+    let clock_pub = if use_sim_time {
+        Some(rosrust::publish::<rosgraph_msgs::Clock>("/clock", 1).expect("advertise /clock"))
+    } else {
+        None
+    };
     let pubs = StatePubs {
         odom: lp.publish("odom", 100).expect("advertise odom"),
-        ground_truth: lp.publish("base_pose_ground_truth", 100).expect("advertise base_pose_ground_truth"),
+        ground_truth: lp
+            .publish("base_pose_ground_truth", 100)
+            .expect("advertise base_pose_ground_truth"),
         scan: lp.publish("scan", 100).expect("advertise scan"),
         tf: lp.publish("/tf", 100).expect("advertise /tf"),
     };
-    let coll_pub = rosrust::publish::<geometry_msgs::PoseStamped>("~collision", 10).expect("advertise ~collision");
+    let coll_pub = rosrust::publish::<geometry_msgs::PoseStamped>("~collision", 10)
+        .expect("advertise ~collision");
     let status_pub = rosrust::publish::<SimStatus>("~status", 10).expect("advertise ~status");
-    let mut obs_pub = rosrust::publish::<visualization_msgs::MarkerArray>("~obstacles", 1).expect("advertise ~obstacles");
+    let mut obs_pub = rosrust::publish::<visualization_msgs::MarkerArray>("~obstacles", 1)
+        .expect("advertise ~obstacles");
     obs_pub.set_latching(true);
-    let members: Vec<String> = param("~lockstep_members", vec!["amcl".to_string(), "move_base".to_string()]);
-    let mut ls = lockstep_on.then(|| Stepper::new(&lp, &members).expect("set up the lockstep topics"));
+    let members: Vec<String> =
+        param("~lockstep_members", vec!["amcl".to_string(), "move_base".to_string()]);
+    let mut ls =
+        lockstep_on.then(|| Stepper::new(&lp, &members).expect("set up the lockstep topics"));
 
     // simulated time starts at 1 s on a fresh clock (0 means "no time yet" to ROS nodes)
     let t_offset = if use_sim_time { 1.0 } else { sec(&rosrust::now()) };
-    let mut governor = Governor::new(if use_sim_time { speed_up } else { 1.0 }, param_f64("~command_period", 0.1));
+    let mut governor =
+        Governor::new(if use_sim_time { speed_up } else { 1.0 }, param_f64("~command_period", 0.1));
     let mut next_scan = 0.0;
     let mut obstacles = Obstacles::default();
     let mut in_collision = false;
@@ -197,7 +240,8 @@ fn main() {
         warn_err("/clock", p.send(rosgraph_msgs::Clock { clock: time_from_sec(t_offset) }));
     }
     if let Some(l) = ls.as_mut() {
-        let join_limit = Duration::from_secs_f64(param_f64("~lockstep_join_timeout", 60.0).max(0.0));
+        let join_limit =
+            Duration::from_secs_f64(param_f64("~lockstep_join_timeout", 60.0).max(0.0));
         // nodes that start meanwhile need a first clock value
         l.wait_for_members(&lp, join_limit, || {
             if let Some(p) = &clock_pub {
@@ -217,7 +261,15 @@ fn main() {
         }
         // the state of this step, then the clock
         let scan_due = considerate_nav::time::reached(sim.time(), next_scan);
-        publish_state(&mut sim, &pubs, &odom_frame, &base_frame, stamp, scan_due.then_some(scan_period), ls.as_mut().map(|l| &mut l.coordinator));
+        publish_state(
+            &mut sim,
+            &pubs,
+            &odom_frame,
+            &base_frame,
+            stamp,
+            scan_due.then_some(scan_period),
+            ls.as_mut().map(|l| &mut l.coordinator),
+        );
         if scan_due {
             next_scan += scan_period;
         }
@@ -248,20 +300,41 @@ fn main() {
             let p = sim.ground_truth();
             rosrust::ros_info!(
                 "pepper_sim: at rest at t = {:.2} at ({:.6}, {:.6}, {:.6}), trajectory {:016x}",
-                t_offset + sim.time(), p.x, p.y, p.theta, sim.trajectory_digest()
+                t_offset + sim.time(),
+                p.x,
+                p.y,
+                p.theta,
+                sim.trajectory_digest()
             );
         }
         match collision {
             Some(c) if !in_collision => {
                 in_collision = true;
-                rosrust::ros_warn!("pepper_sim: collision at ({:.2}, {:.2}){}; the base stopped", c.pose.x, c.pose.y, c.obstacle.map(|_| " with a movable obstacle").unwrap_or(""));
-                warn_err("~collision", coll_pub.send(geometry_msgs::PoseStamped { header: header("map", time_from_sec(t_offset + sim.time())), pose: ros_pose(&c.pose, 0.0) }));
+                rosrust::ros_warn!(
+                    "pepper_sim: collision at ({:.2}, {:.2}){}; the base stopped",
+                    c.pose.x,
+                    c.pose.y,
+                    c.obstacle.map(|_| " with a movable obstacle").unwrap_or("")
+                );
+                warn_err(
+                    "~collision",
+                    coll_pub.send(geometry_msgs::PoseStamped {
+                        header: header("map", time_from_sec(t_offset + sim.time())),
+                        pose: ros_pose(&c.pose, 0.0),
+                    }),
+                );
             }
             Some(_) => {}
             None => in_collision = false,
         }
         let factor = if ls.is_some() { speed_up } else { governor.factor(t_offset + sim.time()) };
-        if let Some(msg) = status.due(&sim, t_offset, steps, ls.as_ref().map(|l| &l.coordinator), governor.late_steps()) {
+        if let Some(msg) = status.due(
+            &sim,
+            t_offset,
+            steps,
+            ls.as_ref().map(|l| &l.coordinator),
+            governor.late_steps(),
+        ) {
             warn_err("~status", status_pub.send(msg));
         }
         // pace: at most `factor` simulated seconds per wall second (none when <= 0)
@@ -285,7 +358,15 @@ fn warn_err(topic: &str, r: rosrust::error::Result<()>) {
 
 /// Odometry, tf odom -> base, ground truth and (when `scan_time` is given) a scan, each
 /// counted for the lockstep members.
-fn publish_state(sim: &mut Simulator, p: &StatePubs, odom_frame: &str, base_frame: &str, stamp: rosrust::Time, scan_time: Option<f64>, mut c: Option<&mut Coordinator>) {
+fn publish_state(
+    sim: &mut Simulator,
+    p: &StatePubs,
+    odom_frame: &str,
+    base_frame: &str,
+    stamp: rosrust::Time,
+    scan_time: Option<f64>,
+    mut c: Option<&mut Coordinator>,
+) {
     let mut sent = |topic: &str, r: rosrust::error::Result<()>| match r {
         Ok(()) => {
             if let Some(c) = c.as_deref_mut() {
@@ -297,7 +378,11 @@ fn publish_state(sim: &mut Simulator, p: &StatePubs, odom_frame: &str, base_fram
         }
     };
     let odom = sim.odom();
-    let mut msg = nav_msgs::Odometry { header: header(odom_frame, stamp), child_frame_id: base_frame.to_string(), ..Default::default() };
+    let mut msg = nav_msgs::Odometry {
+        header: header(odom_frame, stamp),
+        child_frame_id: base_frame.to_string(),
+        ..Default::default()
+    };
     msg.pose.pose = ros_pose(&odom, 0.0);
     msg.twist.twist = ros_twist(&sim.velocity());
     sent(p.odom.topic(), p.odom.send(msg.clone()));
@@ -319,11 +404,22 @@ struct Obstacles {
 }
 
 impl Obstacles {
-    fn apply(&mut self, sim: &mut Simulator, c: Command, markers: &rosrust::Publisher<visualization_msgs::MarkerArray>, stamp: rosrust::Time) {
+    fn apply(
+        &mut self,
+        sim: &mut Simulator,
+        c: Command,
+        markers: &rosrust::Publisher<visualization_msgs::MarkerArray>,
+        stamp: rosrust::Time,
+    ) {
         match c {
             Command::Cmd(t) => {
                 if let Err(e) = sim.set_cmd_vel(t) {
-                    rosrust::ros_warn!("pepper_sim: cmd_vel ({}, {}, {}) refused ({e:?}); stopping", t.vx, t.vy, t.wz);
+                    rosrust::ros_warn!(
+                        "pepper_sim: cmd_vel ({}, {}, {}) refused ({e:?}); stopping",
+                        t.vx,
+                        t.vy,
+                        t.wz
+                    );
                 }
                 return;
             }
@@ -337,8 +433,8 @@ impl Obstacles {
                         self.shapes.insert(id, s);
                     }
                     Err(e) => {
-            rosrust::ros_warn!("pepper_sim: obstacle {id} refused ({e:?})");
-        }
+                        rosrust::ros_warn!("pepper_sim: obstacle {id} refused ({e:?})");
+                    }
                 }
             }
             Command::Delete(id) => {
@@ -355,11 +451,20 @@ impl Obstacles {
             }
             Command::Teleport(p) => {
                 sim.teleport(p);
-                rosrust::ros_info!("pepper_sim: teleported to ({:.2}, {:.2}, {:.2})", p.x, p.y, p.theta);
+                rosrust::ros_info!(
+                    "pepper_sim: teleported to ({:.2}, {:.2}, {:.2})",
+                    p.x,
+                    p.y,
+                    p.theta
+                );
                 return;
             }
         }
-        let mut list = vec![visualization_msgs::Marker { ns: "pepper_sim_obstacles".into(), action: visualization_msgs::Marker::DELETEALL as i32, ..Default::default() }];
+        let mut list = vec![visualization_msgs::Marker {
+            ns: "pepper_sim_obstacles".into(),
+            action: visualization_msgs::Marker::DELETEALL as i32,
+            ..Default::default()
+        }];
         list.extend(self.shapes.iter().map(|(id, s)| marker_of(*id, s, stamp)));
         warn_err("~obstacles", markers.send(visualization_msgs::MarkerArray { markers: list }));
     }
@@ -376,7 +481,14 @@ impl StatusClock {
         StatusClock { next: t0, last: (t0, Instant::now()) }
     }
 
-    fn due(&mut self, sim: &Simulator, t_offset: f64, steps: u64, c: Option<&Coordinator>, late_commands: u64) -> Option<SimStatus> {
+    fn due(
+        &mut self,
+        sim: &Simulator,
+        t_offset: f64,
+        steps: u64,
+        c: Option<&Coordinator>,
+        late_commands: u64,
+    ) -> Option<SimStatus> {
         let now = t_offset + sim.time();
         if now + 1e-9 < self.next {
             return None;

@@ -29,12 +29,12 @@ use considerate_planning::{by_name, simulate, Scenario};
 use considerate_ros::instruction_msg::{from_msg, to_msg};
 use considerate_ros::node_args;
 use considerate_ros::params::{param, param_f64};
+use rosrust_msg::actionlib_msgs::GoalStatusArray;
+use rosrust_msg::considerate_msgs::Instruction as InstructionMsg;
 use rosrust_msg::considerate_msgs::{
     AddInstruction, AddInstructionReq, ListInstructions, ListInstructionsReq, PlannerStatus,
 };
-use rosrust_msg::considerate_msgs::Instruction as InstructionMsg;
 use rosrust_msg::considerate_msgs::{SpeechResult, SpokenText};
-use rosrust_msg::actionlib_msgs::GoalStatusArray;
 use serde::Deserialize;
 
 /// One scripted sentence of the `speech:` list.
@@ -59,7 +59,6 @@ fn now_s() -> f64 {
     t.sec as f64 + t.nsec as f64 * 1e-9
 }
 
-
 fn main() {
     let args = node_args();
     let [path] = args.as_slice() else {
@@ -82,8 +81,13 @@ fn main() {
             std::process::exit(1);
         }
     };
-    if let Some((i, l)) = speech.iter().enumerate().find(|(_, l)| !(l.time.is_finite() && l.time >= 0.0)) {
-        eprintln!("scenario_player: {path}: speech[{i}].time: {} must be a finite number >= 0", l.time);
+    if let Some((i, l)) =
+        speech.iter().enumerate().find(|(_, l)| !(l.time.is_finite() && l.time >= 0.0))
+    {
+        eprintln!(
+            "scenario_player: {path}: speech[{i}].time: {} must be a finite number >= 0",
+            l.time
+        );
         std::process::exit(1);
     }
     speech.sort_by(|a, b| a.time.total_cmp(&b.time));
@@ -98,8 +102,10 @@ fn main() {
             std::process::exit(1);
         }
     }
-    let add = rosrust::client::<AddInstruction>("/considerate/add_instruction").expect("add_instruction client");
-    let list = rosrust::client::<ListInstructions>("/considerate/list_instructions").expect("list_instructions client");
+    let add = rosrust::client::<AddInstruction>("/considerate/add_instruction")
+        .expect("add_instruction client");
+    let list = rosrust::client::<ListInstructions>("/considerate/list_instructions")
+        .expect("list_instructions client");
     let status: Arc<Mutex<Option<PlannerStatus>>> = Arc::default();
     let s2 = status.clone();
     let _status_sub = rosrust::subscribe("/considerate/status", 10, move |m: PlannerStatus| {
@@ -111,13 +117,19 @@ fn main() {
     // Instructions made from what was said, and sentences that made none.
     let spoken: Arc<Mutex<(Vec<i32>, usize)>> = Arc::default();
     let sp2 = spoken.clone();
-    let _speech_sub = rosrust::subscribe("/considerate/verbal/result", 100, move |m: SpeechResult| {
-        let mut s = sp2.lock().expect("spoken");
-        s.0.extend(m.instruction_ids.iter().copied());
-        s.1 += 1;
-        rosrust::ros_info!("scenario_player: {} said something -> {:?} ({})", m.speaker, m.instruction_ids, if m.accepted { &m.reply } else { &m.reason });
-    })
-    .expect("subscribe /considerate/verbal/result");
+    let _speech_sub =
+        rosrust::subscribe("/considerate/verbal/result", 100, move |m: SpeechResult| {
+            let mut s = sp2.lock().expect("spoken");
+            s.0.extend(m.instruction_ids.iter().copied());
+            s.1 += 1;
+            rosrust::ros_info!(
+                "scenario_player: {} said something -> {:?} ({})",
+                m.speaker,
+                m.instruction_ids,
+                if m.accepted { &m.reply } else { &m.reason }
+            );
+        })
+        .expect("subscribe /considerate/verbal/result");
     if !speech.is_empty() {
         let wall = Instant::now();
         while speech_pub.subscriber_count() == 0 && wall.elapsed() < Duration::from_secs(30) {
@@ -159,9 +171,14 @@ fn main() {
         std::thread::sleep(Duration::from_millis(50));
     }
     let t0 = now_s();
-    rosrust::ros_info!("scenario_player: playing {path}: {} instructions from t0 = {t0:.2}", scenario.len());
+    rosrust::ros_info!(
+        "scenario_player: playing {path}: {} instructions from t0 = {t0:.2}",
+        scenario.len()
+    );
     let mut order: Vec<usize> = (0..scenario.len()).collect();
-    order.sort_by(|&a, &b| scenario.instructions[a].start_time.total_cmp(&scenario.instructions[b].start_time));
+    order.sort_by(|&a, &b| {
+        scenario.instructions[a].start_time.total_cmp(&scenario.instructions[b].start_time)
+    });
     let ids: Vec<i32> = scenario.instructions.iter().map(|x| x.id as i32).collect();
     let mut rejected: Vec<String> = Vec::new();
     let mut next = 0;
@@ -171,8 +188,15 @@ fn main() {
         while next < order.len() && scenario.instructions[order[next]].start_time <= t {
             let mut x = scenario.instructions[order[next]].clone();
             x.start_time += t0;
-            rosrust::ros_info!("scenario_player: t = {t:.1} s: instruction {} ({} for {})", x.id, x.function, x.target);
-            let req = AddInstructionReq { instruction: to_msg(&x, InstructionMsg::PENDING, 0.0, 0.0, "") };
+            rosrust::ros_info!(
+                "scenario_player: t = {t:.1} s: instruction {} ({} for {})",
+                x.id,
+                x.function,
+                x.target
+            );
+            let req = AddInstructionReq {
+                instruction: to_msg(&x, InstructionMsg::PENDING, 0.0, 0.0, ""),
+            };
             match add.req(&req) {
                 Ok(Ok(r)) if r.accepted => {}
                 Ok(Ok(r)) => rejected.push(format!("{}: {}", x.id, r.reason)),
@@ -184,19 +208,30 @@ fn main() {
         while next_line < speech.len() && speech[next_line].time <= t {
             let l = &speech[next_line];
             rosrust::ros_info!("scenario_player: t = {t:.1} s: {} says \"{}\"", l.device, l.text);
-            let _ = speech_pub.send(SpokenText { header: Default::default(), device_address: l.device.clone(), text: l.text.clone() });
+            let _ = speech_pub.send(SpokenText {
+                header: Default::default(),
+                device_address: l.device.clone(),
+                text: l.text.clone(),
+            });
             next_line += 1;
         }
         let (spoken_ids, answered) = spoken.lock().expect("spoken").clone();
-        let finished = status.lock().expect("status").as_ref().map_or(0, |s| {
-            ids.iter().chain(&spoken_ids).filter(|id| s.done.contains(id)).count()
-        });
+        let finished =
+            status.lock().expect("status").as_ref().map_or(0, |s| {
+                ids.iter().chain(&spoken_ids).filter(|id| s.done.contains(id)).count()
+            });
         let all_said = next_line == speech.len() && answered >= speech.len();
-        if next == order.len() && all_said && finished + rejected.len() >= scenario.len() + spoken_ids.len() {
+        if next == order.len()
+            && all_said
+            && finished + rejected.len() >= scenario.len() + spoken_ids.len()
+        {
             break;
         }
         if t > timeout {
-            eprintln!("scenario_player: timed out after {timeout} s with {finished} of {} done", scenario.len());
+            eprintln!(
+                "scenario_player: timed out after {timeout} s with {finished} of {} done",
+                scenario.len()
+            );
             break;
         }
         std::thread::sleep(Duration::from_millis(20));
@@ -207,14 +242,17 @@ fn main() {
     // ones made from what people said.
     let (spoken_ids, answered) = spoken.lock().expect("spoken").clone();
     let ours = |id: i32| ids.contains(&id) || spoken_ids.contains(&id);
-    let listed: Vec<InstructionMsg> = match list.req(&ListInstructionsReq { include_finished: true }) {
+    let listed: Vec<InstructionMsg> = match list
+        .req(&ListInstructionsReq { include_finished: true })
+    {
         Ok(Ok(r)) => r.instructions.into_iter().filter(|m| ours(m.id)).collect(),
         _ => {
             eprintln!("scenario_player: list_instructions failed; figures from the status only");
             Vec::new()
         }
     };
-    let done: Vec<InstructionMsg> = listed.iter().filter(|m| m.state == InstructionMsg::DONE).cloned().collect();
+    let done: Vec<InstructionMsg> =
+        listed.iter().filter(|m| m.state == InstructionMsg::DONE).cloned().collect();
     let total = scenario.len() + spoken_ids.len();
     let reward: f64 = done.iter().map(|m| m.reward).sum();
     let makespan = done.iter().map(|m| m.completed_at - t0).fold(0.0, f64::max);
@@ -233,7 +271,10 @@ fn main() {
         })
         .collect();
     let predicted = if same_inputs.len() == total {
-        simulate(&Scenario::new(scenario.graph.clone(), scenario.start, scenario.speed, same_inputs), p.as_mut())
+        simulate(
+            &Scenario::new(scenario.graph.clone(), scenario.start, scenario.speed, same_inputs),
+            p.as_mut(),
+        )
     } else {
         simulate(&scenario, p.as_mut())
     };
@@ -241,12 +282,26 @@ fn main() {
     println!("{:<26} {:>14} {:>14}", "", "this run", "core predicts");
     match &predicted {
         Ok(o) => {
-            println!("{:<26} {:>14} {:>14}", "instructions completed", format!("{} / {total}", done.len()), o.completions.len());
+            println!(
+                "{:<26} {:>14} {:>14}",
+                "instructions completed",
+                format!("{} / {total}", done.len()),
+                o.completions.len()
+            );
             println!("{:<26} {:>14.4} {:>14.4}", "accumulated reward", reward, o.total_reward);
             println!("{:<26} {:>14.1} {:>14.1}", "completion time (s)", makespan, o.makespan);
-            println!("{:<26} {:>14.1} {:>14.1}", "navigation time (s)", st.navigation_time, o.navigation_time);
-            println!("{:<26} {:>14.1} {:>14.1}", "processing time (s)", st.processing_time, o.processing_time);
-            println!("{:<26} {:>14.3} {:>14.3}", "time ratio (Eq. 5-2)", st.time_ratio, o.time_ratio);
+            println!(
+                "{:<26} {:>14.1} {:>14.1}",
+                "navigation time (s)", st.navigation_time, o.navigation_time
+            );
+            println!(
+                "{:<26} {:>14.1} {:>14.1}",
+                "processing time (s)", st.processing_time, o.processing_time
+            );
+            println!(
+                "{:<26} {:>14.3} {:>14.3}",
+                "time ratio (Eq. 5-2)", st.time_ratio, o.time_ratio
+            );
         }
         Err(e) => println!("core prediction failed: {e}"),
     }
@@ -267,7 +322,9 @@ fn main() {
             "predicted": predicted.as_ref().ok().map(|o| serde_json::json!({
                 "reward": o.total_reward, "makespan": o.makespan, "time_ratio": o.time_ratio, "order": o.order })),
         });
-        if let Err(e) = std::fs::write(&summary_file, serde_json::to_string_pretty(&json).expect("json")) {
+        if let Err(e) =
+            std::fs::write(&summary_file, serde_json::to_string_pretty(&json).expect("json"))
+        {
             eprintln!("scenario_player: {summary_file}: {e}");
         }
     }

@@ -35,10 +35,24 @@ fn fail(msg: String) -> ! {
 }
 
 fn people_markers(people: &[SimPerson], stamp: rosrust::Time) -> visualization_msgs::MarkerArray {
-    let mut markers = vec![visualization_msgs::Marker { ns: "sim_people".into(), action: visualization_msgs::Marker::DELETEALL as i32, ..Default::default() }];
+    let mut markers = vec![visualization_msgs::Marker {
+        ns: "sim_people".into(),
+        action: visualization_msgs::Marker::DELETEALL as i32,
+        ..Default::default()
+    }];
     for (i, p) in people.iter().enumerate() {
-        let colour = std_msgs::ColorRGBA { r: p.shirt[0] as f32 / 255.0, g: p.shirt[1] as f32 / 255.0, b: p.shirt[2] as f32 / 255.0, a: 0.9 };
-        let mut body = visualization_msgs::Marker { header: header("map", stamp), ns: "sim_people".into(), id: 2 * i as i32, ..Default::default() };
+        let colour = std_msgs::ColorRGBA {
+            r: p.shirt[0] as f32 / 255.0,
+            g: p.shirt[1] as f32 / 255.0,
+            b: p.shirt[2] as f32 / 255.0,
+            a: 0.9,
+        };
+        let mut body = visualization_msgs::Marker {
+            header: header("map", stamp),
+            ns: "sim_people".into(),
+            id: 2 * i as i32,
+            ..Default::default()
+        };
         body.type_ = visualization_msgs::Marker::CYLINDER as i32;
         body.pose.position = geometry_msgs::Point { x: p.x, y: p.y, z: 0.85 };
         body.pose.orientation.w = 1.0;
@@ -60,7 +74,10 @@ fn people_markers(people: &[SimPerson], stamp: rosrust::Time) -> visualization_m
 
 fn main() {
     rosrust::init("sim_cameras");
-    let default_people = concat!(env!("CARGO_MANIFEST_DIR"), "/../../catkin_ws/src/considerate/maps/household_people_sim.yaml");
+    let default_people = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../catkin_ws/src/considerate/maps/household_people_sim.yaml"
+    );
     let people_file: String = param("~people", default_people.to_string());
     let rate = param_f64("~camera_rate", 2.0);
     if !(rate > 0.0 && rate <= 30.0) {
@@ -73,9 +90,11 @@ fn main() {
     let depth_noise: bool = param("~depth_noise", true);
     let pose_topic: String = param("~pose_topic", "base_pose_ground_truth".to_string());
     let urdf: String = param("robot_description", String::new());
-    let rig = if urdf.is_empty() { Rig::from_urdf(URDF) } else { Rig::from_urdf(&urdf) }.unwrap_or_else(|e| fail(format!("robot_description: {e}")));
+    let rig = if urdf.is_empty() { Rig::from_urdf(URDF) } else { Rig::from_urdf(&urdf) }
+        .unwrap_or_else(|e| fail(format!("robot_description: {e}")));
 
-    let people = sim_people::load(std::path::Path::new(&people_file)).unwrap_or_else(|e| fail(format!("~people: {e}")));
+    let people = sim_people::load(std::path::Path::new(&people_file))
+        .unwrap_or_else(|e| fail(format!("~people: {e}")));
     let sprite = photo_sprite().unwrap_or_else(|e| fail(format!("the person photo: {e}")));
     let grid = match wait_for_map(param("~use_map_topic", false)) {
         Some(g) => g,
@@ -83,11 +102,17 @@ fn main() {
     };
     let mut scene = Scene::new(grid);
     scene.depth_noise = depth_noise;
-    sim_people::dress(&mut scene, &sprite, &PHOTO_JACKET, &people).unwrap_or_else(|e| fail(format!("~people: {e}")));
+    sim_people::dress(&mut scene, &sprite, &PHOTO_JACKET, &people)
+        .unwrap_or_else(|e| fail(format!("~people: {e}")));
     for p in &people {
         let c = clearance(&scene, p.x, p.y, 1.0);
         if c < 0.3 {
-            rosrust::ros_warn!("sim_cameras: {} at ({:.2}, {:.2}) is only {c:.2} m from a wall (or inside one)", p.name, p.x, p.y);
+            rosrust::ros_warn!(
+                "sim_cameras: {} at ({:.2}, {:.2}) is only {c:.2} m from a wall (or inside one)",
+                p.name,
+                p.x,
+                p.y
+            );
         }
     }
 
@@ -95,20 +120,30 @@ fn main() {
     let slot = pose.clone();
     let _pose_sub = rosrust::subscribe(&pose_topic, 2, move |m: nav_msgs::Odometry| {
         let p = &m.pose.pose;
-        if let Some(yaw) = yaw_of(&p.orientation).filter(|_| p.position.x.is_finite() && p.position.y.is_finite()) {
-            *slot.lock().unwrap_or_else(|e| e.into_inner()) = Some((Pose2::new(p.position.x, p.position.y, yaw), m.header.stamp));
+        if let Some(yaw) =
+            yaw_of(&p.orientation).filter(|_| p.position.x.is_finite() && p.position.y.is_finite())
+        {
+            *slot.lock().unwrap_or_else(|e| e.into_inner()) =
+                Some((Pose2::new(p.position.x, p.position.y, yaw), m.header.stamp));
         }
     })
     .unwrap_or_else(|e| fail(format!("subscribe {pose_topic}: {e}")));
-    let advertise_image = |topic: &str| rosrust::publish::<sensor_msgs::Image>(topic, 2).unwrap_or_else(|e| fail(format!("advertise {topic}: {e}")));
-    let advertise_info = |topic: &str| rosrust::publish::<sensor_msgs::CameraInfo>(topic, 2).unwrap_or_else(|e| fail(format!("advertise {topic}: {e}")));
+    let advertise_image = |topic: &str| {
+        rosrust::publish::<sensor_msgs::Image>(topic, 2)
+            .unwrap_or_else(|e| fail(format!("advertise {topic}: {e}")))
+    };
+    let advertise_info = |topic: &str| {
+        rosrust::publish::<sensor_msgs::CameraInfo>(topic, 2)
+            .unwrap_or_else(|e| fail(format!("advertise {topic}: {e}")))
+    };
     let top_pub = advertise_image("/camera/front/image_raw");
     let bottom_pub = advertise_image("/camera/bottom/image_raw");
     let depth_pub = advertise_image("/camera/depth/image_raw");
     let top_info_pub = advertise_info("/camera/front/camera_info");
     let bottom_info_pub = advertise_info("/camera/bottom/camera_info");
     let depth_info_pub = advertise_info("/camera/depth/camera_info");
-    let mut markers_pub = rosrust::publish::<visualization_msgs::MarkerArray>("~people", 1).unwrap_or_else(|e| fail(format!("advertise ~people: {e}")));
+    let mut markers_pub = rosrust::publish::<visualization_msgs::MarkerArray>("~people", 1)
+        .unwrap_or_else(|e| fail(format!("advertise ~people: {e}")));
     markers_pub.set_latching(true);
     let _ = markers_pub.send(people_markers(&people, rosrust::now()));
     rosrust::ros_info!(
@@ -142,16 +177,26 @@ fn main() {
         // Render every camera somebody listens to, then publish them together, so
         // the three images of a frame arrive close to one another.
         let seed = frames as i64 * 3;
-        let top = (top_pub.subscriber_count() > 0).then(|| scene.render_colour(&rig.top.k, &(base * rig.top.optical_in_base), seed + 1));
-        let bottom = (bottom_pub.subscriber_count() > 0).then(|| scene.render_colour(&rig.bottom.k, &(base * rig.bottom.optical_in_base), seed + 2));
-        let depth = (depth_pub.subscriber_count() > 0).then(|| scene.render_depth(&rig.depth.k, &(base * rig.depth.optical_in_base), seed + 3));
-        let depth = depth.map(|d| depth_to_msg(&d, &depth_encoding, mk("CameraDepth_optical_frame")).unwrap_or_else(|e| fail(e)));
+        let top = (top_pub.subscriber_count() > 0)
+            .then(|| scene.render_colour(&rig.top.k, &(base * rig.top.optical_in_base), seed + 1));
+        let bottom = (bottom_pub.subscriber_count() > 0).then(|| {
+            scene.render_colour(&rig.bottom.k, &(base * rig.bottom.optical_in_base), seed + 2)
+        });
+        let depth = (depth_pub.subscriber_count() > 0).then(|| {
+            scene.render_depth(&rig.depth.k, &(base * rig.depth.optical_in_base), seed + 3)
+        });
+        let depth = depth.map(|d| {
+            depth_to_msg(&d, &depth_encoding, mk("CameraDepth_optical_frame"))
+                .unwrap_or_else(|e| fail(e))
+        });
         if let Some(d) = depth {
-            let _ = depth_info_pub.send(camera_info_msg(&rig.depth.k, mk("CameraDepth_optical_frame")));
+            let _ =
+                depth_info_pub.send(camera_info_msg(&rig.depth.k, mk("CameraDepth_optical_frame")));
             let _ = depth_pub.send(d);
         }
         if let Some(img) = bottom {
-            let _ = bottom_info_pub.send(camera_info_msg(&rig.bottom.k, mk("CameraBottom_optical_frame")));
+            let _ = bottom_info_pub
+                .send(camera_info_msg(&rig.bottom.k, mk("CameraBottom_optical_frame")));
             let _ = bottom_pub.send(rgb_to_msg(&img, mk("CameraBottom_optical_frame")));
         }
         // The top image last: vision_perception takes a frame when its top image comes.

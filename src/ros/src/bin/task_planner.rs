@@ -20,12 +20,12 @@
 use considerate_planning::executive::{Command, Executive, ExecutiveConfig};
 use considerate_planning::Graph;
 use considerate_ros::instruction_msg::{from_msg, performance, task_to_msg, to_msg};
-use considerate_ros::params::{param, param_f64};
 use considerate_ros::move_base_client::{GoalEvent, MoveBaseClient};
+use considerate_ros::params::{param, param_f64};
 use considerate_ros::planner_markers::{build, View};
 use rosrust_msg::considerate_msgs::{
-    AddInstruction, AddInstructionRes, CancelInstruction, CancelInstructionRes, Instruction as InstructionMsg,
-    ListInstructions, ListInstructionsRes, PlannerStatus,
+    AddInstruction, AddInstructionRes, CancelInstruction, CancelInstructionRes,
+    Instruction as InstructionMsg, ListInstructions, ListInstructionsRes, PlannerStatus,
 };
 use rosrust_msg::geometry_msgs::PoseWithCovarianceStamped;
 use rosrust_msg::std_msgs::{Header, String as StringMsg};
@@ -33,7 +33,6 @@ use rosrust_msg::visualization_msgs::MarkerArray;
 use std::path::PathBuf;
 use std::sync::{Arc, Mutex};
 use std::time::{Duration, Instant};
-
 
 struct Outputs {
     status: rosrust::Publisher<PlannerStatus>,
@@ -79,17 +78,27 @@ fn open_executive(graph: Graph, start: i64, config: ExecutiveConfig, path: PathB
     match Executive::new(graph.clone(), start, config.clone(), Some(&path)) {
         Ok(e) => e,
         Err(e) if path.exists() || journal(&path).exists() => {
-            let stamp = std::time::SystemTime::now().duration_since(std::time::UNIX_EPOCH).map_or(0, |d| d.as_secs());
+            let stamp = std::time::SystemTime::now()
+                .duration_since(std::time::UNIX_EPOCH)
+                .map_or(0, |d| d.as_secs());
             for p in [path.clone(), journal(&path)] {
                 let aside = PathBuf::from(format!("{}.corrupt-{stamp}", p.display()));
                 if p.exists() {
-                    rosrust::ros_err!("task_planner: {e}; keeping {} as {} and starting with an empty buffer", p.display(), aside.display());
+                    rosrust::ros_err!(
+                        "task_planner: {e}; keeping {} as {} and starting with an empty buffer",
+                        p.display(),
+                        aside.display()
+                    );
                     if let Err(err) = std::fs::rename(&p, &aside) {
-                        fail(format!("{}: cannot move the unreadable task buffer aside: {err}", p.display()));
+                        fail(format!(
+                            "{}: cannot move the unreadable task buffer aside: {err}",
+                            p.display()
+                        ));
                     }
                 }
             }
-            Executive::new(graph, start, config, Some(&path)).unwrap_or_else(|e| fail(e.to_string()))
+            Executive::new(graph, start, config, Some(&path))
+                .unwrap_or_else(|e| fail(e.to_string()))
         }
         Err(e) => fail(e.to_string()),
     }
@@ -114,12 +123,19 @@ fn apply(node: &mut Node, cmds: Vec<Command>, client: &MoveBaseClient, out: &Out
             }
             Command::Perform(x) => {
                 let (say, tablet) = performance(&x);
-                rosrust::ros_info!("task_planner: performing {} ({}) for {}: \"{say}\"", x.id, x.function, x.target);
+                rosrust::ros_info!(
+                    "task_planner: performing {} ({}) for {}: \"{say}\"",
+                    x.id,
+                    x.function,
+                    x.target
+                );
                 let _ = out.say.send(StringMsg { data: say });
                 let _ = out.tablet.send(StringMsg { data: tablet });
             }
             Command::Completed { id, reward, at } => {
-                rosrust::ros_info!("task_planner: instruction {id} done at {at:.2} s, reward {reward:.4}");
+                rosrust::ros_info!(
+                    "task_planner: instruction {id} done at {at:.2} s, reward {reward:.4}"
+                );
                 if let Some(t) = node.exec.buffer().get(id) {
                     let _ = out.completed.send(task_to_msg(t));
                 }
@@ -160,7 +176,8 @@ fn main() {
     if graph_path.is_empty() {
         fail("~graph: required: the graph YAML (e.g. maps/household_graph.yaml)".into());
     }
-    let text = std::fs::read_to_string(&graph_path).unwrap_or_else(|e| fail(format!("{graph_path}: cannot read the graph: {e}")));
+    let text = std::fs::read_to_string(&graph_path)
+        .unwrap_or_else(|e| fail(format!("{graph_path}: cannot read the graph: {e}")));
     let graph = Graph::from_yaml_str(&text).unwrap_or_else(|e| fail(format!("{graph_path}: {e}")));
     let config = ExecutiveConfig {
         planner: param("~planner", "best".to_string()),
@@ -172,8 +189,11 @@ fn main() {
     };
     let start_param: i64 = param("~start_node", -1);
     let start = if start_param >= 0 { start_param } else { graph.node(0).id };
-    let ros_home = std::env::var("ROS_HOME").unwrap_or_else(|_| format!("{}/.ros", std::env::var("HOME").unwrap_or_else(|_| ".".into())));
-    let buffer_file = PathBuf::from(param("~buffer_file", format!("{ros_home}/considerate/task_buffer.json")));
+    let ros_home = std::env::var("ROS_HOME").unwrap_or_else(|_| {
+        format!("{}/.ros", std::env::var("HOME").unwrap_or_else(|_| ".".into()))
+    });
+    let buffer_file =
+        PathBuf::from(param("~buffer_file", format!("{ros_home}/considerate/task_buffer.json")));
     let frame: String = param("~frame_id", "map".to_string());
     let rate_hz: f64 = param_f64("~rate", 20.0);
     let marker_period = 1.0 / param_f64("~marker_rate", 2.0).max(0.1);
@@ -182,11 +202,23 @@ fn main() {
     let exec = open_executive(graph.clone(), start, config.clone(), buffer_file.clone());
     let reloaded = exec.buffer().open().count();
     if reloaded > 0 {
-        rosrust::ros_info!("task_planner: continuing {reloaded} open instruction(s) from {}", buffer_file.display());
+        rosrust::ros_info!(
+            "task_planner: continuing {reloaded} open instruction(s) from {}",
+            buffer_file.display()
+        );
     }
-    let node = Arc::new(Mutex::new(Node { exec, queued_goal: None, robot: None, located: start_param >= 0, changed: true, received_at: None, decision_latency: 0.0 }));
+    let node = Arc::new(Mutex::new(Node {
+        exec,
+        queued_goal: None,
+        robot: None,
+        located: start_param >= 0,
+        changed: true,
+        received_at: None,
+        decision_latency: 0.0,
+    }));
 
-    let mut status_pub = rosrust::publish::<PlannerStatus>("/considerate/status", 2).expect("advertise status");
+    let mut status_pub =
+        rosrust::publish::<PlannerStatus>("/considerate/status", 2).expect("advertise status");
     status_pub.set_latching(true);
     let out = Arc::new(Outputs {
         status: status_pub,
@@ -235,31 +267,47 @@ fn main() {
     })
     .expect("subscribe /instructions");
     let add_srv = add.clone();
-    let _add_srv = rosrust::service::<AddInstruction, _>("/considerate/add_instruction", move |req| {
-        Ok(match add_srv(&req.instruction) {
-            Ok(id) => AddInstructionRes { accepted: true, reason: String::new(), id },
-            Err(reason) => AddInstructionRes { accepted: false, reason, id: req.instruction.id },
+    let _add_srv =
+        rosrust::service::<AddInstruction, _>("/considerate/add_instruction", move |req| {
+            Ok(match add_srv(&req.instruction) {
+                Ok(id) => AddInstructionRes { accepted: true, reason: String::new(), id },
+                Err(reason) => {
+                    AddInstructionRes { accepted: false, reason, id: req.instruction.id }
+                }
+            })
         })
-    })
-    .expect("advertise add_instruction");
+        .expect("advertise add_instruction");
     let n2 = node.clone();
-    let _cancel_srv = rosrust::service::<CancelInstruction, _>("/considerate/cancel_instruction", move |req| {
-        let mut n = n2.lock().expect("node state");
-        n.changed = true;
-        let reason = if req.reason.is_empty() { "cancelled on request".to_string() } else { req.reason.clone() };
-        Ok(match n.exec.cancel(req.id as i64, &reason, now_s()) {
-            Ok(_) => CancelInstructionRes { cancelled: true, reason: String::new() },
-            Err(e) => CancelInstructionRes { cancelled: false, reason: e.to_string() },
+    let _cancel_srv =
+        rosrust::service::<CancelInstruction, _>("/considerate/cancel_instruction", move |req| {
+            let mut n = n2.lock().expect("node state");
+            n.changed = true;
+            let reason = if req.reason.is_empty() {
+                "cancelled on request".to_string()
+            } else {
+                req.reason.clone()
+            };
+            Ok(match n.exec.cancel(req.id as i64, &reason, now_s()) {
+                Ok(_) => CancelInstructionRes { cancelled: true, reason: String::new() },
+                Err(e) => CancelInstructionRes { cancelled: false, reason: e.to_string() },
+            })
         })
-    })
-    .expect("advertise cancel_instruction");
+        .expect("advertise cancel_instruction");
     let n3 = node.clone();
-    let _list_srv = rosrust::service::<ListInstructions, _>("/considerate/list_instructions", move |req| {
-        let n = n3.lock().expect("node state");
-        let instructions = n.exec.buffer().tasks().iter().filter(|t| req.include_finished || t.is_open()).map(task_to_msg).collect();
-        Ok(ListInstructionsRes { instructions })
-    })
-    .expect("advertise list_instructions");
+    let _list_srv =
+        rosrust::service::<ListInstructions, _>("/considerate/list_instructions", move |req| {
+            let n = n3.lock().expect("node state");
+            let instructions = n
+                .exec
+                .buffer()
+                .tasks()
+                .iter()
+                .filter(|t| req.include_finished || t.is_open())
+                .map(task_to_msg)
+                .collect();
+            Ok(ListInstructionsRes { instructions })
+        })
+        .expect("advertise list_instructions");
     let n4 = node.clone();
     let _pose = rosrust::subscribe("/amcl_pose", 10, move |m: PoseWithCovarianceStamped| {
         let (x, y) = (m.pose.pose.position.x, m.pose.pose.position.y);
@@ -277,7 +325,9 @@ fn main() {
 
     rosrust::ros_info!(
         "task_planner: planner {}, graph {graph_path} ({} nodes), buffer {}, move_base at '{ns}'",
-        config.planner, graph.len(), buffer_file.display()
+        config.planner,
+        graph.len(),
+        buffer_file.display()
     );
     let _ = to_msg; // re-exported for clients of the library
     let period = Duration::from_secs_f64(1.0 / rate_hz.max(1.0));
@@ -307,7 +357,9 @@ fn main() {
                     client.send(&frame, x, y, yaw);
                     n.queued_goal = None;
                 } else {
-                    rosrust::ros_warn!("task_planner: waiting for the move_base action server at '{ns}'");
+                    rosrust::ros_warn!(
+                        "task_planner: waiting for the move_base action server at '{ns}'"
+                    );
                 }
             }
             while let Some(ev) = client.poll() {
@@ -334,8 +386,18 @@ fn main() {
             }
             if last_markers.elapsed().as_secs_f64() >= marker_period {
                 let status = n.exec.status();
-                let robot = n.robot.or_else(|| client.feedback().map(|p| (p.pose.position.x, p.pose.position.y)));
-                let view = View { graph: n.exec.graph(), tasks: n.exec.buffer().tasks(), status: &status, now, speed: config.speed, frame_id: &frame, robot };
+                let robot = n
+                    .robot
+                    .or_else(|| client.feedback().map(|p| (p.pose.position.x, p.pose.position.y)));
+                let view = View {
+                    graph: n.exec.graph(),
+                    tasks: n.exec.buffer().tasks(),
+                    status: &status,
+                    now,
+                    speed: config.speed,
+                    frame_id: &frame,
+                    robot,
+                };
                 let _ = out.markers.send(build(&view));
                 last_markers = Instant::now();
             }

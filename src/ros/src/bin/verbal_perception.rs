@@ -20,12 +20,15 @@ use considerate_planning::{Graph, PriorityTable};
 use considerate_ros::instruction_outbox::{outbox_path, Outbox};
 use considerate_ros::params::param;
 use considerate_ros::verbal_io::{
-    device_topic, excerpt, human_from_request, human_to_msg, instruction_msg, parse_spoken_text, parse_string, PersistentIds, Raw,
+    device_topic, excerpt, human_from_request, human_to_msg, instruction_msg, parse_spoken_text,
+    parse_string, PersistentIds, Raw,
 };
-use considerate_verbal::{Dictionary, HumanDb, Registered, SequentialIds, VerbalAnalyzer, VerbalError};
+use considerate_verbal::{
+    Dictionary, HumanDb, Registered, SequentialIds, VerbalAnalyzer, VerbalError,
+};
 use rosrust_msg::considerate_msgs::{
-    Instruction as InstructionMsg, ListHumans, ListHumansRes, RegisterHuman, RegisterHumanReq, RegisterHumanRes, SpeechResult,
-    SpokenText, UpdateHuman, UpdateHumanReq, UpdateHumanRes,
+    Instruction as InstructionMsg, ListHumans, ListHumansRes, RegisterHuman, RegisterHumanReq,
+    RegisterHumanRes, SpeechResult, SpokenText, UpdateHuman, UpdateHumanReq, UpdateHumanRes,
 };
 use rosrust_msg::std_msgs::{Header, String as StringMsg};
 use std::collections::HashMap;
@@ -40,7 +43,6 @@ fn fail(msg: String) -> ! {
     eprintln!("verbal_perception: {msg}");
     std::process::exit(1);
 }
-
 
 fn now_s() -> f64 {
     let t = rosrust::now();
@@ -71,7 +73,12 @@ struct Outputs {
 }
 
 /// What happened to one input: the result message, and the instructions to publish.
-fn analyse(s: &mut State, topic: &str, device: &[u8], text: &[u8]) -> (SpeechResult, Vec<InstructionMsg>) {
+fn analyse(
+    s: &mut State,
+    topic: &str,
+    device: &[u8],
+    text: &[u8],
+) -> (SpeechResult, Vec<InstructionMsg>) {
     let mut result = SpeechResult {
         header: Header { seq: 0, stamp: rosrust::now(), frame_id: String::new() },
         device_address: String::from_utf8_lossy(device).into_owned(),
@@ -103,7 +110,8 @@ fn analyse(s: &mut State, topic: &str, device: &[u8], text: &[u8]) -> (SpeechRes
             return reject(result, reason, e.spoken());
         }
     };
-    let msgs: Result<Vec<InstructionMsg>, String> = a.instructions.iter().map(instruction_msg).collect();
+    let msgs: Result<Vec<InstructionMsg>, String> =
+        a.instructions.iter().map(instruction_msg).collect();
     let msgs = match msgs {
         Ok(m) => m,
         Err(e) => return reject(result, e, VerbalError::Sentiment.spoken()),
@@ -112,7 +120,13 @@ fn analyse(s: &mut State, topic: &str, device: &[u8], text: &[u8]) -> (SpeechRes
     if !msgs.is_empty() {
         match s.outbox.ids().reserve(msgs.len()) {
             Ok(f) if f == first => {}
-            Ok(f) => return reject(result, format!("id allocator moved from {first} to {f}"), VerbalError::Sentiment.spoken()),
+            Ok(f) => {
+                return reject(
+                    result,
+                    format!("id allocator moved from {first} to {f}"),
+                    VerbalError::Sentiment.spoken(),
+                )
+            }
             Err(e) => return reject(result, e, VerbalError::Sentiment.spoken()),
         }
     }
@@ -135,7 +149,11 @@ fn analyse(s: &mut State, topic: &str, device: &[u8], text: &[u8]) -> (SpeechRes
 }
 
 fn describe(m: &InstructionMsg) -> String {
-    let chain = if m.previous_id == InstructionMsg::NONE { String::new() } else { format!(" after #{}", m.previous_id) };
+    let chain = if m.previous_id == InstructionMsg::NONE {
+        String::new()
+    } else {
+        format!(" after #{}", m.previous_id)
+    };
     format!(
         "#{} {} {}->{} @{} {} γ{} β{}{}",
         m.id, m.function, m.source, m.target, m.destination, m.status, m.gamma, m.beta, chain
@@ -193,7 +211,8 @@ fn malformed(out: &Outputs, topic: &str, device: &str, problem: String) {
 /// Create the database's folder (mode 0700: it holds personal data) if it is missing.
 fn ensure_folder(path: &Path) -> Result<(), String> {
     match path.parent().filter(|d| !d.as_os_str().is_empty()) {
-        Some(dir) => considerate_planning::persist::create_private_dir(dir).map_err(|e| format!("{}: cannot create the folder: {e}", dir.display())),
+        Some(dir) => considerate_planning::persist::create_private_dir(dir)
+            .map_err(|e| format!("{}: cannot create the folder: {e}", dir.display())),
         None => Ok(()),
     }
 }
@@ -216,7 +235,11 @@ fn open_db(path: &Path, initial: &str) -> (HumanDb, Option<String>, Option<Strin
                             "verbal_perception: cannot load the Human database: {e}; moved it to {} and started with an empty database (every sender is rejected until people are registered or the file is fixed and moved back)",
                             aside.display()
                         );
-                        (HumanDb::new(), Some(format!("{e}; the file was moved to {}", aside.display())), None)
+                        (
+                            HumanDb::new(),
+                            Some(format!("{e}; the file was moved to {}", aside.display())),
+                            None,
+                        )
                     }
                     Err(err) => {
                         let why = format!("{e}; it could not be moved aside either ({err})");
@@ -238,11 +261,17 @@ fn open_db(path: &Path, initial: &str) -> (HumanDb, Option<String>, Option<Strin
     }
     match HumanDb::load(Path::new(initial)) {
         Ok(db) => {
-            if let Err(e) = ensure_folder(path).and_then(|_| db.save(path).map_err(|e| e.to_string())) {
+            if let Err(e) =
+                ensure_folder(path).and_then(|_| db.save(path).map_err(|e| e.to_string()))
+            {
                 rosrust::ros_err!("verbal_perception: cannot create the Human database: {e}");
                 return (db, None, None);
             }
-            rosrust::ros_info!("verbal_perception: {} people from {initial}, saved as {}", db.len(), path.display());
+            rosrust::ros_info!(
+                "verbal_perception: {} people from {initial}, saved as {}",
+                db.len(),
+                path.display()
+            );
             (db, None, None)
         }
         Err(e) => {
@@ -256,16 +285,27 @@ fn check_nodes(graph: &Graph, h: &considerate_verbal::Human) -> Result<(), Strin
     for (field, node) in [("location", h.location), ("room", h.room)] {
         if let Some(n) = node {
             if graph.index(n).is_none() {
-                return Err(format!("person {:?}: {field}: {n} is not a node of the graph", h.name));
+                return Err(format!(
+                    "person {:?}: {field}: {n} is not a node of the graph",
+                    h.name
+                ));
             }
         }
     }
     Ok(())
 }
 
-fn register(state: &Mutex<State>, req: &rosrust_msg::considerate_msgs::RegisterHumanReq) -> RegisterHumanRes {
+fn register(
+    state: &Mutex<State>,
+    req: &rosrust_msg::considerate_msgs::RegisterHumanReq,
+) -> RegisterHumanRes {
     let mut s = state.lock().unwrap_or_else(|p| p.into_inner());
-    let refuse = |reason: String, n: usize| RegisterHumanRes { ok: false, reason, added: false, people: n as i32 };
+    let refuse = |reason: String, n: usize| RegisterHumanRes {
+        ok: false,
+        reason,
+        added: false,
+        people: n as i32,
+    };
     if let Some(why) = &s.db_locked {
         return refuse(format!("the Human database file cannot be used: {why}"), s.db.len());
     }
@@ -289,7 +329,12 @@ fn register(state: &Mutex<State>, req: &rosrust_msg::considerate_msgs::RegisterH
                 s.db.len(),
                 path.display()
             );
-            RegisterHumanRes { ok: true, reason: String::new(), added: done == Registered::Added, people: s.db.len() as i32 }
+            RegisterHumanRes {
+                ok: true,
+                reason: String::new(),
+                added: done == Registered::Added,
+                people: s.db.len() as i32,
+            }
         }
         Err(e) => {
             rosrust::ros_warn!("verbal_perception: register refused: {e}");
@@ -303,7 +348,10 @@ fn list_humans(state: &Mutex<State>) -> ListHumansRes {
     let people = s.db.people();
     ListHumansRes {
         people: people.iter().map(human_to_msg).collect(),
-        rooms: people.iter().map(|h| h.room.map_or(RegisterHumanReq::ROOM_UNKNOWN, |r| r as i32)).collect(),
+        rooms: people
+            .iter()
+            .map(|h| h.room.map_or(RegisterHumanReq::ROOM_UNKNOWN, |r| r as i32))
+            .collect(),
         activities: people.iter().map(|h| h.activity.clone().unwrap_or_default()).collect(),
     }
 }
@@ -323,14 +371,21 @@ fn update_human(state: &Mutex<State>, req: &UpdateHumanReq) -> UpdateHumanRes {
         UpdateHumanReq::LOCATION_KEEP => {}
         l if l == rosrust_msg::considerate_msgs::Human::LOCATION_UNKNOWN => h.location = None,
         l if l >= 0 => h.location = Some(l as i64),
-        l => return refuse(format!("location: {l} is neither a node id, -1 (unknown) nor -2 (keep)")),
+        l => {
+            return refuse(format!(
+                "location: {l} is neither a node id, -1 (unknown) nor -2 (keep)"
+            ))
+        }
     }
     if !req.activity.trim().is_empty() {
         h.activity = Some(req.activity.trim().to_string());
     }
     if !req.shirt_color.is_empty() {
         if req.shirt_color.len() % 3 != 0 {
-            return refuse(format!("shirt_color: {} values are not RGB triples", req.shirt_color.len()));
+            return refuse(format!(
+                "shirt_color: {} values are not RGB triples",
+                req.shirt_color.len()
+            ));
         }
         h.shirt_color = req.shirt_color.clone();
     }
@@ -360,10 +415,15 @@ fn update_human(state: &Mutex<State>, req: &UpdateHumanReq) -> UpdateHumanRes {
 
 fn main() {
     rosrust::init("verbal_perception");
-    let ros_home = std::env::var("ROS_HOME")
-        .unwrap_or_else(|_| format!("{}/.ros", std::env::var("HOME").unwrap_or_else(|_| ".".into())));
+    let ros_home = std::env::var("ROS_HOME").unwrap_or_else(|_| {
+        format!("{}/.ros", std::env::var("HOME").unwrap_or_else(|_| ".".into()))
+    });
     let people: String = param("~people", String::new());
-    let db_path = PathBuf::from(if people.is_empty() { format!("{ros_home}/considerate/people.yaml") } else { people });
+    let db_path = PathBuf::from(if people.is_empty() {
+        format!("{ros_home}/considerate/people.yaml")
+    } else {
+        people
+    });
     let initial: String = param("~initial_people", String::new());
     let keywords: String = param("~keywords", String::new());
     let graph_path: String = param("~graph", String::new());
@@ -381,9 +441,13 @@ fn main() {
             .unwrap_or_else(|e| fail(format!("{graph_path}: cannot read the graph: {e}")));
         Some(Graph::from_yaml_str(&text).unwrap_or_else(|e| fail(format!("{graph_path}: {e}"))))
     };
-    let ids = PersistentIds::open(if id_file.is_empty() { None } else { Some(PathBuf::from(&id_file)) }, unix_s())
-        .unwrap_or_else(|e| fail(e));
-    let outbox_file = outbox_path(param("~outbox_file", None::<String>), &id_file, &ros_home, "verbal");
+    let ids = PersistentIds::open(
+        if id_file.is_empty() { None } else { Some(PathBuf::from(&id_file)) },
+        unix_s(),
+    )
+    .unwrap_or_else(|e| fail(e));
+    let outbox_file =
+        outbox_path(param("~outbox_file", None::<String>), &id_file, &ros_home, "verbal");
     let device_topics: HashMap<String, String> = match rosrust::param("~device_topics") {
         Some(p) if p.exists().unwrap_or(false) => p.get().unwrap_or_else(|e| {
             fail(format!("~device_topics: must be a dictionary {{topic: device address}}: {e}"))
@@ -409,15 +473,18 @@ fn main() {
         graph,
     }));
     let out = Arc::new(Outputs {
-        say: rosrust::publish("/considerate/say", 10).unwrap_or_else(|e| fail(format!("advertise /considerate/say: {e}"))),
+        say: rosrust::publish("/considerate/say", 10)
+            .unwrap_or_else(|e| fail(format!("advertise /considerate/say: {e}"))),
         result: rosrust::publish("/considerate/verbal/result", 50)
             .unwrap_or_else(|e| fail(format!("advertise /considerate/verbal/result: {e}"))),
     });
 
     let (st, o) = (Arc::clone(&state), Arc::clone(&out));
-    let _speech = rosrust::subscribe("/speech", QUEUE, move |m: Raw<SpokenText>| match parse_spoken_text(&m.bytes) {
-        Ok(p) => handle(&st, &o, "/speech", &p.device_address, &p.text),
-        Err(e) => malformed(&o, "/speech", "", e),
+    let _speech = rosrust::subscribe("/speech", QUEUE, move |m: Raw<SpokenText>| {
+        match parse_spoken_text(&m.bytes) {
+            Ok(p) => handle(&st, &o, "/speech", &p.device_address, &p.text),
+            Err(e) => malformed(&o, "/speech", "", e),
+        }
     })
     .unwrap_or_else(|e| fail(format!("subscribe /speech: {e}")));
 
@@ -427,9 +494,11 @@ fn main() {
     for (name, device) in names {
         let topic = device_topic(&name).unwrap_or_else(|e| fail(format!("~device_topics: {e}")));
         let (st, o, t) = (Arc::clone(&state), Arc::clone(&out), topic.clone());
-        let sub = rosrust::subscribe(&topic, QUEUE, move |m: Raw<StringMsg>| match parse_string(&m.bytes) {
-            Ok(text) => handle(&st, &o, &t, device.as_bytes(), text),
-            Err(e) => malformed(&o, &t, &device, e),
+        let sub = rosrust::subscribe(&topic, QUEUE, move |m: Raw<StringMsg>| {
+            match parse_string(&m.bytes) {
+                Ok(text) => handle(&st, &o, &t, device.as_bytes(), text),
+                Err(e) => malformed(&o, &t, &device, e),
+            }
         })
         .unwrap_or_else(|e| fail(format!("subscribe {topic}: {e}")));
         rosrust::ros_info!("verbal_perception: listening on {topic} (std_msgs/String)");
@@ -437,17 +506,27 @@ fn main() {
     }
 
     let st = Arc::clone(&state);
-    let _register = rosrust::service::<RegisterHuman, _>("/considerate/register_human", move |req| Ok(register(&st, &req)))
+    let _register =
+        rosrust::service::<RegisterHuman, _>("/considerate/register_human", move |req| {
+            Ok(register(&st, &req))
+        })
         .unwrap_or_else(|e| fail(format!("advertise /considerate/register_human: {e}")));
 
     let st = Arc::clone(&state);
-    let _list = rosrust::service::<ListHumans, _>("/considerate/list_humans", move |_| Ok(list_humans(&st)))
-        .unwrap_or_else(|e| fail(format!("advertise /considerate/list_humans: {e}")));
+    let _list = rosrust::service::<ListHumans, _>("/considerate/list_humans", move |_| {
+        Ok(list_humans(&st))
+    })
+    .unwrap_or_else(|e| fail(format!("advertise /considerate/list_humans: {e}")));
     let st = Arc::clone(&state);
-    let _update = rosrust::service::<UpdateHuman, _>("/considerate/update_human", move |req| Ok(update_human(&st, &req)))
-        .unwrap_or_else(|e| fail(format!("advertise /considerate/update_human: {e}")));
+    let _update = rosrust::service::<UpdateHuman, _>("/considerate/update_human", move |req| {
+        Ok(update_human(&st, &req))
+    })
+    .unwrap_or_else(|e| fail(format!("advertise /considerate/update_human: {e}")));
 
-    rosrust::ros_info!("verbal_perception: ready (next instruction id {})", state.lock().map(|mut s| s.outbox.ids().peek()).unwrap_or(0));
+    rosrust::ros_info!(
+        "verbal_perception: ready (next instruction id {})",
+        state.lock().map(|mut s| s.outbox.ids().peek()).unwrap_or(0)
+    );
     // Answers are settled and unanswered instructions re-sent between inputs too.
     while rosrust::is_ok() {
         state.lock().unwrap_or_else(|p| p.into_inner()).outbox.flush();

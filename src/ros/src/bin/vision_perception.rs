@@ -18,16 +18,16 @@ use std::time::{Duration, Instant};
 
 use considerate_planning::graph::Graph;
 use considerate_planning::priority::PriorityTable;
+use considerate_ros::instruction_outbox::{outbox_path, Outbox};
 use considerate_ros::nav_common::sec;
 use considerate_ros::params::{param, param_f64};
-use considerate_ros::instruction_outbox::{outbox_path, Outbox};
 use considerate_ros::verbal_io::PersistentIds;
 use considerate_ros::vision_io::*;
 use considerate_ros::vision_people_db::{service_up, PeopleDb};
 use considerate_vision::activity::AffordanceTable;
 use considerate_vision::frames::FrameTree;
-use considerate_vision::models;
 use considerate_vision::localize::DepthView;
+use considerate_vision::models;
 use considerate_vision::pipeline::{Config, FrameResult, Perception, StageTimes};
 use considerate_vision::rooms::Rooms;
 use considerate_vision::runtime::{Networks, Options};
@@ -35,8 +35,8 @@ use considerate_vision::schedule;
 use considerate_vision::selfgen::{Generator, Policy};
 use nalgebra::Isometry3;
 use rosrust_msg::considerate_msgs::{
-    BoundingBoxes, EnrolPerson, EnrolPersonRes, Human, PersonPercepts, RegisterHuman, RegisterHumanReq, Skeletons,
-    UpdateHumanReq, VisionStatus,
+    BoundingBoxes, EnrolPerson, EnrolPersonRes, Human, PersonPercepts, RegisterHuman,
+    RegisterHumanReq, Skeletons, UpdateHumanReq, VisionStatus,
 };
 use rosrust_msg::{sensor_msgs, std_msgs, tf2_msgs};
 
@@ -125,14 +125,25 @@ struct Pubs {
 
 impl Node {
     fn try_load(&mut self) {
-        if self.perception.is_some() || self.last_load_try.is_some_and(|t| t.elapsed() < Duration::from_secs(10)) {
+        if self.perception.is_some()
+            || self.last_load_try.is_some_and(|t| t.elapsed() < Duration::from_secs(10))
+        {
             return;
         }
         self.last_load_try = Some(Instant::now());
-        match Networks::load(&self.settings.model_dir, &Options { threads: self.settings.threads }) {
+        match Networks::load(&self.settings.model_dir, &Options { threads: self.settings.threads })
+        {
             Ok(n) => {
-                rosrust::ros_info!("vision_perception: models loaded from {} (sha256 verified)", self.settings.model_dir.display());
-                self.perception = Some(Perception { networks: n, table: self.table.clone(), rooms: self.rooms.clone(), config: self.config.clone() });
+                rosrust::ros_info!(
+                    "vision_perception: models loaded from {} (sha256 verified)",
+                    self.settings.model_dir.display()
+                );
+                self.perception = Some(Perception {
+                    networks: n,
+                    table: self.table.clone(),
+                    rooms: self.rooms.clone(),
+                    config: self.config.clone(),
+                });
                 self.model_error = None;
             }
             Err(e) => {
@@ -146,11 +157,14 @@ impl Node {
 
     fn status(&mut self, pubs: &Pubs, r: Option<&FrameResult>) {
         let now = Instant::now();
-        while self.recent.front().is_some_and(|t| now.duration_since(*t) > Duration::from_secs(10)) {
+        while self.recent.front().is_some_and(|t| now.duration_since(*t) > Duration::from_secs(10))
+        {
             self.recent.pop_front();
         }
         let fps = match (self.recent.front(), self.recent.len()) {
-            (Some(first), n) if n >= 2 => (n - 1) as f32 / now.duration_since(*first).as_secs_f32().max(1e-3),
+            (Some(first), n) if n >= 2 => {
+                (n - 1) as f32 / now.duration_since(*first).as_secs_f32().max(1e-3)
+            }
             _ => 0.0,
         };
         if let Some(r) = r {
@@ -186,33 +200,54 @@ impl Node {
         let stamp = sec(&top_m.header.stamp);
         let now = sec(&rosrust::now());
         if self.settings.max_age > 0.0 && now - stamp > self.settings.max_age {
-            return Err(format!("stale frame: the top image is {:.2} s old (~max_age {:.2} s)", now - stamp, self.settings.max_age));
+            return Err(format!(
+                "stale frame: the top image is {:.2} s old (~max_age {:.2} s)",
+                now - stamp,
+                self.settings.max_age
+            ));
         }
         let dt = (sec(&bottom_m.header.stamp) - stamp).abs();
         if dt > self.settings.sync_slop {
-            return Err(format!("top and bottom images are {dt:.3} s apart (~sync_slop {:.3} s)", self.settings.sync_slop));
+            return Err(format!(
+                "top and bottom images are {dt:.3} s apart (~sync_slop {:.3} s)",
+                self.settings.sync_slop
+            ));
         }
         let top = rgb_from_msg(top_m).map_err(|e| format!("top image: {e}"))?;
         let bottom = rgb_from_msg(bottom_m).map_err(|e| format!("bottom image: {e}"))?;
         if top.width != bottom.width || top.height != bottom.height {
-            return Err(format!("top image is {}x{}, bottom {}x{}: mismatched sizes", top.width, top.height, bottom.width, bottom.height));
+            return Err(format!(
+                "top image is {}x{}, bottom {}x{}: mismatched sizes",
+                top.width, top.height, bottom.width, bottom.height
+            ));
         }
         let top_info = inbox.top_info.as_ref().ok_or("no camera_info for the top camera")?;
-        let top_k = intrinsics_for(top_info, top.width, top.height).map_err(|e| format!("top camera_info: {e}"))?;
+        let top_k = intrinsics_for(top_info, top.width, top.height)
+            .map_err(|e| format!("top camera_info: {e}"))?;
         let depth_parts = match (&inbox.depth, &inbox.depth_info) {
             (Some(dm), Some(di)) => {
                 let ddt = (sec(&dm.header.stamp) - stamp).abs();
                 if ddt > self.settings.sync_slop {
-                    Err(format!("depth image is {ddt:.3} s from the colour images (~sync_slop {:.3} s)", self.settings.sync_slop))
+                    Err(format!(
+                        "depth image is {ddt:.3} s from the colour images (~sync_slop {:.3} s)",
+                        self.settings.sync_slop
+                    ))
                 } else {
                     let depth = depth_from_msg(dm).map_err(|e| format!("depth image: {e}"))?;
-                    let dk = intrinsics_for(di, depth.width, depth.height).map_err(|e| format!("depth camera_info: {e}"))?;
-                    let frame = if dm.header.frame_id.is_empty() { di.header.frame_id.clone() } else { dm.header.frame_id.clone() };
+                    let dk = intrinsics_for(di, depth.width, depth.height)
+                        .map_err(|e| format!("depth camera_info: {e}"))?;
+                    let frame = if dm.header.frame_id.is_empty() {
+                        di.header.frame_id.clone()
+                    } else {
+                        dm.header.frame_id.clone()
+                    };
                     let tree = self.tf.lock().map_err(|_| "tf lock")?;
                     // Where the camera was when the depth image was taken, not where it is now.
                     let (tf, _) = tree
                         .lookup_at(&self.settings.map_frame, &frame, Some(sec(&dm.header.stamp)))
-                        .map_err(|e| format!("depth frame {frame:?} to {:?}: {e}", self.settings.map_frame))?;
+                        .map_err(|e| {
+                            format!("depth frame {frame:?} to {:?}: {e}", self.settings.map_frame)
+                        })?;
                     // The top camera's pose relative to the depth camera (the URDF's ~4 cm);
                     // without it the two are taken as one camera, said once.
                     let top_to_depth = match tree.lookup(&frame, &top_m.header.frame_id) {
@@ -236,9 +271,19 @@ impl Node {
             Err(e) if self.settings.require_depth => return Err(e),
             Err(_) => None,
         };
-        let view = depth_parts.as_ref().map(|(d, dk, tf, tt)| DepthView { depth: d, depth_k: *dk, top_k, optical_to_map: *tf, top_to_depth: *tt });
+        let view = depth_parts.as_ref().map(|(d, dk, tf, tt)| DepthView {
+            depth: d,
+            depth_k: *dk,
+            top_k,
+            optical_to_map: *tf,
+            top_to_depth: *tt,
+        });
         let graph = self.graph.as_ref();
-        let node_xy = |id: i64| graph.and_then(|g| g.index(id)).and_then(|i| Some((graph?.node(i).x?, graph?.node(i).y?)));
+        let node_xy = |id: i64| {
+            graph
+                .and_then(|g| g.index(id))
+                .and_then(|i| Some((graph?.node(i).x?, graph?.node(i).y?)))
+        };
         let p = self.perception.as_mut().ok_or("models not loaded")?;
         p.process(&top, &bottom, view.as_ref(), &self.people_db.shirts, &node_xy)
     }
@@ -257,15 +302,26 @@ impl Node {
                 }
                 continue;
             };
-            let loc = p.place.as_ref().and_then(|pl| pl.node).map_or(UpdateHumanReq::LOCATION_KEEP, |n| n as i32);
+            let loc = p
+                .place
+                .as_ref()
+                .and_then(|pl| pl.node)
+                .map_or(UpdateHumanReq::LOCATION_KEEP, |n| n as i32);
             self.people_db.report(&id.name, loc, &p.activity.label);
             if !self.settings.self_instructions {
                 continue;
             }
-            let entry = self.people_db.schedule(&id.name).and_then(|s| schedule::current(s, minute, self.settings.schedule_window));
+            let entry = self
+                .people_db
+                .schedule(&id.name)
+                .and_then(|s| schedule::current(s, minute, self.settings.schedule_window));
             for s in self.generator.observe(now_ros, &id.name, &p.activity.label, entry.as_ref()) {
                 let Some(node) = p.place.as_ref().and_then(|pl| pl.node) else {
-                    rosrust::ros_warn!("vision_perception: {} for {}: the person is in no known room; not sent", s.function(), s.person());
+                    rosrust::ros_warn!(
+                        "vision_perception: {} for {}: the person is in no known room; not sent",
+                        s.function(),
+                        s.person()
+                    );
                     continue;
                 };
                 let id_n = match self.outbox.next_id() {
@@ -275,11 +331,27 @@ impl Node {
                         continue;
                     }
                 };
-                let msg = suggestion_msg(&s, id_n, node, now_ros, self.priorities.self_generated, self.settings.suggestion_duration);
-                rosrust::ros_info!("vision_perception: suggestion {} for {} ({})", s.function(), s.person(), msg.status);
+                let msg = suggestion_msg(
+                    &s,
+                    id_n,
+                    node,
+                    now_ros,
+                    self.priorities.self_generated,
+                    self.settings.suggestion_duration,
+                );
+                rosrust::ros_info!(
+                    "vision_perception: suggestion {} for {} ({})",
+                    s.function(),
+                    s.person(),
+                    msg.status
+                );
                 let queued = self.outbox.push(msg);
                 if let Err(e) = queued {
-                    rosrust::ros_err!("vision_perception: suggestion {} for {} not queued: {e}", s.function(), s.person());
+                    rosrust::ros_err!(
+                        "vision_perception: suggestion {} for {} not queued: {e}",
+                        s.function(),
+                        s.person()
+                    );
                 }
             }
         }
@@ -288,14 +360,17 @@ impl Node {
             let greet = last.as_ref().is_none_or(|(_, t)| t.elapsed() > Duration::from_secs(60));
             *last = Some((colours, Instant::now()));
             if greet {
-                let _ = pubs.say.send(std_msgs::String { data: "Hello! I don't think we have met. What is your name?".into() });
+                let _ = pubs.say.send(std_msgs::String {
+                    data: "Hello! I don't think we have met. What is your name?".into(),
+                });
             }
         }
         self.outbox.flush();
     }
 
     fn publish(&mut self, r: &FrameResult, header: &std_msgs::Header, pubs: &Pubs) {
-        let det_header = std_msgs::Header { seq: 0, stamp: header.stamp, frame_id: header.frame_id.clone() };
+        let det_header =
+            std_msgs::Header { seq: 0, stamp: header.stamp, frame_id: header.frame_id.clone() };
         let _ = pubs.detections.send(BoundingBoxes {
             header: det_header.clone(),
             image_header: header.clone(),
@@ -303,7 +378,11 @@ impl Node {
         });
         let _ = pubs.skeletons.send(Skeletons { header: det_header, skeletons: skeleton_msgs(r) });
         let _ = pubs.people.send(PersonPercepts {
-            header: std_msgs::Header { seq: 0, stamp: header.stamp, frame_id: self.settings.map_frame.clone() },
+            header: std_msgs::Header {
+                seq: 0,
+                stamp: header.stamp,
+                frame_id: self.settings.map_frame.clone(),
+            },
             people: percept_msgs(r),
         });
         if self.settings.publish_image || self.settings.debug_image_dir.is_some() {
@@ -345,13 +424,19 @@ fn load_or_fail<T>(what: &str, path: &str, f: impl Fn(&Path) -> Result<T, String
 
 fn main() {
     rosrust::init("vision_perception");
-    let ros_home = std::env::var("ROS_HOME").unwrap_or_else(|_| format!("{}/.ros", std::env::var("HOME").unwrap_or_else(|_| ".".into())));
+    let ros_home = std::env::var("ROS_HOME").unwrap_or_else(|_| {
+        format!("{}/.ros", std::env::var("HOME").unwrap_or_else(|_| ".".into()))
+    });
     let model_dir: String = param("~model_dir", String::new());
     let affordances: String = param("~affordances", String::new());
     let debug_dir: String = param("~debug_image_dir", String::new());
     let time_of_day: String = param("~time_of_day", String::new());
     let settings = Settings {
-        model_dir: if model_dir.is_empty() { models::default_dir() } else { PathBuf::from(model_dir) },
+        model_dir: if model_dir.is_empty() {
+            models::default_dir()
+        } else {
+            PathBuf::from(model_dir)
+        },
         threads: param("~threads", 2i32).max(1) as usize,
         max_age: param_f64("~max_age", 1.0),
         sync_slop: param_f64("~sync_slop", 0.15),
@@ -364,17 +449,31 @@ fn main() {
         time_of_day: if time_of_day.is_empty() {
             None
         } else {
-            Some(parse_hhmm(&time_of_day).unwrap_or_else(|| fail(format!("~time_of_day: {time_of_day:?} is not HH:MM"))))
+            Some(
+                parse_hhmm(&time_of_day)
+                    .unwrap_or_else(|| fail(format!("~time_of_day: {time_of_day:?} is not HH:MM"))),
+            )
         },
         suggestion_duration: param_f64("~suggestion_duration", 30.0),
     };
     if let Some(d) = &settings.debug_image_dir {
-        std::fs::create_dir_all(d).unwrap_or_else(|e| fail(format!("~debug_image_dir {}: {e}", d.display())));
-        rosrust::ros_warn!("vision_perception: ~debug_image_dir is set: annotated camera frames are written to {}", d.display());
+        std::fs::create_dir_all(d)
+            .unwrap_or_else(|e| fail(format!("~debug_image_dir {}: {e}", d.display())));
+        rosrust::ros_warn!(
+            "vision_perception: ~debug_image_dir is set: annotated camera frames are written to {}",
+            d.display()
+        );
     }
-    let default_aff = concat!(env!("CARGO_MANIFEST_DIR"), "/../../catkin_ws/src/considerate/config/affordances.yaml");
-    let table = AffordanceTable::load(Path::new(if affordances.is_empty() { default_aff } else { &affordances }))
-        .unwrap_or_else(|e| fail(format!("~affordances: {e}")));
+    let default_aff = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../catkin_ws/src/considerate/config/affordances.yaml"
+    );
+    let table = AffordanceTable::load(Path::new(if affordances.is_empty() {
+        default_aff
+    } else {
+        &affordances
+    }))
+    .unwrap_or_else(|e| fail(format!("~affordances: {e}")));
     let rooms = load_or_fail("~rooms", &param("~rooms", String::new()), Rooms::load);
     let graph = load_or_fail("~graph", &param("~graph", String::new()), |p| {
         let text = std::fs::read_to_string(p).map_err(|e| format!("{}: {e}", p.display()))?;
@@ -382,26 +481,41 @@ fn main() {
     });
     let mut config = Config::default();
     config.identity_threshold = param_f64("~identity_threshold", config.identity_threshold);
-    config.person_confidence = param_f64("~person_confidence", config.person_confidence as f64) as f32;
-    config.thresholds.confidence = param_f64("~confidence", config.thresholds.confidence as f64) as f32;
+    config.person_confidence =
+        param_f64("~person_confidence", config.person_confidence as f64) as f32;
+    config.thresholds.confidence =
+        param_f64("~confidence", config.thresholds.confidence as f64) as f32;
     config.thresholds.nms_iou = param_f64("~nms_iou", config.thresholds.nms_iou as f64) as f32;
     config.keypoint_score = param_f64("~keypoint_score", config.keypoint_score as f64) as f32;
     let id_file: String = param("~id_file", format!("{ros_home}/considerate/vision_next_id"));
-    let unix = std::time::SystemTime::now().duration_since(std::time::UNIX_EPOCH).map_or(0, |d| d.as_secs());
-    let ids = PersistentIds::open(if id_file.is_empty() { None } else { Some(PathBuf::from(&id_file)) }, unix).unwrap_or_else(|e| fail(e));
-    let outbox_file = outbox_path(param("~outbox_file", None::<String>), &id_file, &ros_home, "vision");
+    let unix = std::time::SystemTime::now()
+        .duration_since(std::time::UNIX_EPOCH)
+        .map_or(0, |d| d.as_secs());
+    let ids = PersistentIds::open(
+        if id_file.is_empty() { None } else { Some(PathBuf::from(&id_file)) },
+        unix,
+    )
+    .unwrap_or_else(|e| fail(e));
+    let outbox_file =
+        outbox_path(param("~outbox_file", None::<String>), &id_file, &ros_home, "vision");
     let policy = Policy {
         stable_frames: param("~stable_frames", 3i32).max(1) as u32,
         min_interval_s: param_f64("~suggestion_interval", 600.0),
     };
 
     let pubs = Pubs {
-        detections: rosrust::publish("/considerate/vision/detections", 10).unwrap_or_else(|e| fail(format!("advertise /considerate/vision/detections: {e}"))),
-        skeletons: rosrust::publish("/considerate/vision/skeletons", 10).unwrap_or_else(|e| fail(format!("advertise /considerate/vision/skeletons: {e}"))),
-        people: rosrust::publish("/considerate/vision/people", 10).unwrap_or_else(|e| fail(format!("advertise /considerate/vision/people: {e}"))),
-        image: rosrust::publish("/considerate/vision/image", 2).unwrap_or_else(|e| fail(format!("advertise /considerate/vision/image: {e}"))),
-        status: rosrust::publish("/considerate/vision/status", 10).unwrap_or_else(|e| fail(format!("advertise /considerate/vision/status: {e}"))),
-        say: rosrust::publish("/considerate/say", 10).unwrap_or_else(|e| fail(format!("advertise /considerate/say: {e}"))),
+        detections: rosrust::publish("/considerate/vision/detections", 10)
+            .unwrap_or_else(|e| fail(format!("advertise /considerate/vision/detections: {e}"))),
+        skeletons: rosrust::publish("/considerate/vision/skeletons", 10)
+            .unwrap_or_else(|e| fail(format!("advertise /considerate/vision/skeletons: {e}"))),
+        people: rosrust::publish("/considerate/vision/people", 10)
+            .unwrap_or_else(|e| fail(format!("advertise /considerate/vision/people: {e}"))),
+        image: rosrust::publish("/considerate/vision/image", 2)
+            .unwrap_or_else(|e| fail(format!("advertise /considerate/vision/image: {e}"))),
+        status: rosrust::publish("/considerate/vision/status", 10)
+            .unwrap_or_else(|e| fail(format!("advertise /considerate/vision/status: {e}"))),
+        say: rosrust::publish("/considerate/say", 10)
+            .unwrap_or_else(|e| fail(format!("advertise /considerate/say: {e}"))),
     };
     let mut status_pub = pubs.status.clone();
     status_pub.set_latching(true);
@@ -438,7 +552,13 @@ fn main() {
                 let mut tree = t.lock().unwrap_or_else(|e| e.into_inner());
                 for x in &m.transforms {
                     if let Some(i) = iso(&x.transform) {
-                        tree.set(&x.header.frame_id, &x.child_frame_id, i, sec(&x.header.stamp), is_static);
+                        tree.set(
+                            &x.header.frame_id,
+                            &x.child_frame_id,
+                            i,
+                            sec(&x.header.stamp),
+                            is_static,
+                        );
                     }
                 }
             })
@@ -495,7 +615,8 @@ fn main() {
         tf,
         people_db: PeopleDb::default(),
         generator: Generator::new(policy),
-        outbox: Outbox::new(ids, VISION_ID_BASE, outbox_file, "vision_perception").unwrap_or_else(|e| fail(e)),
+        outbox: Outbox::new(ids, VISION_ID_BASE, outbox_file, "vision_perception")
+            .unwrap_or_else(|e| fail(e)),
         priorities: PriorityTable::default(),
         frames: 0,
         skipped: 0,
@@ -520,12 +641,16 @@ fn main() {
     while rosrust::is_ok() {
         let snapshot = {
             let g = lock.lock().unwrap_or_else(|e| e.into_inner());
-            let (g, _) = cv.wait_timeout_while(g, Duration::from_millis(500), |g| !g.fresh).unwrap_or_else(|e| e.into_inner());
+            let (g, _) = cv
+                .wait_timeout_while(g, Duration::from_millis(500), |g| !g.fresh)
+                .unwrap_or_else(|e| e.into_inner());
             // The frame's other messages come on other connections and may still be on
             // their way: give them a moment before judging the frame incomplete.
             let slop = node.settings.sync_slop;
             let (mut g, _) = cv
-                .wait_timeout_while(g, Duration::from_millis(300), |g| g.fresh && !complete(g, slop))
+                .wait_timeout_while(g, Duration::from_millis(300), |g| {
+                    g.fresh && !complete(g, slop)
+                })
                 .unwrap_or_else(|e| e.into_inner());
             if !g.fresh {
                 None
@@ -552,7 +677,8 @@ fn main() {
                         node.frames += 1;
                         node.recent.push_back(Instant::now());
                         node.last_reason.clear();
-                        let header = frame.top.as_ref().map(|m| m.header.clone()).unwrap_or_default();
+                        let header =
+                            frame.top.as_ref().map(|m| m.header.clone()).unwrap_or_default();
                         node.publish(&r, &header, &pubs);
                         node.act(&r, &pubs);
                         node.status(&pubs, Some(&r));

@@ -48,7 +48,9 @@ fn household() -> HumanDb {
 
 fn peak_memory_kib() -> Option<(u64, u64)> {
     let status = std::fs::read_to_string("/proc/self/status").ok()?;
-    let field = |key: &str| status.lines().find(|l| l.starts_with(key))?.split_whitespace().nth(1)?.parse::<u64>().ok();
+    let field = |key: &str| {
+        status.lines().find(|l| l.starts_with(key))?.split_whitespace().nth(1)?.parse::<u64>().ok()
+    };
     Some((field("VmHWM:")?, field("VmRSS:")?))
 }
 
@@ -97,8 +99,16 @@ fn main() {
         whole,
         1e6 / whole
     );
-    println!("VADER alone:     {:>10.0} sentences/s  ({:.2} us each)", sentiment_only, 1e6 / sentiment_only);
-    println!("target:          {:>10} sentences/s  -> {}", 10_000, if whole >= 10_000.0 { "met" } else { "NOT met" });
+    println!(
+        "VADER alone:     {:>10.0} sentences/s  ({:.2} us each)",
+        sentiment_only,
+        1e6 / sentiment_only
+    );
+    println!(
+        "target:          {:>10} sentences/s  -> {}",
+        10_000,
+        if whole >= 10_000.0 { "met" } else { "NOT met" }
+    );
     match peak_memory_kib() {
         Some((hwm, rss)) => println!(
             "memory: peak resident (VmHWM) {:.1} MiB, now (VmRSS) {:.1} MiB",

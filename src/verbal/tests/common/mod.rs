@@ -16,7 +16,8 @@ pub fn household() -> HumanDb {
 
 /// Nodes 0..=8 of the household graph, joined in a line (only ids matter here).
 pub fn graph() -> Graph {
-    let nodes = (0..=8).map(|id| NodeSpec { id, name: format!("n{id}"), x: None, y: None }).collect();
+    let nodes =
+        (0..=8).map(|id| NodeSpec { id, name: format!("n{id}"), x: None, y: None }).collect();
     let edges = (0..8).map(|id| EdgeSpec { from: id, to: id + 1, length: Some(1.0) }).collect();
     Graph::from_spec(&GraphSpec { nodes, edges }, "graph").expect("test graph")
 }

@@ -12,8 +12,8 @@ use std::time::Instant;
 use considerate_vision::activity::AffordanceTable;
 use considerate_vision::cv::read_image;
 use considerate_vision::image::{DepthImage, RgbImage};
-use considerate_vision::models;
 use considerate_vision::localize::{DepthView, Intrinsics};
+use considerate_vision::models;
 use considerate_vision::pipeline::{Config, Perception};
 use considerate_vision::runtime::{Networks, Options};
 use nalgebra::Isometry3;
@@ -51,19 +51,27 @@ fn main() {
             (img.crop(0, 0, 320, 240), img.crop(0, 240, 320, 480))
         })
         .collect();
-    let aff = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../catkin_ws/src/considerate/config/affordances.yaml");
+    let aff = Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("../../catkin_ws/src/considerate/config/affordances.yaml");
     let table = AffordanceTable::load(&aff).unwrap_or_else(|e| panic!("{e}"));
     let t = Instant::now();
-    let networks = Networks::load(&models::default_dir(), &Options { threads }).unwrap_or_else(|e| {
-        eprintln!("vision_bench: {e}");
-        std::process::exit(2)
-    });
+    let networks =
+        Networks::load(&models::default_dir(), &Options { threads }).unwrap_or_else(|e| {
+            eprintln!("vision_bench: {e}");
+            std::process::exit(2)
+        });
     let load_ms = t.elapsed().as_secs_f64() * 1000.0;
     let mut p = Perception { networks, table, rooms: None, config: Config::default() };
     let mut depth = DepthImage::new(320, 240);
     depth.data.iter_mut().for_each(|d| *d = 2.0);
     let k = Intrinsics::from_fov(320, 240, 57.2);
-    let view = DepthView { depth: &depth, depth_k: Intrinsics::from_fov(320, 240, 58.0), top_k: k, optical_to_map: Isometry3::identity(), top_to_depth: Isometry3::identity() };
+    let view = DepthView {
+        depth: &depth,
+        depth_k: Intrinsics::from_fov(320, 240, 58.0),
+        top_k: k,
+        optical_to_map: Isometry3::identity(),
+        top_to_depth: Isometry3::identity(),
+    };
     // Warm-up: the first runs allocate and pick kernels.
     for (a, b) in pairs.iter().take(3) {
         p.process(a, b, Some(&view), &[], &|_| None).unwrap();

@@ -26,10 +26,11 @@ fn main() {
         }
     }
     let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../catkin_ws/src/considerate");
-    let mut nets = Networks::load(&models::default_dir(), &Options::default()).unwrap_or_else(|e| {
-        eprintln!("vision_eval: {e}");
-        std::process::exit(2)
-    });
+    let mut nets =
+        Networks::load(&models::default_dir(), &Options::default()).unwrap_or_else(|e| {
+            eprintln!("vision_eval: {e}");
+            std::process::exit(2)
+        });
     let dir = models::default_dir().join("eval_images");
     let report = photo_eval::run(&mut nets, &root, &dir, png.as_deref()).unwrap_or_else(|e| {
         eprintln!("vision_eval: {e}");

@@ -31,11 +31,24 @@ fn main() {
     let mut args = std::env::args().skip(1);
     while let Some(a) = args.next() {
         match a.as_str() {
-            "--points" => points = args.next().and_then(|v| v.parse().ok()).filter(|&n| n > 0).unwrap_or_else(|| usage()),
-            "--threads" => threads = args.next().and_then(|v| v.parse().ok()).unwrap_or_else(|| usage()),
+            "--points" => {
+                points = args
+                    .next()
+                    .and_then(|v| v.parse().ok())
+                    .filter(|&n| n > 0)
+                    .unwrap_or_else(|| usage())
+            }
+            "--threads" => {
+                threads = args.next().and_then(|v| v.parse().ok()).unwrap_or_else(|| usage())
+            }
             "--png" => png = Some(args.next().map(PathBuf::from).unwrap_or_else(|| usage())),
             "--pose" => {
-                let v: Vec<f64> = args.next().unwrap_or_else(|| usage()).split(',').filter_map(|s| s.trim().parse().ok()).collect();
+                let v: Vec<f64> = args
+                    .next()
+                    .unwrap_or_else(|| usage())
+                    .split(',')
+                    .filter_map(|s| s.trim().parse().ok())
+                    .collect();
                 if v.len() != 3 {
                     usage();
                 }
@@ -49,7 +62,8 @@ fn main() {
         std::process::exit(1)
     };
     let mut house = Household::load().unwrap_or_else(|e| fail(e));
-    let networks = Networks::load(&models::default_dir(), &Options { threads }).unwrap_or_else(|e| fail(e));
+    let networks =
+        Networks::load(&models::default_dir(), &Options { threads }).unwrap_or_else(|e| fail(e));
     let table = house.table.clone();
     let rooms = Some(house.rooms.clone());
     let mut perception = Perception { networks, table, rooms, config: Config::default() };
@@ -63,7 +77,10 @@ fn main() {
         pose.x,
         pose.y,
         pose.yaw.to_degrees(),
-        house.rooms.place(pose.x, pose.y, 0.4, |id| house.node_xy(id)).map_or("no room".to_string(), |p| p.room),
+        house
+            .rooms
+            .place(pose.x, pose.y, 0.4, |id| house.node_xy(id))
+            .map_or("no room".to_string(), |p| p.room),
         free
     );
     if free < SQUARE_NEAR + SQUARE_SIDE + 0.8 {
@@ -75,7 +92,18 @@ fn main() {
     );
     println!(
         "{:>3} {:>6} {:>6}   {:>6} {:>6}   {:>6} {:>6}   {:>6} {:>7} {:>7} {:>5} {:>4}  room",
-        "#", "ahead", "left", "map x", "map y", "est x", "est y", "error", "d_ahead", "d_left", "conf", "pers"
+        "#",
+        "ahead",
+        "left",
+        "map x",
+        "map y",
+        "est x",
+        "est y",
+        "error",
+        "d_ahead",
+        "d_left",
+        "conf",
+        "pers"
     );
     // One warm-up frame: the first run allocates and picks kernels.
     let _ = run_point(&mut perception, &mut house, &pose, square(1)[0]).unwrap_or_else(|e| fail(e));
@@ -84,13 +112,19 @@ fn main() {
     let pts = square(points);
     let shots: Vec<usize> = (0..4).map(|k| k * points / 4).collect();
     for (i, &xy) in pts.iter().enumerate() {
-        let (r, views, frame) = run_point(&mut perception, &mut house, &pose, xy).unwrap_or_else(|e| fail(e));
+        let (r, views, frame) =
+            run_point(&mut perception, &mut house, &pose, xy).unwrap_or_else(|e| fail(e));
         let (ex, ey, da, dl) = match r.estimate {
             Some(e) => {
                 let (a, l) = pose.from_map(e.x, e.y);
                 bias.0 += a - xy.0;
                 bias.1 += l - xy.1;
-                (format!("{:6.2}", e.x), format!("{:6.2}", e.y), format!("{:+7.3}", a - xy.0), format!("{:+7.3}", l - xy.1))
+                (
+                    format!("{:6.2}", e.x),
+                    format!("{:6.2}", e.y),
+                    format!("{:+7.3}", a - xy.0),
+                    format!("{:+7.3}", l - xy.1),
+                )
             }
             None => ("-".into(), "-".into(), "-".into(), "-".into()),
         };
@@ -109,7 +143,11 @@ fn main() {
         if let (Some(dir), true) = (&png, shots.contains(&i)) {
             let (stitched, _) = stitch(&views.top, &views.bottom).unwrap_or_else(|e| fail(e));
             let ann = annotate(&frame).unwrap_or_else(|e| fail(e));
-            for (name, img) in [("view", &stitched), ("annotated", &ann), ("depth", &depth_to_grey(&views.depth, 6.0))] {
+            for (name, img) in [
+                ("view", &stitched),
+                ("annotated", &ann),
+                ("depth", &depth_to_grey(&views.depth, 6.0)),
+            ] {
                 let path = dir.join(format!("point{i:02}_{name}.png"));
                 write_png(&path, img).unwrap_or_else(|e| fail(e));
                 println!("    wrote {}", path.display());
@@ -128,7 +166,11 @@ fn main() {
     println!("detected              {:>7}/{:<2}", s.detected, s.points);
     if s.detected > 0 {
         let k = s.detected as f64;
-        println!("mean offset (robot frame): {:+.3} m ahead, {:+.3} m left", bias.0 / k, bias.1 / k);
+        println!(
+            "mean offset (robot frame): {:+.3} m ahead, {:+.3} m left",
+            bias.0 / k,
+            bias.1 / k
+        );
     }
     println!("time per frame: render {render:.1} ms (3 cameras), pipeline {process:.1} ms ({threads} threads)");
 }

@@ -21,7 +21,9 @@ use considerate_vision::sim_localization::{photo_sprite, repo_path, Household, P
 use considerate_vision::sim_people::{self, clearance, viewpoint};
 
 fn usage() -> ! {
-    eprintln!("vision_shirts [--people FILE] [--db FILE] [--distance D]... [--threads T] [--png DIR]");
+    eprintln!(
+        "vision_shirts [--people FILE] [--db FILE] [--distance D]... [--threads T] [--png DIR]"
+    );
     std::process::exit(2)
 }
 
@@ -36,8 +38,15 @@ fn main() {
         match a.as_str() {
             "--people" => people_file = args.next().map(PathBuf::from).unwrap_or_else(|| usage()),
             "--db" => db = args.next().filter(|s| !s.is_empty()).map(PathBuf::from),
-            "--distance" => distances.push(args.next().and_then(|v| v.parse().ok()).filter(|d: &f64| *d > 0.5).unwrap_or_else(|| usage())),
-            "--threads" => threads = args.next().and_then(|v| v.parse().ok()).unwrap_or_else(|| usage()),
+            "--distance" => distances.push(
+                args.next()
+                    .and_then(|v| v.parse().ok())
+                    .filter(|d: &f64| *d > 0.5)
+                    .unwrap_or_else(|| usage()),
+            ),
+            "--threads" => {
+                threads = args.next().and_then(|v| v.parse().ok()).unwrap_or_else(|| usage())
+            }
             "--png" => png = Some(args.next().map(PathBuf::from).unwrap_or_else(|| usage())),
             _ => usage(),
         }
@@ -56,9 +65,16 @@ fn main() {
     };
     let mut house = Household::load().unwrap_or_else(|e| fail(e));
     let sprite = photo_sprite().unwrap_or_else(|e| fail(e));
-    sim_people::dress(&mut house.scene, &sprite, &PHOTO_JACKET, &people).unwrap_or_else(|e| fail(e));
-    let networks = Networks::load(&models::default_dir(), &Options { threads }).unwrap_or_else(|e| fail(e));
-    let mut perception = Perception { networks, table: house.table.clone(), rooms: Some(house.rooms.clone()), config: Config::default() };
+    sim_people::dress(&mut house.scene, &sprite, &PHOTO_JACKET, &people)
+        .unwrap_or_else(|e| fail(e));
+    let networks =
+        Networks::load(&models::default_dir(), &Options { threads }).unwrap_or_else(|e| fail(e));
+    let mut perception = Perception {
+        networks,
+        table: house.table.clone(),
+        rooms: Some(house.rooms.clone()),
+        config: Config::default(),
+    };
     if let Some(dir) = &png {
         std::fs::create_dir_all(dir).unwrap_or_else(|e| fail(format!("{}: {e}", dir.display())));
         for (p, outfit) in people.iter().zip(&house.scene.outfits) {
@@ -66,7 +82,11 @@ fn main() {
             write_png(&path, &outfit.image).unwrap_or_else(|e| fail(e));
         }
     }
-    println!("{} known shirts from {}", known.len(), db.as_ref().map_or("nowhere".into(), |p| p.display().to_string()));
+    println!(
+        "{} known shirts from {}",
+        known.len(),
+        db.as_ref().map_or("nowhere".into(), |p| p.display().to_string())
+    );
     let mut seeds = Vec::new();
     let mut failures = 0;
     for p in &people {
@@ -88,7 +108,9 @@ fn main() {
             };
             let views = house.scene.render(&house.rig, &pose);
             let node_xy = |id: i64| house.node_xy(id);
-            let r = perception.process(&views.top, &views.bottom, Some(&views.depth_view()), &known, &node_xy).unwrap_or_else(|e| fail(e));
+            let r = perception
+                .process(&views.top, &views.bottom, Some(&views.depth_view()), &known, &node_xy)
+                .unwrap_or_else(|e| fail(e));
             // The person nearest to where this one stands (of two boxes YOLO
             // may keep of one body, the recognised one).
             let seen = r
@@ -96,17 +118,26 @@ fn main() {
                 .iter()
                 .filter_map(|q| q.position.map(|pos| ((pos.x - p.x).hypot(pos.y - p.y), q)))
                 .filter(|(e, _)| *e < 0.5)
-                .min_by(|a, b| (a.1.identity.is_none(), a.0).partial_cmp(&(b.1.identity.is_none(), b.0)).unwrap_or(std::cmp::Ordering::Equal));
-            let robot = format!("robot ({:.2}, {:.2}, {:.0} deg)", pose.x, pose.y, pose.yaw.to_degrees());
+                .min_by(|a, b| {
+                    (a.1.identity.is_none(), a.0)
+                        .partial_cmp(&(b.1.identity.is_none(), b.0))
+                        .unwrap_or(std::cmp::Ordering::Equal)
+                });
+            let robot =
+                format!("robot ({:.2}, {:.2}, {:.0} deg)", pose.x, pose.y, pose.yaw.to_degrees());
             match seen {
                 Some((err, q)) => {
-                    let who = q.identity.as_ref().map_or("unknown".to_string(), |id| format!("{} ({:.0})", id.name, id.distance));
+                    let who = q.identity.as_ref().map_or("unknown".to_string(), |id| {
+                        format!("{} ({:.0})", id.name, id.distance)
+                    });
                     println!(
                         "    {d:.1} m, {robot}: error {err:.3} m, {}, shirt {:?}, recognised as {who}",
                         q.place.as_ref().map_or("no room".to_string(), |pl| format!("{} node {}", pl.room, pl.node.unwrap_or(-1))),
                         q.shirt
                     );
-                    if !known.is_empty() && q.identity.as_ref().map(|id| id.name.as_str()) != Some(p.name.as_str()) {
+                    if !known.is_empty()
+                        && q.identity.as_ref().map(|id| id.name.as_str()) != Some(p.name.as_str())
+                    {
                         failures += 1;
                     }
                     if k == 0 {
@@ -116,13 +147,17 @@ fn main() {
                     }
                 }
                 None => {
-                    println!("    {d:.1} m, {robot}: not located ({} detections)", r.detections.len());
+                    println!(
+                        "    {d:.1} m, {robot}: not located ({} detections)",
+                        r.detections.len()
+                    );
                     failures += 1;
                 }
             }
             if let Some(dir) = &png {
                 let path = dir.join(format!("{}_{d:.1}m.png", p.name.to_lowercase()));
-                write_png(&path, &annotate(&r).unwrap_or_else(|e| fail(e))).unwrap_or_else(|e| fail(e));
+                write_png(&path, &annotate(&r).unwrap_or_else(|e| fail(e)))
+                    .unwrap_or_else(|e| fail(e));
             }
         }
     }
@@ -135,7 +170,9 @@ fn main() {
             alone.scene.people = vec![considerate_vision::sim_camera::Person::at(p.x, p.y)];
             let views = alone.scene.render(&alone.rig, &pose);
             let node_xy = |id: i64| alone.node_xy(id);
-            let r = perception.process(&views.top, &views.bottom, Some(&views.depth_view()), &[], &node_xy).unwrap_or_else(|e| fail(e));
+            let r = perception
+                .process(&views.top, &views.bottom, Some(&views.depth_view()), &[], &node_xy)
+                .unwrap_or_else(|e| fail(e));
             match r.people.iter().find_map(|q| q.shirt) {
                 Some(s) => {
                     println!("the photo's own anorak (untinted): shirt {s:?}");
@@ -145,7 +182,10 @@ fn main() {
             }
         }
     }
-    println!("\nshirt_color (chest, right shoulder, left shoulder) measured at {:.1} m:", distances[0]);
+    println!(
+        "\nshirt_color (chest, right shoulder, left shoulder) measured at {:.1} m:",
+        distances[0]
+    );
     for (name, s) in seeds.iter().filter(|(n, _)| n != "(photo)") {
         let flat: Vec<String> = s.iter().flatten().map(|c| c.to_string()).collect();
         // How far this shirt is from everybody else's (Eq. 3-10; the same person is below 200).
@@ -154,7 +194,8 @@ fn main() {
             .filter(|(n, _)| n != name)
             .filter_map(|(n, o)| shirt_distance(s, o).map(|d| (d, n)))
             .min_by(|a, b| a.0.total_cmp(&b.0));
-        let other = nearest.map_or(String::new(), |(d, n)| format!("   # nearest other: {n}, {d:.0}"));
+        let other =
+            nearest.map_or(String::new(), |(d, n)| format!("   # nearest other: {n}, {d:.0}"));
         println!("  {name}: shirt_color: [{}]{other}", flat.join(", "));
     }
     if failures > 0 {
