@@ -115,14 +115,14 @@ pub fn run(argv: &[String]) -> Result<(), String> {
         let mut exec = Executive::new(household.clone(), household.node(0).id, cfg, None)
             .map_err(|e| e.to_string())?;
         for x in &xs[..n] {
-            exec.add(x.clone(), 0.0).map_err(|e| e.to_string())?;
+            exec.add(x.clone()).map_err(|e| e.to_string())?;
         }
         exec.tick(0.0);
         let mut times = Vec::new();
         for (k, x) in xs[n..].iter().enumerate() {
             let now = 0.01 * (k + 1) as f64;
             let t = Instant::now();
-            exec.add(x.clone(), now).map_err(|e| e.to_string())?;
+            exec.add(x.clone()).map_err(|e| e.to_string())?;
             let cmds = exec.tick(now);
             times.push(t.elapsed().as_secs_f64() * 1e3);
             std::hint::black_box(cmds);

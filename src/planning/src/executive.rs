@@ -229,15 +229,15 @@ impl Executive {
         }
     }
 
-    /// A new instruction. Rejected ones change nothing and return the reason.
-    pub fn add(&mut self, x: Instruction, now: f64) -> Result<Vec<Command>> {
+    /// A new instruction (its arrival time is its own `t_arrive`). Rejected ones change
+    /// nothing and return the reason.
+    pub fn add(&mut self, x: Instruction) -> Result<Vec<Command>> {
         if let Err(e) = self.buffer.add(x.clone()) {
             self.last_error = format!("rejected: {e}");
             return Err(e);
         }
         let mut out = Vec::new();
         self.record(Op::Add { instruction: x }, &mut out);
-        let _ = now;
         self.needs_replan = true;
         Ok(out)
     }

@@ -111,7 +111,7 @@ fn run(w: &mut World, mut todo: Vec<Instruction>, limit: f64) {
     let mut next = 0;
     while w.t < limit {
         while next < todo.len() && todo[next].start_time <= w.t {
-            let c = w.exec.add(todo[next].clone(), w.t).unwrap();
+            let c = w.exec.add(todo[next].clone()).unwrap();
             w.apply(c);
             next += 1;
         }
@@ -178,7 +178,7 @@ fn a_restart_loses_nothing_and_does_nothing_twice() {
     let xs = instructions(7, 8, None, 0.25);
     let mut w = world(2, Some(path.clone()), 0.35);
     for x in &xs {
-        let c = w.exec.add(x.clone(), 0.0).unwrap();
+        let c = w.exec.add(x.clone()).unwrap();
         w.apply(c);
     }
     while w.completions.len() < 3 {
@@ -215,7 +215,7 @@ fn a_node_that_cannot_be_reached_is_reported_and_served_later() {
     let mut w = world(0, None, 0.35);
     w.nav.failing = vec![kitchen];
     for x in &xs {
-        let c = w.exec.add(x.clone(), 0.0).unwrap();
+        let c = w.exec.add(x.clone()).unwrap();
         w.apply(c);
     }
     for _ in 0..6000 {
@@ -237,7 +237,7 @@ fn a_blocked_edge_is_driven_around() {
     let mut w = world(0, None, 0.35);
     let mut x = instructions(1, 1, None, 0.0).remove(0);
     x.destination = 4; // living room, behind the alley
-    let c = w.exec.add(x, 0.0).unwrap();
+    let c = w.exec.add(x).unwrap();
     w.apply(c);
     let mut failures = 0;
     while w.completions.is_empty() && w.t < 5_000.0 {
@@ -260,7 +260,7 @@ fn a_blocked_edge_is_driven_around() {
 fn bad_input_is_rejected_and_changes_nothing() {
     let mut w = world(0, None, 0.35);
     let good = instructions(5, 1, None, 0.0).remove(0);
-    w.exec.add(good.clone(), 0.0).unwrap();
+    w.exec.add(good.clone()).unwrap();
     let bad = [
         Instruction { destination: 99, id: 50, ..good.clone() },
         Instruction { gamma: f64::NAN, id: 51, ..good.clone() },
@@ -270,7 +270,7 @@ fn bad_input_is_rejected_and_changes_nothing() {
         good.clone(),
     ];
     for b in bad {
-        assert!(w.exec.add(b, 0.0).is_err());
+        assert!(w.exec.add(b).is_err());
     }
     assert_eq!(w.exec.buffer().tasks().len(), 1);
     assert!(w.exec.status().last_error.starts_with("rejected"));
@@ -282,7 +282,7 @@ fn cancelling_stops_the_work_and_its_chain() {
     let mut a = instructions(9, 3, None, 0.0);
     a[1].previous_id = Some(a[0].id);
     for x in &a {
-        let c = w.exec.add(x.clone(), 0.0).unwrap();
+        let c = w.exec.add(x.clone()).unwrap();
         w.apply(c);
     }
     let c = w.exec.cancel(a[0].id, "not needed", 0.0).unwrap();
@@ -299,7 +299,7 @@ fn an_instruction_launched_in_the_future_waits_for_its_time() {
     let mut later = instructions(11, 1, None, 0.0).remove(0);
     later.start_time = 500.0;
     later.destination = 0; // right here: it would run at once if planned early
-    let c = w.exec.add(later.clone(), 0.0).unwrap();
+    let c = w.exec.add(later.clone()).unwrap();
     w.apply(c);
     for _ in 0..2000 {
         w.step(0.05); // 100 s

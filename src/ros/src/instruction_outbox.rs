@@ -13,7 +13,7 @@ use std::time::{Duration, Instant};
 use rosrust_msg::considerate_msgs::Instruction;
 
 use crate::outbox_queue::{Ack, OutboxQueue, Settled};
-use crate::verbal_io::PersistentIds;
+use crate::persistent_ids::PersistentIds;
 
 pub struct Outbox {
     queue: OutboxQueue,

@@ -7,7 +7,9 @@ pub mod lockstep_stepper;
 pub mod move_base_client;
 pub mod nav_common;
 pub mod params;
+pub mod persistent_ids;
 pub mod planner_markers;
+pub mod state_file;
 pub mod verbal_io;
 
 use considerate_map::OccupancyGrid;

@@ -195,7 +195,7 @@ impl OutboxQueue {
             .collect::<Result<_, String>>()?;
         let text = serde_yaml_ng::to_string(&stored)
             .map_err(|e| format!("{}: cannot encode: {e}", path.display()))?;
-        crate::verbal_io::write_atomic(path, text.as_bytes())
+        crate::state_file::write_atomic(path, text.as_bytes())
     }
 }
 

@@ -36,6 +36,10 @@ pub enum VerbalError {
     Sentiment,
 }
 
+/// What the robot says when the failure is its own (a file it cannot write, say), not
+/// something about the request.
+pub const SPOKEN_INTERNAL_FAILURE: &str = "Sorry, something went wrong on my side.";
+
 impl VerbalError {
     pub fn invalid(
         origin: impl Into<String>,
@@ -61,7 +65,7 @@ impl VerbalError {
                 "Sorry, I do not know this phone yet. Please introduce yourself to me first."
             }
             VerbalError::NoDestination { .. } => "Sorry, I do not know where to find that person.",
-            _ => "Sorry, something went wrong on my side.",
+            _ => SPOKEN_INTERNAL_FAILURE,
         }
     }
 }

@@ -45,7 +45,7 @@ pub mod text;
 
 pub use analyzer::{Analysis, VerbalAnalyzer};
 pub use dictionary::Dictionary;
-pub use error::{Result, VerbalError};
+pub use error::{Result, VerbalError, SPOKEN_INTERNAL_FAILURE};
 pub use human::{Gender, Human};
 pub use human_db::{HumanDb, Registered};
 pub use ids::{IdAllocator, SequentialIds};

@@ -177,9 +177,6 @@ pub fn run(
             match estimates.get(&(c.image.clone(), k)) {
                 None => false, // the person was not detected
                 Some((label, _)) => {
-                    let gt_person =
-                        gt.images.iter().find(|i| i.file == c.image).and_then(|i| i.people.get(k));
-                    let _ = gt_person;
                     c.expect.as_ref().is_none_or(|x| {
                         x == label
                             || (matches!(x.as_str(), "standing" | "sitting" | "lying")

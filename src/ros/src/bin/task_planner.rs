@@ -19,7 +19,7 @@
 
 use considerate_planning::executive::{Command, Executive, ExecutiveConfig};
 use considerate_planning::Graph;
-use considerate_ros::instruction_msg::{from_msg, performance, task_to_msg, to_msg};
+use considerate_ros::instruction_msg::{from_msg, performance, task_to_msg};
 use considerate_ros::move_base_client::{GoalEvent, MoveBaseClient};
 use considerate_ros::params::{param, param_f64};
 use considerate_ros::planner_markers::{build, View};
@@ -239,7 +239,7 @@ fn main() {
             let result = from_msg(m, now).and_then(|x| {
                 let mut n = node.lock().expect("node state");
                 n.changed = true;
-                n.exec.add(x, now).map(|_| m.id).map_err(|e| e.to_string())
+                n.exec.add(x).map(|_| m.id).map_err(|e| e.to_string())
             });
             let mut echo = m.clone();
             match &result {
@@ -329,7 +329,6 @@ fn main() {
         graph.len(),
         buffer_file.display()
     );
-    let _ = to_msg; // re-exported for clients of the library
     let period = Duration::from_secs_f64(1.0 / rate_hz.max(1.0));
     let mut last_markers = Instant::now() - Duration::from_secs(10);
     let mut last_status = Instant::now() - Duration::from_secs(10);

@@ -19,12 +19,14 @@
 use considerate_planning::{Graph, PriorityTable};
 use considerate_ros::instruction_outbox::{outbox_path, Outbox};
 use considerate_ros::params::param;
+use considerate_ros::persistent_ids::PersistentIds;
 use considerate_ros::verbal_io::{
     device_topic, excerpt, human_from_request, human_to_msg, instruction_msg, parse_spoken_text,
-    parse_string, PersistentIds, Raw,
+    parse_string, Raw,
 };
 use considerate_verbal::{
     Dictionary, HumanDb, Registered, SequentialIds, VerbalAnalyzer, VerbalError,
+    SPOKEN_INTERNAL_FAILURE,
 };
 use rosrust_msg::considerate_msgs::{
     Instruction as InstructionMsg, ListHumans, ListHumansRes, RegisterHuman, RegisterHumanReq,
@@ -114,7 +116,7 @@ fn analyse(
         a.instructions.iter().map(instruction_msg).collect();
     let msgs = match msgs {
         Ok(m) => m,
-        Err(e) => return reject(result, e, VerbalError::Sentiment.spoken()),
+        Err(e) => return reject(result, e, SPOKEN_INTERNAL_FAILURE),
     };
     // The ids are recorded as used before anything is published.
     if !msgs.is_empty() {
@@ -124,16 +126,16 @@ fn analyse(
                 return reject(
                     result,
                     format!("id allocator moved from {first} to {f}"),
-                    VerbalError::Sentiment.spoken(),
+                    SPOKEN_INTERNAL_FAILURE,
                 )
             }
-            Err(e) => return reject(result, e, VerbalError::Sentiment.spoken()),
+            Err(e) => return reject(result, e, SPOKEN_INTERNAL_FAILURE),
         }
     }
     // Queued (on disk) before the speaker is told yes; a chain goes out in order.
     for m in &msgs {
         if let Err(e) = s.outbox.push(m.clone()) {
-            return reject(result, e, VerbalError::Sentiment.spoken());
+            return reject(result, e, SPOKEN_INTERNAL_FAILURE);
         }
     }
     s.outbox.flush();

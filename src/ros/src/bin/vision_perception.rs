@@ -21,7 +21,7 @@ use considerate_planning::priority::PriorityTable;
 use considerate_ros::instruction_outbox::{outbox_path, Outbox};
 use considerate_ros::nav_common::sec;
 use considerate_ros::params::{param, param_f64};
-use considerate_ros::verbal_io::PersistentIds;
+use considerate_ros::persistent_ids::PersistentIds;
 use considerate_ros::vision_io::*;
 use considerate_ros::vision_people_db::{service_up, PeopleDb};
 use considerate_vision::activity::AffordanceTable;
@@ -574,10 +574,9 @@ fn main() {
             return refuse("name is empty".into());
         }
         let seen = lu.lock().unwrap_or_else(|e| e.into_inner()).clone();
-        let Some((colours, at)) = seen.filter(|(_, t)| t.elapsed() < Duration::from_secs(10)) else {
+        let Some((colours, _)) = seen.filter(|(_, t)| t.elapsed() < Duration::from_secs(10)) else {
             return refuse("no unknown person with visible shoulders and chest in the last 10 s".into());
         };
-        let _ = at;
         let device = if req.device_address.is_empty() { format!("enrolled:{}", req.name.trim().to_lowercase()) } else { req.device_address.clone() };
         let human = Human {
             name: req.name.trim().to_string(),
