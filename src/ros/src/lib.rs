@@ -9,6 +9,8 @@ pub mod nav_common;
 pub mod params;
 pub mod persistent_ids;
 pub mod planner_markers;
+pub mod publish;
+pub mod ros_rate;
 pub mod state_file;
 pub mod verbal_io;
 

@@ -246,6 +246,7 @@ impl Member {
         let (tx, rx) = channel();
         let tx = Mutex::new(tx);
         let step_sub = rosrust::subscribe(STEP_TOPIC, 100, move |m: LockstepStep| {
+            // fails only once the receiver is gone, at shutdown
             let _ = lock(&tx).send(m);
         })?;
         let ack = rosrust::publish(ACK_TOPIC, 100)?;

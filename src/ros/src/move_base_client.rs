@@ -8,6 +8,7 @@
 //! are ignored. A goal the server never acknowledges in its status within
 //! `LOST_AFTER` is reported lost.
 
+use crate::publish::SendLogged;
 use rosrust_msg::actionlib_msgs::{GoalID, GoalStatus, GoalStatusArray};
 use rosrust_msg::geometry_msgs::{Point, Pose, PoseStamped, Quaternion};
 use rosrust_msg::move_base_msgs::{
@@ -164,7 +165,7 @@ impl MoveBaseClient {
     pub fn cancel(&self) {
         let id = self.shared.lock().expect("client state").current.take();
         if let Some(id) = id {
-            let _ = self.cancel_pub.send(GoalID { stamp: rosrust::Time::new(), id });
+            self.cancel_pub.send_logged(GoalID { stamp: rosrust::Time::new(), id });
         }
     }
 

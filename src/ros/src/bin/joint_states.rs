@@ -2,6 +2,7 @@
 //! publishes every movable joint (revolute, continuous, prismatic) on `joint_states`, so
 //! robot_state_publisher can complete the tf tree. Positions are 0 unless set in the
 //! private parameter `~positions` (a dict joint -> radians). Rate: `~rate` Hz (default 10).
+use considerate_ros::publish::SendLogged;
 use rosrust_msg::{sensor_msgs, std_msgs};
 use std::collections::HashMap;
 
@@ -51,7 +52,7 @@ fn main() {
     let publisher = rosrust::publish::<sensor_msgs::JointState>("joint_states", 10)
         .expect("advertise joint_states");
     rosrust::ros_info!("joint_states: publishing {} joints at {} Hz", joints.len(), rate_hz);
-    let rate = rosrust::rate(rate_hz.max(0.1));
+    let mut rate = considerate_ros::ros_rate::Rate::new(rate_hz.max(0.1));
     let position: Vec<f64> =
         joints.iter().map(|j| positions.get(j).copied().unwrap_or(0.0)).collect();
     while rosrust::is_ok() {
@@ -62,7 +63,9 @@ fn main() {
             velocity: vec![0.0; joints.len()],
             effort: vec![0.0; joints.len()],
         };
-        let _ = publisher.send(msg);
-        rate.sleep();
+        publisher.send_logged(msg);
+        if !rate.sleep() {
+            break;
+        }
     }
 }

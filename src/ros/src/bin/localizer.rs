@@ -18,6 +18,7 @@ use considerate_nav::sim::Wake;
 use considerate_ros::deferred::{run_deferred, run_or_defer, Deferred, Defers};
 use considerate_ros::lockstep::{self, Counted, Loop, Member};
 use considerate_ros::nav_common::*;
+use considerate_ros::publish::SendLogged;
 use rosrust_msg::{geometry_msgs, nav_msgs, sensor_msgs, std_srvs, tf2_msgs};
 use std::sync::{Arc, Mutex};
 
@@ -86,9 +87,9 @@ fn publish_estimate(s: &State, frame: &str, stamp: rosrust::Time, pubs: &Pubs) {
     };
     msg.pose.pose = ros_pose(&e.pose, 0.0);
     msg.pose.covariance = e.covariance_6x6();
-    let _ = pubs.0.send(msg);
+    pubs.0.send_logged(msg);
     let poses = s.loc.particles().iter().map(|p| ros_pose(&p.pose, 0.0)).collect();
-    let _ = pubs.1.send(geometry_msgs::PoseArray { header: header(frame, stamp), poses });
+    pubs.1.send_logged(geometry_msgs::PoseArray { header: header(frame, stamp), poses });
 }
 
 /// amcl's laser callback: the filter update at the scan's odometry, the estimate when it ran,

@@ -27,6 +27,7 @@ use considerate_nav::{Pose2D, Twist};
 use considerate_ros::deferred::{run_deferred, run_or_defer, Deferred, Defers};
 use considerate_ros::lockstep::{self, Counted, Loop, Member};
 use considerate_ros::nav_common::*;
+use considerate_ros::publish::SendLogged;
 use rosrust_msg::actionlib_msgs::{GoalID, GoalStatus as RosStatus, GoalStatusArray};
 use rosrust_msg::move_base_msgs::{
     MoveBaseActionFeedback, MoveBaseActionGoal, MoveBaseActionResult, MoveBaseFeedback,
@@ -173,7 +174,7 @@ impl State {
                 ..Default::default()
             };
             r.status = ros_status(t);
-            let _ = pubs.result.send(r);
+            pubs.result.send_logged(r);
             if status == RosStatus::ABORTED || status == RosStatus::REJECTED {
                 rosrust::ros_warn!(
                     "move_base: goal {id} {}: {text}",
@@ -354,7 +355,7 @@ fn main() {
     let _simple_sub =
         rosrust::subscribe("move_base_simple/goal", 1, move |m: geometry_msgs::PoseStamped| {
             let t = rosrust::now();
-            let _ = simple_pub.send(MoveBaseActionGoal {
+            simple_pub.send_logged(MoveBaseActionGoal {
                 header: header("", t),
                 goal_id: GoalID { stamp: t, id: String::new() },
                 goal: MoveBaseGoal { target_pose: m },
@@ -394,7 +395,8 @@ fn main() {
 
     // the control loop on the ROS clock (simulated when /use_sim_time is true)
     // free-running only: a sim-time Rate waits for the first /clock
-    let rate = (!lockstep_on).then(|| rosrust::rate(p.controller_frequency));
+    let mut rate =
+        (!lockstep_on).then(|| considerate_ros::ros_rate::Rate::new(p.controller_frequency));
     let period = 1.0 / p.controller_frequency;
     let mut member =
         lockstep_on.then(|| Member::new(&lp, Wake::NextStep, &[]).expect("join the lockstep loop"));
@@ -449,7 +451,7 @@ fn main() {
                                         pose: ros_pose(&pose, 0.0),
                                     },
                                 };
-                                let _ = pubs.feedback.send(fb);
+                                pubs.feedback.send_logged(fb);
                                 if let Some((i, r)) = out.recovery_started {
                                     rosrust::ros_warn!(
                                         "move_base: recovery behaviour {} ({})",
@@ -477,12 +479,12 @@ fn main() {
                 if plan.poses.len() != last_plan_len || end != last_plan_end {
                     last_plan_len = plan.poses.len();
                     last_plan_end = end;
-                    let _ = pubs.global_plan.send(plan_msg(&plan.poses, &global_frame, now_t));
+                    pubs.global_plan.send_logged(plan_msg(&plan.poses, &global_frame, now_t));
                 }
             }
             if s.active.is_some() {
                 if let Some(local) = s.nav.local_plan() {
-                    let _ = pubs.local_plan.send(plan_msg(&local.poses, &global_frame, now_t));
+                    pubs.local_plan.send_logged(plan_msg(&local.poses, &global_frame, now_t));
                 }
             }
             if considerate_nav::time::reached(now - last_status, status_period) || now < last_status
@@ -491,14 +493,13 @@ fn main() {
                 // actionlib keeps finished goals in the list for status_list_timeout (5 s)
                 s.goals.retain(|t| t.ended_at.is_none_or(|e| now - e < 5.0 && now >= e));
                 let status_list = s.goals.iter().map(ros_status).collect();
-                let _ =
-                    pubs.status.send(GoalStatusArray { header: header("", now_t), status_list });
+                pubs.status.send_logged(GoalStatusArray { header: header("", now_t), status_list });
             }
         }
         match (member.as_ref(), turn) {
             (Some(m), Some(t)) => m.done(t, Wake::At(t.stamp + period)),
             _ => {
-                if let Some(r) = &rate {
+                if let Some(r) = rate.as_mut() {
                     r.sleep();
                 }
             }

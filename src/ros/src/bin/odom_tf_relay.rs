@@ -12,6 +12,7 @@
 //! `~odom_frame_id` (odom) -> `~base_frame_id` (base_footprint) with the message's stamp.
 use considerate_nav::Pose2D;
 use considerate_ros::nav_common::*;
+use considerate_ros::publish::SendLogged;
 use rosrust_msg::{nav_msgs, tf2_msgs};
 
 fn main() {
@@ -34,7 +35,7 @@ fn main() {
             rosrust::ros_warn!("odom_tf_relay: odometry with NaN ignored");
             return;
         }
-        let _ = tf_pub.send(tf_message(transform(
+        tf_pub.send_logged(tf_message(transform(
             &odom_frame,
             &base_frame,
             m.header.stamp,

@@ -29,6 +29,7 @@ use considerate_planning::{by_name, simulate, Scenario};
 use considerate_ros::instruction_msg::{from_msg, to_msg};
 use considerate_ros::node_args;
 use considerate_ros::params::{param, param_f64};
+use considerate_ros::publish::SendLogged;
 use rosrust_msg::actionlib_msgs::GoalStatusArray;
 use rosrust_msg::considerate_msgs::Instruction as InstructionMsg;
 use rosrust_msg::considerate_msgs::{
@@ -208,7 +209,7 @@ fn main() {
         while next_line < speech.len() && speech[next_line].time <= t {
             let l = &speech[next_line];
             rosrust::ros_info!("scenario_player: t = {t:.1} s: {} says \"{}\"", l.device, l.text);
-            let _ = speech_pub.send(SpokenText {
+            speech_pub.send_logged(SpokenText {
                 header: Default::default(),
                 device_address: l.device.clone(),
                 text: l.text.clone(),

@@ -21,6 +21,7 @@
 //! MarkerArray, latched, in map): each simulated person as a cylinder of their shirt colour
 //! with their name beside it, for rviz.
 use considerate_ros::nav_common::{header, param, param_f64, sec, wait_for_map, yaw_of};
+use considerate_ros::publish::SendLogged;
 use considerate_ros::vision_io::{camera_info_msg, depth_to_msg, rgb_to_msg};
 use considerate_vision::sim_camera::{Pose2, Rig, Scene, URDF};
 use considerate_vision::sim_localization::{photo_sprite, PHOTO_JACKET};
@@ -145,7 +146,7 @@ fn main() {
     let mut markers_pub = rosrust::publish::<visualization_msgs::MarkerArray>("~people", 1)
         .unwrap_or_else(|e| fail(format!("advertise ~people: {e}")));
     markers_pub.set_latching(true);
-    let _ = markers_pub.send(people_markers(&people, rosrust::now()));
+    markers_pub.send_logged(people_markers(&people, rosrust::now()));
     rosrust::ros_info!(
         "sim_cameras: {} people from {}, {:.1} Hz wall clock, depth {depth_encoding}, pose from {pose_topic}",
         people.len(),
@@ -190,19 +191,19 @@ fn main() {
                 .unwrap_or_else(|e| fail(e))
         });
         if let Some(d) = depth {
-            let _ =
-                depth_info_pub.send(camera_info_msg(&rig.depth.k, mk("CameraDepth_optical_frame")));
-            let _ = depth_pub.send(d);
+            depth_info_pub
+                .send_logged(camera_info_msg(&rig.depth.k, mk("CameraDepth_optical_frame")));
+            depth_pub.send_logged(d);
         }
         if let Some(img) = bottom {
-            let _ = bottom_info_pub
-                .send(camera_info_msg(&rig.bottom.k, mk("CameraBottom_optical_frame")));
-            let _ = bottom_pub.send(rgb_to_msg(&img, mk("CameraBottom_optical_frame")));
+            bottom_info_pub
+                .send_logged(camera_info_msg(&rig.bottom.k, mk("CameraBottom_optical_frame")));
+            bottom_pub.send_logged(rgb_to_msg(&img, mk("CameraBottom_optical_frame")));
         }
         // The top image last: vision_perception takes a frame when its top image comes.
         if let Some(img) = top {
-            let _ = top_info_pub.send(camera_info_msg(&rig.top.k, mk("CameraTop_optical_frame")));
-            let _ = top_pub.send(rgb_to_msg(&img, mk("CameraTop_optical_frame")));
+            top_info_pub.send_logged(camera_info_msg(&rig.top.k, mk("CameraTop_optical_frame")));
+            top_pub.send_logged(rgb_to_msg(&img, mk("CameraTop_optical_frame")));
         }
         frames += 1;
         render_s += t.elapsed().as_secs_f64();

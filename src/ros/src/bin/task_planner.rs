@@ -23,6 +23,7 @@ use considerate_ros::instruction_msg::{from_msg, performance, task_to_msg};
 use considerate_ros::move_base_client::{GoalEvent, MoveBaseClient};
 use considerate_ros::params::{param, param_f64};
 use considerate_ros::planner_markers::{build, View};
+use considerate_ros::publish::SendLogged;
 use rosrust_msg::considerate_msgs::{
     AddInstruction, AddInstructionRes, CancelInstruction, CancelInstructionRes,
     Instruction as InstructionMsg, ListInstructions, ListInstructionsRes, PlannerStatus,
@@ -129,15 +130,15 @@ fn apply(node: &mut Node, cmds: Vec<Command>, client: &MoveBaseClient, out: &Out
                     x.function,
                     x.target
                 );
-                let _ = out.say.send(StringMsg { data: say });
-                let _ = out.tablet.send(StringMsg { data: tablet });
+                out.say.send_logged(StringMsg { data: say });
+                out.tablet.send_logged(StringMsg { data: tablet });
             }
             Command::Completed { id, reward, at } => {
                 rosrust::ros_info!(
                     "task_planner: instruction {id} done at {at:.2} s, reward {reward:.4}"
                 );
                 if let Some(t) = node.exec.buffer().get(id) {
-                    let _ = out.completed.send(task_to_msg(t));
+                    out.completed.send_logged(task_to_msg(t));
                 }
             }
             Command::Warn(w) => {
@@ -245,13 +246,13 @@ fn main() {
             match &result {
                 Ok(_) => {
                     echo.state = InstructionMsg::PENDING;
-                    let _ = out.accepted.send(echo);
+                    out.accepted.send_logged(echo);
                 }
                 Err(reason) => {
                     rosrust::ros_warn!("task_planner: rejected instruction {}: {reason}", m.id);
                     echo.state = InstructionMsg::REJECTED;
                     echo.reason = reason.clone();
-                    let _ = out.rejected.send(echo);
+                    out.rejected.send_logged(echo);
                 }
             }
             result
@@ -263,6 +264,7 @@ fn main() {
     // is busy planning. The main loop drains the queue in order.
     let (queue_tx, queue_rx) = std::sync::mpsc::channel::<(InstructionMsg, Instant)>();
     let _sub = rosrust::subscribe("/instructions", 1000, move |m: InstructionMsg| {
+        // fails only once the main loop is gone, at shutdown
         let _ = queue_tx.send((m, Instant::now()));
     })
     .expect("subscribe /instructions");
@@ -379,7 +381,7 @@ fn main() {
                 }
             }
             if n.changed || last_status.elapsed() > Duration::from_secs(1) {
-                let _ = out.status.send(status_msg(&n, &frame));
+                out.status.send_logged(status_msg(&n, &frame));
                 n.changed = false;
                 last_status = Instant::now();
             }
@@ -397,7 +399,7 @@ fn main() {
                     frame_id: &frame,
                     robot,
                 };
-                let _ = out.markers.send(build(&view));
+                out.markers.send_logged(build(&view));
                 last_markers = Instant::now();
             }
         }

@@ -20,6 +20,7 @@ use considerate_planning::{Graph, PriorityTable};
 use considerate_ros::instruction_outbox::{outbox_path, Outbox};
 use considerate_ros::params::param;
 use considerate_ros::persistent_ids::PersistentIds;
+use considerate_ros::publish::SendLogged;
 use considerate_ros::verbal_io::{
     device_topic, excerpt, human_from_request, human_to_msg, instruction_msg, parse_spoken_text,
     parse_string, Raw,
@@ -198,8 +199,8 @@ fn handle(state: &Mutex<State>, out: &Outputs, topic: &str, device: &[u8], text:
 fn malformed(out: &Outputs, topic: &str, device: &str, problem: String) {
     rosrust::ros_warn!("verbal_perception: rejected a message on {topic}: {problem}");
     let spoken = VerbalError::InvalidUtf8 { valid_up_to: 0 }.spoken().to_string();
-    let _ = out.say.send(StringMsg { data: spoken.clone() });
-    let _ = out.result.send(SpeechResult {
+    out.say.send_logged(StringMsg { data: spoken.clone() });
+    out.result.send_logged(SpeechResult {
         header: Header { seq: 0, stamp: rosrust::now(), frame_id: String::new() },
         device_address: device.to_string(),
         topic: topic.to_string(),

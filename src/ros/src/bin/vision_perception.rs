@@ -11,6 +11,7 @@
 //! the reason on /considerate/vision/status and retrying. No image is written to disk unless
 //! ~debug_image_dir is set.
 
+use considerate_ros::publish::SendLogged;
 use std::collections::{HashMap, VecDeque};
 use std::path::{Path, PathBuf};
 use std::sync::{Arc, Condvar, Mutex};
@@ -172,7 +173,7 @@ impl Node {
         }
         let t = self.last_times;
         let reason = self.model_error.clone().unwrap_or_else(|| self.last_reason.clone());
-        let _ = pubs.status.send(VisionStatus {
+        pubs.status.send_logged(VisionStatus {
             header: std_msgs::Header { seq: 0, stamp: rosrust::now(), frame_id: String::new() },
             seeing: self.perception.is_some() && self.model_error.is_none(),
             reason,
@@ -360,7 +361,7 @@ impl Node {
             let greet = last.as_ref().is_none_or(|(_, t)| t.elapsed() > Duration::from_secs(60));
             *last = Some((colours, Instant::now()));
             if greet {
-                let _ = pubs.say.send(std_msgs::String {
+                pubs.say.send_logged(std_msgs::String {
                     data: "Hello! I don't think we have met. What is your name?".into(),
                 });
             }
@@ -371,13 +372,13 @@ impl Node {
     fn publish(&mut self, r: &FrameResult, header: &std_msgs::Header, pubs: &Pubs) {
         let det_header =
             std_msgs::Header { seq: 0, stamp: header.stamp, frame_id: header.frame_id.clone() };
-        let _ = pubs.detections.send(BoundingBoxes {
+        pubs.detections.send_logged(BoundingBoxes {
             header: det_header.clone(),
             image_header: header.clone(),
             bounding_boxes: r.detections.iter().map(box_msg).collect(),
         });
-        let _ = pubs.skeletons.send(Skeletons { header: det_header, skeletons: skeleton_msgs(r) });
-        let _ = pubs.people.send(PersonPercepts {
+        pubs.skeletons.send_logged(Skeletons { header: det_header, skeletons: skeleton_msgs(r) });
+        pubs.people.send_logged(PersonPercepts {
             header: std_msgs::Header {
                 seq: 0,
                 stamp: header.stamp,
@@ -389,7 +390,7 @@ impl Node {
             match considerate_vision::cv::annotate(r) {
                 Ok(img) => {
                     if self.settings.publish_image {
-                        let _ = pubs.image.send(rgb_to_msg(&img, header.clone()));
+                        pubs.image.send_logged(rgb_to_msg(&img, header.clone()));
                     }
                     if let Some(dir) = &self.settings.debug_image_dir {
                         let path = dir.join(format!("frame_{:06}.png", self.frames));
