@@ -7,20 +7,21 @@ use rosrust_msg::{sensor_msgs, std_msgs};
 use std::collections::HashMap;
 
 fn movable_joints(urdf: &str) -> Result<Vec<String>, String> {
-    let doc = roxmltree::Document::parse(urdf)
-        .map_err(|e| format!("robot_description is not valid XML: {e}"))?;
-    let robot = doc.root_element();
-    if robot.tag_name().name() != "robot" {
-        return Err(format!(
-            "robot_description: root element is <{}>, expected <robot>",
-            robot.tag_name().name()
-        ));
-    }
+    // urdf-rs, the project's one URDF reader
+    let robot = urdf_rs::read_from_string(urdf)
+        .map_err(|e| format!("robot_description is not a valid URDF: {e}"))?;
     Ok(robot
-        .children()
-        .filter(|n| n.has_tag_name("joint"))
-        .filter(|n| matches!(n.attribute("type"), Some("revolute" | "continuous" | "prismatic")))
-        .filter_map(|n| n.attribute("name").map(str::to_string))
+        .joints
+        .iter()
+        .filter(|j| {
+            matches!(
+                j.joint_type,
+                urdf_rs::JointType::Revolute
+                    | urdf_rs::JointType::Continuous
+                    | urdf_rs::JointType::Prismatic
+            )
+        })
+        .map(|j| j.name.clone())
         .collect())
 }
 
