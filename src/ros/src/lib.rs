@@ -6,6 +6,7 @@ pub mod lockstep;
 pub mod lockstep_stepper;
 pub mod move_base_client;
 pub mod nav_common;
+pub mod node;
 pub mod params;
 pub mod persistent_ids;
 pub mod planner_markers;

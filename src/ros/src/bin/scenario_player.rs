@@ -27,6 +27,7 @@
 
 use considerate_planning::{by_name, simulate, Scenario};
 use considerate_ros::instruction_msg::{from_msg, to_msg};
+use considerate_ros::node::now_s;
 use considerate_ros::node_args;
 use considerate_ros::params::{param, param_f64};
 use considerate_ros::publish::SendLogged;
@@ -54,11 +55,6 @@ struct SpeechScript {
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::{Arc, Mutex};
 use std::time::{Duration, Instant};
-
-fn now_s() -> f64 {
-    let t = rosrust::now();
-    t.sec as f64 + t.nsec as f64 * 1e-9
-}
 
 fn main() {
     let args = node_args();

@@ -21,6 +21,7 @@
 //! MarkerArray, latched, in map): each simulated person as a cylinder of their shirt colour
 //! with their name beside it, for rviz.
 use considerate_ros::nav_common::{header, param, param_f64, sec, wait_for_map, yaw_of};
+use considerate_ros::node::fail;
 use considerate_ros::publish::SendLogged;
 use considerate_ros::vision_io::{camera_info_msg, depth_to_msg, rgb_to_msg};
 use considerate_vision::sim_camera::{Pose2, Rig, Scene, URDF};
@@ -29,11 +30,6 @@ use considerate_vision::sim_people::{self, clearance, SimPerson};
 use rosrust_msg::{geometry_msgs, nav_msgs, sensor_msgs, std_msgs, visualization_msgs};
 use std::sync::{Arc, Mutex};
 use std::time::{Duration, Instant};
-
-fn fail(msg: String) -> ! {
-    eprintln!("sim_cameras: {msg}");
-    std::process::exit(1);
-}
 
 fn people_markers(people: &[SimPerson], stamp: rosrust::Time) -> visualization_msgs::MarkerArray {
     let mut markers = vec![visualization_msgs::Marker {

@@ -21,6 +21,7 @@ use considerate_planning::executive::{Command, Executive, ExecutiveConfig};
 use considerate_planning::Graph;
 use considerate_ros::instruction_msg::{from_msg, performance, task_to_msg};
 use considerate_ros::move_base_client::{GoalEvent, MoveBaseClient};
+use considerate_ros::node::{fail, now_s};
 use considerate_ros::params::{param, param_f64};
 use considerate_ros::planner_markers::{build, View};
 use considerate_ros::publish::SendLogged;
@@ -57,16 +58,6 @@ struct Node {
     /// goal kept): the decision latency of the status.
     received_at: Option<Instant>,
     decision_latency: f64,
-}
-
-fn now_s() -> f64 {
-    let t = rosrust::now();
-    t.sec as f64 + t.nsec as f64 * 1e-9
-}
-
-fn fail(msg: String) -> ! {
-    eprintln!("task_planner: {msg}");
-    std::process::exit(1);
 }
 
 fn journal(path: &std::path::Path) -> PathBuf {
@@ -175,7 +166,7 @@ fn main() {
     considerate_ros::keep_sockets_low_latency();
     let graph_path: String = param("~graph", String::new());
     if graph_path.is_empty() {
-        fail("~graph: required: the graph YAML (e.g. maps/household_graph.yaml)".into());
+        fail("~graph: required: the graph YAML (e.g. maps/household_graph.yaml)");
     }
     let text = std::fs::read_to_string(&graph_path)
         .unwrap_or_else(|e| fail(format!("{graph_path}: cannot read the graph: {e}")));

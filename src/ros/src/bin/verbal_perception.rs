@@ -18,6 +18,7 @@
 
 use considerate_planning::{Graph, PriorityTable};
 use considerate_ros::instruction_outbox::{outbox_path, Outbox};
+use considerate_ros::node::{fail, now_s};
 use considerate_ros::params::param;
 use considerate_ros::persistent_ids::PersistentIds;
 use considerate_ros::publish::SendLogged;
@@ -41,16 +42,6 @@ use std::sync::{Arc, Mutex};
 /// Inputs queued per topic while one is analysed (a few ms each). Bounds the memory a
 /// flood of large messages can take: rosrust holds each queued message whole.
 const QUEUE: usize = 20;
-
-fn fail(msg: String) -> ! {
-    eprintln!("verbal_perception: {msg}");
-    std::process::exit(1);
-}
-
-fn now_s() -> f64 {
-    let t = rosrust::now();
-    t.sec as f64 + t.nsec as f64 * 1e-9
-}
 
 fn unix_s() -> u64 {
     std::time::SystemTime::now().duration_since(std::time::UNIX_EPOCH).map_or(0, |d| d.as_secs())

@@ -11,6 +11,7 @@
 //! the reason on /considerate/vision/status and retrying. No image is written to disk unless
 //! ~debug_image_dir is set.
 
+use considerate_ros::node::fail;
 use considerate_ros::publish::SendLogged;
 use std::collections::{HashMap, VecDeque};
 use std::path::{Path, PathBuf};
@@ -44,11 +45,6 @@ use rosrust_msg::{sensor_msgs, std_msgs, tf2_msgs};
 /// Self-generated instruction ids start here, apart from verbal perception's
 /// clock-based ids; someone else's duplicate is retried with the next id.
 const VISION_ID_BASE: i64 = 1_000_000_000;
-
-fn fail(msg: String) -> ! {
-    eprintln!("vision_perception: {msg}");
-    std::process::exit(1);
-}
 
 /// The newest unrecognised face crop and when it was seen (what ~enrol names).
 type LastUnknown = Arc<Mutex<Option<(Vec<u8>, Instant)>>>;
