@@ -10,12 +10,14 @@
 //! PLANNING; with none left, abort with move_base's reason text).
 
 pub mod collision_monitor;
+pub mod goal_tracker;
 pub mod params;
 pub mod recovery;
 pub mod state_machine;
 pub mod status;
 
 pub use collision_monitor::{CollisionMonitor, MonitorParams, Verdict};
+pub use goal_tracker::{GoalTracker, TrackedGoal};
 pub use params::NavParams;
 pub use recovery::RecoveryBehavior;
 pub use state_machine::{NavOutput, Navigator};

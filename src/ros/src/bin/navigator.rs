@@ -21,7 +21,7 @@
 //! goals, cancels and scans that arrived are applied at the start of the turn, at the turn's
 //! simulated time, so what it does never depends on when a message happened to arrive
 //! (docs/ros.md, "Lockstep").
-use considerate_nav::navigator::{GoalStatus, NavParams, Navigator};
+use considerate_nav::navigator::{GoalStatus, GoalTracker, NavParams, Navigator, TrackedGoal};
 use considerate_nav::sim::Wake;
 use considerate_nav::{Pose2D, Twist};
 use considerate_ros::deferred::{run_deferred, run_or_defer, Deferred, Defers};
@@ -118,23 +118,13 @@ fn params() -> NavParams {
     }
 }
 
-/// One goal as the action server tracks it (kept in the status list for a while after it ends).
-struct Tracked {
-    id: GoalID,
-    status: u8,
-    text: String,
-    ended_at: Option<f64>,
-}
-
 struct State {
     nav: Navigator,
     /// lockstep: the goals, cancels and scans that arrived since the last turn
     deferred: Deferred<State>,
-    goals: Vec<Tracked>,
-    /// index into goals of the goal the navigator drives
-    active: Option<String>,
+    /// the action server's goals (considerate_nav::navigator::GoalTracker)
+    goals: GoalTracker,
     odom: OdomHistory,
-    counter: u64,
     was_active: bool,
 }
 
@@ -159,31 +149,30 @@ fn send_cmd(pubs: &Pubs, t: &Twist) {
     }
 }
 
-fn ros_status(t: &Tracked) -> RosStatus {
-    RosStatus { goal_id: t.id.clone(), status: t.status, text: t.text.clone() }
+fn ros_status(t: &TrackedGoal) -> RosStatus {
+    RosStatus {
+        goal_id: GoalID { stamp: time_from_sec(t.stamp), id: t.id.clone() },
+        status: t.status,
+        text: t.text.clone(),
+    }
+}
+
+/// move_base/result for a goal that ended (and a warning when it failed).
+fn publish_finished(pubs: &Pubs, g: &TrackedGoal, now: f64) {
+    let mut r =
+        MoveBaseActionResult { header: header("", time_from_sec(now)), ..Default::default() };
+    r.status = ros_status(g);
+    pubs.result.send_logged(r);
+    if g.status == RosStatus::ABORTED || g.status == RosStatus::REJECTED {
+        let how = if g.status == RosStatus::ABORTED { "aborted" } else { "rejected" };
+        rosrust::ros_warn!("move_base: goal {} {how}: {}", g.id, g.text);
+    }
 }
 
 impl State {
     fn finish(&mut self, id: &str, status: u8, text: &str, pubs: &Pubs, now: f64) {
-        if let Some(t) = self.goals.iter_mut().find(|t| t.id.id == id) {
-            t.status = status;
-            t.text = text.to_string();
-            t.ended_at = Some(now);
-            let mut r = MoveBaseActionResult {
-                header: header("", time_from_sec(now)),
-                ..Default::default()
-            };
-            r.status = ros_status(t);
-            pubs.result.send_logged(r);
-            if status == RosStatus::ABORTED || status == RosStatus::REJECTED {
-                rosrust::ros_warn!(
-                    "move_base: goal {id} {}: {text}",
-                    if status == RosStatus::ABORTED { "aborted" } else { "rejected" }
-                );
-            }
-        }
-        if self.active.as_deref() == Some(id) {
-            self.active = None;
+        if let Some(g) = self.goals.finish(id, status, text, now) {
+            publish_finished(pubs, &g, now);
         }
     }
 
@@ -228,10 +217,8 @@ fn main() {
     let state = Arc::new(Mutex::new(State {
         nav,
         deferred: Deferred::new(lockstep_on),
-        goals: vec![],
-        active: None,
+        goals: GoalTracker::new(),
         odom: OdomHistory::default(),
-        counter: 0,
         was_active: false,
     }));
     let pubs = Arc::new(Pubs {
@@ -278,15 +265,9 @@ fn main() {
     let _goal_sub = rosrust::subscribe("move_base/goal", 10, move |m: MoveBaseActionGoal| {
         let (pb, mo, gf, of) = (pb.clone(), mo.clone(), gf.clone(), of.clone());
         run_or_defer(&st, move |s, now| {
-        let mut id = m.goal_id.clone();
-        if id.id.is_empty() {
-            s.counter += 1;
-            let t = rosrust::now();
-            id = GoalID { stamp: t, id: format!("/move_base-{}-{}.{:09}", s.counter, t.sec, t.nsec) };
-        }
-        s.goals.push(Tracked { id: id.clone(), status: RosStatus::PENDING, text: String::new(), ended_at: None });
-        if let Some(old) = s.active.clone() {
-            s.finish(&old, RosStatus::PREEMPTED, "preempted by a new goal", &pb, now);
+        let (id_s, _, preempted) = s.goals.receive(&m.goal_id.id, sec(&m.goal_id.stamp), now);
+        if let Some(old) = preempted {
+            publish_finished(&pb, &old, now);
         }
         let target = &m.goal.target_pose;
         let frame = target.header.frame_id.trim_start_matches('/').to_string();
@@ -299,7 +280,6 @@ fn main() {
             },
             Some(_) => Err(format!("goal frame '{frame}' unknown: goals must be in '{gf}' or '{of}'")),
         };
-        let id_s = id.id.clone();
         match goal {
             Err(text) => {
                 s.nav.cancel();
@@ -307,10 +287,7 @@ fn main() {
             }
             Ok(g) => match s.nav.set_goal(g, now) {
                 Ok(()) => {
-                    if let Some(t) = s.goals.iter_mut().find(|t| t.id.id == id_s) {
-                        t.status = RosStatus::ACTIVE;
-                    }
-                    s.active = Some(id_s);
+                    s.goals.activate(&id_s);
                     rosrust::ros_info!(
                         "move_base: goal ({:.2}, {:.2}, {:.2}) at t = {now:.2}, from ({})",
                         g.x, g.y, g.theta,
@@ -332,18 +309,11 @@ fn main() {
     let _cancel_sub = rosrust::subscribe("move_base/cancel", 10, move |m: GoalID| {
         let pb = pb.clone();
         run_or_defer(&st, move |s, now| {
-            let Some(active) = s.active.clone() else { return };
-            let stamp =
-                s.goals.iter().find(|t| t.id.id == active).map(|t| sec(&t.id.stamp)).unwrap_or(0.0);
-            let all = m.id.is_empty() && m.stamp.sec == 0 && m.stamp.nsec == 0;
-            let by_stamp = m.id.is_empty()
-                && (m.stamp.sec != 0 || m.stamp.nsec != 0)
-                && stamp <= sec(&m.stamp);
-            if all || by_stamp || m.id == active {
+            if let Some(g) = s.goals.cancel(&m.id, sec(&m.stamp), now) {
                 s.nav.cancel();
-                s.finish(&active, RosStatus::PREEMPTED, "canceled", &pb, now);
+                publish_finished(&pb, &g, now);
                 send_cmd(&pb, &Twist::ZERO);
-                rosrust::ros_info!("move_base: goal {active} canceled");
+                rosrust::ros_info!("move_base: goal {} canceled", g.id);
             }
         });
     })
@@ -418,7 +388,7 @@ fn main() {
             let mut guard = state.lock().unwrap_or_else(|e| e.into_inner());
             let s = &mut *guard;
             run_deferred(s, now);
-            if let Some(active) = s.active.clone() {
+            if let Some(active) = s.goals.active().map(|g| g.id.clone()) {
                 match s.robot_pose(&m2o) {
                     None => {
                         rosrust::ros_warn_throttle!(5.0, "move_base: no robot pose (tf {global_frame} -> {odom_frame} and odom); waiting");
@@ -442,8 +412,8 @@ fn main() {
                                     header: header("", now_t),
                                     ..Default::default()
                                 };
-                                if let Some(t) = s.goals.iter().find(|t| t.id.id == active) {
-                                    fb.status = ros_status(t);
+                                if let Some(g) = s.goals.active() {
+                                    fb.status = ros_status(g);
                                 }
                                 fb.feedback = MoveBaseFeedback {
                                     base_position: geometry_msgs::PoseStamped {
@@ -482,7 +452,7 @@ fn main() {
                     pubs.global_plan.send_logged(plan_msg(&plan.poses, &global_frame, now_t));
                 }
             }
-            if s.active.is_some() {
+            if s.goals.active().is_some() {
                 if let Some(local) = s.nav.local_plan() {
                     pubs.local_plan.send_logged(plan_msg(&local.poses, &global_frame, now_t));
                 }
@@ -490,9 +460,7 @@ fn main() {
             if considerate_nav::time::reached(now - last_status, status_period) || now < last_status
             {
                 last_status = now;
-                // actionlib keeps finished goals in the list for status_list_timeout (5 s)
-                s.goals.retain(|t| t.ended_at.is_none_or(|e| now - e < 5.0 && now >= e));
-                let status_list = s.goals.iter().map(ros_status).collect();
+                let status_list = s.goals.status_list(now).iter().map(ros_status).collect();
                 pubs.status.send_logged(GoalStatusArray { header: header("", now_t), status_list });
             }
         }
