@@ -12,6 +12,8 @@ pub mod persistent_ids;
 pub mod planner_markers;
 pub mod publish;
 pub mod ros_rate;
+pub mod sim_inputs;
+pub mod sim_outputs;
 pub mod state_file;
 pub mod verbal_io;
 

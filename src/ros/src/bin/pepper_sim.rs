@@ -23,67 +23,17 @@
 //! `~obstacle` (visualization_msgs/Marker: ADD a CYLINDER (scale.x = diameter) or CUBE at
 //! pose, DELETE by id, DELETEALL) and `~teleport` (geometry_msgs/PoseStamped in map: the
 //! ground truth jumps, odometry does not notice: a kidnap).
-use considerate_nav::sim::{
-    Coordinator, Governor, LaserParams, Shape, SimParams, Simulator, StaticWorld,
-};
+use considerate_nav::sim::{Governor, LaserParams, SimParams, Simulator, StaticWorld};
 use considerate_nav::{Pose2D, Twist};
-use considerate_ros::lockstep::{self, Counted, Loop};
+use considerate_ros::lockstep::{self, Loop};
 use considerate_ros::lockstep_stepper::Stepper;
 use considerate_ros::nav_common::*;
+use considerate_ros::sim_inputs::{shape_of, Command, Obstacles};
+use considerate_ros::sim_outputs::{publish_state, warn_err, StatePubs, StatusClock};
 use rosrust_msg::considerate_msgs::SimStatus;
-use rosrust_msg::{
-    geometry_msgs, nav_msgs, rosgraph_msgs, sensor_msgs, tf2_msgs, visualization_msgs,
-};
-use std::collections::BTreeMap;
+use rosrust_msg::{geometry_msgs, rosgraph_msgs, visualization_msgs};
 use std::sync::{Arc, Mutex};
 use std::time::{Duration, Instant};
-
-enum Command {
-    Cmd(Twist),
-    Add(i32, Shape),
-    Delete(i32),
-    DeleteAll,
-    Teleport(Pose2D),
-}
-
-fn shape_of(m: &visualization_msgs::Marker) -> Option<Shape> {
-    let yaw = yaw_of(&m.pose.orientation).unwrap_or(0.0);
-    let (x, y) = (m.pose.position.x, m.pose.position.y);
-    let s = match m.type_ as u8 {
-        visualization_msgs::Marker::CYLINDER | visualization_msgs::Marker::SPHERE => {
-            Shape::Circle { x, y, radius: m.scale.x / 2.0 }
-        }
-        visualization_msgs::Marker::CUBE => {
-            Shape::Box { x, y, half_x: m.scale.x / 2.0, half_y: m.scale.y / 2.0, yaw }
-        }
-        _ => return None,
-    };
-    s.is_valid().then_some(s)
-}
-
-fn marker_of(id: i32, s: &Shape, stamp: rosrust::Time) -> visualization_msgs::Marker {
-    let mut m = visualization_msgs::Marker {
-        header: header("map", stamp),
-        ns: "pepper_sim_obstacles".into(),
-        id,
-        action: 0,
-        ..Default::default()
-    };
-    m.color = rosrust_msg::std_msgs::ColorRGBA { r: 0.9, g: 0.4, b: 0.1, a: 0.9 };
-    match *s {
-        Shape::Circle { x, y, radius } => {
-            m.type_ = visualization_msgs::Marker::CYLINDER as i32;
-            m.pose = ros_pose(&Pose2D::new(x, y, 0.0), 0.4);
-            m.scale = geometry_msgs::Vector3 { x: 2.0 * radius, y: 2.0 * radius, z: 0.8 };
-        }
-        Shape::Box { x, y, half_x, half_y, yaw } => {
-            m.type_ = visualization_msgs::Marker::CUBE as i32;
-            m.pose = ros_pose(&Pose2D::new(x, y, yaw), 0.4);
-            m.scale = geometry_msgs::Vector3 { x: 2.0 * half_x, y: 2.0 * half_y, z: 0.8 };
-        }
-    }
-    m
-}
 
 fn sim_params() -> SimParams {
     let d = SimParams::default();
@@ -113,14 +63,6 @@ fn sim_params() -> SimParams {
         },
         seed: param::<i32>("~seed", d.seed as i32) as u64,
     }
-}
-
-/// What the loop's members read, counted.
-struct StatePubs {
-    odom: Counted<nav_msgs::Odometry>,
-    ground_truth: Counted<nav_msgs::Odometry>,
-    scan: Counted<sensor_msgs::LaserScan>,
-    tf: Counted<tf2_msgs::TFMessage>,
 }
 
 fn main() {
@@ -347,170 +289,5 @@ fn main() {
                 wall_next = now_wall; // do not race to catch up after a stall
             }
         }
-    }
-}
-
-fn warn_err(topic: &str, r: rosrust::error::Result<()>) {
-    if let Err(e) = r {
-        rosrust::ros_warn_throttle!(5.0, "pepper_sim: cannot publish {topic}: {e}");
-    }
-}
-
-/// Odometry, tf odom -> base, ground truth and (when `scan_time` is given) a scan, each
-/// counted for the lockstep members.
-fn publish_state(
-    sim: &mut Simulator,
-    p: &StatePubs,
-    odom_frame: &str,
-    base_frame: &str,
-    stamp: rosrust::Time,
-    scan_time: Option<f64>,
-    mut c: Option<&mut Coordinator>,
-) {
-    let mut sent = |topic: &str, r: rosrust::error::Result<()>| match r {
-        Ok(()) => {
-            if let Some(c) = c.as_deref_mut() {
-                c.published(topic);
-            }
-        }
-        Err(e) => {
-            rosrust::ros_warn_throttle!(5.0, "pepper_sim: cannot publish {topic}: {e}");
-        }
-    };
-    let odom = sim.odom();
-    let mut msg = nav_msgs::Odometry {
-        header: header(odom_frame, stamp),
-        child_frame_id: base_frame.to_string(),
-        ..Default::default()
-    };
-    msg.pose.pose = ros_pose(&odom, 0.0);
-    msg.twist.twist = ros_twist(&sim.velocity());
-    sent(p.odom.topic(), p.odom.send(msg.clone()));
-    sent(p.tf.topic(), p.tf.send(tf_message(transform(odom_frame, base_frame, stamp, &odom, 0.0))));
-    msg.header.frame_id = "map".into();
-    msg.pose.pose = ros_pose(&sim.ground_truth(), 0.0);
-    sent(p.ground_truth.topic(), p.ground_truth.send(msg));
-    if let Some(period) = scan_time {
-        let scan = sim.scan();
-        sent(p.scan.topic(), p.scan.send(ros_scan(&scan, base_frame, stamp, period)));
-    }
-}
-
-/// The movable obstacles by the ids tests give them.
-#[derive(Default)]
-struct Obstacles {
-    ids: BTreeMap<i32, u32>,
-    shapes: BTreeMap<i32, Shape>,
-}
-
-impl Obstacles {
-    fn apply(
-        &mut self,
-        sim: &mut Simulator,
-        c: Command,
-        markers: &rosrust::Publisher<visualization_msgs::MarkerArray>,
-        stamp: rosrust::Time,
-    ) {
-        match c {
-            Command::Cmd(t) => {
-                if let Err(e) = sim.set_cmd_vel(t) {
-                    rosrust::ros_warn!(
-                        "pepper_sim: cmd_vel ({}, {}, {}) refused ({e:?}); stopping",
-                        t.vx,
-                        t.vy,
-                        t.wz
-                    );
-                }
-                return;
-            }
-            Command::Add(id, s) => {
-                if let Some(old) = self.ids.remove(&id) {
-                    sim.remove_obstacle(old);
-                }
-                match sim.add_obstacle(s) {
-                    Ok(h) => {
-                        self.ids.insert(id, h);
-                        self.shapes.insert(id, s);
-                    }
-                    Err(e) => {
-                        rosrust::ros_warn!("pepper_sim: obstacle {id} refused ({e:?})");
-                    }
-                }
-            }
-            Command::Delete(id) => {
-                if let Some(h) = self.ids.remove(&id) {
-                    sim.remove_obstacle(h);
-                }
-                self.shapes.remove(&id);
-            }
-            Command::DeleteAll => {
-                for (_, h) in std::mem::take(&mut self.ids) {
-                    sim.remove_obstacle(h);
-                }
-                self.shapes.clear();
-            }
-            Command::Teleport(p) => {
-                sim.teleport(p);
-                rosrust::ros_info!(
-                    "pepper_sim: teleported to ({:.2}, {:.2}, {:.2})",
-                    p.x,
-                    p.y,
-                    p.theta
-                );
-                return;
-            }
-        }
-        let mut list = vec![visualization_msgs::Marker {
-            ns: "pepper_sim_obstacles".into(),
-            action: visualization_msgs::Marker::DELETEALL as i32,
-            ..Default::default()
-        }];
-        list.extend(self.shapes.iter().map(|(id, s)| marker_of(*id, s, stamp)));
-        warn_err("~obstacles", markers.send(visualization_msgs::MarkerArray { markers: list }));
-    }
-}
-
-/// ~status once per simulated second, with the real-time factor over that second.
-struct StatusClock {
-    next: f64,
-    last: (f64, Instant),
-}
-
-impl StatusClock {
-    fn new(t0: f64) -> Self {
-        StatusClock { next: t0, last: (t0, Instant::now()) }
-    }
-
-    fn due(
-        &mut self,
-        sim: &Simulator,
-        t_offset: f64,
-        steps: u64,
-        c: Option<&Coordinator>,
-        late_commands: u64,
-    ) -> Option<SimStatus> {
-        let now = t_offset + sim.time();
-        if now + 1e-9 < self.next {
-            return None;
-        }
-        self.next = now + 1.0;
-        let wall = self.last.1.elapsed().as_secs_f64();
-        let rtf = if wall > 0.0 { (now - self.last.0) / wall } else { 0.0 };
-        self.last = (now, Instant::now());
-        Some(SimStatus {
-            header: header("map", time_from_sec(now)),
-            real_time_factor: rtf,
-            lockstep: c.is_some(),
-            members: c.map(|c| c.member_names()).unwrap_or_default(),
-            missing: c.map(|c| c.missing()).unwrap_or_default(),
-            steps,
-            late_answers: c.map(|c| c.late_answers()).unwrap_or(0),
-            late_commands,
-            collisions: sim.collisions().len() as u32,
-            clearance: sim.clearance(),
-            min_clearance: sim.min_clearance(),
-            trajectory_digest: format!("{:016x}", sim.trajectory_digest()),
-            distance_travelled: sim.travelled(),
-        })
     }
 }
