@@ -3,7 +3,6 @@
 or an unreadable PGM, and a graph YAML naming an unknown node, each give one clear error
 line (file, field, problem) and a non-zero exit - run directly and through roslaunch."""
 import os
-import random
 import signal
 import subprocess
 import tempfile
@@ -41,7 +40,8 @@ class BadInput(unittest.TestCase):
 
     def test_roslaunch_shows_the_error_and_stops(self):
         env = dict(os.environ)
-        port = str(random.randint(20000, 40000))
+        # a free port below the ephemeral range (free_port.py says why)
+        port = subprocess.check_output(["/usr/bin/python3", os.path.join(os.path.dirname(os.path.abspath(__file__)), "free_port.py")], text=True).strip()
         env["ROS_MASTER_URI"] = "http://localhost:" + port
         for arg, f, words in [("map", "bad_resolution.yaml", CASES[2][2]),
                               ("graph", "unknown_node_graph.yaml", CASES[4][2])]:

@@ -19,7 +19,7 @@ headless_rviz_init() {
   mkdir -p "$WORK/home" "$WORK/xdg" "$WORK/ros"
   chmod 700 "$WORK/xdg"
   export HOME="$WORK/home" XDG_RUNTIME_DIR="$WORK/xdg" ROS_HOME="$WORK/ros" LIBGL_ALWAYS_SOFTWARE=1
-  PORT=$((20000 + RANDOM % 20000))
+  PORT="$(/usr/bin/python3 "$(dirname "${BASH_SOURCE[0]}")/free_port.py")"
   export ROS_MASTER_URI="http://localhost:$PORT" ROS_HOSTNAME="${ROS_HOSTNAME:-localhost}"
 }
 

@@ -9,7 +9,7 @@ SECS="${1:-120}"
 # shellcheck source=../../../env.sh
 source "$HERE/../../../env.sh"
 WORK="$(mktemp -d)"
-PORT=$((20000 + RANDOM % 20000))
+PORT="$(/usr/bin/python3 "$HERE/free_port.py")"
 export ROS_MASTER_URI="http://localhost:$PORT" ROS_HOME="$WORK/ros"
 cat > "$WORK/bench.launch" <<LAUNCH
 <launch>
