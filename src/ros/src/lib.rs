@@ -1,5 +1,6 @@
 //! Shared helpers of the Considerate ROS nodes (rosrust).
 pub mod deferred;
+pub mod error;
 pub mod instruction_msg;
 pub mod junit;
 pub mod lockstep;
