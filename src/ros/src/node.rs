@@ -44,3 +44,9 @@ pub fn advertise_latched<T: rosrust::Message>(
     p.set_latching(true);
     Ok(p)
 }
+
+/// Lock a mutex shared with callbacks; a callback that panicked while holding it leaves the
+/// state as it was at the panic, which the node keeps using rather than panicking too.
+pub fn lock<T>(m: &std::sync::Mutex<T>) -> std::sync::MutexGuard<'_, T> {
+    m.lock().unwrap_or_else(|poisoned| poisoned.into_inner())
+}
