@@ -6,7 +6,7 @@ use crate::args::Args;
 use considerate_planning::eval::{random_graph, random_scenario, RandomSpec};
 use considerate_planning::executive::{Executive, ExecutiveConfig};
 use considerate_planning::graph::thesis_graph_spec;
-use considerate_planning::planners::{by_name, Decision, State};
+use considerate_planning::planners::{by_name, AllPending, Decision, State};
 use considerate_planning::position::Position;
 use considerate_planning::rng::SplitMix64;
 use considerate_planning::{simulate, Graph, Scenario};
@@ -141,17 +141,8 @@ pub fn run(argv: &[String]) -> Result<(), String> {
         let mut times = Vec::new();
         for _ in 0..(if quick { 3 } else { 9 }) {
             let s = random_scenario(&thesis, &RandomSpec::thesis(n), &mut rng);
-            let done = vec![false; n];
-            let released = vec![true; n];
-            let pending: Vec<usize> = (0..n).collect();
-            let state = State {
-                scenario: &s,
-                time: 0.0,
-                position: Position::Node(s.start),
-                done: &done,
-                released: &released,
-                pending: &pending,
-            };
+            let all = AllPending::new(&s);
+            let state = all.at_start(&s, 0.0);
             let t = Instant::now();
             let mut p = by_name("optimal", 0).map_err(|e| e.to_string())?;
             p.decide(&state).map_err(|e| e.to_string())?;

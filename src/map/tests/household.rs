@@ -65,16 +65,7 @@ fn household_map_has_thesis_dimensions_and_fig_4_7_topology() {
         g.edges.iter().map(|e| (e.from.min(e.to), e.from.max(e.to))).collect();
     pairs.sort();
     assert_eq!(pairs, household::EDGES.to_vec());
-    for name in [
-        "office",
-        "bedroom",
-        "charging_place",
-        "alley",
-        "living_room",
-        "dining_room",
-        "welcome_place",
-        "caregiver_place",
-    ] {
+    for (_, name, _, _) in household::NODES {
         assert!(g.nodes.iter().any(|n| n.name == name), "{name} missing");
     }
     // every edge is at least the straight-line distance and drivable

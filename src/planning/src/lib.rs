@@ -7,12 +7,14 @@
 //! `considerate` command are thin layers over this crate.
 
 pub mod buffer;
+pub mod day_player;
 pub mod error;
 pub mod eval;
 pub mod executive;
 pub mod graph;
 pub mod instruction;
 pub mod persist;
+pub mod planner_node;
 pub mod planners;
 pub mod position;
 pub mod priority;

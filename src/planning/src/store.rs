@@ -51,7 +51,8 @@ pub struct BufferStore {
     since_snapshot: usize,
 }
 
-fn journal_of(path: &Path) -> PathBuf {
+/// The journal file that goes with the snapshot at `path` (`<path>.journal`).
+pub fn journal_of(path: &Path) -> PathBuf {
     let mut p = path.as_os_str().to_owned();
     p.push(".journal");
     PathBuf::from(p)

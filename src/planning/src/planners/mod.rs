@@ -30,6 +30,37 @@ pub struct State<'a> {
     pub pending: &'a [usize],
 }
 
+/// The knowledge of a robot that has every instruction of a scenario and has done none (a
+/// solver's benchmark, a test), to borrow a `State` from.
+pub struct AllPending {
+    done: Vec<bool>,
+    released: Vec<bool>,
+    pending: Vec<usize>,
+}
+
+impl AllPending {
+    pub fn new(s: &Scenario) -> AllPending {
+        let n = s.len();
+        AllPending { done: vec![false; n], released: vec![true; n], pending: (0..n).collect() }
+    }
+
+    /// The state at `time`, the robot at the scenario's start node.
+    pub fn at_start<'a>(&'a self, s: &'a Scenario, time: f64) -> State<'a> {
+        State {
+            scenario: s,
+            time,
+            position: Position::Node(s.start),
+            done: &self.done,
+            released: &self.released,
+            pending: &self.pending,
+        }
+    }
+
+    pub fn pending(&self) -> &[usize] {
+        &self.pending
+    }
+}
+
 impl State<'_> {
     /// Can be executed now: known, not done, and its chain predecessor done.
     pub fn eligible(&self, i: usize) -> bool {

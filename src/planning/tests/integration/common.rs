@@ -1,5 +1,4 @@
 //! Helpers shared by the integration tests.
-#![allow(dead_code)]
 
 use considerate_planning::eval::{random_graph, random_instructions, RandomSpec};
 use considerate_planning::graph::thesis_graph_spec;

@@ -1,4 +1,4 @@
-mod common;
+use crate::common;
 
 use considerate_planning::instruction::{Instruction, InstructionType};
 use considerate_planning::planners::{by_name, Decision, State};

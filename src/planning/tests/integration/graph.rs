@@ -1,4 +1,4 @@
-mod common;
+use crate::common;
 
 use considerate_planning::graph::thesis_graph_spec;
 use considerate_planning::{Graph, PlanError};

@@ -11,16 +11,8 @@ fn read(path: &str) -> String {
 fn household_graph_loads_and_is_connected() {
     let g = Graph::from_yaml_str(&read("maps/household_graph.yaml")).unwrap();
     assert!(g.len() >= 8, "the thesis household has at least eight places");
-    for name in [
-        "office",
-        "bedroom",
-        "charging_place",
-        "alley",
-        "living_room",
-        "dining_room",
-        "welcome_place",
-        "caregiver_place",
-    ] {
+    // the places of the map generator (the thesis's eight and the kitchen)
+    for (_, name, _, _) in considerate_map::household::NODES {
         assert!(g.nodes().iter().any(|n| n.name == name), "{name}");
     }
 }

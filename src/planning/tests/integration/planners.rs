@@ -1,12 +1,11 @@
 //! Behaviour of every planner, including property tests over thousands of
 //! random graphs and scenarios (chains and dynamic arrivals included).
 
-mod common;
+use crate::common;
 
-use common::random_case;
+use crate::common::random_case;
 use considerate_planning::eval::{random_scenario, RandomSpec};
-use considerate_planning::planners::{by_name, Jobs, State, PLANNERS};
-use considerate_planning::position::Position;
+use considerate_planning::planners::{by_name, AllPending, Jobs, PLANNERS};
 use considerate_planning::rng::SplitMix64;
 use considerate_planning::{simulate, Outcome, Scenario};
 use std::collections::HashMap;
@@ -126,18 +125,8 @@ fn brute_force(jobs: &Jobs) -> f64 {
 fn exact_solver_equals_brute_force() {
     for seed in 0..400 {
         let s = random_case(30_000 + seed, 7, seed % 2 == 0, 0.35);
-        let n = s.len();
-        let (done, released) = (vec![false; n], vec![true; n]);
-        let pending: Vec<usize> = (0..n).collect();
-        let state = State {
-            scenario: &s,
-            time: 0.0,
-            position: Position::Node(s.start),
-            done: &done,
-            released: &released,
-            pending: &pending,
-        };
-        let jobs = Jobs::from_state(&state, &pending);
+        let all = AllPending::new(&s);
+        let jobs = Jobs::from_state(&all.at_start(&s, 0.0), all.pending());
         let opt = run(&s, "optimal", 0);
         let bf = brute_force(&jobs);
         assert!(
