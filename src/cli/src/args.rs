@@ -1,5 +1,6 @@
 //! A small flag parser: `--name value` pairs and boolean `--flag`s, with
 //! clear errors for unknown flags and missing or malformed values.
+use crate::error::{CliError, Result};
 
 use std::collections::HashMap;
 use std::str::FromStr;
@@ -11,7 +12,7 @@ pub struct Args {
 
 impl Args {
     /// `valued`: flags that take a value; `boolean`: flags that do not.
-    pub fn parse(argv: &[String], valued: &[&str], boolean: &[&str]) -> Result<Args, String> {
+    pub fn parse(argv: &[String], valued: &[&str], boolean: &[&str]) -> Result<Args> {
         let mut values = HashMap::new();
         let mut flags = Vec::new();
         let mut it = argv.iter();
@@ -23,13 +24,16 @@ impl Args {
             if valued.contains(&name) {
                 let v = match inline {
                     Some(v) => v,
-                    None => it.next().ok_or_else(|| format!("{name} needs a value"))?.clone(),
+                    None => it
+                        .next()
+                        .ok_or_else(|| CliError::usage(format!("{name} needs a value")))?
+                        .clone(),
                 };
                 values.insert(name.to_string(), v);
             } else if boolean.contains(&name) && inline.is_none() {
                 flags.push(name.to_string());
             } else {
-                return Err(format!("unknown argument {a:?}"));
+                return Err(CliError::usage(format!("unknown argument {a:?}")));
             }
         }
         Ok(Args { values, flags })
@@ -43,10 +47,12 @@ impl Args {
         self.values.get(name).map(String::as_str)
     }
 
-    pub fn get<T: FromStr>(&self, name: &str, default: T) -> Result<T, String> {
+    pub fn get<T: FromStr>(&self, name: &str, default: T) -> Result<T> {
         match self.values.get(name) {
             None => Ok(default),
-            Some(v) => v.parse().map_err(|_| format!("{name}: {v:?} is not a valid value")),
+            Some(v) => v
+                .parse()
+                .map_err(|_| CliError::usage(format!("{name}: {v:?} is not a valid value"))),
         }
     }
 }

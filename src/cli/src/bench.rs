@@ -1,6 +1,7 @@
 //! `considerate bench`: decision latency per planner at 10, 50, 200 and
 //! 1000 pending instructions, and the exact solver's time for 8 to 14.
 //! Build with --release; figures are medians of repeated runs.
+use crate::error::Result;
 
 use crate::args::Args;
 use considerate_planning::eval::{random_graph, random_scenario, RandomSpec};
@@ -26,31 +27,21 @@ fn mid_edge(s: &Scenario) -> Position {
 }
 
 /// Time one cold decision (a fresh planner, everything pending at t = 0).
-fn decision_ms(s: &Scenario, planner: &str, reps: usize) -> Result<f64, String> {
-    let n = s.len();
-    let done = vec![false; n];
-    let released = vec![true; n];
-    let pending: Vec<usize> = (0..n).collect();
+fn decision_ms(s: &Scenario, planner: &str, reps: usize) -> Result<f64> {
+    let all = AllPending::new(s);
     let mut times = Vec::with_capacity(reps);
     for r in 0..reps {
-        let mut p = by_name(planner, r as u64).map_err(|e| e.to_string())?;
-        let state = State {
-            scenario: s,
-            time: 0.0,
-            position: mid_edge(s),
-            done: &done,
-            released: &released,
-            pending: &pending,
-        };
+        let mut p = by_name(planner, r as u64)?;
+        let state = State { position: mid_edge(s), ..all.at_start(s, 0.0) };
         let t = Instant::now();
-        let d = p.decide(&state).map_err(|e| e.to_string())?;
+        let d = p.decide(&state)?;
         times.push(t.elapsed().as_secs_f64() * 1e3);
         std::hint::black_box(matches!(d, Decision::Go(_)));
     }
     Ok(median(times))
 }
 
-pub fn run(argv: &[String]) -> Result<(), String> {
+pub fn run(argv: &[String]) -> Result<()> {
     let args = Args::parse(argv, &[], &["--quick"])?;
     let quick = args.flag("--quick");
     if cfg!(debug_assertions) {
@@ -83,8 +74,8 @@ pub fn run(argv: &[String]) -> Result<(), String> {
     spec.mean_gap = Some(6.0);
     let s = random_scenario(&graph, &spec, &mut rng);
     for p in ["fcfs", "pf", "sf", "thesis", "best"] {
-        let mut planner = by_name(p, 1).map_err(|e| e.to_string())?;
-        let o = simulate(&s, planner.as_mut()).map_err(|e| e.to_string())?;
+        let mut planner = by_name(p, 1)?;
+        let o = simulate(&s, planner.as_mut())?;
         println!(
             "| {p} | {} | {:.2} | {:.4} | {:.4} |",
             o.decisions,
@@ -112,17 +103,16 @@ pub fn run(argv: &[String]) -> Result<(), String> {
             x.destination = household.node(1 + k % (household.len() - 1)).id;
         }
         let cfg = ExecutiveConfig { replan_interval: 0.0, ..Default::default() };
-        let mut exec = Executive::new(household.clone(), household.node(0).id, cfg, None)
-            .map_err(|e| e.to_string())?;
+        let mut exec = Executive::new(household.clone(), household.node(0).id, cfg, None)?;
         for x in &xs[..n] {
-            exec.add(x.clone()).map_err(|e| e.to_string())?;
+            exec.add(x.clone())?;
         }
         exec.tick(0.0);
         let mut times = Vec::new();
         for (k, x) in xs[n..].iter().enumerate() {
             let now = 0.01 * (k + 1) as f64;
             let t = Instant::now();
-            exec.add(x.clone()).map_err(|e| e.to_string())?;
+            exec.add(x.clone())?;
             let cmds = exec.tick(now);
             times.push(t.elapsed().as_secs_f64() * 1e3);
             std::hint::black_box(cmds);
@@ -144,8 +134,8 @@ pub fn run(argv: &[String]) -> Result<(), String> {
             let all = AllPending::new(&s);
             let state = all.at_start(&s, 0.0);
             let t = Instant::now();
-            let mut p = by_name("optimal", 0).map_err(|e| e.to_string())?;
-            p.decide(&state).map_err(|e| e.to_string())?;
+            let mut p = by_name("optimal", 0)?;
+            p.decide(&state)?;
             times.push(t.elapsed().as_secs_f64() * 1e3);
         }
         let max = times.iter().copied().fold(0.0, f64::max);

@@ -1,6 +1,7 @@
 //! `considerate eval`: the evaluation of Section 5.3 on seeded random
 //! scenarios. Prints Markdown tables (also written to DIR/eval.md) and
 //! writes the figures as PNG files into DIR.
+use crate::error::{CliError, Result};
 
 use crate::args::Args;
 use crate::plot::{line_chart, Series};
@@ -64,17 +65,16 @@ fn table(title: &str, stats: &[PlannerStats], out: &mut String) {
     }
 }
 
-pub fn run(argv: &[String]) -> Result<(), String> {
+pub fn run(argv: &[String]) -> Result<()> {
     let args = Args::parse(argv, &["--runs", "--seed", "--out"], &["--quick"])?;
     let quick = args.flag("--quick");
     let runs: usize = args.get("--runs", if quick { 5 } else { 30 })?;
     if runs == 0 {
-        return Err("--runs: must be at least 1".into());
+        return Err(CliError::usage("--runs: must be at least 1"));
     }
     let seed: u64 = args.get("--seed", 2019)?;
     let out_dir = PathBuf::from(args.string("--out").unwrap_or("docs/eval"));
-    std::fs::create_dir_all(&out_dir).map_err(|e| format!("{}: {e}", out_dir.display()))?;
-    let e = |x: considerate_planning::PlanError| x.to_string();
+    std::fs::create_dir_all(&out_dir).map_err(|e| CliError::file(out_dir.display(), e))?;
     let mut md = String::new();
     let _ = writeln!(
         md,
@@ -85,7 +85,7 @@ pub fn run(argv: &[String]) -> Result<(), String> {
     let thesis = thesis_graph();
     let spec10 = RandomSpec::thesis(10);
     let s = scenarios_on(&mut |_| thesis.clone(), &spec10, runs, seed);
-    let stats = compare(&s, SMALL_PLANNERS, seed).map_err(e)?;
+    let stats = compare(&s, SMALL_PLANNERS, seed)?;
     table(
         "Tables 5-7 and 5-9: 10 instructions on the thesis graph (Fig. 4-7), all launched at t = 0",
         &stats,
@@ -98,14 +98,14 @@ pub fn run(argv: &[String]) -> Result<(), String> {
         runs,
         seed + 1,
     );
-    let stats = compare(&s, SMALL_PLANNERS, seed).map_err(e)?;
+    let stats = compare(&s, SMALL_PLANNERS, seed)?;
     table("10 instructions on random 12-node graphs, all launched at t = 0", &stats, &mut md);
 
     let mut dynamic = RandomSpec::thesis(10);
     dynamic.mean_gap = Some(8.0);
     dynamic.chain_probability = 0.2;
     let s = scenarios_on(&mut |_| thesis.clone(), &dynamic, runs, seed + 2);
-    let stats = compare(&s, SMALL_PLANNERS, seed).map_err(e)?;
+    let stats = compare(&s, SMALL_PLANNERS, seed)?;
     table(
         "10 instructions on the thesis graph arriving over time (mean gap 8 s, 20 % chained); optimal is clairvoyant, the others learn of each at its launch",
         &stats,
@@ -140,7 +140,7 @@ pub fn run(argv: &[String]) -> Result<(), String> {
             big_runs,
             seed + 10 + n as u64,
         );
-        let stats = compare(&s, LARGE_PLANNERS, seed).map_err(e)?;
+        let stats = compare(&s, LARGE_PLANNERS, seed)?;
         let mut row = format!("| {n} |");
         for (k, st) in stats.iter().enumerate() {
             completion[k].points.push((n as f64, st.makespan_mean));
@@ -203,7 +203,7 @@ pub fn run(argv: &[String]) -> Result<(), String> {
         big_runs,
         seed + 3,
     );
-    let stats = compare(&s, &["fcfs", "pf", "sf", "thesis", "best"], seed).map_err(e)?;
+    let stats = compare(&s, &["fcfs", "pf", "sf", "thesis", "best"], seed)?;
     table(&format!("200 instructions arriving over time (mean gap 6 s, 10 % chained) on random 40-node graphs, {big_runs} runs"), &stats, &mut md);
     let baseline = stats
         .iter()
@@ -221,6 +221,6 @@ pub fn run(argv: &[String]) -> Result<(), String> {
     let _ = writeln!(md, "\nPlots: `{0}/fig5-8_completion_time.png`, `{0}/fig5-9_time_ratio.png`, `{0}/reward_vs_instructions.png`.", out_dir.display());
     print!("{md}");
     std::fs::write(out_dir.join("eval.md"), &md)
-        .map_err(|e| format!("{}: {e}", out_dir.display()))?;
+        .map_err(|e| CliError::file(out_dir.display(), e))?;
     Ok(())
 }

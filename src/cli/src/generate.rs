@@ -1,5 +1,6 @@
 //! `considerate generate`: write a seeded random scenario as YAML, in the
 //! contract's format, so planners can be compared on shareable files.
+use crate::error::{CliError, Result};
 
 use crate::args::Args;
 use considerate_planning::eval::{random_graph, random_instructions, RandomSpec};
@@ -10,44 +11,47 @@ use considerate_planning::scenario::RobotSpec;
 use considerate_planning::{Graph, GraphSpec, ScenarioSpec};
 
 /// `thesis` (Fig. 4-7), `random:N`, or a graph YAML file.
-pub fn graph_arg(arg: &str, rng: &mut SplitMix64) -> Result<GraphSpec, String> {
+pub fn graph_arg(arg: &str, rng: &mut SplitMix64) -> Result<GraphSpec> {
     if arg == "thesis" {
         return Ok(thesis_graph_spec());
     }
     if let Some(n) = arg.strip_prefix("random:") {
-        let n: usize =
-            n.parse().map_err(|_| format!("--graph: {arg:?}: random:N needs a node count"))?;
+        let n: usize = n.parse().map_err(|_| {
+            CliError::usage(format!("--graph: {arg:?}: random:N needs a node count"))
+        })?;
         if n < 2 {
-            return Err(format!("--graph: {arg:?}: a random graph needs at least 2 nodes"));
+            return Err(CliError::usage(format!(
+                "--graph: {arg:?}: a random graph needs at least 2 nodes"
+            )));
         }
         return Ok(random_graph(n, rng));
     }
     let text = std::fs::read_to_string(arg)
-        .map_err(|e| format!("{arg}: cannot read the graph file: {e}"))?;
-    let g = Graph::from_yaml_str(&text).map_err(|e| format!("{arg}: {e}"))?;
+        .map_err(|e| CliError::file(arg, format!("cannot read the graph file: {e}")))?;
+    let g = Graph::from_yaml_str(&text).map_err(|e| CliError::file(arg, e))?;
     Ok(g.to_spec())
 }
 
-pub fn run(argv: &[String]) -> Result<(), String> {
+pub fn run(argv: &[String]) -> Result<()> {
     let args =
         Args::parse(argv, &["--graph", "--instructions", "--seed", "--mean-gap", "--chains"], &[])?;
     let seed: u64 = args.get("--seed", 1)?;
     let mut rng = SplitMix64::new(seed);
     let spec_graph = graph_arg(args.string("--graph").unwrap_or("thesis"), &mut rng)?;
-    let graph = Graph::from_spec(&spec_graph, "graph").map_err(|e| e.to_string())?;
+    let graph = Graph::from_spec(&spec_graph, "graph")?;
     let n: usize = args.get("--instructions", 10)?;
     if n == 0 {
-        return Err("--instructions: must be at least 1".into());
+        return Err(CliError::usage("--instructions: must be at least 1"));
     }
     let mut spec = RandomSpec::thesis(n);
     let gap: f64 = args.get("--mean-gap", 0.0)?;
     if gap < 0.0 || !gap.is_finite() {
-        return Err("--mean-gap: must be a number >= 0".into());
+        return Err(CliError::usage("--mean-gap: must be a number >= 0"));
     }
     spec.mean_gap = (gap > 0.0).then_some(gap);
     spec.chain_probability = args.get("--chains", 0.0)?;
     if !(0.0..=1.0).contains(&spec.chain_probability) {
-        return Err("--chains: must be a probability in [0, 1]".into());
+        return Err(CliError::usage("--chains: must be a probability in [0, 1]"));
     }
     let start = graph.node(rng.below(graph.len())).id;
     let instructions = random_instructions(&graph, &spec, &mut rng);
@@ -74,6 +78,6 @@ pub fn run(argv: &[String]) -> Result<(), String> {
             .collect(),
         priorities: None,
     };
-    print!("{}", serde_yaml_ng::to_string(&out).map_err(|e| e.to_string())?);
+    print!("{}", serde_yaml_ng::to_string(&out).map_err(|e| CliError::Output(e.to_string()))?);
     Ok(())
 }

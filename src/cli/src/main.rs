@@ -3,11 +3,13 @@
 
 mod args;
 mod bench;
+mod error;
 mod eval_cmd;
 mod generate;
 mod plan;
 mod plot;
 
+use error::CliError;
 use std::process::ExitCode;
 
 const USAGE: &str = "\
@@ -50,14 +52,14 @@ fn main() -> ExitCode {
             print!("{USAGE}");
             Ok(())
         }
-        Some(other) => Err(format!("unknown command {other:?} (try --help)")),
-        None => Err("no command given (try --help)".to_string()),
+        Some(other) => Err(CliError::usage(format!("unknown command {other:?} (try --help)"))),
+        None => Err(CliError::usage("no command given (try --help)")),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
         Err(msg) => {
             // One line, always: callers (and roslaunch) show it as is.
-            eprintln!("considerate: {}", msg.replace('\n', " "));
+            eprintln!("considerate: {}", msg.to_string().replace('\n', " "));
             ExitCode::from(2)
         }
     }

@@ -1,4 +1,5 @@
 //! `considerate plan`: simulate one planner on one scenario file.
+use crate::error::{CliError, Result};
 
 use crate::args::Args;
 use considerate_planning::{by_name, simulate, Scenario};
@@ -29,20 +30,21 @@ struct CompletionOut {
     reward: f64,
 }
 
-pub fn load_scenario(path: &str) -> Result<Scenario, String> {
+pub fn load_scenario(path: &str) -> Result<Scenario> {
     let text = std::fs::read_to_string(path)
-        .map_err(|e| format!("{path}: cannot read the scenario file: {e}"))?;
-    Scenario::from_yaml_str(&text).map_err(|e| format!("{path}: {e}"))
+        .map_err(|e| CliError::file(path, format!("cannot read the scenario file: {e}")))?;
+    Scenario::from_yaml_str(&text).map_err(|e| CliError::file(path, e))
 }
 
-pub fn run(argv: &[String]) -> Result<(), String> {
+pub fn run(argv: &[String]) -> Result<()> {
     let args = Args::parse(argv, &["--scenario", "--planner", "--seed"], &["--json"])?;
-    let path = args.string("--scenario").ok_or("plan: --scenario FILE is required")?;
+    let path =
+        args.string("--scenario").ok_or(CliError::usage("plan: --scenario FILE is required"))?;
     let planner_name = args.string("--planner").unwrap_or("best");
     let seed: u64 = args.get("--seed", 0)?;
     let scenario = load_scenario(path)?;
-    let mut planner = by_name(planner_name, seed).map_err(|e| e.to_string())?;
-    let out = simulate(&scenario, planner.as_mut()).map_err(|e| format!("{path}: {e}"))?;
+    let mut planner = by_name(planner_name, seed)?;
+    let out = simulate(&scenario, planner.as_mut()).map_err(|e| CliError::file(path, e))?;
     if let Some(l) = &out.livelock {
         if !l.stuck_ids.is_empty() {
             eprintln!(
@@ -76,7 +78,7 @@ pub fn run(argv: &[String]) -> Result<(), String> {
             clairvoyant: out.clairvoyant,
             livelock: out.livelock.as_ref(),
         };
-        println!("{}", serde_json::to_string(&o).map_err(|e| e.to_string())?);
+        println!("{}", serde_json::to_string(&o).map_err(|e| CliError::Output(e.to_string()))?);
     } else {
         println!("planner        {}", out.planner);
         println!("order          {:?}", out.order);

@@ -1,6 +1,7 @@
 //! PNG line charts for the evaluation (plotters, bitmap backend). Text is
 //! drawn with a TrueType font found on the system at run time (Debian's
 //! fonts-dejavu-core); no font is shipped with the project.
+use crate::error::{CliError, Result};
 
 use plotters::prelude::*;
 use std::path::{Path, PathBuf};
@@ -32,14 +33,15 @@ fn find_font() -> Option<PathBuf> {
     any
 }
 
-fn ensure_font() -> Result<(), String> {
-    static DONE: OnceLock<Result<(), String>> = OnceLock::new();
+fn ensure_font() -> Result<()> {
+    static DONE: OnceLock<Result<()>> = OnceLock::new();
     DONE.get_or_init(|| {
-        let path = find_font()
-            .ok_or("no TrueType font found for plot labels (install fonts-dejavu-core)")?;
-        let bytes = std::fs::read(&path).map_err(|e| format!("{}: {e}", path.display()))?;
+        let path = find_font().ok_or(CliError::Output(
+            "no TrueType font found for plot labels (install fonts-dejavu-core)".into(),
+        ))?;
+        let bytes = std::fs::read(&path).map_err(|e| CliError::file(path.display(), e))?;
         plotters::style::register_font(FONT, FontStyle::Normal, Box::leak(bytes.into_boxed_slice()))
-            .map_err(|_| format!("{}: not a usable font", path.display()))
+            .map_err(|_| CliError::file(path.display(), "not a usable font"))
     })
     .clone()
 }
@@ -56,9 +58,9 @@ pub fn line_chart(
     x_label: &str,
     y_label: &str,
     series: &[Series],
-) -> Result<(), String> {
+) -> Result<()> {
     ensure_font()?;
-    let err = |e: &dyn std::fmt::Display| format!("{}: {e}", path.display());
+    let err = |e: &dyn std::fmt::Display| CliError::file(path.display(), e);
     let xs = series.iter().flat_map(|s| s.points.iter().map(|p| p.0));
     let ys = series.iter().flat_map(|s| s.points.iter().map(|p| p.1));
     let (x0, x1) = xs.fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), x| (a.min(x), b.max(x)));

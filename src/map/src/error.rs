@@ -1,9 +1,9 @@
-use std::fmt;
 use std::path::{Path, PathBuf};
 
 /// A map, image or graph file problem: names the file, the field (when there is one) and
-/// what is wrong, on one line.
-#[derive(Debug, Clone, PartialEq)]
+/// what is wrong, on one line. The crate's one error type.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[error("{}", one_line(.file, .field.as_deref(), .problem))]
 pub struct MapError {
     pub file: PathBuf,
     pub field: Option<String>,
@@ -26,15 +26,11 @@ impl MapError {
     }
 }
 
-impl fmt::Display for MapError {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        // Keep it on one line whatever the underlying message contains.
-        let problem = self.problem.replace('\n', " ");
-        match &self.field {
-            Some(field) => write!(f, "{}: field '{}': {}", self.file.display(), field, problem),
-            None => write!(f, "{}: {}", self.file.display(), problem),
-        }
+/// One line whatever the underlying message contains.
+fn one_line(file: &Path, field: Option<&str>, problem: &str) -> String {
+    let problem = problem.replace('\n', " ");
+    match field {
+        Some(field) => format!("{}: field '{field}': {problem}", file.display()),
+        None => format!("{}: {problem}", file.display()),
     }
 }
-
-impl std::error::Error for MapError {}

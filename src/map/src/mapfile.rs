@@ -183,8 +183,9 @@ pub fn load_image(yaml: &Path, meta: &MapMeta) -> Result<Image, MapError> {
     let bytes = std::fs::read(&meta.image).map_err(|e| {
         MapError::field(yaml, "image", format!("cannot read '{}': {e}", meta.image.display()))
     })?;
-    pnm::decode(&bytes)
-        .map_err(|e| MapError::field(yaml, "image", format!("'{}': {e}", meta.image.display())))
+    pnm::decode(&bytes, &meta.image).map_err(|e| {
+        MapError::field(yaml, "image", format!("'{}': {}", meta.image.display(), e.problem))
+    })
 }
 
 /// Convert an image to an occupancy grid with map_server's rules.

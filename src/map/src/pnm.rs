@@ -1,4 +1,5 @@
 //! Minimal Netpbm support: read PGM (P2/P5) and PPM (P3/P6), write binary PGM (P5).
+use crate::MapError;
 use std::io::Write;
 use std::path::Path;
 
@@ -59,9 +60,13 @@ impl Reader<'_> {
     }
 }
 
-/// Decode a PGM or PPM image from bytes. Samples with maxval other than 255 are rescaled
-/// to 0..=255.
-pub fn decode(bytes: &[u8]) -> Result<Image, String> {
+/// Decode a PGM or PPM image from the bytes of `file` (named in the error). Samples with
+/// maxval other than 255 are rescaled to 0..=255.
+pub fn decode(bytes: &[u8], file: &Path) -> Result<Image, MapError> {
+    decode_bytes(bytes).map_err(|problem| MapError::file(file, problem))
+}
+
+fn decode_bytes(bytes: &[u8]) -> Result<Image, String> {
     if bytes.len() < 2 || bytes[0] != b'P' {
         return Err("not a PGM/PPM image (the file does not start with P2, P3, P5 or P6)".into());
     }
@@ -147,26 +152,32 @@ mod tests {
     fn decodes_binary_and_ascii_pgm() {
         let mut p5 = b"P5\n# comment\n3 2\n255\n".to_vec();
         p5.extend_from_slice(&[0, 128, 255, 1, 2, 3]);
-        let img = decode(&p5).unwrap();
+        let img = decode(&p5, Path::new("t.pgm")).unwrap();
         assert_eq!((img.width, img.height, img.channels), (3, 2, 1));
         assert_eq!(img.data, vec![0, 128, 255, 1, 2, 3]);
         let p2 = b"P2 3 2 255\n0 128 255\n1 2 3\n";
-        assert_eq!(decode(p2).unwrap(), img);
+        assert_eq!(decode(p2, Path::new("t.pgm")).unwrap(), img);
     }
 
     #[test]
     fn rescales_maxval_and_reads_ppm() {
-        let img = decode(b"P2 2 1 15\n0 15\n").unwrap();
+        let img = decode(b"P2 2 1 15\n0 15\n", Path::new("t.pgm")).unwrap();
         assert_eq!(img.data, vec![0, 255]);
-        let img = decode(b"P3 1 1 255\n10 20 30\n").unwrap();
+        let img = decode(b"P3 1 1 255\n10 20 30\n", Path::new("t.pgm")).unwrap();
         assert_eq!((img.channels, img.pixel(0, 0)), (3, &[10u8, 20, 30][..]));
     }
 
     #[test]
     fn rejects_bad_images() {
-        assert!(decode(b"GIF89a").unwrap_err().contains("not a PGM"));
-        assert!(decode(b"P5\n3 2\n255\n\x00\x01").unwrap_err().contains("truncated"));
-        assert!(decode(b"P5\n3").unwrap_err().contains("ends before"));
-        assert!(decode(b"P4\n1 1\n").unwrap_err().contains("unsupported"));
+        assert!(decode(b"GIF89a", Path::new("t.pgm")).unwrap_err().problem.contains("not a PGM"));
+        assert!(decode(b"P5\n3 2\n255\n\x00\x01", Path::new("t.pgm"))
+            .unwrap_err()
+            .problem
+            .contains("truncated"));
+        assert!(decode(b"P5\n3", Path::new("t.pgm")).unwrap_err().problem.contains("ends before"));
+        assert!(decode(b"P4\n1 1\n", Path::new("t.pgm"))
+            .unwrap_err()
+            .problem
+            .contains("unsupported"));
     }
 }

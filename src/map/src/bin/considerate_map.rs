@@ -6,7 +6,7 @@
 //!     considerate_map check-graph FILE    load and validate a graph YAML
 //!
 //! Errors: one line on stderr naming file, field and problem; exit status 1 (2 for usage).
-use considerate_map::{graph, household, load_map};
+use considerate_map::{graph, household, load_map, MapError};
 use std::path::Path;
 use std::process::ExitCode;
 
@@ -23,10 +23,9 @@ fn main() -> ExitCode {
                 "{file}: {} x {} cells at {} m, origin {:?}, {} free, {} occupied, {} unknown ({:?})",
                 g.width, g.height, g.resolution, g.origin, g.count(0), g.count(100), g.count(-1), meta.mode
             )
-        }).map_err(|e| e.to_string()),
+        }),
         ["check-graph", file] => graph::load_graph(Path::new(file))
-            .map(|g| println!("{file}: {} nodes, {} edges", g.nodes.len(), g.edges.len()))
-            .map_err(|e| e.to_string()),
+            .map(|g| println!("{file}: {} nodes, {} edges", g.nodes.len(), g.edges.len())),
         _ => {
             eprintln!("{USAGE}");
             return ExitCode::from(2);
@@ -41,9 +40,9 @@ fn main() -> ExitCode {
     }
 }
 
-fn generate(dir: &Path) -> Result<(), String> {
-    let h = household::generate().map_err(|e| e.to_string())?;
-    household::write(dir, &h).map_err(|e| format!("{}: cannot write: {e}", dir.display()))?;
+fn generate(dir: &Path) -> Result<(), MapError> {
+    let h = household::generate()?;
+    household::write(dir, &h).map_err(|e| MapError::file(dir, format!("cannot write: {e}")))?;
     for e in &h.graph.edges {
         let name = |id| &h.graph.node(id).unwrap().name;
         println!("{:>16} -- {:<16} {:6.2} m", name(e.from), name(e.to), e.length);
