@@ -1,8 +1,9 @@
-# Expected sha256 and size of each perception model file that scripts/fetch_models.sh puts
-# into the model cache (${CONSIDERATE_MODELS:-$HOME/.cache/considerate/models}). The set-up
-# script re-creates any file whose hash differs, and the vision loader should refuse a file
-# whose sha256 is not the one here. Regenerate with: scripts/fetch_models.sh --update-lock
-# Keep this block layout (one key a line): the set-up script reads it without a YAML library.
+# Expected sha256 and size of each perception model file that `cargo xtask fetch-models`
+# (scripts/fetch_models.sh, ./setup.sh) puts into the model cache
+# (${CONSIDERATE_MODELS:-$HOME/.cache/considerate/models}). The set-up re-creates any file
+# whose hash differs, and the vision loader refuses a file whose sha256 is not the one here;
+# both read this file with the crate considerate_models_lock (src/models_lock).
+# Regenerate with: cargo xtask fetch-models --update-lock (keeps each entry's source and licence)
 files:
   - name: libonnxruntime.so.1.31.1
     sha256: fc44112fbe06d7d689c57e11d3862031f64711007e4ee020f8eed5185fd2c1d3

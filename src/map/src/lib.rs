@@ -7,6 +7,7 @@
 //! * [`pnm`]: a small PGM/PPM reader and PGM writer.
 //! * [`inflate`] and [`astar`]: obstacle inflation by the robot radius and shortest
 //!   free-space paths on the grid.
+//! * [`raycast`]: a ray's walk through the grid's cells (the simulated laser and depth camera).
 //! * [`graph`]: the topological graph YAML (nodes + undirected edges) with validation.
 //! * [`household`]: the generator of the thesis household (Section 5.1, Fig. 4-4, Fig. 4-7).
 
@@ -18,6 +19,7 @@ pub mod household;
 pub mod inflate;
 pub mod mapfile;
 pub mod pnm;
+pub mod raycast;
 
 pub use error::MapError;
 pub use grid::OccupancyGrid;

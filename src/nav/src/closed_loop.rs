@@ -6,9 +6,25 @@ use crate::costmap::{Costmap, CostmapParams};
 use crate::geometry::Pose2D;
 use crate::navigator::{GoalStatus, NavParams, Navigator};
 use crate::sim::{Collision, SimParams, Simulator, StaticWorld};
+use crate::time;
 use considerate_map::OccupancyGrid;
 use std::sync::Arc;
 use std::time::{Duration, Instant};
+
+/// A tour of every room of the household, by graph node name, from the front door back
+/// to it (the localization figures of the tests and of nav_bench).
+pub const ROOM_TOUR: [&str; 10] = [
+    "welcome_place",
+    "caregiver_place",
+    "kitchen",
+    "dining_room",
+    "living_room",
+    "alley",
+    "office",
+    "bedroom",
+    "charging_place",
+    "welcome_place",
+];
 
 /// What every run on one map shares (built once: distance transforms are the costly part).
 pub struct MapResources {
@@ -167,7 +183,7 @@ impl ClosedLoop {
         let collision = self.sim.step(self.config.sim_dt);
         self.cpu.simulator += t0.elapsed();
         let now = self.sim.time();
-        if now + 1e-9 >= self.next_scan {
+        if time::reached(now, self.next_scan) {
             self.next_scan += self.config.scan_period;
             let t0 = Instant::now();
             let scan = self.sim.scan();
@@ -183,7 +199,7 @@ impl ClosedLoop {
             self.navigator.update_scan(now, &pose, &scan);
             self.cpu.navigator += t0.elapsed();
         }
-        if now + 1e-9 >= self.next_control {
+        if time::reached(now, self.next_control) {
             self.next_control += 1.0 / self.config.nav.controller_frequency;
             let t0 = Instant::now();
             let out = self.navigator.step(now, &self.estimated_pose(), &self.sim.velocity());
@@ -202,7 +218,7 @@ impl ClosedLoop {
     /// Run for `secs` simulated seconds.
     pub fn run_for(&mut self, secs: f64) {
         let end = self.time() + secs;
-        while self.time() < end - 1e-9 {
+        while !time::reached(self.time(), end) {
             self.tick();
         }
     }
@@ -211,7 +227,8 @@ impl ClosedLoop {
     pub fn drive_to(&mut self, goal: Pose2D, timeout: f64) -> GoalRun {
         let (t0, d0, c0) = (self.time(), self.sim.travelled(), self.sim.collisions().len());
         let status = match self.navigator.set_goal(goal, t0) {
-            Err(e) => e.status,
+            // refused: the navigator's status says how (rejected, aborted) and why
+            Err(_) => self.navigator.status().clone(),
             Ok(()) => {
                 while self.navigator.status() == &GoalStatus::Active && self.time() - t0 < timeout {
                     self.tick();

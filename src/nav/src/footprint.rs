@@ -5,9 +5,9 @@
 //! bottom below `BASE_HEIGHT` above the floor), placed by the joint chain at the zero pose
 //! from the URDF's root link (base_footprint, on the floor). Pepper's is `base_collision`,
 //! the bumper ring's disc: radius 0.245 m, centre 0.02 m behind base_footprint.
+use crate::error::{Error, Result};
 use crate::pepper;
 use std::collections::HashMap;
-use std::fmt;
 
 // navigation plans farther off obstacles than the collision monitor lets it come
 const _: () = assert!(crate::pepper::PLANNING_MARGIN > crate::pepper::SAFETY_MARGIN);
@@ -41,26 +41,6 @@ impl Footprint {
     }
 }
 
-#[derive(Debug, Clone, PartialEq)]
-pub enum FootprintError {
-    Parse(String),
-    /// no vertical collision cylinder near the floor
-    NoBaseCylinder,
-}
-
-impl fmt::Display for FootprintError {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        match self {
-            FootprintError::Parse(e) => write!(f, "the URDF cannot be read: {e}"),
-            FootprintError::NoBaseCylinder => {
-                write!(f, "the URDF has no vertical collision cylinder within {BASE_HEIGHT} m of the floor to take as the base's footprint")
-            }
-        }
-    }
-}
-
-impl std::error::Error for FootprintError {}
-
 /// A pose as (x, y, z, yaw); roll and pitch of the chain are taken as zero (a base).
 type Frame = (f64, f64, f64, f64);
 
@@ -70,16 +50,16 @@ fn compose(a: Frame, xyz: [f64; 3], yaw: f64) -> Frame {
 }
 
 /// The footprint of the URDF `text`.
-pub fn from_urdf(text: &str) -> Result<Footprint, FootprintError> {
+pub fn from_urdf(text: &str) -> Result<Footprint> {
     let robot =
-        urdf_rs::read_from_string(text).map_err(|e| FootprintError::Parse(e.to_string()))?;
+        urdf_rs::read_from_string(text).map_err(|e| Error::UrdfUnreadable(e.to_string()))?;
     let children: std::collections::HashSet<&str> =
         robot.joints.iter().map(|j| j.child.link.as_str()).collect();
     let root = robot
         .links
         .iter()
         .find(|l| !children.contains(l.name.as_str()))
-        .ok_or(FootprintError::NoBaseCylinder)?;
+        .ok_or(Error::NoBaseCylinder)?;
     // link frames at the zero pose, breadth first from the root
     let mut frames: HashMap<String, Frame> =
         HashMap::from([(root.name.clone(), (0.0, 0.0, 0.0, 0.0))]);
@@ -119,7 +99,7 @@ pub fn from_urdf(text: &str) -> Result<Footprint, FootprintError> {
             }
         }
     }
-    best.map(|(_, fp)| fp).ok_or(FootprintError::NoBaseCylinder)
+    best.map(|(_, fp)| fp).ok_or(Error::NoBaseCylinder)
 }
 
 #[cfg(test)]
@@ -155,10 +135,10 @@ mod tests {
 
     #[test]
     fn bad_urdfs_are_named() {
-        assert!(matches!(from_urdf("<robot"), Err(FootprintError::Parse(_))));
+        assert!(matches!(from_urdf("<robot"), Err(Error::UrdfUnreadable(_))));
         let no_base = r#"<robot name="r"><link name="a"><collision><origin xyz="0 0 2"/><geometry><cylinder radius="0.3" length="0.1"/></geometry></collision></link></robot>"#;
         let e = from_urdf(no_base).unwrap_err();
-        assert_eq!(e, FootprintError::NoBaseCylinder);
+        assert_eq!(e, Error::NoBaseCylinder);
         assert!(e.to_string().contains("no vertical collision cylinder"));
         let moved = r#"<robot name="r"><link name="f"/><link name="b"><collision><origin xyz="0.1 0 0"/><geometry><cylinder radius="0.2" length="0.3"/></geometry></collision></link>
             <joint name="j" type="fixed"><parent link="f"/><child link="b"/><origin xyz="0 0.05 0.1" rpy="0 0 1.5707963"/></joint></robot>"#;

@@ -7,10 +7,10 @@
 //! an inflated zone, or behind an obstacle the laser found) gives a plan to the closest
 //! reachable cell, if that is within `default_tolerance`.
 use crate::costmap::{Costmap, INSCRIBED_INFLATED_OBSTACLE, LETHAL_OBSTACLE, NO_INFORMATION};
+use crate::error::{Error, Result};
 use crate::geometry::Pose2D;
 use std::cmp::Ordering;
 use std::collections::BinaryHeap;
-use std::fmt;
 
 #[derive(Debug, Clone, PartialEq)]
 pub struct PlannerParams {
@@ -36,54 +36,6 @@ impl Default for PlannerParams {
         }
     }
 }
-
-#[derive(Debug, Clone, PartialEq)]
-pub enum PlanError {
-    NonFinite,
-    StartOffMap {
-        x: f64,
-        y: f64,
-    },
-    GoalOffMap {
-        x: f64,
-        y: f64,
-    },
-    /// the goal is on a lethal cell of the static map (a wall, furniture)
-    GoalInObstacle {
-        x: f64,
-        y: f64,
-    },
-    /// nothing reachable within default_tolerance of the goal
-    NoPath {
-        closest: f64,
-    },
-}
-
-impl fmt::Display for PlanError {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        match self {
-            PlanError::NonFinite => write!(f, "start or goal has a non-finite coordinate"),
-            PlanError::StartOffMap { x, y } => {
-                write!(f, "the robot ({x:.2}, {y:.2}) is off the costmap")
-            }
-            PlanError::GoalOffMap { x, y } => write!(f, "the goal ({x:.2}, {y:.2}) is off the map"),
-            PlanError::GoalInObstacle { x, y } => {
-                write!(f, "the goal ({x:.2}, {y:.2}) is inside an obstacle of the map")
-            }
-            PlanError::NoPath { closest } if closest.is_finite() => {
-                write!(
-                    f,
-                    "no path to the goal: the closest reachable point is {closest:.2} m from it"
-                )
-            }
-            PlanError::NoPath { .. } => {
-                write!(f, "no path to the goal: nothing is reachable from the robot")
-            }
-        }
-    }
-}
-
-impl std::error::Error for PlanError {}
 
 #[derive(Debug, Clone, PartialEq)]
 pub struct Plan {
@@ -123,18 +75,17 @@ pub fn make_plan(
     params: &PlannerParams,
     start: &Pose2D,
     goal: &Pose2D,
-) -> Result<Plan, PlanError> {
+) -> Result<Plan> {
     if !start.is_finite() || !goal.is_finite() {
-        return Err(PlanError::NonFinite);
+        return Err(Error::NonFinitePlanRequest);
     }
     let s = costmap
         .world_to_map(start.x, start.y)
-        .ok_or(PlanError::StartOffMap { x: start.x, y: start.y })?;
-    let g = costmap
-        .world_to_map(goal.x, goal.y)
-        .ok_or(PlanError::GoalOffMap { x: goal.x, y: goal.y })?;
+        .ok_or(Error::StartOffMap { x: start.x, y: start.y })?;
+    let g =
+        costmap.world_to_map(goal.x, goal.y).ok_or(Error::GoalOffMap { x: goal.x, y: goal.y })?;
     if costmap.is_static_obstacle(g.0, g.1) {
-        return Err(PlanError::GoalInObstacle { x: goal.x, y: goal.y });
+        return Err(Error::GoalInObstacle { x: goal.x, y: goal.y });
     }
     let (w, h) = (costmap.width, costmap.height);
     let data = costmap.data();
@@ -228,7 +179,7 @@ pub fn make_plan(
             }
         }
         if best.2 == usize::MAX || best.0 > params.default_tolerance {
-            return Err(PlanError::NoPath { closest: best.0 });
+            return Err(Error::NoPath { closest: best.0 });
         }
         best.2
     };
@@ -309,11 +260,11 @@ mod tests {
         let pp = PlannerParams::default();
         let start = Pose2D::new(1.5, 1.0, 0.0);
         let e = make_plan(&c, &pp, &start, &Pose2D::new(3.02, 1.0, 0.0)).unwrap_err();
-        assert_eq!(e, PlanError::GoalInObstacle { x: 3.02, y: 1.0 });
+        assert_eq!(e, Error::GoalInObstacle { x: 3.02, y: 1.0 });
         assert!(e.to_string().contains("inside an obstacle"));
         assert!(matches!(
             make_plan(&c, &pp, &start, &Pose2D::new(9.0, 1.0, 0.0)),
-            Err(PlanError::GoalOffMap { .. })
+            Err(Error::GoalOffMap { .. })
         ));
         // 0.15 m from the wall: inside the inscribed zone, planned to the closest point
         let p = make_plan(&c, &pp, &start, &Pose2D::new(2.85, 1.0, 0.0)).unwrap();
@@ -324,7 +275,7 @@ mod tests {
         let strict = PlannerParams { default_tolerance: 0.0, ..pp };
         assert!(matches!(
             make_plan(&c, &strict, &start, &Pose2D::new(2.85, 1.0, 0.0)),
-            Err(PlanError::NoPath { .. })
+            Err(Error::NoPath { .. })
         ));
         // a robot that slipped into the inscribed zone can still plan out of it
         assert!(make_plan(&c, &pp, &Pose2D::new(2.8, 1.0, 0.0), &start).is_ok());

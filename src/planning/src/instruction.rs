@@ -50,6 +50,27 @@ pub struct InstructionSpec {
     pub destination: i64,
 }
 
+impl InstructionSpec {
+    /// The instruction with this reward (gamma, beta), unchecked: `validate_instruction`
+    /// checks it against Eq. 4-2 and the graph.
+    pub fn with_reward(&self, gamma: f64, beta: f64) -> Instruction {
+        Instruction {
+            id: self.id,
+            previous_id: self.previous_id,
+            gamma,
+            beta,
+            kind: self.kind,
+            start_time: self.start_time,
+            duration: self.duration,
+            source: self.source.clone(),
+            target: self.target.clone(),
+            status: self.status.clone(),
+            function: self.function.clone(),
+            destination: self.destination,
+        }
+    }
+}
+
 /// A validated instruction.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Instruction {
@@ -100,21 +121,8 @@ pub fn validate_instruction(
             "missing (give gamma and beta, or a priority class)",
         )
     })?;
-    Ok(Instruction {
-        id: spec.id,
-        previous_id: spec.previous_id,
-        gamma,
-        beta,
-        kind: spec.kind,
-        start_time: spec.start_time,
-        duration: spec.duration,
-        source: spec.source.clone(),
-        target: spec.target.clone(),
-        status: spec.status.clone(),
-        function: spec.function.clone(),
-        destination: spec.destination,
-    })
-    .and_then(|x| check_instruction(&x, graph, field).map(|()| x))
+    let x = spec.with_reward(gamma, beta);
+    check_instruction(&x, graph, field).map(|()| x)
 }
 
 /// Check one typed instruction's values against Eq. 4-2 and the graph

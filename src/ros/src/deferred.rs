@@ -4,7 +4,9 @@
 //! callback thread happens to run (docs/ros.md, "Lockstep"), so callbacks queue their work
 //! and the turn runs it, in arrival order. Free-running, the work runs at once, at the ROS
 //! clock's time. One queue per node state, behind the same mutex as the state.
-use std::sync::{Mutex, MutexGuard};
+// a panicking job must not take the node down with a poisoned lock
+use crate::node::lock;
+use std::sync::Mutex;
 
 /// A callback's work: (node state, the time it acts at).
 pub type Job<S> = Box<dyn FnOnce(&mut S, f64) + Send>;
@@ -37,9 +39,36 @@ pub trait Defers: Sized {
     fn deferred(&mut self) -> &mut Deferred<Self>;
 }
 
-fn lock<S>(state: &Mutex<S>) -> MutexGuard<'_, S> {
-    // a panicking job must not take the node down with a poisoned lock
-    state.lock().unwrap_or_else(|e| e.into_inner())
+/// A node's state and its queue, behind one mutex: what a member shares with its
+/// callbacks. Jobs see the state through it (`Deref`).
+pub struct Queued<T> {
+    pub state: T,
+    queue: Deferred<Queued<T>>,
+}
+
+impl<T> Queued<T> {
+    pub fn new(state: T, lockstep: bool) -> Self {
+        Queued { state, queue: Deferred::new(lockstep) }
+    }
+}
+
+impl<T> Defers for Queued<T> {
+    fn deferred(&mut self) -> &mut Deferred<Self> {
+        &mut self.queue
+    }
+}
+
+impl<T> std::ops::Deref for Queued<T> {
+    type Target = T;
+    fn deref(&self) -> &T {
+        &self.state
+    }
+}
+
+impl<T> std::ops::DerefMut for Queued<T> {
+    fn deref_mut(&mut self) -> &mut T {
+        &mut self.state
+    }
 }
 
 /// Run `job` now (free-running) or at the start of the next turn (lockstep).
@@ -97,6 +126,15 @@ mod tests {
         run_deferred(&mut *s, 2.5);
         assert_eq!(s.seen, vec![(0, 2.5), (1, 2.5), (2, 2.5)]);
         assert!(s.q.is_empty());
+    }
+
+    #[test]
+    fn a_queued_state_defers_jobs_on_itself() {
+        let st = Mutex::new(Queued::new(vec![1], true));
+        run_or_defer_at(&st, || 0.0, |s: &mut Queued<Vec<i32>>, t| s.push(t as i32));
+        assert_eq!(st.lock().unwrap().len(), 1, "queued until the turn");
+        run_deferred(&mut *st.lock().unwrap(), 4.0);
+        assert_eq!(st.lock().unwrap().state, [1, 4]);
     }
 
     #[test]

@@ -23,10 +23,17 @@ pub enum Error {
     /// A call into ROS (advertise, subscribe, a service, a lookup) failed.
     #[error("{what}: {reason}")]
     Ros { what: String, reason: String },
+    /// Instruction ids ran out (a node's range, or int32).
+    #[error("{0}")]
+    IdsExhausted(String),
     #[error(transparent)]
     Planning(#[from] considerate_planning::PlanError),
     #[error(transparent)]
     Verbal(#[from] considerate_verbal::VerbalError),
+    #[error(transparent)]
+    Nav(#[from] considerate_nav::Error),
+    #[error(transparent)]
+    Vision(#[from] considerate_vision::Error),
 }
 
 impl Error {

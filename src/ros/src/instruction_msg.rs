@@ -1,22 +1,23 @@
 //! considerate_msgs/Instruction <-> the planning core's `Instruction`.
 
 use considerate_planning::instruction::{Instruction, InstructionType};
-use considerate_planning::{Task, TaskState};
+use considerate_planning::{PlanError, Task, TaskState};
 use rosrust_msg::considerate_msgs::Instruction as Msg;
 
 /// Turn a received message into a core instruction. Field values are
 /// checked by the task buffer; this only rejects what cannot be mapped.
 /// A `start_time` of 0 means "now" (`now` is the receive time).
-pub fn from_msg(m: &Msg, now: f64) -> Result<Instruction, String> {
+pub fn from_msg(m: &Msg, now: f64) -> Result<Instruction, PlanError> {
     if m.id < 0 {
-        return Err(format!("instruction.id: {} must be >= 0", m.id));
+        return Err(PlanError::invalid("instruction.id", format!("{} must be >= 0", m.id)));
     }
     let previous_id = match m.previous_id {
         Msg::NONE => None,
         p if p >= 0 => Some(p as i64),
         p => {
-            return Err(format!(
-                "instruction.previous_id: {p} is neither NONE (-1) nor an instruction id"
+            return Err(PlanError::invalid(
+                "instruction.previous_id",
+                format!("{p} is neither NONE (-1) nor an instruction id"),
             ))
         }
     };
@@ -24,8 +25,9 @@ pub fn from_msg(m: &Msg, now: f64) -> Result<Instruction, String> {
         Msg::TYPE_HUMAN => InstructionType::Human,
         Msg::TYPE_ROBOT => InstructionType::Robot,
         t => {
-            return Err(format!(
-                "instruction.type: {t} is neither TYPE_HUMAN (0) nor TYPE_ROBOT (1)"
+            return Err(PlanError::invalid(
+                "instruction.type",
+                format!("{t} is neither TYPE_HUMAN (0) nor TYPE_ROBOT (1)"),
             ))
         }
     };
@@ -145,12 +147,17 @@ mod tests {
     #[test]
     fn zero_start_time_means_now_and_bad_codes_are_named() {
         assert_eq!(from_msg(&msg(), 42.0).unwrap().start_time, 42.0);
-        assert!(from_msg(&Msg { id: -2, ..msg() }, 0.0).unwrap_err().contains("instruction.id"));
+        assert!(from_msg(&Msg { id: -2, ..msg() }, 0.0)
+            .unwrap_err()
+            .to_string()
+            .contains("instruction.id"));
         assert!(from_msg(&Msg { previous_id: -7, ..msg() }, 0.0)
             .unwrap_err()
+            .to_string()
             .contains("previous_id"));
         assert!(from_msg(&Msg { type_: 9, ..msg() }, 0.0)
             .unwrap_err()
+            .to_string()
             .contains("instruction.type"));
     }
 

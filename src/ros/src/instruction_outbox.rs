@@ -12,6 +12,7 @@ use std::time::{Duration, Instant};
 
 use rosrust_msg::considerate_msgs::Instruction;
 
+use crate::error::{Error, Result};
 use crate::outbox_queue::{Ack, OutboxQueue, Settled};
 use crate::persistent_ids::PersistentIds;
 
@@ -36,9 +37,8 @@ impl Outbox {
         id_base: i64,
         file: Option<PathBuf>,
         log: &'static str,
-    ) -> Result<Outbox, String> {
-        let publisher = rosrust::publish("/instructions", 100)
-            .map_err(|e| format!("advertise /instructions: {e}"))?;
+    ) -> Result<Outbox> {
+        let publisher = crate::node::advertise("/instructions", 100)?;
         let acks: Arc<Mutex<HashMap<i32, Ack>>> = Arc::new(Mutex::new(HashMap::new()));
         let answers = |topic: &str, accepted: bool| {
             let a = Arc::clone(&acks);
@@ -46,7 +46,7 @@ impl Outbox {
                 let ack = if accepted { Ack::Accepted } else { Ack::Rejected(m.reason.clone()) };
                 a.lock().unwrap_or_else(|e| e.into_inner()).insert(m.id, ack);
             })
-            .map_err(|e| format!("subscribe {topic}: {e}"))
+            .map_err(|e| Error::ros(format!("subscribe {topic}"), e))
         };
         let accepted = answers("/considerate/accepted", true)?;
         let rejected = answers("/considerate/rejected", false)?;
@@ -74,7 +74,7 @@ impl Outbox {
         })
     }
 
-    pub fn next_id(&mut self) -> Result<i32, String> {
+    pub fn next_id(&mut self) -> Result<i32> {
         take_id(&mut self.ids, self.id_base)
     }
 
@@ -84,7 +84,7 @@ impl Outbox {
     }
 
     /// Queue one instruction (on disk when this returns Ok); it goes out at the next flush.
-    pub fn push(&mut self, msg: Instruction) -> Result<(), String> {
+    pub fn push(&mut self, msg: Instruction) -> Result<()> {
         self.queue.push(msg)
     }
 
@@ -143,9 +143,10 @@ impl Outbox {
 }
 
 /// The next id of this node's range (`base` + the allocator's next).
-fn take_id(ids: &mut PersistentIds, base: i64) -> Result<i32, String> {
+fn take_id(ids: &mut PersistentIds, base: i64) -> Result<i32> {
     let id = base + ids.reserve(1)?;
-    i32::try_from(id).map_err(|_| format!("instruction id {id} does not fit an int32"))
+    i32::try_from(id)
+        .map_err(|_| Error::IdsExhausted(format!("instruction id {id} does not fit an int32")))
 }
 
 /// Where a node keeps its outbox: `~outbox_file` when set (empty: in memory only), else

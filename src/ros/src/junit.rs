@@ -74,12 +74,12 @@ pub fn finish(suite: &str, cases: &[Case]) -> i32 {
 }
 
 /// Run a named check, timing it and catching panics as failures.
-pub fn run(name: &str, f: impl FnOnce() -> Result<(), String>) -> Case {
+pub fn run<E: std::fmt::Display>(name: &str, f: impl FnOnce() -> Result<(), E>) -> Case {
     let t = std::time::Instant::now();
     let r = std::panic::catch_unwind(std::panic::AssertUnwindSafe(f));
     let failure = match r {
         Ok(Ok(())) => None,
-        Ok(Err(e)) => Some(e),
+        Ok(Err(e)) => Some(e.to_string()),
         Err(p) => Some(
             p.downcast_ref::<String>()
                 .cloned()

@@ -3,20 +3,30 @@ pub mod deferred;
 pub mod error;
 pub mod instruction_msg;
 pub mod junit;
+pub mod localizer_io;
 pub mod lockstep;
 pub mod lockstep_stepper;
 pub mod move_base_client;
 pub mod nav_common;
+pub mod nav_params;
+pub mod navigator_io;
 pub mod node;
 pub mod params;
 pub mod persistent_ids;
 pub mod planner_markers;
 pub mod publish;
 pub mod ros_rate;
+pub mod scenario_io;
+pub mod sim_cameras_markers;
+pub mod sim_cameras_pubs;
 pub mod sim_inputs;
 pub mod sim_outputs;
 pub mod state_file;
+pub mod task_planner_io;
 pub mod verbal_io;
+pub mod verbal_params;
+pub mod verbal_services;
+pub mod verbal_speech;
 
 use considerate_map::OccupancyGrid;
 use rosrust_msg::{geometry_msgs, nav_msgs, std_msgs};
@@ -55,8 +65,16 @@ pub fn ros_grid(
 }
 pub mod instruction_outbox;
 pub mod outbox_queue;
+pub mod vision_enrol;
+pub mod vision_frame;
+pub mod vision_inbox;
 pub mod vision_io;
+pub mod vision_models;
+pub mod vision_outputs;
 pub mod vision_people_db;
+pub mod vision_percepts;
+pub mod vision_reactions;
+pub mod vision_settings;
 
 /// rosrust's TCPROS sockets keep Nagle's algorithm on: a small message sent while the
 /// previous one is unacknowledged waits for the peer's delayed ACK (up to 40 ms). On a

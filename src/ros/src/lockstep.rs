@@ -16,7 +16,11 @@ use considerate_nav::sim::lockstep::{remaps_from_args, resolve_name, Counts, Inp
 use rosrust_msg::considerate_msgs::{LockstepAck, LockstepStep};
 use std::collections::{BTreeMap, BTreeSet};
 use std::sync::mpsc::{channel, Receiver, RecvTimeoutError};
-use std::sync::{Arc, Condvar, Mutex, MutexGuard};
+// a panicking callback must not take the whole node down with a poisoned lock
+use crate::error::{Error, Result};
+use crate::node::lock;
+use crate::publish::SendLogged;
+use std::sync::{Arc, Condvar, Mutex};
 use std::time::{Duration, Instant};
 
 pub const STEP_TOPIC: &str = "/lockstep/step";
@@ -48,11 +52,6 @@ struct Shared {
     sent: BTreeMap<String, u64>,
     /// per counted topic: are all its subscribers connected
     checks: Vec<(String, ConnectedCheck)>,
-}
-
-fn lock<T>(m: &Mutex<T>) -> MutexGuard<'_, T> {
-    // a panicking callback must not take the whole node down with a poisoned lock
-    m.lock().unwrap_or_else(|e| e.into_inner())
 }
 
 /// Counted subscriptions and publishers of one node.
@@ -87,7 +86,7 @@ impl Loop {
         topic: &str,
         queue: usize,
         callback: F,
-    ) -> rosrust::error::Result<rosrust::Subscriber>
+    ) -> Result<rosrust::Subscriber>
     where
         T: rosrust::Message,
         F: Fn(T) + Send + 'static,
@@ -100,16 +99,13 @@ impl Loop {
             lock(&shared.0).tracker.received(caller, &resolved);
             shared.1.notify_all();
         })
+        .map_err(|e| Error::ros(format!("subscribe {topic}"), e))
     }
 
     /// Advertise a topic whose messages are counted.
-    pub fn publish<T: rosrust::Message>(
-        &self,
-        topic: &str,
-        queue: usize,
-    ) -> rosrust::error::Result<Counted<T>> {
+    pub fn publish<T: rosrust::Message>(&self, topic: &str, queue: usize) -> Result<Counted<T>> {
         let resolved = self.resolve(topic);
-        let publisher: rosrust::Publisher<T> = rosrust::publish(topic, queue)?;
+        let publisher: rosrust::Publisher<T> = crate::node::advertise(topic, queue)?;
         let mut s = lock(&self.shared.0);
         s.sent.entry(resolved.clone()).or_insert(0);
         let (p, t) = (publisher.clone(), resolved.clone());
@@ -124,17 +120,20 @@ impl Loop {
         lock(&self.shared.0).checks.iter().find(|(_, c)| !c(state)).map(|(t, _)| t.clone())
     }
 
-    /// Wait (at most `timeout`) until `unconnected` is None; Err names the topic left.
-    pub fn wait_connected(&self, timeout: Duration) -> Result<(), String> {
+    /// Wait (at most `timeout`) until `unconnected` is None; Err names the topic left (or
+    /// says that the master's system state could not be read).
+    pub fn wait_connected(&self, timeout: Duration) -> Result<()> {
         let deadline = Instant::now() + timeout;
         loop {
             let pending = match rosrust::state() {
-                Ok(s) => self.unconnected(&s),
-                Err(e) => Some(format!("(the master's system state: {e})")),
+                Ok(s) => {
+                    self.unconnected(&s).map(|t| Error::ros(t, "a subscriber is still connecting"))
+                }
+                Err(e) => Some(Error::ros("the master's system state", e)),
             };
             match pending {
                 None => return Ok(()),
-                Some(p) if Instant::now() >= deadline || !rosrust::is_ok() => return Err(p),
+                Some(e) if Instant::now() >= deadline || !rosrust::is_ok() => return Err(e),
                 Some(_) => std::thread::sleep(Duration::from_millis(20)),
             }
         }
@@ -161,7 +160,7 @@ impl Loop {
         &self,
         sent: &Counts,
         timeout: Duration,
-    ) -> Result<(), Vec<(String, String, u64)>> {
+    ) -> std::result::Result<(), Vec<(String, String, u64)>> {
         let deadline = Instant::now() + timeout;
         let mut s = lock(&self.shared.0);
         loop {
@@ -204,6 +203,14 @@ impl<T: rosrust::Message> Counted<T> {
     }
 }
 
+impl<T: rosrust::Message> SendLogged<T> for Counted<T> {
+    fn send_logged(&self, msg: T) {
+        if let Err(e) = self.send(msg) {
+            crate::publish::report(&T::msg_type(), &e);
+        }
+    }
+}
+
 /// Whether every subscriber of `topic` that the master knows of is connected to `p`.
 fn all_connected<T: rosrust::Message>(
     p: &rosrust::Publisher<T>,
@@ -242,14 +249,15 @@ impl Member {
     /// `first`: when it runs after joining; `triggers`: topics whose messages from the
     /// simulator give it a turn. Create it after the node's counted subscriptions and
     /// publishers.
-    pub fn new(lp: &Loop, first: Wake, triggers: &[&str]) -> rosrust::error::Result<Member> {
+    pub fn new(lp: &Loop, first: Wake, triggers: &[&str]) -> Result<Member> {
         let (tx, rx) = channel();
         let tx = Mutex::new(tx);
         let step_sub = rosrust::subscribe(STEP_TOPIC, 100, move |m: LockstepStep| {
             // fails only once the receiver is gone, at shutdown
             let _ = lock(&tx).send(m);
-        })?;
-        let ack = rosrust::publish(ACK_TOPIC, 100)?;
+        })
+        .map_err(|e| Error::ros(format!("subscribe {STEP_TOPIC}"), e))?;
+        let ack = crate::node::advertise(ACK_TOPIC, 100)?;
         Ok(Member {
             lp: lp.clone(),
             steps: rx,
@@ -300,8 +308,8 @@ impl Member {
                 continue;
             };
             if step.join {
-                if let Err(p) = self.lp.wait_connected(self.timeout) {
-                    rosrust::ros_warn!("lockstep: {} joins with {p} still connecting: its first messages may be lost", self.lp.node());
+                if let Err(e) = self.lp.wait_connected(self.timeout) {
+                    rosrust::ros_warn!("lockstep: {} joins before everything is connected ({e}): its first messages may be lost", self.lp.node());
                 }
                 self.lp.join(&sent);
                 self.joined = true;

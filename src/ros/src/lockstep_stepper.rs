@@ -2,6 +2,7 @@
 //! members their turns on `/lockstep/step` and waits for their answers on `/lockstep/ack`;
 //! who runs when is considerate_nav::sim::Coordinator's bookkeeping. Any simulator node can
 //! step a loop with it.
+use crate::error::{Error, Result};
 use crate::lockstep::{Loop, ACK_TOPIC, STEP_TOPIC};
 use considerate_nav::sim::{Coordinator, Wake};
 use rosrust_msg::considerate_msgs::{LockstepAck, LockstepStep};
@@ -26,15 +27,16 @@ fn sent_totals(a: &LockstepAck) -> Vec<(String, u64)> {
 impl Stepper {
     /// Step the loop of `members` (node names as written in the launch; resolved here), who
     /// run in that order within a step.
-    pub fn new(lp: &Loop, members: &[String]) -> rosrust::error::Result<Stepper> {
+    pub fn new(lp: &Loop, members: &[String]) -> Result<Stepper> {
         let members: Vec<String> = members.iter().map(|n| lp.resolve(n)).collect();
         let (tx, acks) = channel();
         let tx = Mutex::new(tx);
         let ack_sub = rosrust::subscribe(ACK_TOPIC, 1000, move |m: LockstepAck| {
             // the receiver lives as long as the subscription: a failed send means shutdown
-            let _ = tx.lock().unwrap_or_else(|e| e.into_inner()).send(m);
-        })?;
-        let step_pub = rosrust::publish(STEP_TOPIC, 100)?;
+            let _ = crate::node::lock(&tx).send(m);
+        })
+        .map_err(|e| Error::ros(format!("subscribe {ACK_TOPIC}"), e))?;
+        let step_pub = crate::node::advertise(STEP_TOPIC, 100)?;
         Ok(Stepper {
             coordinator: Coordinator::new(lp.node(), &members),
             acks,
@@ -62,14 +64,33 @@ impl Stepper {
         }
     }
 
+    /// The join turns of the step at `t` (members whose hello arrived), before the step's
+    /// state goes out: a member's baseline is what was sent before it.
+    pub fn join_turns(&mut self, lp: &Loop, t: f64) {
+        self.drain(lp);
+        for turn in self.coordinator.turns(t).into_iter().filter(|turn| turn.join) {
+            self.turn(lp, t, &turn.member, true);
+        }
+    }
+
+    /// The members' turns of the step at `t`, once its state is out; then wait until the
+    /// commands they counted are in, so the step integrates them.
+    pub fn member_turns(&mut self, lp: &Loop, t: f64) {
+        for turn in self.coordinator.turns(t).into_iter().filter(|turn| !turn.join) {
+            self.turn(lp, t, &turn.member, false);
+        }
+        self.coordinator.end_step();
+        if let Err(missing) = lp.wait_for(self.coordinator.counts(), self.timeout) {
+            rosrust::ros_warn!("lockstep: stepping t = {t:.3} without {missing:?}");
+        }
+    }
+
     /// Give `member` its turn at `t` and wait for the answer (at most `timeout`; a member
     /// that does not answer is left out until it does, and reported).
     pub fn turn(&mut self, lp: &Loop, t: f64, member: &str, join: bool) {
         if join {
-            if let Err(topic) = lp.wait_connected(self.timeout) {
-                rosrust::ros_warn!(
-                    "lockstep: {member} joins while {topic} still has a subscriber connecting"
-                );
+            if let Err(e) = lp.wait_connected(self.timeout) {
+                rosrust::ros_warn!("lockstep: {member} joins before everything is connected ({e})");
             }
         }
         let (publishers, topics, counts) = self.coordinator.counts().to_lists();

@@ -8,6 +8,8 @@
 //! are ignored. A goal the server never acknowledges in its status within
 //! `LOST_AFTER` is reported lost.
 
+use crate::error::{Error, Result};
+use crate::node::{advertise, lock};
 use crate::publish::SendLogged;
 use rosrust_msg::actionlib_msgs::{GoalID, GoalStatus, GoalStatusArray};
 use rosrust_msg::geometry_msgs::{Point, Pose, PoseStamped, Quaternion};
@@ -46,6 +48,7 @@ pub struct MoveBaseClient {
     shared: Arc<Mutex<Shared>>,
     counter: Mutex<u64>,
     _subs: Vec<rosrust::Subscriber>,
+    ns: String,
 }
 
 fn status_text(s: &GoalStatus) -> String {
@@ -71,23 +74,24 @@ fn status_text(s: &GoalStatus) -> String {
 
 impl MoveBaseClient {
     /// `ns`: the action namespace, "move_base" for move_base.
-    pub fn new(ns: &str) -> rosrust::error::Result<MoveBaseClient> {
+    pub fn new(ns: &str) -> Result<MoveBaseClient> {
         let shared = Arc::new(Mutex::new(Shared::default()));
         let s1 = shared.clone();
         let status_sub =
             rosrust::subscribe(&format!("{ns}/status"), 10, move |m: GoalStatusArray| {
-                let mut s = s1.lock().expect("client state");
+                let mut s = lock(&s1);
                 s.status_seen = true;
                 if let Some(id) = s.current.clone() {
                     if m.status_list.iter().any(|g| g.goal_id.id == id) {
                         s.acknowledged = true;
                     }
                 }
-            })?;
+            })
+            .map_err(|e| Error::ros(format!("subscribe {ns}"), e))?;
         let s2 = shared.clone();
         let result_sub =
             rosrust::subscribe(&format!("{ns}/result"), 10, move |m: MoveBaseActionResult| {
-                let mut s = s2.lock().expect("client state");
+                let mut s = lock(&s2);
                 if s.current.as_deref() != Some(m.status.goal_id.id.as_str()) {
                     return; // a goal we replaced
                 }
@@ -98,40 +102,47 @@ impl MoveBaseClient {
                 };
                 s.current = None;
                 s.events.push_back(event);
-            })?;
+            })
+            .map_err(|e| Error::ros(format!("subscribe {ns}"), e))?;
         let s3 = shared.clone();
         let feedback_sub =
             rosrust::subscribe(&format!("{ns}/feedback"), 10, move |m: MoveBaseActionFeedback| {
-                let mut s = s3.lock().expect("client state");
+                let mut s = lock(&s3);
                 if s.current.as_deref() == Some(m.status.goal_id.id.as_str()) {
                     s.feedback = Some(m.feedback.base_position);
                 }
-            })?;
+            })
+            .map_err(|e| Error::ros(format!("subscribe {ns}"), e))?;
         Ok(MoveBaseClient {
-            goal_pub: rosrust::publish(&format!("{ns}/goal"), 10)?,
-            cancel_pub: rosrust::publish(&format!("{ns}/cancel"), 10)?,
+            goal_pub: advertise(&format!("{ns}/goal"), 10)?,
+            cancel_pub: advertise(&format!("{ns}/cancel"), 10)?,
+            ns: ns.to_string(),
             shared,
             counter: Mutex::new(0),
             _subs: vec![status_sub, result_sub, feedback_sub],
         })
     }
 
+    /// The action namespace.
+    pub fn namespace(&self) -> &str {
+        &self.ns
+    }
+
     /// The server listens to our goals and has sent at least one status.
     pub fn server_ready(&self) -> bool {
-        self.goal_pub.subscriber_count() > 0
-            && self.shared.lock().expect("client state").status_seen
+        self.goal_pub.subscriber_count() > 0 && lock(&self.shared).status_seen
     }
 
     /// Send a goal (replacing any current one, which the server preempts).
     pub fn send(&self, frame_id: &str, x: f64, y: f64, yaw: f64) -> String {
         let now = rosrust::now();
         let id = {
-            let mut c = self.counter.lock().expect("counter");
+            let mut c = lock(&self.counter);
             *c += 1;
             format!("{}-{}-{}.{:09}", rosrust::name(), *c, now.sec, now.nsec)
         };
         {
-            let mut s = self.shared.lock().expect("client state");
+            let mut s = lock(&self.shared);
             s.current = Some(id.clone());
             s.sent_at = Some(Instant::now());
             s.acknowledged = false;
@@ -163,19 +174,19 @@ impl MoveBaseClient {
 
     /// Cancel the current goal, if any.
     pub fn cancel(&self) {
-        let id = self.shared.lock().expect("client state").current.take();
+        let id = lock(&self.shared).current.take();
         if let Some(id) = id {
             self.cancel_pub.send_logged(GoalID { stamp: rosrust::Time::new(), id });
         }
     }
 
     pub fn has_goal(&self) -> bool {
-        self.shared.lock().expect("client state").current.is_some()
+        lock(&self.shared).current.is_some()
     }
 
     /// The next event of the current goal, if one happened.
     pub fn poll(&self) -> Option<GoalEvent> {
-        let mut s = self.shared.lock().expect("client state");
+        let mut s = lock(&self.shared);
         if let Some(e) = s.events.pop_front() {
             return Some(e);
         }
@@ -194,6 +205,6 @@ impl MoveBaseClient {
 
     /// The robot pose from the last feedback of the current goal.
     pub fn feedback(&self) -> Option<PoseStamped> {
-        self.shared.lock().expect("client state").feedback.clone()
+        lock(&self.shared).feedback.clone()
     }
 }

@@ -1,6 +1,9 @@
 //! Conversions and small helpers shared by the navigation nodes (pepper_sim, localizer,
 //! navigator, odom_tf_relay): considerate_nav's 2-D types <-> ROS messages, parameters with
-//! defaults, tf messages, and the map -> odom transform as a tf listener would keep it.
+//! defaults, tf messages, the map, the footprint, and the map -> odom transform as a tf
+//! listener would keep it.
+use crate::error::{Error, Result};
+use crate::node::lock;
 use considerate_map::OccupancyGrid;
 use considerate_nav::{LaserScan, Pose2D, Twist};
 use rosrust_msg::{geometry_msgs, nav_msgs, sensor_msgs, std_msgs, tf2_msgs};
@@ -124,6 +127,24 @@ pub fn grid_of(m: &nav_msgs::OccupancyGrid) -> OccupancyGrid {
     }
 }
 
+/// Subscribe `topic`, or an error that names it.
+pub fn subscribe<T: rosrust::Message>(
+    topic: &str,
+    queue: usize,
+    callback: impl Fn(T) + Send + 'static,
+) -> Result<rosrust::Subscriber> {
+    rosrust::subscribe(topic, queue, callback)
+        .map_err(|e| Error::ros(format!("subscribe {topic}"), e))
+}
+
+/// Offer the service `name`, or an error that names it.
+pub fn service<T: rosrust::ServicePair>(
+    name: &str,
+    handler: impl Fn(T::Request) -> std::result::Result<T::Response, String> + Send + Sync + 'static,
+) -> Result<rosrust::Service> {
+    rosrust::service::<T, _>(name, handler).map_err(|e| Error::ros(format!("advertise {name}"), e))
+}
+
 /// The map, from the `map` topic when `use_map_topic` is true, else from the `static_map`
 /// service (amcl's and move_base's behaviour); waits until it is there.
 pub fn wait_for_map(use_map_topic: bool) -> Option<OccupancyGrid> {
@@ -131,11 +152,11 @@ pub fn wait_for_map(use_map_topic: bool) -> Option<OccupancyGrid> {
         let slot: Arc<Mutex<Option<nav_msgs::OccupancyGrid>>> = Arc::default();
         let s = slot.clone();
         let _sub = rosrust::subscribe("map", 1, move |m: nav_msgs::OccupancyGrid| {
-            *s.lock().unwrap() = Some(m);
+            *lock(&s) = Some(m);
         })
         .ok()?;
         while rosrust::is_ok() {
-            if let Some(m) = slot.lock().unwrap().take() {
+            if let Some(m) = lock(&slot).take() {
                 return Some(grid_of(&m));
             }
             std::thread::sleep(std::time::Duration::from_millis(50));
@@ -163,20 +184,15 @@ pub fn wait_for_map(use_map_topic: bool) -> Option<OccupancyGrid> {
 pub struct MapToOdom(Arc<Mutex<Option<(Pose2D, f64)>>>);
 
 impl MapToOdom {
-    /// Subscribes /tf and keeps the transform from `global_frame` to `odom_frame`.
-    pub fn listen(global_frame: &str, odom_frame: &str) -> (Self, rosrust::Subscriber) {
-        let (me, cb) = Self::callback(global_frame, odom_frame);
-        (me, rosrust::subscribe("/tf", 100, cb).expect("subscribe /tf"))
-    }
-
-    /// The same, counted for the lockstep loop.
+    /// Subscribes /tf, counted for the lockstep loop, and keeps the transform from
+    /// `global_frame` to `odom_frame`.
     pub fn listen_in(
         lp: &crate::lockstep::Loop,
         global_frame: &str,
         odom_frame: &str,
-    ) -> (Self, rosrust::Subscriber) {
+    ) -> Result<(Self, rosrust::Subscriber)> {
         let (me, cb) = Self::callback(global_frame, odom_frame);
-        (me, lp.subscribe("/tf", 1000, cb).expect("subscribe /tf"))
+        Ok((me, lp.subscribe("/tf", 1000, cb)?))
     }
 
     fn callback(
@@ -194,8 +210,7 @@ impl MapToOdom {
                     if let Some(yaw) = yaw_of(&t.transform.rotation) {
                         let p =
                             Pose2D::new(t.transform.translation.x, t.transform.translation.y, yaw);
-                        *slot.lock().unwrap_or_else(|e| e.into_inner()) =
-                            Some((p, sec(&t.header.stamp)));
+                        *lock(&slot) = Some((p, sec(&t.header.stamp)));
                     }
                 }
             }
@@ -203,38 +218,14 @@ impl MapToOdom {
         (me, cb)
     }
 
+    /// The transform and its stamp.
     pub fn get(&self) -> Option<(Pose2D, f64)> {
-        *self.0.lock().unwrap_or_else(|e| e.into_inner())
-    }
-}
-
-/// The last second or so of odometry, to find the odometry pose at a scan's stamp (what a
-/// tf lookup at the scan time gives): under load the scan callback runs late, and the newest
-/// odometry would smear the scan.
-#[derive(Default)]
-pub struct OdomHistory {
-    buf: std::collections::VecDeque<(f64, Pose2D, Twist)>,
-}
-
-impl OdomHistory {
-    pub fn push(&mut self, stamp: f64, pose: Pose2D, vel: Twist) {
-        self.buf.push_back((stamp, pose, vel));
-        while self.buf.len() > 200 {
-            self.buf.pop_front();
-        }
+        *lock(&self.0)
     }
 
-    pub fn latest(&self) -> Option<(Pose2D, Twist)> {
-        self.buf.back().map(|(_, p, v)| (*p, *v))
-    }
-
-    /// The odometry pose nearest to `stamp`, if one is within `tolerance` seconds.
-    pub fn at(&self, stamp: f64, tolerance: f64) -> Option<Pose2D> {
-        self.buf
-            .iter()
-            .min_by(|a, b| (a.0 - stamp).abs().total_cmp(&(b.0 - stamp).abs()))
-            .filter(|(t, _, _)| (t - stamp).abs() <= tolerance)
-            .map(|(_, p, _)| *p)
+    /// The transform.
+    pub fn pose(&self) -> Option<Pose2D> {
+        self.get().map(|(p, _)| p)
     }
 }
 

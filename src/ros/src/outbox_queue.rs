@@ -10,6 +10,7 @@ use considerate_planning::instruction::Instruction as CoreInstruction;
 use rosrust_msg::considerate_msgs::Instruction;
 use serde::{Deserialize, Serialize};
 
+use crate::error::{Error, Result};
 use crate::instruction_msg::{from_msg, to_msg};
 
 /// The planner's answer to one instruction id.
@@ -104,8 +105,8 @@ impl OutboxQueue {
     }
 
     /// Queue one instruction; it is on disk when this returns Ok.
-    pub fn push(&mut self, msg: Instruction) -> Result<(), String> {
-        from_msg(&msg, msg.start_time).map_err(|e| format!("not queued: {e}"))?;
+    pub fn push(&mut self, msg: Instruction) -> Result<()> {
+        from_msg(&msg, msg.start_time).map_err(|e| Error::message("not queued", e))?;
         self.queue.push_back(Pending { msg, sends: 0, last: None });
         self.save().inspect_err(|_| {
             self.queue.pop_back();
@@ -117,8 +118,8 @@ impl OutboxQueue {
     pub fn settle(
         &mut self,
         acks: &HashMap<i32, Ack>,
-        mut next_id: impl FnMut() -> Result<i32, String>,
-    ) -> Result<Vec<Settled>, String> {
+        mut next_id: impl FnMut() -> Result<i32>,
+    ) -> Result<Vec<Settled>> {
         let mut out = Vec::new();
         let mut keep = VecDeque::new();
         while let Some(mut p) = self.queue.pop_front() {
@@ -144,7 +145,7 @@ impl OutboxQueue {
                         out.push(Settled::Renumbered { old, new });
                         keep.push_back(p);
                     }
-                    Err(e) => out.push(Settled::Dropped(p.msg, e)),
+                    Err(e) => out.push(Settled::Dropped(p.msg, e.to_string())),
                 },
                 Some(Ack::Rejected(r)) => out.push(Settled::Rejected(p.msg, r.clone())),
             }
@@ -165,7 +166,7 @@ impl OutboxQueue {
         resend_after: Duration,
         answerer_present: bool,
         mut send: impl FnMut(&Instruction) -> bool,
-    ) -> Result<usize, String> {
+    ) -> Result<usize> {
         let mut sent = 0;
         for p in self.queue.iter_mut() {
             let due = match p.last {
@@ -184,7 +185,7 @@ impl OutboxQueue {
         Ok(sent)
     }
 
-    fn save(&self) -> Result<(), String> {
+    fn save(&self) -> Result<()> {
         let Some(path) = &self.file else { return Ok(()) };
         let stored: Vec<Stored> = self
             .queue
@@ -192,21 +193,21 @@ impl OutboxQueue {
             .map(|p| {
                 Ok(Stored { sends: p.sends, instruction: from_msg(&p.msg, p.msg.start_time)? })
             })
-            .collect::<Result<_, String>>()?;
+            .collect::<Result<_>>()?;
         let text = serde_yaml_ng::to_string(&stored)
-            .map_err(|e| format!("{}: cannot encode: {e}", path.display()))?;
+            .map_err(|e| Error::file(path.display(), format!("cannot encode: {e}")))?;
         crate::state_file::write_atomic(path, text.as_bytes())
     }
 }
 
-fn load(path: &Path) -> Result<Vec<Stored>, String> {
+fn load(path: &Path) -> Result<Vec<Stored>> {
     let text = std::fs::read_to_string(path)
-        .map_err(|e| format!("{}: cannot read: {e}", path.display()))?;
+        .map_err(|e| Error::file(path.display(), format!("cannot read: {e}")))?;
     if text.trim().is_empty() {
         return Ok(Vec::new());
     }
     serde_yaml_ng::from_str(&text)
-        .map_err(|e| format!("{}: not an instruction outbox: {e}", path.display()))
+        .map_err(|e| Error::file(path.display(), format!("not an instruction outbox: {e}")))
 }
 
 #[cfg(test)]
@@ -267,7 +268,7 @@ mod tests {
         assert_eq!(problem, None);
         assert_eq!(q.ids(), vec![7, 8]);
         let acks = HashMap::from([(7, Ack::Accepted)]);
-        let settled = q.settle(&acks, || Err("unused".into())).unwrap();
+        let settled = q.settle(&acks, || Err(Error::IdsExhausted("unused".into()))).unwrap();
         assert!(matches!(&settled[..], [Settled::Accepted(m)] if m.id == 7));
         let (q, _) = OutboxQueue::open(Some(file.clone()));
         assert_eq!(q.ids(), vec![8]);
@@ -361,7 +362,11 @@ mod tests {
     #[test]
     fn an_instruction_that_cannot_be_mapped_is_refused_not_queued() {
         let (mut q, _) = OutboxQueue::open(None);
-        assert!(q.push(msg(-3, Instruction::NONE)).unwrap_err().contains("instruction.id"));
+        assert!(q
+            .push(msg(-3, Instruction::NONE))
+            .unwrap_err()
+            .to_string()
+            .contains("instruction.id"));
         assert!(q.is_empty());
     }
 }

@@ -1,5 +1,6 @@
 //! Instruction ids that never repeat, across restarts too: the perception nodes and the
 //! outbox hand them out, the task planner refuses a repeated one.
+use crate::error::{Error, Result};
 use crate::state_file::write_atomic;
 use std::path::PathBuf;
 
@@ -18,14 +19,17 @@ pub const IDS_PER_SECOND: i64 = 4;
 
 impl PersistentIds {
     /// `unix_s`: the current time in seconds since 1970.
-    pub fn open(file: Option<PathBuf>, unix_s: u64) -> Result<PersistentIds, String> {
+    pub fn open(file: Option<PathBuf>, unix_s: u64) -> Result<PersistentIds> {
         let from_clock = (unix_s.saturating_sub(ID_EPOCH_S) as i64) * IDS_PER_SECOND + 1;
         let stored = match &file {
             Some(f) if f.exists() => {
                 let text = std::fs::read_to_string(f)
-                    .map_err(|e| format!("{}: cannot read: {e}", f.display()))?;
+                    .map_err(|e| Error::file(f.display(), format!("cannot read: {e}")))?;
                 let v: i64 = text.trim().parse().map_err(|_| {
-                    format!("{}: {:?} is not the next instruction id", f.display(), text.trim())
+                    Error::file(
+                        f.display(),
+                        format!("{:?} is not the next instruction id", text.trim()),
+                    )
                 })?;
                 v
             }
@@ -39,13 +43,13 @@ impl PersistentIds {
     }
 
     /// Reserve `n` ids: the first is returned; the state file is written first.
-    pub fn reserve(&mut self, n: usize) -> Result<i64, String> {
+    pub fn reserve(&mut self, n: usize) -> Result<i64> {
         let first = self.next;
         let after = first + n as i64;
         if after > i32::MAX as i64 {
-            return Err(format!(
+            return Err(Error::IdsExhausted(format!(
                 "instruction ids are exhausted (next {first} does not fit an int32)"
-            ));
+            )));
         }
         if let Some(f) = &self.file {
             write_atomic(f, format!("{after}\n").as_bytes())?;
@@ -92,6 +96,7 @@ mod tests {
         std::fs::write(&file, "garbage").unwrap();
         assert!(PersistentIds::open(Some(file.clone()), t)
             .unwrap_err()
+            .to_string()
             .contains("not the next instruction id"));
         let _ = std::fs::remove_dir_all(&dir);
     }

@@ -1,12 +1,14 @@
 //! The ROS side of verbal perception (node `verbal_perception`): reading spoken
 //! text from raw message bytes (so that invalid UTF-8 reaches the analyser and is
-//! answered, instead of being dropped by the deserialiser), the conversions between
-//! considerate_msgs and `considerate_verbal`, and an instruction id allocator that
-//! never hands out an id twice, also across restarts.
+//! answered, instead of being dropped by the deserialiser), and the conversions between
+//! considerate_msgs and `considerate_verbal`.
 
-use considerate_planning::{Instruction, InstructionSpec};
+use crate::error::{Error, Result};
+use considerate_planning::InstructionSpec;
 use considerate_verbal::{Gender, Human};
-use rosrust_msg::considerate_msgs::{Instruction as InstructionMsg, RegisterHumanReq};
+use rosrust_msg::considerate_msgs::{
+    Human as HumanMsg, Instruction as InstructionMsg, RegisterHumanReq, UpdateHumanReq,
+};
 use std::io::Read;
 use std::marker::PhantomData;
 
@@ -74,16 +76,19 @@ struct Reader<'a> {
 }
 
 impl<'a> Reader<'a> {
-    fn u32(&mut self, field: &str) -> Result<u32, String> {
+    fn u32(&mut self, field: &str) -> Result<u32> {
         let b = self.take(4, field)?;
         Ok(u32::from_le_bytes([b[0], b[1], b[2], b[3]]))
     }
-    fn take(&mut self, n: usize, field: &str) -> Result<&'a [u8], String> {
+    fn take(&mut self, n: usize, field: &str) -> Result<&'a [u8]> {
         if self.bytes.len() - self.at < n {
-            return Err(format!(
-                "malformed message: {field} needs {n} bytes at offset {}, only {} left",
-                self.at,
-                self.bytes.len() - self.at
+            return Err(Error::message(
+                "malformed message",
+                format!(
+                    "{field} needs {n} bytes at offset {}, only {} left",
+                    self.at,
+                    self.bytes.len() - self.at
+                ),
             ));
         }
         let s = &self.bytes[self.at..self.at + n];
@@ -91,7 +96,7 @@ impl<'a> Reader<'a> {
         Ok(s)
     }
     /// A string's bytes, not checked for UTF-8.
-    fn string(&mut self, field: &str) -> Result<&'a [u8], String> {
+    fn string(&mut self, field: &str) -> Result<&'a [u8]> {
         let n = self.u32(field)? as usize;
         self.take(n, field)
     }
@@ -106,7 +111,7 @@ pub struct SpokenBytes {
 }
 
 /// Parse the body of a `considerate_msgs/SpokenText` (Header, device_address, text).
-pub fn parse_spoken_text(bytes: &[u8]) -> Result<SpokenBytes, String> {
+pub fn parse_spoken_text(bytes: &[u8]) -> Result<SpokenBytes> {
     let mut r = Reader { bytes, at: 0 };
     let _seq = r.u32("header.seq")?;
     let sec = r.u32("header.stamp")?;
@@ -118,39 +123,27 @@ pub fn parse_spoken_text(bytes: &[u8]) -> Result<SpokenBytes, String> {
 }
 
 /// Parse the body of a `std_msgs/String`: its bytes, not checked for UTF-8.
-pub fn parse_string(bytes: &[u8]) -> Result<&[u8], String> {
+pub fn parse_string(bytes: &[u8]) -> Result<&[u8]> {
     Reader { bytes, at: 0 }.string("data")
 }
 
 /// The message for an instruction the analyser produced (report-back fields empty).
-pub fn instruction_msg(x: &InstructionSpec) -> Result<InstructionMsg, String> {
+pub fn instruction_msg(x: &InstructionSpec) -> Result<InstructionMsg> {
+    let what = || format!("instruction {}", x.id);
     let fits = |v: i64, field: &str| {
         i32::try_from(v)
             .map(|_| ())
-            .map_err(|_| format!("instruction {}: {field} {v} does not fit an int32", x.id))
+            .map_err(|_| Error::message(what(), format!("{field} {v} does not fit an int32")))
     };
     let (Some(gamma), Some(beta)) = (x.gamma, x.beta) else {
-        return Err(format!("instruction {}: gamma and beta must be set", x.id));
+        return Err(Error::message(what(), "gamma and beta must be set"));
     };
     fits(x.id, "id")?;
     if let Some(p) = x.previous_id {
         fits(p, "previous_id")?;
     }
     fits(x.destination, "destination")?;
-    let typed = Instruction {
-        id: x.id,
-        previous_id: x.previous_id,
-        gamma,
-        beta,
-        kind: x.kind,
-        start_time: x.start_time,
-        duration: x.duration,
-        source: x.source.clone(),
-        target: x.target.clone(),
-        status: x.status.clone(),
-        function: x.function.clone(),
-        destination: x.destination,
-    };
+    let typed = x.with_reward(gamma, beta);
     Ok(crate::instruction_msg::to_msg(&typed, InstructionMsg::PENDING, 0.0, 0.0, ""))
 }
 
@@ -166,15 +159,44 @@ pub fn human_from_request(req: &RegisterHumanReq) -> Human {
         gender: Some(if h.gender { Gender::Male } else { Gender::Female }),
         age: if h.age > 0 { Some(h.age as u8) } else { None },
         shirt_color: h.shirt_color.clone(),
-        location: node(h.location, rosrust_msg::considerate_msgs::Human::LOCATION_UNKNOWN),
+        location: node(h.location, HumanMsg::LOCATION_UNKNOWN),
         room: node(req.room, RegisterHumanReq::ROOM_UNKNOWN),
         activity: if req.activity.trim().is_empty() { None } else { Some(req.activity.clone()) },
         schedules: h.schedules.clone(),
     }
 }
 
-/// Topic name for a per-device topic: relative names go under `/speech/`.
-pub fn device_topic(name: &str) -> Result<String, String> {
+/// What an `UpdateHuman` request changes in a record: the location (a node id, unknown,
+/// or kept), the activity and the shirt colours when given. The rest of the record stays.
+pub fn apply_update(req: &UpdateHumanReq, h: &mut Human) -> Result<()> {
+    match req.location {
+        UpdateHumanReq::LOCATION_KEEP => {}
+        HumanMsg::LOCATION_UNKNOWN => h.location = None,
+        l if l >= 0 => h.location = Some(l as i64),
+        l => {
+            return Err(Error::message(
+                "location",
+                format!("{l} is neither a node id, -1 (unknown) nor -2 (keep)"),
+            ))
+        }
+    }
+    if !req.activity.trim().is_empty() {
+        h.activity = Some(req.activity.trim().to_string());
+    }
+    if !req.shirt_color.is_empty() {
+        if req.shirt_color.len() % 3 != 0 {
+            return Err(Error::message(
+                "shirt_color",
+                format!("{} values are not RGB triples", req.shirt_color.len()),
+            ));
+        }
+        h.shirt_color = req.shirt_color.clone();
+    }
+    Ok(())
+}
+
+/// Topic name for a per-device topic of `~device_topics`: relative names go under `/speech/`.
+pub fn device_topic(name: &str) -> Result<String> {
     let name = name.trim();
     let full = if name.starts_with('/') { name.to_string() } else { format!("/speech/{name}") };
     let ok = full.len() > 1
@@ -186,7 +208,7 @@ pub fn device_topic(name: &str) -> Result<String, String> {
     if ok {
         Ok(full)
     } else {
-        Err(format!("{name:?} is not a valid ROS topic name (letters, digits, '_' and '/', each part starting with a letter)"))
+        Err(Error::param("~device_topics", format!("{name:?} is not a valid ROS topic name (letters, digits, '_' and '/', each part starting with a letter)")))
     }
 }
 
@@ -203,16 +225,15 @@ pub fn excerpt(bytes: &[u8], max_chars: usize) -> String {
 
 /// A database record as considerate_msgs/Human (its activity class id is
 /// unknown here: ListHumans carries the activity by name beside it).
-pub fn human_to_msg(h: &Human) -> rosrust_msg::considerate_msgs::Human {
-    use rosrust_msg::considerate_msgs::Human as M;
-    M {
+pub fn human_to_msg(h: &Human) -> HumanMsg {
+    HumanMsg {
         name: h.name.clone(),
         device_address: h.device_address.clone(),
         gender: matches!(h.gender, Some(Gender::Male)),
         age: h.age.map_or(0, |a| a.min(127) as i8),
         shirt_color: h.shirt_color.clone(),
-        location: h.location.map_or(M::LOCATION_UNKNOWN, |l| l as i32),
-        activity: M::ACTIVITY_UNKNOWN,
+        location: h.location.map_or(HumanMsg::LOCATION_UNKNOWN, |l| l as i32),
+        activity: HumanMsg::ACTIVITY_UNKNOWN,
         schedules: h.schedules.clone(),
     }
 }
@@ -261,8 +282,8 @@ mod tests {
         let mut b = body(&StringMsg { data: "ab".into() });
         b[4] = 0xff;
         assert_eq!(parse_string(&b).unwrap(), &[0xff, b'b']);
-        assert!(parse_string(&b[..5]).unwrap_err().contains("malformed"));
-        assert!(parse_spoken_text(&[1, 2, 3]).unwrap_err().contains("header.seq"));
+        assert!(parse_string(&b[..5]).unwrap_err().to_string().contains("malformed"));
+        assert!(parse_spoken_text(&[1, 2, 3]).unwrap_err().to_string().contains("header.seq"));
         let mut s = body(&SpokenText {
             device_address: "x".into(),
             text: "hello".into(),
@@ -270,7 +291,7 @@ mod tests {
         });
         let n = s.len();
         s[n - 9] = 200; // text length larger than what follows
-        assert!(parse_spoken_text(&s).unwrap_err().contains("text"));
+        assert!(parse_spoken_text(&s).unwrap_err().to_string().contains("text"));
     }
 
     #[test]
@@ -342,6 +363,40 @@ mod tests {
             (Some(Gender::Male), Some(70), Some(4), None)
         );
         assert_eq!(h2.activity.as_deref(), Some("reading"));
+    }
+
+    #[test]
+    fn update_requests_change_only_what_they_give() {
+        let mut h = Human { location: Some(3), ..Human::new("Fay", "10.0.0.16") };
+        let keep = UpdateHumanReq {
+            name: "Fay".into(),
+            location: UpdateHumanReq::LOCATION_KEEP,
+            ..Default::default()
+        };
+        apply_update(&keep, &mut h).unwrap();
+        assert_eq!((h.location, h.activity.as_deref()), (Some(3), None));
+        let seen = UpdateHumanReq {
+            location: 5,
+            activity: " reading ".into(),
+            shirt_color: vec![1, 2, 3],
+            ..keep.clone()
+        };
+        apply_update(&seen, &mut h).unwrap();
+        assert_eq!((h.location, h.activity.as_deref()), (Some(5), Some("reading")));
+        assert_eq!(h.shirt_color, [1, 2, 3]);
+        let gone = UpdateHumanReq { location: HumanMsg::LOCATION_UNKNOWN, ..keep.clone() };
+        apply_update(&gone, &mut h).unwrap();
+        assert_eq!(h.location, None);
+        let bad = UpdateHumanReq { location: -3, ..keep.clone() };
+        assert_eq!(
+            apply_update(&bad, &mut h).unwrap_err().to_string(),
+            "location: -3 is neither a node id, -1 (unknown) nor -2 (keep)"
+        );
+        let odd = UpdateHumanReq { shirt_color: vec![1, 2], ..keep };
+        assert_eq!(
+            apply_update(&odd, &mut h).unwrap_err().to_string(),
+            "shirt_color: 2 values are not RGB triples"
+        );
     }
 
     #[test]

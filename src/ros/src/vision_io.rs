@@ -1,20 +1,16 @@
-//! sensor_msgs <-> considerate_vision types, and the perception messages.
-//! Every conversion checks what it is given and says what is wrong, so the
-//! node can skip a bad frame with a reason instead of misreading it.
+//! sensor_msgs <-> considerate_vision's images and camera models, and tf transforms. Every
+//! conversion checks what it is given and says what is wrong, naming the message (`what`:
+//! "top image", "depth camera_info", ...), so a node can skip a bad frame with a reason
+//! instead of misreading it.
 
-use considerate_planning::priority::RewardModel;
-use considerate_vision::activity::ACTIVITIES;
-use considerate_vision::detector::Detection;
 use considerate_vision::image::{DepthImage, RgbImage};
 use considerate_vision::localize::Intrinsics;
-use considerate_vision::pipeline::FrameResult;
-use considerate_vision::selfgen::Suggestion;
 use nalgebra::{Isometry3, Quaternion, Translation3, UnitQuaternion};
-use rosrust_msg::considerate_msgs::{
-    BoundingBox, Instruction, PersonPercept, Skeleton as SkeletonMsg,
-};
 use rosrust_msg::{geometry_msgs, sensor_msgs, std_msgs};
 
+use crate::error::{Error, Result};
+
+/// Width, height and row step of an image with `bytes_per_pixel`, checked against its data.
 fn check_layout(
     m: &sensor_msgs::Image,
     bytes_per_pixel: usize,
@@ -38,17 +34,22 @@ fn check_layout(
     Ok((w, h, step))
 }
 
-/// rgb8, bgr8 and mono8 colour images; anything else is refused with its name.
-pub fn rgb_from_msg(m: &sensor_msgs::Image) -> Result<RgbImage, String> {
+/// rgb8, bgr8, rgba8, bgra8 and mono8 colour images; anything else is refused with its name.
+pub fn rgb_from_msg(m: &sensor_msgs::Image, what: &str) -> Result<RgbImage> {
     let (order, bpp): ([usize; 3], usize) = match m.encoding.as_str() {
         "rgb8" => ([0, 1, 2], 3),
         "bgr8" => ([2, 1, 0], 3),
         "rgba8" => ([0, 1, 2], 4),
         "bgra8" => ([2, 1, 0], 4),
         "mono8" => ([0, 0, 0], 1),
-        e => return Err(format!("encoding {e:?} is not a colour encoding this node reads (rgb8, bgr8, rgba8, bgra8, mono8)")),
+        e => {
+            return Err(Error::message(
+                what,
+                format!("encoding {e:?} is not a colour encoding this node reads (rgb8, bgr8, rgba8, bgra8, mono8)"),
+            ))
+        }
     };
-    let (w, h, step) = check_layout(m, bpp)?;
+    let (w, h, step) = check_layout(m, bpp).map_err(|e| Error::message(what, e))?;
     let mut out = RgbImage::new(w, h);
     for y in 0..h {
         let row = &m.data[y * step..y * step + w * bpp];
@@ -61,11 +62,12 @@ pub fn rgb_from_msg(m: &sensor_msgs::Image) -> Result<RgbImage, String> {
 }
 
 /// 16UC1 (millimetres, as naoqi_driver and OpenNI publish) or 32FC1 (metres).
-pub fn depth_from_msg(m: &sensor_msgs::Image) -> Result<DepthImage, String> {
+pub fn depth_from_msg(m: &sensor_msgs::Image, what: &str) -> Result<DepthImage> {
     let big = m.is_bigendian != 0;
+    let layout = |bpp| check_layout(m, bpp).map_err(|e| Error::message(what, e));
     match m.encoding.as_str() {
         "16UC1" | "mono16" => {
-            let (w, h, step) = check_layout(m, 2)?;
+            let (w, h, step) = layout(2)?;
             let mut d = DepthImage::new(w, h);
             for y in 0..h {
                 for x in 0..w {
@@ -77,7 +79,7 @@ pub fn depth_from_msg(m: &sensor_msgs::Image) -> Result<DepthImage, String> {
             Ok(d)
         }
         "32FC1" => {
-            let (w, h, step) = check_layout(m, 4)?;
+            let (w, h, step) = layout(4)?;
             let mut d = DepthImage::new(w, h);
             for y in 0..h {
                 for x in 0..w {
@@ -89,12 +91,17 @@ pub fn depth_from_msg(m: &sensor_msgs::Image) -> Result<DepthImage, String> {
             }
             Ok(d)
         }
-        e => Err(format!("depth encoding {e:?} is neither 16UC1 (mm) nor 32FC1 (m)")),
+        e => Err(Error::message(
+            what,
+            format!("depth encoding {e:?} is neither 16UC1 (mm) nor 32FC1 (m)"),
+        )),
     }
 }
 
-pub fn intrinsics(info: &sensor_msgs::CameraInfo) -> Result<Intrinsics, String> {
+/// The camera model of a camera_info, for the image size it names.
+pub fn intrinsics(info: &sensor_msgs::CameraInfo, what: &str) -> Result<Intrinsics> {
     Intrinsics::from_k(&info.K, info.width as usize, info.height as usize)
+        .map_err(|e| Error::message(what, e))
 }
 
 /// The K of `info`, rescaled when its image size differs from the image's
@@ -103,16 +110,20 @@ pub fn intrinsics_for(
     info: &sensor_msgs::CameraInfo,
     width: usize,
     height: usize,
-) -> Result<Intrinsics, String> {
-    let k = intrinsics(info)?;
+    what: &str,
+) -> Result<Intrinsics> {
+    let k = intrinsics(info, what)?;
     if k.width == width && k.height == height {
         return Ok(k);
     }
     let (sx, sy) = (width as f64 / k.width as f64, height as f64 / k.height as f64);
     if (sx - sy).abs() > 0.02 {
-        return Err(format!(
-            "camera_info is for {}x{}, the image is {}x{}: not the same aspect",
-            k.width, k.height, width, height
+        return Err(Error::message(
+            what,
+            format!(
+                "camera_info is for {}x{}, the image is {}x{}: not the same aspect",
+                k.width, k.height, width, height
+            ),
         ));
     }
     Ok(Intrinsics { fx: k.fx * sx, fy: k.fy * sy, cx: k.cx * sx, cy: k.cy * sy, width, height })
@@ -142,16 +153,41 @@ pub fn rgb_to_msg(img: &RgbImage, header: std_msgs::Header) -> sensor_msgs::Imag
     image_msg(header, img.width, img.height, "rgb8", 3, img.data.clone())
 }
 
-/// A depth image as 16UC1 (millimetres, 0 = no reading, as naoqi_driver
-/// publishes it) or 32FC1 (metres); little-endian. Readings beyond 65.535 m
-/// or not finite are no reading.
+/// How a depth image is published.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum DepthEncoding {
+    /// 16UC1: millimetres, 0 = no reading (as naoqi_driver publishes it).
+    Millimetres,
+    /// 32FC1: metres.
+    Metres,
+}
+
+impl DepthEncoding {
+    /// "16UC1" or "32FC1"; None for any other name.
+    pub fn parse(name: &str) -> Option<DepthEncoding> {
+        match name {
+            "16UC1" => Some(DepthEncoding::Millimetres),
+            "32FC1" => Some(DepthEncoding::Metres),
+            _ => None,
+        }
+    }
+
+    pub fn name(self) -> &'static str {
+        match self {
+            DepthEncoding::Millimetres => "16UC1",
+            DepthEncoding::Metres => "32FC1",
+        }
+    }
+}
+
+/// A depth image, little-endian. Readings beyond 65.535 m or not finite are no reading.
 pub fn depth_to_msg(
     d: &DepthImage,
-    encoding: &str,
+    encoding: DepthEncoding,
     header: std_msgs::Header,
-) -> Result<sensor_msgs::Image, String> {
+) -> sensor_msgs::Image {
     let (bpp, data): (usize, Vec<u8>) = match encoding {
-        "16UC1" => (
+        DepthEncoding::Millimetres => (
             2,
             d.data
                 .iter()
@@ -162,16 +198,15 @@ pub fn depth_to_msg(
                 })
                 .collect(),
         ),
-        "32FC1" => (
+        DepthEncoding::Metres => (
             4,
             d.data
                 .iter()
                 .flat_map(|&z| (if z.is_finite() { z } else { 0.0 }).to_le_bytes())
                 .collect(),
         ),
-        e => return Err(format!("depth encoding {e:?} is neither 16UC1 (mm) nor 32FC1 (m)")),
     };
-    Ok(image_msg(header, d.width, d.height, encoding, bpp, data))
+    image_msg(header, d.width, d.height, encoding.name(), bpp, data)
 }
 
 /// camera_info of an ideal pinhole camera (no distortion, plumb_bob with zero
@@ -190,94 +225,6 @@ pub fn camera_info_msg(k: &Intrinsics, header: std_msgs::Header) -> sensor_msgs:
     }
 }
 
-pub fn box_msg(d: &Detection) -> BoundingBox {
-    BoundingBox {
-        probability: d.confidence as f64,
-        xmin: d.bbox.xmin.round() as i64,
-        ymin: d.bbox.ymin.round() as i64,
-        xmax: d.bbox.xmax.round() as i64,
-        ymax: d.bbox.ymax.round() as i64,
-        id: d.class_id as i16,
-        Class: d.class.to_string(),
-    }
-}
-
-pub fn skeleton_msgs(r: &FrameResult) -> Vec<SkeletonMsg> {
-    r.people
-        .iter()
-        .filter_map(|p| {
-            let s = p.skeleton.as_ref()?;
-            Some(SkeletonMsg {
-                box_: p.detection as i32,
-                x: s.joints.iter().map(|j| j.x).collect(),
-                y: s.joints.iter().map(|j| j.y).collect(),
-                score: s.joints.iter().map(|j| j.score).collect(),
-            })
-        })
-        .collect()
-}
-
-pub fn percept_msgs(r: &FrameResult) -> Vec<PersonPercept> {
-    r.people
-        .iter()
-        .map(|p| {
-            let d = &r.detections[p.detection];
-            let classes = |v: &[usize]| {
-                v.iter().map(|&i| r.detections[i].class.to_string()).collect::<Vec<_>>()
-            };
-            let pos = p
-                .position
-                .map(|q| geometry_msgs::Point { x: q.x, y: q.y, z: q.z })
-                .unwrap_or_default();
-            PersonPercept {
-                box_: box_msg(d),
-                name: p.identity.as_ref().map(|i| i.name.clone()).unwrap_or_default(),
-                identity_distance: p.identity.as_ref().map_or(-1.0, |i| i.distance as f32),
-                shirt_color: p
-                    .shirt
-                    .map(|s| s.iter().flatten().copied().collect())
-                    .unwrap_or_default(),
-                localized: p.position.is_some(),
-                position: pos,
-                room: p.place.as_ref().map(|pl| pl.room.clone()).unwrap_or_default(),
-                location: p.place.as_ref().and_then(|pl| pl.node).map_or(-1, |n| n as i32),
-                activity: p.activity.label.clone(),
-                detailed: p.activity.detailed,
-                activity_labels: ACTIVITIES.iter().map(|a| a.to_string()).collect(),
-                activity_probabilities: p
-                    .activity
-                    .probabilities
-                    .iter()
-                    .map(|&v| v as f32)
-                    .collect(),
-                near_hands: classes(&p.activity.relations.near_hands),
-                in_sight: classes(&p.activity.relations.in_sight),
-                looking_at_hands: p.activity.relations.looking_at_hands,
-            }
-        })
-        .collect()
-}
-
-/// The local clock's minute of the day (0..1440).
-pub fn minute_of_day() -> u32 {
-    let t = std::time::SystemTime::now()
-        .duration_since(std::time::UNIX_EPOCH)
-        .map_or(0, |d| d.as_secs()) as libc::time_t;
-    // SAFETY: localtime_r writes only into `tm`.
-    let mut tm: libc::tm = unsafe { std::mem::zeroed() };
-    let ok = unsafe { !libc::localtime_r(&t, &mut tm).is_null() };
-    if ok {
-        (tm.tm_hour * 60 + tm.tm_min) as u32
-    } else {
-        ((t / 60) % 1440) as u32
-    }
-}
-
-/// "HH:MM" as a minute of the day.
-pub fn parse_hhmm(s: &str) -> Option<u32> {
-    considerate_vision::schedule::parse(&format!("{s} x")).map(|e| e.minute)
-}
-
 /// A tf transform as an isometry; None when it is not finite or its quaternion is zero.
 pub fn iso(t: &geometry_msgs::Transform) -> Option<Isometry3<f64>> {
     let q = &t.rotation;
@@ -293,108 +240,59 @@ pub fn iso(t: &geometry_msgs::Transform) -> Option<Isometry3<f64>> {
     ))
 }
 
-/// The instruction for one of the robot's own suggestions (4.2.1): priority
-/// "self-generated" (`model`), TYPE_ROBOT, at the room node where the person is.
-pub fn suggestion_msg(
-    s: &Suggestion,
-    id: i32,
-    node: i64,
-    now: f64,
-    model: RewardModel,
-    duration: f64,
-) -> Instruction {
-    let status = match s {
-        Suggestion::OfferMusic { .. } => "reading".to_string(),
-        Suggestion::Remind { observed, entry, .. } => format!(
-            "{observed}; schedule: {:02}:{:02} {}",
-            entry.minute / 60,
-            entry.minute % 60,
-            entry.text
-        ),
-    };
-    Instruction {
-        id,
-        previous_id: Instruction::NONE,
-        gamma: model.gamma,
-        beta: model.beta,
-        type_: Instruction::TYPE_ROBOT,
-        start_time: now,
-        duration,
-        source: "robot".into(),
-        target: s.person().to_string(),
-        status,
-        function: s.function().to_string(),
-        destination: node as i32,
-        ..Default::default()
-    }
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    fn header() -> std_msgs::Header {
+        std_msgs::Header {
+            seq: 0,
+            stamp: rosrust::Time { sec: 3, nsec: 0 },
+            frame_id: "CameraDepth_optical_frame".into(),
+        }
+    }
 
     #[test]
     fn depth_and_camera_info_round_trip() {
         let mut d = DepthImage::new(4, 2);
         d.data = vec![0.0, 0.4, 1.2344, 8.0, f32::NAN, 70.0, -1.0, 2.0];
-        let h = std_msgs::Header {
-            seq: 0,
-            stamp: rosrust::Time { sec: 3, nsec: 0 },
-            frame_id: "CameraDepth_optical_frame".into(),
-        };
-        let mm = depth_to_msg(&d, "16UC1", h.clone()).unwrap();
+        let mm = depth_to_msg(&d, DepthEncoding::Millimetres, header());
         assert_eq!((mm.width, mm.height, mm.step, mm.data.len()), (4, 2, 8, 16));
-        let back = depth_from_msg(&mm).unwrap();
+        assert_eq!(mm.encoding, "16UC1");
+        let back = depth_from_msg(&mm, "depth").unwrap();
         assert_eq!(back.data, vec![0.0, 0.4, 1.234, 8.0, 0.0, 0.0, 0.0, 2.0]);
-        let m = depth_to_msg(&d, "32FC1", h.clone()).unwrap();
-        let back = depth_from_msg(&m).unwrap();
+        let m = depth_to_msg(&d, DepthEncoding::Metres, header());
+        let back = depth_from_msg(&m, "depth").unwrap();
         assert_eq!(&back.data[..4], &d.data[..4]);
         assert_eq!(back.data[4], 0.0);
-        assert!(depth_to_msg(&d, "mono8", h.clone()).is_err());
+        assert_eq!(DepthEncoding::parse("32FC1"), Some(DepthEncoding::Metres));
+        assert_eq!(DepthEncoding::parse("mono8"), None);
         let k = Intrinsics { fx: 290.0, fy: 292.0, cx: 160.0, cy: 120.0, width: 320, height: 240 };
-        let info = camera_info_msg(&k, h);
-        assert_eq!(intrinsics(&info).unwrap(), k);
+        let info = camera_info_msg(&k, header());
+        assert_eq!(intrinsics(&info, "info").unwrap(), k);
         assert_eq!(info.P[2], 160.0);
+        let half = intrinsics_for(&info, 160, 120, "info").unwrap();
+        assert_eq!((half.fx, half.cx, half.width), (145.0, 80.0, 160));
+        let e = intrinsics_for(&info, 320, 120, "depth camera_info").unwrap_err().to_string();
+        assert!(e.starts_with("depth camera_info: camera_info is for 320x240"), "{e}");
     }
 
     #[test]
-    fn suggestions_become_self_generated_robot_instructions() {
-        use considerate_vision::schedule::ScheduleEntry;
-        let model = RewardModel { gamma: 1.0, beta: 0.9 };
-        let m = suggestion_msg(
-            &Suggestion::OfferMusic { person: "Alex".into() },
-            1_000_000_007,
-            0,
-            50.0,
-            model,
-            30.0,
-        );
-        assert_eq!(
-            (m.id, m.previous_id, m.type_, m.destination),
-            (1_000_000_007, Instruction::NONE, Instruction::TYPE_ROBOT, 0)
-        );
-        assert_eq!(
-            (m.function.as_str(), m.status.as_str(), m.target.as_str(), m.source.as_str()),
-            ("play_music", "reading", "Alex", "robot")
-        );
-        assert_eq!((m.gamma, m.beta, m.start_time, m.duration), (1.0, 0.9, 50.0, 30.0));
-        let entry = ScheduleEntry { minute: 14 * 60, text: "nap".into(), activity: Some("sleep") };
-        let r = suggestion_msg(
-            &Suggestion::Remind { person: "Dana".into(), observed: "standing".into(), entry },
-            9,
-            1,
-            0.0,
-            model,
-            30.0,
-        );
-        assert_eq!(
-            (r.function.as_str(), r.status.as_str(), r.destination),
-            ("remind", "standing; schedule: 14:00 nap", 1)
-        );
+    fn bad_images_are_refused_naming_the_message() {
+        let img = rgb_to_msg(&RgbImage::new(4, 2), header());
+        assert_eq!(rgb_from_msg(&img, "top image").unwrap(), RgbImage::new(4, 2));
+        let yuv = sensor_msgs::Image { encoding: "yuv422".into(), ..img.clone() };
+        let e = rgb_from_msg(&yuv, "top image").unwrap_err().to_string();
+        assert!(e.starts_with("top image: encoding \"yuv422\""), "{e}");
+        let short = sensor_msgs::Image { data: vec![0; 5], ..img };
+        let e = rgb_from_msg(&short, "bottom image").unwrap_err().to_string();
+        assert_eq!(e, "bottom image: data has 5 bytes, 4x2 with step 12 needs 24");
+        let e = depth_from_msg(&yuv, "depth image").unwrap_err().to_string();
+        assert!(e.contains("neither 16UC1"), "{e}");
     }
 
     #[test]
-    fn transforms_and_clock_times_are_checked() {
+    fn transforms_are_checked() {
         let mut t = geometry_msgs::Transform::default();
         assert!(iso(&t).is_none(), "a zero quaternion is no rotation");
         t.rotation.w = 2.0;
@@ -403,8 +301,5 @@ mod tests {
         assert!((x.rotation.angle()).abs() < 1e-12 && x.translation.vector.x == 1.5);
         t.translation.y = f64::NAN;
         assert!(iso(&t).is_none());
-        assert_eq!(parse_hhmm("07:30"), Some(450));
-        assert_eq!(parse_hhmm("noon"), None);
-        assert!(minute_of_day() < 1440);
     }
 }

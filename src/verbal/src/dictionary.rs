@@ -213,7 +213,7 @@ impl Dictionary {
                     format!("{:?} is also functions[{j}]", f.name),
                 ));
             }
-            check_function(f, &format!("functions[{i}]")).map_err(|(fld, p)| bad(fld, p))?;
+            check_function(f, origin, &format!("functions[{i}]"))?;
         }
         let lookup = |name: &str, field: String| {
             function_index
@@ -246,8 +246,7 @@ impl Dictionary {
         .map(|(name, mood)| name.map(|n| lookup(n, format!("fallback.{mood}"))).transpose());
         let [n, z, p] = fallback;
         let fallback = [n?, z?, p?];
-        check_template(&spec.no_request_reply, &["{source}"])
-            .map_err(|p| bad("no_request_reply".into(), p))?;
+        check_template(&spec.no_request_reply, &["{source}"], origin, "no_request_reply")?;
         if spec.negation_window == 0 || spec.negation_window > 10 {
             return Err(bad(
                 "negation_window".into(),
@@ -347,19 +346,20 @@ impl Dictionary {
 
 /// One function entry on its own: steps or duration (not both), durations
 /// finite and >= 0, replies with known placeholders only.
-fn check_function(f: &FunctionEntry, field: &str) -> std::result::Result<(), (String, String)> {
+fn check_function(f: &FunctionEntry, origin: &str, field: &str) -> Result<()> {
+    let bad = |fld: String, problem: String| Err(VerbalError::invalid(origin, fld, problem));
     match (f.duration, f.steps.is_empty()) {
         (Some(_), false) => {
-            return Err((
+            return bad(
                 format!("{field}.duration"),
                 "give either duration or steps, not both".into(),
-            ))
+            )
         }
         (None, true) => {
-            return Err((
+            return bad(
                 format!("{field}.steps"),
                 "give steps, or a duration for a single step".into(),
-            ))
+            )
         }
         _ => {}
     }
@@ -371,26 +371,28 @@ fn check_function(f: &FunctionEntry, field: &str) -> std::result::Result<(), (St
         .map(|(k, s)| (format!("{field}.steps[{k}].duration"), s.duration));
     for (fld, d) in durations.chain(step_durations) {
         if !(d.is_finite() && d >= 0.0) {
-            return Err((fld, format!("{d} must be a finite number of seconds >= 0")));
+            return bad(fld, format!("{d} must be a finite number of seconds >= 0"));
         }
     }
     for (k, s) in f.steps.iter().enumerate() {
         if s.function.trim().is_empty() {
-            return Err((format!("{field}.steps[{k}].function"), "must not be empty".into()));
+            return bad(format!("{field}.steps[{k}].function"), "must not be empty".into());
         }
     }
-    check_template(&f.reply, &REPLY_PLACEHOLDERS).map_err(|p| (format!("{field}.reply"), p))
+    check_template(&f.reply, &REPLY_PLACEHOLDERS, origin, &format!("{field}.reply"))
 }
 
-/// Every `{...}` in a template must be one of `allowed`.
-pub(crate) fn check_template(template: &str, allowed: &[&str]) -> std::result::Result<(), String> {
+/// Every `{...}` in a template (the value at `origin`/`field`) must be one of `allowed`.
+fn check_template(template: &str, allowed: &[&str], origin: &str, field: &str) -> Result<()> {
+    let bad = |problem: String| Err(VerbalError::invalid(origin, field, problem));
     let mut rest = template;
     while let Some(open) = rest.find('{') {
-        let close =
-            rest[open..].find('}').ok_or_else(|| format!("{template:?}: unclosed '{{'"))? + open;
+        let Some(close) = rest[open..].find('}').map(|c| c + open) else {
+            return bad(format!("{template:?}: unclosed '{{'"));
+        };
         let placeholder = &rest[open..=close];
         if !allowed.contains(&placeholder) {
-            return Err(format!(
+            return bad(format!(
                 "{template:?}: unknown placeholder {placeholder} (known: {})",
                 allowed.join(", ")
             ));
@@ -398,7 +400,7 @@ pub(crate) fn check_template(template: &str, allowed: &[&str]) -> std::result::R
         rest = &rest[close + 1..];
     }
     if template.trim().is_empty() {
-        return Err("must not be empty".into());
+        return bad("must not be empty".into());
     }
     Ok(())
 }

@@ -1,6 +1,7 @@
-//! One error type for everything verbal perception rejects. Each message is
-//! one line that says what was wrong and why, so a ROS node can log it and
-//! answer the sender with it; none of these ever comes from a panic.
+//! The crate's one error type: everything verbal perception rejects, and the robot's own
+//! failures on the way (files, ids, the outbox). Each message is one line that says what
+//! was wrong and why, so a ROS node can log it and answer the sender with it; none of
+//! these ever comes from a panic.
 
 use thiserror::Error;
 
@@ -34,6 +35,31 @@ pub enum VerbalError {
     /// The sentiment analyser failed on this text (it is caught, not a panic).
     #[error("sentiment analysis failed on this text")]
     Sentiment,
+    /// The device address of a message is not UTF-8, so it cannot name anyone.
+    #[error("the device address is not valid UTF-8")]
+    DeviceNotUtf8,
+    /// A message that could not even be parsed (truncated); `problem` says where.
+    #[error("{problem}")]
+    Malformed { problem: String },
+    /// No person of this name in the Human database (an update about someone unknown).
+    #[error("no person named {name:?} in the Human database")]
+    UnknownPerson { name: String },
+    /// A person's location or room is not a node of the household graph; `origin` is
+    /// the operation or the file.
+    #[error("{origin}: person {person:?}: {field}: {node} is not a node of the graph")]
+    NotANode { origin: String, person: String, field: &'static str, node: i64 },
+    /// The Human database file could be neither read nor moved aside: a change would
+    /// overwrite it, so changes are refused until a person fixes it.
+    #[error("the Human database file cannot be used: {why}")]
+    DatabaseUnusable { why: String },
+    /// Instruction ids could not be reserved (the id file, ids running out, or the
+    /// allocator moving under an analysis). The robot's failure, not the request's.
+    #[error("{problem}")]
+    IdAllocator { problem: String },
+    /// An accepted instruction could not be encoded or queued for the planner (the
+    /// outbox file). The robot's failure, not the request's.
+    #[error("{problem}")]
+    Outbox { problem: String },
 }
 
 /// What the robot says when the failure is its own (a file it cannot write, say), not
@@ -60,12 +86,22 @@ impl VerbalError {
             VerbalError::TextTooLong { .. } => {
                 "Sorry, that was too long for me. Please say it in a shorter way."
             }
-            VerbalError::InvalidUtf8 { .. } => "Sorry, I could not read that message.",
-            VerbalError::UnknownDevice { .. } => {
+            VerbalError::InvalidUtf8 { .. } | VerbalError::Malformed { .. } => {
+                "Sorry, I could not read that message."
+            }
+            VerbalError::UnknownDevice { .. } | VerbalError::DeviceNotUtf8 => {
                 "Sorry, I do not know this phone yet. Please introduce yourself to me first."
             }
             VerbalError::NoDestination { .. } => "Sorry, I do not know where to find that person.",
-            _ => SPOKEN_INTERNAL_FAILURE,
+            VerbalError::Invalid { .. }
+            | VerbalError::Parse { .. }
+            | VerbalError::Io { .. }
+            | VerbalError::Sentiment
+            | VerbalError::UnknownPerson { .. }
+            | VerbalError::NotANode { .. }
+            | VerbalError::DatabaseUnusable { .. }
+            | VerbalError::IdAllocator { .. }
+            | VerbalError::Outbox { .. } => SPOKEN_INTERNAL_FAILURE,
         }
     }
 }

@@ -73,9 +73,13 @@ impl Human {
         let bad = |f: &str, problem: String| {
             Err(VerbalError::invalid(origin, format!("{field}.{f}"), problem))
         };
-        check_label(&self.name, "name").or_else(|p| bad("name", p))?;
-        check_label(&self.device_address, "device address")
-            .or_else(|p| bad("device_address", p))?;
+        check_label(&self.name, "name", origin, &format!("{field}.name"))?;
+        check_label(
+            &self.device_address,
+            "device address",
+            origin,
+            &format!("{field}.device_address"),
+        )?;
         if self.device_address.chars().any(char::is_whitespace) {
             return bad(
                 "device_address",
@@ -112,16 +116,18 @@ impl Human {
     }
 }
 
-fn check_label(s: &str, what: &str) -> std::result::Result<(), String> {
-    if s.trim().is_empty() {
-        Err(format!("the {what} must not be empty"))
+/// A name or device address (`what`) at `origin`/`field`: one line, trimmed, not too long.
+fn check_label(s: &str, what: &str, origin: &str, field: &str) -> Result<()> {
+    let problem = if s.trim().is_empty() {
+        format!("the {what} must not be empty")
     } else if s.trim() != s {
-        Err(format!("{s:?}: the {what} must not start or end with whitespace"))
+        format!("{s:?}: the {what} must not start or end with whitespace")
     } else if s.chars().count() > MAX_NAME_CHARS {
-        Err(format!("the {what} is longer than {MAX_NAME_CHARS} characters"))
+        format!("the {what} is longer than {MAX_NAME_CHARS} characters")
     } else if s.chars().any(char::is_control) {
-        Err(format!("{s:?}: the {what} must not contain control characters"))
+        format!("{s:?}: the {what} must not contain control characters")
     } else {
-        Ok(())
-    }
+        return Ok(());
+    };
+    Err(VerbalError::invalid(origin, field, problem))
 }

@@ -8,7 +8,9 @@
 //! short reply for the robot to say.
 //!
 //! Entry point: [`VerbalAnalyzer::analyze`] (or `analyze_bytes` for raw
-//! message bytes) with a [`HumanDb`] and an [`IdAllocator`].
+//! message bytes) with a [`HumanDb`] and an [`IdAllocator`]. A node that owns
+//! the database file and an outbox uses [`PeopleStore`] and
+//! [`Perception::hear`] (see `ARCHITECTURE.md`).
 //!
 //! ```
 //! use considerate_planning::Priority;
@@ -37,6 +39,9 @@ pub mod human_db;
 pub mod ids;
 pub mod input;
 pub mod matcher;
+pub mod outbox;
+pub mod people_store;
+pub mod perception;
 mod plan;
 pub mod reply;
 mod select;
@@ -50,5 +55,8 @@ pub use human::{Gender, Human};
 pub use human_db::{HumanDb, Registered};
 pub use ids::{IdAllocator, SequentialIds};
 pub use input::MAX_TEXT_BYTES;
+pub use outbox::Outbox;
+pub use people_store::{Note, PeopleStore};
+pub use perception::{Accepted, Answer, Perception, Rejected};
 pub use plan::mood_priority;
 pub use sentiment::{Mood, Sentiment, SentimentAnalyzer};

@@ -18,6 +18,8 @@ use std::collections::BTreeMap;
 use serde::Deserialize;
 
 use crate::coco;
+use crate::error::{Error, Result};
+use crate::files::{parse_yaml, read_text};
 use crate::geometry::{angle_at, distance, BBox};
 use crate::posture::{posture, Posture};
 use crate::skeleton::*;
@@ -33,6 +35,12 @@ pub struct SeenObject {
     pub class: String,
     pub confidence: f32,
     pub bbox: BBox,
+}
+
+impl From<&crate::detector::Detection> for SeenObject {
+    fn from(d: &crate::detector::Detection) -> Self {
+        SeenObject { class: d.class.to_string(), confidence: d.confidence, bbox: d.bbox }
+    }
 }
 
 #[derive(Debug, Clone, PartialEq, Deserialize)]
@@ -70,46 +78,41 @@ pub struct AffordanceTable {
 }
 
 impl AffordanceTable {
-    pub fn from_yaml(origin: &str, text: &str) -> Result<AffordanceTable, String> {
-        let mut t: AffordanceTable =
-            serde_yaml_ng::from_str(text).map_err(|e| format!("{origin}: {e}"))?;
-        t.validate(origin)?;
+    pub fn from_yaml(origin: &str, text: &str) -> Result<AffordanceTable> {
+        let mut t: AffordanceTable = parse_yaml(origin, text)?;
+        t.validate().map_err(|reason| Error::invalid(origin, reason))?;
         t.normalise();
         Ok(t)
     }
 
-    pub fn load(path: &std::path::Path) -> Result<AffordanceTable, String> {
-        let text = std::fs::read_to_string(path)
-            .map_err(|e| format!("{}: cannot read: {e}", path.display()))?;
-        AffordanceTable::from_yaml(&path.display().to_string(), &text)
+    pub fn load(path: &std::path::Path) -> Result<AffordanceTable> {
+        AffordanceTable::from_yaml(&path.display().to_string(), &read_text(path)?)
     }
 
-    fn validate(&self, origin: &str) -> Result<(), String> {
+    /// The first value out of range, as "field: problem".
+    fn validate(&self) -> std::result::Result<(), String> {
         let pos = |v: f64, what: &str| {
             if v.is_finite() && v >= 0.0 {
                 Ok(())
             } else {
-                Err(format!("{origin}: {what}: {v} must be a finite number >= 0"))
+                Err(format!("{what}: {v} must be a finite number >= 0"))
             }
         };
         pos(self.alpha_hand, "alpha_hand")?;
         if !(self.delta_eye_deg > 0.0 && self.delta_eye_deg <= 180.0) {
-            return Err(format!(
-                "{origin}: delta_eye_deg: {} must be in (0, 180]",
-                self.delta_eye_deg
-            ));
+            return Err(format!("delta_eye_deg: {} must be in (0, 180]", self.delta_eye_deg));
         }
         if !(0.0..=1.0).contains(&self.p_threshold) {
-            return Err(format!("{origin}: p_threshold: {} must be in [0, 1]", self.p_threshold));
+            return Err(format!("p_threshold: {} must be in [0, 1]", self.p_threshold));
         }
         pos(self.weights.hand, "weights.hand")?;
         pos(self.weights.eye, "weights.eye")?;
         pos(self.weights.looking_at_hands, "weights.looking_at_hands")?;
-        let row = |m: &BTreeMap<String, f64>, what: &str| -> Result<(), String> {
+        let row = |m: &BTreeMap<String, f64>, what: &str| -> std::result::Result<(), String> {
             for (a, v) in m {
                 if !ACTIVITIES.contains(&a.as_str()) {
                     return Err(format!(
-                        "{origin}: {what}: unknown activity {a:?} (known: {})",
+                        "{what}: unknown activity {a:?} (known: {})",
                         ACTIVITIES.join(", ")
                     ));
                 }
@@ -120,7 +123,7 @@ impl AffordanceTable {
         row(&self.looking_at_hands, "looking_at_hands")?;
         for (o, a) in &self.objects {
             if coco::class_id(o).is_none() {
-                return Err(format!("{origin}: objects: {o:?} is not a COCO class name"));
+                return Err(format!("objects: {o:?} is not a COCO class name"));
             }
             row(&a.hand, &format!("objects.{o}.hand"))?;
             row(&a.eye, &format!("objects.{o}.eye"))?;
@@ -474,15 +477,18 @@ mod tests {
         .unwrap();
         assert!(AffordanceTable::from_yaml("t", &good).is_ok());
         let e = AffordanceTable::from_yaml("t", &good.replace("p_threshold:", "p_threshold: 2 #"))
-            .unwrap_err();
+            .unwrap_err()
+            .to_string();
         assert!(e.contains("p_threshold"), "{e}");
         let e =
             AffordanceTable::from_yaml("t", &format!("{good}\n  unicorn: {{hand: {{eat: 1}}}}\n"))
-                .unwrap_err();
+                .unwrap_err()
+                .to_string();
         assert!(e.contains("unicorn"), "{e}");
         let e =
             AffordanceTable::from_yaml("t", &format!("{good}\n  cup: {{hand: {{dance: 1}}}}\n"))
-                .unwrap_err();
+                .unwrap_err()
+                .to_string();
         assert!(e.contains("dance") || e.contains("duplicate"), "{e}");
     }
 }

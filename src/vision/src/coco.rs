@@ -1,6 +1,8 @@
 //! The 80 COCO object classes, in the order YOLO's class scores use
 //! (the set-up's coco.names must match; `check_names` says where it does not).
 
+use crate::error::{Error, Result};
+
 pub const CLASSES: [&str; 80] = [
     "person",
     "bicycle",
@@ -105,15 +107,18 @@ pub fn class_id(name: &str) -> Option<usize> {
     CLASSES.iter().position(|c| *c == n)
 }
 
-/// Compare a names file (one class per line) with the built-in order.
-pub fn check_names(text: &str) -> Result<(), String> {
+/// Compare a names file (one class per line; `origin` names it) with the built-in order.
+pub fn check_names(origin: &str, text: &str) -> Result<()> {
     let names: Vec<&str> = text.lines().map(str::trim).filter(|l| !l.is_empty()).collect();
     if names.len() != CLASSES.len() {
-        return Err(format!("{} class names, expected {}", names.len(), CLASSES.len()));
+        return Err(Error::invalid(
+            origin,
+            format!("{} class names, expected {}", names.len(), CLASSES.len()),
+        ));
     }
     for (i, (a, b)) in names.iter().zip(CLASSES.iter()).enumerate() {
         if canonical(a) != *b {
-            return Err(format!("class {i} is {a:?}, expected {b:?}"));
+            return Err(Error::invalid(origin, format!("class {i} is {a:?}, expected {b:?}")));
         }
     }
     Ok(())
@@ -129,7 +134,8 @@ mod tests {
         assert_eq!(class_id("tv"), Some(62));
         assert_eq!(class_id("cell phone"), Some(67));
         assert_eq!(class_id("unicorn"), None);
-        assert!(check_names(&CLASSES.join("\n")).is_ok());
-        assert!(check_names("person\n").is_err());
+        assert!(check_names("n", &CLASSES.join("\n")).is_ok());
+        let e = check_names("coco.names", "person\n").unwrap_err().to_string();
+        assert_eq!(e, "coco.names: 1 class names, expected 80");
     }
 }

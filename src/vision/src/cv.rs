@@ -5,32 +5,26 @@ use opencv::core::{Mat, Point, Rect, Scalar, Vector, CV_8UC3};
 use opencv::prelude::*;
 use opencv::{imgcodecs, imgproc};
 
+use crate::error::{Error, Result};
 use crate::image::RgbImage;
 use crate::pipeline::FrameResult;
 use crate::skeleton::*;
 
-fn e(x: opencv::Error) -> String {
-    x.to_string()
-}
-
 /// Any image file OpenCV can decode, as RGB.
-pub fn read_image(path: &std::path::Path) -> Result<RgbImage, String> {
-    let bgr = imgcodecs::imread(path, imgcodecs::IMREAD_COLOR).map_err(e)?;
+pub fn read_image(path: &std::path::Path) -> Result<RgbImage> {
+    let bgr = imgcodecs::imread(path, imgcodecs::IMREAD_COLOR)?;
     if bgr.empty() {
-        return Err(format!("{}: not an image OpenCV can read", path.display()));
+        return Err(Error::invalid(path.display(), "not an image OpenCV can read"));
     }
     let mut rgb = Mat::default();
-    imgproc::cvt_color_def(&bgr, &mut rgb, imgproc::COLOR_BGR2RGB).map_err(e)?;
+    imgproc::cvt_color_def(&bgr, &mut rgb, imgproc::COLOR_BGR2RGB)?;
     let (w, h) = (rgb.cols() as usize, rgb.rows() as usize);
-    let data = rgb.data_bytes().map_err(e)?.to_vec();
+    let data = rgb.data_bytes()?.to_vec();
     RgbImage::from_raw(w, h, data)
 }
 
 /// With a Mat header over our own buffer (no copy).
-fn with_mat<R>(
-    img: &mut RgbImage,
-    f: impl FnOnce(&mut Mat) -> opencv::Result<R>,
-) -> Result<R, String> {
+fn with_mat<R>(img: &mut RgbImage, f: impl FnOnce(&mut Mat) -> opencv::Result<R>) -> Result<R> {
     // SAFETY: the Mat borrows img.data, which outlives it and has exactly
     // rows x cols x 3 bytes (checked by RgbImage's constructors).
     let mut m = unsafe {
@@ -41,12 +35,11 @@ fn with_mat<R>(
             img.data.as_mut_ptr().cast(),
             img.width * 3,
         )
-    }
-    .map_err(e)?;
-    f(&mut m).map_err(e)
+    }?;
+    Ok(f(&mut m)?)
 }
 
-pub fn write_png(path: &std::path::Path, img: &RgbImage) -> Result<(), String> {
+pub fn write_png(path: &std::path::Path, img: &RgbImage) -> Result<()> {
     let mut copy = img.clone();
     with_mat(&mut copy, |m| {
         let mut bgr = Mat::default();
@@ -57,7 +50,7 @@ pub fn write_png(path: &std::path::Path, img: &RgbImage) -> Result<(), String> {
         if ok {
             Ok(())
         } else {
-            Err(format!("{}: OpenCV could not write it", path.display()))
+            Err(Error::invalid(path.display(), "OpenCV could not write it"))
         }
     })
 }
@@ -88,7 +81,7 @@ fn rgb(c: [f64; 3]) -> Scalar {
 
 /// Boxes with class and confidence, skeletons, and for each person
 /// "name: activity" (what rviz's image display shows).
-pub fn annotate(result: &FrameResult) -> Result<RgbImage, String> {
+pub fn annotate(result: &FrameResult) -> Result<RgbImage> {
     let mut img = result.image.clone();
     with_mat(&mut img, |m| {
         let y = result.layout.top_height as i32;
@@ -189,6 +182,9 @@ mod tests {
         write_png(&p, &im).unwrap();
         assert_eq!(read_image(&p).unwrap(), im);
         std::fs::write(dir.path().join("bad.jpg"), b"garbage").unwrap();
-        assert!(read_image(&dir.path().join("bad.jpg")).unwrap_err().contains("not an image"));
+        assert!(read_image(&dir.path().join("bad.jpg"))
+            .unwrap_err()
+            .to_string()
+            .contains("not an image"));
     }
 }

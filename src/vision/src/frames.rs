@@ -9,6 +9,8 @@ use std::collections::{HashMap, VecDeque};
 
 use nalgebra::Isometry3;
 
+use crate::error::{Error, Result};
+
 /// Seconds of history kept per dynamic link (tf2's default buffer is 10 s).
 pub const HISTORY_S: f64 = 10.0;
 
@@ -27,7 +29,7 @@ impl Link {
     }
 
     /// The transform at `stamp` (None: the newest) and the stamp of the sample it rests on.
-    fn at(&self, child: &str, stamp: Option<f64>) -> Result<(Isometry3<f64>, f64), String> {
+    fn at(&self, child: &str, stamp: Option<f64>) -> Result<(Isometry3<f64>, f64)> {
         let (newest_t, newest) = self.newest();
         let Some(t) = stamp.filter(|_| !self.is_static) else { return Ok((newest, newest_t)) };
         if t >= newest_t {
@@ -35,10 +37,13 @@ impl Link {
         }
         let (oldest_t, _) = self.samples[0];
         if t < oldest_t {
-            return Err(format!(
-                "tf: {}->{child} at {t:.3} is older than its history ({oldest_t:.3} .. {newest_t:.3})",
-                self.parent
-            ));
+            return Err(Error::TfTooOld {
+                parent: self.parent.clone(),
+                child: child.to_string(),
+                stamp: t,
+                oldest: oldest_t,
+                newest: newest_t,
+            });
         }
         // first sample at or after t; the one before it is at or before t
         let i = self.samples.partition_point(|(s, _)| *s < t);
@@ -103,7 +108,7 @@ impl FrameTree {
         &self,
         frame: &str,
         stamp: Option<f64>,
-    ) -> Result<(Isometry3<f64>, Option<f64>, String), String> {
+    ) -> Result<(Isometry3<f64>, Option<f64>, String)> {
         let mut tf = Isometry3::identity();
         let mut oldest: Option<f64> = None;
         let mut f = clean(frame).to_string();
@@ -120,16 +125,12 @@ impl FrameTree {
                 None => return Ok((tf, oldest, f)),
             }
         }
-        Err(format!("tf: a loop above frame {frame:?}"))
+        Err(Error::TfLoop(frame.to_string()))
     }
 
     /// Transform taking points in `source` to `target` from the newest samples, and the
     /// oldest dynamic stamp used (None if the chain is all static).
-    pub fn lookup(
-        &self,
-        target: &str,
-        source: &str,
-    ) -> Result<(Isometry3<f64>, Option<f64>), String> {
+    pub fn lookup(&self, target: &str, source: &str) -> Result<(Isometry3<f64>, Option<f64>)> {
         self.lookup_at(target, source, None)
     }
 
@@ -139,11 +140,16 @@ impl FrameTree {
         target: &str,
         source: &str,
         stamp: Option<f64>,
-    ) -> Result<(Isometry3<f64>, Option<f64>), String> {
+    ) -> Result<(Isometry3<f64>, Option<f64>)> {
         let (s, so, sr) = self.to_root(source, stamp)?;
         let (t, to, tr) = self.to_root(target, stamp)?;
         if sr != tr {
-            return Err(format!("tf: {source:?} (tree rooted at {sr:?}) and {target:?} (rooted at {tr:?}) are not connected"));
+            return Err(Error::TfNotConnected {
+                from: source.to_string(),
+                from_root: sr,
+                to: target.to_string(),
+                to_root: tr,
+            });
         }
         let oldest = match (so, to) {
             (Some(a), Some(b)) => Some(a.min(b)),
@@ -198,7 +204,7 @@ mod tests {
         let (back, _) = t.lookup("cam", "map").unwrap();
         assert!((back * p - Point3::new(1.0, 0.0, 0.0)).norm() < 1e-9);
         t.set("world", "other", Isometry3::identity(), 0.0, true);
-        assert!(t.lookup("map", "other").unwrap_err().contains("not connected"));
+        assert!(t.lookup("map", "other").unwrap_err().to_string().contains("not connected"));
         assert!(t.lookup("map", "unknown").is_err());
     }
 
@@ -227,6 +233,7 @@ mod tests {
         assert!(t
             .lookup_at("map", "cam", Some(-1.0))
             .unwrap_err()
+            .to_string()
             .contains("odom->base_footprint"));
     }
 

@@ -1,6 +1,8 @@
 //! Plain image buffers: the heuristics work on these, so they need neither
 //! OpenCV nor ROS. Row-major, top-left origin (ROS sensor_msgs/Image convention).
 
+use crate::error::{Error, Result};
+
 /// 8-bit RGB, 3 bytes per pixel.
 #[derive(Debug, Clone, PartialEq)]
 pub struct RgbImage {
@@ -14,15 +16,14 @@ impl RgbImage {
         RgbImage { width, height, data: vec![0; width * height * 3] }
     }
 
-    pub fn from_raw(width: usize, height: usize, data: Vec<u8>) -> Result<RgbImage, String> {
+    pub fn from_raw(width: usize, height: usize, data: Vec<u8>) -> Result<RgbImage> {
         if data.len() != width * height * 3 {
-            return Err(format!(
-                "{}x{} RGB needs {} bytes, got {}",
+            return Err(Error::ImageSize {
                 width,
                 height,
-                width * height * 3,
-                data.len()
-            ));
+                needed: width * height * 3,
+                got: data.len(),
+            });
         }
         Ok(RgbImage { width, height, data })
     }

@@ -4,6 +4,7 @@
 
 use nalgebra::{Isometry3, Point3};
 
+use crate::error::{Error, Result};
 use crate::geometry::BBox;
 use crate::image::DepthImage;
 
@@ -20,9 +21,9 @@ pub struct Intrinsics {
 
 impl Intrinsics {
     /// From a row-major 3x3 K; refuses a K that cannot project.
-    pub fn from_k(k: &[f64], width: usize, height: usize) -> Result<Intrinsics, String> {
+    pub fn from_k(k: &[f64], width: usize, height: usize) -> Result<Intrinsics> {
         if k.len() != 9 {
-            return Err(format!("K has {} values, expected 9", k.len()));
+            return Err(Error::Calibration(format!("K has {} values, expected 9", k.len())));
         }
         let i = Intrinsics { fx: k[0], fy: k[4], cx: k[2], cy: k[5], width, height };
         if !(i.fx > 0.0
@@ -32,13 +33,13 @@ impl Intrinsics {
             && i.cx.is_finite()
             && i.cy.is_finite())
         {
-            return Err(format!(
+            return Err(Error::Calibration(format!(
                 "K has focal lengths fx={} fy={}: not a calibrated camera",
                 i.fx, i.fy
-            ));
+            )));
         }
         if width == 0 || height == 0 {
-            return Err("camera_info has a zero image size".into());
+            return Err(Error::Calibration("camera_info has a zero image size".into()));
         }
         Ok(i)
     }
@@ -68,8 +69,9 @@ impl Intrinsics {
     /// on the body, and the located point comes out up to 3.9 cm to the left
     /// (the simulated square walk, sim_localization: +2.4 cm on average).
     pub fn to_other(&self, px: f64, py: f64, other: &Intrinsics) -> (f64, f64) {
+        // At z = 1 the projection needs no division (and cannot be behind the camera).
         let p = self.deproject(px, py, 1.0);
-        other.project(&p).expect("z = 1")
+        (other.fx * p.x + other.cx, other.fy * p.y + other.cy)
     }
 }
 

@@ -9,7 +9,9 @@ use crate::activity::{recognise, AffordanceTable, SeenObject};
 use crate::coco;
 use crate::cv::read_image;
 use crate::detector::{Detection, Thresholds};
+use crate::error::{Error, Result};
 use crate::eval::*;
+use crate::files::load_yaml;
 use crate::models;
 use crate::pipeline::{Config, FrameResult, PersonResult};
 use crate::runtime::Networks;
@@ -31,19 +33,9 @@ pub struct Report {
 
 /// The labels under `root` (the considerate package folder) and the photos in
 /// `dir`; `png`: write each photo annotated there.
-pub fn run(
-    nets: &mut Networks,
-    root: &Path,
-    dir: &Path,
-    png: Option<&Path>,
-) -> Result<Report, String> {
-    let read = |p: &Path| std::fs::read_to_string(p).map_err(|e| format!("{}: {e}", p.display()));
-    let gt: GroundTruth =
-        serde_yaml_ng::from_str(&read(&root.join("test/vision/ground_truth.yaml"))?)
-            .map_err(|e| format!("ground_truth.yaml: {e}"))?;
-    let cases: Cases =
-        serde_yaml_ng::from_str(&read(&root.join("test/vision/activity_cases.yaml"))?)
-            .map_err(|e| format!("activity_cases.yaml: {e}"))?;
+pub fn run(nets: &mut Networks, root: &Path, dir: &Path, png: Option<&Path>) -> Result<Report> {
+    let gt: GroundTruth = load_yaml(&root.join("test/vision/ground_truth.yaml"))?;
+    let cases: Cases = load_yaml(&root.join("test/vision/activity_cases.yaml"))?;
     let table = AffordanceTable::load(&root.join("config/affordances.yaml"))?;
     let config = Config::default();
     let th = Thresholds::default();
@@ -58,19 +50,20 @@ pub fn run(
     let mut found_people: std::collections::HashMap<String, usize> = Default::default();
     for img in &gt.images {
         let path = dir.join(&img.file);
-        let sum = models::sha256_file(&path)
-            .map_err(|e| format!("{}: {e}; run scripts/fetch_test_images.sh", path.display()))?;
+        let not_labelled =
+            |reason: String| Error::TestImage { path: path.display().to_string(), reason };
+        let sum = models::sha256_file(&path).map_err(|e| not_labelled(e.to_string()))?;
         if sum != img.sha256 {
-            return Err(format!(
-                "{}: sha256 {sum} is not the labelled image's; run scripts/fetch_test_images.sh",
-                path.display()
-            ));
+            return Err(not_labelled(format!("sha256 {sum} is not the labelled image's")));
         }
         let photo = read_image(&path)?;
         if (photo.width, photo.height) != (img.width, img.height) {
-            return Err(format!(
-                "{}: {}x{}, labelled as {}x{}",
-                img.file, photo.width, photo.height, img.width, img.height
+            return Err(Error::invalid(
+                &img.file,
+                format!(
+                    "{}x{}, labelled as {}x{}",
+                    photo.width, photo.height, img.width, img.height
+                ),
             ));
         }
         let dets = nets.detect(&photo, &th)?;
@@ -86,14 +79,7 @@ pub fn run(
         people.add(pc);
         objects.add(oc);
         found_people.insert(img.file.clone(), persons.len());
-        let seen: Vec<SeenObject> = dets
-            .iter()
-            .map(|d| SeenObject {
-                class: d.class.to_string(),
-                confidence: d.confidence,
-                bbox: d.bbox,
-            })
-            .collect();
+        let seen: Vec<SeenObject> = dets.iter().map(SeenObject::from).collect();
         let mut img_pck = (0, 0);
         let mut drawn: Vec<PersonResult> = Vec::new();
         for (k, p) in img.people.iter().enumerate() {

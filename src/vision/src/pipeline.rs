@@ -9,6 +9,7 @@ use nalgebra::Point3;
 use crate::activity::{recognise, ActivityEstimate, AffordanceTable, SeenObject};
 use crate::coco;
 use crate::detector::{Detection, Thresholds};
+use crate::error::Result;
 use crate::geometry::BBox;
 use crate::identify::{recall_all, shirt_colors, Identity, KnownShirt};
 use crate::image::RgbImage;
@@ -142,7 +143,7 @@ impl Perception {
         depth: Option<&DepthView>,
         known: &[KnownShirt],
         node_xy: &dyn Fn(i64) -> Option<(f64, f64)>,
-    ) -> Result<FrameResult, String> {
+    ) -> Result<FrameResult> {
         let mut times = StageTimes::default();
         let t = Instant::now();
         let (image, layout) = stitch(top, bottom)?;
@@ -171,14 +172,7 @@ impl Perception {
         times.keypoints_ms = ms(t);
 
         let t = Instant::now();
-        let objects: Vec<SeenObject> = detections
-            .iter()
-            .map(|d| SeenObject {
-                class: d.class.to_string(),
-                confidence: d.confidence,
-                bbox: d.bbox,
-            })
-            .collect();
+        let objects: Vec<SeenObject> = detections.iter().map(SeenObject::from).collect();
         let shirts: Vec<Option<[[u8; 3]; 3]>> =
             skeletons.iter().map(|s| s.as_ref().and_then(|s| shirt_colors(&image, s))).collect();
         let identities = recall_all(&shirts, known, self.config.identity_threshold);
@@ -210,6 +204,58 @@ impl Perception {
         }
         times.heuristics_ms = ms(t);
         Ok(FrameResult { image, layout, detections, people, times })
+    }
+}
+
+/// Frames made up for the tests of what the node does with them.
+#[cfg(test)]
+pub(crate) mod testing {
+    use super::*;
+    use crate::activity::Relations;
+    use crate::identify::Identity;
+
+    /// One person of a made-up frame.
+    pub struct Seen<'a> {
+        pub bbox: BBox,
+        pub name: Option<&'a str>,
+        pub shirt: Option<[[u8; 3]; 3]>,
+        pub node: Option<i64>,
+        pub activity: &'a str,
+    }
+
+    pub fn frame(people: &[Seen]) -> FrameResult {
+        let detections = people
+            .iter()
+            .map(|p| Detection { class_id: 0, class: "person", confidence: 0.9, bbox: p.bbox })
+            .collect();
+        let people = people
+            .iter()
+            .enumerate()
+            .map(|(i, p)| PersonResult {
+                detection: i,
+                skeleton: None,
+                shirt: p.shirt,
+                identity: p.name.map(|n| Identity { name: n.into(), distance: 50.0 }),
+                position: None,
+                place: Some(Place { room: "living_room".into(), node: p.node }),
+                activity: ActivityEstimate {
+                    label: p.activity.into(),
+                    probabilities: [0.0; 12],
+                    p_hand: [0.0; 12],
+                    p_eye: [0.0; 12],
+                    detailed: false,
+                    posture: None,
+                    relations: Relations::default(),
+                },
+            })
+            .collect();
+        FrameResult {
+            image: RgbImage::new(4, 4),
+            layout: Layout { width: 4, top_height: 2, bottom_height: 2 },
+            detections,
+            people,
+            times: StageTimes::default(),
+        }
     }
 }
 

@@ -4,6 +4,9 @@
 
 use serde::Deserialize;
 
+use crate::error::{Error, Result};
+use crate::files::{parse_yaml, read_text};
+
 #[derive(Debug, Clone, PartialEq, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Room {
@@ -41,29 +44,27 @@ fn inside(poly: &[[f64; 2]], x: f64, y: f64) -> bool {
 }
 
 impl Rooms {
-    pub fn from_yaml(origin: &str, text: &str) -> Result<Rooms, String> {
-        let r: Rooms = serde_yaml_ng::from_str(text).map_err(|e| format!("{origin}: {e}"))?;
+    pub fn from_yaml(origin: &str, text: &str) -> Result<Rooms> {
+        let r: Rooms = parse_yaml(origin, text)?;
         for (i, room) in r.rooms.iter().enumerate() {
             if room.polygon.len() < 3 {
-                return Err(format!(
-                    "{origin}: rooms[{i}] ({}): polygon needs at least 3 points",
-                    room.name
+                return Err(Error::invalid(
+                    origin,
+                    format!("rooms[{i}] ({}): polygon needs at least 3 points", room.name),
                 ));
             }
             if room.polygon.iter().flatten().any(|v| !v.is_finite()) {
-                return Err(format!(
-                    "{origin}: rooms[{i}] ({}): polygon has a non-finite coordinate",
-                    room.name
+                return Err(Error::invalid(
+                    origin,
+                    format!("rooms[{i}] ({}): polygon has a non-finite coordinate", room.name),
                 ));
             }
         }
         Ok(r)
     }
 
-    pub fn load(path: &std::path::Path) -> Result<Rooms, String> {
-        let text = std::fs::read_to_string(path)
-            .map_err(|e| format!("{}: cannot read: {e}", path.display()))?;
-        Rooms::from_yaml(&path.display().to_string(), &text)
+    pub fn load(path: &std::path::Path) -> Result<Rooms> {
+        Rooms::from_yaml(&path.display().to_string(), &read_text(path)?)
     }
 
     /// The room containing (x, y); `node_xy` gives graph node positions for the
@@ -142,6 +143,7 @@ mod tests {
         assert_eq!(rooms.place(30.0, 30.0, 0.3, xy), None);
         assert!(Rooms::from_yaml("r", "rooms: [{name: a, polygon: [[0, 0], [1, 1]], nodes: []}]")
             .unwrap_err()
+            .to_string()
             .contains("3 points"));
         assert!(Rooms::from_yaml("r", "rooms: 3").is_err());
     }

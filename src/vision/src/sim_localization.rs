@@ -13,6 +13,8 @@ use nalgebra::Point3;
 
 use crate::activity::AffordanceTable;
 use crate::coco;
+use crate::error::{Error, Result};
+use crate::files::load_graph;
 use crate::geometry::BBox;
 use crate::pipeline::{FrameResult, Perception};
 use crate::rooms::Rooms;
@@ -48,9 +50,9 @@ pub const PHOTO_JACKET: Garment = Garment {
 };
 
 /// The person of Debian's photo as a sprite (PHOTO, PHOTO_PERSON, PHOTO_DOG).
-pub fn photo_sprite() -> Result<Sprite, String> {
+pub fn photo_sprite() -> Result<Sprite> {
     let photo = crate::cv::read_image(Path::new(PHOTO))
-        .map_err(|e| format!("{e} (apt install darknet)"))?;
+        .map_err(|e| Error::NeedsPackage { package: "darknet", source: Box::new(e) })?;
     Sprite::from_photo(&photo, PHOTO_PERSON, PHOTO_MARGIN, &[PHOTO_DOG], PHOTO_THRESHOLD)
 }
 
@@ -97,9 +99,9 @@ pub struct Household {
 
 impl Household {
     /// The household map, the person photo and the project's configuration.
-    pub fn load() -> Result<Household, String> {
+    pub fn load() -> Result<Household> {
         let map = repo_path("catkin_ws/src/considerate/maps/household.yaml");
-        let (_, grid) = considerate_map::load_map(&map).map_err(|e| e.to_string())?;
+        let (_, grid) = considerate_map::load_map(&map)?;
         let sprite = photo_sprite()?;
         let mut scene = Scene::new(grid);
         scene.sprite = Some(sprite);
@@ -107,10 +109,7 @@ impl Household {
             AffordanceTable::load(&repo_path("catkin_ws/src/considerate/config/affordances.yaml"))?;
         let rooms = Rooms::load(&repo_path("catkin_ws/src/considerate/maps/household_rooms.yaml"))?;
         let gpath = repo_path("catkin_ws/src/considerate/maps/household_graph.yaml");
-        let text =
-            std::fs::read_to_string(&gpath).map_err(|e| format!("{}: {e}", gpath.display()))?;
-        let graph = considerate_planning::graph::Graph::from_yaml_str(&text)
-            .map_err(|e| format!("{}: {e}", gpath.display()))?;
+        let graph = load_graph(&gpath)?;
         Ok(Household { scene, rig: Rig::pepper(), table, rooms, graph })
     }
 
@@ -144,7 +143,7 @@ pub fn run_point(
     h: &mut Household,
     pose: &Pose2,
     robot_xy: (f64, f64),
-) -> Result<(PointResult, Views, FrameResult), String> {
+) -> Result<(PointResult, Views, FrameResult)> {
     let truth = pose.to_map(robot_xy.0, robot_xy.1);
     h.scene.people = vec![Person::at(truth.0, truth.1)];
     let t = Instant::now();

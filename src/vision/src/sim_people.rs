@@ -10,6 +10,8 @@ use std::path::Path;
 
 use serde::Deserialize;
 
+use crate::error::{Error, Result};
+use crate::files::{load_yaml, parse_yaml, read_text};
 use crate::identify::{colors_from_flat, KnownShirt};
 use crate::sim_camera::{Garment, Person, Pose2, Scene, Sprite};
 
@@ -33,54 +35,51 @@ struct File {
 /// `people: [{name, x, y, shirt: [r, g, b]}, ...]`; names must be unique
 /// (case-insensitively) and not empty, positions finite. `origin` names the
 /// file in errors.
-pub fn from_yaml(origin: &str, text: &str) -> Result<Vec<SimPerson>, String> {
-    let f: File = serde_yaml_ng::from_str(text).map_err(|e| format!("{origin}: {e}"))?;
+pub fn from_yaml(origin: &str, text: &str) -> Result<Vec<SimPerson>> {
+    let f: File = parse_yaml(origin, text)?;
+    let bad = |reason: String| Err(Error::invalid(origin, reason));
     for (i, p) in f.people.iter().enumerate() {
         if p.name.trim().is_empty() {
-            return Err(format!("{origin}: people[{i}].name: must not be empty"));
+            return bad(format!("people[{i}].name: must not be empty"));
         }
         if !(p.x.is_finite() && p.y.is_finite()) {
-            return Err(format!("{origin}: people[{i}] ({}): x and y must be finite", p.name));
+            return bad(format!("people[{i}] ({}): x and y must be finite", p.name));
         }
         if let Some(j) =
             f.people[..i].iter().position(|q| q.name.to_lowercase() == p.name.to_lowercase())
         {
-            return Err(format!("{origin}: people[{i}].name: {:?} is also people[{j}]", p.name));
+            return bad(format!("people[{i}].name: {:?} is also people[{j}]", p.name));
         }
     }
     Ok(f.people)
 }
 
-pub fn load(path: &Path) -> Result<Vec<SimPerson>, String> {
-    let text = std::fs::read_to_string(path)
-        .map_err(|e| format!("{}: cannot read: {e}", path.display()))?;
-    from_yaml(&path.display().to_string(), &text)
+pub fn load(path: &Path) -> Result<Vec<SimPerson>> {
+    from_yaml(&path.display().to_string(), &read_text(path)?)
 }
 
 /// The `name` and `shirt_color` (flat RGB triples) of each person of a Human
 /// database YAML (`maps/household_people.yaml`'s format; people without
 /// shirt colours are left out): what vision_perception recognises people by.
-pub fn database_shirts(path: &Path) -> Result<Vec<KnownShirt>, String> {
-    let text = std::fs::read_to_string(path)
-        .map_err(|e| format!("{}: cannot read: {e}", path.display()))?;
-    let v: serde_yaml_ng::Value =
-        serde_yaml_ng::from_str(&text).map_err(|e| format!("{}: {e}", path.display()))?;
+pub fn database_shirts(path: &Path) -> Result<Vec<KnownShirt>> {
+    let origin = path.display();
+    let v: serde_yaml_ng::Value = load_yaml(path)?;
     let people = v
         .get("people")
         .and_then(|p| p.as_sequence())
-        .ok_or_else(|| format!("{}: no people list", path.display()))?;
+        .ok_or_else(|| Error::invalid(&origin, "no people list"))?;
     let mut out = Vec::new();
     for (i, p) in people.iter().enumerate() {
         let Some(flat) = p.get("shirt_color") else { continue };
         let name = p
             .get("name")
             .and_then(|n| n.as_str())
-            .ok_or_else(|| format!("{}: people[{i}]: no name", path.display()))?;
+            .ok_or_else(|| Error::invalid(&origin, format!("people[{i}]: no name")))?;
         let flat: Option<Vec<u8>> = flat.as_sequence().and_then(|s| {
             s.iter().map(|c| c.as_u64().and_then(|c| u8::try_from(c).ok())).collect()
         });
         let colors = flat.as_deref().and_then(colors_from_flat).ok_or_else(|| {
-            format!("{}: people[{i}].shirt_color: not RGB triples 0..255", path.display())
+            Error::invalid(&origin, format!("people[{i}].shirt_color: not RGB triples 0..255"))
         })?;
         out.push(KnownShirt { name: name.to_string(), colors });
     }
@@ -94,10 +93,10 @@ pub fn dress(
     base: &Sprite,
     garment: &Garment,
     people: &[SimPerson],
-) -> Result<(), String> {
+) -> Result<()> {
     let mut outfits = Vec::with_capacity(people.len());
     for p in people {
-        outfits.push(base.retint(garment, p.shirt).map_err(|e| format!("{}: {e}", p.name))?);
+        outfits.push(base.retint(garment, p.shirt).map_err(|e| e.about(&p.name))?);
     }
     scene.outfits = outfits;
     scene.people = people
@@ -113,6 +112,19 @@ pub fn clearance(scene: &Scene, x: f64, y: f64, max: f64) -> f64 {
     (0..16)
         .map(|k| scene.free_distance(x, y, k as f64 * std::f64::consts::PI / 8.0, max))
         .fold(max, f64::min)
+}
+
+/// Free floor a simulated person should have around them, metres.
+pub const MIN_CLEARANCE: f64 = 0.3;
+
+/// The people standing less than MIN_CLEARANCE from a wall (or inside one), with their
+/// clearance (up to 1 m).
+pub fn too_near_walls<'a>(scene: &Scene, people: &'a [SimPerson]) -> Vec<(&'a SimPerson, f64)> {
+    people
+        .iter()
+        .map(|p| (p, clearance(scene, p.x, p.y, 1.0)))
+        .filter(|(_, c)| *c < MIN_CLEARANCE)
+        .collect()
 }
 
 /// Where the robot can stand `distance` metres from (x, y) looking straight
@@ -166,7 +178,7 @@ mod tests {
         assert!(from_yaml("t", "people:\n  - {name: A, x: 1, y: 1, shirt: [1, 2, 3], age: 4}\n")
             .is_err());
         let dup = from_yaml("t", "people:\n  - {name: Ann, x: 1, y: 1, shirt: [1, 2, 3]}\n  - {name: ann, x: 2, y: 1, shirt: [1, 2, 3]}\n");
-        assert!(dup.unwrap_err().contains("people[1].name"));
+        assert!(dup.unwrap_err().to_string().contains("people[1].name"));
         assert!(from_yaml("t", "people:\n  - {name: ' ', x: 1, y: 1, shirt: [1, 2, 3]}\n").is_err());
         assert!(
             from_yaml("t", "people:\n  - {name: A, x: .nan, y: 1, shirt: [1, 2, 3]}\n").is_err()
@@ -205,6 +217,10 @@ mod tests {
         assert_eq!(scene.outfits[1].image.pixel(3, 8), [30, 200, 30]);
         assert_eq!(scene.outfits[1].image.pixel(3, 2), [5, 86, 206]);
         assert!((clearance(&scene, 1.0, 2.0, 3.0) - 0.95).abs() < 0.06);
+        assert!(too_near_walls(&scene, &people).is_empty());
+        let walled =
+            from_yaml("t", "people:\n  - {name: W, x: 0.1, y: 2.0, shirt: [1, 2, 3]}\n").unwrap();
+        assert_eq!(too_near_walls(&scene, &walled).len(), 1);
         // From 2 m the open side of A is east (x = 3, looking west).
         let v = viewpoint(&scene, 1.0, 2.0, 2.0, 0.5).unwrap();
         assert!((v.x - 3.0).abs() < 0.3 && (v.y - 2.0).abs() < 0.3, "{v:?}");

@@ -2,6 +2,7 @@
 //! other; their images are concatenated vertically (top over bottom) so the
 //! detectors see a whole body. Rows [0, top_height) come from the top camera.
 
+use crate::error::{Error, Result};
 use crate::image::RgbImage;
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -29,15 +30,12 @@ impl Layout {
     }
 }
 
-pub fn stitch(top: &RgbImage, bottom: &RgbImage) -> Result<(RgbImage, Layout), String> {
+pub fn stitch(top: &RgbImage, bottom: &RgbImage) -> Result<(RgbImage, Layout)> {
     if top.width != bottom.width {
-        return Err(format!(
-            "top image is {} px wide, bottom {} px: cannot stitch",
-            top.width, bottom.width
-        ));
+        return Err(Error::StitchWidths { top: top.width, bottom: bottom.width });
     }
     if top.width == 0 || top.height == 0 || bottom.height == 0 {
-        return Err("an empty camera image".into());
+        return Err(Error::EmptyImage);
     }
     let mut data = Vec::with_capacity(top.data.len() + bottom.data.len());
     data.extend_from_slice(&top.data);
@@ -61,6 +59,6 @@ mod tests {
         assert_eq!((s.pixel(1, 0), s.pixel(0, 2)), ([1, 2, 3], [7, 8, 9]));
         assert_eq!(l.source(0.5), (Camera::Top, 0.5));
         assert_eq!(l.source(2.0), (Camera::Bottom, 1.0));
-        assert!(stitch(&a, &RgbImage::new(3, 1)).unwrap_err().contains("wide"));
+        assert!(stitch(&a, &RgbImage::new(3, 1)).unwrap_err().to_string().contains("wide"));
     }
 }

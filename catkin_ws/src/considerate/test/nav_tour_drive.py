@@ -1,6 +1,6 @@
 #!/usr/bin/python3
 """Drives the simulated Pepper round the household's semantic nodes through our move_base
-until shut down (for test/nav_cpu_bench.sh); logs each goal's result."""
+until shut down (for cargo xtask nav-cpu-bench); logs each goal's result."""
 import math
 
 import rospy

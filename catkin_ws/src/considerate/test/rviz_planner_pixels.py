@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Pixel check for rviz_planner_shot.sh: the screenshot shows the planner's markers.
+"""Pixel check for cargo xtask rviz-planner-shot: the screenshot shows the planner's markers.
 Counts pixels of the plan line's green (0.1, 0.9, 0.3), of reward-ripple cylinders
 (from blue to red, saturated) and of the pending-instruction labels' yellow
 (1.0, 0.85, 0.2). Exit 0 when each is present."""

@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Pixel check for rviz_vision_shot.sh: the screenshot shows the annotated camera image of
+"""Pixel check for cargo xtask rviz-vision-shot: the screenshot shows the annotated camera image of
 /considerate/vision/image in the left dock (Carol's yellow shirt, the green skeleton, the
 yellow-orange person box, the red joints) and the household map in the 3-D view (rviz's unknown
 colour around it). Exit 0 when each is there."""

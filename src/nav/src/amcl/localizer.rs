@@ -11,10 +11,10 @@ use crate::amcl::field::LikelihoodField;
 use crate::amcl::kld::{sample_bound, BinCounter};
 use crate::amcl::motion;
 use crate::amcl::params::AmclParams;
+use crate::error::{Error, Result};
 use crate::geometry::{angle_diff, Pose2D};
 use crate::rng::Rng;
 use crate::scan::{Beam, LaserScan};
-use std::fmt;
 use std::sync::Arc;
 
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -22,27 +22,6 @@ pub struct Particle {
     pub pose: Pose2D,
     pub weight: f64,
 }
-
-#[derive(Debug, Clone, PartialEq)]
-pub enum AmclError {
-    NonFinite(&'static str),
-    PoseOffMap { x: f64, y: f64 },
-    InvalidScan(String),
-}
-
-impl fmt::Display for AmclError {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        match self {
-            AmclError::NonFinite(what) => write!(f, "ignoring {what} with a non-finite value"),
-            AmclError::PoseOffMap { x, y } => {
-                write!(f, "ignoring initial pose ({x:.2}, {y:.2}): not on a free cell of the map")
-            }
-            AmclError::InvalidScan(why) => write!(f, "ignoring scan: {why}"),
-        }
-    }
-}
-
-impl std::error::Error for AmclError {}
 
 // Searching after global localization (tuned on kidnaps into every room of the household):
 /// effective number of independent beams
@@ -134,12 +113,12 @@ impl Localizer {
     }
 
     /// /initialpose: restart the filter around `pose` with covariance `cov` (x, y, theta).
-    pub fn set_initial_pose(&mut self, pose: Pose2D, cov: [[f64; 3]; 3]) -> Result<(), AmclError> {
+    pub fn set_initial_pose(&mut self, pose: Pose2D, cov: [[f64; 3]; 3]) -> Result<()> {
         if !pose.is_finite() || cov.iter().flatten().any(|v| !v.is_finite()) {
-            return Err(AmclError::NonFinite("initial pose"));
+            return Err(Error::NonFinite("initial pose"));
         }
         if !self.field.is_free(pose.x, pose.y) {
-            return Err(AmclError::PoseOffMap { x: pose.x, y: pose.y });
+            return Err(Error::InitialPoseOffMap { x: pose.x, y: pose.y });
         }
         self.seed_gaussian(pose, cov);
         self.estimate = PoseEstimate { pose, covariance: cov, weight: 1.0, clusters: 1 };
@@ -165,9 +144,9 @@ impl Localizer {
     }
 
     /// Feed a scan taken at odometry pose `odom`. Returns whether the filter ran.
-    pub fn update(&mut self, odom: Pose2D, scan: &LaserScan) -> Result<bool, AmclError> {
+    pub fn update(&mut self, odom: Pose2D, scan: &LaserScan) -> Result<bool> {
         if !odom.is_finite() {
-            return Err(AmclError::NonFinite("odometry"));
+            return Err(Error::NonFinite("odometry"));
         }
         if scan.ranges.is_empty()
             || !scan.angle_min.is_finite()
@@ -175,7 +154,7 @@ impl Localizer {
             || scan.range_max.is_nan()
             || scan.range_max <= 0.0
         {
-            return Err(AmclError::InvalidScan(format!(
+            return Err(Error::InvalidScan(format!(
                 "{} ranges, angle_min {}, increment {}, range_max {}",
                 scan.ranges.len(),
                 scan.angle_min,
@@ -565,7 +544,7 @@ mod tests {
         let cov = [[0.1, 0.0, 0.0], [0.0, 0.1, 0.0], [0.0, 0.0, 0.1]];
         assert_eq!(
             loc.set_initial_pose(Pose2D::new(-3.0, 1.0, 0.0), cov),
-            Err(AmclError::PoseOffMap { x: -3.0, y: 1.0 })
+            Err(Error::InitialPoseOffMap { x: -3.0, y: 1.0 })
         );
         assert!(loc.set_initial_pose(Pose2D::new(0.02, 1.0, 0.0), cov).is_err(), "inside the wall");
         assert!(loc.set_initial_pose(Pose2D::new(f64::NAN, 1.0, 0.0), cov).is_err());
@@ -577,7 +556,7 @@ mod tests {
             range_max: 3.0,
             ranges: vec![],
         };
-        assert!(matches!(loc.update(Pose2D::default(), &scan), Err(AmclError::InvalidScan(_))));
+        assert!(matches!(loc.update(Pose2D::default(), &scan), Err(Error::InvalidScan(_))));
         assert!(loc.update(Pose2D::new(f64::INFINITY, 0.0, 0.0), &scan).is_err());
     }
 }

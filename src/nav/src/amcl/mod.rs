@@ -8,7 +8,10 @@
 //! * [`estimate`]: clustering the particles into a pose estimate with covariance.
 //! * [`localizer`]: the filter: update gating, resampling, augmented MCL recovery,
 //!   global localization.
+//! * [`amcl_node`]: amcl's node without ROS: odometry at the scan's stamp, the beam count,
+//!   what to publish; initial poses and the services.
 
+pub mod amcl_node;
 pub mod estimate;
 pub mod field;
 pub mod kld;
@@ -16,7 +19,8 @@ pub mod localizer;
 pub mod motion;
 pub mod params;
 
+pub use amcl_node::{AmclNode, AmclOutput, InitialPose};
 pub use estimate::PoseEstimate;
 pub use field::LikelihoodField;
-pub use localizer::{AmclError, Localizer, Particle};
+pub use localizer::{Localizer, Particle};
 pub use params::AmclParams;

@@ -1,4 +1,5 @@
 //! The localizer's parameters: names as amcl's ROS parameters, defaults as amcl's.
+use crate::param_source::ParamSource;
 
 #[derive(Debug, Clone, PartialEq)]
 pub struct AmclParams {
@@ -106,5 +107,63 @@ impl AmclParams {
             recovery_alpha_fast: 0.0,
             ..AmclParams::default()
         }
+    }
+
+    /// Pepper's parameters (`pepper`) with what `src` sets, by amcl's names. Particle and
+    /// beam counts and the resample interval are at least 1.
+    pub fn read(src: &dyn ParamSource) -> Self {
+        let d = AmclParams::pepper();
+        let f = |n: &str, v: f64| src.f64(n, v);
+        AmclParams {
+            min_particles: src.count("min_particles", d.min_particles),
+            max_particles: src.count("max_particles", d.max_particles),
+            kld_err: f("kld_err", d.kld_err),
+            kld_z: f("kld_z", d.kld_z),
+            odom_alpha1: f("odom_alpha1", d.odom_alpha1),
+            odom_alpha2: f("odom_alpha2", d.odom_alpha2),
+            odom_alpha3: f("odom_alpha3", d.odom_alpha3),
+            odom_alpha4: f("odom_alpha4", d.odom_alpha4),
+            odom_alpha5: f("odom_alpha5", d.odom_alpha5),
+            laser_z_hit: f("laser_z_hit", d.laser_z_hit),
+            laser_z_rand: f("laser_z_rand", d.laser_z_rand),
+            laser_sigma_hit: f("laser_sigma_hit", d.laser_sigma_hit),
+            laser_likelihood_max_dist: f("laser_likelihood_max_dist", d.laser_likelihood_max_dist),
+            laser_max_beams: src.count("laser_max_beams", d.laser_max_beams),
+            laser_min_range: f("laser_min_range", d.laser_min_range),
+            laser_max_range: f("laser_max_range", d.laser_max_range),
+            update_min_d: f("update_min_d", d.update_min_d),
+            update_min_a: f("update_min_a", d.update_min_a),
+            resample_interval: src.count("resample_interval", d.resample_interval as usize) as u32,
+            recovery_alpha_slow: f("recovery_alpha_slow", d.recovery_alpha_slow),
+            recovery_alpha_fast: f("recovery_alpha_fast", d.recovery_alpha_fast),
+            initial_pose_x: f("initial_pose_x", d.initial_pose_x),
+            initial_pose_y: f("initial_pose_y", d.initial_pose_y),
+            initial_pose_a: f("initial_pose_a", d.initial_pose_a),
+            initial_cov_xx: f("initial_cov_xx", d.initial_cov_xx),
+            initial_cov_yy: f("initial_cov_yy", d.initial_cov_yy),
+            initial_cov_aa: f("initial_cov_aa", d.initial_cov_aa),
+            // an int parameter; a negative one wraps, as it always has
+            seed: src.i32("seed", d.seed as i32) as u64,
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::param_source::{Defaults, ParamList};
+
+    #[test]
+    fn read_takes_amcls_names_over_peppers_values() {
+        assert_eq!(AmclParams::read(&Defaults), AmclParams::pepper());
+        let src = ParamList::new(&[
+            ("min_particles", 0.0),
+            ("initial_pose_x", 4.6),
+            ("laser_sigma_hit", 0.2),
+            ("seed", 7.0),
+        ]);
+        let p = AmclParams::read(&src);
+        assert_eq!(p.min_particles, 1);
+        assert_eq!((p.initial_pose_x, p.laser_sigma_hit, p.seed), (4.6, 0.2, 7));
     }
 }

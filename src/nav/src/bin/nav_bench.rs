@@ -5,7 +5,9 @@
 //! (defaults: maps/household.yaml, maps/household_graph.yaml, relative to the current
 //! directory).
 use considerate_map::{graph, household, inflate, load_map};
-use considerate_nav::closed_loop::{ClosedLoop, CpuTime, ErrorStats, LoopConfig, MapResources};
+use considerate_nav::closed_loop::{
+    ClosedLoop, CpuTime, ErrorStats, LoopConfig, MapResources, ROOM_TOUR,
+};
 use considerate_nav::navigator::GoalStatus;
 use considerate_nav::Pose2D;
 use std::path::PathBuf;
@@ -82,18 +84,7 @@ fn main() -> ExitCode {
     }
 
     // a tour of every room: localization against ground truth
-    let order = [
-        "welcome_place",
-        "caregiver_place",
-        "kitchen",
-        "dining_room",
-        "living_room",
-        "alley",
-        "office",
-        "bedroom",
-        "charging_place",
-        "welcome_place",
-    ];
+    let order = ROOM_TOUR;
     let find = |n: &str| nodes.iter().find(|(name, _)| name == n).map(|(_, p)| *p);
     let mut tour_err = ErrorStats::default();
     let mut tour_ok = true;

@@ -2,8 +2,8 @@
 use crate::costmap::{Costmap, INSCRIBED_INFLATED_OBSTACLE, LETHAL_OBSTACLE, NO_INFORMATION};
 use crate::dwa::distance_map::DistanceMap;
 use crate::dwa::params::DwaParams;
+use crate::error::{Error, Result};
 use crate::geometry::{angle_diff, integrate, Pose2D, Twist};
-use std::fmt;
 
 #[derive(Debug, Clone, PartialEq)]
 pub struct Trajectory {
@@ -11,26 +11,6 @@ pub struct Trajectory {
     pub poses: Vec<Pose2D>,
     pub cost: f64,
 }
-
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum ControlError {
-    NoPlan,
-    /// every sampled trajectory hits an obstacle or leaves the reachable window
-    NoValidTrajectory,
-}
-
-impl fmt::Display for ControlError {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        match self {
-            ControlError::NoPlan => write!(f, "the local planner has no plan"),
-            ControlError::NoValidTrajectory => {
-                write!(f, "no valid trajectory: every sampled velocity hits an obstacle")
-            }
-        }
-    }
-}
-
-impl std::error::Error for ControlError {}
 
 pub struct LocalPlanner {
     params: DwaParams,
@@ -89,8 +69,8 @@ impl LocalPlanner {
         costmap: &Costmap,
         pose: &Pose2D,
         vel: &Twist,
-    ) -> Result<Twist, ControlError> {
-        let goal = *self.plan.last().ok_or(ControlError::NoPlan)?;
+    ) -> Result<Twist> {
+        let goal = *self.plan.last().ok_or(Error::NoPlan)?;
         let p = self.params.clone();
         self.advance_progress(pose);
         if self.latched || pose.distance(&goal) <= p.xy_goal_tolerance {
@@ -106,7 +86,7 @@ impl LocalPlanner {
             .collect();
         let free = |q: &&Pose2D| costmap.cost_at(q.x, q.y) < INSCRIBED_INFLATED_OBSTACLE;
         let seeds: Vec<(f64, f64)> = local.iter().filter(free).map(|q| (q.x, q.y)).collect();
-        let local_goal = local.iter().rev().find(free).ok_or(ControlError::NoValidTrajectory)?;
+        let local_goal = local.iter().rev().find(free).ok_or(Error::NoValidTrajectory)?;
         let path_map = DistanceMap::new(costmap, pose.x, pose.y, p.local_window, &seeds);
         let goal_map = DistanceMap::new(
             costmap,
@@ -171,7 +151,7 @@ impl LocalPlanner {
             }
         }
         self.best = best;
-        self.best.as_ref().map(|t| t.vel).ok_or(ControlError::NoValidTrajectory)
+        self.best.as_ref().map(|t| t.vel).ok_or(Error::NoValidTrajectory)
     }
 
     /// Move `progress` to the plan pose closest to the robot, looking a few metres ahead.
@@ -341,13 +321,13 @@ mod tests {
         let mut lp = LocalPlanner::new(DwaParams::default());
         assert_eq!(
             lp.compute_velocity(&c, &Pose2D::new(1.0, 1.0, 0.0), &Twist::ZERO),
-            Err(ControlError::NoPlan)
+            Err(Error::NoPlan)
         );
         // a plan whose every pose is inside the inscribed zone of the wall
         lp.set_plan(vec![Pose2D::new(2.85, 1.0, 0.0), Pose2D::new(2.85, 1.5, 0.0)]);
         assert_eq!(
             lp.compute_velocity(&c, &Pose2D::new(1.0, 1.0, 0.0), &Twist::ZERO),
-            Err(ControlError::NoValidTrajectory)
+            Err(Error::NoValidTrajectory)
         );
     }
 

@@ -8,9 +8,13 @@
 //! controller_patience, or no progress of oscillation_distance within
 //! oscillation_timeout, goes to CLEARING), CLEARING (run the next recovery behaviour, then
 //! PLANNING; with none left, abort with move_base's reason text).
+//!
+//! [`MoveBaseNode`] is move_base's node around it: the action server's goals
+//! ([`GoalTracker`]), goal frames, and what to publish when.
 
 pub mod collision_monitor;
 pub mod goal_tracker;
+pub mod move_base_node;
 pub mod params;
 pub mod recovery;
 pub mod state_machine;
@@ -18,7 +22,8 @@ pub mod status;
 
 pub use collision_monitor::{CollisionMonitor, MonitorParams, Verdict};
 pub use goal_tracker::{GoalTracker, TrackedGoal};
+pub use move_base_node::{Frames, GoalRequest, MoveBaseNode, MoveBaseOutput, PlanStart};
 pub use params::NavParams;
 pub use recovery::RecoveryBehavior;
 pub use state_machine::{NavOutput, Navigator};
-pub use status::{GoalError, GoalStatus, NavState, RecoveryTrigger};
+pub use status::{GoalStatus, NavState, RecoveryTrigger};

@@ -1,12 +1,13 @@
 //! The navigation state machine.
 use crate::costmap::Costmap;
-use crate::dwa::{ControlError, LocalPlanner, Trajectory};
+use crate::dwa::{LocalPlanner, Trajectory};
+use crate::error::{Error, Result};
 use crate::geometry::{Pose2D, Twist};
 use crate::navigator::params::NavParams;
 use crate::navigator::recovery::{RecoveryBehavior, Rotation};
-use crate::navigator::status::{GoalError, GoalStatus, NavState, RecoveryTrigger};
+use crate::navigator::status::{GoalStatus, NavState, RecoveryTrigger};
 use crate::navigator::{CollisionMonitor, Verdict};
-use crate::planner::{make_plan, Plan, PlanError};
+use crate::planner::{make_plan, Plan};
 use crate::scan::LaserScan;
 use crate::time;
 use considerate_map::OccupancyGrid;
@@ -30,8 +31,8 @@ pub struct Navigator {
     status: GoalStatus,
     state: NavState,
     plan: Option<Plan>,
-    last_plan_error: Option<PlanError>,
-    last_control_error: Option<ControlError>,
+    last_plan_error: Option<Error>,
+    last_control_error: Option<Error>,
     last_valid_plan: f64,
     last_valid_control: f64,
     last_plan_time: f64,
@@ -116,14 +117,15 @@ impl Navigator {
 
     /// A new goal (move_base/goal or move_base_simple/goal); it preempts the active one.
     /// A goal with a non-finite value is rejected; a goal off the map or inside a wall of
-    /// the map is aborted at once with the reason.
-    pub fn set_goal(&mut self, goal: Pose2D, now: f64) -> Result<(), GoalError> {
+    /// the map is aborted at once with the reason (`Error::GoalRefused`, whose status is the
+    /// navigator's status from then on).
+    pub fn set_goal(&mut self, goal: Pose2D, now: f64) -> Result<()> {
         let refuse = |nav: &mut Self, status: GoalStatus| {
             nav.status = status.clone();
             nav.state = NavState::Idle;
             nav.goal = None;
             nav.plan = None;
-            Err(GoalError { status })
+            Err(Error::GoalRefused(status))
         };
         if !goal.is_finite() || !now.is_finite() {
             return refuse(
@@ -138,15 +140,13 @@ impl Navigator {
             None => {
                 return refuse(
                     self,
-                    GoalStatus::Aborted(PlanError::GoalOffMap { x: goal.x, y: goal.y }.to_string()),
+                    GoalStatus::Aborted(Error::GoalOffMap { x: goal.x, y: goal.y }.to_string()),
                 )
             }
             Some((cx, cy)) if self.costmap.is_static_obstacle(cx, cy) => {
                 return refuse(
                     self,
-                    GoalStatus::Aborted(
-                        PlanError::GoalInObstacle { x: goal.x, y: goal.y }.to_string(),
-                    ),
+                    GoalStatus::Aborted(Error::GoalInObstacle { x: goal.x, y: goal.y }.to_string()),
                 )
             }
             Some(_) => {}
@@ -196,7 +196,7 @@ impl Navigator {
     }
 
     /// The ~make_plan service: a plan on the current costmap, without executing it.
-    pub fn make_plan(&self, start: &Pose2D, goal: &Pose2D) -> Result<Plan, PlanError> {
+    pub fn make_plan(&self, start: &Pose2D, goal: &Pose2D) -> Result<Plan> {
         make_plan(&self.costmap, &self.params.planner, start, goal)
     }
 
@@ -257,7 +257,7 @@ impl Navigator {
         self.last_plan_time = now;
         match make_plan(&self.costmap, &self.params.planner, pose, goal) {
             Ok(plan) => self.accept_plan(now, plan),
-            Err(e @ PlanError::GoalInObstacle { .. }) => self.abort(e.to_string()),
+            Err(e @ Error::GoalInObstacle { .. }) => self.abort(e.to_string()),
             Err(e) => {
                 self.last_plan_error = Some(e);
                 self.planning_retries += 1;
@@ -357,7 +357,9 @@ impl Navigator {
             let mut reason = self.recovery_trigger.abort_text().to_string();
             let detail = match self.recovery_trigger {
                 RecoveryTrigger::Planning => self.last_plan_error.as_ref().map(|e| e.to_string()),
-                RecoveryTrigger::Controlling => self.last_control_error.map(|e| e.to_string()),
+                RecoveryTrigger::Controlling => {
+                    self.last_control_error.as_ref().map(|e| e.to_string())
+                }
                 RecoveryTrigger::Oscillation => Some(format!(
                     "moved less than {} m in {} s",
                     self.params.oscillation_distance, self.params.oscillation_timeout

@@ -1,5 +1,4 @@
 //! Goal status (actionlib_msgs/GoalStatus codes), navigator states and recovery triggers.
-use std::fmt;
 
 #[derive(Debug, Clone, PartialEq)]
 pub enum GoalStatus {
@@ -71,17 +70,3 @@ impl RecoveryTrigger {
         }
     }
 }
-
-/// Why a goal was not accepted; `status` is what the action server should report.
-#[derive(Debug, Clone, PartialEq)]
-pub struct GoalError {
-    pub status: GoalStatus,
-}
-
-impl fmt::Display for GoalError {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.write_str(self.status.text())
-    }
-}
-
-impl std::error::Error for GoalError {}

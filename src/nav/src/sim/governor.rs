@@ -6,6 +6,7 @@
 //! the factor (10 % per late step, never below `min_factor`) and raises it back towards the
 //! cap (2 % per step) while commands come on time. A loaded machine then slows the run
 //! instead of changing its outcome, as a simulator's real-time factor does.
+use std::time::{Duration, Instant};
 
 #[derive(Debug, Clone, PartialEq)]
 pub struct Governor {
@@ -58,6 +59,38 @@ impl Governor {
     }
 }
 
+/// Pacing steps to a real-time factor on the wall clock. The caller reads the clock and
+/// sleeps; this keeps the schedule: each step of `dt` simulated seconds is due `dt / factor`
+/// wall seconds after the previous one, and after a stall of more than a second the
+/// schedule restarts from now instead of racing to catch up.
+#[derive(Debug, Clone)]
+pub struct Pacer {
+    next: Instant,
+}
+
+impl Pacer {
+    pub fn new(now: Instant) -> Self {
+        Pacer { next: now }
+    }
+
+    /// How long to sleep, at wall time `now`, after a step of `dt` at `factor` (<= 0: no
+    /// pacing).
+    pub fn pause(&mut self, dt: f64, factor: f64, now: Instant) -> Option<Duration> {
+        if factor <= 0.0 {
+            return None;
+        }
+        self.next += Duration::from_secs_f64(dt / factor);
+        if self.next > now {
+            Some(self.next - now)
+        } else {
+            if now - self.next > Duration::from_secs(1) {
+                self.next = now;
+            }
+            None
+        }
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -91,5 +124,19 @@ mod tests {
             assert_eq!(g.factor(0.05 * k as f64), 4.0);
         }
         assert_eq!(Governor::new(f64::NAN, 0.1).factor(0.0), 1.0);
+    }
+
+    #[test]
+    fn the_pacer_keeps_a_schedule_and_restarts_it_after_a_stall() {
+        let t0 = Instant::now();
+        let mut p = Pacer::new(t0);
+        let ms = Duration::from_millis;
+        assert_eq!(p.pause(0.05, 2.0, t0), Some(ms(25)));
+        // the step took 10 ms of the next 25: sleep the rest
+        assert_eq!(p.pause(0.05, 2.0, t0 + ms(35)), Some(ms(15)));
+        assert_eq!(p.pause(0.05, 0.0, t0 + ms(50)), None, "no cap");
+        // 2 s late: no sleep, and the schedule starts again from now
+        assert_eq!(p.pause(0.05, 2.0, t0 + ms(2000)), None);
+        assert_eq!(p.pause(0.05, 2.0, t0 + ms(2000)), Some(ms(25)));
     }
 }

@@ -118,9 +118,6 @@ pub struct Coordinator {
     late_answers: u64,
 }
 
-/// A small tolerance for comparing simulated times built from sums of steps.
-const EPS: f64 = 1e-6;
-
 impl Coordinator {
     /// `members` in the order they run within a step (sensor processing before control).
     pub fn new(simulator: &str, members: &[String]) -> Self {
@@ -211,7 +208,8 @@ impl Coordinator {
                 }
                 let due = match m.wake {
                     Wake::NextStep => true,
-                    Wake::At(w) => w <= t + EPS,
+                    // wake times are sums of periods: rounding must not skip a turn
+                    Wake::At(w) => crate::time::reached(t, w),
                     Wake::OnTrigger => false,
                 } || m.triggers.iter().any(|tr| self.published_now.contains(tr));
                 due.then(|| Turn { member: m.name.clone(), join: false })

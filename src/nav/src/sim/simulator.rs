@@ -1,12 +1,14 @@
 //! The simulated robot: velocity commands in, ground truth, odometry and laser scans out.
+use crate::error::{Error, Result};
+use crate::footprint::Footprint;
 use crate::geometry::{integrate, Pose2D, Twist};
+use crate::param_source::ParamSource;
 use crate::pepper;
 use crate::rng::Rng;
 use crate::scan::LaserScan;
 use crate::sim::laser::{self, LaserParams};
 use crate::sim::obstacles::{ObstacleId, Shape};
 use crate::sim::world::StaticWorld;
-use std::fmt;
 use std::sync::Arc;
 
 #[derive(Debug, Clone, PartialEq)]
@@ -53,6 +55,40 @@ impl Default for SimParams {
     }
 }
 
+impl SimParams {
+    /// The defaults with what `src` sets (pepper_sim's names); the footprint disc is
+    /// `footprint`'s unless `footprint_radius` overrides its radius. `laser_beams` other
+    /// than naoqi's 61 gives a dense laser of that many beams (at least 2).
+    pub fn read(src: &dyn ParamSource, footprint: &Footprint) -> Self {
+        let d = SimParams::default();
+        let beams = src.i32("laser_beams", pepper::LASER_BEAMS as i32);
+        let laser = if beams == pepper::LASER_BEAMS as i32 {
+            LaserParams::default()
+        } else {
+            LaserParams::dense(beams.max(2) as usize)
+        };
+        SimParams {
+            max_vel_x: src.f64("max_vel_x", d.max_vel_x),
+            max_vel_y: src.f64("max_vel_y", d.max_vel_y),
+            max_vel_trans: src.f64("max_vel_trans", d.max_vel_trans),
+            max_vel_theta: src.f64("max_vel_theta", d.max_vel_theta),
+            acc_lim_x: src.f64("acc_lim_x", d.acc_lim_x),
+            acc_lim_y: src.f64("acc_lim_y", d.acc_lim_y),
+            acc_lim_theta: src.f64("acc_lim_theta", d.acc_lim_theta),
+            footprint_radius: src.f64("footprint_radius", footprint.radius),
+            footprint_offset_x: footprint.offset_x,
+            odom_noise_trans: src.f64("odom_noise_trans", d.odom_noise_trans),
+            odom_noise_rot: src.f64("odom_noise_rot", d.odom_noise_rot),
+            odom_noise_rot_per_m: src.f64("odom_noise_rot_per_m", d.odom_noise_rot_per_m),
+            laser: LaserParams {
+                range_noise: src.f64("laser_range_noise", LaserParams::default().range_noise),
+                ..laser
+            },
+            seed: src.i32("seed", d.seed as i32) as u64,
+        }
+    }
+}
+
 /// The robot touched something; it was stopped at its last free pose.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Collision {
@@ -62,27 +98,6 @@ pub struct Collision {
     /// None: the static map; Some: that movable obstacle
     pub obstacle: Option<ObstacleId>,
 }
-
-#[derive(Debug, Clone, PartialEq)]
-pub enum SimError {
-    NonFiniteCommand(Twist),
-    InvalidObstacle(Shape),
-}
-
-impl fmt::Display for SimError {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        match self {
-            SimError::NonFiniteCommand(t) => {
-                write!(f, "ignoring cmd_vel with a non-finite value ({t:?}); stopping")
-            }
-            SimError::InvalidObstacle(s) => {
-                write!(f, "ignoring obstacle with non-finite or non-positive size: {s:?}")
-            }
-        }
-    }
-}
-
-impl std::error::Error for SimError {}
 
 pub struct Simulator {
     world: Arc<StaticWorld>,
@@ -195,10 +210,10 @@ impl Simulator {
 
     /// Set the commanded velocity (held until the next command). A non-finite command
     /// stops the robot and is reported.
-    pub fn set_cmd_vel(&mut self, cmd: Twist) -> Result<(), SimError> {
+    pub fn set_cmd_vel(&mut self, cmd: Twist) -> Result<()> {
         if !cmd.is_finite() {
             self.cmd = Twist::ZERO;
-            return Err(SimError::NonFiniteCommand(cmd));
+            return Err(Error::NonFiniteCommand(cmd));
         }
         let p = &self.params;
         let mut c = Twist::new(
@@ -300,9 +315,9 @@ impl Simulator {
         laser::cast(&self.params.laser, &self.world, &shapes, &self.truth, &mut rng)
     }
 
-    pub fn add_obstacle(&mut self, shape: Shape) -> Result<ObstacleId, SimError> {
+    pub fn add_obstacle(&mut self, shape: Shape) -> Result<ObstacleId> {
         if !shape.is_valid() {
-            return Err(SimError::InvalidObstacle(shape));
+            return Err(Error::InvalidObstacle(shape));
         }
         let id = self.next_id;
         self.next_id += 1;

@@ -1,6 +1,7 @@
 //! The static part of the simulated world: which cells of the map are solid, and how far
 //! every cell is from the nearest solid one. Built once, shared between runs.
 use crate::distance::distance_field;
+use considerate_map::raycast::GridRay;
 use considerate_map::OccupancyGrid;
 
 #[derive(Debug, Clone)]
@@ -74,47 +75,22 @@ impl StaticWorld {
     /// Distance along the ray from (x, y) in direction `angle` to the first solid cell,
     /// or None within `max_range` (cells are walked exactly, Amanatides & Woo).
     pub fn raycast(&self, x: f64, y: f64, angle: f64, max_range: f64) -> Option<f64> {
-        let (dx, dy) = (angle.cos(), angle.sin());
-        // grid units
+        // grid units: t counts cells along the ray
         let gx = (x - self.origin.0) / self.resolution;
         let gy = (y - self.origin.1) / self.resolution;
         let max_t = max_range / self.resolution;
-        let (mut cx, mut cy) = (gx.floor() as i64, gy.floor() as i64);
-        let step_x = if dx > 0.0 { 1 } else { -1 };
-        let step_y = if dy > 0.0 { 1 } else { -1 };
-        let delta_x = if dx != 0.0 { (1.0 / dx).abs() } else { f64::INFINITY };
-        let delta_y = if dy != 0.0 { (1.0 / dy).abs() } else { f64::INFINITY };
-        let mut t_x = if dx > 0.0 {
-            (cx as f64 + 1.0 - gx) * delta_x
-        } else if dx < 0.0 {
-            (gx - cx as f64) * delta_x
-        } else {
-            f64::INFINITY
-        };
-        let mut t_y = if dy > 0.0 {
-            (cy as f64 + 1.0 - gy) * delta_y
-        } else if dy < 0.0 {
-            (gy - cy as f64) * delta_y
-        } else {
-            f64::INFINITY
-        };
-        let mut t = 0.0;
+        let mut ray = GridRay::new(gx, gy, angle.cos(), angle.sin());
+        let (mut cell, mut t) = (ray.cell(), 0.0);
         loop {
+            let (cx, cy) = cell;
             if cx < 0 || cy < 0 || cx >= self.width as i64 || cy >= self.height as i64 {
                 return None; // left the map: nothing more to hit
             }
             if self.solid[cy as usize * self.width + cx as usize] {
                 return Some(t * self.resolution);
             }
-            if t_x < t_y {
-                t = t_x;
-                t_x += delta_x;
-                cx += step_x;
-            } else {
-                t = t_y;
-                t_y += delta_y;
-                cy += step_y;
-            }
+            let next = ray.advance();
+            (cell, t) = (next.cell, next.t);
             if t > max_t {
                 return None;
             }

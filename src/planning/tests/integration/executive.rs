@@ -1,7 +1,6 @@
 //! The executive driven by a simulated navigation stack that moves along
 //! graph edges, the way the task planner node drives move_base.
 
-
 use considerate_planning::eval::{random_instructions, RandomSpec};
 use considerate_planning::executive::{Command, Executive, ExecutiveConfig};
 use considerate_planning::instruction::Instruction;

@@ -7,7 +7,9 @@
 //! A bad graph file (e.g. an edge naming an unknown node) gives one line on stderr naming
 //! the file, field and problem, and exit status 1.
 use considerate_map::graph::{load_graph, Graph};
+use considerate_ros::node::{advertise_latched, fail};
 use considerate_ros::node_args;
+use considerate_ros::publish::SendLogged;
 use rosrust_msg::{geometry_msgs, std_msgs, visualization_msgs};
 use std::path::Path;
 
@@ -33,10 +35,8 @@ fn markers(g: &Graph, frame_id: &str) -> visualization_msgs::MarkerArray {
         frame_locked: false,
         ..Default::default()
     };
-    let pos = |id: i64| {
-        let n = g.node(id).unwrap();
-        (n.x.unwrap_or(0.0), n.y.unwrap_or(0.0))
-    };
+    // a validated graph's edges name its own nodes; a node without coordinates sits at 0, 0
+    let pos = |id: i64| g.node(id).map_or((0.0, 0.0), |n| (n.x.unwrap_or(0.0), n.y.unwrap_or(0.0)));
     let mut out = vec![];
     let mut m = base.clone();
     m.id = 0;
@@ -100,11 +100,9 @@ fn main() {
     rosrust::init("graph_markers");
     let frame_id: String =
         rosrust::param("~frame_id").and_then(|p| p.get().ok()).unwrap_or_else(|| "map".into());
-    let mut publisher =
-        rosrust::publish::<visualization_msgs::MarkerArray>("/considerate/markers", 1)
-            .expect("advertise markers");
-    publisher.set_latching(true);
-    publisher.send(markers(&graph, &frame_id)).expect("publish markers");
+    let publisher = advertise_latched::<visualization_msgs::MarkerArray>("/considerate/markers", 1)
+        .unwrap_or_else(|e| fail(e));
+    publisher.send_logged(markers(&graph, &frame_id));
     rosrust::ros_info!(
         "graph_markers: {} nodes, {} edges from {}",
         graph.nodes.len(),

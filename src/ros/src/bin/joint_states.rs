@@ -50,8 +50,8 @@ fn main() {
         }
     }
     let rate_hz: f64 = rosrust::param("~rate").and_then(|p| p.get().ok()).unwrap_or(10.0);
-    let publisher = rosrust::publish::<sensor_msgs::JointState>("joint_states", 10)
-        .expect("advertise joint_states");
+    let publisher = considerate_ros::node::advertise::<sensor_msgs::JointState>("joint_states", 10)
+        .unwrap_or_else(|e| considerate_ros::node::fail(e));
     rosrust::ros_info!("joint_states: publishing {} joints at {} Hz", joints.len(), rate_hz);
     let mut rate = considerate_ros::ros_rate::Rate::new(rate_hz.max(0.1));
     let position: Vec<f64> =

@@ -7,6 +7,8 @@
 //! semantics are map_server's (see considerate_map::mapfile). A bad map gives one line on
 //! stderr naming the file, field and problem, and exit status 1, before touching ROS.
 use considerate_map::{load_map, OccupancyGrid};
+use considerate_ros::node::{advertise_latched, fail};
+use considerate_ros::publish::SendLogged;
 use considerate_ros::{node_args, ros_grid};
 use rosrust_msg::nav_msgs;
 use std::path::Path;
@@ -33,19 +35,18 @@ fn main() {
         rosrust::param("~frame_id").and_then(|p| p.get().ok()).unwrap_or_else(|| "map".into());
     let msg = ros_grid(&grid, &frame_id, rosrust::now());
 
-    let mut map_pub = rosrust::publish::<nav_msgs::OccupancyGrid>("map", 1).expect("advertise map");
-    map_pub.set_latching(true);
-    let mut meta_pub = rosrust::publish::<nav_msgs::MapMetaData>("map_metadata", 1)
-        .expect("advertise map_metadata");
-    meta_pub.set_latching(true);
-    map_pub.send(msg.clone()).expect("publish map");
-    meta_pub.send(msg.info.clone()).expect("publish map_metadata");
+    let map_pub =
+        advertise_latched::<nav_msgs::OccupancyGrid>("map", 1).unwrap_or_else(|e| fail(e));
+    let meta_pub =
+        advertise_latched::<nav_msgs::MapMetaData>("map_metadata", 1).unwrap_or_else(|e| fail(e));
+    map_pub.send_logged(msg.clone());
+    meta_pub.send_logged(msg.info.clone());
 
     let served = msg.clone();
     let _srv = rosrust::service::<nav_msgs::GetMap, _>("static_map", move |_req| {
         Ok(nav_msgs::GetMapRes { map: served.clone() })
     })
-    .expect("advertise static_map");
+    .unwrap_or_else(|e| fail(format!("advertise static_map: {e}")));
 
     rosrust::ros_info!(
         "map_server: {} ({} x {} cells at {} m/cell, frame '{}')",

@@ -12,6 +12,7 @@
 //! `~odom_frame_id` (odom) -> `~base_frame_id` (base_footprint) with the message's stamp.
 use considerate_nav::Pose2D;
 use considerate_ros::nav_common::*;
+use considerate_ros::node::{advertise, fail};
 use considerate_ros::publish::SendLogged;
 use rosrust_msg::{nav_msgs, tf2_msgs};
 
@@ -20,8 +21,9 @@ fn main() {
     considerate_ros::keep_sockets_low_latency();
     let odom_frame: String = param("~odom_frame_id", "odom".to_string());
     let base_frame: String = param("~base_frame_id", "base_footprint".to_string());
-    let tf_pub = rosrust::publish::<tf2_msgs::TFMessage>("/tf", 100).expect("advertise /tf");
-    let _sub = rosrust::subscribe("odom", 50, move |m: nav_msgs::Odometry| {
+    let tf_pub: rosrust::Publisher<tf2_msgs::TFMessage> =
+        advertise("/tf", 100).unwrap_or_else(|e| fail(e));
+    let _sub = subscribe("odom", 50, move |m: nav_msgs::Odometry| {
         let p = &m.pose.pose;
         let yaw = match yaw_of(&p.orientation) {
             Some(y) => y,
@@ -43,6 +45,6 @@ fn main() {
             0.0,
         )));
     })
-    .expect("subscribe odom");
+    .unwrap_or_else(|e| fail(e));
     rosrust::spin();
 }

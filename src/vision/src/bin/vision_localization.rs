@@ -23,6 +23,11 @@ fn usage() -> ! {
     std::process::exit(2)
 }
 
+fn fail(e: impl std::fmt::Display) -> ! {
+    eprintln!("vision_localization: {e}");
+    std::process::exit(1)
+}
+
 fn main() {
     let mut points = 24usize;
     let mut pose = ROBOT;
@@ -57,10 +62,6 @@ fn main() {
             _ => usage(),
         }
     }
-    let fail = |e: String| -> ! {
-        eprintln!("vision_localization: {e}");
-        std::process::exit(1)
-    };
     let mut house = Household::load().unwrap_or_else(|e| fail(e));
     let networks =
         Networks::load(&models::default_dir(), &Options { threads }).unwrap_or_else(|e| fail(e));
@@ -106,7 +107,7 @@ fn main() {
         "pers"
     );
     // One warm-up frame: the first run allocates and picks kernels.
-    let _ = run_point(&mut perception, &mut house, &pose, square(1)[0]).unwrap_or_else(|e| fail(e));
+    run_point(&mut perception, &mut house, &pose, square(1)[0]).unwrap_or_else(|e| fail(e));
     let mut results = Vec::new();
     let mut bias = (0.0f64, 0.0f64);
     let pts = square(points);

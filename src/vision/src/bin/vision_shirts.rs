@@ -27,6 +27,11 @@ fn usage() -> ! {
     std::process::exit(2)
 }
 
+fn fail(e: impl std::fmt::Display) -> ! {
+    eprintln!("vision_shirts: {e}");
+    std::process::exit(1)
+}
+
 fn main() {
     let mut people_file = repo_path("catkin_ws/src/considerate/maps/household_people_sim.yaml");
     let mut db = Some(repo_path("catkin_ws/src/considerate/maps/household_people.yaml"));
@@ -54,10 +59,6 @@ fn main() {
     if distances.is_empty() {
         distances = vec![2.0, 1.5, 3.0];
     }
-    let fail = |e: String| -> ! {
-        eprintln!("vision_shirts: {e}");
-        std::process::exit(1)
-    };
     let people = sim_people::load(&people_file).unwrap_or_else(|e| fail(e));
     let known = match &db {
         Some(p) => sim_people::database_shirts(p).unwrap_or_else(|e| fail(e)),

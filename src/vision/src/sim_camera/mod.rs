@@ -26,11 +26,13 @@
 //!
 //! The parts: [`urdf`] (the camera frames of the robot description), [`rig`] (the three
 //! cameras and the robot's pose), [`people`] (photo sprites, outfits, people in the room),
-//! [`scene`] (the ray caster that renders them).
+//! [`scene`] (the ray caster that renders them), [`shutter`] (when the cameras take a
+//! frame, and which of them render it).
 
 pub mod people;
 pub mod rig;
 pub mod scene;
+pub mod shutter;
 pub mod urdf;
 
 pub use people::{hsv, luma, Garment, Person, Sprite};

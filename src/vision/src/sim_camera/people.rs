@@ -1,6 +1,7 @@
 //! People in the simulated room: photo sprites (masked crops of real people), their
 //! outfits (a garment re-tinted, its shading kept) and where they stand.
 
+use crate::error::{Error, Result};
 use crate::geometry::BBox;
 use crate::image::RgbImage;
 
@@ -108,7 +109,7 @@ impl Sprite {
     /// over the garment's mean luma (clipped to 255), so folds stay darker and
     /// highlights brighter, and the garment's mean is about `colour`. The mask
     /// and everything else are unchanged. Err when no pixel is the garment's.
-    pub fn retint(&self, g: &Garment, colour: [u8; 3]) -> Result<Sprite, String> {
+    pub fn retint(&self, g: &Garment, colour: [u8; 3]) -> Result<Sprite> {
         let garment = self.garment_mask(g);
         let lumas: Vec<(usize, f64)> = (0..garment.len())
             .filter(|&i| garment[i])
@@ -118,11 +119,11 @@ impl Sprite {
             })
             .collect();
         if lumas.is_empty() {
-            return Err(format!("no pixel of the sprite is the garment's ({g:?})"));
+            return Err(Error::Sprite(format!("no pixel of the sprite is the garment's ({g:?})")));
         }
         let mean = lumas.iter().map(|(_, l)| l).sum::<f64>() / lumas.len() as f64;
         if !(mean > 0.0) {
-            return Err("the garment is black: no shading to keep".into());
+            return Err(Error::Sprite("the garment is black: no shading to keep".into()));
         }
         let mut out = self.clone();
         for (i, l) in lumas {
@@ -147,17 +148,17 @@ impl Sprite {
         margin: usize,
         exclude: &[BBox],
         threshold: f64,
-    ) -> Result<Sprite, String> {
+    ) -> Result<Sprite> {
         let m = margin as f32;
         let x0 = (person.xmin - m).max(0.0) as usize;
         let y0 = (person.ymin - m).max(0.0) as usize;
         let x1 = ((person.xmax + m).ceil() as usize).min(photo.width);
         let y1 = ((person.ymax + m).ceil() as usize).min(photo.height);
         if x1 <= x0 + 4 || y1 <= y0 + 4 {
-            return Err(format!(
+            return Err(Error::Sprite(format!(
                 "person box {person:?} is empty in a {}x{} photo",
                 photo.width, photo.height
-            ));
+            )));
         }
         let image = photo.crop(x0, y0, x1, y1);
         let (w, h) = (image.width, image.height);
@@ -248,10 +249,10 @@ impl Sprite {
             }
         }
         if best.1 < 100 {
-            return Err(format!(
+            return Err(Error::Sprite(format!(
                 "no person found in {person:?} (largest foreground part {} px)",
                 best.1
-            ));
+            )));
         }
         let mask: Vec<bool> = label.iter().map(|&l| l == best.0).collect();
         let count = mask.iter().filter(|&&m| m).count();

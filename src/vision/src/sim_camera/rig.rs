@@ -4,6 +4,7 @@ use super::*;
 
 use nalgebra::{Isometry3, Translation3, UnitQuaternion};
 
+use crate::error::Result;
 use crate::localize::Intrinsics;
 
 /// A pinhole camera with the given horizontal and vertical fields of view (degrees).
@@ -36,8 +37,8 @@ pub struct Rig {
 impl Rig {
     /// The camera frames of a URDF (CameraTop/CameraBottom/CameraDepth_optical_frame
     /// below base_footprint) with Pepper's fields of view at 320x240.
-    pub fn from_urdf(text: &str) -> Result<Rig, String> {
-        let cam = |frame: &str, fov| -> Result<Camera, String> {
+    pub fn from_urdf(text: &str) -> Result<Rig> {
+        let cam = |frame: &str, fov| -> Result<Camera> {
             Ok(Camera {
                 k: intrinsics(WIDTH, HEIGHT, fov),
                 optical_in_base: frame_in(text, "base_footprint", frame)?,

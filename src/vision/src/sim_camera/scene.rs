@@ -3,6 +3,7 @@
 
 use super::*;
 
+use considerate_map::raycast::GridRay;
 use considerate_map::OccupancyGrid;
 use nalgebra::{Isometry3, Point3, Vector3};
 
@@ -116,45 +117,18 @@ impl Scene {
     fn wall(&self, o: &Point3<f64>, d: &Vector3<f64>, t_max: f64) -> Option<(f64, bool)> {
         let g = &self.grid;
         let (gx, gy) = ((o.x - g.origin[0]) / g.resolution, (o.y - g.origin[1]) / g.resolution);
-        let (dx, dy) = (d.x / g.resolution, d.y / g.resolution);
-        let (mut ix, mut iy) = (gx.floor() as i64, gy.floor() as i64);
+        let mut ray = GridRay::new(gx, gy, d.x / g.resolution, d.y / g.resolution);
+        let (ix, iy) = ray.cell();
         if self.solid(ix, iy) {
             return Some((0.0, true));
         }
-        let (sx, sy) = (if dx > 0.0 { 1 } else { -1 }, if dy > 0.0 { 1 } else { -1 });
-        let inv = |v: f64| if v != 0.0 { 1.0 / v.abs() } else { f64::INFINITY };
-        let (ddx, ddy) = (inv(dx), inv(dy));
-        let mut tx = if dx > 0.0 {
-            (ix as f64 + 1.0 - gx) * ddx
-        } else if dx < 0.0 {
-            (gx - ix as f64) * ddx
-        } else {
-            f64::INFINITY
-        };
-        let mut ty = if dy > 0.0 {
-            (iy as f64 + 1.0 - gy) * ddy
-        } else if dy < 0.0 {
-            (gy - iy as f64) * ddy
-        } else {
-            f64::INFINITY
-        };
         loop {
-            let (t, x_face) = if tx < ty {
-                ix += sx;
-                let t = tx;
-                tx += ddx;
-                (t, true)
-            } else {
-                iy += sy;
-                let t = ty;
-                ty += ddy;
-                (t, false)
-            };
-            if !(t <= t_max) {
+            let c = ray.advance();
+            if !(c.t <= t_max) {
                 return None;
             }
-            if self.solid(ix, iy) {
-                return Some((t, x_face));
+            if self.solid(c.cell.0, c.cell.1) {
+                return Some((c.t, c.x_face));
             }
         }
     }

@@ -65,7 +65,7 @@ fn urdf_reader() {
     let tf = frame_in(text, "root", "leaf").unwrap();
     // leaf at (0, 2) in mid, mid turned 90 degrees: (-2, 0) + (1, 0).
     assert!((tf.translation.vector - Vector3::new(-1.0, 0.0, 0.0)).norm() < 1e-9, "{tf}");
-    assert!(frame_in(text, "root", "nowhere").unwrap_err().contains("not below"));
+    assert!(frame_in(text, "root", "nowhere").unwrap_err().to_string().contains("not below"));
     let broken = [
         // a joint without its child link
         r#"<robot name="r"><joint name="x" type="fixed"><parent link="p"/></joint></robot>"#,
@@ -74,7 +74,7 @@ fn urdf_reader() {
         "not a URDF at all <",
     ];
     for text in broken {
-        assert!(urdf_joints(text).unwrap_err().starts_with("URDF: "), "{text}");
+        assert!(urdf_joints(text).unwrap_err().to_string().starts_with("URDF: "), "{text}");
     }
 }
 

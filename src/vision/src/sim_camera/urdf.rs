@@ -5,6 +5,8 @@ use std::collections::HashMap;
 
 use nalgebra::{Isometry3, Translation3, UnitQuaternion};
 
+use crate::error::{Error, Result};
+
 /// One joint of a URDF: parent link, child link and its origin (the child
 /// frame in the parent frame at joint position zero).
 #[derive(Debug, Clone, PartialEq)]
@@ -16,8 +18,8 @@ pub struct Joint {
 }
 
 /// Every joint of a URDF document.
-pub fn urdf_joints(text: &str) -> Result<Vec<Joint>, String> {
-    let robot = urdf_rs::read_from_string(text).map_err(|e| format!("URDF: {e}"))?;
+pub fn urdf_joints(text: &str) -> Result<Vec<Joint>> {
+    let robot = urdf_rs::read_from_string(text)?;
     Ok(robot
         .joints
         .iter()
@@ -39,7 +41,7 @@ pub fn urdf_joints(text: &str) -> Result<Vec<Joint>, String> {
 }
 
 /// Pose of `frame` in `root` with every joint at zero, from the URDF text.
-pub fn frame_in(text: &str, root: &str, frame: &str) -> Result<Isometry3<f64>, String> {
+pub fn frame_in(text: &str, root: &str, frame: &str) -> Result<Isometry3<f64>> {
     let joints = urdf_joints(text)?;
     let by_child: HashMap<&str, &Joint> = joints.iter().map(|j| (j.child.as_str(), j)).collect();
     let mut tf = Isometry3::identity();
@@ -48,11 +50,13 @@ pub fn frame_in(text: &str, root: &str, frame: &str) -> Result<Isometry3<f64>, S
         if f == root {
             return Ok(tf);
         }
-        let j = by_child.get(f).ok_or_else(|| {
-            format!("URDF: frame {frame:?} is not below {root:?} (stopped at {f:?})")
+        let j = by_child.get(f).ok_or_else(|| Error::UrdfFrame {
+            frame: frame.to_string(),
+            root: root.to_string(),
+            stopped_at: f.to_string(),
         })?;
         tf = j.origin * tf;
         f = &j.parent;
     }
-    Err(format!("URDF: a loop above {frame:?}"))
+    Err(Error::UrdfLoop(frame.to_string()))
 }

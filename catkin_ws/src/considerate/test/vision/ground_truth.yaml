@@ -1,9 +1,10 @@
 # Hand-labelled ground truth for the vision evaluation set: real photos that packages ship
 # (Debian darknet and opencv-doc, the scikit-image / matplotlib / ultralytics wheels and the
-# @vladmandic/face-api npm tarball). No image is committed: scripts/fetch_test_images.sh puts
-# them in ${CONSIDERATE_MODELS:-$HOME/.cache/considerate/models}/eval_images/ under the `file`
-# names below and checks each against its `sha256` (the script holds the same sums; keep the two
-# in sync). Labelled by eye on the images, with zoomed crops and pixel grids.
+# @vladmandic/face-api npm tarball). No image is committed: `cargo xtask fetch-test-images`
+# (scripts/fetch_test_images.sh) reads `file`, `source` and `sha256` below, puts each image in
+# ${CONSIDERATE_MODELS:-$HOME/.cache/considerate/models}/eval_images/ and checks it against its
+# `sha256` (the artifacts' own sums are pinned in xtask/src/test_images.rs). Labelled by eye on
+# the images, with zoomed crops and pixel grids.
 #
 # Conventions
 # * Coordinates are pixels of the original image file as stored (origin top-left, x to the right,

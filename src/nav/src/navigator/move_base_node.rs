@@ -1,0 +1,432 @@
+//! move_base's node without ROS: the action server's goals ([`GoalTracker`]) around the
+//! [`Navigator`], the frames goals may come in, the robot's pose from map -> odom and the
+//! odometry, and what to publish when: results (with a warning for a failed goal),
+//! cmd_vel while a goal is active and one zero command when it ends, feedback, the global
+//! plan when it changed, the local plan while driving, the status list at 5 Hz. The node
+//! turns the outputs into messages, in order.
+use crate::error::{Error, Result};
+use crate::geometry::{Pose2D, Twist};
+use crate::navigator::goal_tracker::{code, GoalTracker, TrackedGoal};
+use crate::navigator::{GoalStatus, Navigator};
+use crate::odom_history::OdomHistory;
+use crate::scan::LaserScan;
+use crate::time;
+
+/// actionlib's status_frequency (5 Hz) as a period, s.
+pub const STATUS_PERIOD: f64 = 0.2;
+/// How far from a scan's stamp its odometry may be, s.
+pub const ODOM_TOLERANCE: f64 = 0.2;
+
+/// The frames a goal may be given in: the costmap's global frame, or odom (turned into the
+/// global one with the newest map -> odom).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Frames {
+    pub global: String,
+    pub odom: String,
+}
+
+/// A goal as it arrived on move_base/goal.
+#[derive(Debug, Clone, PartialEq)]
+pub struct GoalRequest {
+    /// empty: the server names it
+    pub id: String,
+    /// the goal id's stamp, s
+    pub stamp: f64,
+    pub frame: String,
+    /// None: NaN or an invalid quaternion
+    pub pose: Option<Pose2D>,
+}
+
+/// Where a ~make_plan request starts.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum PlanStart {
+    /// the robot's pose now (the request's start has no frame)
+    Robot,
+    /// the request's start (None: NaN or an invalid quaternion)
+    Pose(Option<Pose2D>),
+}
+
+/// What the node publishes or says, in this order.
+#[derive(Debug, Clone, PartialEq)]
+pub enum MoveBaseOutput {
+    /// move_base/result of a goal that ended
+    Result(TrackedGoal),
+    Cmd(Twist),
+    /// move_base/feedback: the active goal and the robot's pose in the global frame
+    Feedback(TrackedGoal, Pose2D),
+    GlobalPlan(Vec<Pose2D>),
+    LocalPlan(Vec<Pose2D>),
+    /// move_base/status
+    StatusList(Vec<TrackedGoal>),
+    Info(String),
+    Warn(String),
+    /// a warning that repeats every control period while it lasts (the node rate-limits it)
+    WarnRepeated(String),
+    /// a control step ran (for tracing): the robot's pose, the map -> odom and odometry it
+    /// came from, its velocity, the command
+    Stepped {
+        pose: Pose2D,
+        map_to_odom: Pose2D,
+        odom: Pose2D,
+        vel: Twist,
+        cmd: Twist,
+    },
+}
+
+use MoveBaseOutput as Out;
+
+pub struct MoveBaseNode {
+    nav: Navigator,
+    goals: GoalTracker,
+    odom: OdomHistory,
+    frames: Frames,
+    /// a goal was active at the last step: one zero command follows its end
+    was_active: bool,
+    /// the global plan last published: its length and end
+    last_plan: (usize, Pose2D),
+    last_status: f64,
+}
+
+impl MoveBaseNode {
+    pub fn new(nav: Navigator, frames: Frames) -> Self {
+        MoveBaseNode {
+            nav,
+            goals: GoalTracker::new(),
+            odom: OdomHistory::default(),
+            frames,
+            was_active: false,
+            last_plan: (usize::MAX, Pose2D::new(f64::NAN, 0.0, 0.0)),
+            last_status: f64::NEG_INFINITY,
+        }
+    }
+
+    pub fn navigator(&self) -> &Navigator {
+        &self.nav
+    }
+    pub fn frames(&self) -> &Frames {
+        &self.frames
+    }
+
+    /// The ~clear_costmaps service.
+    pub fn clear_costmaps(&mut self) {
+        self.nav.clear_costmaps();
+    }
+
+    /// Odometry stamped `stamp`.
+    pub fn odom(&mut self, stamp: f64, pose: Pose2D, vel: Twist) {
+        self.odom.push(stamp, pose, vel);
+    }
+
+    pub fn latest_odom(&self) -> Option<(Pose2D, Twist)> {
+        self.odom.latest()
+    }
+
+    /// The robot in the global frame (`map_to_odom` composed with the newest odometry) and
+    /// its velocity.
+    pub fn robot(&self, map_to_odom: Option<Pose2D>) -> Option<(Pose2D, Twist)> {
+        let (o, v) = self.odom.latest()?;
+        Some((map_to_odom?.compose(&o), v))
+    }
+
+    /// A scan stamped `stamp`, placed where the robot was when it was taken.
+    pub fn scan(&mut self, stamp: f64, scan: &LaserScan, map_to_odom: Option<Pose2D>) {
+        if let (Some(o), Some(m)) = (self.odom.at(stamp, ODOM_TOLERANCE), map_to_odom) {
+            self.nav.update_scan(stamp, &m.compose(&o), scan);
+        }
+    }
+
+    /// A new goal at `now`: it preempts the active one; one in an unknown frame, with an
+    /// unusable pose, off the map or in a wall is aborted (non-finite: rejected) with why.
+    pub fn goal(&mut self, g: GoalRequest, map_to_odom: Option<Pose2D>, now: f64) -> Vec<Out> {
+        let mut out = vec![];
+        let (id, _, preempted) = self.goals.receive(&g.id, g.stamp, now);
+        if let Some(old) = preempted {
+            finished(old, &mut out);
+        }
+        match self.in_global_frame(&g, map_to_odom) {
+            Err(e) => {
+                self.nav.cancel();
+                self.finish(&id, code::ABORTED, &e.to_string(), now, &mut out);
+            }
+            Ok(goal) => match self.nav.set_goal(goal, now) {
+                Ok(()) => {
+                    self.goals.activate(&id);
+                    let from =
+                        self.robot(map_to_odom).map_or("no pose yet".to_string(), |(p, _)| {
+                            format!("{:.6}, {:.6}, {:.6}", p.x, p.y, p.theta)
+                        });
+                    out.push(Out::Info(format!(
+                        "goal ({:.2}, {:.2}, {:.2}) at t = {now:.2}, from ({from})",
+                        goal.x, goal.y, goal.theta
+                    )));
+                }
+                Err(_) => {
+                    // refused: the navigator's status says how (move_base aborts what it
+                    // cannot use and rejects what is not a number) and why
+                    let st = self.nav.status().clone();
+                    let c = if matches!(st, GoalStatus::Rejected(_)) {
+                        code::REJECTED
+                    } else {
+                        code::ABORTED
+                    };
+                    self.finish(&id, c, st.text(), now, &mut out);
+                }
+            },
+        }
+        out
+    }
+
+    fn in_global_frame(&self, g: &GoalRequest, map_to_odom: Option<Pose2D>) -> Result<Pose2D> {
+        let frame = g.frame.trim_start_matches('/');
+        let f = &self.frames;
+        match g.pose {
+            None => Err(Error::InvalidGoalPose),
+            Some(p) if frame == f.global => Ok(p),
+            Some(p) if frame == f.odom => map_to_odom.map(|m| m.compose(&p)).ok_or_else(|| {
+                Error::NoOdomTransform { global: f.global.clone(), odom: f.odom.clone() }
+            }),
+            Some(_) => Err(Error::UnknownGoalFrame {
+                frame: frame.to_string(),
+                global: f.global.clone(),
+                odom: f.odom.clone(),
+            }),
+        }
+    }
+
+    /// A cancel request (actionlib's rules: by id, by stamp, or all) at `now`.
+    pub fn cancel(&mut self, id: &str, stamp: f64, now: f64) -> Vec<Out> {
+        let mut out = vec![];
+        if let Some(g) = self.goals.cancel(id, stamp, now) {
+            self.nav.cancel();
+            let id = g.id.clone();
+            finished(g, &mut out);
+            out.push(Out::Cmd(Twist::ZERO));
+            out.push(Out::Info(format!("goal {id} canceled")));
+        }
+        out
+    }
+
+    /// One control period at `now`.
+    pub fn step(&mut self, now: f64, map_to_odom: Option<Pose2D>) -> Vec<Out> {
+        let mut out = vec![];
+        if let Some(active) = self.goals.active().map(|g| g.id.clone()) {
+            match (map_to_odom, self.odom.latest()) {
+                (Some(m), Some((o, vel))) => self.control(now, &active, (m, o), vel, &mut out),
+                _ => out.push(Out::WarnRepeated(format!(
+                    "no robot pose (tf {} -> {} and odom); waiting",
+                    self.frames.global, self.frames.odom
+                ))),
+            }
+            self.was_active = true;
+        } else if self.was_active {
+            out.push(Out::Cmd(Twist::ZERO));
+            self.was_active = false;
+        }
+        if let Some(plan) = self.nav.global_plan() {
+            let end = *plan.poses.last().unwrap_or(&Pose2D::new(0.0, 0.0, 0.0));
+            if (plan.poses.len(), end) != self.last_plan {
+                self.last_plan = (plan.poses.len(), end);
+                out.push(Out::GlobalPlan(plan.poses.clone()));
+            }
+        }
+        if self.goals.active().is_some() {
+            if let Some(local) = self.nav.local_plan() {
+                out.push(Out::LocalPlan(local.poses.clone()));
+            }
+        }
+        // a clock that went back (a restarted simulation) restarts the period
+        if time::reached(now - self.last_status, STATUS_PERIOD) || now < self.last_status {
+            self.last_status = now;
+            out.push(Out::StatusList(self.goals.status_list(now).to_vec()));
+        }
+        out
+    }
+
+    /// A control step with the robot at `map_to_odom` composed with `odom`.
+    fn control(
+        &mut self,
+        now: f64,
+        active: &str,
+        (map_to_odom, odom): (Pose2D, Pose2D),
+        vel: Twist,
+        out: &mut Vec<Out>,
+    ) {
+        let pose = map_to_odom.compose(&odom);
+        let step = self.nav.step(now, &pose, &vel);
+        out.push(Out::Stepped { pose, map_to_odom, odom, vel, cmd: step.cmd_vel });
+        match &step.status {
+            GoalStatus::Active => {
+                out.push(Out::Cmd(step.cmd_vel));
+                if let Some(g) = self.goals.active() {
+                    out.push(Out::Feedback(g.clone(), pose));
+                }
+                if let Some((i, r)) = step.recovery_started {
+                    let name = r.name(self.nav.params().conservative_reset_dist);
+                    out.push(Out::Warn(format!("recovery behaviour {i} ({name})")));
+                }
+            }
+            st => {
+                out.push(Out::Cmd(Twist::ZERO));
+                self.finish(active, st.code(), st.text(), now, out);
+            }
+        }
+    }
+
+    fn finish(&mut self, id: &str, status: u8, text: &str, now: f64, out: &mut Vec<Out>) {
+        if let Some(g) = self.goals.finish(id, status, text, now) {
+            finished(g, out);
+        }
+    }
+
+    /// The ~make_plan service. Err: a request it cannot use (the call fails with the
+    /// text); a plan the planner cannot make is an empty plan, and why.
+    pub fn make_plan(
+        &self,
+        start: PlanStart,
+        goal: Option<Pose2D>,
+        map_to_odom: Option<Pose2D>,
+    ) -> Result<(Vec<Pose2D>, Option<Error>)> {
+        let start = match start {
+            PlanStart::Robot => {
+                self.robot(map_to_odom).map(|(p, _)| p).ok_or(Error::NoRobotPose)?
+            }
+            PlanStart::Pose(p) => p.ok_or(Error::InvalidPlanPose("start"))?,
+        };
+        let goal = goal.ok_or(Error::InvalidPlanPose("goal"))?;
+        Ok(match self.nav.make_plan(&start, &goal) {
+            Ok(p) => (p.poses, None),
+            Err(e) => (vec![], Some(e)),
+        })
+    }
+}
+
+/// A goal ended: its result, and a warning when it failed.
+fn finished(g: TrackedGoal, out: &mut Vec<Out>) {
+    let how = match g.status {
+        code::ABORTED => Some("aborted"),
+        code::REJECTED => Some("rejected"),
+        _ => None,
+    };
+    let warning = how.map(|how| Out::Warn(format!("goal {} {how}: {}", g.id, g.text)));
+    out.push(Out::Result(g));
+    out.extend(warning);
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::navigator::NavParams;
+    use considerate_map::OccupancyGrid;
+
+    /// 6 m x 4 m, walled; the robot's odom frame is the map's shifted by (1, 0).
+    fn node() -> MoveBaseNode {
+        let mut g = OccupancyGrid::new(120, 80, 0.05, [0.0, 0.0, 0.0], 0);
+        for y in 0..80u32 {
+            for x in 0..120u32 {
+                if x == 0 || y == 0 || x == 119 || y == 79 {
+                    let i = g.index(x, y);
+                    g.data[i] = 100;
+                }
+            }
+        }
+        let frames = Frames { global: "map".into(), odom: "odom".into() };
+        let mut n = MoveBaseNode::new(Navigator::new(NavParams::pepper(), &g), frames);
+        n.odom(0.0, Pose2D::new(0.0, 2.0, 0.0), Twist::ZERO);
+        n
+    }
+
+    const M2O: Option<Pose2D> = Some(Pose2D { x: 1.0, y: 0.0, theta: 0.0 });
+
+    fn goal(id: &str, frame: &str, pose: Option<Pose2D>) -> GoalRequest {
+        GoalRequest { id: id.into(), stamp: 1.0, frame: frame.into(), pose }
+    }
+
+    fn results(out: &[Out]) -> Vec<(String, u8, String)> {
+        out.iter()
+            .filter_map(|o| match o {
+                Out::Result(g) => Some((g.id.clone(), g.status, g.text.clone())),
+                _ => None,
+            })
+            .collect()
+    }
+
+    #[test]
+    fn goals_in_other_frames_are_converted_or_aborted_with_why() {
+        let mut n = node();
+        let out = n.goal(goal("a", "/odom", Some(Pose2D::new(2.0, 2.0, 0.0))), M2O, 1.0);
+        assert!(
+            matches!(&out[..], [Out::Info(t)] if t == "goal (3.00, 2.00, 0.00) at t = 1.00, from (1.000000, 2.000000, 0.000000)"),
+            "{out:?}"
+        );
+        assert_eq!(n.navigator().goal(), Some(Pose2D::new(3.0, 2.0, 0.0)));
+        let out = n.goal(goal("b", "kitchen_table", Some(Pose2D::new(2.0, 2.0, 0.0))), M2O, 2.0);
+        let r = results(&out);
+        assert_eq!((r[0].0.as_str(), r[0].1), ("a", code::PREEMPTED));
+        assert_eq!((r[1].0.as_str(), r[1].1), ("b", code::ABORTED));
+        assert!(r[1].2.contains("'kitchen_table' unknown"), "{r:?}");
+        assert!(
+            matches!(out.last(), Some(Out::Warn(w)) if w.starts_with("goal b aborted: goal frame"))
+        );
+        let out = n.goal(goal("c", "odom", Some(Pose2D::new(2.0, 2.0, 0.0))), None, 3.0);
+        assert!(results(&out)[0].2.contains("no transform map -> odom yet"));
+        let out = n.goal(goal("d", "map", None), M2O, 4.0);
+        assert!(results(&out)[0].2.contains("invalid quaternion"));
+        let out = n.goal(goal("e", "map", Some(Pose2D::new(f64::NAN, 2.0, 0.0))), M2O, 5.0);
+        assert_eq!(results(&out)[0].1, code::REJECTED);
+        assert!(
+            matches!(out.last(), Some(Out::Warn(w)) if w.contains("rejected") && w.contains("non-finite"))
+        );
+        let out = n.goal(goal("f", "map", Some(Pose2D::new(40.0, 2.0, 0.0))), M2O, 6.0);
+        assert!(results(&out)[0].2.contains("off the map"));
+    }
+
+    #[test]
+    fn driving_commands_feedback_plans_and_a_zero_command_at_the_end() {
+        let mut n = node();
+        assert!(matches!(&n.step(0.0, M2O)[..], [Out::StatusList(l)] if l.is_empty()));
+        n.goal(goal("a", "map", Some(Pose2D::new(3.0, 2.0, 0.0))), M2O, 0.0);
+        assert!(
+            matches!(&n.step(0.1, None)[..], [Out::WarnRepeated(w)] if w.contains("tf map -> odom"))
+        );
+        let (mut plans, mut statuses, mut cmds) = (0, 0, 0);
+        for k in 2..20 {
+            for o in n.step(k as f64 * 0.1, M2O) {
+                match o {
+                    Out::GlobalPlan(_) => plans += 1,
+                    Out::StatusList(_) => statuses += 1,
+                    Out::Cmd(_) => cmds += 1,
+                    _ => {}
+                }
+            }
+        }
+        assert_eq!(cmds, 18, "one command per control period while the goal is active");
+        assert_eq!(plans, 1, "the robot stands still: the plan does not change");
+        assert_eq!(statuses, 9, "every 0.2 s");
+        let out = n.cancel("", 0.0, 2.0);
+        assert_eq!(results(&out), [("a".to_string(), code::PREEMPTED, "canceled".to_string())]);
+        assert_eq!(out[1], Out::Cmd(Twist::ZERO));
+        assert_eq!(n.step(2.1, M2O).first(), Some(&Out::Cmd(Twist::ZERO)), "once after a goal");
+        assert!(!n.step(2.2, M2O).iter().any(|o| matches!(o, Out::Cmd(_))));
+    }
+
+    #[test]
+    fn make_plan_from_the_robot_or_a_given_start() {
+        let n = node();
+        let to = Some(Pose2D::new(4.0, 2.0, 0.0));
+        let (plan, why) = n.make_plan(PlanStart::Robot, to, M2O).unwrap();
+        assert!(plan.len() > 10 && why.is_none());
+        assert_eq!(n.make_plan(PlanStart::Robot, to, None), Err(Error::NoRobotPose));
+        let e = n.make_plan(PlanStart::Pose(None), to, M2O).unwrap_err();
+        assert_eq!(e.to_string(), "start has NaN or an invalid quaternion");
+        let (plan, why) = n
+            .make_plan(
+                PlanStart::Pose(Some(Pose2D::new(1.0, 2.0, 0.0))),
+                Some(Pose2D::new(0.0, 2.0, 0.0)),
+                M2O,
+            )
+            .unwrap();
+        assert!(
+            plan.is_empty() && why.is_some_and(|e| e.to_string().contains("inside an obstacle"))
+        );
+    }
+}

@@ -1,0 +1,194 @@
+//! The navigator node's ROS side over considerate_nav::navigator::MoveBaseNode: move_base's
+//! topics and services wired to it, its outputs as messages and log lines.
+use crate::deferred::{run_or_defer, Queued};
+use crate::error::Result;
+use crate::lockstep::{Counted, Loop};
+use crate::nav_common::*;
+use crate::node::{advertise, lock};
+use crate::publish::SendLogged;
+use considerate_nav::navigator::{
+    GoalRequest, MoveBaseNode, MoveBaseOutput, PlanStart, TrackedGoal,
+};
+use considerate_nav::Pose2D;
+use rosrust_msg::actionlib_msgs::{GoalID, GoalStatus, GoalStatusArray};
+use rosrust_msg::move_base_msgs::{
+    MoveBaseActionFeedback, MoveBaseActionGoal, MoveBaseActionResult, MoveBaseFeedback,
+    MoveBaseGoal,
+};
+use rosrust_msg::{geometry_msgs, nav_msgs, sensor_msgs, std_srvs};
+use std::sync::{Arc, Mutex};
+
+/// The node's state, shared with its callbacks; in lockstep they queue their work for the
+/// next turn.
+pub type State = Arc<Mutex<Queued<MoveBaseNode>>>;
+
+pub fn ros_status(g: &TrackedGoal) -> GoalStatus {
+    GoalStatus {
+        goal_id: GoalID { stamp: time_from_sec(g.stamp), id: g.id.clone() },
+        status: g.status,
+        text: g.text.clone(),
+    }
+}
+
+pub fn plan_msg(poses: &[Pose2D], frame: &str, stamp: rosrust::Time) -> nav_msgs::Path {
+    let pose =
+        |p| geometry_msgs::PoseStamped { header: header(frame, stamp), pose: ros_pose(p, 0.0) };
+    nav_msgs::Path { header: header(frame, stamp), poses: poses.iter().map(pose).collect() }
+}
+
+pub fn goal_request(m: &MoveBaseActionGoal) -> GoalRequest {
+    let target = &m.goal.target_pose;
+    GoalRequest {
+        id: m.goal_id.id.clone(),
+        stamp: sec(&m.goal_id.stamp),
+        frame: target.header.frame_id.clone(),
+        pose: pose2d(&target.pose),
+    }
+}
+
+/// What move_base publishes.
+pub struct Pubs {
+    status: rosrust::Publisher<GoalStatusArray>,
+    feedback: rosrust::Publisher<MoveBaseActionFeedback>,
+    result: rosrust::Publisher<MoveBaseActionResult>,
+    cmd: Counted<geometry_msgs::Twist>,
+    global_plan: rosrust::Publisher<nav_msgs::Path>,
+    local_plan: rosrust::Publisher<nav_msgs::Path>,
+    global_frame: String,
+}
+
+impl Pubs {
+    /// cmd_vel counted for the lockstep loop; the plans for rviz under /considerate.
+    pub fn advertise(lp: &Loop, global_frame: &str) -> Result<Pubs> {
+        Ok(Pubs {
+            status: advertise("move_base/status", 10)?,
+            feedback: advertise("move_base/feedback", 10)?,
+            result: advertise("move_base/result", 10)?,
+            cmd: lp.publish("cmd_vel", 10)?,
+            global_plan: advertise("/considerate/global_plan", 1)?,
+            local_plan: advertise("/considerate/local_plan", 1)?,
+            global_frame: global_frame.to_string(),
+        })
+    }
+
+    /// Publish and say `out`, in order: results stamped `now` (when the goal ended), the
+    /// rest `stamp` (the turn's time).
+    pub fn send(&self, out: Vec<MoveBaseOutput>, now: f64, stamp: rosrust::Time) {
+        for o in out {
+            match o {
+                MoveBaseOutput::Result(g) => self.result.send_logged(MoveBaseActionResult {
+                    header: header("", time_from_sec(now)),
+                    status: ros_status(&g),
+                    ..Default::default()
+                }),
+                MoveBaseOutput::Cmd(t) => self.cmd.send_logged(ros_twist(&t)),
+                MoveBaseOutput::Feedback(g, pose) => {
+                    self.feedback.send_logged(MoveBaseActionFeedback {
+                        header: header("", stamp),
+                        status: ros_status(&g),
+                        feedback: MoveBaseFeedback {
+                            base_position: geometry_msgs::PoseStamped {
+                                header: header(&self.global_frame, stamp),
+                                pose: ros_pose(&pose, 0.0),
+                            },
+                        },
+                    })
+                }
+                MoveBaseOutput::GlobalPlan(p) => {
+                    self.global_plan.send_logged(plan_msg(&p, &self.global_frame, stamp))
+                }
+                MoveBaseOutput::LocalPlan(p) => {
+                    self.local_plan.send_logged(plan_msg(&p, &self.global_frame, stamp))
+                }
+                MoveBaseOutput::StatusList(l) => self.status.send_logged(GoalStatusArray {
+                    header: header("", stamp),
+                    status_list: l.iter().map(ros_status).collect(),
+                }),
+                MoveBaseOutput::Info(t) => {
+                    rosrust::ros_info!("move_base: {t}");
+                }
+                MoveBaseOutput::Warn(t) => {
+                    rosrust::ros_warn!("move_base: {t}");
+                }
+                MoveBaseOutput::WarnRepeated(t) => {
+                    rosrust::ros_warn_throttle!(5.0, "move_base: {t}");
+                }
+                MoveBaseOutput::Stepped { pose, map_to_odom, odom, vel, cmd } => {
+                    if crate::lockstep::trace() {
+                        eprintln!("NAVTRACE {now:.3} pose {pose:?} m2o {map_to_odom:?} odom {odom:?} vel {vel:?} cmd {cmd:?}");
+                    }
+                }
+            }
+        }
+    }
+}
+
+/// move_base's subscriptions and services; they last as long as this.
+pub struct Wiring {
+    _subscribers: Vec<rosrust::Subscriber>,
+    _services: Vec<rosrust::Service>,
+}
+
+/// odom, scan (both counted), the action's goal and cancel, move_base_simple/goal (sent on
+/// as an action goal, as move_base does), ~make_plan and ~clear_costmaps.
+pub fn wire(lp: &Loop, state: &State, pubs: &Arc<Pubs>, m2o: &MapToOdom) -> Result<Wiring> {
+    let st = state.clone();
+    let odom = lp.subscribe("odom", 100, move |m: nav_msgs::Odometry| {
+        if let Some(p) = pose2d(&m.pose.pose) {
+            lock(&st).odom(sec(&m.header.stamp), p, twist2d(&m.twist.twist));
+        }
+    })?;
+    let (st, mo) = (state.clone(), m2o.clone());
+    let scan = lp.subscribe("scan", 100, move |m: sensor_msgs::LaserScan| {
+        let mo = mo.clone();
+        // the robot's pose when the scan was taken, not now
+        run_or_defer(&st, move |s, _| s.scan(sec(&m.header.stamp), &nav_scan(&m), mo.pose()));
+    })?;
+    let (st, pb, mo) = (state.clone(), pubs.clone(), m2o.clone());
+    let goal = subscribe("move_base/goal", 10, move |m: MoveBaseActionGoal| {
+        let (g, pb, mo) = (goal_request(&m), pb.clone(), mo.clone());
+        run_or_defer(&st, move |s, now| {
+            pb.send(s.goal(g, mo.pose(), now), now, time_from_sec(now))
+        });
+    })?;
+    let (st, pb) = (state.clone(), pubs.clone());
+    let cancel = subscribe("move_base/cancel", 10, move |m: GoalID| {
+        let pb = pb.clone();
+        run_or_defer(&st, move |s, now| {
+            pb.send(s.cancel(&m.id, sec(&m.stamp), now), now, time_from_sec(now))
+        });
+    })?;
+    let simple_pub: rosrust::Publisher<MoveBaseActionGoal> = advertise("move_base/goal", 10)?;
+    let simple = subscribe("move_base_simple/goal", 1, move |m: geometry_msgs::PoseStamped| {
+        let t = rosrust::now();
+        simple_pub.send_logged(MoveBaseActionGoal {
+            header: header("", t),
+            goal_id: GoalID { stamp: t, id: String::new() },
+            goal: MoveBaseGoal { target_pose: m },
+        });
+    })?;
+    let (st, mo) = (state.clone(), m2o.clone());
+    let make_plan = service::<nav_msgs::GetPlan>("~make_plan", move |req| {
+        let s = lock(&st);
+        let start = if req.start.header.frame_id.is_empty() {
+            PlanStart::Robot
+        } else {
+            PlanStart::Pose(pose2d(&req.start.pose))
+        };
+        let (plan, why) =
+            s.make_plan(start, pose2d(&req.goal.pose), mo.pose()).map_err(|e| e.to_string())?;
+        if let Some(e) = why {
+            rosrust::ros_warn!("move_base: make_plan: {e}");
+        }
+        Ok(nav_msgs::GetPlanRes { plan: plan_msg(&plan, &s.frames().global, rosrust::now()) })
+    })?;
+    let st = state.clone();
+    let clear = service::<std_srvs::Empty>("~clear_costmaps", move |_| {
+        lock(&st).clear_costmaps();
+        Ok(std_srvs::EmptyRes {})
+    })?;
+    Ok(Wiring {
+        _subscribers: vec![odom, scan, goal, cancel, simple],
+        _services: vec![make_plan, clear],
+    })
+}

@@ -1,0 +1,81 @@
+//! verbal_perception's parameters (docs/ros.md) and the configuration files they name.
+
+use crate::error::{Error, Result};
+use crate::instruction_outbox::outbox_path;
+use crate::node::ros_home;
+use crate::params::param;
+use crate::verbal_io::device_topic;
+use considerate_planning::Graph;
+use considerate_verbal::Dictionary;
+use std::collections::BTreeMap;
+use std::path::{Path, PathBuf};
+
+pub struct Params {
+    /// `~people`: the Human database file this node owns.
+    pub people: PathBuf,
+    /// `~initial_people`: the seed copied to `people` when there is no database yet.
+    pub initial_people: Option<PathBuf>,
+    /// `~keywords`: the keyword dictionary (none: the built-in one).
+    pub keywords: Option<PathBuf>,
+    /// `~graph`: the household graph, to check locations and rooms (none: unchecked).
+    pub graph: Option<PathBuf>,
+    /// `~id_file`: the next instruction id (none: ids from the clock alone).
+    pub id_file: Option<PathBuf>,
+    /// `~outbox_file` (none: in memory only).
+    pub outbox_file: Option<PathBuf>,
+    /// `~device_topics` as (topic, device address), sorted by topic.
+    pub device_topics: Vec<(String, String)>,
+}
+
+impl Params {
+    pub fn read() -> Result<Params> {
+        let home = ros_home();
+        let path = |name: &str, default: String| {
+            Some(PathBuf::from(param(name, default))).filter(|p| !p.as_os_str().is_empty())
+        };
+        let id_file: String = param("~id_file", format!("{home}/considerate/verbal_next_id"));
+        Ok(Params {
+            people: path("~people", String::new())
+                .unwrap_or_else(|| format!("{home}/considerate/people.yaml").into()),
+            initial_people: path("~initial_people", String::new()),
+            keywords: path("~keywords", String::new()),
+            graph: path("~graph", String::new()),
+            outbox_file: outbox_path(
+                param("~outbox_file", None::<String>),
+                &id_file,
+                &home,
+                "verbal",
+            ),
+            id_file: Some(PathBuf::from(id_file)).filter(|p| !p.as_os_str().is_empty()),
+            device_topics: device_topics()?,
+        })
+    }
+
+    pub fn dictionary(&self) -> Result<Dictionary> {
+        match &self.keywords {
+            Some(path) => Ok(Dictionary::load(path)?),
+            None => Ok(Dictionary::default_dictionary()),
+        }
+    }
+
+    pub fn graph(&self) -> Result<Option<Graph>> {
+        self.graph.as_deref().map(load_graph).transpose()
+    }
+}
+
+fn load_graph(path: &Path) -> Result<Graph> {
+    let text = std::fs::read_to_string(path)
+        .map_err(|e| Error::file(path.display(), format!("cannot read the graph: {e}")))?;
+    Graph::from_yaml_str(&text).map_err(|e| Error::file(path.display(), e))
+}
+
+fn device_topics() -> Result<Vec<(String, String)>> {
+    let names: BTreeMap<String, String> = match rosrust::param("~device_topics") {
+        Some(p) if p.exists().unwrap_or(false) => p.get().map_err(|e| {
+            let why = format!("must be a dictionary {{topic: device address}}: {e}");
+            Error::param("~device_topics", why)
+        })?,
+        _ => BTreeMap::new(),
+    };
+    names.into_iter().map(|(name, device)| Ok((device_topic(&name)?, device))).collect()
+}

@@ -1,0 +1,65 @@
+//! The real networks on a real photo (Debian's darknet package ships
+//! person.jpg: a woman, her dog and a horse). Needs the set-up's models; when
+//! they are missing this fails with the fetch hint rather than skipping.
+
+use considerate_vision::cv::read_image;
+use considerate_vision::detector::Thresholds;
+use considerate_vision::models;
+use considerate_vision::runtime::{Networks, Options};
+use considerate_vision::skeleton::*;
+
+const PHOTO: &str = "/usr/share/darknet/data/person.jpg";
+
+#[test]
+fn yolo_and_movenet_on_person_jpg() {
+    let mut n = Networks::load(&models::default_dir(), &Options::default())
+        .unwrap_or_else(|e| panic!("{e}"));
+    let img = read_image(std::path::Path::new(PHOTO))
+        .unwrap_or_else(|e| panic!("{e} (apt install darknet)"));
+    let dets = n.detect(&img, &Thresholds::default()).unwrap();
+    let best = |class: &str| {
+        dets.iter().filter(|d| d.class == class).map(|d| d.confidence).fold(0.0f32, f32::max)
+    };
+    assert!(best("person") > 0.9, "{dets:?}");
+    assert!(best("dog") > 0.5 && best("horse") > 0.5, "{dets:?}");
+    assert_eq!(
+        dets.iter().filter(|d| d.class == "person").count(),
+        1,
+        "NMS leaves one person: {dets:?}"
+    );
+    let person = dets.iter().find(|d| d.class == "person").unwrap();
+    // The woman stands at the left-centre of the 640x424 photo.
+    let (cx, cy) = person.bbox.center();
+    assert!((150.0..320.0).contains(&cx) && (150.0..330.0).contains(&cy), "{:?}", person.bbox);
+
+    let s = n.skeleton(&img, &person.bbox, 0.2).unwrap().expect("a skeleton");
+    assert!(s.found() >= 8, "{s:?}");
+    let (nose, neck) = (s.get(NOSE).expect("nose"), s.get(NECK).expect("neck"));
+    let hip = s.get(R_HIP).or(s.get(L_HIP)).expect("a hip");
+    assert!(nose.1 < neck.1 && neck.1 < hip.1, "head above shoulders above hips: {s:?}");
+    let b = person.bbox;
+    for i in 0..COUNT {
+        if let Some((x, y)) = s.get(i) {
+            assert!(
+                x > b.xmin - 20.0 && x < b.xmax + 20.0 && y > b.ymin - 20.0 && y < b.ymax + 20.0,
+                "{} at ({x}, {y}) outside {b:?}",
+                NAMES[i]
+            );
+        }
+    }
+}
+
+#[test]
+fn a_corrupt_model_is_refused_with_the_hint() {
+    let dir = tempfile::tempdir().unwrap();
+    for f in [models::ORT_LIBRARY, models::DETECTOR, models::KEYPOINTS, models::CLASS_NAMES] {
+        std::fs::copy(models::default_dir().join(f), dir.path().join(f))
+            .unwrap_or_else(|e| panic!("{f}: {e}; {}", models::FETCH_HINT));
+    }
+    let det = dir.path().join(models::DETECTOR);
+    let len = std::fs::metadata(&det).unwrap().len();
+    std::fs::OpenOptions::new().write(true).open(&det).unwrap().set_len(len / 2).unwrap();
+    let e = Networks::load(dir.path(), &Options::default()).err().expect("refused");
+    let e = e.to_string();
+    assert!(e.contains("sha256") && e.contains("fetch_models.sh"), "{e}");
+}
