@@ -23,6 +23,28 @@ impl OccupancyGrid {
         }
     }
 
+    /// A free room of `width` x `height` cells with a one-cell wall around it and the cells
+    /// `inner(x, y)` says are solid as well (occupied: 100, free: 0). For tests and examples.
+    pub fn walled(
+        width: u32,
+        height: u32,
+        resolution: f64,
+        origin: [f64; 3],
+        inner: impl Fn(u32, u32) -> bool,
+    ) -> Self {
+        let mut g = OccupancyGrid::new(width, height, resolution, origin, 0);
+        for y in 0..height {
+            for x in 0..width {
+                let border = x == 0 || y == 0 || x + 1 == width || y + 1 == height;
+                if border || inner(x, y) {
+                    let i = g.index(x, y);
+                    g.data[i] = 100;
+                }
+            }
+        }
+        g
+    }
+
     pub fn index(&self, x: u32, y: u32) -> usize {
         y as usize * self.width as usize + x as usize
     }
@@ -54,5 +76,22 @@ impl OccupancyGrid {
 
     pub fn count(&self, value: i8) -> usize {
         self.data.iter().filter(|&&v| v == value).count()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::OccupancyGrid;
+
+    #[test]
+    fn a_walled_room_is_free_inside_its_border_and_inner_walls() {
+        let g = OccupancyGrid::walled(5, 4, 0.1, [0.0, 0.0, 0.0], |x, y| x == 2 && y == 1);
+        let solid: Vec<(u32, u32)> = (0..4)
+            .flat_map(|y| (0..5).map(move |x| (x, y)))
+            .filter(|&(x, y)| g.data[g.index(x, y)] == 100)
+            .collect();
+        assert_eq!(solid.len(), 14 + 1, "{solid:?}");
+        assert!(solid.contains(&(2, 1)) && !solid.contains(&(1, 1)) && !solid.contains(&(3, 2)));
+        assert!(g.data.iter().all(|&c| c == 0 || c == 100));
     }
 }

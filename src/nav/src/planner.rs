@@ -221,15 +221,7 @@ mod tests {
 
     /// 6 m x 4 m, a wall at x = 3 from y = 0 to 3 (a 1 m gap at the top), walls around.
     fn costmap() -> Costmap {
-        let mut g = OccupancyGrid::new(120, 80, 0.05, [0.0, 0.0, 0.0], 0);
-        for y in 0..80u32 {
-            for x in 0..120u32 {
-                if x == 0 || y == 0 || x == 119 || y == 79 || (x == 60 && y < 60) {
-                    let i = g.index(x, y);
-                    g.data[i] = 100;
-                }
-            }
-        }
+        let g = OccupancyGrid::walled(120, 80, 0.05, [0.0, 0.0, 0.0], |x, y| x == 60 && y < 60);
         Costmap::new(&g, CostmapParams::default())
     }
 

@@ -145,16 +145,7 @@ mod tests {
     use std::sync::Arc;
 
     fn room() -> OccupancyGrid {
-        let mut g = OccupancyGrid::new(80, 60, 0.05, [0.0, 0.0, 0.0], 0);
-        for y in 0..60 {
-            for x in 0..80 {
-                if x == 0 || y == 0 || x == 79 || y == 59 || (x == 40 && y < 30) {
-                    let i = g.index(x, y);
-                    g.data[i] = 100;
-                }
-            }
-        }
-        g
+        OccupancyGrid::walled(80, 60, 0.05, [0.0, 0.0, 0.0], |x, y| x == 40 && y < 30)
     }
 
     fn setup(tf: bool) -> (AmclNode, Simulator) {

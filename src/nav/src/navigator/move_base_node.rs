@@ -320,15 +320,7 @@ mod tests {
 
     /// 6 m x 4 m, walled; the robot's odom frame is the map's shifted by (1, 0).
     fn node() -> MoveBaseNode {
-        let mut g = OccupancyGrid::new(120, 80, 0.05, [0.0, 0.0, 0.0], 0);
-        for y in 0..80u32 {
-            for x in 0..120u32 {
-                if x == 0 || y == 0 || x == 119 || y == 79 {
-                    let i = g.index(x, y);
-                    g.data[i] = 100;
-                }
-            }
-        }
+        let g = OccupancyGrid::walled(120, 80, 0.05, [0.0, 0.0, 0.0], |_, _| false);
         let frames = Frames { global: "map".into(), odom: "odom".into() };
         let mut n = MoveBaseNode::new(Navigator::new(NavParams::pepper(), &g), frames);
         n.odom(0.0, Pose2D::new(0.0, 2.0, 0.0), Twist::ZERO);

@@ -419,20 +419,11 @@ mod tests {
 
     /// 6 m x 4 m room; a closed box around (4.5, 2) that the robot at (1, 2) cannot reach.
     fn map() -> OccupancyGrid {
-        let mut g = OccupancyGrid::new(120, 80, 0.05, [0.0, 0.0, 0.0], 0);
-        for y in 0..80u32 {
-            for x in 0..120u32 {
-                let border = x == 0 || y == 0 || x == 119 || y == 79;
-                let boxed = (70..=110).contains(&x)
-                    && (20..=60).contains(&y)
-                    && (x == 70 || x == 110 || y == 20 || y == 60);
-                if border || boxed {
-                    let i = g.index(x, y);
-                    g.data[i] = 100;
-                }
-            }
-        }
-        g
+        OccupancyGrid::walled(120, 80, 0.05, [0.0, 0.0, 0.0], |x, y| {
+            (70..=110).contains(&x)
+                && (20..=60).contains(&y)
+                && (x == 70 || x == 110 || y == 20 || y == 60)
+        })
     }
 
     #[test]

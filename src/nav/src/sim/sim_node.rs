@@ -327,15 +327,7 @@ mod tests {
     use considerate_map::OccupancyGrid;
 
     fn room() -> Arc<StaticWorld> {
-        let mut g = OccupancyGrid::new(80, 60, 0.05, [0.0, 0.0, 0.0], 0);
-        for y in 0..60 {
-            for x in 0..80 {
-                if x == 0 || y == 0 || x == 79 || y == 59 {
-                    let i = g.index(x, y);
-                    g.data[i] = 100;
-                }
-            }
-        }
+        let g = OccupancyGrid::walled(80, 60, 0.05, [0.0, 0.0, 0.0], |_, _| false);
         Arc::new(StaticWorld::from_grid(&g))
     }
 

@@ -350,15 +350,7 @@ mod tests {
 
     fn corridor() -> Arc<StaticWorld> {
         // 6 m x 2 m free, walls at the border; origin (0, 0), 0.05 m
-        let mut g = OccupancyGrid::new(120, 40, 0.05, [0.0, 0.0, 0.0], 0);
-        for y in 0..40 {
-            for x in 0..120 {
-                if x == 0 || y == 0 || x == 119 || y == 39 {
-                    let i = g.index(x, y);
-                    g.data[i] = 100;
-                }
-            }
-        }
+        let g = OccupancyGrid::walled(120, 40, 0.05, [0.0, 0.0, 0.0], |_, _| false);
         Arc::new(StaticWorld::from_grid(&g))
     }
 

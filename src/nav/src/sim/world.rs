@@ -104,15 +104,7 @@ mod tests {
 
     fn room() -> StaticWorld {
         // 4 m x 3 m at 0.1 m with a one-cell wall around, origin (-1, -1)
-        let mut g = OccupancyGrid::new(40, 30, 0.1, [-1.0, -1.0, 0.0], 0);
-        for y in 0..30 {
-            for x in 0..40 {
-                if x == 0 || y == 0 || x == 39 || y == 29 {
-                    let i = g.index(x, y);
-                    g.data[i] = 100;
-                }
-            }
-        }
+        let g = OccupancyGrid::walled(40, 30, 0.1, [-1.0, -1.0, 0.0], |_, _| false);
         StaticWorld::from_grid(&g)
     }
 
