@@ -15,7 +15,7 @@ pub const USAGE: &str = "cargo xtask demo                      play scenarios/ho
 cargo xtask demo SCENARIO.yaml        another day (the planner contract's scenario format)
 cargo xtask demo --replay FILE.bag    replay a recorded day into rviz
   VISION=1: also render Pepper's cameras and run visual perception; SIM_SPEED (default 5):
-  the simulated clock's speed-up";
+  the simulated clock's speed-up; NAV_BACKEND=ros: the upstream navigation stack";
 
 #[derive(Debug, PartialEq)]
 pub enum Options {
@@ -97,6 +97,9 @@ fn play(root: &Path, scenario: &Path, rviz: &str) -> Result<()> {
     );
     let speed = std::env::var("SIM_SPEED").unwrap_or_else(|_| "5".into());
     let vision = std::env::var("VISION").is_ok_and(|v| v == "1");
+    // NAV_BACKEND=ros: the upstream navigation stack instead of ours (sim.launch checks it)
+    let backend = std::env::var("NAV_BACKEND").unwrap_or_else(|_| "considerate".into());
+    println!("{NAME}: navigation backend {backend}, simulated clock {speed}x");
     cmd::run(
         Command::new("roslaunch")
             .args(["considerate", "sim.launch", &format!("rviz:={rviz}")])
@@ -108,6 +111,7 @@ fn play(root: &Path, scenario: &Path, rviz: &str) -> Result<()> {
                 "use_sim_time:=true",
                 &format!("speed_up:={speed}"),
                 &format!("vision:={vision}"),
+                &format!("nav_backend:={backend}"),
             ]),
     )?;
     if std::fs::metadata(&summary).map_or(true, |m| m.len() == 0) {

@@ -21,6 +21,9 @@ pub enum Error {
     Lock(#[from] considerate_models_lock::Error),
     #[error("interrupted")]
     Interrupted,
+    /// something optional that this machine cannot get (the text says what and why)
+    #[error("{0}")]
+    Unavailable(String),
 }
 
 pub type Result<T, E = Error> = std::result::Result<T, E>;

@@ -23,6 +23,7 @@ mod setup;
 mod signals;
 mod suite;
 mod test_images;
+mod upstream;
 mod venv;
 
 use std::path::{Path, PathBuf};
@@ -39,7 +40,8 @@ const USAGE: &str = "usage: cargo xtask COMMAND [ARGS]   (COMMAND --help for its
   fetch-models        the perception models into the cache, checked against the lock
   fetch-test-images   the evaluation photos into the cache
   rviz-check, rviz-planner-shot, rviz-vision-shot, rviz-nav-shot   headless rviz
-  nav-cpu-bench       CPU share of the navigation nodes while the robot tours";
+  nav-cpu-bench       CPU share of the navigation nodes while the robot tours
+  upstream            build the upstream navigation stack and gmapping (also done by setup)";
 
 fn main() -> ExitCode {
     signals::install();
@@ -149,6 +151,15 @@ fn dispatch(command: &str, args: &[String]) -> Result<()> {
             rviz::nav_shot(&root, &paths::absolute(Path::new(out)), number(args, 1, 14)?)
         }
         "nav-cpu-bench" => nav_cpu_bench::run(&root, number(args, 0, 120)?),
+        "upstream" => {
+            no_args(args)?;
+            let missing = apt::missing(upstream::BUILD_PACKAGES);
+            if !missing.is_empty() {
+                apt::install(&missing)?;
+            }
+            upstream::ensure(&root)
+                .map(|devel| println!("upstream: devel space {}", devel.display()))
+        }
         _ => Err(Error::Usage(format!("unknown command {command}"))),
     }
 }

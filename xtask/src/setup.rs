@@ -13,7 +13,7 @@ use std::process::Command;
 use std::time::Instant;
 
 use crate::error::{Error, Result};
-use crate::{apt, cmd, fetch_models, genmsg, node_links, signals, test_images};
+use crate::{apt, cmd, fetch_models, genmsg, node_links, signals, test_images, upstream};
 
 const NAME: &str = "setup.sh";
 pub const USAGE: &str =
@@ -46,6 +46,18 @@ pub fn run(root: &Path) -> Result<()> {
     fetch_models::run(root, &fetch_models::Options { check: true, update_lock: false })?;
     signals::check()?;
     test_images::run(root)?;
+    signals::check()?;
+    // nav_backend:=ros: the upstream stack, built once into its cache. A machine that has
+    // neither the vendor archives nor the network to fetch them goes on without it, saying so;
+    // a build that fails is an error.
+    match upstream::ensure(root) {
+        Ok(_) => {}
+        Err(Error::Unavailable(why)) => {
+            say(&format!("WARNING: no upstream navigation stack: {why}"));
+            say("WARNING: nav_backend:=ros will not run on this machine (catkin_ws/upstream/README.md)");
+        }
+        Err(e) => return Err(e),
+    }
     say(&format!(
         "done in {} s. Next: source catkin_ws/env.sh && ./test.sh",
         start.elapsed().as_secs()
@@ -55,16 +67,17 @@ pub fn run(root: &Path) -> Result<()> {
 
 /// The Debian packages, installed when one is missing; then the tools they bring must be there.
 fn packages() -> Result<()> {
-    let missing = apt::missing(apt::PACKAGES);
+    let wanted: Vec<&str> = apt::PACKAGES.iter().chain(upstream::BUILD_PACKAGES).copied().collect();
+    let missing = apt::missing(&wanted);
     if missing.is_empty() {
-        say(&format!("all {} Debian packages already installed", apt::PACKAGES.len()));
+        say(&format!("all {} Debian packages already installed", wanted.len()));
     } else {
         say(&format!(
             "installing {} missing Debian packages: {}",
             missing.len(),
             missing.join(" ")
         ));
-        apt::install(apt::PACKAGES)?;
+        apt::install(&wanted)?;
     }
     for tool in ["roscore", "roslaunch", "rostest", "rostopic", "rosrun", "Xvfb", "import"] {
         if cmd::which(tool).is_none() {

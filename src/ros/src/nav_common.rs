@@ -145,6 +145,20 @@ pub fn service<T: rosrust::ServicePair>(
     rosrust::service::<T, _>(name, handler).map_err(|e| Error::ros(format!("advertise {name}"), e))
 }
 
+/// The simulator's world: the map file `~world` (map_server's YAML) when it is set, else the
+/// map server's map (`~use_map_topic` as amcl). Read from the file, the simulator needs no map
+/// server: upstream's answers `static_map` only once `/clock` runs, and under simulated time
+/// the simulator is the one that publishes `/clock`; with SLAM there is no map server at all.
+pub fn simulated_world() -> Result<Option<OccupancyGrid>> {
+    let world: String = crate::params::param("~world", String::new());
+    if world.is_empty() {
+        return Ok(wait_for_map(crate::params::param("~use_map_topic", false)));
+    }
+    let (_, grid) = considerate_map::load_map(std::path::Path::new(&world))
+        .map_err(|e| Error::param("~world", e))?;
+    Ok(Some(grid))
+}
+
 /// The map, from the `map` topic when `use_map_topic` is true, else from the `static_map`
 /// service (amcl's and move_base's behaviour); waits until it is there.
 pub fn wait_for_map(use_map_topic: bool) -> Option<OccupancyGrid> {

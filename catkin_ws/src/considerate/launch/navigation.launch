@@ -1,10 +1,19 @@
 <launch>
-  <!-- Navigation (issue 3) on the household map, included by sim.launch and the navigation
-       rostests: pepper_sim stands in for the robot (odom -> base_footprint, /scan, /odom,
-       /base_pose_ground_truth; /clock speed_up times faster than real time when
-       /use_sim_time is true), localizer runs as amcl (tf map -> odom, /amcl_pose,
-       /particlecloud) and navigator as move_base (action move_base, move_base_simple/goal
-       for rviz's 2D Nav Goal, /cmd_vel). A map_server must serve static_map. -->
+  <!-- Navigation, included by sim.launch, pepper.launch and the navigation rostests: the map
+       server, the localizer (amcl's interface: tf map -> odom, /amcl_pose, /particlecloud),
+       move_base (action move_base, move_base_simple/goal for rviz's 2D Nav Goal, /cmd_vel) and,
+       with simulator:=true, pepper_sim standing in for the robot (odom -> base_footprint, /scan,
+       /odom, /base_pose_ground_truth; /clock speed_up times faster than real time when
+       /use_sim_time is true).
+         nav_backend:=considerate  this project's nodes (default)
+         nav_backend:=ros          upstream map_server, amcl and move_base (navfn + DWA), built by
+                                   ./setup.sh (catkin_ws/upstream/README.md), with the parameters
+                                   of config/ros_nav/ (each one explained there)
+         mapping:=true             SLAM instead of map server + amcl: upstream slam_gmapping
+                                   (nav_backend:=ros); the simulated world is still `map` -->
+  <arg name="nav_backend" default="considerate"/>
+  <arg name="mapping" default="false"/>
+  <arg name="map" default="$(find considerate)/maps/household.yaml"/>
   <arg name="start_x" default="4.6"/>
   <arg name="start_y" default="7.1"/>
   <arg name="start_yaw" default="3.14159"/>
@@ -14,29 +23,77 @@
   <arg name="initial_cov_aa" default="0.01"/>
   <arg name="speed_up" default="1.0"/>
   <!-- lockstep: the simulated clock steps only when amcl and move_base have answered each
-       step (docs/ros.md, "Lockstep"); speed_up is then a cap (0: as fast as they answer) -->
+       step (docs/ros.md, "Lockstep"); speed_up is then a cap (0: as fast as they answer).
+       Only our nodes take part in the handshake: with nav_backend:=ros the clock runs free. -->
   <arg name="lockstep" default="false"/>
-  <param name="/lockstep" value="$(arg lockstep)"/>
   <arg name="simulator" default="true"/>
+
+  <arg name="_considerate" value="$(eval nav_backend == 'considerate')"/>
+  <arg name="_ros" value="$(eval nav_backend == 'ros')"/>
+  <group unless="$(eval _considerate or _ros)">
+    <node pkg="considerate" type="nav_backend_must_be_considerate_or_ros" name="bad_nav_backend" required="true"/>
+  </group>
+  <group if="$(eval _considerate and mapping)">
+    <node pkg="considerate" type="mapping_needs_nav_backend_ros_until_our_slam_node_exists" name="bad_mapping" required="true"/>
+  </group>
+  <param name="/lockstep" value="$(eval lockstep and _considerate)"/>
+
   <node if="$(arg simulator)" pkg="considerate" type="pepper_sim" name="pepper_sim" required="true" output="screen">
+    <!-- the simulated world is read from the file: no wait for a map server (or SLAM) -->
+    <param name="world" value="$(arg map)"/>
     <param name="initial_pose_x" value="$(arg start_x)"/>
     <param name="initial_pose_y" value="$(arg start_y)"/>
     <param name="initial_pose_a" value="$(arg start_yaw)"/>
     <param name="speed_up" value="$(arg speed_up)"/>
   </node>
-  <node pkg="considerate" type="localizer" name="amcl" required="true" output="screen">
-    <param name="initial_pose_x" value="$(arg start_x)"/>
-    <param name="initial_pose_y" value="$(arg start_y)"/>
-    <param name="initial_pose_a" value="$(arg start_yaw)"/>
-    <param name="initial_cov_xx" value="$(arg initial_cov_xx)"/>
-    <param name="initial_cov_yy" value="$(arg initial_cov_yy)"/>
-    <param name="initial_cov_aa" value="$(arg initial_cov_aa)"/>
-    <!-- global_localization spreads max_particles over the free space: with amcl's 5000 a
-         20-seed kidnap loop (nav_bench) found the bedroom 15 of 20 times, with 10000 20 of 20
-         (all rooms 120/140 -> 133/140). The filter shrinks back to a few hundred once it has
-         converged (KLD); in lockstep the extra cost only slows the clock, it cannot change
-         the outcome as it could on a free-running clock. -->
-    <param name="max_particles" value="10000"/>
-  </node>
-  <node pkg="considerate" type="navigator" name="move_base" required="true" output="screen"/>
+
+  <!-- ============ nav_backend:=considerate ============ -->
+  <group if="$(arg _considerate)">
+    <node pkg="considerate" type="map_server" name="map_server" args="$(arg map)" required="true" output="screen">
+      <param name="frame_id" value="map"/>
+    </node>
+    <node pkg="considerate" type="localizer" name="amcl" required="true" output="screen">
+      <param name="initial_pose_x" value="$(arg start_x)"/>
+      <param name="initial_pose_y" value="$(arg start_y)"/>
+      <param name="initial_pose_a" value="$(arg start_yaw)"/>
+      <param name="initial_cov_xx" value="$(arg initial_cov_xx)"/>
+      <param name="initial_cov_yy" value="$(arg initial_cov_yy)"/>
+      <param name="initial_cov_aa" value="$(arg initial_cov_aa)"/>
+      <!-- global_localization spreads max_particles over the free space: with amcl's 5000 a
+           20-seed kidnap loop (nav_bench) found the bedroom 15 of 20 times, with 10000 20 of 20
+           (all rooms 120/140 -> 133/140). The filter shrinks back to a few hundred once it has
+           converged (KLD); in lockstep the extra cost only slows the clock, it cannot change
+           the outcome as it could on a free-running clock. -->
+      <param name="max_particles" value="10000"/>
+    </node>
+    <node pkg="considerate" type="navigator" name="move_base" required="true" output="screen"/>
+  </group>
+
+  <!-- ============ nav_backend:=ros ============ -->
+  <group if="$(arg _ros)">
+    <group unless="$(arg mapping)">
+      <node pkg="map_server" type="map_server" name="map_server" args="$(arg map)" required="true" output="screen">
+        <param name="frame_id" value="map"/>
+      </node>
+      <node pkg="amcl" type="amcl" name="amcl" required="true" output="screen">
+        <rosparam file="$(find considerate)/config/ros_nav/amcl.yaml" command="load"/>
+        <param name="initial_pose_x" value="$(arg start_x)"/>
+        <param name="initial_pose_y" value="$(arg start_y)"/>
+        <param name="initial_pose_a" value="$(arg start_yaw)"/>
+        <param name="initial_cov_xx" value="$(arg initial_cov_xx)"/>
+        <param name="initial_cov_yy" value="$(arg initial_cov_yy)"/>
+        <param name="initial_cov_aa" value="$(arg initial_cov_aa)"/>
+      </node>
+    </group>
+    <node if="$(arg mapping)" pkg="gmapping" type="slam_gmapping" name="slam_gmapping" required="true" output="screen">
+      <rosparam file="$(find considerate)/config/ros_nav/gmapping.yaml" command="load"/>
+    </node>
+    <node pkg="move_base" type="move_base" name="move_base" required="true" output="screen">
+      <rosparam file="$(find considerate)/config/ros_nav/move_base.yaml" command="load"/>
+      <rosparam file="$(find considerate)/config/ros_nav/costmap_common.yaml" command="load" ns="global_costmap"/>
+      <rosparam file="$(find considerate)/config/ros_nav/global_costmap.yaml" command="load" ns="global_costmap"/>
+      <rosparam file="$(find considerate)/config/ros_nav/costmap_common.yaml" command="load" ns="local_costmap"/>
+      <rosparam file="$(find considerate)/config/ros_nav/local_costmap.yaml" command="load" ns="local_costmap"/>
+    </node>
+  </group>
 </launch>

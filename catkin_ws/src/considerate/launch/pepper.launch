@@ -3,9 +3,9 @@
      the machine that runs this file when start_driver is true.
        roslaunch considerate pepper.launch nao_ip:=10.0.0.5                     (our navigation)
        roslaunch considerate pepper.launch nao_ip:=10.0.0.5 nav_backend:=ros    (gmapping/amcl/move_base)
-     nav_backend:=considerate starts this project's nodes; nav_backend:=ros starts the ROS
-     navigation packages (amcl + move_base, or gmapping + move_base with mapping:=true) on a
-     robot or laptop that has them. -->
+     nav_backend:=considerate starts this project's nodes; nav_backend:=ros starts the upstream
+     navigation packages (map_server + amcl + move_base, or slam_gmapping + move_base with
+     mapping:=true), which ./setup.sh builds (catkin_ws/upstream/README.md). -->
   <arg name="nao_ip" default="$(optenv NAO_IP 127.0.0.1)"/>
   <arg name="nao_port" default="$(optenv NAO_PORT 9559)"/>  <!-- NAOqi 2.8+: 9503 -->
   <arg name="network_interface" default="eth0"/>
@@ -24,13 +24,6 @@
   <!-- the household's people (Human database seed) and where the live database is kept -->
   <arg name="people" default="$(find considerate)/maps/household_people.yaml"/>
   <arg name="people_db" default=""/>
-
-  <!-- the backends this file knows -->
-  <arg name="_considerate" value="$(eval nav_backend == 'considerate')"/>
-  <arg name="_ros" value="$(eval nav_backend == 'ros')"/>
-  <group unless="$(eval _considerate or _ros)">
-    <node pkg="considerate" type="nav_backend_must_be_considerate_or_ros" name="bad_nav_backend" required="true"/>
-  </group>
 
   <param name="robot_description" textfile="$(find considerate)/urdf/pepper.urdf"/>
   <!-- joint states come from naoqi_driver (/joint_states) -->
@@ -66,78 +59,22 @@
        (docs/ros.md, odom_tf_relay) -->
   <node pkg="considerate" type="odom_tf_relay" name="odom_tf_relay" required="true"/>
 
-  <!-- ============ nav_backend:=considerate ============ -->
-  <group if="$(arg _considerate)">
-    <node pkg="considerate" type="map_server" name="map_server" args="$(arg map)" required="true" output="screen"/>
-    <node pkg="considerate" type="graph_markers" name="graph_markers" args="$(arg graph)" required="true" output="screen"/>
-    <!-- localizer (amcl's interface) and navigator (move_base's interface) on the robot's
-         /scan and /odom; no simulator -->
-    <include file="$(find considerate)/launch/navigation.launch">
-      <arg name="simulator" value="false"/>
-      <arg name="start_x" value="5.9"/>
-      <arg name="start_y" value="7.35"/>
-      <arg name="start_yaw" value="3.14159"/>
-      <!-- amcl's default initial uncertainty: the robot is somewhere near its charger -->
-      <arg name="initial_cov_xx" value="0.25"/>
-      <arg name="initial_cov_yy" value="0.25"/>
-      <arg name="initial_cov_aa" value="0.0685"/>
-    </include>
-  </group>
-
-  <!-- ============ nav_backend:=ros (packages not in Debian 12; install them first) ============ -->
-  <group if="$(arg _ros)">
-    <group if="$(arg mapping)">
-      <node pkg="gmapping" type="slam_gmapping" name="slam_gmapping" output="screen">
-        <param name="base_frame" value="base_footprint"/>
-        <param name="odom_frame" value="odom"/>
-        <param name="map_frame" value="map"/>
-        <param name="maxUrange" value="2.9"/>   <!-- Pepper's lasers: range_max 3.0 m -->
-        <param name="maxRange" value="3.0"/>
-        <param name="particles" value="80"/>
-        <param name="linearUpdate" value="0.3"/>
-        <param name="angularUpdate" value="0.4"/>
-        <param name="delta" value="0.05"/>
-      </node>
-    </group>
-    <group unless="$(arg mapping)">
-      <node pkg="map_server" type="map_server" name="map_server" args="$(arg map)"/>
-      <node pkg="amcl" type="amcl" name="amcl" output="screen">
-        <param name="odom_model_type" value="omni"/>  <!-- three omni wheels -->
-        <param name="base_frame_id" value="base_footprint"/>
-        <param name="laser_max_range" value="3.0"/>
-        <param name="laser_max_beams" value="61"/>
-        <param name="initial_pose_x" value="5.9"/>
-        <param name="initial_pose_y" value="7.35"/>
-        <param name="initial_pose_a" value="3.14159"/>
-      </node>
-    </group>
-    <node pkg="move_base" type="move_base" name="move_base" output="screen">
-      <param name="base_global_planner" value="navfn/NavfnROS"/>
-      <param name="base_local_planner" value="dwa_local_planner/DWAPlannerROS"/>
-      <param name="global_costmap/global_frame" value="map"/>
-      <param name="global_costmap/robot_base_frame" value="base_footprint"/>
-      <param name="global_costmap/static_map" value="true"/>
-      <param name="local_costmap/global_frame" value="odom"/>
-      <param name="local_costmap/robot_base_frame" value="base_footprint"/>
-      <param name="local_costmap/rolling_window" value="true"/>
-      <param name="local_costmap/width" value="4.0"/>
-      <param name="local_costmap/height" value="4.0"/>
-      <param name="global_costmap/robot_radius" value="0.3"/>
-      <param name="local_costmap/robot_radius" value="0.3"/>
-      <param name="global_costmap/inflation_radius" value="0.55"/>
-      <param name="local_costmap/inflation_radius" value="0.42"/>
-      <rosparam param="local_costmap/observation_sources">scan</rosparam>
-      <rosparam param="local_costmap/scan">{topic: /scan, data_type: LaserScan, marking: true, clearing: true, obstacle_range: 2.5, raytrace_range: 3.0}</rosparam>
-      <param name="DWAPlannerROS/holonomic_robot" value="true"/>
-      <param name="DWAPlannerROS/max_vel_x" value="0.35"/>
-      <param name="DWAPlannerROS/min_vel_x" value="-0.1"/>
-      <param name="DWAPlannerROS/max_vel_y" value="0.3"/>
-      <param name="DWAPlannerROS/min_vel_y" value="-0.3"/>
-      <param name="DWAPlannerROS/max_vel_trans" value="0.35"/>
-      <param name="DWAPlannerROS/max_vel_theta" value="1.0"/>
-      <param name="DWAPlannerROS/vy_samples" value="10"/>
-    </node>
-  </group>
+  <node pkg="considerate" type="graph_markers" name="graph_markers" args="$(arg graph)" required="true" output="screen"/>
+  <!-- navigation of either backend on the robot's /scan and /odom, no simulator:
+       map_server + amcl (or slam_gmapping with mapping:=true) + move_base (launch/navigation.launch) -->
+  <include file="$(find considerate)/launch/navigation.launch">
+    <arg name="nav_backend" value="$(arg nav_backend)"/>
+    <arg name="mapping" value="$(arg mapping)"/>
+    <arg name="map" value="$(arg map)"/>
+    <arg name="simulator" value="false"/>
+    <arg name="start_x" value="5.9"/>
+    <arg name="start_y" value="7.35"/>
+    <arg name="start_yaw" value="3.14159"/>
+    <!-- amcl's default initial uncertainty: the robot is somewhere near its charger -->
+    <arg name="initial_cov_xx" value="0.25"/>
+    <arg name="initial_cov_yy" value="0.25"/>
+    <arg name="initial_cov_aa" value="0.0685"/>
+  </include>
 
   <!-- Verbal perception (issue 5): recognised speech from the household's phones, as
        considerate_msgs/SpokenText on /speech or std_msgs/String on /speech/NAME_phone, becomes

@@ -19,22 +19,28 @@
   <arg name="use_sim_time" default="false"/>
   <arg name="speed_up" default="1.0"/>
   <!-- on a simulated clock the simulation runs in lockstep (docs/ros.md, "Lockstep"): a loaded
-       machine slows the day down instead of changing how the robot drives; speed_up is a cap -->
+       machine slows the day down instead of changing how the robot drives; speed_up is a cap.
+       Only our navigation nodes take part: with nav_backend:=ros the clock runs free. -->
   <arg name="lockstep" default="$(arg use_sim_time)"/>
+  <!-- considerate: this project's navigation nodes; ros: upstream map_server, amcl and
+       move_base (built by ./setup.sh); mapping:=true maps the home with SLAM instead
+       (launch/navigation.launch) -->
+  <arg name="nav_backend" default="considerate"/>
+  <arg name="mapping" default="false"/>
 
   <param name="robot_description" textfile="$(find considerate)/urdf/pepper.urdf"/>
 
-  <node pkg="considerate" type="map_server" name="map_server" args="$(arg map)" required="true" output="screen">
-    <param name="frame_id" value="map"/>
-  </node>
   <node pkg="considerate" type="graph_markers" name="graph_markers" args="$(arg graph)" required="true" output="screen"/>
   <node pkg="considerate" type="joint_states" name="joint_state_publisher" required="true" output="screen"/>
   <node pkg="robot_state_publisher" type="robot_state_publisher" name="robot_state_publisher" required="true"/>
 
-  <!-- Navigation (issue 3): simulator, localizer (amcl's interface) and navigator
-       (move_base's interface); see launch/navigation.launch and docs/ros.md. -->
+  <!-- Navigation: simulator, map server, localizer (amcl's interface) and navigator
+       (move_base's interface) of either backend; see launch/navigation.launch and docs/ros.md. -->
   <param if="$(arg use_sim_time)" name="/use_sim_time" value="true"/>
   <include file="$(find considerate)/launch/navigation.launch">
+    <arg name="nav_backend" value="$(arg nav_backend)"/>
+    <arg name="mapping" value="$(arg mapping)"/>
+    <arg name="map" value="$(arg map)"/>
     <arg name="start_x" value="$(arg start_x)"/>
     <arg name="start_y" value="$(arg start_y)"/>
     <arg name="start_yaw" value="$(arg start_yaw)"/>

@@ -1,9 +1,11 @@
 #!/usr/bin/python3
-"""rostest node for test/nav_tour.test: our move_base (driven through Debian's
-python3-actionlib SimpleActionClient) takes the simulated Pepper from every semantic node of
-the household to every other one: a tour that drives each of the 72 ordered pairs once
-(an Eulerian circuit of the complete directed graph). Every goal must succeed, end within
-0.25 m of the node (ground truth) and without a collision."""
+"""rostest node for test/nav_tour.test and test/nav_tour_ros.test: move_base (ours or
+upstream's, driven through Debian's python3-actionlib SimpleActionClient) takes the simulated
+Pepper round the household's semantic nodes. `~legs`: "all" (default) drives every ordered pair
+once (an Eulerian circuit of the complete directed graph, 72 legs); "cycle" visits every node
+once, in id order, and comes back. Every goal must succeed, end within 0.25 m of the node
+(ground truth) and without a collision; the footprint must keep `~min_clearance` (default the
+safety margin, 0.05 m) from every obstacle."""
 import math
 import unittest
 
@@ -12,6 +14,11 @@ import rostest
 from actionlib_msgs.msg import GoalStatus
 
 import nav_common
+
+
+def cycle(ids):
+    """Every node once, from the first, and back to it."""
+    return list(ids) + [ids[0]]
 
 
 def tour(ids):
@@ -33,11 +40,15 @@ class Tour(unittest.TestCase):
         nav = nav_common.Nav()
         nodes = nav_common.graph_nodes()
         ids = sorted(nodes)
+        kind = rospy.get_param("~legs", "all")
+        min_clearance = rospy.get_param("~min_clearance", 0.05)
         # start from the charging place (the robot stands next to it)
-        walk = tour([2] + [i for i in ids if i != 2])
+        order = [2] + [i for i in ids if i != 2]
+        walk = {"all": tour, "cycle": cycle}[kind](order)
         legs = list(zip(walk, walk[1:]))
-        self.assertEqual(len(legs), 72)
-        self.assertEqual(len(set(legs)), 72)
+        n = len(ids) * (len(ids) - 1) if kind == "all" else len(ids)
+        self.assertEqual(len(legs), n)
+        self.assertEqual(len(set(legs)), n)
         _, x, y = nodes[2][0], nodes[2][1], nodes[2][2]
         state, text, _ = nav.drive(x, y, 0.0)
         self.assertEqual(state, GoalStatus.SUCCEEDED, text)
@@ -55,8 +66,8 @@ class Tour(unittest.TestCase):
             if state != GoalStatus.SUCCEEDED or err > 0.25 or len(nav.collisions) != before:
                 failures.append("%d->%d: state %s '%s', %.2f m off, %d collisions" %
                                 (a, b, state, text, err, len(nav.collisions) - before))
-        rospy.loginfo("nav_tour: 72 goals, %d failed, time to goal mean %.1f s max %.1f s (simulated)",
-                      len(failures), sum(times) / len(times), max(times))
+        rospy.loginfo("nav_tour: %d goals, %d failed, time to goal mean %.1f s max %.1f s (simulated)",
+                      len(legs), len(failures), sum(times) / len(times), max(times))
         status = nav.sim_status(newer_than=rospy.get_time())
         rospy.loginfo("nav_tour: simulator: %d collisions, footprint clearance min %.3f m over %.1f m driven, "
                       "trajectory %s, lockstep %s, %d late answers, real-time factor %.1f",
@@ -66,7 +77,7 @@ class Tour(unittest.TestCase):
         self.assertEqual(nav.collisions, [])
         self.assertEqual(status.collisions, 0)
         # the configured safety margin (pepper::SAFETY_MARGIN) kept everywhere
-        self.assertGreaterEqual(status.min_clearance, 0.05)
+        self.assertGreaterEqual(status.min_clearance, min_clearance)
 
 
 if __name__ == "__main__":

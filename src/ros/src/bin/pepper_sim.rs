@@ -3,6 +3,7 @@
 //!
 //!     rosrun considerate pepper_sim [_initial_pose_x:=4.6 _initial_pose_y:=7.1 _initial_pose_a:=3.14]
 //!
+//! The world is the map file `~world` (map_server's YAML), else the map server's map.
 //! Subscribes `cmd_vel` (clamped to Pepper's limits; NaN/inf refused with a warning, the
 //! base stops); publishes `odom` (nav_msgs/Odometry, odom -> base_footprint), tf
 //! odom -> base_footprint, `scan` (61 naoqi-shaped beams in base_footprint, or
@@ -38,7 +39,7 @@ use std::time::{Duration, Instant};
 fn main() {
     rosrust::init("pepper_sim");
     considerate_ros::keep_sockets_low_latency();
-    let Some(grid) = wait_for_map(param("~use_map_topic", false)) else { return };
+    let Some(grid) = simulated_world().unwrap_or_else(|e| fail(e)) else { return };
     let (clock, why) = SimClock::new(param("/use_sim_time", false), lockstep::enabled(), now_s());
     if let Some(why) = why {
         rosrust::ros_err!("pepper_sim: {why}");
