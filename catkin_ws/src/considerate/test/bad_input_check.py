@@ -43,8 +43,11 @@ class BadInput(unittest.TestCase):
         # a free port below the ephemeral range (free_port.py says why)
         port = subprocess.check_output(["/usr/bin/python3", os.path.join(os.path.dirname(os.path.abspath(__file__)), "free_port.py")], text=True).strip()
         env["ROS_MASTER_URI"] = "http://localhost:" + port
-        for arg, f, words in [("map", "bad_resolution.yaml", CASES[2][2]),
-                              ("graph", "unknown_node_graph.yaml", CASES[4][2])]:
+        # a broken map is read by two nodes (map server and simulator), a graph by one; each
+        # says it in one line and stops (the second may be stopped by roslaunch before it reads
+        # the file: the first required node's death ends the launch)
+        for arg, f, words, readers in [("map", "bad_resolution.yaml", CASES[2][2], 2),
+                                       ("graph", "unknown_node_graph.yaml", CASES[4][2], 1)]:
             # Output to a file, and wait for roslaunch alone: when a required node dies
             # while roslaunch is still starting the others, roslaunch can leave the
             # master it started running, and that master would hold a pipe open.
@@ -66,7 +69,7 @@ class BadInput(unittest.TestCase):
                 log.seek(0)
                 out = log.read()
             error_lines = [l for l in out.splitlines() if all(w in l for w in words)]
-            self.assertEqual(len(error_lines), 1, out[-3000:])
+            self.assertTrue(1 <= len(error_lines) <= readers, out[-3000:])
             self.assertIn("exit code 1", out)
             # roslaunch reports the required node's death and exit status, then shuts down
             self.assertIn("REQUIRED process", out)
