@@ -27,9 +27,20 @@ pub const DEVEL_LINK: &str = "catkin_ws/upstream/devel";
 const SKIPPED: [&str; 4] =
     ["carrot_planner", "fake_localization", "move_slow_and_clear", "global_planner"];
 
-/// Everything that changes the build besides the sources and patches; part of the key.
-const RECIPE: &str = "catkin_make -DCMAKE_BUILD_TYPE=Release -DCATKIN_ENABLE_TESTING=OFF \
-                      -DPYTHON_EXECUTABLE=/usr/bin/python3 -j2; recipe 1";
+/// catkin_make's CMake options: with the patches and the commits, what the cache key hashes
+/// (the job count changes no output, so it is not among them).
+const CMAKE_ARGS: [&str; 3] = [
+    "-DCMAKE_BUILD_TYPE=Release",
+    "-DCATKIN_ENABLE_TESTING=OFF",
+    "-DPYTHON_EXECUTABLE=/usr/bin/python3",
+];
+
+/// The CMake options as given to catkin_make, the skipped packages included.
+fn cmake_args() -> Vec<String> {
+    let mut args: Vec<String> = CMAKE_ARGS.map(String::from).to_vec();
+    args.push(format!("-DCATKIN_BLACKLIST_PACKAGES={}", SKIPPED.join(";")));
+    args
+}
 
 /// What the build needs from Debian 12 beyond the project's own packages (the vendor
 /// README's list, plus Boost's program_options for slam_gmapping_replay).
@@ -114,8 +125,9 @@ fn key(patches: &[(String, PathBuf)]) -> Result<String> {
         h.update(folder.as_bytes());
         h.update(std::fs::read(p).map_err(Error::io(p))?);
     }
-    h.update(RECIPE.as_bytes());
-    h.update(SKIPPED.join(";").as_bytes());
+    for a in cmake_args() {
+        h.update(a.as_bytes());
+    }
     Ok(h.finalize().iter().take(8).map(|b| format!("{b:02x}")).collect())
 }
 
@@ -133,7 +145,8 @@ pub fn ensure(root: &Path) -> Result<PathBuf> {
     } else {
         let start = Instant::now();
         build(root, &cache, &ws, &patches)?;
-        std::fs::write(&done, format!("{RECIPE}\n")).map_err(Error::io(&done))?;
+        std::fs::write(&done, format!("catkin_make {}\n", cmake_args().join(" ")))
+            .map_err(Error::io(&done))?;
         say(&format!("built in {} s into {}", start.elapsed().as_secs(), ws.display()));
         remove_other_builds(&cache, &ws);
     }
@@ -180,12 +193,7 @@ fn build(root: &Path, cache: &Path, ws: &Path, patches: &[(String, PathBuf)]) ->
     let mut c = Command::new("/usr/bin/catkin_make");
     c.arg("-C")
         .arg(ws)
-        .args([
-            "-DCMAKE_BUILD_TYPE=Release",
-            "-DCATKIN_ENABLE_TESTING=OFF",
-            "-DPYTHON_EXECUTABLE=/usr/bin/python3",
-        ])
-        .arg(format!("-DCATKIN_BLACKLIST_PACKAGES={}", SKIPPED.join(";")))
+        .args(cmake_args())
         .arg(format!("-j{}", std::env::var("CARGO_BUILD_JOBS").unwrap_or_else(|_| "2".into())))
         // catkin's CMake code runs `python3`: it must be Debian's, which has catkin_pkg
         .env("PATH", format!("/usr/bin:/bin:{}", std::env::var("PATH").unwrap_or_default()))
