@@ -459,11 +459,15 @@ class Verbal(unittest.TestCase):
             for m in sent:
                 self.assertIn(m.id, known, "the planner never got instruction %d:\n%s" % (m.id, node.output()))
             self.assertEqual(known[sent[1].id].previous_id, sent[0].id)
-            # answered: the outbox empties and nothing more is sent
+            # answered: the outbox empties and nothing more is sent. The answer is
+            # "accepted", or "already holds" when the planner's first "accepted" went out
+            # before this node's subscription to it was connected and a re-send came back
+            # as a duplicate; either settles the instruction.
+            answers = ["accepted #%d" % sent[1].id, "already holds #%d" % sent[1].id]
             deadline = time.time() + TIMEOUT
-            while time.time() < deadline and "accepted #%d" % sent[1].id not in node.output():
+            while time.time() < deadline and not any(a in node.output() for a in answers):
                 time.sleep(0.1)
-            self.assertIn("accepted #%d" % sent[1].id, node.output())
+            self.assertTrue(any(a in node.output() for a in answers), node.output())
             with open(outbox) as f:
                 self.assertEqual(f.read().strip(), "[]")
         finally:
