@@ -23,6 +23,9 @@ pub const PACKAGES: &[&str] = &[
     "ros-move-base-msgs",
     "ros-tf2-msgs",
     "ros-map-msgs",
+    // dynamic_reconfigure's and diagnostics' messages (amcl's and move_base's interfaces)
+    "libdynamic-reconfigure-config-init-mutex-dev",
+    "ros-diagnostic-msgs",
     "ros-rosgraph-msgs",
     "ros-std-srvs",
     "python3-sensor-msgs",
@@ -31,6 +34,8 @@ pub const PACKAGES: &[&str] = &[
     "python3-map-msgs",
     "python3-std-srvs",
     "python3-actionlib",
+    "python3-dynamic-reconfigure",
+    "python3-diagnostic-msgs",
     // rosrun / rospack, and the package.xml files rospack needs for these message packages
     "rosbash",
     "libstd-srvs-dev",

@@ -23,6 +23,23 @@ impl OccupancyGrid {
         }
     }
 
+    /// What makes the grid unusable (a received one can be anything): None when its size
+    /// matches its data and its resolution and origin are finite and positive / finite.
+    pub fn defect(&self) -> Option<String> {
+        let cells = self.width as usize * self.height as usize;
+        if self.width == 0 || self.height == 0 {
+            Some(format!("it is empty ({} x {} cells)", self.width, self.height))
+        } else if self.data.len() != cells {
+            Some(format!("{} x {} cells but {} values", self.width, self.height, self.data.len()))
+        } else if !(self.resolution.is_finite() && self.resolution > 0.0) {
+            Some(format!("resolution {} is not a positive number", self.resolution))
+        } else if self.origin.iter().any(|v| !v.is_finite()) {
+            Some(format!("origin {:?} is not finite", self.origin))
+        } else {
+            None
+        }
+    }
+
     /// A free room of `width` x `height` cells with a one-cell wall around it and the cells
     /// `inner(x, y)` says are solid as well (occupied: 100, free: 0). For tests and examples.
     pub fn walled(
@@ -82,6 +99,18 @@ impl OccupancyGrid {
 #[cfg(test)]
 mod tests {
     use super::OccupancyGrid;
+
+    #[test]
+    fn a_grid_says_what_makes_it_unusable() {
+        let g = OccupancyGrid::new(3, 2, 0.05, [0.0, 0.0, 0.0], 0);
+        assert_eq!(g.defect(), None);
+        let short = OccupancyGrid { data: vec![0; 5], ..g.clone() };
+        assert_eq!(short.defect().unwrap(), "3 x 2 cells but 5 values");
+        let flat = OccupancyGrid { resolution: 0.0, ..g.clone() };
+        assert!(flat.defect().unwrap().contains("resolution 0"));
+        let empty = OccupancyGrid { width: 0, data: vec![], ..g };
+        assert!(empty.defect().unwrap().contains("empty"));
+    }
 
     #[test]
     fn a_walled_room_is_free_inside_its_border_and_inner_walls() {

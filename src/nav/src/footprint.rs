@@ -39,6 +39,23 @@ impl Footprint {
     pub fn circumscribed_radius(&self) -> f64 {
         self.offset_x.hypot(self.offset_y) + self.radius
     }
+
+    /// The disc grown by `padding` as a polygon of `n` corners placed at `pose` (x, y, yaw)
+    /// in its frame: what costmap_2d publishes on `footprint` (it makes 16 of a radius).
+    pub fn polygon(&self, pose: (f64, f64, f64), padding: f64, n: usize) -> Vec<(f64, f64)> {
+        let (c, s) = (pose.2.cos(), pose.2.sin());
+        let (cx, cy) = (
+            pose.0 + c * self.offset_x - s * self.offset_y,
+            pose.1 + s * self.offset_x + c * self.offset_y,
+        );
+        let r = self.radius + padding;
+        (0..n)
+            .map(|k| {
+                let a = std::f64::consts::TAU * k as f64 / n as f64;
+                (cx + r * a.cos(), cy + r * a.sin())
+            })
+            .collect()
+    }
 }
 
 /// A pose as (x, y, z, yaw); roll and pitch of the chain are taken as zero (a base).
@@ -107,6 +124,18 @@ mod tests {
     use super::*;
 
     const PEPPER: &str = include_str!("../../../catkin_ws/src/considerate/urdf/pepper.urdf");
+
+    #[test]
+    fn the_polygon_is_the_padded_disc_at_the_pose() {
+        let f = Footprint { radius: 0.2, offset_x: -0.1, offset_y: 0.0 };
+        let half_turn = std::f64::consts::PI;
+        let poly = f.polygon((1.0, 2.0, half_turn), 0.05, 16);
+        assert_eq!(poly.len(), 16);
+        // turned around, the disc centre is 0.1 m ahead in x
+        for (x, y) in poly {
+            assert!(((x - 1.1).hypot(y - 2.0) - 0.25).abs() < 1e-9);
+        }
+    }
 
     #[test]
     fn pepper_footprint_is_the_urdf_bumper_and_the_constants_agree() {

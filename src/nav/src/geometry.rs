@@ -74,6 +74,24 @@ impl Twist {
     }
 }
 
+/// The yaw of quaternion (x, y, z, w) as move_base accepts one: finite, not of length
+/// close to zero (squared length >= 1e-6), normalised (so a valid but non-unit quaternion
+/// is fine), and turning the vertical axis by less than move_base's 1e-3 (a tilted one is
+/// no planar heading). None otherwise.
+pub fn planar_yaw(x: f64, y: f64, z: f64, w: f64) -> Option<f64> {
+    let n2 = x * x + y * y + z * z + w * w;
+    if !n2.is_finite() || n2 < 1e-6 {
+        return None;
+    }
+    let n = n2.sqrt();
+    let (x, y, z, w) = (x / n, y / n, z / n, w / n);
+    // the z component of the rotated up vector is 1 - 2 (x^2 + y^2)
+    if 2.0 * (x * x + y * y) > 1e-3 {
+        return None;
+    }
+    Some((2.0 * (w * z + x * y)).atan2(1.0 - 2.0 * (y * y + z * z)))
+}
+
 /// Angle wrapped into (-pi, pi].
 pub fn normalize_angle(a: f64) -> f64 {
     let two_pi = std::f64::consts::TAU;
@@ -119,6 +137,22 @@ pub fn neighbours8(i: usize, w: usize, h: usize) -> impl Iterator<Item = (usize,
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn planar_yaw_normalises_and_refuses_what_move_base_refuses() {
+        let (s, c) = (0.3f64.sin(), 0.3f64.cos());
+        assert!((planar_yaw(0.0, 0.0, s, c).unwrap() - 0.6).abs() < 1e-12);
+        // ten times too long: the same heading
+        assert!((planar_yaw(0.0, 0.0, 10.0 * s, 10.0 * c).unwrap() - 0.6).abs() < 1e-12);
+        assert_eq!(planar_yaw(0.0, 0.0, 0.0, 0.0), None, "zero length");
+        assert_eq!(planar_yaw(f64::NAN, 0.0, 0.0, 1.0), None);
+        assert_eq!(planar_yaw(0.0, 0.0, 0.0, f64::INFINITY), None);
+        // rolled 90 degrees: the z axis is horizontal
+        let h = std::f64::consts::FRAC_1_SQRT_2;
+        assert_eq!(planar_yaw(h, 0.0, 0.0, h), None);
+        // a hair of tilt, as a rounded message has, is fine
+        assert!(planar_yaw(1e-4, 0.0, 0.0, 1.0).is_some());
+    }
     use std::f64::consts::PI;
 
     #[test]

@@ -35,6 +35,7 @@ pub mod odom_history;
 pub mod param_source;
 pub mod pepper;
 pub mod planner;
+pub mod reconfigure;
 pub mod rng;
 pub mod scan;
 pub mod sim;

@@ -1,4 +1,5 @@
 //! Shared helpers of the Considerate ROS nodes (rosrust).
+pub mod costmap_topics;
 pub mod deferred;
 pub mod error;
 pub mod instruction_msg;
@@ -6,6 +7,7 @@ pub mod junit;
 pub mod localizer_io;
 pub mod lockstep;
 pub mod lockstep_stepper;
+pub mod map_server_io;
 pub mod move_base_client;
 pub mod nav_common;
 pub mod nav_params;
@@ -15,6 +17,7 @@ pub mod params;
 pub mod persistent_ids;
 pub mod planner_markers;
 pub mod publish;
+pub mod reconfigure_server;
 pub mod ros_rate;
 pub mod scenario_io;
 pub mod sim_cameras_markers;

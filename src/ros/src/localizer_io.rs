@@ -1,13 +1,13 @@
 //! The localizer node's ROS side over considerate_nav::amcl::AmclNode: amcl's topics and
 //! services wired to it, its outputs as messages and log lines.
 use crate::deferred::{run_or_defer, Queued};
-use crate::error::Result;
+use crate::error::{Error, Result};
 use crate::lockstep::{Counted, Loop};
 use crate::nav_common::*;
-use crate::node::{advertise_latched, lock};
+use crate::node::{advertise, advertise_latched, lock};
 use crate::publish::SendLogged;
 use considerate_nav::amcl::{AmclNode, AmclOutput, InitialPose, Localizer};
-use rosrust_msg::{geometry_msgs, nav_msgs, sensor_msgs, std_srvs, tf2_msgs};
+use rosrust_msg::{diagnostic_msgs, geometry_msgs, nav_msgs, sensor_msgs, std_srvs, tf2_msgs};
 use std::sync::{Arc, Mutex};
 
 /// The node's state, shared with its callbacks; in lockstep scans and initial poses wait
@@ -88,8 +88,8 @@ pub struct Wiring {
     _services: Vec<rosrust::Service>,
 }
 
-/// odom and scan (counted), initialpose, and the services global_localization and
-/// request_nomotion_update, which act at once as amcl's do (their callers expect the effect
+/// odom and scan (counted), initialpose, and the services global_localization,
+/// request_nomotion_update and set_map, which act at once as amcl's do (their callers expect the effect
 /// when the call returns; in lockstep the filter changes only in turns, so the next turn
 /// sees it).
 pub fn wire(lp: &Loop, state: &State, pubs: &Arc<Pubs>) -> Result<Wiring> {
@@ -135,5 +135,81 @@ pub fn wire(lp: &Loop, state: &State, pubs: &Arc<Pubs>) -> Result<Wiring> {
         lock(&st).request_nomotion_update();
         Ok(std_srvs::EmptyRes {})
     })?;
-    Ok(Wiring { _subscribers: vec![odom, scan, init], _services: vec![global, nomotion] })
+    let (st, pb) = (state.clone(), pubs.clone());
+    let set_map = service::<nav_msgs::SetMap>("set_map", move |req| {
+        let success = match set_map(&st, &pb, &req) {
+            Ok(()) => true,
+            Err(e) => {
+                rosrust::ros_warn!("localizer: set_map: {e}; the map in use is kept");
+                false
+            }
+        };
+        Ok(nav_msgs::SetMapRes { success })
+    })?;
+    Ok(Wiring {
+        _subscribers: vec![odom, scan, init],
+        _services: vec![global, nomotion, set_map],
+    })
+}
+
+/// The set_map service: a usable map and an initial pose on it replace the map (at once,
+/// as amcl does).
+fn set_map(st: &State, pb: &Pubs, req: &nav_msgs::SetMapReq) -> Result<()> {
+    let grid = grid_of(&req.map);
+    if let Some(reason) = grid.defect() {
+        return Err(Error::Message { what: "the map".into(), reason });
+    }
+    let ip = &req.initial_pose;
+    let p = InitialPose::check(
+        &ip.header.frame_id,
+        &pb.global_frame,
+        pose2d(&ip.pose.pose),
+        &ip.pose.covariance,
+    )?;
+    let mut s = lock(st);
+    let out = s.set_map(grid, p)?;
+    pb.send(&s, out, rosrust::now());
+    Ok(())
+}
+
+/// amcl's diagnostic on /diagnostics, once a second: the standard deviations of the
+/// estimate against ~std_warn_level_x, _y, _yaw (amcl's 0.2 m, 0.2 m, 0.1 rad).
+pub fn diagnostics(node: &str, state: State) -> Result<std::thread::JoinHandle<()>> {
+    let publisher = advertise::<diagnostic_msgs::DiagnosticArray>("/diagnostics", 10)?;
+    let warn = (
+        param_f64("~std_warn_level_x", 0.2),
+        param_f64("~std_warn_level_y", 0.2),
+        param_f64("~std_warn_level_yaw", 0.1),
+    );
+    let name = format!("{}: Standard deviation", node.trim_start_matches('/'));
+    Ok(std::thread::spawn(move || {
+        let rate = rosrust::rate(1.0);
+        while rosrust::is_ok() {
+            let spread = lock(&state).spread(warn);
+            let value = |key: &str, v: f64| diagnostic_msgs::KeyValue {
+                key: key.to_string(),
+                value: format!("{v}"),
+            };
+            let (level, message) =
+                if spread.too_large { (diagnostic_msgs::DiagnosticStatus::WARN, "Too large") } else { (diagnostic_msgs::DiagnosticStatus::OK, "OK") };
+            publisher.send_logged(diagnostic_msgs::DiagnosticArray {
+                header: header("", rosrust::now()),
+                status: vec![diagnostic_msgs::DiagnosticStatus {
+                    level,
+                    name: name.clone(),
+                    message: message.to_string(),
+                    hardware_id: "none".to_string(),
+                    values: vec![
+                        value("std_x", spread.x),
+                        value("std_y", spread.y),
+                        value("std_yaw", spread.yaw),
+                        value("std_warn_level_x", warn.0),
+                        value("std_warn_level_y", warn.1),
+                        value("std_warn_level_yaw", warn.2),
+                    ],
+                }],
+            });
+            rate.sleep();
+        }
+    }))
 }

@@ -27,15 +27,10 @@ pub fn sec(t: &rosrust::Time) -> f64 {
     t.sec as f64 + t.nsec as f64 * 1e-9
 }
 
-/// Yaw of a quaternion; None when it is not finite or not close to unit length (move_base
-/// refuses such goals).
+/// Yaw of a quaternion, normalised first as move_base does; None when it is not finite, of
+/// length close to zero or tilted (move_base refuses such goals): `planar_yaw`.
 pub fn yaw_of(q: &geometry_msgs::Quaternion) -> Option<f64> {
-    let n = (q.x * q.x + q.y * q.y + q.z * q.z + q.w * q.w).sqrt();
-    if !n.is_finite() || (n - 1.0).abs() > 1e-2 {
-        return None;
-    }
-    let (x, y, z, w) = (q.x / n, q.y / n, q.z / n, q.w / n);
-    Some((2.0 * (w * z + x * y)).atan2(1.0 - 2.0 * (y * y + z * z)))
+    considerate_nav::geometry::planar_yaw(q.x, q.y, q.z, q.w)
 }
 
 /// Pose2D of a geometry_msgs/Pose (None for NaN or an invalid quaternion).
@@ -193,27 +188,37 @@ pub fn wait_for_map(use_map_topic: bool) -> Option<OccupancyGrid> {
     }
 }
 
-/// The newest map -> odom transform seen on /tf (what a tf listener would give for "now").
+/// The newest map -> odom transform seen on /tf or /tf_static (what a tf listener would
+/// give for "now"; a static one is what a fixed localization publishes).
 #[derive(Clone, Default)]
 pub struct MapToOdom(Arc<Mutex<Option<(Pose2D, f64)>>>);
 
 impl MapToOdom {
-    /// Subscribes /tf, counted for the lockstep loop, and keeps the transform from
-    /// `global_frame` to `odom_frame`.
+    /// Subscribes /tf, counted for the lockstep loop, and /tf_static (latched, not
+    /// counted), and keeps the transform from `global_frame` to `odom_frame`.
     pub fn listen_in(
         lp: &crate::lockstep::Loop,
         global_frame: &str,
         odom_frame: &str,
-    ) -> Result<(Self, rosrust::Subscriber)> {
+    ) -> Result<(Self, [rosrust::Subscriber; 2])> {
         let (me, cb) = Self::callback(global_frame, odom_frame);
-        Ok((me, lp.subscribe("/tf", 1000, cb)?))
+        let (_, static_cb) = Self::callback_into(me.clone(), global_frame, odom_frame);
+        let dynamic = lp.subscribe("/tf", 1000, cb)?;
+        Ok((me, [dynamic, subscribe("/tf_static", 100, static_cb)?]))
     }
 
     fn callback(
         global_frame: &str,
         odom_frame: &str,
     ) -> (Self, impl Fn(tf2_msgs::TFMessage) + Send + 'static) {
-        let me = MapToOdom::default();
+        Self::callback_into(MapToOdom::default(), global_frame, odom_frame)
+    }
+
+    fn callback_into(
+        me: MapToOdom,
+        global_frame: &str,
+        odom_frame: &str,
+    ) -> (Self, impl Fn(tf2_msgs::TFMessage) + Send + 'static) {
         let slot = me.0.clone();
         let (g, o) = (global_frame.to_string(), odom_frame.to_string());
         let cb = move |m: tf2_msgs::TFMessage| {

@@ -11,9 +11,10 @@ use considerate_nav::navigator::{
 };
 use considerate_nav::Pose2D;
 use rosrust_msg::actionlib_msgs::{GoalID, GoalStatus, GoalStatusArray};
+use crate::costmap_topics::CostmapTopics;
 use rosrust_msg::move_base_msgs::{
     MoveBaseActionFeedback, MoveBaseActionGoal, MoveBaseActionResult, MoveBaseFeedback,
-    MoveBaseGoal,
+    MoveBaseGoal, RecoveryStatus,
 };
 use rosrust_msg::{geometry_msgs, nav_msgs, sensor_msgs, std_srvs};
 use std::sync::{Arc, Mutex};
@@ -52,23 +53,45 @@ pub struct Pubs {
     feedback: rosrust::Publisher<MoveBaseActionFeedback>,
     result: rosrust::Publisher<MoveBaseActionResult>,
     cmd: Counted<geometry_msgs::Twist>,
-    global_plan: rosrust::Publisher<nav_msgs::Path>,
+    /// the global planner's plan (NavfnROS/plan) and the one DWA follows (its global_plan)
+    global_plans: [rosrust::Publisher<nav_msgs::Path>; 2],
     local_plan: rosrust::Publisher<nav_msgs::Path>,
+    current_goal: rosrust::Publisher<geometry_msgs::PoseStamped>,
+    recovery: rosrust::Publisher<RecoveryStatus>,
+    global_costmap: CostmapTopics,
+    local_costmap: CostmapTopics,
     global_frame: String,
 }
 
 impl Pubs {
-    /// cmd_vel counted for the lockstep loop; the plans for rviz under /considerate.
+    /// cmd_vel counted for the lockstep loop; everything else under move_base's names (the
+    /// plans under its navfn and DWA planners' names, which rviz configs written for
+    /// upstream expect).
     pub fn advertise(lp: &Loop, global_frame: &str) -> Result<Pubs> {
         Ok(Pubs {
             status: advertise("move_base/status", 10)?,
             feedback: advertise("move_base/feedback", 10)?,
             result: advertise("move_base/result", 10)?,
             cmd: lp.publish("cmd_vel", 10)?,
-            global_plan: advertise("/considerate/global_plan", 1)?,
-            local_plan: advertise("/considerate/local_plan", 1)?,
+            global_plans: [
+                advertise("move_base/NavfnROS/plan", 1)?,
+                advertise("move_base/DWAPlannerROS/global_plan", 1)?,
+            ],
+            local_plan: advertise("move_base/DWAPlannerROS/local_plan", 1)?,
+            current_goal: advertise("move_base/current_goal", 1)?,
+            recovery: advertise("move_base/recovery_status", 1)?,
+            // our one costmap is in the global frame; the local one is a window of it
+            global_costmap: CostmapTopics::advertise("move_base/global_costmap", global_frame)?,
+            local_costmap: CostmapTopics::advertise("move_base/local_costmap", global_frame)?,
             global_frame: global_frame.to_string(),
         })
+    }
+
+    /// Has someone new subscribed to a costmap (who must get the whole grid next)?
+    pub fn costmap_subscribed(&self) -> bool {
+        // both are asked: each remembers its own count
+        let g = self.global_costmap.new_subscriber();
+        self.local_costmap.new_subscriber() || g
     }
 
     /// Publish and say `out`, in order: results stamped `now` (when the goal ended), the
@@ -95,7 +118,30 @@ impl Pubs {
                     })
                 }
                 MoveBaseOutput::GlobalPlan(p) => {
-                    self.global_plan.send_logged(plan_msg(&p, &self.global_frame, stamp))
+                    for publisher in &self.global_plans {
+                        publisher.send_logged(plan_msg(&p, &self.global_frame, stamp))
+                    }
+                }
+                MoveBaseOutput::CurrentGoal(g) => {
+                    self.current_goal.send_logged(geometry_msgs::PoseStamped {
+                        header: header(&self.global_frame, stamp),
+                        pose: ros_pose(&g, 0.0),
+                    })
+                }
+                MoveBaseOutput::Recovery(r) => self.recovery.send_logged(RecoveryStatus {
+                    pose_stamped: geometry_msgs::PoseStamped {
+                        header: header(&self.global_frame, stamp),
+                        pose: ros_pose(&r.pose, 0.0),
+                    },
+                    current_recovery_number: r.index as u16,
+                    total_number_of_recoveries: r.total as u16,
+                    recovery_behavior_name: r.name,
+                }),
+                MoveBaseOutput::GlobalCostmap(g) => self.global_costmap.send(g, stamp),
+                MoveBaseOutput::LocalCostmap(g) => self.local_costmap.send(g, stamp),
+                MoveBaseOutput::Footprint(corners) => {
+                    self.global_costmap.send_footprint(&corners, stamp);
+                    self.local_costmap.send_footprint(&corners, stamp);
                 }
                 MoveBaseOutput::LocalPlan(p) => {
                     self.local_plan.send_logged(plan_msg(&p, &self.global_frame, stamp))
@@ -130,7 +176,8 @@ pub struct Wiring {
 }
 
 /// odom, scan (both counted), the action's goal and cancel, move_base_simple/goal (sent on
-/// as an action goal, as move_base does), ~make_plan and ~clear_costmaps.
+/// as an action goal, as move_base does), map, ~make_plan (also as ~NavfnROS/make_plan)
+/// and ~clear_costmaps.
 pub fn wire(lp: &Loop, state: &State, pubs: &Arc<Pubs>, m2o: &MapToOdom) -> Result<Wiring> {
     let st = state.clone();
     let odom = lp.subscribe("odom", 100, move |m: nav_msgs::Odometry| {
@@ -167,20 +214,22 @@ pub fn wire(lp: &Loop, state: &State, pubs: &Arc<Pubs>, m2o: &MapToOdom) -> Resu
             goal: MoveBaseGoal { target_pose: m },
         });
     })?;
-    let (st, mo) = (state.clone(), m2o.clone());
-    let make_plan = service::<nav_msgs::GetPlan>("~make_plan", move |req| {
-        let s = lock(&st);
-        let start = if req.start.header.frame_id.is_empty() {
-            PlanStart::Robot
-        } else {
-            PlanStart::Pose(pose2d(&req.start.pose))
-        };
-        let (plan, why) =
-            s.make_plan(start, pose2d(&req.goal.pose), mo.pose()).map_err(|e| e.to_string())?;
-        if let Some(e) = why {
-            rosrust::ros_warn!("move_base: make_plan: {e}");
+    // the same planner under move_base's name and under its global planner's (navfn's)
+    let plan_service = |name: &str| {
+        let (st, mo) = (state.clone(), m2o.clone());
+        service::<nav_msgs::GetPlan>(name, move |req| make_plan(&st, &mo, req))
+    };
+    let make_plan = plan_service("~make_plan")?;
+    let navfn_make_plan = plan_service("~NavfnROS/make_plan")?;
+    // a new map (change_map, SLAM) replaces the costmap's static map
+    let (st, pb) = (state.clone(), pubs.clone());
+    let map = subscribe("map", 1, move |m: nav_msgs::OccupancyGrid| {
+        let (grid, pb) = (grid_of(&m), pb.clone());
+        if let Some(e) = grid.defect() {
+            rosrust::ros_warn!("move_base: a map on 'map' is unusable ({e}); the costmap is kept");
+            return;
         }
-        Ok(nav_msgs::GetPlanRes { plan: plan_msg(&plan, &s.frames().global, rosrust::now()) })
+        run_or_defer(&st, move |s, now| pb.send(s.map(grid), now, time_from_sec(now)));
     })?;
     let st = state.clone();
     let clear = service::<std_srvs::Empty>("~clear_costmaps", move |_| {
@@ -188,7 +237,27 @@ pub fn wire(lp: &Loop, state: &State, pubs: &Arc<Pubs>, m2o: &MapToOdom) -> Resu
         Ok(std_srvs::EmptyRes {})
     })?;
     Ok(Wiring {
-        _subscribers: vec![odom, scan, goal, cancel, simple],
-        _services: vec![make_plan, clear],
+        _subscribers: vec![odom, scan, goal, cancel, simple, map],
+        _services: vec![make_plan, navfn_make_plan, clear],
     })
+}
+
+/// A ~make_plan request: from the robot when the start has no frame, else from the start.
+fn make_plan(
+    st: &State,
+    mo: &MapToOdom,
+    req: nav_msgs::GetPlanReq,
+) -> std::result::Result<nav_msgs::GetPlanRes, String> {
+    let s = lock(st);
+    let start = if req.start.header.frame_id.is_empty() {
+        PlanStart::Robot
+    } else {
+        PlanStart::Pose(pose2d(&req.start.pose))
+    };
+    let (plan, why) =
+        s.make_plan(start, pose2d(&req.goal.pose), mo.pose()).map_err(|e| e.to_string())?;
+    if let Some(e) = why {
+        rosrust::ros_warn!("move_base: make_plan: {e}");
+    }
+    Ok(nav_msgs::GetPlanRes { plan: plan_msg(&plan, &s.frames().global, rosrust::now()) })
 }

@@ -10,7 +10,65 @@ pub fn fail(msg: impl std::fmt::Display) -> ! {
     let name =
         std::path::Path::new(&program).file_name().and_then(|n| n.to_str()).unwrap_or("node");
     eprintln!("{name}: {msg}");
+    if rosrust::is_initialized() {
+        leave_master();
+    }
     std::process::exit(1);
+}
+
+/// `rosrust::init(name)`, and a guard that takes the node off the master when it drops
+/// (main returning after Ctrl-C / roslaunch's SIGINT): rosrust unregisters a publisher,
+/// subscriber or service only when its last handle drops, and handles held by callbacks
+/// or threads never do, which left the node in `rosnode list` refusing pings. Hold it in
+/// main's first binding (`let _registration = node::init(..)`) so it drops last.
+pub fn init(name: &str) -> Registration {
+    rosrust::init(name);
+    Registration
+}
+
+pub struct Registration;
+
+impl Drop for Registration {
+    fn drop(&mut self) {
+        leave_master();
+    }
+}
+
+/// Unregister every publication, subscription and service the master holds for this node
+/// (what roscpp does at shutdown). Best effort: a master that is gone has nothing to undo.
+pub fn leave_master() {
+    let (name, api) = (rosrust::name(), rosrust::uri());
+    let Ok(master) = rosrust::api::Master::new(&master_uri(), &name, &api) else { return };
+    let Ok(state) = master.get_system_state() else { return };
+    let state = rosrust::api::SystemState::from(state);
+    let ours = |nodes: &[String]| nodes.iter().any(|n| *n == name);
+    // the results say whether there was anything to undo; either way it is gone
+    for t in &state.publishers {
+        if ours(&t.connections) {
+            let _ = master.unregister_publisher(&t.name);
+        }
+    }
+    for t in &state.subscribers {
+        if ours(&t.connections) {
+            let _ = master.unregister_subscriber(&t.name);
+        }
+    }
+    for t in &state.services {
+        if ours(&t.connections) {
+            if let Ok(uri) = master.lookup_service(&t.name) {
+                let _ = master.unregister_service(&t.name, &uri);
+            }
+        }
+    }
+}
+
+/// The master's URI as rosrust resolved it: `__master:=` on the command line, else
+/// ROS_MASTER_URI, else the default.
+fn master_uri() -> String {
+    let from_args = std::env::args().find_map(|a| a.strip_prefix("__master:=").map(str::to_string));
+    from_args
+        .or_else(|| std::env::var("ROS_MASTER_URI").ok())
+        .unwrap_or_else(|| "http://localhost:11311/".to_string())
 }
 
 /// The ROS clock (simulated when /use_sim_time is true) in seconds.

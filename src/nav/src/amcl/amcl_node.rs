@@ -2,11 +2,13 @@
 //! odometry at the scan's stamp, a constant beam count, when to publish the estimate and
 //! tf map -> odom), how it takes an initial pose (frame, covariance), and its services.
 //! The node turns the outputs into messages.
-use crate::amcl::Localizer;
+use crate::amcl::{AmclParams, LikelihoodField, Localizer};
 use crate::error::{Error, Result};
 use crate::geometry::{Pose2D, Twist};
 use crate::odom_history::OdomHistory;
 use crate::scan::LaserScan;
+use considerate_map::OccupancyGrid;
+use std::sync::Arc;
 
 /// How far from a scan's stamp its odometry may be, s.
 pub const ODOM_TOLERANCE: f64 = 0.2;
@@ -64,12 +66,26 @@ pub struct AmclNode {
     /// the beam count of the first scan: amcl's sensor model is built for it
     expected_beams: Option<usize>,
     tf_broadcast: bool,
+    /// the map the likelihood field is built on (to rebuild it for new parameters)
+    map: Option<OccupancyGrid>,
 }
 
 impl AmclNode {
     /// `tf_broadcast`: publish map -> odom (amcl's `tf_broadcast`).
     pub fn new(loc: Localizer, tf_broadcast: bool) -> Self {
-        AmclNode { loc, odom: OdomHistory::default(), expected_beams: None, tf_broadcast }
+        AmclNode {
+            loc,
+            odom: OdomHistory::default(),
+            expected_beams: None,
+            tf_broadcast,
+            map: None,
+        }
+    }
+
+    /// The map the localizer's field was built on.
+    pub fn with_map(mut self, map: OccupancyGrid) -> Self {
+        self.map = Some(map);
+        self
     }
 
     pub fn localizer(&self) -> &Localizer {
@@ -134,6 +150,53 @@ impl AmclNode {
     pub fn request_nomotion_update(&mut self) {
         self.loc.request_nomotion_update();
     }
+
+    /// The set_map service: a new map and where to start on it. Err: the pose is unusable
+    /// there; the filter keeps its map.
+    pub fn set_map(&mut self, map: OccupancyGrid, p: InitialPose) -> Result<Vec<AmclOutput>> {
+        let max_dist = self.loc.params().laser_likelihood_max_dist;
+        let field = Arc::new(LikelihoodField::new(&map, max_dist));
+        self.loc.set_map(field, p.pose, p.covariance)?;
+        let (x, y, a) = (p.pose.x, p.pose.y, p.pose.theta);
+        let text = format!(
+            "new map ({}x{} cells), initial pose ({x:.2}, {y:.2}, {a:.2})",
+            map.width, map.height
+        );
+        self.map = Some(map);
+        Ok(vec![AmclOutput::Info(text), AmclOutput::Estimate])
+    }
+
+    /// New parameters (dynamic_reconfigure), at once; a changed laser_likelihood_max_dist
+    /// rebuilds the likelihood field on the map.
+    pub fn reconfigure(&mut self, params: AmclParams) {
+        let rebuild =
+            params.laser_likelihood_max_dist != self.loc.params().laser_likelihood_max_dist;
+        let field = match (&self.map, rebuild) {
+            (Some(m), true) => {
+                Some(Arc::new(LikelihoodField::new(m, params.laser_likelihood_max_dist)))
+            }
+            _ => None,
+        };
+        self.loc.reconfigure(params, field);
+    }
+
+    /// amcl's diagnostic "Standard deviation": the estimate's standard deviations of x, y
+    /// and yaw, and whether one is above its warning level.
+    pub fn spread(&self, warn: (f64, f64, f64)) -> Spread {
+        let c = &self.loc.estimate().covariance;
+        let (x, y, yaw) =
+            (c[0][0].max(0.0).sqrt(), c[1][1].max(0.0).sqrt(), c[2][2].max(0.0).sqrt());
+        Spread { x, y, yaw, too_large: x > warn.0 || y > warn.1 || yaw > warn.2 }
+    }
+}
+
+/// The spread of the estimate (amcl's "Standard deviation" diagnostic).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Spread {
+    pub x: f64,
+    pub y: f64,
+    pub yaw: f64,
+    pub too_large: bool,
 }
 
 #[cfg(test)]

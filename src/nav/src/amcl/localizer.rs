@@ -128,6 +128,37 @@ impl Localizer {
         Ok(())
     }
 
+    /// The set_map service: a new map (its likelihood field), and the filter restarted
+    /// around `pose` on it. On an error (the pose is not free space there) nothing changes.
+    pub fn set_map(
+        &mut self,
+        field: Arc<LikelihoodField>,
+        pose: Pose2D,
+        cov: [[f64; 3]; 3],
+    ) -> Result<()> {
+        let old = std::mem::replace(&mut self.field, field);
+        let r = self.set_initial_pose(pose, cov);
+        if r.is_err() {
+            self.field = old;
+        }
+        r
+    }
+
+    /// New parameters (dynamic_reconfigure): the filter goes on with its particles (KLD
+    /// sampling brings their number within the new bounds at the next resampling); `field`
+    /// replaces the likelihood field when laser_likelihood_max_dist changed.
+    pub fn reconfigure(&mut self, params: AmclParams, field: Option<Arc<LikelihoodField>>) {
+        if let Some(f) = field {
+            self.field = f;
+        }
+        self.params = params;
+    }
+
+    /// The likelihood field the filter weighs scans on.
+    pub fn field(&self) -> &Arc<LikelihoodField> {
+        &self.field
+    }
+
     /// The global_localization service: particles spread uniformly over the free space.
     pub fn global_localization(&mut self) {
         let n = self.params.max_particles;

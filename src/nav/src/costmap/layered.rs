@@ -40,7 +40,9 @@ impl Costmap {
             .data
             .iter()
             .map(|&v| {
-                if v >= params.lethal_threshold {
+                if !params.static_layer_enabled {
+                    FREE_SPACE
+                } else if v >= params.lethal_threshold {
                     LETHAL_OBSTACLE
                 } else if v < 0 && params.track_unknown_space {
                     NO_INFORMATION

@@ -11,10 +11,12 @@
 //! Both move_base planners read this one costmap; the "local costmap" that the ROS node
 //! publishes is a rolling window of it ([`Costmap::window`]).
 
+pub mod grid_diff;
 pub mod layered;
 pub mod params;
 pub mod raytrace;
 
+pub use grid_diff::{Grid, GridDiff, GridSend};
 pub use layered::Costmap;
 pub use params::CostmapParams;
 

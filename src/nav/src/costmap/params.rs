@@ -16,6 +16,8 @@ pub struct CostmapParams {
     pub lethal_threshold: i8,
     /// clear the obstacle layer under the robot's footprint (footprint_clearing_enabled)
     pub footprint_clearing_enabled: bool,
+    /// the map's walls count (static_layer/enabled); off: only what the laser sees
+    pub static_layer_enabled: bool,
 }
 
 impl Default for CostmapParams {
@@ -31,6 +33,7 @@ impl Default for CostmapParams {
             track_unknown_space: false,
             lethal_threshold: 100,
             footprint_clearing_enabled: true,
+            static_layer_enabled: true,
         }
     }
 }

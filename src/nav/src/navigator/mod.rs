@@ -22,7 +22,10 @@ pub mod status;
 
 pub use collision_monitor::{CollisionMonitor, MonitorParams, Verdict};
 pub use goal_tracker::{GoalTracker, TrackedGoal};
-pub use move_base_node::{Frames, GoalRequest, MoveBaseNode, MoveBaseOutput, PlanStart};
+pub use move_base_node::{
+    CostmapPublishing, Frames, GoalRequest, MoveBaseNode, MoveBaseOutput, PlanStart,
+    RecoveryStarted,
+};
 pub use params::NavParams;
 pub use recovery::RecoveryBehavior;
 pub use state_machine::{NavOutput, Navigator};

@@ -4,13 +4,16 @@
 //! cmd_vel while a goal is active and one zero command when it ends, feedback, the global
 //! plan when it changed, the local plan while driving, the status list at 5 Hz. The node
 //! turns the outputs into messages, in order.
+use crate::costmap::{Grid, GridDiff, GridSend};
 use crate::error::{Error, Result};
 use crate::geometry::{Pose2D, Twist};
 use crate::navigator::goal_tracker::{code, GoalTracker, TrackedGoal};
-use crate::navigator::{GoalStatus, Navigator};
+use crate::navigator::{GoalStatus, NavParams, Navigator};
 use crate::odom_history::OdomHistory;
+use crate::param_source::ParamSource;
 use crate::scan::LaserScan;
 use crate::time;
+use considerate_map::OccupancyGrid;
 
 /// actionlib's status_frequency (5 Hz) as a period, s.
 pub const STATUS_PERIOD: f64 = 0.2;
@@ -46,6 +49,52 @@ pub enum PlanStart {
     Pose(Option<Pose2D>),
 }
 
+/// How often the costmaps and the footprint are published, and the size of the local
+/// costmap (costmap_2d's `publish_frequency` of each, `local_costmap/width`). Our
+/// navigator keeps one costmap; the local one is its rolling window about the robot.
+#[derive(Debug, Clone, PartialEq)]
+pub struct CostmapPublishing {
+    /// Hz; 0: never
+    pub global_hz: f64,
+    /// Hz (the footprint too); 0: never
+    pub local_hz: f64,
+    /// side of the local window, m
+    pub local_size: f64,
+    /// what the published footprint is grown by (costmap_2d's footprint_padding), m
+    pub footprint_padding: f64,
+}
+
+impl Default for CostmapPublishing {
+    /// What config/ros_nav gives upstream: 1 Hz, 2 Hz, 4 m.
+    fn default() -> Self {
+        CostmapPublishing { global_hz: 1.0, local_hz: 2.0, local_size: 4.0, footprint_padding: 0.0 }
+    }
+}
+
+impl CostmapPublishing {
+    pub fn read(src: &dyn ParamSource) -> Self {
+        let d = CostmapPublishing::default();
+        CostmapPublishing {
+            global_hz: src.f64("global_costmap/publish_frequency", d.global_hz).max(0.0),
+            local_hz: src.f64("local_costmap/publish_frequency", d.local_hz).max(0.0),
+            local_size: src.f64("local_costmap/width", d.local_size).max(0.1),
+            footprint_padding: src
+                .f64("local_costmap/footprint_padding", d.footprint_padding)
+                .max(0.0),
+        }
+    }
+}
+
+/// A recovery behaviour that started (move_base_msgs/RecoveryStatus).
+#[derive(Debug, Clone, PartialEq)]
+pub struct RecoveryStarted {
+    pub pose: Pose2D,
+    /// 0-based, as move_base counts
+    pub index: usize,
+    pub total: usize,
+    pub name: String,
+}
+
 /// What the node publishes or says, in this order.
 #[derive(Debug, Clone, PartialEq)]
 pub enum MoveBaseOutput {
@@ -56,6 +105,16 @@ pub enum MoveBaseOutput {
     Feedback(TrackedGoal, Pose2D),
     GlobalPlan(Vec<Pose2D>),
     LocalPlan(Vec<Pose2D>),
+    /// ~current_goal: a goal accepted, in the global frame
+    CurrentGoal(Pose2D),
+    /// ~recovery_status
+    Recovery(RecoveryStarted),
+    /// ~global_costmap/costmap or costmap_updates
+    GlobalCostmap(GridSend),
+    /// ~local_costmap/costmap or costmap_updates
+    LocalCostmap(GridSend),
+    /// ~{global,local}_costmap/footprint: the footprint polygon at the robot's pose
+    Footprint(Vec<(f64, f64)>),
     /// move_base/status
     StatusList(Vec<TrackedGoal>),
     Info(String),
@@ -77,6 +136,8 @@ use MoveBaseOutput as Out;
 
 pub struct MoveBaseNode {
     nav: Navigator,
+    /// the static map the costmap is built on
+    map: OccupancyGrid,
     goals: GoalTracker,
     odom: OdomHistory,
     frames: Frames,
@@ -85,19 +146,41 @@ pub struct MoveBaseNode {
     /// the global plan last published: its length and end
     last_plan: (usize, Pose2D),
     last_status: f64,
+    publishing: CostmapPublishing,
+    global_costmap: GridDiff,
+    local_costmap: GridDiff,
+    last_global_costmap: f64,
+    last_local_costmap: f64,
 }
 
 impl MoveBaseNode {
-    pub fn new(nav: Navigator, frames: Frames) -> Self {
+    pub fn new(params: NavParams, map: OccupancyGrid, frames: Frames) -> Self {
         MoveBaseNode {
-            nav,
+            nav: Navigator::new(params, &map),
+            map,
             goals: GoalTracker::new(),
             odom: OdomHistory::default(),
             frames,
             was_active: false,
             last_plan: (usize::MAX, Pose2D::new(f64::NAN, 0.0, 0.0)),
             last_status: f64::NEG_INFINITY,
+            publishing: CostmapPublishing::default(),
+            global_costmap: GridDiff::default(),
+            local_costmap: GridDiff::default(),
+            last_global_costmap: f64::NEG_INFINITY,
+            last_local_costmap: f64::NEG_INFINITY,
         }
+    }
+
+    pub fn with_publishing(mut self, p: CostmapPublishing) -> Self {
+        self.publishing = p;
+        self
+    }
+
+    /// The next costmaps go out whole (someone new subscribed).
+    pub fn resend_costmaps(&mut self) {
+        self.global_costmap.resend_full();
+        self.local_costmap.resend_full();
     }
 
     pub fn navigator(&self) -> &Navigator {
@@ -110,6 +193,31 @@ impl MoveBaseNode {
     /// The ~clear_costmaps service.
     pub fn clear_costmaps(&mut self) {
         self.nav.clear_costmaps();
+    }
+
+    /// A map on `map` (map_server's first one, a change_map, a SLAM update): a different
+    /// one replaces the costmap's static map.
+    pub fn map(&mut self, map: OccupancyGrid) -> Vec<Out> {
+        if map == self.map {
+            return vec![];
+        }
+        self.nav.set_map(&map);
+        let text = format!(
+            "new map: {}x{} cells at {} m/cell, origin ({:.2}, {:.2})",
+            map.width, map.height, map.resolution, map.origin[0], map.origin[1]
+        );
+        self.map = map;
+        vec![Out::Info(text)]
+    }
+
+    /// New parameters (dynamic_reconfigure), applied at once.
+    pub fn reconfigure(&mut self, params: NavParams, publishing: CostmapPublishing) {
+        self.nav.reconfigure(params, &self.map);
+        self.publishing = publishing;
+    }
+
+    pub fn publishing(&self) -> &CostmapPublishing {
+        &self.publishing
     }
 
     /// Odometry stamped `stamp`.
@@ -151,6 +259,7 @@ impl MoveBaseNode {
             Ok(goal) => match self.nav.set_goal(goal, now) {
                 Ok(()) => {
                     self.goals.activate(&id);
+                    out.push(Out::CurrentGoal(goal));
                     let from =
                         self.robot(map_to_odom).map_or("no pose yet".to_string(), |(p, _)| {
                             format!("{:.6}, {:.6}, {:.6}", p.x, p.y, p.theta)
@@ -239,7 +348,28 @@ impl MoveBaseNode {
             self.last_status = now;
             out.push(Out::StatusList(self.goals.status_list(now).to_vec()));
         }
+        self.publish_costmaps(now, map_to_odom, &mut out);
         out
+    }
+
+    /// The costmaps and footprint, each at its publish_frequency.
+    fn publish_costmaps(&mut self, now: f64, map_to_odom: Option<Pose2D>, out: &mut Vec<Out>) {
+        let p = &self.publishing;
+        if due(now, &mut self.last_global_costmap, p.global_hz) {
+            if let Some(g) = self.global_costmap.send(Grid::of_costmap(self.nav.costmap())) {
+                out.push(Out::GlobalCostmap(g));
+            }
+        }
+        let Some((pose, _)) = self.robot(map_to_odom) else { return };
+        if due(now, &mut self.last_local_costmap, p.local_hz) {
+            let (size, pad) = (p.local_size, p.footprint_padding);
+            let window = Grid::of_window(self.nav.costmap(), pose.x, pose.y, size);
+            if let Some(g) = self.local_costmap.send(window) {
+                out.push(Out::LocalCostmap(g));
+            }
+            let footprint = self.nav.params().monitor.footprint;
+            out.push(Out::Footprint(footprint.polygon((pose.x, pose.y, pose.theta), pad, 16)));
+        }
     }
 
     /// A control step with the robot at `map_to_odom` composed with `odom`.
@@ -263,6 +393,9 @@ impl MoveBaseNode {
                 if let Some((i, r)) = step.recovery_started {
                     let name = r.name(self.nav.params().conservative_reset_dist);
                     out.push(Out::Warn(format!("recovery behaviour {i} ({name})")));
+                    let total = self.nav.params().recovery_behaviors().len();
+                    let name = name.to_string();
+                    out.push(Out::Recovery(RecoveryStarted { pose, index: i, total, name }));
                 }
             }
             st => {
@@ -300,6 +433,19 @@ impl MoveBaseNode {
     }
 }
 
+/// Is a period of `hz` over since `*last` (then `*last` becomes `now`)? A clock that went
+/// back restarts the period; 0 Hz is never.
+fn due(now: f64, last: &mut f64, hz: f64) -> bool {
+    if hz <= 0.0 {
+        return false;
+    }
+    if time::reached(now - *last, 1.0 / hz) || now < *last {
+        *last = now;
+        return true;
+    }
+    false
+}
+
 /// A goal ended: its result, and a warning when it failed.
 fn finished(g: TrackedGoal, out: &mut Vec<Out>) {
     let how = match g.status {
@@ -315,14 +461,12 @@ fn finished(g: TrackedGoal, out: &mut Vec<Out>) {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::navigator::NavParams;
-    use considerate_map::OccupancyGrid;
 
     /// 6 m x 4 m, walled; the robot's odom frame is the map's shifted by (1, 0).
     fn node() -> MoveBaseNode {
         let g = OccupancyGrid::walled(120, 80, 0.05, [0.0, 0.0, 0.0], |_, _| false);
         let frames = Frames { global: "map".into(), odom: "odom".into() };
-        let mut n = MoveBaseNode::new(Navigator::new(NavParams::pepper(), &g), frames);
+        let mut n = MoveBaseNode::new(NavParams::pepper(), g, frames);
         n.odom(0.0, Pose2D::new(0.0, 2.0, 0.0), Twist::ZERO);
         n
     }
@@ -347,7 +491,7 @@ mod tests {
         let mut n = node();
         let out = n.goal(goal("a", "/odom", Some(Pose2D::new(2.0, 2.0, 0.0))), M2O, 1.0);
         assert!(
-            matches!(&out[..], [Out::Info(t)] if t == "goal (3.00, 2.00, 0.00) at t = 1.00, from (1.000000, 2.000000, 0.000000)"),
+            matches!(&out[..], [Out::CurrentGoal(g), Out::Info(t)] if *g == Pose2D::new(3.0, 2.0, 0.0) && t == "goal (3.00, 2.00, 0.00) at t = 1.00, from (1.000000, 2.000000, 0.000000)"),
             "{out:?}"
         );
         assert_eq!(n.navigator().goal(), Some(Pose2D::new(3.0, 2.0, 0.0)));
@@ -375,7 +519,8 @@ mod tests {
     #[test]
     fn driving_commands_feedback_plans_and_a_zero_command_at_the_end() {
         let mut n = node();
-        assert!(matches!(&n.step(0.0, M2O)[..], [Out::StatusList(l)] if l.is_empty()));
+        let first = n.step(0.0, M2O);
+        assert!(matches!(&first[0], Out::StatusList(l) if l.is_empty()), "{first:?}");
         n.goal(goal("a", "map", Some(Pose2D::new(3.0, 2.0, 0.0))), M2O, 0.0);
         assert!(
             matches!(&n.step(0.1, None)[..], [Out::WarnRepeated(w)] if w.contains("tf map -> odom"))
@@ -399,6 +544,58 @@ mod tests {
         assert_eq!(out[1], Out::Cmd(Twist::ZERO));
         assert_eq!(n.step(2.1, M2O).first(), Some(&Out::Cmd(Twist::ZERO)), "once after a goal");
         assert!(!n.step(2.2, M2O).iter().any(|o| matches!(o, Out::Cmd(_))));
+    }
+
+    #[test]
+    fn costmaps_whole_then_changes_at_their_rates_and_the_footprint_with_the_local_one() {
+        let mut n = node();
+        let costmaps = |out: &[Out]| {
+            out.iter()
+                .filter_map(|o| match o {
+                    Out::GlobalCostmap(g) => Some(("global", matches!(g, GridSend::Full(_)))),
+                    Out::LocalCostmap(g) => Some(("local", matches!(g, GridSend::Full(_)))),
+                    Out::Footprint(f) => Some(("footprint", f.len() == 16)),
+                    _ => None,
+                })
+                .collect::<Vec<_>>()
+        };
+        assert_eq!(
+            costmaps(&n.step(0.0, M2O)),
+            [("global", true), ("local", true), ("footprint", true)]
+        );
+        // 2 Hz: the window again at 0.5 s, unchanged (so no update), the footprint anyway
+        assert_eq!(costmaps(&n.step(0.1, M2O)), []);
+        assert_eq!(costmaps(&n.step(0.5, M2O)), [("footprint", true)]);
+        // a wall seen in front: at the next periods, only the changed box
+        let scan = LaserScan {
+            angle_min: -0.1,
+            angle_increment: 0.1,
+            range_min: 0.1,
+            range_max: 5.0,
+            ranges: vec![1.0; 3],
+        };
+        n.odom(1.0, Pose2D::new(0.0, 2.0, 0.0), Twist::ZERO);
+        n.scan(1.0, &scan, M2O);
+        let out = n.step(1.0, M2O);
+        assert!(out.iter().any(|o| matches!(o, Out::GlobalCostmap(GridSend::Update { .. }))));
+        assert!(out.iter().any(|o| matches!(o, Out::LocalCostmap(GridSend::Update { .. }))));
+        n.resend_costmaps();
+        let out = costmaps(&n.step(2.0, M2O));
+        assert_eq!(out, [("global", true), ("local", true), ("footprint", true)]);
+    }
+
+    #[test]
+    fn a_new_map_replaces_the_costmap_the_same_one_does_nothing() {
+        let mut n = node();
+        let same = n.map.clone();
+        assert!(n.map(same).is_empty());
+        // a wall across the middle: no plan through it any more
+        let walled = OccupancyGrid::walled(120, 80, 0.05, [0.0, 0.0, 0.0], |x, _| x == 60);
+        let out = n.map(walled);
+        assert!(matches!(&out[..], [Out::Info(t)] if t.starts_with("new map: 120x80")));
+        let to = Some(Pose2D::new(4.0, 2.0, 0.0));
+        let (plan, _) = n.make_plan(PlanStart::Robot, to, M2O).unwrap();
+        assert!(plan.is_empty());
     }
 
     #[test]

@@ -90,6 +90,10 @@ impl NavParams {
         let (c, p, w) = (&d.costmap, &d.planner, &d.dwa);
         let gc = |n: &str, v: f64| src.f64(&format!("global_costmap/{n}"), v);
         let gcb = |n: &str, v: bool| src.bool(&format!("global_costmap/{n}"), v);
+        // a layer's parameter under the layer (costmap_2d's plugins), else the costmap's
+        // own (its pre-plugin names)
+        let layer = |l: &str, n: &str, v: f64| gc(&format!("{l}/{n}"), gc(n, v));
+        let layer_b = |l: &str, n: &str, v: bool| gcb(&format!("{l}/{n}"), gcb(n, v));
         let gp = |n: &str, v: f64| src.f64(&format!("GlobalPlanner/{n}"), v);
         let dw = |n: &str, v: f64| src.f64(&format!("DWAPlannerROS/{n}"), v);
         let du = |n: &str, v: usize| src.count(&format!("DWAPlannerROS/{n}"), v);
@@ -115,15 +119,21 @@ impl NavParams {
             },
             costmap: CostmapParams {
                 robot_radius: gc("robot_radius", c.robot_radius),
-                inflation_radius: gc("inflation_radius", c.inflation_radius),
-                cost_scaling_factor: gc("cost_scaling_factor", c.cost_scaling_factor),
-                obstacle_range: gc("obstacle_range", c.obstacle_range),
-                raytrace_range: gc("raytrace_range", c.raytrace_range),
+                inflation_radius: layer("inflation_layer", "inflation_radius", c.inflation_radius),
+                cost_scaling_factor: layer(
+                    "inflation_layer",
+                    "cost_scaling_factor",
+                    c.cost_scaling_factor,
+                ),
+                obstacle_range: layer("obstacle_layer", "obstacle_range", c.obstacle_range),
+                raytrace_range: layer("obstacle_layer", "raytrace_range", c.raytrace_range),
                 track_unknown_space: gcb("track_unknown_space", c.track_unknown_space),
-                footprint_clearing_enabled: gcb(
+                footprint_clearing_enabled: layer_b(
+                    "obstacle_layer",
                     "footprint_clearing_enabled",
                     c.footprint_clearing_enabled,
                 ),
+                static_layer_enabled: gcb("static_layer/enabled", c.static_layer_enabled),
                 ..c.clone()
             },
             planner: PlannerParams {

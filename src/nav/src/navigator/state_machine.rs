@@ -205,6 +205,39 @@ impl Navigator {
         self.costmap.reset_obstacles();
     }
 
+    /// A new map (map_server's change_map, a SLAM update): the costmap is built on it and a
+    /// goal being driven to is planned again, on the new map, at the next step.
+    pub fn set_map(&mut self, map: &OccupancyGrid) {
+        self.costmap = Costmap::new(map, self.params.costmap.clone());
+        self.replan();
+    }
+
+    /// New parameters (dynamic_reconfigure), applied at once: the local planner, the
+    /// recoveries and the collision monitor take theirs; changed costmap parameters rebuild
+    /// the costmap on `map` (the laser's obstacles come back with the next scans). A goal
+    /// being driven to is planned again.
+    pub fn reconfigure(&mut self, params: NavParams, map: &OccupancyGrid) {
+        if params.costmap != self.params.costmap {
+            self.costmap = Costmap::new(map, params.costmap.clone());
+        }
+        if params.dwa != self.params.dwa {
+            self.local = LocalPlanner::new(params.dwa.clone());
+        }
+        if params.monitor != self.params.monitor {
+            self.monitor = CollisionMonitor::new(params.monitor.clone());
+        }
+        self.behaviors = params.recovery_behaviors();
+        self.recovery_index = self.recovery_index.min(self.behaviors.len());
+        self.params = params;
+        self.replan();
+    }
+
+    fn replan(&mut self) {
+        if self.state == NavState::Controlling {
+            self.state = NavState::Planning;
+        }
+    }
+
     /// One control period at time `now` with the robot's map-frame pose and body velocity.
     pub fn step(&mut self, now: f64, pose: &Pose2D, vel: &Twist) -> NavOutput {
         let mut out = NavOutput {

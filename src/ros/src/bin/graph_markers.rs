@@ -97,7 +97,7 @@ fn main() {
             std::process::exit(1);
         }
     };
-    rosrust::init("graph_markers");
+    let _registration = considerate_ros::node::init("graph_markers");
     let frame_id: String =
         rosrust::param("~frame_id").and_then(|p| p.get().ok()).unwrap_or_else(|| "map".into());
     let publisher = advertise_latched::<visualization_msgs::MarkerArray>("/considerate/markers", 1)

@@ -26,7 +26,7 @@ fn movable_joints(urdf: &str) -> Result<Vec<String>, String> {
 }
 
 fn main() {
-    rosrust::init("joint_state_publisher");
+    let _registration = considerate_ros::node::init("joint_state_publisher");
     let urdf: String = match rosrust::param("robot_description").and_then(|p| p.get().ok()) {
         Some(u) => u,
         None => {

@@ -16,7 +16,9 @@
 use considerate_nav::amcl::{AmclNode, AmclParams, LikelihoodField, Localizer};
 use considerate_nav::sim::Wake;
 use considerate_ros::deferred::{run_deferred, Queued};
-use considerate_ros::localizer_io::{wire, Pubs};
+use considerate_nav::reconfigure::amcl_server;
+use considerate_ros::localizer_io::{diagnostics, wire, Pubs};
+use considerate_ros::reconfigure_server::serve;
 use considerate_ros::lockstep::{self, Loop, Member};
 use considerate_ros::nav_common::*;
 use considerate_ros::nav_params::PrivateParams;
@@ -24,7 +26,7 @@ use considerate_ros::node::{fail, lock};
 use std::sync::{Arc, Mutex};
 
 fn main() {
-    rosrust::init("localizer");
+    let _registration = considerate_ros::node::init("localizer");
     considerate_ros::keep_sockets_low_latency();
     let p = AmclParams::read(&PrivateParams);
     let global_frame: String = param("~global_frame_id", "map".to_string());
@@ -45,11 +47,23 @@ fn main() {
         p.initial_pose_a
     );
     let lockstep_on = lockstep::enabled();
-    let state = Arc::new(Mutex::new(Queued::new(AmclNode::new(loc, tf_broadcast), lockstep_on)));
+    let tables = vec![amcl_server(&p)];
+    let node = AmclNode::new(loc, tf_broadcast).with_map(grid);
+    let state = Arc::new(Mutex::new(Queued::new(node, lockstep_on)));
     let lp = Loop::new();
     let pubs = Pubs::advertise(&lp, &global_frame, &odom_frame, tolerance);
     let pubs = Arc::new(pubs.unwrap_or_else(|e| fail(e)));
     let _wiring = wire(&lp, &state, &pubs).unwrap_or_else(|e| fail(e));
+    let _diagnostics = diagnostics(&rosrust::name(), state.clone()).unwrap_or_else(|e| fail(e));
+    // dynamic_reconfigure: the parameters are read again, by the same code, and applied
+    let st = state.clone();
+    let reread = move || {
+        let p = AmclParams::read(&PrivateParams);
+        let tables = vec![amcl_server(&p)];
+        lock(&st).reconfigure(p);
+        tables
+    };
+    let _reconfigure = serve("localizer", tables, Box::new(reread)).unwrap_or_else(|e| fail(e));
 
     // the initial estimate, latched, before the first scan
     pubs.estimate(lock(&state).localizer(), rosrust::now());

@@ -21,7 +21,7 @@
 //! goals, cancels and scans that arrived are applied at the start of the turn, at the turn's
 //! simulated time, so what it does never depends on when a message happened to arrive
 //! (docs/ros.md, "Lockstep").
-use considerate_nav::navigator::{Frames, MoveBaseNode, NavParams, Navigator};
+use considerate_nav::navigator::{CostmapPublishing, Frames, MoveBaseNode, NavParams};
 use considerate_nav::sim::Wake;
 use considerate_ros::deferred::{run_deferred, Queued};
 use considerate_ros::lockstep::{self, Loop, Member};
@@ -29,13 +29,17 @@ use considerate_ros::nav_common::*;
 use considerate_ros::nav_params::PrivateParams;
 use considerate_ros::navigator_io::{wire, Pubs};
 use considerate_ros::node::{fail, lock};
+use considerate_ros::reconfigure_server::serve;
+use considerate_nav::reconfigure::move_base_servers;
 use considerate_ros::ros_rate::Rate;
 use std::sync::{Arc, Mutex};
 
 fn main() {
-    rosrust::init("move_base");
+    let _registration = considerate_ros::node::init("move_base");
     considerate_ros::keep_sockets_low_latency();
-    let p = NavParams::read(&PrivateParams, robot_footprint("move_base"));
+    let footprint = robot_footprint("move_base");
+    let p = NavParams::read(&PrivateParams, footprint);
+    let publishing = CostmapPublishing::read(&PrivateParams);
     let frames = Frames {
         global: param("~global_costmap/global_frame", "map".to_string()),
         odom: param("~odom_frame_id", "odom".to_string()),
@@ -51,17 +55,29 @@ fn main() {
     );
     let lockstep_on = lockstep::enabled();
     let lp = Loop::new();
-    let node = MoveBaseNode::new(Navigator::new(p.clone(), &grid), frames.clone());
+    let tables = move_base_servers(&p, &publishing);
+    let node = MoveBaseNode::new(p.clone(), grid, frames.clone()).with_publishing(publishing);
     let state = Arc::new(Mutex::new(Queued::new(node, lockstep_on)));
     let pubs = Arc::new(Pubs::advertise(&lp, &frames.global).unwrap_or_else(|e| fail(e)));
     let (m2o, _tf_sub) =
         MapToOdom::listen_in(&lp, &frames.global, &frames.odom).unwrap_or_else(|e| fail(e));
     let _wiring = wire(&lp, &state, &pubs, &m2o).unwrap_or_else(|e| fail(e));
+    // dynamic_reconfigure: the parameters are read again, by the same code, and applied
+    let st = state.clone();
+    let reread = move || {
+        let p = NavParams::read(&PrivateParams, footprint);
+        let publishing = CostmapPublishing::read(&PrivateParams);
+        let tables = move_base_servers(&p, &publishing);
+        lock(&st).reconfigure(p, publishing);
+        tables
+    };
+    let _reconfigure = serve("move_base", tables, Box::new(reread)).unwrap_or_else(|e| fail(e));
 
     // the control loop on the ROS clock (simulated when /use_sim_time is true); free-running
-    // only: a sim-time Rate waits for the first /clock
-    let period = 1.0 / p.controller_frequency;
-    let mut rate = (!lockstep_on).then(|| Rate::new(p.controller_frequency));
+    // only: a sim-time Rate waits for the first /clock. controller_frequency may be
+    // reconfigured: the period is the one in force.
+    let mut hz = p.controller_frequency;
+    let mut rate = (!lockstep_on).then(|| Rate::new(hz));
     let mut member = lockstep_on.then(|| {
         Member::new(&lp, Wake::NextStep, &[]).unwrap_or_else(|e| fail(format!("lockstep: {e}")))
     });
@@ -75,9 +91,18 @@ fn main() {
         let now = sec(&stamp);
         {
             let mut s = lock(&state);
+            if pubs.costmap_subscribed() {
+                s.resend_costmaps();
+            }
             run_deferred(&mut *s, now);
             pubs.send(s.step(now, m2o.pose()), now, stamp);
+            let in_force = s.navigator().params().controller_frequency;
+            if in_force != hz {
+                hz = in_force;
+                rate = rate.map(|_| Rate::new(hz));
+            }
         }
+        let period = 1.0 / hz;
         match (member.as_ref(), turn) {
             (Some(m), Some(t)) => m.done(t, Wake::At(t.stamp + period)),
             _ => {

@@ -17,7 +17,7 @@ use considerate_ros::publish::SendLogged;
 use rosrust_msg::{nav_msgs, tf2_msgs};
 
 fn main() {
-    rosrust::init("odom_tf_relay");
+    let _registration = considerate_ros::node::init("odom_tf_relay");
     considerate_ros::keep_sockets_low_latency();
     let odom_frame: String = param("~odom_frame_id", "odom".to_string());
     let base_frame: String = param("~base_frame_id", "base_footprint".to_string());

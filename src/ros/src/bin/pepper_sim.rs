@@ -37,7 +37,7 @@ use std::sync::Arc;
 use std::time::{Duration, Instant};
 
 fn main() {
-    rosrust::init("pepper_sim");
+    let _registration = considerate_ros::node::init("pepper_sim");
     considerate_ros::keep_sockets_low_latency();
     let Some(grid) = simulated_world().unwrap_or_else(|e| fail(e)) else { return };
     let (clock, why) = SimClock::new(param("/use_sim_time", false), lockstep::enabled(), now_s());

@@ -49,7 +49,7 @@ fn main() {
         DayScript::from_yaml_str(&text).unwrap_or_else(|e| exit(1, format!("{path}: {e}")));
     let mut day = DayPlayer::new(script);
 
-    rosrust::init("scenario_player");
+    let _registration = considerate_ros::node::init("scenario_player");
     let planner: String = param("~planner", "best".to_string());
     let timeout: f64 = param_f64("~timeout", 3600.0);
     let ns: String = param("~move_base_ns", "move_base".to_string());

@@ -75,7 +75,7 @@ fn subscribe_pose(topic: &str) -> (rosrust::Subscriber, PoseSlot) {
 }
 
 fn main() {
-    rosrust::init("sim_cameras");
+    let _registration = considerate_ros::node::init("sim_cameras");
     let default_people = concat!(
         env!("CARGO_MANIFEST_DIR"),
         "/../../catkin_ws/src/considerate/maps/household_people_sim.yaml"

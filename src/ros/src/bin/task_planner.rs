@@ -28,7 +28,7 @@ use std::sync::{Arc, Mutex};
 use std::time::{Duration, Instant};
 
 fn main() {
-    rosrust::init("task_planner");
+    let _registration = considerate_ros::node::init("task_planner");
     considerate_ros::keep_sockets_low_latency();
     let p = Params::read().unwrap_or_else(|e| fail(e));
     let graph = p.graph().unwrap_or_else(|e| fail(e));

@@ -62,7 +62,7 @@ fn open(p: &Params, ids: PersistentIds) -> considerate_ros::error::Result<State>
 }
 
 fn main() {
-    rosrust::init("verbal_perception");
+    let _registration = considerate_ros::node::init("verbal_perception");
     let p = Params::read().unwrap_or_else(|e| fail(e));
     let ids = PersistentIds::open(p.id_file.clone(), unix_s()).unwrap_or_else(|e| fail(e));
     let state = Arc::new(Mutex::new(open(&p, ids).unwrap_or_else(|e| fail(e))));

@@ -100,7 +100,7 @@ impl Node {
 }
 
 fn main() {
-    rosrust::init("vision_perception");
+    let _registration = considerate_ros::node::init("vision_perception");
     let settings = Settings::read().unwrap_or_else(|e| fail(e));
     let knowledge = Knowledge::load().unwrap_or_else(|e| fail(e));
     let outputs = Outputs::advertise(&settings).unwrap_or_else(|e| fail(e));

@@ -17,7 +17,7 @@ use samples::{human, instruction, status};
 type TestCase = (&'static str, fn() -> Result<(), String>);
 
 fn main() {
-    rosrust::init("msgs_exchange_test");
+    let _registration = considerate_ros::node::init("msgs_exchange_test");
     let cases: [TestCase; 5] = [
         ("constants_match_the_msg_files", constants_match_the_msg_files),
         ("instruction_round_trip", instruction_round_trip),
