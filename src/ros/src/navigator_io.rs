@@ -57,6 +57,8 @@ pub struct Pubs {
     global_plans: [rosrust::Publisher<nav_msgs::Path>; 2],
     local_plan: rosrust::Publisher<nav_msgs::Path>,
     current_goal: rosrust::Publisher<geometry_msgs::PoseStamped>,
+    trajectory_cloud: rosrust::Publisher<sensor_msgs::PointCloud2>,
+    cost_cloud: rosrust::Publisher<sensor_msgs::PointCloud2>,
     recovery: rosrust::Publisher<RecoveryStatus>,
     global_costmap: CostmapTopics,
     local_costmap: CostmapTopics,
@@ -79,6 +81,8 @@ impl Pubs {
             ],
             local_plan: advertise("move_base/DWAPlannerROS/local_plan", 1)?,
             current_goal: advertise("move_base/current_goal", 1)?,
+            trajectory_cloud: advertise("move_base/DWAPlannerROS/trajectory_cloud", 1)?,
+            cost_cloud: advertise("move_base/DWAPlannerROS/cost_cloud", 1)?,
             recovery: advertise("move_base/recovery_status", 1)?,
             // our one costmap is in the global frame; the local one is a window of it
             global_costmap: CostmapTopics::advertise("move_base/global_costmap", global_frame)?,
@@ -137,6 +141,18 @@ impl Pubs {
                     total_number_of_recoveries: r.total as u16,
                     recovery_behavior_name: r.name,
                 }),
+                MoveBaseOutput::TrajectoryCloud(points) => {
+                    let names = ["x", "y", "z", "theta", "cost"];
+                    let planar = points.iter().map(|p| [p[0], p[1], 0.0, p[2], p[3]]);
+                    let cloud = point_cloud(&self.global_frame, stamp, &names, planar);
+                    self.trajectory_cloud.send_logged(cloud)
+                }
+                MoveBaseOutput::CostCloud(points) => {
+                    let names = ["x", "y", "z", "path_cost", "goal_cost", "occ_cost", "total_cost"];
+                    let planar = points.iter().map(|p| [p[0], p[1], 0.0, p[2], p[3], p[4], p[5]]);
+                    let cloud = point_cloud(&self.global_frame, stamp, &names, planar);
+                    self.cost_cloud.send_logged(cloud)
+                }
                 MoveBaseOutput::GlobalCostmap(g) => self.global_costmap.send(g, stamp),
                 MoveBaseOutput::LocalCostmap(g) => self.local_costmap.send(g, stamp),
                 MoveBaseOutput::Footprint(corners) => {
@@ -260,4 +276,43 @@ fn make_plan(
         rosrust::ros_warn!("move_base: make_plan: {e}");
     }
     Ok(nav_msgs::GetPlanRes { plan: plan_msg(&plan, &s.frames().global, rosrust::now()) })
+}
+
+/// An unorganised PointCloud2 of float32 fields `names`, one point per row.
+pub fn point_cloud<const N: usize>(
+    frame: &str,
+    stamp: rosrust::Time,
+    names: &[&str; N],
+    rows: impl Iterator<Item = [f64; N]>,
+) -> sensor_msgs::PointCloud2 {
+    let fields = names
+        .iter()
+        .enumerate()
+        .map(|(i, n)| sensor_msgs::PointField {
+            name: n.to_string(),
+            offset: 4 * i as u32,
+            datatype: sensor_msgs::PointField::FLOAT32,
+            count: 1,
+        })
+        .collect();
+    let mut data = vec![];
+    let mut width = 0;
+    for row in rows {
+        for v in row {
+            data.extend_from_slice(&(v as f32).to_le_bytes());
+        }
+        width += 1;
+    }
+    let point_step = 4 * N as u32;
+    sensor_msgs::PointCloud2 {
+        header: header(frame, stamp),
+        height: 1,
+        width,
+        fields,
+        is_bigendian: false,
+        point_step,
+        row_step: point_step * width,
+        data,
+        is_dense: true,
+    }
 }

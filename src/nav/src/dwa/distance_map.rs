@@ -83,6 +83,15 @@ impl DistanceMap {
             .then(|| cy as usize * self.w + cx as usize)
     }
 
+    /// Every cell of the window: its centre and its distance as [`Self::at`] gives it.
+    pub fn cells(&self) -> impl Iterator<Item = (f64, f64, Option<f64>)> + '_ {
+        self.dist.iter().enumerate().map(|(i, d)| {
+            let x = self.origin.0 + ((self.x0 + i % self.w) as f64 + 0.5) * self.resolution;
+            let y = self.origin.1 + ((self.y0 + i / self.w) as f64 + 0.5) * self.resolution;
+            (x, y, d.is_finite().then_some(*d as f64 * self.resolution))
+        })
+    }
+
     /// Distance in metres from the point's cell to the nearest seed; None outside the
     /// window or when unreachable.
     pub fn at(&self, x: f64, y: f64) -> Option<f64> {

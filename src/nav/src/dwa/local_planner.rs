@@ -12,8 +12,23 @@ pub struct Trajectory {
     pub cost: f64,
 }
 
+/// What DWA shows of its search when asked (its publish_traj_pc, publish_cost_grid_pc).
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct SearchClouds {
+    /// record `trajectories`
+    pub record_trajectories: bool,
+    /// record `cost_grid`
+    pub record_cost_grid: bool,
+    /// every pose of every scored trajectory of the last cycle: x, y, theta, cost
+    pub trajectories: Vec<[f64; 4]>,
+    /// every reachable cell of the last cycle's window: x, y, path, goal, occupancy and
+    /// total cost
+    pub cost_grid: Vec<[f64; 6]>,
+}
+
 pub struct LocalPlanner {
     params: DwaParams,
+    clouds: SearchClouds,
     plan: Vec<Pose2D>,
     /// index of the plan pose closest to the robot
     progress: usize,
@@ -24,7 +39,30 @@ pub struct LocalPlanner {
 
 impl LocalPlanner {
     pub fn new(params: DwaParams) -> Self {
-        LocalPlanner { params, plan: vec![], progress: 0, latched: false, best: None }
+        LocalPlanner {
+            params,
+            clouds: SearchClouds::default(),
+            plan: vec![],
+            progress: 0,
+            latched: false,
+            best: None,
+        }
+    }
+
+    /// Record the search's clouds (costs CPU; off by default, as DWA's).
+    pub fn record_clouds(&mut self, trajectories: bool, cost_grid: bool) {
+        self.clouds.record_trajectories = trajectories;
+        self.clouds.record_cost_grid = cost_grid;
+        if !trajectories {
+            self.clouds.trajectories.clear();
+        }
+        if !cost_grid {
+            self.clouds.cost_grid.clear();
+        }
+    }
+
+    pub fn clouds(&self) -> &SearchClouds {
+        &self.clouds
     }
 
     pub fn params(&self) -> &DwaParams {
@@ -108,6 +146,18 @@ impl LocalPlanner {
         let (vx0, vx1) = window(vel.vx, p.acc_lim_x, p.min_vel_x, p.max_vel_x);
         let (vy0, vy1) = window(vel.vy, p.acc_lim_y, p.min_vel_y, p.max_vel_y);
         let (w0, w1) = window(vel.wz, p.acc_lim_theta, -p.max_vel_theta, p.max_vel_theta);
+        self.clouds.trajectories.clear();
+        self.clouds.cost_grid.clear();
+        if self.clouds.record_cost_grid {
+            let occ = |x: f64, y: f64| costmap.cost_at(x, y) as f64;
+            let grid = path_map.cells().zip(goal_map.cells()).filter_map(|((x, y, dp), (_, _, dg))| {
+                let (dp, dg) = (dp?, dg?);
+                let o = occ(x, y);
+                let total = p.path_distance_bias * dp + p.goal_distance_bias * dg + p.occdist_scale * o;
+                Some([x, y, dp, dg, o, total])
+            });
+            self.clouds.cost_grid.extend(grid);
+        }
         let mut best: Option<Trajectory> = None;
         for vx in samples(vx0, vx1, p.vx_samples) {
             for vy in samples(vy0, vy1, p.vy_samples) {
@@ -143,6 +193,10 @@ impl LocalPlanner {
                         let fp = path_map.at(fx, fy).unwrap_or(dp + p.forward_point_distance);
                         let fg = goal_map.at(fx, fy).unwrap_or(dg + p.forward_point_distance);
                         cost += p.path_distance_bias * fp + p.goal_distance_bias * fg;
+                    }
+                    if self.clouds.record_trajectories {
+                        let points = poses.iter().map(|q| [q.x, q.y, q.theta, cost]);
+                        self.clouds.trajectories.extend(points);
                     }
                     if best.as_ref().is_none_or(|b| cost < b.cost) {
                         best = Some(Trajectory { vel: v, poses, cost });

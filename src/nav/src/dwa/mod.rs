@@ -20,5 +20,5 @@ pub mod distance_map;
 pub mod local_planner;
 pub mod params;
 
-pub use local_planner::{LocalPlanner, Trajectory};
+pub use local_planner::{LocalPlanner, SearchClouds, Trajectory};
 pub use params::DwaParams;

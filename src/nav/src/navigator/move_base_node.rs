@@ -62,12 +62,23 @@ pub struct CostmapPublishing {
     pub local_size: f64,
     /// what the published footprint is grown by (costmap_2d's footprint_padding), m
     pub footprint_padding: f64,
+    /// DWA's trajectory cloud and cost grid cloud every control period
+    /// (DWAPlannerROS/publish_traj_pc, publish_cost_grid_pc; off as upstream's)
+    pub trajectory_cloud: bool,
+    pub cost_cloud: bool,
 }
 
 impl Default for CostmapPublishing {
     /// What config/ros_nav gives upstream: 1 Hz, 2 Hz, 4 m.
     fn default() -> Self {
-        CostmapPublishing { global_hz: 1.0, local_hz: 2.0, local_size: 4.0, footprint_padding: 0.0 }
+        CostmapPublishing {
+            global_hz: 1.0,
+            local_hz: 2.0,
+            local_size: 4.0,
+            footprint_padding: 0.0,
+            trajectory_cloud: false,
+            cost_cloud: false,
+        }
     }
 }
 
@@ -81,6 +92,8 @@ impl CostmapPublishing {
             footprint_padding: src
                 .f64("local_costmap/footprint_padding", d.footprint_padding)
                 .max(0.0),
+            trajectory_cloud: src.bool("DWAPlannerROS/publish_traj_pc", d.trajectory_cloud),
+            cost_cloud: src.bool("DWAPlannerROS/publish_cost_grid_pc", d.cost_cloud),
         }
     }
 }
@@ -115,6 +128,10 @@ pub enum MoveBaseOutput {
     LocalCostmap(GridSend),
     /// ~{global,local}_costmap/footprint: the footprint polygon at the robot's pose
     Footprint(Vec<(f64, f64)>),
+    /// ~DWAPlannerROS/trajectory_cloud: x, y, theta, cost of every scored pose
+    TrajectoryCloud(Vec<[f64; 4]>),
+    /// ~DWAPlannerROS/cost_cloud: x, y, path, goal, occupancy, total cost of every cell
+    CostCloud(Vec<[f64; 6]>),
     /// move_base/status
     StatusList(Vec<TrackedGoal>),
     Info(String),
@@ -173,6 +190,7 @@ impl MoveBaseNode {
     }
 
     pub fn with_publishing(mut self, p: CostmapPublishing) -> Self {
+        self.nav.record_clouds(p.trajectory_cloud, p.cost_cloud);
         self.publishing = p;
         self
     }
@@ -213,6 +231,7 @@ impl MoveBaseNode {
     /// New parameters (dynamic_reconfigure), applied at once.
     pub fn reconfigure(&mut self, params: NavParams, publishing: CostmapPublishing) {
         self.nav.reconfigure(params, &self.map);
+        self.nav.record_clouds(publishing.trajectory_cloud, publishing.cost_cloud);
         self.publishing = publishing;
     }
 
@@ -387,6 +406,13 @@ impl MoveBaseNode {
         match &step.status {
             GoalStatus::Active => {
                 out.push(Out::Cmd(step.cmd_vel));
+                let clouds = self.nav.search_clouds();
+                if self.publishing.trajectory_cloud {
+                    out.push(Out::TrajectoryCloud(clouds.trajectories.clone()));
+                }
+                if self.publishing.cost_cloud {
+                    out.push(Out::CostCloud(clouds.cost_grid.clone()));
+                }
                 if let Some(g) = self.goals.active() {
                     out.push(Out::Feedback(g.clone(), pose));
                 }
@@ -582,6 +608,26 @@ mod tests {
         n.resend_costmaps();
         let out = costmaps(&n.step(2.0, M2O));
         assert_eq!(out, [("global", true), ("local", true), ("footprint", true)]);
+    }
+
+    #[test]
+    fn dwa_search_clouds_only_when_asked() {
+        let on = CostmapPublishing { trajectory_cloud: true, cost_cloud: true, ..Default::default() };
+        for (publishing, expect) in [(CostmapPublishing::default(), false), (on, true)] {
+            let mut n = node().with_publishing(publishing);
+            n.goal(goal("a", "map", Some(Pose2D::new(4.0, 2.0, 0.0))), M2O, 0.0);
+            let (mut traj, mut grid) = (0, 0);
+            for k in 1..5 {
+                for o in n.step(k as f64 * 0.1, M2O) {
+                    match o {
+                        Out::TrajectoryCloud(t) => traj += t.len(),
+                        Out::CostCloud(g) => grid += g.len(),
+                        _ => {}
+                    }
+                }
+            }
+            assert_eq!((traj > 100, grid > 100), (expect, expect), "{traj} {grid}");
+        }
     }
 
     #[test]

@@ -111,6 +111,15 @@ impl Navigator {
         self.local.local_plan()
     }
     /// Names of the recovery behaviours run for the current goal, in order.
+    /// Record DWA's search clouds (trajectories, cost grid) from the next cycle on.
+    pub fn record_clouds(&mut self, trajectories: bool, cost_grid: bool) {
+        self.local.record_clouds(trajectories, cost_grid);
+    }
+
+    pub fn search_clouds(&self) -> &crate::dwa::SearchClouds {
+        self.local.clouds()
+    }
+
     pub fn recoveries_run(&self) -> &[&'static str] {
         &self.recoveries_run
     }
@@ -221,7 +230,13 @@ impl Navigator {
             self.costmap = Costmap::new(map, params.costmap.clone());
         }
         if params.dwa != self.params.dwa {
+            let c = self.local.clouds();
+            let (t, g) = (c.record_trajectories, c.record_cost_grid);
             self.local = LocalPlanner::new(params.dwa.clone());
+            self.local.record_clouds(t, g);
+            if let Some(plan) = &self.plan {
+                self.local.set_plan(plan.poses.clone());
+            }
         }
         if params.monitor != self.params.monitor {
             self.monitor = CollisionMonitor::new(params.monitor.clone());
