@@ -148,7 +148,12 @@ fn dispatch(command: &str, args: &[String]) -> Result<()> {
         "rviz-nav-shot" => {
             let out =
                 args.first().ok_or_else(|| Error::Usage("rviz-nav-shot needs OUT.png".into()))?;
-            rviz::nav_shot(&root, &paths::absolute(Path::new(out)), number(args, 1, 14)?)
+            let backend = match args.get(2).map(String::as_str) {
+                None | Some("considerate") => "considerate",
+                Some("ros") => "ros",
+                Some(b) => return Err(Error::Usage(format!("{b}: the backend is considerate or ros"))),
+            };
+            rviz::nav_shot(&root, &paths::absolute(Path::new(out)), number(args, 1, 14)?, backend)
         }
         "nav-cpu-bench" => nav_cpu_bench::run(&root, number(args, 0, 120)?),
         "upstream" => {

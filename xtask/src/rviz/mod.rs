@@ -4,7 +4,8 @@
 //!   check         the map and the robot drawn (test.sh's check)
 //!   planner-shot  the household day on a sped-up clock: reward ripple, plan, robot
 //!   vision-shot   vision:=true, the robot looking at Carol: the annotated camera pane
-//!   nav-shot      the robot mid-route with plans, particle cloud and laser
+//!   nav-shot      the robot mid-route with plans, costmaps, footprint, particle cloud and
+//!                 laser, on either navigation backend
 
 mod headless;
 mod nav_shot;
@@ -22,7 +23,7 @@ pub const USAGE: &str =
     "cargo xtask rviz-check [OUT.png]           (default $TMPDIR/considerate_rviz_check.png)
 cargo xtask rviz-planner-shot [OUT.png] [WAIT]   (default WAIT 25 s)
 cargo xtask rviz-vision-shot [OUT.png] [WAIT]    (default WAIT 25 s)
-cargo xtask rviz-nav-shot OUT.png [WAIT]         (default WAIT 14 s)";
+cargo xtask rviz-nav-shot OUT.png [WAIT [BACKEND]] (default WAIT 14 s, BACKEND considerate; or ros)";
 
 /// Passes when test/rviz_pixels.py finds the map and the robot drawn (pixels, not just a
 /// file); the last screenshot is kept in `out`.

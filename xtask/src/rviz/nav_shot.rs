@@ -1,6 +1,7 @@
 //! The robot mid-route in rviz: a goal from the alley to the kitchen on
 //! move_base_simple/goal (rviz's 2D Nav Goal topic), and `wait` seconds later a screenshot
-//! showing the global and local plans, the particle cloud, the laser and Pepper. 2 s before
+//! showing the global and local plans, the costmaps and the footprint, the particle cloud,
+//! the laser and Pepper, on either navigation backend. 2 s before
 //! the shot an operator's 2D Pose Estimate at the true pose with 0.4 m of doubt spreads the
 //! particle cloud so it can be seen next to the robot. Passes when the screenshot exists
 //! and the robot has left its start pose.
@@ -22,10 +23,11 @@ const TRUE_POSE: &str = "/base_pose_ground_truth/pose/pose";
 /// x of the start pose, as rostopic prints it: still there means the robot did not drive
 const START_X_LINE: &str = "x: 4.6";
 
-pub fn nav_shot(root: &Path, out: &Path, wait: u64) -> Result<()> {
+/// `backend`: sim.launch's nav_backend (considerate or ros).
+pub fn nav_shot(root: &Path, out: &Path, wait: u64, backend: &str) -> Result<()> {
     let h = Headless::start(root, "rviz_nav_shot", &["rostopic"])?;
     let shot = h.sandbox.file("shot.png");
-    let launch = h.sim_launch(&[])?;
+    let launch = h.sim_launch(&[&format!("nav_backend:={backend}")])?;
     for _ in 0..60 {
         sleep(Duration::from_secs(1));
         let topics = cmd::stdout_within(&mut rostopic(&h, &["list"]), Duration::from_secs(10))
