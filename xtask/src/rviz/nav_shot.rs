@@ -24,10 +24,28 @@ const TRUE_POSE: &str = "/base_pose_ground_truth/pose/pose";
 const START_X_LINE: &str = "x: 4.6";
 
 /// `backend`: sim.launch's nav_backend (considerate or ros).
+/// The rviz config `text` with the GlobalCostmap display enabled.
+fn with_global_costmap(text: &str) -> String {
+    let Some(at) = text.find("Name: GlobalCostmap") else { return text.to_string() };
+    let start = text[..at].rfind("- Alpha:").unwrap_or(at);
+    let end = text[at..].find("\n    - ").map_or(text.len(), |e| at + e);
+    let display = text[start..end].replace("Enabled: false", "Enabled: true").replace("Value: false", "Value: true");
+    format!("{}{display}{}", &text[..start], &text[end..])
+}
+
 pub fn nav_shot(root: &Path, out: &Path, wait: u64, backend: &str) -> Result<()> {
     let h = Headless::start(root, "rviz_nav_shot", &["rostopic"])?;
     let shot = h.sandbox.file("shot.png");
-    let launch = h.sim_launch(&[&format!("nav_backend:={backend}")])?;
+    // the project's rviz config with the global costmap display on (off by default: it
+    // tints the whole map)
+    let config = h.sandbox.file("nav_shot.rviz");
+    let text = std::fs::read_to_string(root.join("rviz/considerate.rviz"))
+        .map_err(Error::io(&root.join("rviz/considerate.rviz")))?;
+    std::fs::write(&config, with_global_costmap(&text)).map_err(Error::io(&config))?;
+    let launch = h.sim_launch(&[
+        &format!("nav_backend:={backend}"),
+        &format!("rviz_config:={}", config.display()),
+    ])?;
     for _ in 0..60 {
         sleep(Duration::from_secs(1));
         let topics = cmd::stdout_within(&mut rostopic(&h, &["list"]), Duration::from_secs(10))
@@ -117,6 +135,23 @@ fn initial_pose(echo: &str) -> Option<String> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn only_the_global_costmap_display_is_switched_on() {
+        let text = std::fs::read_to_string(
+            Path::new(env!("CARGO_MANIFEST_DIR")).join("../rviz/considerate.rviz"),
+        )
+        .unwrap();
+        let on = with_global_costmap(&text);
+        let display = |t: &str, name: &str| {
+            let at = t.find(&format!("Name: {name}")).unwrap();
+            t[t[..at].rfind("- Alpha:").unwrap()..at].contains("Enabled: true")
+        };
+        assert!(!display(&text, "GlobalCostmap") && display(&on, "GlobalCostmap"));
+        let count = |t: &str| t.matches("Enabled: true").count();
+        assert_eq!(count(&on), count(&text) + 1, "one display more, nothing else");
+        assert_eq!(on.len() + 2, text.len(), "Enabled and Value: false -> true");
+    }
 
     #[test]
     fn the_estimate_is_at_the_echoed_pose() {

@@ -9,6 +9,7 @@ import sys
 # maps/household.yaml: origin (-0.5, -0.5), 156 x 256 cells of 0.05 m
 MAP_X0, MAP_Y0, MAP_W, MAP_H = -0.5, -0.5, 7.8, 12.8
 ROBOT = (4.6, 7.1)                       # sim.launch start pose (map frame)
+LOCAL_COSTMAP_HALF = 2.2                 # half the local costmap window, and a margin, m
 UNKNOWN = (112, 137, 134)                # rviz "map" colour scheme
 WALLS = [(0.07, 5.0), (6.73, 3.0), (3.4, 0.07), (1.0, 8.05), (0.6, 2.55), (3.35, 10.0), (3.85, 6.0)]
 FLOOR = [(1.0, 9.0), (2.0, 7.35), (2.5, 1.5), (5.0, 10.5), (3.0, 4.0)]
@@ -48,19 +49,24 @@ def main(path):
         return 1
     sx, sy = (x1 - x0) / MAP_W, (y1 - y0) / MAP_H
     to_px = lambda wx, wy: (int(round(x0 + (wx - MAP_X0) * sx)), int(round(y1 - (wy - MAP_Y0) * sy)))
+    # the local costmap (rviz/considerate.rviz: a 4 m window about the robot) tints what
+    # lies under it; only the map outside it is checked
+    outside = lambda p: max(abs(p[0] - ROBOT[0]), abs(p[1] - ROBOT[1])) > LOCAL_COSTMAP_HALF
     bad = []
-    for p in WALLS:
+    for p in filter(outside, WALLS):
         c = px(*to_px(*p))
         if max(c) > 30:
             bad.append("wall at %s drawn as %s" % (p, c))
-    floor = [px(*to_px(*p)) for p in FLOOR]
-    for p, c in zip(FLOOR, floor):
+    floor_points = list(filter(outside, FLOOR))
+    floor = [px(*to_px(*p)) for p in floor_points]
+    for p, c in zip(floor_points, floor):
         if min(c) < 200:
             bad.append("floor at %s drawn as %s" % (p, c))
     if bad:
         print("FAIL: " + "; ".join(bad))
         return 1
-    print("walls and floor at %d + %d known places drawn as in the map" % (len(WALLS), len(FLOOR)))
+    print("walls and floor at %d + %d known places drawn as in the map"
+          % (len(list(filter(outside, WALLS))), len(floor_points)))
     blue = [p for p in NODES if (lambda c: c[2] > c[0] + 80 and c[2] > 150)(px(*to_px(*p)))]
     print("graph markers: %d of %d node spheres drawn" % (len(blue), len(NODES)))
     if len(blue) < len(NODES):
