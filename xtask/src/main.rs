@@ -13,6 +13,7 @@ mod fetch_models;
 mod file_lock;
 mod genmsg;
 mod model_manifest;
+mod nav_compare;
 mod nav_cpu_bench;
 mod node_links;
 mod paths;
@@ -41,6 +42,7 @@ const USAGE: &str = "usage: cargo xtask COMMAND [ARGS]   (COMMAND --help for its
   fetch-test-images   the evaluation photos into the cache
   rviz-check, rviz-planner-shot, rviz-vision-shot, rviz-nav-shot   headless rviz
   nav-cpu-bench       CPU share of the navigation nodes while the robot tours
+  nav-compare         the side-by-side benchmark: our navigation nodes against upstream's
   upstream            build the upstream navigation stack and gmapping (also done by setup)";
 
 fn main() -> ExitCode {
@@ -90,6 +92,7 @@ fn usage_of(command: &str) -> Option<&'static str> {
         "fetch-models" => fetch_models::USAGE,
         "fetch-test-images" => test_images::USAGE,
         "nav-cpu-bench" => nav_cpu_bench::USAGE,
+        "nav-compare" => nav_compare::USAGE,
         c if c.starts_with("rviz") => rviz::USAGE,
         _ => return None,
     })
@@ -156,6 +159,7 @@ fn dispatch(command: &str, args: &[String]) -> Result<()> {
             rviz::nav_shot(&root, &paths::absolute(Path::new(out)), number(args, 1, 14)?, backend)
         }
         "nav-cpu-bench" => nav_cpu_bench::run(&root, number(args, 0, 120)?),
+        "nav-compare" => nav_compare::run(&root, number(args, 0, 0)?),
         "upstream" => {
             no_args(args)?;
             let missing = apt::missing(upstream::BUILD_PACKAGES);

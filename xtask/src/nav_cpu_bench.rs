@@ -78,7 +78,7 @@ fn gone() -> Error {
 }
 
 /// The node roslaunch started with `__name:=NODE` in this sandbox (its ROS_HOME tells).
-fn node_pid(ros_home: &Path, node: &str) -> Option<i32> {
+pub(crate) fn node_pid(ros_home: &Path, node: &str) -> Option<i32> {
     let env = format!("ROS_HOME={}", ros_home.display());
     let arg = format!("__name:={node}");
     std::fs::read_dir("/proc")
@@ -94,7 +94,7 @@ fn node_pid(ros_home: &Path, node: &str) -> Option<i32> {
         })
 }
 
-fn clock_ticks() -> f64 {
+pub(crate) fn clock_ticks() -> f64 {
     // SAFETY: sysconf has no preconditions
     let t = unsafe { libc::sysconf(libc::_SC_CLK_TCK) };
     if t > 0 {
@@ -104,7 +104,7 @@ fn clock_ticks() -> f64 {
     }
 }
 
-fn cpu_seconds(pid: i32, tick: f64) -> Option<f64> {
+pub(crate) fn cpu_seconds(pid: i32, tick: f64) -> Option<f64> {
     parse_cpu(&std::fs::read_to_string(format!("/proc/{pid}/stat")).ok()?, tick)
 }
 
