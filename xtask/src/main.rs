@@ -154,7 +154,9 @@ fn dispatch(command: &str, args: &[String]) -> Result<()> {
             let backend = match args.get(2).map(String::as_str) {
                 None | Some("considerate") => "considerate",
                 Some("ros") => "ros",
-                Some(b) => return Err(Error::Usage(format!("{b}: the backend is considerate or ros"))),
+                Some(b) => {
+                    return Err(Error::Usage(format!("{b}: the backend is considerate or ros")))
+                }
             };
             rviz::nav_shot(&root, &paths::absolute(Path::new(out)), number(args, 1, 14)?, backend)
         }

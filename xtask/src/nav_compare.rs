@@ -91,17 +91,27 @@ fn launch_file(backend: &str, speed_up: u32, lockstep: bool, goals: u64) -> Stri
     )
 }
 
-fn one(root: &Path, backend: &'static str, speed_up: u32, lockstep: bool, goals: u64) -> Result<Run> {
+fn one(
+    root: &Path,
+    backend: &'static str,
+    speed_up: u32,
+    lockstep: bool,
+    goals: u64,
+) -> Result<Run> {
     let sandbox = Sandbox::new(root)?;
     let file = sandbox.file("compare.launch");
-    std::fs::write(&file, launch_file(backend, speed_up, lockstep, goals)).map_err(Error::io(&file))?;
+    std::fs::write(&file, launch_file(backend, speed_up, lockstep, goals))
+        .map_err(Error::io(&file))?;
     let mut launch = sandbox.roslaunch(&[&file.to_string_lossy()])?;
     let log = sandbox.file("launch.log");
     let failed = |why: &str| {
         let text = std::fs::read_to_string(&log).unwrap_or_default();
         let tail: Vec<&str> = text.lines().rev().take(20).collect();
         let tail: Vec<&str> = tail.into_iter().rev().collect();
-        Error::failed(format!("nav-compare {backend}: {why}; launch log tail:\n{}", tail.join("\n")))
+        Error::failed(format!(
+            "nav-compare {backend}: {why}; launch log tail:\n{}",
+            tail.join("\n")
+        ))
     };
     let t0 = Instant::now();
     let mut wait_for = |what: &str| -> Result<String> {
@@ -177,7 +187,13 @@ fn rows(r: &Run) -> Vec<String> {
         format!("{:.3} / {:.3} rad", mean(&yaw), max(&yaw)),
         format!("{within}/{}", reached.len()),
         format!("{:.3} / {:.3} m", mean(&s.loc_errors), max(&s.loc_errors)),
-        format!("{}/{}, {:.1} / {:.1} s", kid.len(), s.kidnap_recovery.len(), mean(&kid), max(&kid)),
+        format!(
+            "{}/{}, {:.1} / {:.1} s",
+            kid.len(),
+            s.kidnap_recovery.len(),
+            mean(&kid),
+            max(&kid)
+        ),
     ];
     let total: f64 = r.cpu.iter().sum();
     for c in &r.cpu {
@@ -209,7 +225,10 @@ fn table(runs: &[Run]) -> String {
     labels.push("CPU all four".into());
     labels.push("run".into());
     let cols: Vec<Vec<String>> = runs.iter().map(rows).collect();
-    let mut out = format!("| | {} |\n| --- |", runs.iter().map(|r| r.backend).collect::<Vec<_>>().join(" | "));
+    let mut out = format!(
+        "| | {} |\n| --- |",
+        runs.iter().map(|r| r.backend).collect::<Vec<_>>().join(" | ")
+    );
     out += &" --- |".repeat(runs.len());
     for (i, label) in labels.iter().enumerate() {
         out += &format!("\n| {label} |");

@@ -56,7 +56,8 @@ impl CostmapTopics {
     }
 
     pub fn send_footprint(&self, corners: &[(f64, f64)], stamp: rosrust::Time) {
-        let point = |&(x, y): &(f64, f64)| geometry_msgs::Point32 { x: x as f32, y: y as f32, z: 0.0 };
+        let point =
+            |&(x, y): &(f64, f64)| geometry_msgs::Point32 { x: x as f32, y: y as f32, z: 0.0 };
         self.footprint.send_logged(geometry_msgs::PolygonStamped {
             header: header(&self.frame, stamp),
             polygon: geometry_msgs::Polygon { points: corners.iter().map(point).collect() },

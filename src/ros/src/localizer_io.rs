@@ -146,10 +146,7 @@ pub fn wire(lp: &Loop, state: &State, pubs: &Arc<Pubs>) -> Result<Wiring> {
         };
         Ok(nav_msgs::SetMapRes { success })
     })?;
-    Ok(Wiring {
-        _subscribers: vec![odom, scan, init],
-        _services: vec![global, nomotion, set_map],
-    })
+    Ok(Wiring { _subscribers: vec![odom, scan, init], _services: vec![global, nomotion, set_map] })
 }
 
 /// The set_map service: a usable map and an initial pose on it replace the map (at once,
@@ -190,8 +187,11 @@ pub fn diagnostics(node: &str, state: State) -> Result<std::thread::JoinHandle<(
                 key: key.to_string(),
                 value: format!("{v}"),
             };
-            let (level, message) =
-                if spread.too_large { (diagnostic_msgs::DiagnosticStatus::WARN, "Too large") } else { (diagnostic_msgs::DiagnosticStatus::OK, "OK") };
+            let (level, message) = if spread.too_large {
+                (diagnostic_msgs::DiagnosticStatus::WARN, "Too large")
+            } else {
+                (diagnostic_msgs::DiagnosticStatus::OK, "OK")
+            };
             publisher.send_logged(diagnostic_msgs::DiagnosticArray {
                 header: header("", rosrust::now()),
                 status: vec![diagnostic_msgs::DiagnosticStatus {

@@ -32,7 +32,10 @@ impl Topics {
 impl MapServer {
     /// Serve `first` in `frame_id`.
     pub fn serve(first: nav_msgs::OccupancyGrid, frame_id: &str) -> Result<MapServer> {
-        let topics = Topics { map: advertise_latched("map", 1)?, meta: advertise_latched("map_metadata", 1)? };
+        let topics = Topics {
+            map: advertise_latched("map", 1)?,
+            meta: advertise_latched("map_metadata", 1)?,
+        };
         topics.send(&first);
         let map = Arc::new(Mutex::new(first));
         let m = map.clone();
@@ -57,7 +60,10 @@ impl MapServer {
                     nav_msgs::LoadMapRes { map: msg, result: nav_msgs::LoadMapRes::RESULT_SUCCESS }
                 }
                 Err((result, e)) => {
-                    rosrust::ros_warn!("map_server: change_map {}: {e}; the map in use stays", req.map_url);
+                    rosrust::ros_warn!(
+                        "map_server: change_map {}: {e}; the map in use stays",
+                        req.map_url
+                    );
                     nav_msgs::LoadMapRes { map: Default::default(), result }
                 }
             })
@@ -91,7 +97,8 @@ fn resolve(url: &str) -> std::result::Result<PathBuf, String> {
         return Ok(PathBuf::from(p));
     }
     let Some(rest) = url.strip_prefix("package://") else { return Ok(PathBuf::from(url)) };
-    let (package, inner) = rest.split_once('/').ok_or_else(|| format!("'{url}' names no file in the package"))?;
+    let (package, inner) =
+        rest.split_once('/').ok_or_else(|| format!("'{url}' names no file in the package"))?;
     let out = std::process::Command::new("rospack")
         .args(["find", package])
         .output()

@@ -1,5 +1,6 @@
 //! The navigator node's ROS side over considerate_nav::navigator::MoveBaseNode: move_base's
 //! topics and services wired to it, its outputs as messages and log lines.
+use crate::costmap_topics::CostmapTopics;
 use crate::deferred::{run_or_defer, Queued};
 use crate::error::Result;
 use crate::lockstep::{Counted, Loop};
@@ -11,7 +12,6 @@ use considerate_nav::navigator::{
 };
 use considerate_nav::Pose2D;
 use rosrust_msg::actionlib_msgs::{GoalID, GoalStatus, GoalStatusArray};
-use crate::costmap_topics::CostmapTopics;
 use rosrust_msg::move_base_msgs::{
     MoveBaseActionFeedback, MoveBaseActionGoal, MoveBaseActionResult, MoveBaseFeedback,
     MoveBaseGoal, RecoveryStatus,

@@ -41,7 +41,7 @@ pub fn leave_master() {
     let Ok(master) = rosrust::api::Master::new(&master_uri(), &name, &api) else { return };
     let Ok(state) = master.get_system_state() else { return };
     let state = rosrust::api::SystemState::from(state);
-    let ours = |nodes: &[String]| nodes.iter().any(|n| *n == name);
+    let ours = |nodes: &[String]| nodes.contains(&name);
     // the results say whether there was anything to undo; either way it is gone
     for t in &state.publishers {
         if ours(&t.connections) {

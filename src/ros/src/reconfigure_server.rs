@@ -59,10 +59,13 @@ pub fn serve(node: &str, tables: Vec<Server>, apply: Apply) -> Result<Reconfigur
     for i in 0..count {
         let ns = lock(&shared).tables[i].ns;
         let (sh, node) = (shared.clone(), node.to_string());
-        let service = rosrust::service::<Reconfigure, _>(&topic(ns, "set_parameters"), move |req| {
-            Ok(ReconfigureRes { config: set(&mut lock(&sh), i, &req.config, &node) })
-        })
-        .map_err(|e| Error::ros(format!("advertise service {}", topic(ns, "set_parameters")), e))?;
+        let service =
+            rosrust::service::<Reconfigure, _>(&topic(ns, "set_parameters"), move |req| {
+                Ok(ReconfigureRes { config: set(&mut lock(&sh), i, &req.config, &node) })
+            })
+            .map_err(|e| {
+                Error::ros(format!("advertise service {}", topic(ns, "set_parameters")), e)
+            })?;
         services.push(service);
     }
     Ok(ReconfigureServers { _descriptions: descriptions, _services: services })
@@ -153,4 +156,36 @@ fn config(settings: &[Setting], value: impl Fn(&Setting) -> f64) -> Config {
         }
     }
     c
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use considerate_nav::amcl::AmclParams;
+    use considerate_nav::reconfigure::amcl_server;
+
+    #[test]
+    fn a_description_and_its_configs_name_every_setting_once_by_type() {
+        let server = amcl_server(&AmclParams::pepper());
+        let d = description(&server);
+        assert_eq!(d.groups.len(), 1);
+        assert_eq!(d.groups[0].name, "Default");
+        let params = &d.groups[0].parameters;
+        assert_eq!(params.len(), server.settings.len());
+        let kld = params.iter().find(|p| p.name == "kld_z").unwrap();
+        assert_eq!(kld.type_, "double");
+        let max = params.iter().find(|p| p.name == "max_particles").unwrap();
+        assert_eq!(max.type_, "int");
+        // dflt holds the values in force, min and max the ranges
+        let value = |c: &Config, n: &str| c.ints.iter().find(|v| v.name == n).map(|v| v.value);
+        assert_eq!(
+            value(&d.dflt, "max_particles"),
+            Some(AmclParams::pepper().max_particles as i32)
+        );
+        assert_eq!(value(&d.max, "max_particles"), Some(10000));
+        let total = d.dflt.bools.len() + d.dflt.ints.len() + d.dflt.doubles.len();
+        assert_eq!(total, server.settings.len());
+        assert_eq!(d.dflt.groups[0].name, "Default");
+        assert!(d.dflt.groups[0].state);
+    }
 }

@@ -29,7 +29,9 @@ fn with_global_costmap(text: &str) -> String {
     let Some(at) = text.find("Name: GlobalCostmap") else { return text.to_string() };
     let start = text[..at].rfind("- Alpha:").unwrap_or(at);
     let end = text[at..].find("\n    - ").map_or(text.len(), |e| at + e);
-    let display = text[start..end].replace("Enabled: false", "Enabled: true").replace("Value: false", "Value: true");
+    let display = text[start..end]
+        .replace("Enabled: false", "Enabled: true")
+        .replace("Value: false", "Value: true");
     format!("{}{display}{}", &text[..start], &text[end..])
 }
 

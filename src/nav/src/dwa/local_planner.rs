@@ -150,12 +150,14 @@ impl LocalPlanner {
         self.clouds.cost_grid.clear();
         if self.clouds.record_cost_grid {
             let occ = |x: f64, y: f64| costmap.cost_at(x, y) as f64;
-            let grid = path_map.cells().zip(goal_map.cells()).filter_map(|((x, y, dp), (_, _, dg))| {
-                let (dp, dg) = (dp?, dg?);
-                let o = occ(x, y);
-                let total = p.path_distance_bias * dp + p.goal_distance_bias * dg + p.occdist_scale * o;
-                Some([x, y, dp, dg, o, total])
-            });
+            let grid =
+                path_map.cells().zip(goal_map.cells()).filter_map(|((x, y, dp), (_, _, dg))| {
+                    let (dp, dg) = (dp?, dg?);
+                    let o = occ(x, y);
+                    let total =
+                        p.path_distance_bias * dp + p.goal_distance_bias * dg + p.occdist_scale * o;
+                    Some([x, y, dp, dg, o, total])
+                });
             self.clouds.cost_grid.extend(grid);
         }
         let mut best: Option<Trajectory> = None;

@@ -612,7 +612,8 @@ mod tests {
 
     #[test]
     fn dwa_search_clouds_only_when_asked() {
-        let on = CostmapPublishing { trajectory_cloud: true, cost_cloud: true, ..Default::default() };
+        let on =
+            CostmapPublishing { trajectory_cloud: true, cost_cloud: true, ..Default::default() };
         for (publishing, expect) in [(CostmapPublishing::default(), false), (on, true)] {
             let mut n = node().with_publishing(publishing);
             n.goal(goal("a", "map", Some(Pose2D::new(4.0, 2.0, 0.0))), M2O, 0.0);

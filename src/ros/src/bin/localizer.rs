@@ -14,15 +14,15 @@
 //! its turn, once the odometry of the scan's step is in, and so is an initial pose; the
 //! services act at once, as amcl's do (docs/ros.md, "Lockstep").
 use considerate_nav::amcl::{AmclNode, AmclParams, LikelihoodField, Localizer};
+use considerate_nav::reconfigure::amcl_server;
 use considerate_nav::sim::Wake;
 use considerate_ros::deferred::{run_deferred, Queued};
-use considerate_nav::reconfigure::amcl_server;
 use considerate_ros::localizer_io::{diagnostics, wire, Pubs};
-use considerate_ros::reconfigure_server::serve;
 use considerate_ros::lockstep::{self, Loop, Member};
 use considerate_ros::nav_common::*;
 use considerate_ros::nav_params::PrivateParams;
 use considerate_ros::node::{fail, lock};
+use considerate_ros::reconfigure_server::serve;
 use std::sync::{Arc, Mutex};
 
 fn main() {

@@ -22,6 +22,7 @@
 //! simulated time, so what it does never depends on when a message happened to arrive
 //! (docs/ros.md, "Lockstep").
 use considerate_nav::navigator::{CostmapPublishing, Frames, MoveBaseNode, NavParams};
+use considerate_nav::reconfigure::move_base_servers;
 use considerate_nav::sim::Wake;
 use considerate_ros::deferred::{run_deferred, Queued};
 use considerate_ros::lockstep::{self, Loop, Member};
@@ -30,7 +31,6 @@ use considerate_ros::nav_params::PrivateParams;
 use considerate_ros::navigator_io::{wire, Pubs};
 use considerate_ros::node::{fail, lock};
 use considerate_ros::reconfigure_server::serve;
-use considerate_nav::reconfigure::move_base_servers;
 use considerate_ros::ros_rate::Rate;
 use std::sync::{Arc, Mutex};
 
