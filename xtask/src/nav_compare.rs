@@ -15,19 +15,11 @@ use std::time::{Duration, Instant};
 use serde::Deserialize;
 
 use crate::error::{Error, Result};
-use crate::nav_cpu_bench::{clock_ticks, cpu_seconds, node_pid};
+use crate::nav_cpu_bench::{clock_ticks, cpu_seconds, node_pid, NODES};
 use crate::sandbox::Sandbox;
 
 pub const USAGE: &str =
     "cargo xtask nav-compare [GOALS]   (default 0: all 102 goals, then 3 kidnappings)";
-
-/// (node name, what it is)
-const NODES: [(&str, &str); 4] = [
-    ("pepper_sim", "pepper_sim"),
-    ("amcl", "amcl / localizer"),
-    ("move_base", "move_base / navigator"),
-    ("map_server", "map_server"),
-];
 
 /// (backend, speed_up, lockstep)
 const BACKENDS: [(&str, u32, bool); 2] = [("considerate", 4, true), ("ros", 2, false)];

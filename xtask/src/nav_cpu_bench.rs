@@ -21,7 +21,7 @@ const LAUNCH: &str = r#"<launch>
 "#;
 
 /// (node name, what it is)
-const NODES: [(&str, &str); 4] = [
+pub(crate) const NODES: [(&str, &str); 4] = [
     ("pepper_sim", "pepper_sim (simulator)"),
     ("amcl", "localizer (amcl)"),
     ("move_base", "navigator (move_base)"),

@@ -59,7 +59,7 @@ impl Setting {
 /// One reconfigure server: its namespace under the node (empty: the node's own).
 #[derive(Debug, Clone, PartialEq)]
 pub struct Server {
-    pub ns: &'static str,
+    pub ns: String,
     pub settings: Vec<Setting>,
 }
 
@@ -101,8 +101,8 @@ impl Table {
     fn flag(self, name: &'static str, value: bool, d: &'static str) -> Self {
         self.add(name, Kind::Bool, (0.0, 1.0), f64::from(value), d)
     }
-    fn server(self, ns: &'static str) -> Server {
-        Server { ns, settings: self.settings }
+    fn server(self, ns: &str) -> Server {
+        Server { ns: ns.to_string(), settings: self.settings }
     }
 }
 
@@ -291,7 +291,7 @@ pub fn move_base_servers(p: &NavParams, publishing: &CostmapPublishing) -> Vec<S
         // one costmap: both costmaps' layers are read from the global one's names
         let statics = Table::new("global_costmap/static_layer/")
             .flag("enabled", c.static_layer_enabled, "the map's walls are obstacles")
-            .server(layer_ns(costmap, "static_layer"));
+            .server(&format!("{costmap}/static_layer"));
         let obstacles = Table::new("global_costmap/obstacle_layer/")
             .flag(
                 "footprint_clearing_enabled",
@@ -310,7 +310,7 @@ pub fn move_base_servers(p: &NavParams, publishing: &CostmapPublishing) -> Vec<S
                 c.raytrace_range,
                 "beams clear free space up to this, m",
             )
-            .server(layer_ns(costmap, "obstacle_layer"));
+            .server(&format!("{costmap}/obstacle_layer"));
         let inflation = Table::new("global_costmap/inflation_layer/")
             .double(
                 "cost_scaling_factor",
@@ -324,21 +324,10 @@ pub fn move_base_servers(p: &NavParams, publishing: &CostmapPublishing) -> Vec<S
                 c.inflation_radius,
                 "costs reach this far from obstacles, m",
             )
-            .server(layer_ns(costmap, "inflation_layer"));
+            .server(&format!("{costmap}/inflation_layer"));
         servers.extend([statics, obstacles, inflation]);
     }
     servers
-}
-
-fn layer_ns(costmap: &str, layer: &str) -> &'static str {
-    match (costmap, layer) {
-        ("global_costmap", "static_layer") => "global_costmap/static_layer",
-        ("global_costmap", "obstacle_layer") => "global_costmap/obstacle_layer",
-        ("global_costmap", _) => "global_costmap/inflation_layer",
-        (_, "static_layer") => "local_costmap/static_layer",
-        (_, "obstacle_layer") => "local_costmap/obstacle_layer",
-        _ => "local_costmap/inflation_layer",
-    }
 }
 
 /// amcl's server.
@@ -451,10 +440,11 @@ mod tests {
         });
         let names: Vec<_> = move_base_servers(&NavParams::pepper(), &CostmapPublishing::default())
             .iter()
-            .map(|s| s.ns)
+            .map(|s| s.ns.clone())
             .collect();
         assert_eq!(names.len(), 10);
-        assert!(names.contains(&"local_costmap/inflation_layer") && names.contains(&""));
+        assert!(names.iter().any(|n| n == "local_costmap/inflation_layer"));
+        assert!(names.iter().any(|n| n.is_empty()), "move_base's own");
     }
 
     #[test]

@@ -7,7 +7,8 @@ use crate::error::Result;
 use crate::nav_common::header;
 use crate::node::{advertise, advertise_latched};
 use crate::publish::SendLogged;
-use considerate_nav::costmap::{Grid, GridSend};
+use crate::ros_grid;
+use considerate_nav::costmap::GridSend;
 use rosrust_msg::{geometry_msgs, map_msgs, nav_msgs};
 use std::sync::atomic::{AtomicUsize, Ordering};
 
@@ -41,7 +42,7 @@ impl CostmapTopics {
 
     pub fn send(&self, g: GridSend, stamp: rosrust::Time) {
         match g {
-            GridSend::Full(g) => self.costmap.send_logged(occupancy_grid(&g, &self.frame, stamp)),
+            GridSend::Full(g) => self.costmap.send_logged(ros_grid(&g, &self.frame, stamp)),
             GridSend::Update { x, y, width, height, data } => {
                 self.updates.send_logged(map_msgs::OccupancyGridUpdate {
                     header: header(&self.frame, stamp),
@@ -62,22 +63,5 @@ impl CostmapTopics {
             header: header(&self.frame, stamp),
             polygon: geometry_msgs::Polygon { points: corners.iter().map(point).collect() },
         })
-    }
-}
-
-pub fn occupancy_grid(g: &Grid, frame: &str, stamp: rosrust::Time) -> nav_msgs::OccupancyGrid {
-    nav_msgs::OccupancyGrid {
-        header: header(frame, stamp),
-        info: nav_msgs::MapMetaData {
-            map_load_time: stamp,
-            resolution: g.resolution as f32,
-            width: g.width as u32,
-            height: g.height as u32,
-            origin: geometry_msgs::Pose {
-                position: geometry_msgs::Point { x: g.origin.0, y: g.origin.1, z: 0.0 },
-                orientation: geometry_msgs::Quaternion { x: 0.0, y: 0.0, z: 0.0, w: 1.0 },
-            },
-        },
-        data: g.data.clone(),
     }
 }

@@ -201,27 +201,21 @@ impl MapToOdom {
         global_frame: &str,
         odom_frame: &str,
     ) -> Result<(Self, [rosrust::Subscriber; 2])> {
-        let (me, cb) = Self::callback(global_frame, odom_frame);
-        let (_, static_cb) = Self::callback_into(me.clone(), global_frame, odom_frame);
-        let dynamic = lp.subscribe("/tf", 1000, cb)?;
-        Ok((me, [dynamic, subscribe("/tf_static", 100, static_cb)?]))
+        let me = MapToOdom::default();
+        let dynamic = lp.subscribe("/tf", 1000, me.updater(global_frame, odom_frame))?;
+        let fixed = subscribe("/tf_static", 100, me.updater(global_frame, odom_frame))?;
+        Ok((me, [dynamic, fixed]))
     }
 
-    fn callback(
+    /// A /tf or /tf_static callback that keeps the newest `global_frame` -> `odom_frame`.
+    fn updater(
+        &self,
         global_frame: &str,
         odom_frame: &str,
-    ) -> (Self, impl Fn(tf2_msgs::TFMessage) + Send + 'static) {
-        Self::callback_into(MapToOdom::default(), global_frame, odom_frame)
-    }
-
-    fn callback_into(
-        me: MapToOdom,
-        global_frame: &str,
-        odom_frame: &str,
-    ) -> (Self, impl Fn(tf2_msgs::TFMessage) + Send + 'static) {
-        let slot = me.0.clone();
+    ) -> impl Fn(tf2_msgs::TFMessage) + Send + 'static {
+        let slot = self.0.clone();
         let (g, o) = (global_frame.to_string(), odom_frame.to_string());
-        let cb = move |m: tf2_msgs::TFMessage| {
+        move |m: tf2_msgs::TFMessage| {
             for t in &m.transforms {
                 if t.header.frame_id.trim_start_matches('/') == g
                     && t.child_frame_id.trim_start_matches('/') == o
@@ -233,8 +227,7 @@ impl MapToOdom {
                     }
                 }
             }
-        };
-        (me, cb)
+        }
     }
 
     /// The transform and its stamp.

@@ -45,27 +45,24 @@ pub fn serve(node: &str, tables: Vec<Server>, apply: Apply) -> Result<Reconfigur
     };
     let mut descriptions = vec![];
     let mut updates = vec![];
+    let namespaces: Vec<String> = tables.iter().map(|t| t.ns.clone()).collect();
     for t in &tables {
-        let d = advertise_latched(&topic(t.ns, "parameter_descriptions"), 1)?;
+        let d = advertise_latched(&topic(&t.ns, "parameter_descriptions"), 1)?;
         d.send_logged(description(t));
-        let u = advertise_latched(&topic(t.ns, "parameter_updates"), 1)?;
+        let u = advertise_latched(&topic(&t.ns, "parameter_updates"), 1)?;
         u.send_logged(config(&t.settings, |s| s.value));
         descriptions.push(d);
         updates.push(u);
     }
     let shared = Arc::new(Mutex::new(Shared { tables, updates, apply }));
     let mut services = vec![];
-    let count = lock(&shared).tables.len();
-    for i in 0..count {
-        let ns = lock(&shared).tables[i].ns;
+    for (i, ns) in namespaces.iter().enumerate() {
         let (sh, node) = (shared.clone(), node.to_string());
-        let service =
-            rosrust::service::<Reconfigure, _>(&topic(ns, "set_parameters"), move |req| {
-                Ok(ReconfigureRes { config: set(&mut lock(&sh), i, &req.config, &node) })
-            })
-            .map_err(|e| {
-                Error::ros(format!("advertise service {}", topic(ns, "set_parameters")), e)
-            })?;
+        let name = topic(ns, "set_parameters");
+        let service = rosrust::service::<Reconfigure, _>(&name, move |req| {
+            Ok(ReconfigureRes { config: set(&mut lock(&sh), i, &req.config, &node) })
+        })
+        .map_err(|e| Error::ros(format!("advertise service {name}"), e))?;
         services.push(service);
     }
     Ok(ReconfigureServers { _descriptions: descriptions, _services: services })
@@ -73,7 +70,7 @@ pub fn serve(node: &str, tables: Vec<Server>, apply: Apply) -> Result<Reconfigur
 
 /// One set_parameters call on server `i`.
 fn set(sh: &mut Shared, i: usize, req: &Config, node: &str) -> Config {
-    let ns = sh.tables[i].ns;
+    let ns = sh.tables[i].ns.clone();
     let requested = req
         .bools
         .iter()

@@ -1,68 +1,59 @@
 //! What costmap_2d's publisher sends, without ROS: the whole grid on `costmap` when it is
 //! first sent or its geometry changed (a rolling window that moved), otherwise only the
 //! bounding box of the cells that changed since the last send on `costmap_updates`
-//! (nothing when none did). Values are OccupancyGrid values (`occupancy_value`).
+//! (nothing when none did). Values are OccupancyGrid values (`occupancy_value`); the
+//! grids are considerate_map's, so the node converts them as map_server's (`ros_grid`).
 use crate::costmap::{occupancy_value, Costmap};
+use considerate_map::OccupancyGrid;
 
-/// A grid as nav_msgs/OccupancyGrid carries it: cell (0, 0) at `origin`, row-major.
-#[derive(Debug, Clone, PartialEq)]
-pub struct Grid {
-    pub origin: (f64, f64),
-    pub resolution: f64,
-    pub width: usize,
-    pub height: usize,
-    pub data: Vec<i8>,
+/// The whole costmap as an occupancy grid.
+pub fn costmap_grid(c: &Costmap) -> OccupancyGrid {
+    let data = c.data().iter().map(|&v| occupancy_value(v)).collect();
+    let (w, h) = (c.width as u32, c.height as u32);
+    OccupancyGrid {
+        width: w,
+        height: h,
+        resolution: c.resolution,
+        origin: [c.origin.0, c.origin.1, 0.0],
+        data,
+    }
 }
 
-impl Grid {
-    /// The whole costmap.
-    pub fn of_costmap(c: &Costmap) -> Grid {
-        Grid {
-            origin: c.origin,
-            resolution: c.resolution,
-            width: c.width,
-            height: c.height,
-            data: c.data().iter().map(|&v| occupancy_value(v)).collect(),
-        }
+/// The square window of side `size` m about (x, y), clipped to the costmap.
+pub fn window_grid(c: &Costmap, x: f64, y: f64, size: f64) -> OccupancyGrid {
+    let (ox, oy, width, height, costs) = c.window(x, y, size);
+    OccupancyGrid {
+        width: width as u32,
+        height: height as u32,
+        resolution: c.resolution,
+        origin: [ox, oy, 0.0],
+        data: costs.iter().map(|&v| occupancy_value(v)).collect(),
     }
+}
 
-    /// The square window of side `size` m about (x, y), clipped to the costmap.
-    pub fn of_window(c: &Costmap, x: f64, y: f64, size: f64) -> Grid {
-        let (ox, oy, width, height, costs) = c.window(x, y, size);
-        Grid {
-            origin: (ox, oy),
-            resolution: c.resolution,
-            width,
-            height,
-            data: costs.iter().map(|&v| occupancy_value(v)).collect(),
-        }
-    }
-
-    fn same_geometry(&self, o: &Grid) -> bool {
-        (self.origin, self.resolution, self.width, self.height)
-            == (o.origin, o.resolution, o.width, o.height)
-    }
+fn same_geometry(a: &OccupancyGrid, b: &OccupancyGrid) -> bool {
+    (a.origin, a.resolution, a.width, a.height) == (b.origin, b.resolution, b.width, b.height)
 }
 
 /// One send: the whole grid, or the changed box (map_msgs/OccupancyGridUpdate: x, y of its
 /// lower-left cell, its size, its values row-major).
 #[derive(Debug, Clone, PartialEq)]
 pub enum GridSend {
-    Full(Grid),
+    Full(OccupancyGrid),
     Update { x: usize, y: usize, width: usize, height: usize, data: Vec<i8> },
 }
 
 /// The last grid sent, to send only what changed.
 #[derive(Debug, Clone, Default)]
 pub struct GridDiff {
-    last: Option<Grid>,
+    last: Option<OccupancyGrid>,
 }
 
 impl GridDiff {
     /// What to send for `grid`, None when nothing changed.
-    pub fn send(&mut self, grid: Grid) -> Option<GridSend> {
+    pub fn send(&mut self, grid: OccupancyGrid) -> Option<GridSend> {
         let out = match &self.last {
-            Some(last) if last.same_geometry(&grid) => changed_box(last, &grid),
+            Some(last) if same_geometry(last, &grid) => changed_box(last, &grid),
             _ => Some(GridSend::Full(grid.clone())),
         };
         self.last = Some(grid);
@@ -75,8 +66,8 @@ impl GridDiff {
     }
 }
 
-fn changed_box(old: &Grid, new: &Grid) -> Option<GridSend> {
-    let w = new.width;
+fn changed_box(old: &OccupancyGrid, new: &OccupancyGrid) -> Option<GridSend> {
+    let w = new.width as usize;
     let (mut x0, mut y0, mut x1, mut y1) = (usize::MAX, usize::MAX, 0, 0);
     for (i, (a, b)) in old.data.iter().zip(&new.data).enumerate() {
         if a != b {
@@ -99,8 +90,14 @@ fn changed_box(old: &Grid, new: &Grid) -> Option<GridSend> {
 mod tests {
     use super::*;
 
-    fn grid(origin: (f64, f64), data: Vec<i8>) -> Grid {
-        Grid { origin, resolution: 0.1, width: 4, height: 3, data }
+    fn grid(origin: (f64, f64), data: Vec<i8>) -> OccupancyGrid {
+        OccupancyGrid {
+            origin: [origin.0, origin.1, 0.0],
+            resolution: 0.1,
+            width: 4,
+            height: 3,
+            data,
+        }
     }
 
     #[test]

@@ -16,7 +16,7 @@ pub mod layered;
 pub mod params;
 pub mod raytrace;
 
-pub use grid_diff::{Grid, GridDiff, GridSend};
+pub use grid_diff::{costmap_grid, window_grid, GridDiff, GridSend};
 pub use layered::Costmap;
 pub use params::CostmapParams;
 

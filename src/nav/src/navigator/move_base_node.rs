@@ -4,7 +4,7 @@
 //! cmd_vel while a goal is active and one zero command when it ends, feedback, the global
 //! plan when it changed, the local plan while driving, the status list at 5 Hz. The node
 //! turns the outputs into messages, in order.
-use crate::costmap::{Grid, GridDiff, GridSend};
+use crate::costmap::{costmap_grid, window_grid, GridDiff, GridSend};
 use crate::error::{Error, Result};
 use crate::geometry::{Pose2D, Twist};
 use crate::navigator::goal_tracker::{code, GoalTracker, TrackedGoal};
@@ -375,14 +375,14 @@ impl MoveBaseNode {
     fn publish_costmaps(&mut self, now: f64, map_to_odom: Option<Pose2D>, out: &mut Vec<Out>) {
         let p = &self.publishing;
         if due(now, &mut self.last_global_costmap, p.global_hz) {
-            if let Some(g) = self.global_costmap.send(Grid::of_costmap(self.nav.costmap())) {
+            if let Some(g) = self.global_costmap.send(costmap_grid(self.nav.costmap())) {
                 out.push(Out::GlobalCostmap(g));
             }
         }
         let Some((pose, _)) = self.robot(map_to_odom) else { return };
         if due(now, &mut self.last_local_costmap, p.local_hz) {
             let (size, pad) = (p.local_size, p.footprint_padding);
-            let window = Grid::of_window(self.nav.costmap(), pose.x, pose.y, size);
+            let window = window_grid(self.nav.costmap(), pose.x, pose.y, size);
             if let Some(g) = self.local_costmap.send(window) {
                 out.push(Out::LocalCostmap(g));
             }
