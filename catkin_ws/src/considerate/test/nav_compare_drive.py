@@ -31,9 +31,19 @@ class Grid:
     """The map with, per cell, the distance to the nearest non-free cell (m)."""
 
     def __init__(self, m):
-        self.w, self.h, self.res = m.info.width, m.info.height, m.info.resolution
-        self.ox, self.oy = m.info.origin.position.x, m.info.origin.position.y
-        free = np.array(m.data, dtype=np.int16).reshape(self.h, self.w) == 0
+        free = np.array(m.data, dtype=np.int16).reshape(m.info.height, m.info.width) == 0
+        self._init(free, m.info.resolution, m.info.origin.position.x, m.info.origin.position.y)
+
+    @classmethod
+    def of_free(cls, free, res, ox, oy):
+        """From a boolean free-cell array (row 0 at the bottom) instead of a map message."""
+        g = cls.__new__(cls)
+        g._init(free, res, ox, oy)
+        return g
+
+    def _init(self, free, res, ox, oy):
+        self.h, self.w = free.shape
+        self.res, self.ox, self.oy = res, ox, oy
         self.dist = self._distance(free)
 
     def _distance(self, free):
@@ -64,21 +74,31 @@ class Grid:
     def shortest(self, a, b):
         """Length of the shortest 8-connected path from a to b through cells the footprint
         fits in (None: unreachable)."""
+        found = self.path(a, b, FOOTPRINT)
+        return found[0] if found else None
+
+    def path(self, a, b, clearance):
+        """(length, [(x, y) cell centres]) of the shortest 8-connected path from a to b
+        through cells at least `clearance` from every wall (None: unreachable)."""
         start, goal = self.cell(*a), self.cell(*b)
-        ok = self.dist >= FOOTPRINT
+        ok = self.dist >= clearance
         ok[start] = ok[goal] = True
-        best = {start: 0.0}
+        best, came = {start: 0.0}, {}
         heap = [(0.0, start)]
         while heap:
             d, (y, x) = heapq.heappop(heap)
             if (y, x) == goal:
-                return d * self.res
+                cells = [goal]
+                while cells[-1] != start:
+                    cells.append(came[cells[-1]])
+                return d * self.res, [self.centre(*c) for c in reversed(cells)]
             if d > best.get((y, x), math.inf):
                 continue
             for dy, dx, c in ((0, 1, 1), (1, 0, 1), (0, -1, 1), (-1, 0, 1), (1, 1, 1.4142), (1, -1, 1.4142), (-1, 1, 1.4142), (-1, -1, 1.4142)):
                 n = (y + dy, x + dx)
                 if 0 <= n[0] < self.h and 0 <= n[1] < self.w and ok[n] and d + c < best.get(n, math.inf):
                     best[n] = d + c
+                    came[n] = (y, x)
                     heapq.heappush(heap, (d + c, n))
         return None
 

@@ -1,0 +1,245 @@
+#!/usr/bin/python3
+"""rostest node for test/mapping_ros.test: upstream slam_gmapping (nav_backend:=ros
+mapping:=true) maps the simulated household while Pepper is driven round every semantic node
+the way a person maps a new home, by remote control: this node plays the person, steering on
+/cmd_vel along shortest paths of the true map by ground truth (so the test measures the map,
+not a planner on a half-built map). At each node the robot turns once on the spot.
+
+gmapping's map frame is where the robot started (pepper_sim's odometry starts at the origin),
+so its map is compared with the true one (maps/household.yaml, read with map_server's rules)
+through the start pose (see `compare`): the agreement anchored at the start must be at least
+`~min_agreement` (0.85), after the best small rigid shift `~min_aligned_agreement` (0.92),
+the share of the true floor mapped `~min_coverage` (0.75); every node reached, nothing hit.
+Prints `MAPPING {json}` with the figures."""
+import json
+import math
+import os
+import time
+import unittest
+
+import numpy as np
+import rospy
+import tf2_ros
+import rostest
+import yaml
+from geometry_msgs.msg import Twist
+from nav_msgs.srv import GetMap
+
+import nav_common
+from nav_compare_drive import FOOTPRINT, Grid
+
+MAX_V, MAX_W = 0.3, 0.8     # below Pepper's limits (0.35 m/s, 1 rad/s): a careful driver
+LOOKAHEAD = 0.2             # m along the path the driver steers for
+PATH_CLEARANCE = 0.5        # m from walls the driver keeps where the house allows
+
+
+def true_map():
+    """(free, occupied, resolution, origin) of maps/household.yaml by map_server's rules
+    (row 0 at the bottom, as in an OccupancyGrid)."""
+    path = os.path.join(nav_common.PKG, "maps", "household.yaml")
+    with open(path) as f:
+        meta = yaml.safe_load(f)
+    with open(os.path.join(os.path.dirname(path), meta["image"]), "rb") as f:
+        data = f.read()
+    parts = data.split(maxsplit=4)
+    assert parts[0] == b"P5", "the household map is a binary PGM"
+    w, h, maxval = int(parts[1]), int(parts[2]), int(parts[3])
+    pixels = np.frombuffer(parts[4][: w * h], dtype=np.uint8).reshape(h, w).astype(float)
+    occ = ((maxval - pixels) / maxval)[::-1]
+    return occ < meta["free_thresh"], occ > meta["occupied_thresh"], meta["resolution"], meta["origin"]
+
+
+def near(mask, cells):
+    """`mask` grown by `cells` in every direction."""
+    out = mask.copy()
+    for dy in range(-cells, cells + 1):
+        for dx in range(-cells, cells + 1):
+            out |= np.roll(np.roll(mask, dy, axis=0), dx, axis=1)
+    return out
+
+
+def compare(slam, start, truth):
+    """gmapping's map against the true one: of the cells gmapping knows, the share whose
+    free/occupied state agrees (an occupied cell agrees when the true map has a wall within one
+    cell, the walls' drawn edge), in gmapping's frame as anchored at the start pose, and after
+    the rigid shift (within 4 degrees, 0.3 m) that agrees best: that one measures the map's own
+    consistency, the first also where it put the home. Coverage: the share of the true floor
+    mapped free (anchored at the start)."""
+    free, occupied, res, origin = truth
+    th, tw = free.shape
+    near_wall = near(occupied, 1)
+    info = slam.info
+    grid = np.array(slam.data, dtype=np.int16).reshape(info.height, info.width)
+    ys, xs = np.nonzero((grid == 0) | (grid >= 65))
+    slam_free = grid[ys, xs] == 0
+    gx = info.origin.position.x + (xs + 0.5) * info.resolution
+    gy = info.origin.position.y + (ys + 0.5) * info.resolution
+    sx, sy, syaw = start
+
+    def true_cells(dyaw):
+        # gmapping's cell centres in the true map through the start pose (turned by dyaw)
+        c, s = math.cos(syaw + dyaw), math.sin(syaw + dyaw)
+        mx, my = sx + c * gx - s * gy, sy + s * gx + c * gy
+        return np.floor((mx - origin[0]) / res).astype(int), np.floor((my - origin[1]) / res).astype(int)
+
+    def agreement(cx, cy):
+        inside = (cx >= 0) & (cy >= 0) & (cx < tw) & (cy < th)
+        cxi, cyi, f = cx[inside], cy[inside], slam_free[inside]
+        ok = np.where(f, free[cyi, cxi], near_wall[cyi, cxi])
+        return ok.sum() / max(1, len(slam_free))
+
+    cx, cy = true_cells(0.0)
+    anchored = agreement(cx, cy)
+    best = (anchored, 0.0, 0, 0)
+    shift = int(round(0.3 / res))
+    for dyaw in np.radians(np.arange(-4.0, 4.01, 0.5)):
+        ax, ay = true_cells(dyaw)
+        for dx in range(-shift, shift + 1):
+            for dy in range(-shift, shift + 1):
+                a = agreement(ax + dx, ay + dy)
+                if a > best[0]:
+                    best = (a, math.degrees(dyaw), dx * res, dy * res)
+    inside = (cx >= 0) & (cy >= 0) & (cx < tw) & (cy < th) & slam_free
+    mapped_free = np.zeros_like(free)
+    mapped_free[cy[inside], cx[inside]] = True
+    return {"known_cells": int(len(slam_free)), "agreement": float(anchored),
+            "aligned_agreement": float(best[0]),
+            "alignment": {"yaw_deg": best[1], "x_m": best[2], "y_m": best[3]},
+            "coverage": float((mapped_free & free).sum() / max(1, free.sum()))}
+
+
+def widest_path(grid, a, b):
+    """The shortest path from a to b among those keeping the most clearance from the walls
+    (up to PATH_CLEARANCE): through a narrow door it goes down the middle."""
+    clearance = PATH_CLEARANCE
+    while clearance > FOOTPRINT:
+        found = grid.path(a, b, clearance)
+        if found:
+            return found
+        clearance -= 0.025
+    raise AssertionError("no path from %s to %s in the true map" % (a, b))
+
+
+def slam_pose_error(tf_buffer, start, truth):
+    """Distance between gmapping's pose of the base (tf map -> base_footprint) and the true
+    one in gmapping's frame (None: no transform)."""
+    try:
+        t = tf_buffer.lookup_transform("map", "base_footprint", rospy.Time(0), rospy.Duration(1.0)).transform
+    except tf2_ros.TransformException:
+        return None
+    sx, sy, syaw = start
+    dx, dy = truth[0] - sx, truth[1] - sy
+    c, s = math.cos(syaw), math.sin(syaw)
+    return math.hypot(t.translation.x - (c * dx + s * dy), t.translation.y - (-s * dx + c * dy))
+
+
+def angle(a):
+    return math.atan2(math.sin(a), math.cos(a))
+
+
+class Driver:
+    """A person with a remote control who can see where the robot really is."""
+
+    def __init__(self, nav):
+        self.nav = nav
+        self.cmd = rospy.Publisher("/cmd_vel", Twist, queue_size=1)
+        while self.cmd.get_num_connections() == 0 and not rospy.is_shutdown():
+            time.sleep(0.05)
+
+    def send(self, vx, vy, wz):
+        t = Twist()
+        t.linear.x, t.linear.y, t.angular.z = vx, vy, wz
+        self.cmd.publish(t)
+
+    def follow(self, path, timeout):
+        """Along `path` [(x, y)] on Pepper's omnidirectional base: towards the point a
+        lookahead ahead on the path (so corners are cut by little more than a cell), turning
+        to face the way it goes (the laser looks ahead); True when at its end within 0.1 m."""
+        t0, i = rospy.get_time(), 0
+        end = path[-1]
+        while rospy.get_time() - t0 < timeout and not rospy.is_shutdown():
+            x, y, yaw = self.nav.pose()
+            if math.hypot(end[0] - x, end[1] - y) < 0.1:
+                self.send(0.0, 0.0, 0.0)
+                return True
+            # the nearest path point ahead, then the first one a lookahead beyond it
+            while i + 1 < len(path) and math.hypot(path[i + 1][0] - x, path[i + 1][1] - y) <= math.hypot(path[i][0] - x, path[i][1] - y):
+                i += 1
+            j = i
+            while j + 1 < len(path) and math.hypot(path[j][0] - x, path[j][1] - y) < LOOKAHEAD:
+                j += 1
+            dx, dy = path[j][0] - x, path[j][1] - y
+            d = math.hypot(dx, dy)
+            heading = angle(math.atan2(dy, dx) - yaw)
+            # slow while the heading is far off, so the laser sees where the base goes
+            speed = min(MAX_V, 2.0 * d) * max(0.2, math.cos(heading))
+            vx, vy = speed * math.cos(heading), speed * math.sin(heading)
+            self.send(vx, vy, max(-MAX_W, min(MAX_W, 2.0 * heading)))
+            self.nav.sleep_sim(0.05)
+        self.send(0.0, 0.0, 0.0)
+        return False
+
+    def turn_once(self):
+        """One full turn on the spot (the laser sees the whole room)."""
+        turned, (_, _, last) = 0.0, self.nav.pose()
+        t0 = rospy.get_time()
+        while turned < 2 * math.pi and rospy.get_time() - t0 < 30 and not rospy.is_shutdown():
+            self.send(0.0, 0.0, MAX_W)
+            self.nav.sleep_sim(0.05)
+            yaw = self.nav.pose()[2]
+            turned += abs(angle(yaw - last))
+            last = yaw
+        self.send(0.0, 0.0, 0.0)
+
+
+class Mapping(unittest.TestCase):
+    def test_gmapping_maps_the_household(self):
+        rospy.init_node("mapping_check")
+        nav = nav_common.Nav()
+        driver = Driver(nav)
+        truth = true_map()
+        free, _, res, origin = truth
+        grid = Grid.of_free(free, res, origin[0], origin[1])
+        start = nav.pose()
+        nodes = nav_common.graph_nodes()
+        tf_buffer = tf2_ros.Buffer()
+        tf2_ros.TransformListener(tf_buffer)
+        t0 = rospy.get_time()
+        unreached, driven, slam_errors = [], 0.0, []
+        for b in sorted(nodes):
+            name, bx, by = nodes[b]
+            here = nav.pose()
+            length, path = widest_path(grid, here[:2], (bx, by))
+            ok = driver.follow(path, timeout=60.0 + 4.0 * length / MAX_V)
+            if not ok:
+                unreached.append(name)
+            driver.turn_once()
+            driven += length
+            slam_errors.append(slam_pose_error(tf_buffer, start, nav.pose()))
+            rospy.loginfo("mapping: %s %s (%.1f m)", name, "reached" if ok else "NOT reached", length)
+        rospy.wait_for_service("/dynamic_map", timeout=60)
+        # one map update after the last scan: gmapping publishes every map_update_interval
+        nav.sleep_sim(rospy.get_param("/slam_gmapping/map_update_interval", 2.0) + 1.0)
+        slam = rospy.ServiceProxy("/dynamic_map", GetMap)().map
+        figures = compare(slam, start, truth)
+        if os.environ.get("MAPPING_DUMP"):  # for a look at the map: np.load(...)
+            np.savez(os.environ["MAPPING_DUMP"], data=np.array(slam.data, dtype=np.int16),
+                     w=slam.info.width, h=slam.info.height, res=slam.info.resolution,
+                     ox=slam.info.origin.position.x, oy=slam.info.origin.position.y,
+                     start=np.array(start), track=np.array(nav.track_since(0)))
+        figures.update({"driven_m": driven, "sim_s": rospy.get_time() - t0,
+                        "slam_pose_error_m": slam_errors, "collisions": nav.collisions,
+                        "unreached": unreached})
+        print("MAPPING " + json.dumps(figures), flush=True)
+        summary = ("gmapping: %d known cells, %.1f %% agree with the true map (%.1f %% aligned), %.1f %% of the true floor mapped"
+                   % (figures["known_cells"], 100 * figures["agreement"], 100 * figures["aligned_agreement"], 100 * figures["coverage"]))
+        rospy.loginfo(summary)
+        self.assertEqual(unreached, [])
+        self.assertEqual(nav.collisions, [])
+        self.assertGreaterEqual(figures["aligned_agreement"], rospy.get_param("~min_aligned_agreement", 0.92), summary)
+        self.assertGreaterEqual(figures["agreement"], rospy.get_param("~min_agreement", 0.85), summary)
+        self.assertGreaterEqual(figures["coverage"], rospy.get_param("~min_coverage", 0.75), summary)
+
+
+if __name__ == "__main__":
+    rostest.rosrun("considerate", "mapping_check", Mapping)
