@@ -5,6 +5,7 @@ use crate::amcl::{AmclParams, LikelihoodField, Localizer};
 use crate::costmap::{Costmap, CostmapParams};
 use crate::geometry::Pose2D;
 use crate::navigator::{GoalStatus, NavParams, Navigator};
+use crate::scan::LaserScan;
 use crate::sim::{Collision, SimParams, Simulator, StaticWorld};
 use crate::time;
 use considerate_map::OccupancyGrid;
@@ -179,6 +180,15 @@ impl ClosedLoop {
 
     /// One simulator step; scans and control periods fall due on the simulated clock.
     pub fn tick(&mut self) -> Option<Collision> {
+        self.tick_observed(&mut |_, _, _| {})
+    }
+
+    /// `tick`, showing each scan with its stamp and the odometry then to `on_scan` (a SLAM
+    /// node listening beside the localizer).
+    pub fn tick_observed(
+        &mut self,
+        on_scan: &mut dyn FnMut(f64, Pose2D, &LaserScan),
+    ) -> Option<Collision> {
         let t0 = Instant::now();
         let collision = self.sim.step(self.config.sim_dt);
         self.cpu.simulator += t0.elapsed();
@@ -191,6 +201,7 @@ impl ClosedLoop {
             let t0 = Instant::now();
             // a refused scan leaves the filter as it was, as amcl's warning does
             let _ = self.localizer.update(self.sim.odom(), &scan);
+            on_scan(now, self.sim.odom(), &scan);
             self.cpu.localizer += t0.elapsed();
             let pose = self.estimated_pose();
             self.localization_error
@@ -225,13 +236,23 @@ impl ClosedLoop {
 
     /// Send a goal and run until it ends or `timeout` simulated seconds pass.
     pub fn drive_to(&mut self, goal: Pose2D, timeout: f64) -> GoalRun {
+        self.drive_to_observed(goal, timeout, &mut |_, _, _| {})
+    }
+
+    /// `drive_to`, each scan shown to `on_scan` (see `tick_observed`).
+    pub fn drive_to_observed(
+        &mut self,
+        goal: Pose2D,
+        timeout: f64,
+        on_scan: &mut dyn FnMut(f64, Pose2D, &LaserScan),
+    ) -> GoalRun {
         let (t0, d0, c0) = (self.time(), self.sim.travelled(), self.sim.collisions().len());
         let status = match self.navigator.set_goal(goal, t0) {
             // refused: the navigator's status says how (rejected, aborted) and why
             Err(_) => self.navigator.status().clone(),
             Ok(()) => {
                 while self.navigator.status() == &GoalStatus::Active && self.time() - t0 < timeout {
-                    self.tick();
+                    self.tick_observed(on_scan);
                 }
                 // let the last command settle so the robot stands still
                 let _ = self.sim.set_cmd_vel(crate::geometry::Twist::ZERO);

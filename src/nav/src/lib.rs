@@ -39,6 +39,7 @@ pub mod reconfigure;
 pub mod rng;
 pub mod scan;
 pub mod sim;
+pub mod slam;
 pub mod time;
 
 pub use error::{Error, Result};

@@ -25,6 +25,11 @@ impl OdomHistory {
         self.buf.back().map(|(_, p, v)| (*p, *v))
     }
 
+    /// The newest odometry's stamp.
+    pub fn latest_stamp(&self) -> Option<f64> {
+        self.buf.back().map(|(t, _, _)| *t)
+    }
+
     /// The odometry pose nearest to `stamp`, if one is within `tolerance` seconds (the
     /// first of two as near).
     pub fn at(&self, stamp: f64, tolerance: f64) -> Option<Pose2D> {

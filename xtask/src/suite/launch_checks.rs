@@ -58,8 +58,14 @@ pub const VARIANTS: &[(&str, &[&str], Expect, &str)] = &[
     (
         "sim.launch",
         &["rviz:=false", "mapping:=true"],
-        Mentions("bad_mapping"),
-        "sim.launch mapping:=true with our backend (no SLAM node yet) does not refuse",
+        Lists("/slam_gmapping"),
+        "sim.launch mapping:=true starts no SLAM node (our slam, as slam_gmapping)",
+    ),
+    (
+        "sim.launch",
+        &["rviz:=false", "mapping:=true"],
+        Lacks(&["/amcl", "/map_server"]),
+        "sim.launch mapping:=true still starts the localizer or the map server",
     ),
     (
         "sim.launch",
@@ -72,8 +78,8 @@ pub const VARIANTS: &[(&str, &[&str], Expect, &str)] = &[
     (
         "pepper.launch",
         &["nav_backend:=considerate", "mapping:=true", "start_driver:=false"],
-        Mentions("bad_mapping"),
-        "pepper.launch mapping:=true with our backend (no SLAM node yet) does not refuse",
+        Lists("/slam_gmapping"),
+        "pepper.launch mapping:=true starts no SLAM node (our slam, as slam_gmapping)",
     ),
     ("pepper.launch", &["nav_backend:=ros"], Parses, ""),
     ("pepper.launch", &["nav_backend:=ros", "mapping:=true", "start_driver:=false"], Parses, ""),

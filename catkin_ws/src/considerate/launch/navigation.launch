@@ -9,8 +9,9 @@
          nav_backend:=ros          upstream map_server, amcl and move_base (navfn + DWA), built by
                                    ./setup.sh (catkin_ws/upstream/README.md), with the parameters
                                    of config/ros_nav/ (each one explained there)
-         mapping:=true             SLAM instead of map server + amcl: upstream slam_gmapping
-                                   (nav_backend:=ros); the simulated world is still `map` -->
+         mapping:=true             SLAM instead of map server + amcl: our `slam` node (named
+                                   slam_gmapping, its interface) or, with nav_backend:=ros,
+                                   upstream slam_gmapping; the simulated world is still `map` -->
   <arg name="nav_backend" default="considerate"/>
   <arg name="mapping" default="false"/>
   <arg name="map" default="$(find considerate)/maps/household.yaml"/>
@@ -33,9 +34,6 @@
   <group unless="$(eval _considerate or _ros)">
     <node pkg="considerate" type="nav_backend_must_be_considerate_or_ros" name="bad_nav_backend" required="true"/>
   </group>
-  <group if="$(eval _considerate and mapping)">
-    <node pkg="considerate" type="mapping_needs_nav_backend_ros_until_our_slam_node_exists" name="bad_mapping" required="true"/>
-  </group>
   <param name="/lockstep" value="$(eval lockstep and _considerate)"/>
 
   <node if="$(arg simulator)" pkg="considerate" type="pepper_sim" name="pepper_sim" required="true" output="screen">
@@ -45,28 +43,37 @@
     <param name="initial_pose_y" value="$(arg start_y)"/>
     <param name="initial_pose_a" value="$(arg start_yaw)"/>
     <param name="speed_up" value="$(arg speed_up)"/>
+    <rosparam if="$(arg mapping)" param="lockstep_members">[slam_gmapping, move_base]</rosparam>
   </node>
 
   <!-- ============ nav_backend:=considerate ============ -->
   <group if="$(arg _considerate)">
-    <node pkg="considerate" type="map_server" name="map_server" args="$(arg map)" required="true" output="screen">
-      <param name="frame_id" value="map"/>
+    <node if="$(arg mapping)" pkg="considerate" type="slam" name="slam_gmapping" required="true" output="screen">
+      <rosparam file="$(find considerate)/config/slam.yaml" command="load"/>
     </node>
-    <node pkg="considerate" type="localizer" name="amcl" required="true" output="screen">
-      <param name="initial_pose_x" value="$(arg start_x)"/>
-      <param name="initial_pose_y" value="$(arg start_y)"/>
-      <param name="initial_pose_a" value="$(arg start_yaw)"/>
-      <param name="initial_cov_xx" value="$(arg initial_cov_xx)"/>
-      <param name="initial_cov_yy" value="$(arg initial_cov_yy)"/>
-      <param name="initial_cov_aa" value="$(arg initial_cov_aa)"/>
-      <!-- global_localization spreads max_particles over the free space: with amcl's 5000 a
-           20-seed kidnap loop (nav_bench) found the bedroom 15 of 20 times, with 10000 20 of 20
-           (all rooms 120/140 -> 133/140). The filter shrinks back to a few hundred once it has
-           converged (KLD); in lockstep the extra cost only slows the clock, it cannot change
-           the outcome as it could on a free-running clock. -->
-      <param name="max_particles" value="10000"/>
+    <group unless="$(arg mapping)">
+      <node pkg="considerate" type="map_server" name="map_server" args="$(arg map)" required="true" output="screen">
+        <param name="frame_id" value="map"/>
+      </node>
+      <node pkg="considerate" type="localizer" name="amcl" required="true" output="screen">
+        <param name="initial_pose_x" value="$(arg start_x)"/>
+        <param name="initial_pose_y" value="$(arg start_y)"/>
+        <param name="initial_pose_a" value="$(arg start_yaw)"/>
+        <param name="initial_cov_xx" value="$(arg initial_cov_xx)"/>
+        <param name="initial_cov_yy" value="$(arg initial_cov_yy)"/>
+        <param name="initial_cov_aa" value="$(arg initial_cov_aa)"/>
+        <!-- global_localization spreads max_particles over the free space: with amcl's 5000 a
+             20-seed kidnap loop (nav_bench) found the bedroom 15 of 20 times, with 10000 20 of 20
+             (all rooms 120/140 -> 133/140). The filter shrinks back to a few hundred once it has
+             converged (KLD); in lockstep the extra cost only slows the clock, it cannot change
+             the outcome as it could on a free-running clock. -->
+        <param name="max_particles" value="10000"/>
+      </node>
+    </group>
+    <node pkg="considerate" type="navigator" name="move_base" required="true" output="screen">
+      <!-- with SLAM the map comes on the topic, and grows -->
+      <param name="use_map_topic" value="$(arg mapping)"/>
     </node>
-    <node pkg="considerate" type="navigator" name="move_base" required="true" output="screen"/>
   </group>
 
   <!-- ============ nav_backend:=ros ============ -->

@@ -3,9 +3,10 @@
      the machine that runs this file when start_driver is true.
        roslaunch considerate pepper.launch nao_ip:=10.0.0.5                     (our navigation)
        roslaunch considerate pepper.launch nao_ip:=10.0.0.5 nav_backend:=ros    (gmapping/amcl/move_base)
-     nav_backend:=considerate starts this project's nodes; nav_backend:=ros starts the upstream
-     navigation packages (map_server + amcl + move_base, or slam_gmapping + move_base with
-     mapping:=true), which ./setup.sh builds (catkin_ws/upstream/README.md). -->
+     nav_backend:=considerate starts this project's nodes (map_server + localizer + navigator,
+     or slam + navigator with mapping:=true); nav_backend:=ros starts the upstream navigation
+     packages (map_server + amcl + move_base, or slam_gmapping + move_base with mapping:=true),
+     which ./setup.sh builds (catkin_ws/upstream/README.md). -->
   <arg name="nao_ip" default="$(optenv NAO_IP 127.0.0.1)"/>
   <arg name="nao_port" default="$(optenv NAO_PORT 9559)"/>  <!-- NAOqi 2.8+: 9503 -->
   <arg name="network_interface" default="eth0"/>
@@ -61,7 +62,7 @@
 
   <node pkg="considerate" type="graph_markers" name="graph_markers" args="$(arg graph)" required="true" output="screen"/>
   <!-- navigation of either backend on the robot's /scan and /odom, no simulator:
-       map_server + amcl (or slam_gmapping with mapping:=true) + move_base (launch/navigation.launch) -->
+       map_server + amcl (or SLAM with mapping:=true) + move_base (launch/navigation.launch) -->
   <include file="$(find considerate)/launch/navigation.launch">
     <arg name="nav_backend" value="$(arg nav_backend)"/>
     <arg name="mapping" value="$(arg mapping)"/>

@@ -23,8 +23,8 @@
        Only our navigation nodes take part: with nav_backend:=ros the clock runs free. -->
   <arg name="lockstep" default="$(arg use_sim_time)"/>
   <!-- considerate: this project's navigation nodes; ros: upstream map_server, amcl and
-       move_base (built by ./setup.sh); mapping:=true maps the home with SLAM instead
-       (launch/navigation.launch) -->
+       move_base (built by ./setup.sh); mapping:=true maps the home with SLAM instead (our slam
+       node, or upstream slam_gmapping with ros; launch/navigation.launch) -->
   <arg name="nav_backend" default="considerate"/>
   <arg name="mapping" default="false"/>
 

@@ -1,11 +1,12 @@
 #!/usr/bin/python3
-"""rostest node for test/mapping_ros.test: upstream slam_gmapping (nav_backend:=ros
-mapping:=true) maps the simulated household while Pepper is driven round every semantic node
+"""rostest node for test/mapping.test and test/mapping_ros.test: the SLAM node (ours, or
+upstream slam_gmapping with nav_backend:=ros; both named slam_gmapping) maps the simulated
+household while Pepper is driven round every semantic node
 the way a person maps a new home, by remote control: this node plays the person, steering on
 /cmd_vel along shortest paths of the true map by ground truth (so the test measures the map,
 not a planner on a half-built map). At each node the robot turns once on the spot.
 
-gmapping's map frame is where the robot started (pepper_sim's odometry starts at the origin),
+The SLAM map frame is where the robot started (pepper_sim's odometry starts at the origin),
 so its map is compared with the true one (maps/household.yaml, read with map_server's rules)
 through the start pose (see `compare`): the agreement anchored at the start must be at least
 `~min_agreement` (0.85), after the best small rigid shift `~min_aligned_agreement` (0.92),
@@ -59,9 +60,9 @@ def near(mask, cells):
 
 
 def compare(slam, start, truth):
-    """gmapping's map against the true one: of the cells gmapping knows, the share whose
+    """The SLAM map against the true one: of the cells it knows, the share whose
     free/occupied state agrees (an occupied cell agrees when the true map has a wall within one
-    cell, the walls' drawn edge), in gmapping's frame as anchored at the start pose, and after
+    cell, the walls' drawn edge), in the SLAM frame as anchored at the start pose, and after
     the rigid shift (within 4 degrees, 0.3 m) that agrees best: that one measures the map's own
     consistency, the first also where it put the home. Coverage: the share of the true floor
     mapped free (anchored at the start)."""
@@ -77,7 +78,7 @@ def compare(slam, start, truth):
     sx, sy, syaw = start
 
     def true_cells(dyaw):
-        # gmapping's cell centres in the true map through the start pose (turned by dyaw)
+        # the SLAM map's cell centres in the true map through the start pose (turned by dyaw)
         c, s = math.cos(syaw + dyaw), math.sin(syaw + dyaw)
         mx, my = sx + c * gx - s * gy, sy + s * gx + c * gy
         return np.floor((mx - origin[0]) / res).astype(int), np.floor((my - origin[1]) / res).astype(int)
@@ -121,8 +122,8 @@ def widest_path(grid, a, b):
 
 
 def slam_pose_error(tf_buffer, start, truth):
-    """Distance between gmapping's pose of the base (tf map -> base_footprint) and the true
-    one in gmapping's frame (None: no transform)."""
+    """Distance between the SLAM pose of the base (tf map -> base_footprint) and the true
+    one in the SLAM frame (None: no transform)."""
     try:
         t = tf_buffer.lookup_transform("map", "base_footprint", rospy.Time(0), rospy.Duration(1.0)).transform
     except tf2_ros.TransformException:
@@ -193,7 +194,7 @@ class Driver:
 
 
 class Mapping(unittest.TestCase):
-    def test_gmapping_maps_the_household(self):
+    def test_slam_maps_the_household(self):
         rospy.init_node("mapping_check")
         nav = nav_common.Nav()
         driver = Driver(nav)
@@ -218,7 +219,7 @@ class Mapping(unittest.TestCase):
             slam_errors.append(slam_pose_error(tf_buffer, start, nav.pose()))
             rospy.loginfo("mapping: %s %s (%.1f m)", name, "reached" if ok else "NOT reached", length)
         rospy.wait_for_service("/dynamic_map", timeout=60)
-        # one map update after the last scan: gmapping publishes every map_update_interval
+        # one map update after the last scan: the map comes every map_update_interval
         nav.sleep_sim(rospy.get_param("/slam_gmapping/map_update_interval", 2.0) + 1.0)
         slam = rospy.ServiceProxy("/dynamic_map", GetMap)().map
         figures = compare(slam, start, truth)
@@ -231,7 +232,7 @@ class Mapping(unittest.TestCase):
                         "slam_pose_error_m": slam_errors, "collisions": nav.collisions,
                         "unreached": unreached})
         print("MAPPING " + json.dumps(figures), flush=True)
-        summary = ("gmapping: %d known cells, %.1f %% agree with the true map (%.1f %% aligned), %.1f %% of the true floor mapped"
+        summary = ("slam: %d known cells, %.1f %% agree with the true map (%.1f %% aligned), %.1f %% of the true floor mapped"
                    % (figures["known_cells"], 100 * figures["agreement"], 100 * figures["aligned_agreement"], 100 * figures["coverage"]))
         rospy.loginfo(summary)
         self.assertEqual(unreached, [])

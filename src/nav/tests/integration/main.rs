@@ -5,3 +5,4 @@ mod common;
 mod household_goals;
 mod household_localization;
 mod household_navigation;
+mod household_slam;

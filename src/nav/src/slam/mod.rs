@@ -1,0 +1,13 @@
+//! SLAM with slam_gmapping's interface, for the project's own backend: a log-odds occupancy
+//! grid that grows with the scans ([`log_odds`]), correlative scan matching against it with
+//! the odometry as prior ([`matcher`]), and the front end that decides when a scan is matched
+//! and put into the map ([`mapper`]), and the node's timing without ROS ([`slam_node`]). Parameters by gmapping's names (`mapper::SlamParams`).
+
+pub mod log_odds;
+pub mod mapper;
+pub mod matcher;
+pub mod slam_node;
+
+pub use log_odds::LogOddsGrid;
+pub use mapper::{Mapper, SlamParams, Update};
+pub use slam_node::{SlamNode, SlamOutput};
