@@ -3,6 +3,7 @@
 //! * [`mapfile`]: map_server-format YAML + PGM/PPM loading with map_server's exact pixel
 //!   semantics (trinary / scale / raw, negate, thresholds, rows flipped so that cell (0,0) is
 //!   the lower-left corner).
+//! * [`mapsave`]: saving a grid as map_saver does (PGM + YAML that map_server reads back).
 //! * [`grid`]: the occupancy grid type.
 //! * [`pnm`]: a small PGM/PPM reader and PGM writer.
 //! * [`inflate`] and [`astar`]: obstacle inflation by the robot radius and shortest
@@ -18,6 +19,7 @@ pub mod grid;
 pub mod household;
 pub mod inflate;
 pub mod mapfile;
+pub mod mapsave;
 pub mod pnm;
 pub mod raycast;
 

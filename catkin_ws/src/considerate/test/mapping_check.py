@@ -11,10 +11,14 @@ so its map is compared with the true one (maps/household.yaml, read with map_ser
 through the start pose (see `compare`): the agreement anchored at the start must be at least
 `~min_agreement` (0.85), after the best small rigid shift `~min_aligned_agreement` (0.92),
 the share of the true floor mapped `~min_coverage` (0.75); every node reached, nothing hit.
+The map is then saved with the backend's map_saver (`~map_saver_pkg`: considerate, or
+map_server for upstream's) and served back by its map_server: the same grid and cells.
 Prints `MAPPING {json}` with the figures."""
 import json
 import math
 import os
+import subprocess
+import tempfile
 import time
 import unittest
 
@@ -107,6 +111,30 @@ def compare(slam, start, truth):
             "aligned_agreement": float(best[0]),
             "alignment": {"yaw_deg": best[1], "x_m": best[2], "y_m": best[3]},
             "coverage": float((mapped_free & free).sum() / max(1, free.sum()))}
+
+
+def save_and_load_back(pkg):
+    """The map as the backend's map_saver saves it (`rosrun PKG map_saver -f DIR/home`), then as
+    the backend's map_server serves the saved YAML back (under /saved/...)."""
+    with tempfile.TemporaryDirectory() as d:
+        base = os.path.join(d, "home")
+        subprocess.run(["rosrun", pkg, "map_saver", "-f", base, "__name:=mapping_check_saver"],
+                       check=True, timeout=120, stdout=subprocess.DEVNULL)
+        server = subprocess.Popen(["rosrun", pkg, "map_server", base + ".yaml", "__name:=saved_map_server",
+                                   "map:=/saved/map", "map_metadata:=/saved/map_metadata",
+                                   "static_map:=/saved/static_map"], stdout=subprocess.DEVNULL)
+        try:
+            rospy.wait_for_service("/saved/static_map", timeout=60)
+            return rospy.ServiceProxy("/saved/static_map", GetMap)().map
+        finally:
+            server.terminate()
+            server.wait(timeout=20)
+
+
+def as_saved(values):
+    """map_saver's thresholds as map_server reads them back: >= 65 occupied, 0..25 free."""
+    v = np.array(values, dtype=np.int16)
+    return np.where(v >= 65, 100, np.where((v >= 0) & (v <= 25), 0, -1))
 
 
 def widest_path(grid, a, b):
@@ -222,6 +250,14 @@ class Mapping(unittest.TestCase):
         # one map update after the last scan: the map comes every map_update_interval
         nav.sleep_sim(rospy.get_param("/slam_gmapping/map_update_interval", 2.0) + 1.0)
         slam = rospy.ServiceProxy("/dynamic_map", GetMap)().map
+        # saved and served back by the backend's own map_saver and map_server
+        saver = rospy.get_param("~map_saver_pkg", "considerate")
+        saved = save_and_load_back(saver)
+        same_grid = (saved.info.width, saved.info.height) == (slam.info.width, slam.info.height) \
+            and abs(saved.info.resolution - slam.info.resolution) < 1e-6 \
+            and abs(saved.info.origin.position.x - slam.info.origin.position.x) < 1e-6 \
+            and abs(saved.info.origin.position.y - slam.info.origin.position.y) < 1e-6
+        same_cells = same_grid and bool((as_saved(saved.data) == as_saved(slam.data)).all())
         figures = compare(slam, start, truth)
         if os.environ.get("MAPPING_DUMP"):  # for a look at the map: np.load(...)
             np.savez(os.environ["MAPPING_DUMP"], data=np.array(slam.data, dtype=np.int16),
@@ -235,6 +271,8 @@ class Mapping(unittest.TestCase):
         summary = ("slam: %d known cells, %.1f %% agree with the true map (%.1f %% aligned), %.1f %% of the true floor mapped"
                    % (figures["known_cells"], 100 * figures["agreement"], 100 * figures["aligned_agreement"], 100 * figures["coverage"]))
         rospy.loginfo(summary)
+        self.assertTrue(same_grid, "%s map_saver + map_server: %s, not the SLAM map's %s" % (saver, saved.info, slam.info))
+        self.assertTrue(same_cells, "%s map_saver + map_server changed cells of the map" % saver)
         self.assertEqual(unreached, [])
         self.assertEqual(nav.collisions, [])
         self.assertGreaterEqual(figures["aligned_agreement"], rospy.get_param("~min_aligned_agreement", 0.92), summary)
