@@ -188,6 +188,28 @@ pub fn wait_for_map(use_map_topic: bool) -> Option<OccupancyGrid> {
     }
 }
 
+/// A /tf (or /tf_static) callback handing every `parent` -> `child` transform in a message to
+/// `f` as a planar pose with its stamp (frame names with or without a leading slash).
+pub fn planar_transforms(
+    parent: &str,
+    child: &str,
+    f: impl Fn(Pose2D, f64) + Send + 'static,
+) -> impl Fn(tf2_msgs::TFMessage) + Send + 'static {
+    let (parent, child) = (parent.to_string(), child.to_string());
+    move |m: tf2_msgs::TFMessage| {
+        for t in &m.transforms {
+            if t.header.frame_id.trim_start_matches('/') == parent
+                && t.child_frame_id.trim_start_matches('/') == child
+            {
+                if let Some(yaw) = yaw_of(&t.transform.rotation) {
+                    let p = Pose2D::new(t.transform.translation.x, t.transform.translation.y, yaw);
+                    f(p, sec(&t.header.stamp));
+                }
+            }
+        }
+    }
+}
+
 /// The newest map -> odom transform seen on /tf or /tf_static (what a tf listener would
 /// give for "now"; a static one is what a fixed localization publishes).
 #[derive(Clone, Default)]
@@ -214,20 +236,9 @@ impl MapToOdom {
         odom_frame: &str,
     ) -> impl Fn(tf2_msgs::TFMessage) + Send + 'static {
         let slot = self.0.clone();
-        let (g, o) = (global_frame.to_string(), odom_frame.to_string());
-        move |m: tf2_msgs::TFMessage| {
-            for t in &m.transforms {
-                if t.header.frame_id.trim_start_matches('/') == g
-                    && t.child_frame_id.trim_start_matches('/') == o
-                {
-                    if let Some(yaw) = yaw_of(&t.transform.rotation) {
-                        let p =
-                            Pose2D::new(t.transform.translation.x, t.transform.translation.y, yaw);
-                        *lock(&slot) = Some((p, sec(&t.header.stamp)));
-                    }
-                }
-            }
-        }
+        planar_transforms(global_frame, odom_frame, move |p, stamp| {
+            *lock(&slot) = Some((p, stamp));
+        })
     }
 
     /// The transform and its stamp.

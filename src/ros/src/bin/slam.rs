@@ -12,7 +12,6 @@
 //! true it is a lockstep member woken by each scan, which it has processed by its turn.
 use considerate_nav::sim::Wake;
 use considerate_nav::slam::{SlamNode, SlamOutput, SlamParams};
-use considerate_nav::Pose2D;
 use considerate_ros::lockstep::{self, Counted, Loop, Member};
 use considerate_ros::nav_common::*;
 use considerate_ros::nav_params::PrivateParams;
@@ -76,22 +75,11 @@ fn main() {
     let state = Arc::new(Mutex::new(SlamNode::new(p)));
     let lp = Loop::new();
 
-    let (st, odom, base) = (state.clone(), odom_frame.clone(), base_frame.clone());
-    let _tf_sub = lp
-        .subscribe("/tf", 1000, move |m: tf2_msgs::TFMessage| {
-            for t in &m.transforms {
-                if t.header.frame_id.trim_start_matches('/') == odom
-                    && t.child_frame_id.trim_start_matches('/') == base
-                {
-                    if let Some(yaw) = yaw_of(&t.transform.rotation) {
-                        let pose =
-                            Pose2D::new(t.transform.translation.x, t.transform.translation.y, yaw);
-                        warn(lock(&st).odom(sec(&t.header.stamp), pose));
-                    }
-                }
-            }
-        })
-        .unwrap_or_else(|e| fail(e));
+    let st = state.clone();
+    let odometry = planar_transforms(&odom_frame, &base_frame, move |pose, stamp| {
+        warn(lock(&st).odom(stamp, pose));
+    });
+    let _tf_sub = lp.subscribe("/tf", 1000, odometry).unwrap_or_else(|e| fail(e));
     let st = state.clone();
     let _scan_sub = lp
         .subscribe("scan", 10, move |m: sensor_msgs::LaserScan| {
