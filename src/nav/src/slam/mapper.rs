@@ -112,7 +112,8 @@ impl SlamParams {
 pub struct Update {
     /// the robot's pose in the map after the scan
     pub pose: Pose2D,
-    /// the matcher's score, None for the first scan and kept predictions
+    /// the matcher's score (also when it was below minimumScore and the prediction kept);
+    /// None for the first scan
     pub score: Option<f64>,
 }
 
