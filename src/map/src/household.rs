@@ -22,12 +22,11 @@
 //! dining room, a place to welcome guests, a place to meet the caregiver) while Fig. 4-7
 //! has nine nodes; the ninth is the kitchen, next to the dining room.
 use crate::astar;
+use crate::canvas::Canvas;
 use crate::error::MapError;
 use crate::graph::{Edge, Graph, Node};
 use crate::grid::OccupancyGrid;
 use crate::inflate;
-use crate::mapfile::{grid_from_image, parse_map_yaml};
-use crate::pnm::Image;
 use std::fmt::Write;
 use std::path::Path;
 
@@ -42,9 +41,7 @@ pub const MARGIN_M: f64 = 0.5;
 /// drivable with that margin; one it cannot drive so is an error naming the edge.
 pub const ROBOT_RADIUS: f64 = 0.335;
 
-pub const FREE: u8 = 254;
-pub const OCCUPIED: u8 = 0;
-pub const UNKNOWN: u8 = 205;
+pub use crate::canvas::{FREE, OCCUPIED, UNKNOWN};
 
 const OUTER_WALL: f64 = 0.15;
 
@@ -88,47 +85,8 @@ pub const ROOMS: [(&str, [f64; 4], &[i64]); 7] = [
     ("kitchen", [3.9, 0.15, 6.65, 2.5], &[7]),
 ];
 
-/// A drawing surface in map cells, (0,0) lower-left.
-struct Canvas {
-    w: usize,
-    h: usize,
-    cells: Vec<u8>,
-}
-
-impl Canvas {
-    fn to_cell(v: f64) -> usize {
-        ((v + MARGIN_M) / RESOLUTION).round() as usize
-    }
-    /// fill the rectangle [x0, x1] x [y0, y1] (metres, map frame)
-    fn rect(&mut self, x0: f64, y0: f64, x1: f64, y1: f64, value: u8) {
-        let (cx0, cx1) = (Self::to_cell(x0), Self::to_cell(x1).min(self.w));
-        let (cy0, cy1) = (Self::to_cell(y0), Self::to_cell(y1).min(self.h));
-        for y in cy0..cy1 {
-            for x in cx0..cx1 {
-                self.cells[y * self.w + x] = value;
-            }
-        }
-    }
-    fn wall(&mut self, x0: f64, y0: f64, x1: f64, y1: f64) {
-        self.rect(x0, y0, x1, y1, OCCUPIED)
-    }
-    fn open(&mut self, x0: f64, y0: f64, x1: f64, y1: f64) {
-        self.rect(x0, y0, x1, y1, FREE)
-    }
-    /// rows top first, as written to the PGM
-    fn image_rows(&self) -> Vec<u8> {
-        let mut out = Vec::with_capacity(self.cells.len());
-        for y in (0..self.h).rev() {
-            out.extend_from_slice(&self.cells[y * self.w..(y + 1) * self.w]);
-        }
-        out
-    }
-}
-
 fn draw() -> Canvas {
-    let w = ((WIDTH_M + 2.0 * MARGIN_M) / RESOLUTION).round() as usize;
-    let h = ((DEPTH_M + 2.0 * MARGIN_M) / RESOLUTION).round() as usize;
-    let mut c = Canvas { w, h, cells: vec![UNKNOWN; w * h] };
+    let mut c = Canvas::new(WIDTH_M, DEPTH_M, RESOLUTION, MARGIN_M);
     let (x1, y1) = (WIDTH_M - OUTER_WALL, DEPTH_M - OUTER_WALL);
     // outer walls, then the interior
     c.wall(0.0, 0.0, WIDTH_M, DEPTH_M);
@@ -185,6 +143,11 @@ pub const MAP_YAML_NAME: &str = "household.yaml";
 pub const MAP_PGM_NAME: &str = "household.pgm";
 pub const GRAPH_NAME: &str = "household_graph.yaml";
 pub const ROOMS_NAME: &str = "household_rooms.yaml";
+pub const START_NAME: &str = "household_start.yaml";
+
+/// Where the robot starts (x, y, yaw): in the alley, off the graph's nodes so rviz shows it
+/// unobstructed.
+pub const START: (f64, f64, f64) = (4.6, 7.1, std::f64::consts::PI);
 
 /// Everything the generator writes, as bytes.
 pub struct Household {
@@ -193,15 +156,7 @@ pub struct Household {
     pub graph: Graph,
     pub graph_yaml: String,
     pub rooms_yaml: String,
-}
-
-fn map_yaml() -> String {
-    format!(
-        "# The thesis household (Section 5.1, Fig. 4-4), drawn by `considerate_map generate`.\n\
-         image: {MAP_PGM_NAME}\nresolution: {RESOLUTION}\norigin: [{:.1}, {:.1}, 0.0]\nnegate: 0\n\
-         occupied_thresh: 0.65\nfree_thresh: 0.196\nmode: trinary\n",
-        -MARGIN_M, -MARGIN_M
-    )
+    pub start_yaml: String,
 }
 
 /// Shortest drivable path length between two map points, in metres.
@@ -230,16 +185,13 @@ pub fn path_length(
 /// Draw the household and compute its graph.
 pub fn generate() -> Result<Household, MapError> {
     let canvas = draw();
-    let rows = canvas.image_rows();
-    let mut pgm = format!("P5\n{} {}\n255\n", canvas.w, canvas.h).into_bytes();
-    pgm.extend_from_slice(&rows);
-    let yaml = map_yaml();
-
+    let pgm = canvas.pgm();
+    let yaml = canvas.map_yaml(
+        "The thesis household (Section 5.1, Fig. 4-4), drawn by `considerate_map generate`.",
+        MAP_PGM_NAME,
+    );
     // Read the map back exactly as the map server does, then plan on it.
-    let yaml_path = Path::new(MAP_YAML_NAME);
-    let meta = parse_map_yaml(yaml_path, &yaml)?;
-    let img = Image { width: canvas.w, height: canvas.h, channels: 1, data: rows };
-    let grid = grid_from_image(&img, &meta);
+    let grid = canvas.grid(&yaml, MAP_YAML_NAME)?;
     let free = inflate::traversable(&grid, ROBOT_RADIUS);
 
     let nodes: Vec<Node> = NODES
@@ -297,15 +249,22 @@ pub fn generate() -> Result<Household, MapError> {
             ids.join(", ")
         );
     }
-    Ok(Household { pgm, yaml, graph, graph_yaml, rooms_yaml })
+    let (sx, sy, sa) = START;
+    let start_yaml = format!(
+        "# Where the robot starts in the household (map frame of {MAP_YAML_NAME}), by amcl's\n\
+         # parameter names; generated by `considerate_map generate`.\n\
+         initial_pose_x: {sx:.2}\ninitial_pose_y: {sy:.2}\ninitial_pose_a: {sa:.5}\n"
+    );
+    Ok(Household { pgm, yaml, graph, graph_yaml, rooms_yaml, start_yaml })
 }
 
-/// Write the four files into `dir`.
+/// Write the five files into `dir`.
 pub fn write(dir: &Path, h: &Household) -> std::io::Result<()> {
     std::fs::create_dir_all(dir)?;
     std::fs::write(dir.join(MAP_PGM_NAME), &h.pgm)?;
     std::fs::write(dir.join(MAP_YAML_NAME), &h.yaml)?;
     std::fs::write(dir.join(GRAPH_NAME), &h.graph_yaml)?;
     std::fs::write(dir.join(ROOMS_NAME), &h.rooms_yaml)?;
+    std::fs::write(dir.join(START_NAME), &h.start_yaml)?;
     Ok(())
 }

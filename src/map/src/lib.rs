@@ -10,10 +10,14 @@
 //!   free-space paths on the grid.
 //! * [`raycast`]: a ray's walk through the grid's cells (the simulated laser and depth camera).
 //! * [`graph`]: the topological graph YAML (nodes + undirected edges) with validation.
-//! * [`household`]: the generator of the thesis household (Section 5.1, Fig. 4-4, Fig. 4-7).
+//! * [`household`]: the generator of the thesis household (Section 5.1, Fig. 4-4, Fig. 4-7);
+//!   [`flat`]: a second home (a flat along a long corridor); [`canvas`]: what both draw on.
 
 pub mod astar;
+pub mod canvas;
+pub mod distance;
 pub mod error;
+pub mod flat;
 pub mod graph;
 pub mod grid;
 pub mod household;

@@ -25,9 +25,10 @@
 pub mod amcl;
 pub mod closed_loop;
 pub mod costmap;
-pub mod distance;
+
 pub mod dwa;
 pub mod error;
+pub mod explore;
 pub mod footprint;
 pub mod geometry;
 pub mod navigator;
@@ -42,6 +43,7 @@ pub mod sim;
 pub mod slam;
 pub mod time;
 
+pub use considerate_map::distance;
 pub use error::{Error, Result};
 pub use geometry::{Pose2D, Twist};
 pub use scan::LaserScan;

@@ -69,6 +69,18 @@ pub const VARIANTS: &[(&str, &[&str], Expect, &str)] = &[
     ),
     (
         "sim.launch",
+        &["rviz:=false", "home:=maps/flat", "mapping:=true", "explore:=true", "map_file:=/tmp/x"],
+        Lists("/explore"),
+        "sim.launch mapping:=true explore:=true starts no explore node",
+    ),
+    (
+        "sim.launch",
+        &["rviz:=false", "mapping:=true"],
+        Lacks(&["/task_planner", "/graph_markers", "/verbal_perception"]),
+        "sim.launch mapping:=true starts nodes that need the home's graph",
+    ),
+    (
+        "sim.launch",
         &["rviz:=false", "nav_backend:=bogus"],
         Mentions("bad_nav_backend"),
         "sim.launch accepts an unknown nav_backend",

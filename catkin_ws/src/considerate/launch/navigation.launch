@@ -11,13 +11,22 @@
                                    of config/ros_nav/ (each one explained there)
          mapping:=true             SLAM instead of map server + amcl: our `slam` node (named
                                    slam_gmapping, its interface) or, with nav_backend:=ros,
-                                   upstream slam_gmapping; the simulated world is still `map` -->
+                                   upstream slam_gmapping; the simulated world is still `world`
+       A home is a path prefix (docs/new_home.md): HOME.yaml (the map), HOME_start.yaml (the
+       robot's start pose in it, by amcl's names initial_pose_x/y/a), HOME_graph.yaml, ... -->
   <arg name="nav_backend" default="considerate"/>
   <arg name="mapping" default="false"/>
-  <arg name="map" default="$(find considerate)/maps/household.yaml"/>
-  <arg name="start_x" default="4.6"/>
-  <arg name="start_y" default="7.1"/>
-  <arg name="start_yaw" default="3.14159"/>
+  <arg name="home" default="$(find considerate)/maps/household"/>
+  <arg name="map" default="$(arg home).yaml"/>
+  <arg name="start" default="$(arg home)_start.yaml"/>
+  <!-- the simulator's world and where it puts the robot: the home itself unless the home's
+       map was made by SLAM in a simulated world (then the map's frame is the start pose) -->
+  <arg name="world" default="$(arg map)"/>
+  <arg name="world_start" default="$(arg start)"/>
+  <!-- start_x, start_y, start_yaw: override both start poses (empty: from the files) -->
+  <arg name="start_x" default=""/>
+  <arg name="start_y" default=""/>
+  <arg name="start_yaw" default=""/>
   <!-- initial pose covariance (amcl's names); sim: the robot starts where pepper_sim puts it -->
   <arg name="initial_cov_xx" default="0.01"/>
   <arg name="initial_cov_yy" default="0.01"/>
@@ -38,10 +47,11 @@
 
   <node if="$(arg simulator)" pkg="considerate" type="pepper_sim" name="pepper_sim" required="true" output="screen">
     <!-- the simulated world is read from the file: no wait for a map server (or SLAM) -->
-    <param name="world" value="$(arg map)"/>
-    <param name="initial_pose_x" value="$(arg start_x)"/>
-    <param name="initial_pose_y" value="$(arg start_y)"/>
-    <param name="initial_pose_a" value="$(arg start_yaw)"/>
+    <param name="world" value="$(arg world)"/>
+    <rosparam file="$(arg world_start)" command="load"/>
+    <param if="$(eval start_x != '')" name="initial_pose_x" value="$(arg start_x)"/>
+    <param if="$(eval start_y != '')" name="initial_pose_y" value="$(arg start_y)"/>
+    <param if="$(eval start_yaw != '')" name="initial_pose_a" value="$(arg start_yaw)"/>
     <param name="speed_up" value="$(arg speed_up)"/>
     <rosparam if="$(arg mapping)" param="lockstep_members">[slam_gmapping, move_base]</rosparam>
   </node>
@@ -56,9 +66,10 @@
         <param name="frame_id" value="map"/>
       </node>
       <node pkg="considerate" type="localizer" name="amcl" required="true" output="screen">
-        <param name="initial_pose_x" value="$(arg start_x)"/>
-        <param name="initial_pose_y" value="$(arg start_y)"/>
-        <param name="initial_pose_a" value="$(arg start_yaw)"/>
+        <rosparam file="$(arg start)" command="load"/>
+        <param if="$(eval start_x != '')" name="initial_pose_x" value="$(arg start_x)"/>
+        <param if="$(eval start_y != '')" name="initial_pose_y" value="$(arg start_y)"/>
+        <param if="$(eval start_yaw != '')" name="initial_pose_a" value="$(arg start_yaw)"/>
         <param name="initial_cov_xx" value="$(arg initial_cov_xx)"/>
         <param name="initial_cov_yy" value="$(arg initial_cov_yy)"/>
         <param name="initial_cov_aa" value="$(arg initial_cov_aa)"/>
@@ -84,9 +95,10 @@
       </node>
       <node pkg="amcl" type="amcl" name="amcl" required="true" output="screen">
         <rosparam file="$(find considerate)/config/ros_nav/amcl.yaml" command="load"/>
-        <param name="initial_pose_x" value="$(arg start_x)"/>
-        <param name="initial_pose_y" value="$(arg start_y)"/>
-        <param name="initial_pose_a" value="$(arg start_yaw)"/>
+        <rosparam file="$(arg start)" command="load"/>
+        <param if="$(eval start_x != '')" name="initial_pose_x" value="$(arg start_x)"/>
+        <param if="$(eval start_y != '')" name="initial_pose_y" value="$(arg start_y)"/>
+        <param if="$(eval start_yaw != '')" name="initial_pose_a" value="$(arg start_yaw)"/>
         <param name="initial_cov_xx" value="$(arg initial_cov_xx)"/>
         <param name="initial_cov_yy" value="$(arg initial_cov_yy)"/>
         <param name="initial_cov_aa" value="$(arg initial_cov_aa)"/>

@@ -19,11 +19,23 @@
   <arg name="nav_backend" default="considerate"/>
   <arg name="mapping" default="false"/>
   <arg name="rviz" default="false"/>
-  <arg name="map" default="$(find considerate)/maps/household.yaml"/>
-  <arg name="graph" default="$(find considerate)/maps/household_graph.yaml"/>
+  <!-- the home, a path prefix naming its files (as in sim.launch; docs/new_home.md) -->
+  <arg name="home" default="$(find considerate)/maps/household"/>
+  <arg name="map" default="$(arg home).yaml"/>
+  <arg name="graph" default="$(arg home)_graph.yaml"/>
+  <arg name="rooms" default="$(arg home)_rooms.yaml"/>
+  <!-- the robot's start pose in the map frame (amcl's names); start_x/y/yaw override it -->
+  <arg name="start" default="$(arg home)_start.yaml"/>
+  <arg name="start_x" default=""/>
+  <arg name="start_y" default=""/>
+  <arg name="start_yaw" default=""/>
+  <!-- mapping:=true explore:=true maps a new home by frontier exploration, map_file:=PREFIX
+       saves it at the end; mapping alone: drive with a joystick or keyboard teleop -->
+  <arg name="explore" default="false"/>
+  <arg name="map_file" default=""/>
 
-  <!-- the household's people (Human database seed) and where the live database is kept -->
-  <arg name="people" default="$(find considerate)/maps/household_people.yaml"/>
+  <!-- the home's people (Human database seed) and where the live database is kept -->
+  <arg name="people" default="$(arg home)_people.yaml"/>
   <arg name="people_db" default=""/>
 
   <param name="robot_description" textfile="$(find considerate)/urdf/pepper.urdf"/>
@@ -60,7 +72,10 @@
        (docs/ros.md, odom_tf_relay) -->
   <node pkg="considerate" type="odom_tf_relay" name="odom_tf_relay" required="true"/>
 
-  <node pkg="considerate" type="graph_markers" name="graph_markers" args="$(arg graph)" required="true" output="screen"/>
+  <node unless="$(arg mapping)" pkg="considerate" type="graph_markers" name="graph_markers" args="$(arg graph)" required="true" output="screen"/>
+  <node if="$(arg explore)" pkg="considerate" type="explore" name="explore" required="true" output="screen">
+    <param name="map_file" value="$(arg map_file)"/>
+  </node>
   <!-- navigation of either backend on the robot's /scan and /odom, no simulator:
        map_server + amcl (or SLAM with mapping:=true) + move_base (launch/navigation.launch) -->
   <include file="$(find considerate)/launch/navigation.launch">
@@ -68,10 +83,11 @@
     <arg name="mapping" value="$(arg mapping)"/>
     <arg name="map" value="$(arg map)"/>
     <arg name="simulator" value="false"/>
-    <arg name="start_x" value="5.9"/>
-    <arg name="start_y" value="7.35"/>
-    <arg name="start_yaw" value="3.14159"/>
-    <!-- amcl's default initial uncertainty: the robot is somewhere near its charger -->
+    <arg name="start" value="$(arg start)"/>
+    <arg name="start_x" value="$(arg start_x)"/>
+    <arg name="start_y" value="$(arg start_y)"/>
+    <arg name="start_yaw" value="$(arg start_yaw)"/>
+    <!-- amcl's default initial uncertainty: the robot is somewhere near its start -->
     <arg name="initial_cov_xx" value="0.25"/>
     <arg name="initial_cov_yy" value="0.25"/>
     <arg name="initial_cov_aa" value="0.0685"/>
@@ -82,7 +98,7 @@
        instructions on /instructions and replies on /considerate/say (docs/ros.md). The Human
        database lives in people_db (default $ROS_HOME/considerate/people.yaml) and starts as a
        copy of people when it does not exist yet. -->
-  <node pkg="considerate" type="verbal_perception" name="verbal_perception" required="true" output="screen">
+  <node unless="$(arg mapping)" pkg="considerate" type="verbal_perception" name="verbal_perception" required="true" output="screen">
     <param name="people" value="$(arg people_db)"/>
     <param name="initial_people" value="$(arg people)"/>
     <param name="graph" value="$(arg graph)"/>
@@ -91,8 +107,9 @@
 
   <!-- Visual perception (issue 7): the head cameras -> people's location, identity and activity -->
   <arg name="vision" default="true"/>
-  <include if="$(arg vision)" file="$(find considerate)/launch/vision.launch">
+  <include if="$(eval vision and not mapping)" file="$(find considerate)/launch/vision.launch">
     <arg name="graph" value="$(arg graph)"/>
+    <arg name="rooms" value="$(arg rooms)"/>
   </include>
 
   <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(find considerate)/rviz/considerate.rviz"/>

@@ -5,16 +5,28 @@
          roslaunch considerate sim.launch rviz:=false  (headless)
          roslaunch considerate sim.launch vision:=true (simulated cameras + visual perception) -->
   <arg name="rviz" default="true"/>
-  <arg name="map" default="$(find considerate)/maps/household.yaml"/>
-  <arg name="graph" default="$(find considerate)/maps/household_graph.yaml"/>
-  <!-- the household's people (Human database seed) and where the live database is kept -->
-  <arg name="people" default="$(find considerate)/maps/household_people.yaml"/>
+  <!-- The home: a path prefix naming its files (docs/new_home.md). HOME.yaml + .pgm: the map;
+       HOME_start.yaml: the robot's start pose in it (amcl's initial_pose_x/y/a); HOME_graph.yaml:
+       the places; HOME_rooms.yaml: room outlines; HOME_people.yaml: the Human database's seed.
+       Default: the thesis household (maps/household*). -->
+  <arg name="home" default="$(find considerate)/maps/household"/>
+  <arg name="map" default="$(arg home).yaml"/>
+  <arg name="graph" default="$(arg home)_graph.yaml"/>
+  <arg name="rooms" default="$(arg home)_rooms.yaml"/>
+  <!-- the home's people (Human database seed) and where the live database is kept -->
+  <arg name="people" default="$(arg home)_people.yaml"/>
   <arg name="people_db" default=""/>
   <arg name="rviz_config" default="$(find considerate)/rviz/considerate.rviz"/>
-  <!-- initial robot pose in the map frame: in the alley, off the graph nodes so rviz shows it unobstructed -->
-  <arg name="start_x" default="4.6"/>
-  <arg name="start_y" default="7.1"/>
-  <arg name="start_yaw" default="3.14159"/>
+  <!-- the robot's start pose in the map frame (the household's: in the alley, off the graph
+       nodes so rviz shows it unobstructed); start_x, start_y, start_yaw override it -->
+  <arg name="start" default="$(arg home)_start.yaml"/>
+  <arg name="start_x" default=""/>
+  <arg name="start_y" default=""/>
+  <arg name="start_yaw" default=""/>
+  <!-- the simulated world, when it is not the home's map (a home mapped by SLAM in the
+       simulator: world:=maps/flat.yaml world_start:=maps/flat_start.yaml) -->
+  <arg name="world" default="$(arg map)"/>
+  <arg name="world_start" default="$(arg start)"/>
   <!-- simulated clock: pepper_sim publishes /clock, speed_up times faster than real time -->
   <arg name="use_sim_time" default="false"/>
   <arg name="speed_up" default="1.0"/>
@@ -30,9 +42,18 @@
 
   <param name="robot_description" textfile="$(find considerate)/urdf/pepper.urdf"/>
 
-  <node pkg="considerate" type="graph_markers" name="graph_markers" args="$(arg graph)" required="true" output="screen"/>
+  <!-- mapping:=true maps a home that has no graph yet: no graph, planner or perception then;
+       explore:=true drives to the nearest frontier until none is left and returns to the start,
+       map_file:=PREFIX saves the map there at the end (PREFIX.yaml + .pgm) -->
+  <arg name="explore" default="false"/>
+  <arg name="map_file" default=""/>
+  <node if="$(arg explore)" pkg="considerate" type="explore" name="explore" required="true" output="screen">
+    <param name="map_file" value="$(arg map_file)"/>
+  </node>
+  <node unless="$(arg mapping)" pkg="considerate" type="graph_markers" name="graph_markers" args="$(arg graph)" required="true" output="screen"/>
   <node pkg="considerate" type="joint_states" name="joint_state_publisher" required="true" output="screen"/>
   <node pkg="robot_state_publisher" type="robot_state_publisher" name="robot_state_publisher" required="true"/>
+
 
   <!-- Navigation: simulator, map server, localizer (amcl's interface) and navigator
        (move_base's interface) of either backend; see launch/navigation.launch and docs/ros.md. -->
@@ -41,6 +62,9 @@
     <arg name="nav_backend" value="$(arg nav_backend)"/>
     <arg name="mapping" value="$(arg mapping)"/>
     <arg name="map" value="$(arg map)"/>
+    <arg name="start" value="$(arg start)"/>
+    <arg name="world" value="$(arg world)"/>
+    <arg name="world_start" value="$(arg world_start)"/>
     <arg name="start_x" value="$(arg start_x)"/>
     <arg name="start_y" value="$(arg start_y)"/>
     <arg name="start_yaw" value="$(arg start_yaw)"/>
@@ -54,7 +78,7 @@
   <arg name="start_node" default="-1"/>
   <!-- where the task buffer survives restarts; empty: $ROS_HOME/considerate/task_buffer.json -->
   <arg name="buffer_file" default=""/>
-  <node pkg="considerate" type="task_planner" name="task_planner" output="screen" respawn="true" respawn_delay="1">
+  <node unless="$(arg mapping)" pkg="considerate" type="task_planner" name="task_planner" output="screen" respawn="true" respawn_delay="1">
     <param name="graph" value="$(arg graph)"/>
     <param name="planner" value="$(arg planner)"/>
     <param name="start_node" value="$(arg start_node)"/>
@@ -64,7 +88,7 @@
   <!-- scenario:=FILE plays a scripted day of requests and ends the launch when it is done -->
   <arg name="scenario" default=""/>
   <arg name="summary_file" default=""/>
-  <node if="$(eval scenario != '')" pkg="considerate" type="scenario_player" name="scenario_player"
+  <node if="$(eval scenario != '' and not mapping)" pkg="considerate" type="scenario_player" name="scenario_player"
         args="$(arg scenario)" output="screen" required="true">
     <param name="planner" value="$(arg planner)"/>
     <param name="summary_file" value="$(arg summary_file)"/>
@@ -83,7 +107,7 @@
        instructions on /instructions and replies on /considerate/say (docs/ros.md). The Human
        database lives in people_db (default $ROS_HOME/considerate/people.yaml) and starts as a
        copy of people when it does not exist yet. -->
-  <node pkg="considerate" type="verbal_perception" name="verbal_perception" required="true" output="screen">
+  <node unless="$(arg mapping)" pkg="considerate" type="verbal_perception" name="verbal_perception" required="true" output="screen">
     <param name="people" value="$(arg people_db)"/>
     <param name="initial_people" value="$(arg people)"/>
     <param name="graph" value="$(arg graph)"/>
@@ -98,7 +122,7 @@
   <arg name="vision" default="false"/>
   <arg name="people_sim" default="$(find considerate)/maps/household_people_sim.yaml"/>
   <arg name="camera_rate" default="2.0"/>
-  <group if="$(arg vision)">
+  <group if="$(eval vision and not mapping)">
     <node pkg="considerate" type="sim_cameras" name="sim_cameras" required="true" output="screen">
       <param name="people" value="$(arg people_sim)"/>
       <param name="camera_rate" value="$(arg camera_rate)"/>
@@ -107,9 +131,11 @@
          simulated time, so the stale-frame limit grows with the speed-up -->
     <include file="$(find considerate)/launch/vision.launch">
       <arg name="graph" value="$(arg graph)"/>
+      <arg name="rooms" value="$(arg rooms)"/>
       <arg name="max_age" value="$(eval max(1.0, 0.4 * float(speed_up)))"/>
     </include>
   </group>
+
 
   <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(arg rviz_config)"/>
 </launch>

@@ -1,12 +1,14 @@
 //! `considerate_map`: generate the household map and graph, or check map / graph files.
 //!
 //!     considerate_map generate [DIR]      write household.{pgm,yaml}, household_graph.yaml,
-//!                                         household_rooms.yaml into DIR (default: maps)
+//!                                         household_rooms.yaml, household_start.yaml and the
+//!                                         flat's world (flat.{pgm,yaml}, flat_start.yaml,
+//!                                         flat_true_rooms.yaml) into DIR (default: maps)
 //!     considerate_map check-map FILE.yaml load a map_server map and print its size
 //!     considerate_map check-graph FILE    load and validate a graph YAML
 //!
 //! Errors: one line on stderr naming file, field and problem; exit status 1 (2 for usage).
-use considerate_map::{graph, household, load_map, MapError};
+use considerate_map::{flat, graph, household, load_map, MapError};
 use std::path::Path;
 use std::process::ExitCode;
 
@@ -42,18 +44,26 @@ fn main() -> ExitCode {
 
 fn generate(dir: &Path) -> Result<(), MapError> {
     let h = household::generate()?;
-    household::write(dir, &h).map_err(|e| MapError::file(dir, format!("cannot write: {e}")))?;
+    let f = flat::generate()?;
+    let cannot = |e: std::io::Error| MapError::file(dir, format!("cannot write: {e}"));
+    household::write(dir, &h).map_err(cannot)?;
+    flat::write(dir, &f).map_err(cannot)?;
     for e in &h.graph.edges {
         let name = |id| &h.graph.node(id).unwrap().name;
         println!("{:>16} -- {:<16} {:6.2} m", name(e.from), name(e.to), e.length);
     }
     println!(
-        "wrote {}/{{{}, {}, {}, {}}}",
+        "wrote {}/{{{}, {}, {}, {}, {}}} and {{{}, {}, {}, {}}}",
         dir.display(),
         household::MAP_PGM_NAME,
         household::MAP_YAML_NAME,
         household::GRAPH_NAME,
-        household::ROOMS_NAME
+        household::ROOMS_NAME,
+        household::START_NAME,
+        flat::MAP_PGM_NAME,
+        flat::MAP_YAML_NAME,
+        flat::START_NAME,
+        flat::TRUE_ROOMS_NAME
     );
     Ok(())
 }

@@ -1,0 +1,301 @@
+//! Frontiers of a growing map (Yamauchi 1997): known-free cells next to unknown ones,
+//! grouped into 8-connected clusters, and for each cluster the place the robot can drive
+//! to that is nearest along the drivable free space.
+use considerate_map::distance::distance_field;
+use considerate_map::OccupancyGrid;
+use std::cmp::Reverse;
+use std::collections::{BinaryHeap, VecDeque};
+
+/// One cluster of frontier cells and where to look at it from.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Frontier {
+    /// cells in the cluster
+    pub size: usize,
+    /// mean of the cluster's cell centres (metres, map frame)
+    pub centroid: (f64, f64),
+    /// the drivable cell centre nearest to the robot from which a frontier cell is within
+    /// the approach distance (metres, map frame)
+    pub goal: (f64, f64),
+    /// driving distance from the robot to `goal` (metres)
+    pub distance: f64,
+}
+
+/// What a frontier search needs to know about the robot.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Reach {
+    /// centre-to-obstacle clearance the robot needs (metres): occupied cells only, unknown
+    /// space may still turn out to be free
+    pub radius: f64,
+    /// a frontier is looked at from at most this far (metres)
+    pub approach: f64,
+    /// smaller clusters (cells) are noise between laser beams, not openings
+    pub min_size: usize,
+}
+
+fn neighbours8(w: usize, h: usize, i: usize) -> impl Iterator<Item = usize> {
+    let (x, y) = ((i % w) as i64, (i / w) as i64);
+    (-1..=1i64)
+        .flat_map(move |dy| (-1..=1i64).map(move |dx| (dx, dy)))
+        .filter(|&d| d != (0, 0))
+        .map(move |(dx, dy)| (x + dx, y + dy))
+        .filter(move |&(nx, ny)| nx >= 0 && ny >= 0 && nx < w as i64 && ny < h as i64)
+        .map(move |(nx, ny)| ny as usize * w + nx as usize)
+}
+
+/// free cells with a 4-neighbour that is unknown and not a hole in free space
+fn frontier_cells(grid: &OccupancyGrid) -> Vec<bool> {
+    let (w, h) = (grid.width as i64, grid.height as i64);
+    let open = free_or_hole(grid);
+    let mut out = vec![false; grid.data.len()];
+    for y in 0..h {
+        for x in 0..w {
+            let i = (y * w + x) as usize;
+            if grid.data[i] == 0 {
+                out[i] = [(1, 0), (-1, 0), (0, 1), (0, -1)].iter().any(|&(dx, dy)| {
+                    let (nx, ny) = (x + dx, y + dy);
+                    grid.get(nx, ny) == Some(-1) && !open[(ny * w + nx) as usize]
+                });
+            }
+        }
+    }
+    out
+}
+
+/// Free for driving: known free, or an unknown hole in free space (at least 5 of its 8
+/// neighbours known free). A growing map is speckled with such holes between the laser's
+/// beams; the robot drives over them, and they are no frontier worth a goal.
+fn free_or_hole(grid: &OccupancyGrid) -> Vec<bool> {
+    let (w, h) = (grid.width as usize, grid.height as usize);
+    (0..grid.data.len())
+        .map(|i| match grid.data[i] {
+            0 => true,
+            -1 => neighbours8(w, h, i).filter(|&j| grid.data[j] == 0).count() >= 5,
+            _ => false,
+        })
+        .collect()
+}
+
+/// Drivable cells: free (or holes in free space) and farther than `radius` from every
+/// occupied cell.
+pub fn drivable(grid: &OccupancyGrid, radius: f64) -> Vec<bool> {
+    let occupied: Vec<bool> = grid.data.iter().map(|&v| v > 0).collect();
+    let clearance =
+        distance_field(&occupied, grid.width as usize, grid.height as usize, grid.resolution);
+    free_or_hole(grid).iter().zip(&clearance).map(|(&f, &c)| f && c as f64 > radius).collect()
+}
+
+/// Driving distances (metres) over `drivable` cells from `start`, 8-connected (Dijkstra).
+pub fn driving_distances(grid: &OccupancyGrid, drivable: &[bool], start: usize) -> Vec<f64> {
+    let (w, h) = (grid.width as usize, grid.height as usize);
+    let mut dist = vec![f64::INFINITY; drivable.len()];
+    if !drivable[start] {
+        return dist;
+    }
+    dist[start] = 0.0;
+    let mut heap = BinaryHeap::new();
+    heap.push(Reverse((0u64, start)));
+    let scale = 1e6; // integer keys: millimetre-ish precision keeps the heap ordered
+    while let Some(Reverse((key, i))) = heap.pop() {
+        let d = key as f64 / scale;
+        if d > dist[i] + 1e-9 {
+            continue;
+        }
+        for j in neighbours8(w, h, i) {
+            if !drivable[j] {
+                continue;
+            }
+            let diagonal = (j % w != i % w) && (j / w != i / w);
+            let step = if diagonal { std::f64::consts::SQRT_2 } else { 1.0 } * grid.resolution;
+            if d + step < dist[j] - 1e-9 {
+                dist[j] = d + step;
+                heap.push(Reverse(((dist[j] * scale) as u64, j)));
+            }
+        }
+    }
+    dist
+}
+
+/// The reachable frontier clusters, nearest first; `robot` in metres (map frame). A robot
+/// standing on a cell it could not drive to (too close to a wall) starts from the nearest
+/// drivable cell within `approach`.
+pub fn frontiers(grid: &OccupancyGrid, robot: (f64, f64), reach: &Reach) -> Vec<Frontier> {
+    let (w, h) = (grid.width as usize, grid.height as usize);
+    let drivable = drivable(grid, reach.radius);
+    let Some(start) = start_cell(grid, &drivable, robot, reach.approach) else {
+        return vec![];
+    };
+    let dist = driving_distances(grid, &drivable, start);
+    let is_frontier = frontier_cells(grid);
+    let mut seen = vec![false; is_frontier.len()];
+    let r = (reach.approach / grid.resolution).ceil() as i64;
+    let mut out = vec![];
+    for s in 0..is_frontier.len() {
+        if !is_frontier[s] || seen[s] {
+            continue;
+        }
+        // the cluster by flood fill
+        let mut cluster = vec![];
+        let mut queue = VecDeque::from([s]);
+        seen[s] = true;
+        while let Some(i) = queue.pop_front() {
+            cluster.push(i);
+            for j in neighbours8(w, h, i) {
+                if is_frontier[j] && !seen[j] {
+                    seen[j] = true;
+                    queue.push_back(j);
+                }
+            }
+        }
+        if cluster.len() < reach.min_size {
+            continue;
+        }
+        // the nearest reached cell within the approach distance of any cluster cell
+        let mut best: Option<(f64, usize)> = None;
+        for &c in &cluster {
+            let (cx, cy) = ((c % w) as i64, (c / w) as i64);
+            for dy in -r..=r {
+                for dx in -r..=r {
+                    if dx * dx + dy * dy > r * r {
+                        continue;
+                    }
+                    let (x, y) = (cx + dx, cy + dy);
+                    if x < 0 || y < 0 || x >= w as i64 || y >= h as i64 {
+                        continue;
+                    }
+                    let j = y as usize * w + x as usize;
+                    if dist[j].is_finite()
+                        && best.is_none_or(|(d, _)| dist[j] < d)
+                        && clear_line(grid, (x, y), (cx, cy))
+                    {
+                        best = Some((dist[j], j));
+                    }
+                }
+            }
+        }
+        let Some((distance, g)) = best else { continue };
+        let n = cluster.len() as f64;
+        let (sx, sy) = cluster.iter().fold((0.0, 0.0), |(sx, sy), &c| {
+            let (x, y) = grid.cell_to_world((c % w) as u32, (c / w) as u32);
+            (sx + x, sy + y)
+        });
+        out.push(Frontier {
+            size: cluster.len(),
+            centroid: (sx / n, sy / n),
+            goal: grid.cell_to_world((g % w) as u32, (g / w) as u32),
+            distance,
+        });
+    }
+    out.sort_by(|a, b| a.distance.total_cmp(&b.distance));
+    out
+}
+
+/// No occupied cell on the straight line between two cells (a frontier behind a wall cannot
+/// be looked at from the other side).
+fn clear_line(grid: &OccupancyGrid, a: (i64, i64), b: (i64, i64)) -> bool {
+    let n = (b.0 - a.0).abs().max((b.1 - a.1).abs());
+    (0..=n).all(|k| {
+        let t = if n == 0 { 0.0 } else { k as f64 / n as f64 };
+        let x = (a.0 as f64 + t * (b.0 - a.0) as f64).round() as i64;
+        let y = (a.1 as f64 + t * (b.1 - a.1) as f64).round() as i64;
+        grid.get(x, y).is_none_or(|v| v <= 0)
+    })
+}
+
+fn start_cell(
+    grid: &OccupancyGrid,
+    drivable: &[bool],
+    p: (f64, f64),
+    within: f64,
+) -> Option<usize> {
+    let (x0, y0) = grid.world_to_cell(p.0, p.1)?;
+    let r = (within / grid.resolution).ceil() as i64;
+    let mut best: Option<(i64, usize)> = None;
+    for dy in -r..=r {
+        for dx in -r..=r {
+            let (x, y) = (x0 as i64 + dx, y0 as i64 + dy);
+            if x < 0 || y < 0 || x >= grid.width as i64 || y >= grid.height as i64 {
+                continue;
+            }
+            let i = grid.index(x as u32, y as u32);
+            let d2 = dx * dx + dy * dy;
+            if drivable[i] && d2 <= r * r && best.is_none_or(|(b, _)| d2 < b) {
+                best = Some((d2, i));
+            }
+        }
+    }
+    best.map(|(_, i)| i)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn reach() -> Reach {
+        Reach { radius: 0.3, approach: 0.5, min_size: 5 }
+    }
+
+    /// a 6 m x 3 m grid at 0.1 m: known free on the left, unknown on the right, walls around
+    fn half_known() -> OccupancyGrid {
+        let mut g = OccupancyGrid::new(60, 30, 0.1, [0.0; 3], -1);
+        for y in 0..30 {
+            for x in 0..30 {
+                let wall = x == 0 || y == 0 || y == 29;
+                g.data[y * 60 + x] = if wall { 100 } else { 0 };
+            }
+        }
+        g
+    }
+
+    #[test]
+    fn the_edge_of_the_known_is_one_frontier_reached_from_inside() {
+        let g = half_known();
+        let f = frontiers(&g, (1.0, 1.5), &reach());
+        assert_eq!(f.len(), 1, "{f:?}");
+        let f = &f[0];
+        assert!((f.centroid.0 - 2.95).abs() < 0.01, "{f:?}");
+        // looked at from at most 0.5 m before it, reached along the free space
+        assert!(f.goal.0 >= 2.95 - 0.5 - 1e-9 && f.goal.0 <= 2.95, "{f:?}");
+        assert!((f.distance - (f.goal.0 - 1.05)).abs() < 0.2, "{f:?}");
+    }
+
+    #[test]
+    fn small_gaps_and_unreachable_frontiers_are_not_frontiers() {
+        let mut g = half_known();
+        // a wall closes the known part: nothing left to explore
+        for y in 0..30 {
+            g.data[y * 60 + 29] = 100;
+        }
+        // one-cell holes of unknown inside the room (between laser beams): no frontier
+        g.data[15 * 60 + 10] = -1;
+        g.data[20 * 60 + 20] = -1;
+        g.data[20 * 60 + 21] = -1;
+        assert!(frontiers(&g, (1.0, 1.5), &reach()).is_empty());
+        // a pocket of unknown behind a wall the robot cannot pass
+        let mut g = half_known();
+        for y in 0..30 {
+            g.data[y * 60 + 20] = 100;
+        }
+        assert!(frontiers(&g, (1.0, 1.5), &reach()).is_empty());
+        // unknown right behind a thin wall, within the approach distance of the free side
+        let mut g = half_known();
+        for y in 0..30 {
+            g.data[y * 60 + 29] = 100;
+            g.data[y * 60 + 30] = 0;
+        }
+        let f = frontiers(&g, (1.0, 1.5), &Reach { approach: 1.0, ..reach() });
+        assert!(f.is_empty(), "{f:?}");
+    }
+
+    #[test]
+    fn nearest_first() {
+        let mut g = half_known();
+        // an opening to unknown in the bottom wall near the robot
+        for x in 3..9 {
+            g.data[x] = -1;
+        }
+        let f = frontiers(&g, (0.6, 0.6), &reach());
+        assert_eq!(f.len(), 2, "{f:?}");
+        assert!(f[0].centroid.1 < 0.5 && f[1].centroid.0 > 2.5, "{f:?}");
+        assert!(f[0].distance <= f[1].distance);
+    }
+}

@@ -1,0 +1,347 @@
+//! Frontier exploration without ROS: which goal to drive to next while a home is mapped
+//! (nearest reachable frontier first), when a goal is no longer worth driving to, when
+//! exploring is over, and the drive back to where it began. The explore node sends the
+//! goals to move_base and reports their outcome here.
+mod frontier;
+
+pub use frontier::{drivable, driving_distances, frontiers, Frontier, Reach};
+
+use crate::geometry::Pose2D;
+use considerate_map::OccupancyGrid;
+
+/// The explorer's parameters (the explore node's private parameters of the same names).
+#[derive(Debug, Clone, PartialEq)]
+pub struct ExploreParams {
+    /// the robot's clearance from occupied cells (metres)
+    pub robot_radius: f64,
+    /// a frontier is looked at from at most this far (metres)
+    pub approach: f64,
+    /// frontier clusters smaller than this (metres of frontier) are ignored
+    pub min_frontier: f64,
+    /// a goal within this distance of a failed or already reached one is not tried again
+    /// (metres): what could be seen from there has been
+    pub revisit_radius: f64,
+    /// tries to get back to the start before giving up
+    pub return_attempts: u32,
+    /// turn on the spot first (three goals a third of a turn apart): a robot that has not
+    /// moved has mapped only what its laser saw in one scan
+    pub look_around: bool,
+    /// exploring is over only when a map made after the last goal ended shows no frontier,
+    /// or when no new map came for this long (s): the robot stopped, so did the map
+    pub map_patience: f64,
+}
+
+impl Default for ExploreParams {
+    fn default() -> Self {
+        ExploreParams {
+            robot_radius: 0.335,
+            approach: 0.6,
+            min_frontier: 0.4,
+            revisit_radius: 0.3,
+            return_attempts: 3,
+            look_around: true,
+            map_patience: 10.0,
+        }
+    }
+}
+
+/// What the node should do now.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Command {
+    /// drive here (replacing any goal being driven to)
+    Goal(Pose2D),
+    /// keep driving to the current goal
+    Continue,
+    /// exploring is over and the robot is back at the start (or gave up getting there)
+    Finished(Summary),
+}
+
+/// How the exploration went.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Summary {
+    pub goals: usize,
+    pub failed: usize,
+    pub returned: bool,
+}
+
+#[derive(Debug, Clone, PartialEq)]
+enum Phase {
+    /// turning on the spot at the start: the turns still to do
+    LookingAround {
+        left: u32,
+        active: bool,
+    },
+    Exploring {
+        goal: Option<Pose2D>,
+    },
+    Returning {
+        attempts: u32,
+        active: bool,
+    },
+    Finished {
+        returned: bool,
+    },
+}
+
+/// The exploration's state; see the module comment.
+#[derive(Debug, Clone)]
+pub struct Explorer {
+    params: ExploreParams,
+    start: Option<Pose2D>,
+    phase: Phase,
+    /// goals reached or failed: not tried again
+    spent: Vec<(f64, f64)>,
+    goals: usize,
+    failed: usize,
+    /// when the last goal ended (s)
+    last_goal_end: f64,
+}
+
+fn near(a: (f64, f64), b: (f64, f64), r: f64) -> bool {
+    (a.0 - b.0).hypot(a.1 - b.1) <= r
+}
+
+impl Explorer {
+    pub fn new(params: ExploreParams) -> Explorer {
+        Explorer {
+            start: None,
+            phase: if params.look_around {
+                Phase::LookingAround { left: 3, active: false }
+            } else {
+                Phase::Exploring { goal: None }
+            },
+            params,
+            spent: vec![],
+            goals: 0,
+            failed: 0,
+            last_goal_end: f64::NEG_INFINITY,
+        }
+    }
+
+    /// Where exploring began (the robot's first pose), the return goal.
+    pub fn start(&self) -> Option<Pose2D> {
+        self.start
+    }
+
+    pub fn is_finished(&self) -> bool {
+        matches!(self.phase, Phase::Finished { .. })
+    }
+
+    fn reach(&self, grid: &OccupancyGrid) -> Reach {
+        Reach {
+            radius: self.params.robot_radius,
+            approach: self.params.approach,
+            min_size: (self.params.min_frontier / grid.resolution).ceil().max(1.0) as usize,
+        }
+    }
+
+    /// The nearest frontier not yet spent, as a goal facing its centroid.
+    fn next_frontier(&self, grid: &OccupancyGrid, robot: Pose2D) -> Option<Pose2D> {
+        let r = self.params.revisit_radius;
+        frontiers(grid, (robot.x, robot.y), &self.reach(grid))
+            .into_iter()
+            .find(|f| !self.spent.iter().any(|&s| near(s, f.goal, r)))
+            .map(|f| {
+                let (dx, dy) = (f.centroid.0 - f.goal.0, f.centroid.1 - f.goal.1);
+                let yaw = if dx.hypot(dy) > 1e-6 { dy.atan2(dx) } else { robot.theta };
+                Pose2D::new(f.goal.0, f.goal.1, yaw)
+            })
+    }
+
+    /// Decide with the newest map (made at `map_stamp`) and robot pose (map frame) at time
+    /// `now` (s). Call it on every map update and after every `goal_done`.
+    pub fn update(
+        &mut self,
+        grid: &OccupancyGrid,
+        map_stamp: f64,
+        robot: Pose2D,
+        now: f64,
+    ) -> Command {
+        let start = *self.start.get_or_insert(robot);
+        match self.phase.clone() {
+            Phase::LookingAround { active: true, .. } => Command::Continue,
+            Phase::LookingAround { left, active: false } => {
+                if left == 0 {
+                    self.phase = Phase::Exploring { goal: None };
+                    return self.update(grid, map_stamp, robot, now);
+                }
+                self.phase = Phase::LookingAround { left: left - 1, active: true };
+                let turn = std::f64::consts::TAU / 3.0 * (3 - left + 1) as f64;
+                Command::Goal(Pose2D::new(start.x, start.y, start.theta + turn))
+            }
+            Phase::Exploring { goal } => {
+                let next = self.next_frontier(grid, robot);
+                match (goal, next) {
+                    // the frontier being driven to is still the nearest: keep going
+                    (Some(g), Some(n))
+                        if near((g.x, g.y), (n.x, n.y), self.params.revisit_radius) =>
+                    {
+                        Command::Continue
+                    }
+                    (_, Some(n)) => {
+                        self.goals += 1;
+                        self.phase = Phase::Exploring { goal: Some(n) };
+                        Command::Goal(n)
+                    }
+                    // a goal is still being driven to, or the map may not show yet what
+                    // was seen at the end of the last one
+                    (Some(_), None) => Command::Continue,
+                    (None, None)
+                        if map_stamp <= self.last_goal_end
+                            && now - self.last_goal_end < self.params.map_patience =>
+                    {
+                        Command::Continue
+                    }
+                    (None, None) => {
+                        self.phase = Phase::Returning { attempts: 1, active: true };
+                        Command::Goal(start)
+                    }
+                }
+            }
+            Phase::Returning { attempts, active } => {
+                if active {
+                    Command::Continue
+                } else if attempts < self.params.return_attempts {
+                    self.phase = Phase::Returning { attempts: attempts + 1, active: true };
+                    Command::Goal(start)
+                } else {
+                    self.finish(false)
+                }
+            }
+            Phase::Finished { returned } => Command::Finished(self.summary(returned)),
+        }
+    }
+
+    /// The goal last commanded ended at `now` (s): reached (`true`) or not (aborted,
+    /// rejected, lost).
+    pub fn goal_done(&mut self, reached: bool, now: f64) {
+        self.last_goal_end = now;
+        match self.phase.clone() {
+            Phase::LookingAround { left, .. } => {
+                self.phase = Phase::LookingAround { left, active: false };
+            }
+            Phase::Exploring { goal: Some(g) } => {
+                self.spent.push((g.x, g.y));
+                if !reached {
+                    self.failed += 1;
+                }
+                self.phase = Phase::Exploring { goal: None };
+            }
+            Phase::Returning { attempts, .. } => {
+                if reached {
+                    self.phase = Phase::Finished { returned: true };
+                } else {
+                    self.phase = Phase::Returning { attempts, active: false };
+                }
+            }
+            _ => {}
+        }
+    }
+
+    fn finish(&mut self, returned: bool) -> Command {
+        self.phase = Phase::Finished { returned };
+        Command::Finished(self.summary(returned))
+    }
+
+    fn summary(&self, returned: bool) -> Summary {
+        Summary { goals: self.goals, failed: self.failed, returned }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// a corridor 6 m x 1.5 m at 0.1 m, known up to x = `known` metres
+    fn corridor(known: f64) -> OccupancyGrid {
+        let mut g = OccupancyGrid::new(62, 17, 0.1, [0.0; 3], -1);
+        for y in 0..17 {
+            for x in 0..62 {
+                let (wx, _) = g.cell_to_world(x, y);
+                if wx > known {
+                    continue;
+                }
+                let wall = x == 0 || x == 61 || y == 0 || y == 16;
+                let i = g.index(x, y);
+                g.data[i] = if wall { 100 } else { 0 };
+            }
+        }
+        g
+    }
+
+    fn params() -> ExploreParams {
+        ExploreParams { robot_radius: 0.3, look_around: false, ..ExploreParams::default() }
+    }
+
+    #[test]
+    fn looks_around_first() {
+        let mut e = Explorer::new(ExploreParams { look_around: true, ..params() });
+        let home = Pose2D::new(0.5, 0.8, 0.0);
+        let map = corridor(2.0);
+        for k in 1..=3 {
+            let Command::Goal(g) = e.update(&map, 0.0, home, 0.0) else { panic!() };
+            assert!((g.x, g.y) == (home.x, home.y), "{g:?}");
+            assert!((g.theta - k as f64 * std::f64::consts::TAU / 3.0).abs() < 1e-9);
+            assert_eq!(e.update(&map, 0.0, home, 0.0), Command::Continue);
+            e.goal_done(true, 1.0);
+        }
+        let Command::Goal(g) = e.update(&map, 2.0, home, 2.0) else { panic!() };
+        assert!(g.x > 1.3, "{g:?}");
+    }
+
+    #[test]
+    fn explores_to_the_end_then_returns_to_the_start() {
+        let mut e = Explorer::new(params());
+        let home = Pose2D::new(0.5, 0.8, 0.0);
+        let Command::Goal(g) = e.update(&corridor(2.0), 0.0, home, 0.0) else { panic!() };
+        assert!(g.x > 1.3 && g.x < 2.0 && g.theta.abs() < 0.3, "{g:?}");
+        // the map grows while driving: the goal is replaced by the new nearest frontier
+        let Command::Goal(g2) = e.update(&corridor(4.0), 1.0, Pose2D::new(1.0, 0.8, 0.0), 1.0)
+        else {
+            panic!()
+        };
+        assert!(g2.x > 3.3, "{g2:?}");
+        // unchanged map: keep going
+        assert_eq!(
+            e.update(&corridor(4.0), 2.0, Pose2D::new(2.0, 0.8, 0.0), 2.0),
+            Command::Continue
+        );
+        e.goal_done(true, 3.0);
+        // everything known, but on a map from before the goal ended: wait for a newer one
+        let full = corridor(10.0);
+        let at_end = Pose2D::new(3.8, 0.8, 0.0);
+        assert_eq!(e.update(&full, 2.5, at_end, 3.0), Command::Continue);
+        // then back to the start
+        assert_eq!(e.update(&full, 4.0, at_end, 4.0), Command::Goal(home));
+        assert_eq!(e.update(&full, 5.0, Pose2D::new(3.0, 0.8, 0.0), 5.0), Command::Continue);
+        e.goal_done(true, 6.0);
+        let Command::Finished(s) = e.update(&full, 6.0, home, 6.0) else { panic!() };
+        assert_eq!(s, Summary { goals: 2, failed: 0, returned: true });
+        assert!(e.is_finished());
+    }
+
+    #[test]
+    fn a_failed_frontier_is_not_tried_again() {
+        let mut e = Explorer::new(params());
+        let home = Pose2D::new(0.5, 0.8, 0.0);
+        let map = corridor(2.0);
+        let Command::Goal(_) = e.update(&map, 0.0, home, 0.0) else { panic!() };
+        e.goal_done(false, 1.0);
+        // no new map for map_patience: that frontier is spent, nothing else is left, return
+        assert_eq!(e.update(&map, 0.0, home, 5.0), Command::Continue);
+        assert_eq!(e.update(&map, 0.0, home, 11.5), Command::Goal(home));
+    }
+
+    #[test]
+    fn gives_up_returning_after_the_attempts() {
+        let mut e = Explorer::new(ExploreParams { return_attempts: 2, ..params() });
+        let full = corridor(10.0);
+        let home = Pose2D::new(0.5, 0.8, 0.0);
+        assert_eq!(e.update(&full, 0.0, home, 0.0), Command::Goal(home));
+        e.goal_done(false, 1.0);
+        assert_eq!(e.update(&full, 2.0, home, 2.0), Command::Goal(home));
+        e.goal_done(false, 3.0);
+        let Command::Finished(s) = e.update(&full, 4.0, home, 4.0) else { panic!() };
+        assert!(!s.returned);
+    }
+}
