@@ -1,11 +1,13 @@
 //! `considerate`: the task planner's command line (contract:
-//! shared/contracts/planner-cli.md). Runs without ROS, OpenCV or ONNX.
+//! shared/contracts/planner-cli.md) and a home's graph from its map (`graph`). Runs
+//! without ROS, OpenCV or ONNX.
 
 mod args;
 mod bench;
 mod error;
 mod eval_cmd;
 mod generate;
+mod graph_cmd;
 mod plan;
 mod plot;
 
@@ -25,6 +27,10 @@ commands:
   generate [--graph thesis|random:N|FILE] [--instructions N] [--seed N]
            [--mean-gap S] [--chains P]
         write a random scenario file (YAML) to stdout
+  graph MAP.yaml [--out PREFIX] [--nodes GRAPH.yaml] [--start X,Y[,YAW]]
+        [--robot-radius M] [--min-room-area M2] [--png FILE]
+        propose a home's graph and room outlines from a saved map (rooms by
+        segmentation, edges by A*), or check edited nodes and measure the edges again
   planners
         list the planner names
 ";
@@ -42,6 +48,7 @@ fn main() -> ExitCode {
         Some("eval") => eval_cmd::run(&argv[1..]),
         Some("bench") => bench::run(&argv[1..]),
         Some("generate") => generate::run(&argv[1..]),
+        Some("graph") => graph_cmd::run(&argv[1..]),
         Some("planners") => {
             for (name, what) in considerate_planning::PLANNERS {
                 println!("{name:8} {what}");

@@ -106,3 +106,75 @@ pub fn line_chart(
     root.present().map_err(|e| err(&e))?;
     Ok(())
 }
+
+/// A home's map with its rooms tinted, the graph's edges and its named nodes, as a PNG
+/// (cropped to the known part of the map).
+pub fn home_picture(
+    path: &Path,
+    home: &considerate_map::propose::HomeMap,
+    graph: &considerate_map::graph::Graph,
+) -> Result<()> {
+    ensure_font()?;
+    let err = |e: &dyn std::fmt::Display| CliError::file(path.display(), e);
+    let g = &home.grid;
+    let (w, h) = (g.width as usize, g.height as usize);
+    let known: Vec<usize> = (0..g.data.len()).filter(|&i| g.data[i] >= 0).collect();
+    let xs = known.iter().map(|&i| i % w);
+    let ys = known.iter().map(|&i| i / w);
+    let pad = 10;
+    let x0 = xs.clone().min().unwrap_or(0).saturating_sub(pad);
+    let x1 = (xs.max().unwrap_or(w - 1) + pad).min(w - 1);
+    let y0 = ys.clone().min().unwrap_or(0).saturating_sub(pad);
+    let y1 = (ys.max().unwrap_or(h - 1) + pad).min(h - 1);
+    let scale = (1000 / (x1 - x0 + 1).max(y1 - y0 + 1)).clamp(1, 6);
+    let size = (((x1 - x0 + 1) * scale) as u32, ((y1 - y0 + 1) * scale) as u32);
+    let root = BitMapBackend::new(path, size).into_drawing_area();
+    root.fill(&RGBColor(205, 205, 205)).map_err(|e| err(&e))?;
+    let tints = [
+        RGBColor(255, 214, 214),
+        RGBColor(214, 235, 255),
+        RGBColor(220, 255, 214),
+        RGBColor(255, 244, 200),
+        RGBColor(236, 214, 255),
+        RGBColor(200, 250, 245),
+        RGBColor(255, 225, 200),
+        RGBColor(230, 230, 230),
+    ];
+    // map cell (x, y) -> pixel, rows flipped so north is up
+    let px = |x: f64, y: f64| -> (i32, i32) {
+        (((x - x0 as f64) * scale as f64) as i32, ((y1 as f64 + 1.0 - y) * scale as f64) as i32)
+    };
+    for y in y0..=y1 {
+        for x in x0..=x1 {
+            let i = y * w + x;
+            let colour = match (g.data[i], home.rooms.room_at(i)) {
+                (v, _) if v > 0 => BLACK,
+                (0, Some(r)) => tints[r % tints.len()],
+                (0, None) => WHITE,
+                _ => continue,
+            };
+            let (a, b) = (px(x as f64, y as f64 + 1.0), px(x as f64 + 1.0, y as f64));
+            root.draw(&Rectangle::new([a, b], colour.filled())).map_err(|e| err(&e))?;
+        }
+    }
+    let to_px = |n: &considerate_map::graph::Node| {
+        let (cx, cy) = g.world_to_cell(n.x.unwrap_or(0.0), n.y.unwrap_or(0.0)).unwrap_or((0, 0));
+        px(cx as f64 + 0.5, cy as f64 + 0.5)
+    };
+    for e in &graph.edges {
+        if let (Some(a), Some(b)) = (graph.node(e.from), graph.node(e.to)) {
+            let line =
+                PathElement::new(vec![to_px(a), to_px(b)], RGBColor(30, 90, 200).stroke_width(2));
+            root.draw(&line).map_err(|e| err(&e))?;
+        }
+    }
+    for n in &graph.nodes {
+        let p = to_px(n);
+        root.draw(&Circle::new(p, 6, RGBColor(200, 30, 30).filled())).map_err(|e| err(&e))?;
+        let label =
+            Text::new(n.name.clone(), (p.0 + 8, p.1 - 8), (FONT, 16).into_font().color(&BLACK));
+        root.draw(&label).map_err(|e| err(&e))?;
+    }
+    root.present().map_err(|e| err(&e))?;
+    Ok(())
+}

@@ -4,6 +4,8 @@
 use std::cmp::Ordering;
 use std::collections::BinaryHeap;
 
+use crate::grid::OccupancyGrid;
+
 pub type Cell = (u32, u32);
 
 #[derive(Copy, Clone, PartialEq)]
@@ -144,6 +146,29 @@ pub fn length_cells(path: &[Cell]) -> f64 {
                 .sqrt()
         })
         .sum()
+}
+
+/// Shortest drivable path length between two map points, in metres.
+pub fn path_length(
+    grid: &OccupancyGrid,
+    free: &[bool],
+    a: (f64, f64),
+    b: (f64, f64),
+) -> Option<f64> {
+    let ca = grid.world_to_cell(a.0, a.1)?;
+    let cb = grid.world_to_cell(b.0, b.1)?;
+    let path = astar(free, grid.width, grid.height, ca, cb)?;
+    let short = shortcut(free, grid.width, grid.height, &path);
+    // cell centres in metres, with the exact end points instead of their cells' centres
+    let mut pts: Vec<(f64, f64)> = short.iter().map(|&(x, y)| grid.cell_to_world(x, y)).collect();
+    let last = pts.len() - 1;
+    pts[0] = a;
+    pts[last] = b;
+    Some(
+        pts.windows(2)
+            .map(|p| ((p[1].0 - p[0].0).powi(2) + (p[1].1 - p[0].1).powi(2)).sqrt())
+            .sum(),
+    )
 }
 
 #[cfg(test)]

@@ -21,11 +21,9 @@
 //! The thesis names eight places (office, bedroom, charging place, alley, living room,
 //! dining room, a place to welcome guests, a place to meet the caregiver) while Fig. 4-7
 //! has nine nodes; the ninth is the kitchen, next to the dining room.
-use crate::astar;
 use crate::canvas::Canvas;
 use crate::error::MapError;
 use crate::graph::{Edge, Graph, Node};
-use crate::grid::OccupancyGrid;
 use crate::inflate;
 use std::fmt::Write;
 use std::path::Path;
@@ -159,28 +157,7 @@ pub struct Household {
     pub start_yaml: String,
 }
 
-/// Shortest drivable path length between two map points, in metres.
-pub fn path_length(
-    grid: &OccupancyGrid,
-    free: &[bool],
-    a: (f64, f64),
-    b: (f64, f64),
-) -> Option<f64> {
-    let ca = grid.world_to_cell(a.0, a.1)?;
-    let cb = grid.world_to_cell(b.0, b.1)?;
-    let path = astar::astar(free, grid.width, grid.height, ca, cb)?;
-    let short = astar::shortcut(free, grid.width, grid.height, &path);
-    // cell centres in metres, with the exact end points instead of their cells' centres
-    let mut pts: Vec<(f64, f64)> = short.iter().map(|&(x, y)| grid.cell_to_world(x, y)).collect();
-    let last = pts.len() - 1;
-    pts[0] = a;
-    pts[last] = b;
-    Some(
-        pts.windows(2)
-            .map(|p| ((p[1].0 - p[0].0).powi(2) + (p[1].1 - p[0].1).powi(2)).sqrt())
-            .sum(),
-    )
-}
+pub use crate::astar::path_length;
 
 /// Draw the household and compute its graph.
 pub fn generate() -> Result<Household, MapError> {

@@ -24,8 +24,11 @@ pub mod household;
 pub mod inflate;
 pub mod mapfile;
 pub mod mapsave;
+pub mod outline;
 pub mod pnm;
+pub mod propose;
 pub mod raycast;
+pub mod segment;
 
 pub use error::MapError;
 pub use grid::OccupancyGrid;
