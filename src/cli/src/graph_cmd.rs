@@ -11,7 +11,7 @@
 use crate::args::Args;
 use crate::error::{CliError, Result};
 use considerate_map::graph::{Graph, Node};
-use considerate_map::propose::{rooms_yaml, start_yaml, HomeMap, ProposeParams};
+use considerate_map::propose::{read_start_file, rooms_yaml, start_yaml, HomeMap, ProposeParams};
 use std::path::{Path, PathBuf};
 
 const VALUED: &[&str] =
@@ -26,18 +26,6 @@ fn parse_start(s: &str) -> Result<(f64, f64, f64)> {
         [x, y] if x.is_finite() && y.is_finite() => Ok((x, y, 0.0)),
         [x, y, a] if x.is_finite() && y.is_finite() && a.is_finite() => Ok((x, y, a)),
         _ => Err(CliError::usage(format!("--start {s:?}: X,Y or X,Y,YAW expected"))),
-    }
-}
-
-/// The start pose from an existing PREFIX_start.yaml (amcl's names).
-fn read_start(path: &Path) -> Result<Option<(f64, f64, f64)>> {
-    let Ok(text) = std::fs::read_to_string(path) else { return Ok(None) };
-    let v: serde_yaml_ng::Value =
-        serde_yaml_ng::from_str(&text).map_err(|e| CliError::file(path.display(), e))?;
-    let get = |k: &str| v.get(k).and_then(serde_yaml_ng::Value::as_f64);
-    match (get("initial_pose_x"), get("initial_pose_y")) {
-        (Some(x), Some(y)) => Ok(Some((x, y, get("initial_pose_a").unwrap_or(0.0)))),
-        _ => Err(CliError::file(path.display(), "needs initial_pose_x and initial_pose_y")),
     }
 }
 
@@ -72,7 +60,7 @@ pub fn run(argv: &[String]) -> Result<()> {
         (with("_graph.yaml"), with("_rooms.yaml"), with("_start.yaml"));
     let start = match a.string("--start") {
         Some(s) => Some(parse_start(s)?),
-        None => read_start(&start_file)?,
+        None => read_start_file(&start_file).map_err(|e| CliError::Output(e.to_string()))?,
     };
     let d = ProposeParams::default();
     let mut params = ProposeParams { robot_radius: a.get("--robot-radius", d.robot_radius)?, ..d };

@@ -16,6 +16,7 @@
 pub mod astar;
 pub mod canvas;
 pub mod distance;
+pub mod editor;
 pub mod error;
 pub mod flat;
 pub mod graph;

@@ -431,6 +431,19 @@ pub fn rooms_yaml(rooms: &[RoomOutline], header: &str) -> String {
     s
 }
 
+/// The pose in a start file (amcl's names initial_pose_x, _y, _a; yaw 0 when absent), or
+/// None when there is no such file.
+pub fn read_start_file(path: &Path) -> Result<Option<(f64, f64, f64)>, MapError> {
+    let Ok(text) = std::fs::read_to_string(path) else { return Ok(None) };
+    let v: serde_yaml_ng::Value = serde_yaml_ng::from_str(&text)
+        .map_err(|e| MapError::file(path, format!("not YAML: {e}")))?;
+    let get = |k: &str| v.get(k).and_then(serde_yaml_ng::Value::as_f64);
+    match (get("initial_pose_x"), get("initial_pose_y")) {
+        (Some(x), Some(y)) => Ok(Some((x, y, get("initial_pose_a").unwrap_or(0.0)))),
+        _ => Err(MapError::file(path, "needs initial_pose_x and initial_pose_y (metres)")),
+    }
+}
+
 /// The start file (amcl's initial pose names) for a pose in the map frame.
 pub fn start_yaml(x: f64, y: f64, yaw: f64, header: &str) -> String {
     let mut s = String::new();

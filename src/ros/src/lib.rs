@@ -2,6 +2,8 @@
 pub mod costmap_topics;
 pub mod deferred;
 pub mod error;
+pub mod graph_editor_io;
+pub mod graph_marker_msgs;
 pub mod instruction_msg;
 pub mod junit;
 pub mod localizer_io;
