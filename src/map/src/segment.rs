@@ -174,6 +174,7 @@ fn islands(grid: &OccupancyGrid) -> Vec<bool> {
     let largest = parts.iter().map(Vec::len).max().unwrap_or(0);
     let mut out = vec![false; occupied.len()];
     let mut main_seen = false;
+    let close = (WALL_GAP / 2.0 / grid.resolution).ceil() as usize;
     for part in &parts {
         if part.len() == largest && !main_seen {
             main_seen = true;
@@ -187,7 +188,8 @@ fn islands(grid: &OccupancyGrid) -> Vec<bool> {
         // specks (a chair's leg, noise) are no walls either
         let speck = a.max(b) < ISLAND_MIN_SIDE;
 
-        if a.max(b) <= ISLAND_MAX_SIDE && (speck || (a.min(b) >= ISLAND_MIN_SIDE && solid(part, w)))
+        if a.max(b) <= ISLAND_MAX_SIDE
+            && (speck || (a.min(b) >= ISLAND_MIN_SIDE && solid(part, w, close)))
         {
             for &i in part {
                 out[i] = true;
@@ -200,7 +202,7 @@ fn islands(grid: &OccupancyGrid) -> Vec<bool> {
 /// A part is solid when it and what it encloses fill at least half of its bounding box: a
 /// table (drawn solid, or mapped as its outline around unseen space) is, a free-standing
 /// cross of walls between doorways is not.
-fn solid(part: &[usize], w: usize) -> bool {
+fn solid(part: &[usize], w: usize, close: usize) -> bool {
     let (x0, x1) = (
         part.iter().map(|&i| i % w).min().unwrap_or(0),
         part.iter().map(|&i| i % w).max().unwrap_or(0),
@@ -210,15 +212,16 @@ fn solid(part: &[usize], w: usize) -> bool {
         part.iter().map(|&i| i / w).max().unwrap_or(0),
     );
     // a local grid a little larger all round, flooded from its edge around the part
-    // gaps of up to two cells in a mapped outline are closed first
-    let m = 3;
+    // gaps in a mapped outline (as wide as WALL_GAP) are closed first: `close` cells all round
+    let g = close;
+    let m = g + 2;
     let (lw, lh) = (x1 - x0 + 1 + 2 * m, y1 - y0 + 1 + 2 * m);
     let mut wall = vec![false; lw * lh];
     for &i in part {
         let (x, y) = (i % w - x0 + m, i / w - y0 + m);
-        for dy in 0..=2 {
-            for dx in 0..=2 {
-                wall[(y + dy - 1) * lw + (x + dx - 1)] = true;
+        for dy in 0..=2 * g {
+            for dx in 0..=2 * g {
+                wall[(y + dy - g) * lw + (x + dx - g)] = true;
             }
         }
     }

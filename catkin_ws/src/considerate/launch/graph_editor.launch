@@ -13,14 +13,14 @@
   <arg name="rooms" default="$(arg home)_rooms.yaml"/>
   <arg name="start" default="$(arg home)_start.yaml"/>
   <arg name="rviz" default="true"/>
-  <node pkg="considerate" type="map_server" name="map_server" args="$(arg map)" required="true" output="screen">
+  <node clear_params="true" pkg="considerate" type="map_server" name="map_server" args="$(arg map)" required="true" output="screen">
     <param name="frame_id" value="map"/>
   </node>
-  <node pkg="considerate" type="graph_editor" name="graph_editor" required="true" output="screen">
+  <node clear_params="true" pkg="considerate" type="graph_editor" name="graph_editor" required="true" output="screen">
     <param name="map" value="$(arg map)"/>
     <param name="graph" value="$(arg graph)"/>
     <param name="rooms" value="$(arg rooms)"/>
     <param name="start" value="$(arg start)"/>
   </node>
-  <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(find considerate)/rviz/considerate.rviz"/>
+  <node clear_params="true" if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(find considerate)/rviz/considerate.rviz"/>
 </launch>

@@ -41,11 +41,13 @@
   <arg name="_considerate" value="$(eval nav_backend == 'considerate')"/>
   <arg name="_ros" value="$(eval nav_backend == 'ros')"/>
   <group unless="$(eval _considerate or _ros)">
-    <node pkg="considerate" type="nav_backend_must_be_considerate_or_ros" name="bad_nav_backend" required="true"/>
+    <node clear_params="true" pkg="considerate" type="nav_backend_must_be_considerate_or_ros" name="bad_nav_backend" required="true"/>
   </group>
   <param name="/lockstep" value="$(eval lockstep and _considerate)"/>
+  <!-- every node clears its private parameters first (clear_params): a launch after another
+       on the same master (mapping, then the day) must not inherit the last one's settings -->
 
-  <node if="$(arg simulator)" pkg="considerate" type="pepper_sim" name="pepper_sim" required="true" output="screen">
+  <node clear_params="true" if="$(arg simulator)" pkg="considerate" type="pepper_sim" name="pepper_sim" required="true" output="screen">
     <!-- the simulated world is read from the file: no wait for a map server (or SLAM) -->
     <param name="world" value="$(arg world)"/>
     <rosparam file="$(arg world_start)" command="load"/>
@@ -58,14 +60,14 @@
 
   <!-- ============ nav_backend:=considerate ============ -->
   <group if="$(arg _considerate)">
-    <node if="$(arg mapping)" pkg="considerate" type="slam" name="slam_gmapping" required="true" output="screen">
+    <node clear_params="true" if="$(arg mapping)" pkg="considerate" type="slam" name="slam_gmapping" required="true" output="screen">
       <rosparam file="$(find considerate)/config/slam.yaml" command="load"/>
     </node>
     <group unless="$(arg mapping)">
-      <node pkg="considerate" type="map_server" name="map_server" args="$(arg map)" required="true" output="screen">
+      <node clear_params="true" pkg="considerate" type="map_server" name="map_server" args="$(arg map)" required="true" output="screen">
         <param name="frame_id" value="map"/>
       </node>
-      <node pkg="considerate" type="localizer" name="amcl" required="true" output="screen">
+      <node clear_params="true" pkg="considerate" type="localizer" name="amcl" required="true" output="screen">
         <rosparam file="$(arg start)" command="load"/>
         <param if="$(eval start_x != '')" name="initial_pose_x" value="$(arg start_x)"/>
         <param if="$(eval start_y != '')" name="initial_pose_y" value="$(arg start_y)"/>
@@ -81,7 +83,7 @@
         <param name="max_particles" value="10000"/>
       </node>
     </group>
-    <node pkg="considerate" type="navigator" name="move_base" required="true" output="screen">
+    <node clear_params="true" pkg="considerate" type="navigator" name="move_base" required="true" output="screen">
       <!-- with SLAM the map comes on the topic, and grows -->
       <param name="use_map_topic" value="$(arg mapping)"/>
     </node>
@@ -90,10 +92,10 @@
   <!-- ============ nav_backend:=ros ============ -->
   <group if="$(arg _ros)">
     <group unless="$(arg mapping)">
-      <node pkg="map_server" type="map_server" name="map_server" args="$(arg map)" required="true" output="screen">
+      <node clear_params="true" pkg="map_server" type="map_server" name="map_server" args="$(arg map)" required="true" output="screen">
         <param name="frame_id" value="map"/>
       </node>
-      <node pkg="amcl" type="amcl" name="amcl" required="true" output="screen">
+      <node clear_params="true" pkg="amcl" type="amcl" name="amcl" required="true" output="screen">
         <rosparam file="$(find considerate)/config/ros_nav/amcl.yaml" command="load"/>
         <rosparam file="$(arg start)" command="load"/>
         <param if="$(eval start_x != '')" name="initial_pose_x" value="$(arg start_x)"/>
@@ -104,10 +106,10 @@
         <param name="initial_cov_aa" value="$(arg initial_cov_aa)"/>
       </node>
     </group>
-    <node if="$(arg mapping)" pkg="gmapping" type="slam_gmapping" name="slam_gmapping" required="true" output="screen">
+    <node clear_params="true" if="$(arg mapping)" pkg="gmapping" type="slam_gmapping" name="slam_gmapping" required="true" output="screen">
       <rosparam file="$(find considerate)/config/ros_nav/gmapping.yaml" command="load"/>
     </node>
-    <node pkg="move_base" type="move_base" name="move_base" required="true" output="screen">
+    <node clear_params="true" pkg="move_base" type="move_base" name="move_base" required="true" output="screen">
       <rosparam file="$(find considerate)/config/ros_nav/move_base.yaml" command="load"/>
       <rosparam file="$(find considerate)/config/ros_nav/costmap_common.yaml" command="load" ns="global_costmap"/>
       <rosparam file="$(find considerate)/config/ros_nav/global_costmap.yaml" command="load" ns="global_costmap"/>

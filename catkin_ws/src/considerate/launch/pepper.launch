@@ -40,14 +40,14 @@
 
   <param name="robot_description" textfile="$(find considerate)/urdf/pepper.urdf"/>
   <!-- joint states come from naoqi_driver (/joint_states) -->
-  <node pkg="robot_state_publisher" type="robot_state_publisher" name="robot_state_publisher"/>
+  <node clear_params="true" pkg="robot_state_publisher" type="robot_state_publisher" name="robot_state_publisher"/>
 
   <!-- naoqi_driver publishes under its private namespace /naoqi_driver/...; remap to the
        names this project uses. It subscribes /cmd_vel (ALMotion.move) which we keep, and
        /move_base_simple/goal (ALMotion.moveTo, frames odom/base_footprint only), which
        clashes with move_base's subscription to the same topic: one rviz "2D Nav Goal" would
        make NAOqi and move_base drive at once. Its subscription is moved out of the way. -->
-  <node if="$(arg start_driver)" pkg="naoqi_driver" type="naoqi_driver_node" name="naoqi_driver" required="true"
+  <node clear_params="true" if="$(arg start_driver)" pkg="naoqi_driver" type="naoqi_driver_node" name="naoqi_driver" required="true"
         output="screen" args="--qi-url=tcp://$(arg nao_ip):$(arg nao_port) --roscore_ip=$(arg roscore_ip) --network_interface=$(arg network_interface) --namespace=naoqi_driver $(arg driver_extra_args)">
     <remap from="/move_base_simple/goal" to="/naoqi_driver/move_base_simple/goal"/>
     <!-- the driver broadcasts odom -> base_link; our URDF is rooted at base_footprint
@@ -70,10 +70,10 @@
 
   <!-- naoqi_driver's /odom (child base_link) as tf odom -> base_footprint, for both backends
        (docs/ros.md, odom_tf_relay) -->
-  <node pkg="considerate" type="odom_tf_relay" name="odom_tf_relay" required="true"/>
+  <node clear_params="true" pkg="considerate" type="odom_tf_relay" name="odom_tf_relay" required="true"/>
 
-  <node unless="$(arg mapping)" pkg="considerate" type="graph_markers" name="graph_markers" args="$(arg graph)" required="true" output="screen"/>
-  <node if="$(arg explore)" pkg="considerate" type="explore" name="explore" required="true" output="screen">
+  <node clear_params="true" unless="$(arg mapping)" pkg="considerate" type="graph_markers" name="graph_markers" args="$(arg graph)" required="true" output="screen"/>
+  <node clear_params="true" if="$(arg explore)" pkg="considerate" type="explore" name="explore" required="true" output="screen">
     <param name="map_file" value="$(arg map_file)"/>
   </node>
   <!-- navigation of either backend on the robot's /scan and /odom, no simulator:
@@ -98,7 +98,7 @@
        instructions on /instructions and replies on /considerate/say (docs/ros.md). The Human
        database lives in people_db (default $ROS_HOME/considerate/people.yaml) and starts as a
        copy of people when it does not exist yet. -->
-  <node unless="$(arg mapping)" pkg="considerate" type="verbal_perception" name="verbal_perception" required="true" output="screen">
+  <node clear_params="true" unless="$(arg mapping)" pkg="considerate" type="verbal_perception" name="verbal_perception" required="true" output="screen">
     <param name="people" value="$(arg people_db)"/>
     <param name="initial_people" value="$(arg people)"/>
     <param name="graph" value="$(arg graph)"/>
@@ -112,5 +112,5 @@
     <arg name="rooms" value="$(arg rooms)"/>
   </include>
 
-  <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(find considerate)/rviz/considerate.rviz"/>
+  <node clear_params="true" if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(find considerate)/rviz/considerate.rviz"/>
 </launch>

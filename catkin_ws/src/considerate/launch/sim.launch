@@ -47,12 +47,12 @@
        map_file:=PREFIX saves the map there at the end (PREFIX.yaml + .pgm) -->
   <arg name="explore" default="false"/>
   <arg name="map_file" default=""/>
-  <node if="$(arg explore)" pkg="considerate" type="explore" name="explore" required="true" output="screen">
+  <node clear_params="true" if="$(arg explore)" pkg="considerate" type="explore" name="explore" required="true" output="screen">
     <param name="map_file" value="$(arg map_file)"/>
   </node>
-  <node unless="$(arg mapping)" pkg="considerate" type="graph_markers" name="graph_markers" args="$(arg graph)" required="true" output="screen"/>
-  <node pkg="considerate" type="joint_states" name="joint_state_publisher" required="true" output="screen"/>
-  <node pkg="robot_state_publisher" type="robot_state_publisher" name="robot_state_publisher" required="true"/>
+  <node clear_params="true" unless="$(arg mapping)" pkg="considerate" type="graph_markers" name="graph_markers" args="$(arg graph)" required="true" output="screen"/>
+  <node clear_params="true" pkg="considerate" type="joint_states" name="joint_state_publisher" required="true" output="screen"/>
+  <node clear_params="true" pkg="robot_state_publisher" type="robot_state_publisher" name="robot_state_publisher" required="true"/>
 
 
   <!-- Navigation: simulator, map server, localizer (amcl's interface) and navigator
@@ -78,7 +78,7 @@
   <arg name="start_node" default="-1"/>
   <!-- where the task buffer survives restarts; empty: $ROS_HOME/considerate/task_buffer.json -->
   <arg name="buffer_file" default=""/>
-  <node unless="$(arg mapping)" pkg="considerate" type="task_planner" name="task_planner" output="screen" respawn="true" respawn_delay="1">
+  <node clear_params="true" unless="$(arg mapping)" pkg="considerate" type="task_planner" name="task_planner" output="screen" respawn="true" respawn_delay="1">
     <param name="graph" value="$(arg graph)"/>
     <param name="planner" value="$(arg planner)"/>
     <param name="start_node" value="$(arg start_node)"/>
@@ -88,14 +88,14 @@
   <!-- scenario:=FILE plays a scripted day of requests and ends the launch when it is done -->
   <arg name="scenario" default=""/>
   <arg name="summary_file" default=""/>
-  <node if="$(eval scenario != '' and not mapping)" pkg="considerate" type="scenario_player" name="scenario_player"
+  <node clear_params="true" if="$(eval scenario != '' and not mapping)" pkg="considerate" type="scenario_player" name="scenario_player"
         args="$(arg scenario)" output="screen" required="true">
     <param name="planner" value="$(arg planner)"/>
     <param name="summary_file" value="$(arg summary_file)"/>
   </node>
   <!-- record:=FILE.bag records the run for `roslaunch considerate replay.launch bag:=FILE.bag` -->
   <arg name="record" default=""/>
-  <node if="$(eval record != '')" pkg="rosbag" type="record" name="rosbag_record" output="screen"
+  <node clear_params="true" if="$(eval record != '')" pkg="rosbag" type="record" name="rosbag_record" output="screen"
         args="-O $(arg record) /tf /tf_static /map /scan /odom /amcl_pose /particlecloud /instructions
               /considerate/status /considerate/markers /considerate/say /considerate/tablet
               /considerate/completed /considerate/rejected /considerate/global_plan /considerate/local_plan
@@ -107,7 +107,7 @@
        instructions on /instructions and replies on /considerate/say (docs/ros.md). The Human
        database lives in people_db (default $ROS_HOME/considerate/people.yaml) and starts as a
        copy of people when it does not exist yet. -->
-  <node unless="$(arg mapping)" pkg="considerate" type="verbal_perception" name="verbal_perception" required="true" output="screen">
+  <node clear_params="true" unless="$(arg mapping)" pkg="considerate" type="verbal_perception" name="verbal_perception" required="true" output="screen">
     <param name="people" value="$(arg people_db)"/>
     <param name="initial_people" value="$(arg people)"/>
     <param name="graph" value="$(arg graph)"/>
@@ -123,7 +123,7 @@
   <arg name="people_sim" default="$(find considerate)/maps/household_people_sim.yaml"/>
   <arg name="camera_rate" default="2.0"/>
   <group if="$(eval vision and not mapping)">
-    <node pkg="considerate" type="sim_cameras" name="sim_cameras" required="true" output="screen">
+    <node clear_params="true" pkg="considerate" type="sim_cameras" name="sim_cameras" required="true" output="screen">
       <param name="people" value="$(arg people_sim)"/>
       <param name="camera_rate" value="$(arg camera_rate)"/>
     </node>
@@ -137,5 +137,5 @@
   </group>
 
 
-  <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(arg rviz_config)"/>
+  <node clear_params="true" if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(arg rviz_config)"/>
 </launch>

@@ -13,7 +13,7 @@
   <arg name="time_of_day" default=""/>       <!-- HH:MM for schedules; empty: the local clock -->
   <arg name="max_age" default="1.0"/>        <!-- older frames are skipped as stale (s) -->
   <arg name="debug_image_dir" default=""/>   <!-- privacy: no image is written unless this is set -->
-  <node pkg="considerate" type="vision_perception" name="vision_perception" output="screen" respawn="true" respawn_delay="2">
+  <node clear_params="true" pkg="considerate" type="vision_perception" name="vision_perception" output="screen" respawn="true" respawn_delay="2">
     <param name="model_dir" value="$(arg model_dir)"/>
     <param name="rooms" value="$(arg rooms)"/>
     <param name="graph" value="$(arg graph)"/>

@@ -38,16 +38,15 @@ LOOKAHEAD = 0.2             # m along the path the driver steers for
 PATH_CLEARANCE = 0.5        # m from walls the driver keeps where the house allows
 
 
-def true_map():
-    """(free, occupied, resolution, origin) of maps/household.yaml by map_server's rules
-    (row 0 at the bottom, as in an OccupancyGrid)."""
-    path = os.path.join(nav_common.PKG, "maps", "household.yaml")
+def true_map(path=os.path.join(nav_common.PKG, "maps", "household.yaml")):
+    """(free, occupied, resolution, origin) of a map (default maps/household.yaml) by
+    map_server's rules (row 0 at the bottom, as in an OccupancyGrid)."""
     with open(path) as f:
         meta = yaml.safe_load(f)
     with open(os.path.join(os.path.dirname(path), meta["image"]), "rb") as f:
         data = f.read()
     parts = data.split(maxsplit=4)
-    assert parts[0] == b"P5", "the household map is a binary PGM"
+    assert parts[0] == b"P5", "%s: a binary PGM expected" % path
     w, h, maxval = int(parts[1]), int(parts[2]), int(parts[3])
     pixels = np.frombuffer(parts[4][: w * h], dtype=np.uint8).reshape(h, w).astype(float)
     occ = ((maxval - pixels) / maxval)[::-1]

@@ -18,6 +18,8 @@ pub struct Frontier {
     pub goal: (f64, f64),
     /// driving distance from the robot to `goal` (metres)
     pub distance: f64,
+    /// the cluster's cell centres (metres, map frame)
+    pub cells: Vec<(f64, f64)>,
 }
 
 /// What a frontier search needs to know about the robot.
@@ -178,11 +180,14 @@ pub fn frontiers(grid: &OccupancyGrid, robot: (f64, f64), reach: &Reach) -> Vec<
             let (x, y) = grid.cell_to_world((c % w) as u32, (c / w) as u32);
             (sx + x, sy + y)
         });
+        let cells =
+            cluster.iter().map(|&c| grid.cell_to_world((c % w) as u32, (c / w) as u32)).collect();
         out.push(Frontier {
             size: cluster.len(),
             centroid: (sx / n, sy / n),
             goal: grid.cell_to_world((g % w) as u32, (g / w) as u32),
             distance,
+            cells,
         });
     }
     out.sort_by(|a, b| a.distance.total_cmp(&b.distance));

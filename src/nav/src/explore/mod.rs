@@ -135,17 +135,20 @@ impl Explorer {
         }
     }
 
-    /// The nearest frontier not yet spent, as a goal facing its centroid.
-    fn next_frontier(&self, grid: &OccupancyGrid, robot: Pose2D) -> Option<Pose2D> {
+    /// The frontiers not yet spent, nearest first.
+    fn open_frontiers(&self, grid: &OccupancyGrid, robot: Pose2D) -> Vec<Frontier> {
         let r = self.params.revisit_radius;
         frontiers(grid, (robot.x, robot.y), &self.reach(grid))
             .into_iter()
-            .find(|f| !self.spent.iter().any(|&s| near(s, f.goal, r)))
-            .map(|f| {
-                let (dx, dy) = (f.centroid.0 - f.goal.0, f.centroid.1 - f.goal.1);
-                let yaw = if dx.hypot(dy) > 1e-6 { dy.atan2(dx) } else { robot.theta };
-                Pose2D::new(f.goal.0, f.goal.1, yaw)
-            })
+            .filter(|f| !self.spent.iter().any(|&s| near(s, f.goal, r)))
+            .collect()
+    }
+
+    /// A frontier as a goal facing its centroid.
+    fn goal_for(f: &Frontier, robot: Pose2D) -> Pose2D {
+        let (dx, dy) = (f.centroid.0 - f.goal.0, f.centroid.1 - f.goal.1);
+        let yaw = if dx.hypot(dy) > 1e-6 { dy.atan2(dx) } else { robot.theta };
+        Pose2D::new(f.goal.0, f.goal.1, yaw)
     }
 
     /// Decide with the newest map (made at `map_stamp`) and robot pose (map frame) at time
@@ -170,14 +173,16 @@ impl Explorer {
                 Command::Goal(Pose2D::new(start.x, start.y, start.theta + turn))
             }
             Phase::Exploring { goal } => {
-                let next = self.next_frontier(grid, robot);
+                let open = self.open_frontiers(grid, robot);
+                // the goal being driven to still looks at unmapped space: keep it (the nearest
+                // frontier shifts as the robot moves; switching would stop it every time)
+                let reach = self.params.approach + self.params.revisit_radius;
+                let still_open = |g: &Pose2D| {
+                    open.iter().any(|f| f.cells.iter().any(|&c| near(c, (g.x, g.y), reach)))
+                };
+                let next = open.first().map(|f| Self::goal_for(f, robot));
                 match (goal, next) {
-                    // the frontier being driven to is still the nearest: keep going
-                    (Some(g), Some(n))
-                        if near((g.x, g.y), (n.x, n.y), self.params.revisit_radius) =>
-                    {
-                        Command::Continue
-                    }
+                    (Some(g), Some(_)) if still_open(&g) => Command::Continue,
                     (_, Some(n)) => {
                         self.goals += 1;
                         self.phase = Phase::Exploring { goal: Some(n) };
