@@ -41,6 +41,7 @@ pub mod rng;
 pub mod scan;
 pub mod sim;
 pub mod slam;
+pub mod teleop;
 pub mod time;
 
 pub use considerate_map::distance;
