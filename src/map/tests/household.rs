@@ -1,6 +1,6 @@
 //! The committed maps/ files are exactly what the generator produces, load back through the
 //! map_server-compatible loader, and the bad-input fixtures in test/bad give one clear line.
-use considerate_map::{graph, household, inflate, load_map, Mode};
+use considerate_map::{flat, graph, household, inflate, load_map, Mode};
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
@@ -21,6 +21,12 @@ fn committed_maps_match_the_generator() {
     assert_eq!(String::from_utf8(read(household::MAP_YAML_NAME)).unwrap(), h.yaml);
     assert_eq!(String::from_utf8(read(household::GRAPH_NAME)).unwrap(), h.graph_yaml);
     assert_eq!(String::from_utf8(read(household::ROOMS_NAME)).unwrap(), h.rooms_yaml);
+    assert_eq!(String::from_utf8(read(household::START_NAME)).unwrap(), h.start_yaml);
+    let f = flat::generate().unwrap();
+    assert!(read(flat::MAP_PGM_NAME) == f.pgm, "maps/flat.pgm is stale: regenerate");
+    assert_eq!(String::from_utf8(read(flat::MAP_YAML_NAME)).unwrap(), f.yaml);
+    assert_eq!(String::from_utf8(read(flat::START_NAME)).unwrap(), f.start_yaml);
+    assert_eq!(String::from_utf8(read(flat::TRUE_ROOMS_NAME)).unwrap(), f.true_rooms_yaml);
 }
 
 #[test]
@@ -37,6 +43,11 @@ fn generator_binary_writes_the_same_files() {
         household::MAP_YAML_NAME,
         household::GRAPH_NAME,
         household::ROOMS_NAME,
+        household::START_NAME,
+        flat::MAP_PGM_NAME,
+        flat::MAP_YAML_NAME,
+        flat::START_NAME,
+        flat::TRUE_ROOMS_NAME,
     ] {
         assert_eq!(
             std::fs::read(dir.join(name)).unwrap(),
