@@ -106,7 +106,11 @@ impl Outbox {
         let answerer = self.accepted.publisher_count() > 0;
         let publisher = &self.publisher;
         if let Err(e) = self.queue.send_due(Instant::now(), self.resend_after, answerer, |m| {
-            publisher.send(m.clone()).is_ok()
+            // a failed send is retried with the next resend; counted and logged meanwhile
+            publisher
+                .send(m.clone())
+                .map_err(|e| crate::publish::report("considerate_msgs/Instruction", &e))
+                .is_ok()
         }) {
             rosrust::ros_err!("{}: {e}", self.log);
         }

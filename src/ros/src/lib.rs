@@ -75,6 +75,7 @@ pub mod vision_frame;
 pub mod vision_inbox;
 pub mod vision_io;
 pub mod vision_models;
+pub mod vision_node;
 pub mod vision_outputs;
 pub mod vision_people_db;
 pub mod vision_percepts;

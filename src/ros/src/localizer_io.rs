@@ -1,12 +1,13 @@
 //! The localizer node's ROS side over considerate_nav::amcl::AmclNode: amcl's topics and
 //! services wired to it, its outputs as messages and log lines.
-use crate::deferred::{run_or_defer, Queued};
+use crate::deferred::{run_deferred, run_or_defer, Queued};
 use crate::error::{Error, Result};
-use crate::lockstep::{Counted, Loop};
+use crate::lockstep::{Counted, Loop, Member};
 use crate::nav_common::*;
 use crate::node::{advertise, advertise_latched, lock};
 use crate::publish::SendLogged;
 use considerate_nav::amcl::{AmclNode, AmclOutput, InitialPose, Localizer};
+use considerate_nav::sim::Wake;
 use rosrust_msg::{diagnostic_msgs, geometry_msgs, nav_msgs, sensor_msgs, std_srvs, tf2_msgs};
 use std::sync::{Arc, Mutex};
 
@@ -212,4 +213,26 @@ pub fn diagnostics(node: &str, state: State) -> Result<std::thread::JoinHandle<(
             rate.sleep();
         }
     }))
+}
+
+/// A lockstep member's turns, each woken by a scan, until the node stops: what arrived is
+/// applied at the turn's stamp (`LOCTRACE` lines with the lockstep trace switch).
+pub fn lockstep_turns(lp: &Loop, state: &State) {
+    let mut member = Member::new(lp, Wake::OnTrigger, &["scan"])
+        .unwrap_or_else(|e| crate::node::fail(format!("lockstep: {e}")));
+    while let Some(turn) = member.next_turn() {
+        let mut s = lock(state);
+        run_deferred(&mut *s, turn.stamp);
+        if crate::lockstep::trace() {
+            let loc = s.localizer();
+            eprintln!(
+                "LOCTRACE {:.3} est {:?} m2o {:?}",
+                turn.stamp,
+                loc.estimate().pose,
+                loc.map_to_odom()
+            );
+        }
+        drop(s);
+        member.done(turn, Wake::OnTrigger);
+    }
 }

@@ -1,15 +1,17 @@
 //! The navigator node's ROS side over considerate_nav::navigator::MoveBaseNode: move_base's
 //! topics and services wired to it, its outputs as messages and log lines.
 use crate::costmap_topics::CostmapTopics;
-use crate::deferred::{run_or_defer, Queued};
+use crate::deferred::{run_deferred, run_or_defer, Queued};
 use crate::error::Result;
-use crate::lockstep::{Counted, Loop};
+use crate::lockstep::{Counted, Loop, Member};
 use crate::nav_common::*;
 use crate::node::{advertise, lock};
 use crate::publish::SendLogged;
+use crate::ros_rate::Rate;
 use considerate_nav::navigator::{
     GoalRequest, MoveBaseNode, MoveBaseOutput, PlanStart, TrackedGoal,
 };
+use considerate_nav::sim::Wake;
 use considerate_nav::Pose2D;
 use rosrust_msg::actionlib_msgs::{GoalID, GoalStatus, GoalStatusArray};
 use rosrust_msg::move_base_msgs::{
@@ -314,5 +316,55 @@ pub fn point_cloud<const N: usize>(
         row_step: point_step * width,
         data,
         is_dense: true,
+    }
+}
+
+/// The control loop on the ROS clock (simulated when /use_sim_time is true) until the node
+/// stops: a lockstep member's turns, or a free-running rate (a sim-time Rate waits for the
+/// first /clock). controller_frequency may be reconfigured: the period is the one in force.
+pub fn control_loop(
+    lp: &Loop,
+    state: &State,
+    pubs: &Pubs,
+    m2o: &MapToOdom,
+    controller_frequency: f64,
+    lockstep_on: bool,
+) {
+    let mut hz = controller_frequency;
+    let mut rate = (!lockstep_on).then(|| Rate::new(hz));
+    let mut member = lockstep_on.then(|| {
+        Member::new(lp, Wake::NextStep, &[])
+            .unwrap_or_else(|e| crate::node::fail(format!("lockstep: {e}")))
+    });
+    while rosrust::is_ok() {
+        let turn = match member.as_mut().map(|m| m.next_turn()) {
+            Some(None) => break,
+            Some(t) => t,
+            None => None,
+        };
+        let stamp = turn.map(|t| time_from_sec(t.stamp)).unwrap_or_else(rosrust::now);
+        let now = sec(&stamp);
+        {
+            let mut s = lock(state);
+            if pubs.costmap_subscribed() {
+                s.resend_costmaps();
+            }
+            run_deferred(&mut *s, now);
+            pubs.send(s.step(now, m2o.pose()), now, stamp);
+            let in_force = s.navigator().params().controller_frequency;
+            if in_force != hz {
+                hz = in_force;
+                rate = rate.map(|_| Rate::new(hz));
+            }
+        }
+        let period = 1.0 / hz;
+        match (member.as_ref(), turn) {
+            (Some(m), Some(t)) => m.done(t, Wake::At(t.stamp + period)),
+            _ => {
+                if let Some(r) = rate.as_mut() {
+                    r.sleep();
+                }
+            }
+        }
     }
 }

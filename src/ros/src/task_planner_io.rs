@@ -171,10 +171,9 @@ impl Outputs {
         client: &MoveBaseClient,
         m: &InstructionMsg,
         received_at: Option<Instant>,
-    ) -> std::result::Result<i32, String> {
-        let result = from_msg(m, now_s())
-            .and_then(|x| node.add(x, received_at, client.server_ready()))
-            .map_err(|e| e.to_string());
+    ) -> std::result::Result<i32, considerate_planning::PlanError> {
+        let result =
+            from_msg(m, now_s()).and_then(|x| node.add(x, received_at, client.server_ready()));
         let mut echo = m.clone();
         match result {
             Ok(cmds) => {
@@ -183,12 +182,12 @@ impl Outputs {
                 self.accepted.send_logged(echo);
                 Ok(m.id)
             }
-            Err(reason) => {
-                rosrust::ros_warn!("task_planner: rejected instruction {}: {reason}", m.id);
+            Err(e) => {
+                rosrust::ros_warn!("task_planner: rejected instruction {}: {e}", m.id);
                 echo.state = InstructionMsg::REJECTED;
-                echo.reason = reason.clone();
+                echo.reason = e.to_string();
                 self.rejected.send_logged(echo);
-                Err(reason)
+                Err(e)
             }
         }
     }
@@ -276,7 +275,9 @@ pub fn serve(shared: &Arc<Shared>) -> Result<Vec<rosrust::Service>> {
         let mut n = lock(&s.node);
         Ok(match s.out.add(&mut n, &s.client, &req.instruction, None) {
             Ok(id) => AddInstructionRes { accepted: true, reason: String::new(), id },
-            Err(reason) => AddInstructionRes { accepted: false, reason, id: req.instruction.id },
+            Err(e) => {
+                AddInstructionRes { accepted: false, reason: e.to_string(), id: req.instruction.id }
+            }
         })
     });
     let s = shared.clone();

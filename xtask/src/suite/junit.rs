@@ -12,7 +12,7 @@ pub struct Totals {
 }
 
 /// One JUnit document: a `<testsuite>` or a `<testsuites>` of them.
-pub fn totals(xml: &str) -> std::result::Result<Totals, String> {
+fn totals(xml: &str) -> std::result::Result<Totals, String> {
     let doc = roxmltree::Document::parse(xml).map_err(|e| e.to_string())?;
     let root = doc.root_element();
     let suites: Vec<_> = if root.has_tag_name("testsuite") {

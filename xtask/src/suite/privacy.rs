@@ -2,26 +2,27 @@
 //! it must be 0700 and everything in it private (folders 0700, files 0600), whichever node
 //! made it first.
 
+use crate::error::Error;
 use std::os::unix::fs::PermissionsExt;
 use std::path::Path;
 
 /// Ok when private (or absent); otherwise what is open: the folder's mode, or "MODE PATH"
 /// lines of the entries.
-pub fn open_entries(folder: &Path) -> std::result::Result<(), String> {
+pub fn open_entries(folder: &Path) -> Result<(), Error> {
     let Ok(meta) = std::fs::metadata(folder) else { return Ok(()) };
     if !meta.is_dir() {
         return Ok(());
     }
     let mode = meta.permissions().mode() & 0o7777;
     if mode != 0o700 {
-        return Err(format!("{} is {mode:o}, not 700", folder.display()));
+        return Err(Error::failed(format!("{} is {mode:o}, not 700", folder.display())));
     }
     let mut open = Vec::new();
     walk(folder, folder, &mut open);
     if open.is_empty() {
         Ok(())
     } else {
-        Err(format!("not private in {}: {}", folder.display(), open.join("\n")))
+        Err(Error::failed(format!("not private in {}: {}", folder.display(), open.join("\n"))))
     }
 }
 
@@ -65,7 +66,10 @@ mod tests {
         assert!(open_entries(&f).is_ok(), "absent is fine");
         std::fs::create_dir(&f).unwrap();
         chmod(&f, 0o755);
-        assert_eq!(open_entries(&f).unwrap_err(), format!("{} is 755, not 700", f.display()));
+        assert_eq!(
+            open_entries(&f).unwrap_err().to_string(),
+            format!("{} is 755, not 700", f.display())
+        );
         chmod(&f, 0o700);
         std::fs::create_dir(f.join("sub")).unwrap();
         chmod(&f.join("sub"), 0o700);
@@ -73,7 +77,7 @@ mod tests {
         chmod(&f.join("sub/people.yaml"), 0o644);
         std::fs::write(f.join("ok.yaml"), "x").unwrap();
         chmod(&f.join("ok.yaml"), 0o600);
-        let e = open_entries(&f).unwrap_err();
+        let e = open_entries(&f).unwrap_err().to_string();
         assert!(e.ends_with(": 644 sub/people.yaml"), "{e}");
         chmod(&f.join("sub/people.yaml"), 0o600);
         assert!(open_entries(&f).is_ok());

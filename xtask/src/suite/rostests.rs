@@ -63,7 +63,7 @@ pub fn run(ros_home: &Path, names: &[String]) -> Result<()> {
                 logs(ros_home).display()
             )));
         }
-        privacy::open_entries(&private).map_err(|what| Error::failed(format!("{name}: {what}")))?;
+        privacy::open_entries(&private).map_err(|e| Error::failed(format!("{name}: {e}")))?;
     }
     Ok(())
 }

@@ -27,20 +27,25 @@ fn below(optimistic: f64, best: f64) -> bool {
     best.is_finite() && optimistic < best - 1e-12 * best.abs()
 }
 
+/// The exact search's refusal: the input is beyond what it can solve.
+fn too_big(problem: String) -> PlanError {
+    PlanError::Planner { planner: "optimal".into(), problem }
+}
+
 /// Labels above this count mean the fronts exploded; give up with an error.
 const MAX_LABELS: usize = 40_000_000;
 
 /// The best order of all jobs (chains respected) and its reward.
 /// `incumbent` is a known feasible order used for pruning.
-pub fn solve(jobs: &Jobs, incumbent: &[usize]) -> std::result::Result<(Vec<usize>, f64), String> {
+pub fn solve(jobs: &Jobs, incumbent: &[usize]) -> Result<(Vec<usize>, f64)> {
     let n = jobs.n;
     if n == 0 {
         return Ok((Vec::new(), 0.0));
     }
     if n > OPTIMAL_MAX_INSTRUCTIONS {
-        return Err(format!(
+        return Err(too_big(format!(
             "{n} instructions is more than the exact limit of {OPTIMAL_MAX_INSTRUCTIONS}"
-        ));
+        )));
     }
     let full: usize = (1 << n) - 1;
     let pred_mask: Vec<usize> = (0..n).map(|k| jobs.pred[k].map_or(0, |p| 1 << p)).collect();
@@ -123,7 +128,9 @@ pub fn solve(jobs: &Jobs, incumbent: &[usize]) -> std::result::Result<(Vec<usize
                     if push(&mut states[nmask * n + next], nl) {
                         total_labels += 1;
                         if total_labels > MAX_LABELS {
-                            return Err(format!("the search grew past {MAX_LABELS} labels"));
+                            return Err(too_big(format!(
+                                "the search grew past {MAX_LABELS} labels"
+                            )));
                         }
                     }
                 }
@@ -182,8 +189,7 @@ impl Planner for OptimalPlanner {
             }
             let jobs = Jobs::from_state(state, &todo);
             let incumbent = local_search::construct(&jobs);
-            let (order, _) = solve(&jobs, &incumbent)
-                .map_err(|p| PlanError::Planner { planner: "optimal".into(), problem: p })?;
+            let (order, _) = solve(&jobs, &incumbent)?;
             self.plan = order.into_iter().map(|k| jobs.index[k]).collect();
         }
         Ok(Decision::Go(self.plan[0]))

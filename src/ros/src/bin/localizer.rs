@@ -15,10 +15,9 @@
 //! services act at once, as amcl's do (docs/ros.md, "Lockstep").
 use considerate_nav::amcl::{AmclNode, AmclParams, LikelihoodField, Localizer};
 use considerate_nav::reconfigure::amcl_server;
-use considerate_nav::sim::Wake;
-use considerate_ros::deferred::{run_deferred, Queued};
-use considerate_ros::localizer_io::{diagnostics, wire, Pubs};
-use considerate_ros::lockstep::{self, Loop, Member};
+use considerate_ros::deferred::Queued;
+use considerate_ros::localizer_io::{diagnostics, lockstep_turns, wire, Pubs};
+use considerate_ros::lockstep::{self, Loop};
 use considerate_ros::nav_common::*;
 use considerate_ros::nav_params::PrivateParams;
 use considerate_ros::node::{fail, lock};
@@ -67,25 +66,9 @@ fn main() {
 
     // the initial estimate, latched, before the first scan
     pubs.estimate(lock(&state).localizer(), rosrust::now());
-    if !lockstep_on {
+    if lockstep_on {
+        lockstep_turns(&lp, &state);
+    } else {
         rosrust::spin();
-        return;
-    }
-    let mut member = Member::new(&lp, Wake::OnTrigger, &["scan"])
-        .unwrap_or_else(|e| fail(format!("lockstep: {e}")));
-    while let Some(turn) = member.next_turn() {
-        let mut s = lock(&state);
-        run_deferred(&mut *s, turn.stamp);
-        if lockstep::trace() {
-            let loc = s.localizer();
-            eprintln!(
-                "LOCTRACE {:.3} est {:?} m2o {:?}",
-                turn.stamp,
-                loc.estimate().pose,
-                loc.map_to_odom()
-            );
-        }
-        drop(s);
-        member.done(turn, Wake::OnTrigger);
     }
 }

@@ -23,15 +23,13 @@
 //! (docs/ros.md, "Lockstep").
 use considerate_nav::navigator::{CostmapPublishing, Frames, MoveBaseNode, NavParams};
 use considerate_nav::reconfigure::move_base_servers;
-use considerate_nav::sim::Wake;
-use considerate_ros::deferred::{run_deferred, Queued};
-use considerate_ros::lockstep::{self, Loop, Member};
+use considerate_ros::deferred::Queued;
+use considerate_ros::lockstep::{self, Loop};
 use considerate_ros::nav_common::*;
 use considerate_ros::nav_params::PrivateParams;
-use considerate_ros::navigator_io::{wire, Pubs};
+use considerate_ros::navigator_io::{control_loop, wire, Pubs};
 use considerate_ros::node::{fail, lock};
 use considerate_ros::reconfigure_server::serve;
-use considerate_ros::ros_rate::Rate;
 use std::sync::{Arc, Mutex};
 
 fn main() {
@@ -73,43 +71,5 @@ fn main() {
     };
     let _reconfigure = serve("move_base", tables, Box::new(reread)).unwrap_or_else(|e| fail(e));
 
-    // the control loop on the ROS clock (simulated when /use_sim_time is true); free-running
-    // only: a sim-time Rate waits for the first /clock. controller_frequency may be
-    // reconfigured: the period is the one in force.
-    let mut hz = p.controller_frequency;
-    let mut rate = (!lockstep_on).then(|| Rate::new(hz));
-    let mut member = lockstep_on.then(|| {
-        Member::new(&lp, Wake::NextStep, &[]).unwrap_or_else(|e| fail(format!("lockstep: {e}")))
-    });
-    while rosrust::is_ok() {
-        let turn = match member.as_mut().map(|m| m.next_turn()) {
-            Some(None) => break,
-            Some(t) => t,
-            None => None,
-        };
-        let stamp = turn.map(|t| time_from_sec(t.stamp)).unwrap_or_else(rosrust::now);
-        let now = sec(&stamp);
-        {
-            let mut s = lock(&state);
-            if pubs.costmap_subscribed() {
-                s.resend_costmaps();
-            }
-            run_deferred(&mut *s, now);
-            pubs.send(s.step(now, m2o.pose()), now, stamp);
-            let in_force = s.navigator().params().controller_frequency;
-            if in_force != hz {
-                hz = in_force;
-                rate = rate.map(|_| Rate::new(hz));
-            }
-        }
-        let period = 1.0 / hz;
-        match (member.as_ref(), turn) {
-            (Some(m), Some(t)) => m.done(t, Wake::At(t.stamp + period)),
-            _ => {
-                if let Some(r) = rate.as_mut() {
-                    r.sleep();
-                }
-            }
-        }
-    }
+    control_loop(&lp, &state, &pubs, &m2o, p.controller_frequency, lockstep_on);
 }

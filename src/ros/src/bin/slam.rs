@@ -109,18 +109,24 @@ fn main() {
         })
         .unwrap_or_else(|e| fail(e));
 
+    run(&lp, &state, &pubs, tf_period);
+}
+
+/// Map -> odom and the map when due: at each lockstep turn (woken by a scan), or every
+/// transform period on a free-running clock, until the node stops.
+fn run(lp: &Loop, state: &Mutex<SlamNode>, pubs: &Pubs, tf_period: f64) {
     if lockstep::enabled() {
-        let mut member = Member::new(&lp, Wake::OnTrigger, &["scan"])
+        let mut member = Member::new(lp, Wake::OnTrigger, &["scan"])
             .unwrap_or_else(|e| fail(format!("lockstep: {e}")));
         while let Some(turn) = member.next_turn() {
-            pubs.send(&mut lock(&state), turn.stamp);
+            pubs.send(&mut lock(state), turn.stamp);
             member.done(turn, Wake::OnTrigger);
         }
         return;
     }
     let mut rate = Rate::new(1.0 / tf_period);
     while rosrust::is_ok() {
-        pubs.send(&mut lock(&state), sec(&rosrust::now()));
+        pubs.send(&mut lock(state), sec(&rosrust::now()));
         rate.sleep();
     }
 }
