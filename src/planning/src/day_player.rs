@@ -5,7 +5,7 @@
 //! scenario_player node sends what this says is due and reports what the stack answered.
 
 use crate::instruction::Instruction;
-use crate::{by_name, simulate, Outcome, PlanError, Result, Scenario};
+use crate::{by_name, simulate, Outcome, PlanError, Result, Scenario, TravelModel};
 use serde::Deserialize;
 
 /// One scripted sentence: `time` seconds into the day, the speaker's phone (`device`, as in
@@ -157,7 +157,10 @@ pub struct DaySummary {
     pub reward: f64,
     pub makespan: f64,
     pub status: StatusTotals,
+    /// The core's prediction at the scenario's fixed speed.
     pub predicted: Result<Outcome>,
+    /// The core's prediction with the robot's learned travel times, when it has some.
+    pub predicted_learned: Option<Result<Outcome>>,
     pub rejected: Vec<String>,
     pub spoken_sentences: usize,
     pub progress: Progress,
@@ -167,7 +170,8 @@ impl DayPlayer {
     /// Sum up the run. `listed`: the day's instructions as the planner lists them, start and
     /// completion times on the stack's clock (`t0`: the day's start there). The prediction
     /// replays exactly what the robot was given, spoken requests with the launch times they
-    /// had; the scripted day alone when the list is incomplete.
+    /// had; the scripted day alone when the list is incomplete. `learned`: the robot's travel
+    /// model, for a second prediction beside the fixed-speed one.
     pub fn summary(
         &self,
         planner: &str,
@@ -175,13 +179,13 @@ impl DayPlayer {
         status: StatusTotals,
         progress: Progress,
         t0: f64,
+        learned: Option<&TravelModel>,
     ) -> Result<DaySummary> {
-        let mut p =
-            by_name(planner, 0).map_err(|e| PlanError::invalid("~planner", e.to_string()))?;
+        by_name(planner, 0).map_err(|e| PlanError::invalid("~planner", e.to_string()))?;
         let done: Vec<&Reported> = listed.iter().filter(|r| r.done).collect();
         let total = self.script.scenario.len() + progress.spoken_ids.len();
         let sc = &self.script.scenario;
-        let predicted = if listed.len() == total {
+        let inputs = if listed.len() == total {
             let same_inputs = listed
                 .iter()
                 .map(|r| {
@@ -190,10 +194,13 @@ impl DayPlayer {
                     x
                 })
                 .collect();
-            simulate(&Scenario::new(sc.graph.clone(), sc.start, sc.speed, same_inputs), p.as_mut())
+            Scenario::new(sc.graph.clone(), sc.start, sc.speed, same_inputs)
         } else {
-            simulate(sc, p.as_mut())
+            sc.clone()
         };
+        let predict = |s: &Scenario| simulate(s, by_name(planner, 0)?.as_mut());
+        let predicted = predict(&inputs);
+        let predicted_learned = learned.map(|m| predict(&inputs.clone().with_travel_model(m)));
         Ok(DaySummary {
             completed: done.len(),
             total,
@@ -201,6 +208,7 @@ impl DayPlayer {
             makespan: done.iter().map(|r| r.completed_at - t0).fold(0.0, f64::max),
             status,
             predicted,
+            predicted_learned,
             rejected: self.rejected.clone(),
             spoken_sentences: self.script.speech.len(),
             progress,
@@ -209,32 +217,54 @@ impl DayPlayer {
 }
 
 impl DaySummary {
-    /// The table printed at the end: this run beside the core's prediction.
+    /// The table printed at the end: this run beside the core's predictions (learned travel
+    /// times, when the robot has them, and the fixed speed), with the run's error against each.
     pub fn table(&self, path: &str) -> String {
         let mut s = format!("\n=== Considerate: the day in {path} ===\n");
-        s += &format!("{:<26} {:>14} {:>14}\n", "", "this run", "core predicts");
-        let st = &self.status;
+        let learned = self.predicted_learned.as_ref();
+        let mut columns: Vec<(&str, &str, &Outcome)> = Vec::new();
+        match learned {
+            Some(Ok(o)) => columns.push(("core: learned", "learned times", o)),
+            Some(Err(e)) => s += &format!("core prediction with learned times failed: {e}\n"),
+            None => {}
+        }
         match &self.predicted {
-            Ok(o) => {
-                let done = format!("{} / {}", self.completed, self.total);
-                s += &format!(
-                    "{:<26} {:>14} {:>14}\n",
-                    "instructions completed",
-                    done,
-                    o.completions.len()
-                );
-                let rows = [
-                    ("accumulated reward", self.reward, o.total_reward, 4),
-                    ("completion time (s)", self.makespan, o.makespan, 1),
-                    ("navigation time (s)", st.navigation_time, o.navigation_time, 1),
-                    ("processing time (s)", st.processing_time, o.processing_time, 1),
-                    ("time ratio (Eq. 5-2)", st.time_ratio, o.time_ratio, 3),
-                ];
-                for (name, run, core, digits) in rows {
-                    s += &format!("{name:<26} {run:>14.digits$} {core:>14.digits$}\n");
-                }
-            }
+            Ok(o) => columns.push(("core: fixed", "fixed speed", o)),
             Err(e) => s += &format!("core prediction failed: {e}\n"),
+        }
+        s += &format!("{:<26} {:>14}", "", "this run");
+        for (header, _, _) in &columns {
+            s += &format!(" {header:>14}");
+        }
+        s += "\n";
+        let st = &self.status;
+        let done = format!("{} / {}", self.completed, self.total);
+        s += &format!("{:<26} {:>14}", "instructions completed", done);
+        for (_, _, o) in &columns {
+            s += &format!(" {:>14}", o.completions.len());
+        }
+        s += "\n";
+        type Pick = fn(&Outcome) -> f64;
+        let rows: [(&str, f64, Pick, usize); 5] = [
+            ("accumulated reward", self.reward, |o| o.total_reward, 4),
+            ("completion time (s)", self.makespan, |o| o.makespan, 1),
+            ("navigation time (s)", st.navigation_time, |o| o.navigation_time, 1),
+            ("processing time (s)", st.processing_time, |o| o.processing_time, 1),
+            ("time ratio (Eq. 5-2)", st.time_ratio, |o| o.time_ratio, 3),
+        ];
+        for (name, run, pick, digits) in rows {
+            s += &format!("{name:<26} {run:>14.digits$}");
+            for (_, _, o) in &columns {
+                s += &format!(" {:>14.digits$}", pick(o));
+            }
+            s += "\n";
+        }
+        for (_, name, o) in &columns {
+            s += &format!(
+                "run vs core ({name}): reward {:+.1} %, navigation time {:+.1} %\n",
+                percent(self.reward, o.total_reward),
+                percent(st.navigation_time, o.navigation_time)
+            );
         }
         let p = &self.progress;
         if self.spoken_sentences > 0 {
@@ -268,11 +298,26 @@ impl DaySummary {
             "spoken_sentences": self.spoken_sentences,
             "spoken_instructions": p.spoken_ids,
             "spoken_done": p.spoken_ids.iter().filter(|id| p.done.contains(id)).count(),
-            "predicted": self.predicted.as_ref().ok().map(|o| serde_json::json!({
-                "reward": o.total_reward, "makespan": o.makespan, "time_ratio": o.time_ratio,
-                "order": o.order })),
+            "predicted": self.predicted.as_ref().ok().map(outcome_json),
+            "predicted_learned": self.predicted_learned.as_ref().and_then(|p| p.as_ref().ok()).map(outcome_json),
         })
     }
+}
+
+/// How far `run` is from `predicted`, in percent of the prediction.
+pub fn percent(run: f64, predicted: f64) -> f64 {
+    if predicted.abs() > 1e-12 {
+        100.0 * (run - predicted) / predicted
+    } else {
+        0.0
+    }
+}
+
+fn outcome_json(o: &Outcome) -> serde_json::Value {
+    serde_json::json!({
+        "reward": o.total_reward, "makespan": o.makespan, "time_ratio": o.time_ratio,
+        "navigation_time": o.navigation_time, "processing_time": o.processing_time,
+        "order": o.order })
 }
 
 #[cfg(test)]
@@ -351,18 +396,27 @@ mod tests {
                 completed_at: t0 + 10.0,
             })
             .collect();
-        let s =
-            d.summary("best", &listed, StatusTotals::default(), Progress::default(), t0).unwrap();
+        let slow = {
+            let mut m = TravelModel::prior(d.script().scenario.speed / 2.0).unwrap();
+            m.observe_stop(1.0);
+            m
+        };
+        let s = d
+            .summary("best", &listed, StatusTotals::default(), Progress::default(), t0, Some(&slow))
+            .unwrap();
         let alone = simulate(&d.script().scenario, by_name("best", 0).unwrap().as_mut()).unwrap();
         let o = s.predicted.as_ref().unwrap();
         assert!((o.total_reward - alone.total_reward).abs() < 1e-9, "same inputs, same day");
         assert_eq!((s.completed, s.total), (listed.len(), listed.len()));
         assert!((s.makespan - 10.0).abs() < 1e-9);
         let table = s.table("day.yaml");
-        assert!(table.contains("accumulated reward") && table.contains("core predicts"));
+        assert!(table.contains("accumulated reward") && table.contains("learned times"), "{table}");
+        let learned = s.predicted_learned.as_ref().unwrap().as_ref().unwrap();
+        assert!(learned.navigation_time > 1.9 * o.navigation_time, "half the speed: {table}");
+        assert!(table.contains("run vs core (fixed speed)"), "{table}");
         assert_eq!(s.to_json("day.yaml", listed.len())["completed"], listed.len());
         assert!(d
-            .summary("nope", &listed, StatusTotals::default(), Progress::default(), t0)
+            .summary("nope", &listed, StatusTotals::default(), Progress::default(), t0, None)
             .is_err());
     }
 }

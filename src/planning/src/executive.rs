@@ -26,6 +26,7 @@ use crate::instruction::Instruction;
 use crate::planners::{by_name, Decision, Planner, State};
 use crate::position::Position;
 use crate::store::{BufferStore, Op};
+use crate::travel::{EdgeEstimate, TravelModel};
 use std::path::Path;
 use std::time::Instant;
 
@@ -41,6 +42,12 @@ pub struct ExecutiveConfig {
     /// (seconds): a flood of requests costs one plan per interval, not one
     /// per request. Arrivals, completions and failures replan at once.
     pub replan_interval: f64,
+    /// Hand over to the next node's goal once the robot is this close (m) to a node it only
+    /// passes through, so it drives through waypoints instead of parking at each; 0 stops at
+    /// every node.
+    pub pass_radius: f64,
+    /// Learn edge times and the trip overhead from the legs driven (off: the fixed speed).
+    pub learn_travel: bool,
 }
 
 impl Default for ExecutiveConfig {
@@ -52,6 +59,8 @@ impl Default for ExecutiveConfig {
             max_retries: 2,
             block_seconds: 60.0,
             replan_interval: 0.25,
+            pass_radius: 0.5,
+            learn_travel: true,
         }
     }
 }
@@ -75,9 +84,28 @@ pub enum Command {
 #[derive(Debug, Clone, Copy, PartialEq)]
 enum Mode {
     Idle,
-    Driving { target: i64, from: usize, goal: usize, attempts: u32, since: f64 },
+    Driving { target: i64, from: usize, goal: usize, attempts: u32, since: f64, leg: Leg },
     Executing { id: i64, until: f64, since: f64 },
 }
+
+/// The part of a drive measured for the travel model: one goal's edge, from where on it the
+/// robot started (`start`, the fraction along from -> goal; below 0 when it took over from
+/// the previous goal before reaching `from`), when, and whether from a standstill.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct Leg {
+    since: f64,
+    start: f64,
+    from_rest: bool,
+    /// The instruction's destination, where the robot stops (it passes through other nodes).
+    dest: usize,
+    /// A goal that failed and was retried: recovery behaviours, not driving; not measured.
+    failed: bool,
+    /// When the robot came within the arrival radius of the destination.
+    entered: Option<f64>,
+}
+
+/// Legs end, and stops begin, this close (m) to a node even when every node is a stop.
+const MIN_ARRIVAL_RADIUS: f64 = 0.3;
 
 /// A snapshot for the status topic and the markers.
 #[derive(Debug, Clone, PartialEq)]
@@ -98,6 +126,9 @@ pub struct Status {
     pub goal_node: Option<i64>,
     /// Instruction being driven to or executed, if any.
     pub target: Option<i64>,
+    /// The travel model in force: each edge's time and samples, the trip overhead.
+    pub travel: Vec<EdgeEstimate>,
+    pub trip_overhead: f64,
 }
 
 pub struct Executive {
@@ -127,6 +158,12 @@ pub struct Executive {
     /// instruction is planned only once it is launched (a reminder for 5 pm
     /// waits until 5 pm), as in the simulator.
     next_launch: Option<f64>,
+    travel: TravelModel,
+    /// The travel model changed since the node last saved it.
+    travel_changed: bool,
+    /// The robot is moving through `at_node` (handed over without stopping): the next leg
+    /// does not start from a standstill, and nothing is executed there before it stops.
+    passing_from: Option<usize>,
 }
 
 impl Executive {
@@ -141,10 +178,11 @@ impl Executive {
         let at_node = graph.index(start_node).ok_or_else(|| {
             PlanError::invalid("start_node", format!("unknown node id {start_node}"))
         })?;
-        if !(config.speed.is_finite() && config.speed > 0.0) {
+        let travel = TravelModel::prior(config.speed)?;
+        if !(config.pass_radius.is_finite() && config.pass_radius >= 0.0) {
             return Err(PlanError::invalid(
-                "speed",
-                format!("{} must be a finite number > 0", config.speed),
+                "pass_radius",
+                format!("{} must be a finite distance >= 0", config.pass_radius),
             ));
         }
         let planner = by_name(&config.planner, config.seed)?;
@@ -182,7 +220,32 @@ impl Executive {
             last_replan: f64::NEG_INFINITY,
             replans: 0,
             next_launch: None,
-        })
+            travel,
+            travel_changed: false,
+            passing_from: None,
+        }
+        .with_time_graph())
+    }
+
+    fn with_time_graph(mut self) -> Executive {
+        self.rebuild_planning_graph();
+        self
+    }
+
+    /// Plan with this travel model from now on (learned before, read from its file).
+    pub fn set_travel_model(&mut self, model: TravelModel) {
+        self.travel = model;
+        self.rebuild_planning_graph();
+        self.needs_replan = true;
+    }
+
+    pub fn travel_model(&self) -> &TravelModel {
+        &self.travel
+    }
+
+    /// Whether the travel model changed since the last call (the node saves it then).
+    pub fn take_travel_changed(&mut self) -> bool {
+        std::mem::take(&mut self.travel_changed)
     }
 
     pub fn buffer(&self) -> &TaskBuffer {
@@ -257,25 +320,87 @@ impl Executive {
         Ok(out)
     }
 
-    /// The current navigation goal was reached.
+    /// The current navigation goal was reached (the robot stopped there).
     pub fn goal_reached(&mut self, now: f64) -> Vec<Command> {
         let mut out = Vec::new();
-        if let Mode::Driving { goal, since, .. } = self.mode {
+        if let Mode::Driving { from, goal, since, leg, .. } = self.mode {
             self.navigation_time += now - since;
+            self.end_leg(from, goal, leg, now, true);
             self.at_node = goal;
+            self.passing_from = None;
             self.mode = Mode::Idle;
             self.replan(now, &mut out);
         }
         out
     }
 
+    fn arrival_radius(&self) -> f64 {
+        self.config.pass_radius.max(MIN_ARRIVAL_RADIUS)
+    }
+
+    /// How far the robot is from graph node `n` (None without a pose or coordinates).
+    fn distance_to_node(&self, n: usize) -> Option<f64> {
+        let node = self.graph().node(n);
+        let ((px, py), x, y) = (self.pose?, node.x?, node.y?);
+        Some((px - x).hypot(py - y))
+    }
+
+    /// Within the arrival radius of the goal: hand over to the next goal without stopping when
+    /// the robot only drives through the node, else note when the stop began.
+    fn near_goal(&mut self, now: f64, out: &mut Vec<Command>) {
+        let Mode::Driving { target, from, goal, attempts, since, leg } = self.mode else { return };
+        if leg.failed || self.distance_to_node(goal).is_none_or(|d| d > self.arrival_radius()) {
+            return;
+        }
+        if goal == leg.dest || self.config.pass_radius <= 0.0 {
+            if leg.entered.is_none() {
+                let leg = Leg { entered: Some(now), ..leg };
+                self.mode = Mode::Driving { target, from, goal, attempts, since, leg };
+            }
+            return;
+        }
+        self.navigation_time += now - since;
+        self.end_leg(from, goal, leg, now, false);
+        self.at_node = goal;
+        self.passing_from = Some(from);
+        self.mode = Mode::Idle;
+        self.replan(now, out);
+    }
+
+    /// Measure a leg that ended at `goal` (`to_rest`: with a stop) for the travel model.
+    fn end_leg(&mut self, from: usize, goal: usize, leg: Leg, now: f64, to_rest: bool) {
+        let Some(length) = self.graph().edge(from, goal) else { return };
+        if !self.config.learn_travel || leg.failed || from == goal || length <= 0.0 {
+            return;
+        }
+        let (a, b) = (self.graph().node(from).id, self.graph().node(goal).id);
+        let ended = if to_rest { leg.entered } else { Some(now) };
+        let end =
+            if ended.is_some() { 1.0 - (self.arrival_radius() / length).min(1.0) } else { 1.0 };
+        let seconds = ended.unwrap_or(now) - leg.since;
+        let mut changed =
+            self.travel.observe_leg(a, b, length, end - leg.start, seconds, leg.from_rest);
+        if let (true, Some(t)) = (to_rest, leg.entered) {
+            // The stop is what the last stretch costs beyond driving it.
+            let stretch = (1.0 - end) * self.travel.edge_seconds(a, b, length);
+            changed |= self.travel.observe_stop((now - t - stretch).max(0.0));
+        }
+        if changed {
+            self.travel_changed = true;
+            self.rebuild_planning_graph();
+        }
+    }
+
     /// The current navigation goal failed (aborted, rejected, lost).
     pub fn goal_failed(&mut self, reason: &str, now: f64) -> Vec<Command> {
         let mut out = Vec::new();
-        let Mode::Driving { target, from, goal, attempts, since } = self.mode else { return out };
+        let Mode::Driving { target, from, goal, attempts, since, leg } = self.mode else {
+            return out;
+        };
         let node_id = self.graph().node(goal).id;
         if attempts < self.config.max_retries {
-            self.mode = Mode::Driving { target, from, goal, attempts: attempts + 1, since };
+            let leg = Leg { failed: true, ..leg };
+            self.mode = Mode::Driving { target, from, goal, attempts: attempts + 1, since, leg };
             out.push(Command::Warn(format!(
                 "navigation to node {node_id} failed ({reason}); retry {}",
                 attempts + 1
@@ -287,16 +412,18 @@ impl Executive {
         let until = now + self.config.block_seconds;
         // Go around the edge if the graph stays connected without it;
         // otherwise the node itself is out of reach for now.
-        let mut spec = self.planning_graph.to_spec();
         let (fa, ga) = (self.graph().node(from).id, node_id);
-        spec.edges.retain(|e| !((e.from == fa && e.to == ga) || (e.from == ga && e.to == fa)));
-        let msg = match (from != goal).then(|| Graph::from_spec(&spec, "")).and_then(|r| r.ok()) {
-            Some(g) => {
-                self.blocked_edges.push((from, goal, until));
-                self.planning_graph = g;
+        self.blocked_edges.push((from, goal, until));
+        let connected = from != goal && self.graph_without_blocked().is_ok();
+        if !connected {
+            self.blocked_edges.pop();
+        }
+        let msg = match connected {
+            true => {
+                self.rebuild_planning_graph();
                 format!("navigation to node {node_id} failed {} times ({reason}); avoiding edge {fa}-{ga} for {:.0} s", attempts + 1, self.config.block_seconds)
             }
-            None => {
+            false => {
                 let here: Vec<i64> = self
                     .buffer
                     .open()
@@ -316,6 +443,7 @@ impl Executive {
         self.last_error = msg.clone();
         out.push(Command::Warn(msg));
         self.mode = Mode::Idle;
+        self.passing_from = None;
         // The robot is somewhere between `from` and `goal`; plan from `from`.
         self.at_node = from;
         self.replan(now, &mut out);
@@ -352,6 +480,7 @@ impl Executive {
         if self.next_launch.is_some_and(|t| t <= now) {
             self.needs_replan = true;
         }
+        self.near_goal(now, &mut out);
         if self.needs_replan
             && !matches!(self.mode, Mode::Executing { .. })
             && now - self.last_replan >= self.config.replan_interval
@@ -377,7 +506,8 @@ impl Executive {
         out
     }
 
-    fn rebuild_planning_graph(&mut self) {
+    /// The graph without the blocked edges (an error when that disconnects it).
+    fn graph_without_blocked(&self) -> Result<Graph> {
         let mut spec: GraphSpec = self.graph().to_spec();
         let ids: Vec<(i64, i64)> = self
             .blocked_edges
@@ -387,7 +517,13 @@ impl Executive {
         spec.edges.retain(|e| {
             !ids.iter().any(|&(a, b)| (e.from == a && e.to == b) || (e.from == b && e.to == a))
         });
-        self.planning_graph = Graph::from_spec(&spec, "").unwrap_or_else(|_| self.graph().clone());
+        Graph::from_spec(&spec, "")
+    }
+
+    /// What the planner plans on: the unblocked edges, each as long as its learned time.
+    fn rebuild_planning_graph(&mut self) {
+        let g = self.graph_without_blocked().unwrap_or_else(|_| self.graph().clone());
+        self.planning_graph = self.travel.time_graph(&g);
     }
 
     fn goal_command(&self, from: usize, goal: usize) -> Command {
@@ -430,8 +566,9 @@ impl Executive {
     fn replan(&mut self, now: f64, out: &mut Vec<Command>) {
         self.last_replan = now;
         self.replans += 1;
-        let mut scenario = self.buffer.scenario(self.at_node, self.config.speed);
+        let mut scenario = self.buffer.scenario(self.at_node, self.travel.speed());
         scenario.graph = self.planning_graph.clone();
+        scenario.trip_overhead = self.travel.trip_overhead();
         let deferred: Vec<i64> = self.deferred.iter().map(|d| d.0).collect();
         let n = scenario.len();
         let launched = |i: usize| scenario.instructions[i].start_time <= now;
@@ -453,6 +590,7 @@ impl Executive {
                 }
             }
             self.mode = Mode::Idle;
+            self.passing_from = None;
             self.plan.clear();
             return;
         }
@@ -498,6 +636,21 @@ impl Executive {
             }
         };
         match position {
+            Position::Node(at) if at == dest && self.passing_from.is_some() => {
+                // Driving through the destination: stop there first, then execute.
+                let from = self.passing_from.take().unwrap_or(at);
+                let _ = self.buffer.activate(target);
+                let leg = Leg {
+                    since: now,
+                    start: 1.0,
+                    from_rest: false,
+                    dest,
+                    failed: false,
+                    entered: Some(now),
+                };
+                self.mode = Mode::Driving { target, from, goal: at, attempts: 0, since: now, leg };
+                out.push(self.goal_command(from, at));
+            }
             Position::Node(at) if at == dest => {
                 // Here already: execute (the thesis planner names no target).
                 if let Some(i) = (0..n).find(|&i| {
@@ -519,7 +672,31 @@ impl Executive {
             Position::Node(at) => {
                 let hop = self.planning_graph.next_hop(at, dest);
                 let _ = self.buffer.activate(target);
-                self.mode = Mode::Driving { target, from: at, goal: hop, attempts: 0, since: now };
+                if let Mode::Driving { goal, since, leg, from, .. } = self.mode {
+                    if goal == hop {
+                        // Still on the way to the same goal (the pose is at its start).
+                        let leg = Leg { dest, ..leg };
+                        self.mode = Mode::Driving { target, from, goal, attempts: 0, since, leg };
+                        return;
+                    }
+                    self.navigation_time += now - since;
+                }
+                let passed = self.passing_from.take().is_some();
+                // Handed over at the arrival radius before `at`: the leg began that far back.
+                let start = match (passed, self.graph().edge(at, hop)) {
+                    (true, Some(l)) if l > 0.0 => -(self.arrival_radius() / l).min(1.0),
+                    _ => 0.0,
+                };
+                let leg = Leg {
+                    since: now,
+                    start,
+                    from_rest: !passed,
+                    dest,
+                    failed: false,
+                    entered: None,
+                };
+                self.mode =
+                    Mode::Driving { target, from: at, goal: hop, attempts: 0, since: now, leg };
                 out.push(self.goal_command(at, hop));
             }
             Position::Edge { a, b, from_a } => {
@@ -529,12 +706,56 @@ impl Executive {
                 let via_a = from_a + g.distance(a, dest);
                 let (head, back) = if via_b <= via_a { (b, a) } else { (a, b) };
                 let _ = self.buffer.activate(target);
-                let since = match self.mode {
-                    Mode::Driving { since, .. } => since,
-                    _ => now,
+                let (since, old) = match self.mode {
+                    Mode::Driving { since, from, goal, leg, .. } => {
+                        (since, Some((from, goal, leg)))
+                    }
+                    _ => (now, None),
                 };
-                let same = matches!(self.mode, Mode::Driving { goal, .. } if goal == head);
-                self.mode = Mode::Driving { target, from: back, goal: head, attempts: 0, since };
+                let along_head = if head == b { from_a / len } else { 1.0 - from_a / len };
+                let leg = match old {
+                    // Same edge, same way: the leg goes on, to the new destination.
+                    Some((_, goal, leg)) if goal == head => Leg { dest, ..leg },
+                    // Turned back: the part driven is a partial leg; a new one starts here.
+                    Some((from, goal, leg)) => {
+                        let physical = self.graph().edge(from, goal).unwrap_or(0.0);
+                        if self.config.learn_travel && !leg.failed {
+                            let driven = (1.0 - along_head) - leg.start;
+                            let (ia, ib) = (self.graph().node(from).id, self.graph().node(goal).id);
+                            let seconds = now - leg.since;
+                            if self.travel.observe_leg(
+                                ia,
+                                ib,
+                                physical,
+                                driven,
+                                seconds,
+                                leg.from_rest,
+                            ) {
+                                self.travel_changed = true;
+                            }
+                        }
+                        let entered = None;
+                        Leg {
+                            since: now,
+                            start: along_head,
+                            from_rest: true,
+                            dest,
+                            failed: false,
+                            entered,
+                        }
+                    }
+                    None => Leg {
+                        since: now,
+                        start: along_head,
+                        from_rest: true,
+                        dest,
+                        failed: false,
+                        entered: None,
+                    },
+                };
+                let same = matches!(old, Some((_, goal, _)) if goal == head);
+                self.mode =
+                    Mode::Driving { target, from: back, goal: head, attempts: 0, since, leg };
                 if !same {
                     out.push(self.goal_command(back, head));
                 }
@@ -570,6 +791,8 @@ impl Executive {
             plan: self.plan.clone(),
             goal_node,
             target,
+            travel: self.travel.estimates(self.graph()),
+            trip_overhead: self.travel.trip_overhead(),
         }
     }
 }

@@ -22,6 +22,7 @@ pub mod rng;
 pub mod scenario;
 pub mod sim;
 pub mod store;
+pub mod travel;
 
 pub use buffer::{Task, TaskBuffer, TaskState};
 pub use error::{PlanError, Result};
@@ -31,3 +32,4 @@ pub use planners::{by_name, Planner, PLANNERS};
 pub use priority::{Priority, PriorityTable};
 pub use scenario::{Scenario, ScenarioSpec};
 pub use sim::{simulate, Outcome};
+pub use travel::TravelModel;

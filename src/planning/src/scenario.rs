@@ -37,6 +37,9 @@ pub struct Scenario {
     /// Node index the robot starts at.
     pub start: usize,
     pub speed: f64,
+    /// Seconds every trip to another node costs beyond its edges (starting, stopping, turning
+    /// to face the destination): 0 unless a learned travel model says otherwise.
+    pub trip_overhead: f64,
     pub instructions: Vec<Instruction>,
     /// Node index of each instruction's destination.
     pub dest: Vec<usize>,
@@ -97,7 +100,16 @@ impl Scenario {
                 succ[*p].push(i);
             }
         }
-        Scenario { graph, start, speed, instructions, dest, pred, succ }
+        Scenario { graph, start, speed, trip_overhead: 0.0, instructions, dest, pred, succ }
+    }
+
+    /// The same scenario planned with learned travel times: each edge's learned time as its
+    /// length at the model's speed, and the model's trip overhead.
+    pub fn with_travel_model(mut self, model: &crate::travel::TravelModel) -> Scenario {
+        self.graph = model.time_graph(&self.graph);
+        self.speed = model.speed();
+        self.trip_overhead = model.trip_overhead();
+        self
     }
 
     pub fn len(&self) -> usize {
@@ -107,8 +119,13 @@ impl Scenario {
         self.instructions.is_empty()
     }
 
-    /// Travel time between two nodes.
+    /// Travel time between two nodes: the path at `speed`, plus the trip overhead when the
+    /// robot has to move at all.
     pub fn travel(&self, a: usize, b: usize) -> f64 {
-        self.graph.distance(a, b) / self.speed
+        if a == b {
+            0.0
+        } else {
+            self.graph.distance(a, b) / self.speed + self.trip_overhead
+        }
     }
 }

@@ -137,9 +137,16 @@ pub fn simulate(scenario: &Scenario, planner: &mut dyn Planner) -> Result<Outcom
                     });
                 }
                 let dest = scenario.dest[i];
-                let travel = pos.distance_to(&scenario.graph, dest) / scenario.speed;
+                let driving = pos.distance_to(&scenario.graph, dest) / scenario.speed;
+                // The overhead is paid on arrival (slowing down, turning to face the
+                // destination): a trip interrupted by a new instruction pays it once, at the end.
+                let travel = if pos == Position::Node(dest) {
+                    0.0
+                } else {
+                    driving + scenario.trip_overhead
+                };
                 if let Some(r) = next_release {
-                    if !clairvoyant && r < t + travel {
+                    if !clairvoyant && r < t + driving {
                         // Something new arrives on the way: stop there and replan.
                         let (p, _) = pos.advance(&scenario.graph, dest, (r - t) * scenario.speed);
                         nav += r - t;

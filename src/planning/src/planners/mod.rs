@@ -98,9 +98,14 @@ impl State<'_> {
             .collect()
     }
 
-    /// Travel time from the robot's position to node `to`.
+    /// Travel time from the robot's position to node `to` (with the trip overhead unless the
+    /// robot is there).
     pub fn travel_to(&self, to: usize) -> f64 {
+        if self.position == Position::Node(to) {
+            return 0.0;
+        }
         self.position.distance_to(&self.scenario.graph, to) / self.scenario.speed
+            + self.scenario.trip_overhead
     }
 }
 

@@ -25,6 +25,15 @@ struct FakeNav {
     speed: f64,
     /// Node ids whose goals fail (always).
     failing: Vec<i64>,
+    /// Seconds a goal takes to settle after the robot is at its node (slowing down, turning).
+    settle: f64,
+    /// When the robot got to its goal node.
+    arrived: Option<f64>,
+    /// Goals sent and goals reached (a goal replaced on the way is passed through).
+    goals_sent: usize,
+    goals_reached: usize,
+    /// Seconds with a goal to drive to.
+    driving: f64,
 }
 
 fn pose(g: &Graph, p: Position) -> (f64, f64) {
@@ -55,6 +64,8 @@ impl World {
                 Command::Goal { node, .. } => {
                     let idx = self.exec.graph().index(node).unwrap();
                     self.nav.goal = Some(idx);
+                    self.nav.goals_sent += 1;
+                    self.nav.arrived = None;
                 }
                 Command::CancelGoal => self.nav.goal = None,
                 Command::Perform(x) => self.performed.push(x.id),
@@ -68,6 +79,7 @@ impl World {
         self.t += dt;
         let g = self.exec.graph().clone();
         if let Some(goal) = self.nav.goal {
+            self.nav.driving += dt;
             if self.nav.failing.contains(&g.node(goal).id) {
                 self.nav.goal = None;
                 let c = self.exec.goal_failed("blocked", self.t);
@@ -78,9 +90,13 @@ impl World {
                 let (x, y) = pose(&g, p);
                 self.exec.set_pose(x, y);
                 if p == Position::Node(goal) {
-                    self.nav.goal = None;
-                    let c = self.exec.goal_reached(self.t);
-                    self.apply(c);
+                    let at = *self.nav.arrived.get_or_insert(self.t);
+                    if self.t - at >= self.nav.settle - 1e-9 {
+                        self.nav.goal = None;
+                        self.nav.goals_reached += 1;
+                        let c = self.exec.goal_reached(self.t);
+                        self.apply(c);
+                    }
                 }
             }
         }
@@ -90,12 +106,55 @@ impl World {
 }
 
 fn world(start: i64, path: Option<std::path::PathBuf>, speed: f64) -> World {
-    let g = household();
+    world_with(start, path, ExecutiveConfig { speed, ..Default::default() }, speed)
+}
+
+/// The executive as the core's simulator models the robot: a stop at every node, the fixed
+/// speed, nothing learned.
+fn exact(speed: f64) -> ExecutiveConfig {
+    ExecutiveConfig { speed, pass_radius: 0.0, learn_travel: false, ..Default::default() }
+}
+
+fn world_with(
+    start: i64,
+    path: Option<std::path::PathBuf>,
+    cfg: ExecutiveConfig,
+    nav_speed: f64,
+) -> World {
+    world_on(household(), start, path, cfg, nav_speed)
+}
+
+/// The household's nodes with straight edges: the fake navigation's pose (interpolated between
+/// the nodes) then agrees with its distance along the edge, as a real robot's does.
+fn straight_household() -> Graph {
+    let mut spec = household().to_spec();
+    for e in &mut spec.edges {
+        e.length = None;
+    }
+    Graph::from_spec(&spec, "").unwrap()
+}
+
+fn world_on(
+    g: Graph,
+    start: i64,
+    path: Option<std::path::PathBuf>,
+    cfg: ExecutiveConfig,
+    nav_speed: f64,
+) -> World {
     let s = g.index(start).unwrap();
-    let cfg = ExecutiveConfig { speed, ..Default::default() };
     World {
         exec: Executive::new(g, start, cfg, path.as_deref()).unwrap(),
-        nav: FakeNav { pos: Position::Node(s), goal: None, speed, failing: vec![] },
+        nav: FakeNav {
+            pos: Position::Node(s),
+            goal: None,
+            speed: nav_speed,
+            failing: vec![],
+            settle: 0.0,
+            arrived: None,
+            goals_sent: 0,
+            goals_reached: 0,
+            driving: 0.0,
+        },
         t: 0.0,
         completions: vec![],
         performed: vec![],
@@ -132,7 +191,7 @@ fn instructions(seed: u64, n: usize, gap: Option<f64>, chains: f64) -> Vec<Instr
 fn completes_everything_once_in_the_order_the_core_plans() {
     for seed in 0..20 {
         let xs = instructions(seed, 10, None, 0.2);
-        let mut w = world(2, None, 0.35);
+        let mut w = world_with(2, None, exact(0.35), 0.35);
         run(&mut w, xs.clone(), 20_000.0);
         let order: Vec<i64> = w.completions.iter().map(|c| c.0).collect();
         assert_eq!(order.len(), 10);
@@ -306,4 +365,80 @@ fn an_instruction_launched_in_the_future_waits_for_its_time() {
     run(&mut w, vec![], 2_000.0);
     assert_eq!(w.completions.len(), 1);
     assert!(w.completions[0].1 >= 500.0 + later.duration - 1e-9);
+}
+
+#[test]
+fn waypoints_are_passed_through_and_instructions_done_only_at_their_destination() {
+    for seed in 0..10 {
+        let xs = instructions(300 + seed, 10, Some(20.0), 0.2);
+        let mut w = world(0, None, 0.35);
+        w.nav.settle = 2.0;
+        run(&mut w, xs.clone(), 50_000.0);
+        assert_eq!(w.completions.len(), 10, "seed {seed}");
+        // A goal is reached (a stop) only where something is done, and not always then
+        // (the robot may already stand at the next destination).
+        assert!(w.nav.goals_reached <= 10, "seed {seed}: {} stops", w.nav.goals_reached);
+        assert!(w.nav.goals_sent > w.nav.goals_reached, "seed {seed}: waypoints were passed");
+        let (x, y) = pose(w.exec.graph(), w.nav.pos);
+        let last = xs.iter().find(|x| x.id == w.completions.last().unwrap().0).unwrap();
+        let n = w.exec.graph().node(w.exec.graph().index(last.destination).unwrap());
+        assert!((x - n.x.unwrap()).hypot(y - n.y.unwrap()) < 1e-6, "done where it stopped");
+    }
+}
+
+#[test]
+fn learned_travel_times_make_the_prediction_hold() {
+    // The robot is slower than the planner's prior and loses seconds at every stop.
+    let (prior, actual, settle) = (0.5, 0.25, 3.0);
+    let cfg = ExecutiveConfig { speed: prior, ..Default::default() };
+    let mut w = world_on(straight_household(), 2, None, cfg.clone(), actual);
+    w.nav.settle = settle;
+    run(&mut w, instructions(400, 40, Some(10.0), 0.1), 50_000.0);
+    let model = w.exec.travel_model().clone();
+    assert!(model.measured() > 10, "{model:?}");
+    let g = straight_household();
+    let est = model.estimates(&g);
+    let measured: Vec<_> = est.iter().filter(|e| e.samples >= 1).collect();
+    assert!(!measured.is_empty());
+    for e in &measured {
+        let speed = e.length / e.seconds;
+        eprintln!("edge {}-{}: {speed:.3} m/s, {} samples", e.from, e.to, e.samples);
+        assert!((speed - actual).abs() < 0.2 * actual, "edge {}-{}: {speed:.3} m/s", e.from, e.to);
+    }
+    eprintln!("start {:.2} s, stop {:.2} s", model.start_seconds(), model.stop_seconds());
+    assert!((model.trip_overhead() - settle).abs() < 0.5 * settle, "{}", model.trip_overhead());
+    assert!(w.exec.take_travel_changed());
+
+    // Other days: the core's prediction with the learned model against the run. A day's
+    // order can differ from the prediction's (a few seconds' difference changes a close
+    // decision), so the errors are taken on the mean of the days.
+    let (mut nav_err, mut reward_err, mut fixed_err) = (0.0, 0.0, 0.0);
+    let days = 6;
+    for seed in 0..days {
+        let xs = instructions(500 + seed, 10, Some(30.0), 0.1);
+        let mut day = world_on(g.clone(), 2, None, cfg.clone(), actual);
+        day.nav.settle = settle;
+        day.exec.set_travel_model(model.clone());
+        run(&mut day, xs.clone(), 50_000.0);
+        let st = day.exec.status();
+        let s = Scenario::new(g.clone(), g.index(2).unwrap(), prior, xs.clone());
+        let best = || by_name("best", 0).unwrap();
+        let learned = simulate(&s.clone().with_travel_model(&model), best().as_mut()).unwrap();
+        let fixed = simulate(&s, best().as_mut()).unwrap();
+        let err = |run: f64, core: f64| (run - core).abs() / core;
+        eprintln!(
+            "day {seed}: navigation {:.1} s, learned {:.1} s, fixed {:.1} s; reward {:.3}, learned {:.3}",
+            st.navigation_time,
+            learned.navigation_time,
+            fixed.navigation_time,
+            st.accumulated_reward,
+            learned.total_reward
+        );
+        nav_err += err(st.navigation_time, learned.navigation_time) / days as f64;
+        reward_err += err(st.accumulated_reward, learned.total_reward) / days as f64;
+        fixed_err += err(st.navigation_time, fixed.navigation_time) / days as f64;
+    }
+    assert!(nav_err < 0.15, "navigation time off by {:.1} % on the mean", 100.0 * nav_err);
+    assert!(reward_err < 0.10, "reward off by {:.1} % on the mean", 100.0 * reward_err);
+    assert!(fixed_err > 0.5, "the fixed speed is far off: {:.1} %", 100.0 * fixed_err);
 }
