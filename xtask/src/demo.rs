@@ -5,6 +5,7 @@
 use std::os::unix::process::CommandExt;
 use std::path::{Path, PathBuf};
 use std::process::Command;
+use std::time::Duration;
 
 use crate::cmd;
 use crate::error::{Error, Result};
@@ -100,35 +101,69 @@ fn play(root: &Path, scenario: &Path, rviz: &str) -> Result<()> {
     // NAV_BACKEND=ros: the upstream navigation stack instead of ours (sim.launch checks it)
     let backend = std::env::var("NAV_BACKEND").unwrap_or_else(|_| "considerate".into());
     println!("{NAME}: navigation backend {backend}, simulated clock {speed}x");
-    cmd::run(
-        Command::new("roslaunch")
-            .args(["considerate", "sim.launch", &format!("rviz:={rviz}")])
-            .arg(format!("scenario:={}", scenario.display()))
-            .arg(format!("record:={}", bag.display()))
-            .arg(format!("summary_file:={}", summary.display()))
-            .arg(format!("buffer_file:={}", state.join("demo_buffer.json").display()))
-            .args([
-                "use_sim_time:=true",
-                &format!("speed_up:={speed}"),
-                &format!("vision:={vision}"),
-                &format!("nav_backend:={backend}"),
-            ]),
-    )?;
-    if std::fs::metadata(&summary).map_or(true, |m| m.len() == 0) {
-        return Err(Error::failed(format!(
-            "the day did not finish (no summary in {})",
-            summary.display()
-        )));
-    }
+    let args = [
+        format!("rviz:={rviz}"),
+        format!("record:={}", bag.display()),
+        format!("buffer_file:={}", state.join("demo_buffer.json").display()),
+        format!("vision:={vision}"),
+        format!("nav_backend:={backend}"),
+        format!("speed_up:={speed}"),
+    ];
+    let table = play_day(&scenario, &summary, &args)?;
     println!();
-    println!("{NAME}: the day is over (roslaunch reports the scenario player's exit as a REQUIRED process");
-    println!("         that died: that is how the launch ends when the day is done).");
     println!(
-        "{NAME}: summary in {}; replay with: ./demo.sh --replay {}",
+        "{NAME}: the day is over; summary in {}; replay with: ./demo.sh --replay {}",
         summary.display(),
         bag.display()
     );
+    print!("{table}");
     Ok(())
+}
+
+/// Plays `scenario` through sim.launch (the simulated clock, `args` added) until its summary
+/// is written to `summary` (JSON, the table beside it as .txt), then ends the launch the way
+/// Ctrl-C would; returns the table. The launch's ROS_HOME is the caller's environment's.
+pub fn play_day(scenario: &Path, summary: &Path, args: &[String]) -> Result<String> {
+    let _ = std::fs::remove_file(summary); // a summary from an earlier run is not this day's
+    let mut launch = cmd::spawn(
+        Command::new("roslaunch")
+            .args(["considerate", "sim.launch"])
+            .arg(format!("scenario:={}", scenario.display()))
+            .arg(format!("summary_file:={}", summary.display()))
+            .arg("use_sim_time:=true")
+            // the launch is ended here once the day is summed up: no "REQUIRED process has
+            // died" banner, and the summary is the last thing printed
+            .arg("scenario_required:=false")
+            .args(args),
+    )?;
+    let table = wait_for_summary(&mut launch, summary)?;
+    cmd::interrupt_and_wait(&mut launch, Duration::from_secs(60));
+    Ok(table)
+}
+
+/// Waits until the scenario player has written the day's summary (its JSON, then the table
+/// beside it as `.txt`) and returns the table; an error when the launch ends without one.
+fn wait_for_summary(launch: &mut std::process::Child, summary: &Path) -> Result<String> {
+    let table = summary.with_extension("txt");
+    let _ = std::fs::remove_file(&table);
+    loop {
+        if let Ok(text) = std::fs::read_to_string(&table) {
+            if !text.is_empty() && summary.exists() {
+                return Ok(text);
+            }
+        }
+        if let Err(e) = crate::signals::check() {
+            cmd::interrupt_and_wait(launch, Duration::from_secs(60));
+            return Err(e);
+        }
+        if let Ok(Some(st)) = launch.try_wait() {
+            return Err(Error::failed(format!(
+                "the launch ended ({st}) before the day was over (no summary in {})",
+                summary.display()
+            )));
+        }
+        std::thread::sleep(Duration::from_millis(200));
+    }
 }
 
 #[cfg(test)]

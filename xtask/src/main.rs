@@ -7,6 +7,7 @@ mod apt;
 mod artifacts;
 mod cargo_meta;
 mod cmd;
+mod day_bench;
 mod demo;
 mod error;
 mod fetch_models;
@@ -38,6 +39,7 @@ const USAGE: &str = "usage: cargo xtask COMMAND [ARGS]   (COMMAND --help for its
   test                fmt, clippy, cargo test, launch and message checks, every rostest, rviz
   ci                  setup, then test (what .ci/run runs)
   demo                the main job: a simulated day through the whole stack
+  day-bench           seeded days through the whole stack: fixed speed vs learned travel times
   fetch-models        the perception models into the cache, checked against the lock
   fetch-test-images   the evaluation photos into the cache
   rviz-check, rviz-planner-shot, rviz-vision-shot, rviz-nav-shot   headless rviz
@@ -89,6 +91,7 @@ fn usage_of(command: &str) -> Option<&'static str> {
         "setup" => setup::USAGE,
         "test" => suite::USAGE,
         "demo" => demo::USAGE,
+        "day-bench" => day_bench::USAGE,
         "fetch-models" => fetch_models::USAGE,
         "fetch-test-images" => test_images::USAGE,
         "nav-cpu-bench" => nav_cpu_bench::USAGE,
@@ -126,6 +129,11 @@ fn dispatch(command: &str, args: &[String]) -> Result<()> {
             let o = demo::parse_args(args)?;
             enter(&root)?;
             demo::run(&root, &o)
+        }
+        "day-bench" => {
+            let o = day_bench::parse_args(args)?;
+            enter(&root)?;
+            day_bench::run(&root, &o)
         }
         "fetch-models" => {
             let o = fetch_models::parse_args(args)?;

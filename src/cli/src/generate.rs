@@ -33,8 +33,19 @@ pub fn graph_arg(arg: &str, rng: &mut SplitMix64) -> Result<GraphSpec> {
 }
 
 pub fn run(argv: &[String]) -> Result<()> {
-    let args =
-        Args::parse(argv, &["--graph", "--instructions", "--seed", "--mean-gap", "--chains"], &[])?;
+    let args = Args::parse(
+        argv,
+        &[
+            "--graph",
+            "--instructions",
+            "--seed",
+            "--mean-gap",
+            "--chains",
+            "--start-node",
+            "--speed",
+        ],
+        &[],
+    )?;
     let seed: u64 = args.get("--seed", 1)?;
     let mut rng = SplitMix64::new(seed);
     let spec_graph = graph_arg(args.string("--graph").unwrap_or("thesis"), &mut rng)?;
@@ -53,11 +64,28 @@ pub fn run(argv: &[String]) -> Result<()> {
     if !(0.0..=1.0).contains(&spec.chain_probability) {
         return Err(CliError::usage("--chains: must be a probability in [0, 1]"));
     }
-    let start = graph.node(rng.below(graph.len())).id;
+    let random_start = graph.node(rng.below(graph.len())).id;
     let instructions = random_instructions(&graph, &spec, &mut rng);
+    // where a real robot stands and how fast it drives, for days played through the stack
+    let start = match args.string("--start-node") {
+        None => random_start,
+        Some(v) => {
+            let id: i64 = v
+                .parse()
+                .map_err(|_| CliError::usage(format!("--start-node: {v:?} is not a node id")))?;
+            if graph.index(id).is_none() {
+                return Err(CliError::usage(format!("--start-node: the graph has no node {id}")));
+            }
+            id
+        }
+    };
+    let speed: f64 = args.get("--speed", 1.0)?;
+    if !(speed.is_finite() && speed > 0.0) {
+        return Err(CliError::usage("--speed: must be a number > 0 (m/s)"));
+    }
     let out = ScenarioSpec {
         graph: spec_graph,
-        robot: RobotSpec { start_node: start, speed: 1.0 },
+        robot: RobotSpec { start_node: start, speed },
         instructions: instructions
             .into_iter()
             .map(|x| InstructionSpec {

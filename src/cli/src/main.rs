@@ -18,14 +18,15 @@ const USAGE: &str = "\
 usage: considerate <command> [options]
 
 commands:
-  plan --scenario FILE [--planner NAME] [--seed N] [--json]
-        simulate a planner on a scenario file and print the outcome
+  plan --scenario FILE [--planner NAME] [--seed N] [--travel-times FILE] [--json]
+        simulate a planner on a scenario file and print the outcome (with a robot's
+        learned travel times: the task planner's travel_times.yaml)
   eval [--runs N] [--seed N] [--out DIR] [--quick]
         Section 5.3 evaluation: Tables 5-7 and 5-9, Figs. 5-8 and 5-9 (PNG in DIR)
   bench [--quick]
         decision latency per planner and exact-solver timings
   generate [--graph thesis|random:N|FILE] [--instructions N] [--seed N]
-           [--mean-gap S] [--chains P]
+           [--mean-gap S] [--chains P] [--start-node ID] [--speed M/S]
         write a random scenario file (YAML) to stdout
   graph MAP.yaml [--out PREFIX] [--nodes GRAPH.yaml] [--start X,Y[,YAW]]
         [--robot-radius M] [--min-room-area M2] [--png FILE]

@@ -2,7 +2,7 @@
 use crate::error::{CliError, Result};
 
 use crate::args::Args;
-use considerate_planning::{by_name, simulate, Scenario};
+use considerate_planning::{by_name, simulate, Scenario, TravelModel};
 use serde::Serialize;
 
 /// The contract's JSON object, plus extra fields clients may ignore.
@@ -37,12 +37,23 @@ pub fn load_scenario(path: &str) -> Result<Scenario> {
 }
 
 pub fn run(argv: &[String]) -> Result<()> {
-    let args = Args::parse(argv, &["--scenario", "--planner", "--seed"], &["--json"])?;
+    let args =
+        Args::parse(argv, &["--scenario", "--planner", "--seed", "--travel-times"], &["--json"])?;
     let path =
         args.string("--scenario").ok_or(CliError::usage("plan: --scenario FILE is required"))?;
     let planner_name = args.string("--planner").unwrap_or("best");
     let seed: u64 = args.get("--seed", 0)?;
-    let scenario = load_scenario(path)?;
+    let mut scenario = load_scenario(path)?;
+    if let Some(file) = args.string("--travel-times") {
+        // the robot's learned travel times (a task planner's travel_times.yaml); edges it
+        // never drove stay at the scenario's speed
+        let text = std::fs::read_to_string(file)
+            .map_err(|e| CliError::file(file, format!("cannot read the travel times: {e}")))?;
+        let model = TravelModel::from_yaml_str(&text)
+            .and_then(|m| m.with_speed(scenario.speed))
+            .map_err(|e| CliError::file(file, e))?;
+        scenario = scenario.with_travel_model(&model);
+    }
     let mut planner = by_name(planner_name, seed)?;
     let out = simulate(&scenario, planner.as_mut()).map_err(|e| CliError::file(path, e))?;
     if let Some(l) = &out.livelock {

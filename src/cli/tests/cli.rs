@@ -255,3 +255,49 @@ fn generate_writes_a_scenario_that_plan_accepts() {
     let v = json(&plan(&["--scenario", f.to_str().unwrap(), "--json"]));
     assert_eq!(v["completions"].as_array().unwrap().len(), 15);
 }
+
+#[test]
+fn learned_travel_times_change_the_prediction_and_bad_files_are_named() {
+    let day = write_temp(
+        "tour.yaml",
+        &String::from_utf8_lossy(
+            &bin()
+                .args(["generate", "--graph", &repo("maps/household_graph.yaml")])
+                .args(["--instructions", "6", "--seed", "4", "--start-node", "2", "--speed", "0.3"])
+                .output()
+                .unwrap()
+                .stdout,
+        ),
+    );
+    let text = std::fs::read_to_string(&day).unwrap();
+    assert!(text.contains("start_node: 2") && text.contains("speed: 0.3"), "{text}");
+    let d = day.to_str().unwrap();
+    let fixed = json(&plan(&["--scenario", d, "--json"]));
+    // every edge twice as slow as 0.3 m/s, and 4 s per trip
+    let mut times = String::from("speed: 0.3\nstop: {recent: [4.0], count: 1}\nedges:\n");
+    let g: serde_yaml_ng::Value = serde_yaml_ng::from_str(
+        &std::fs::read_to_string(repo("maps/household_graph.yaml")).unwrap(),
+    )
+    .unwrap();
+    for e in g["edges"].as_sequence().unwrap() {
+        let (a, b, l) =
+            (e["from"].as_i64().unwrap(), e["to"].as_i64().unwrap(), e["length"].as_f64().unwrap());
+        times += &format!(
+            "  - {{from: {a}, to: {b}, recent: [{0}, {0}, {0}], count: 3}}\n",
+            2.0 * l / 0.3
+        );
+    }
+    let t = write_temp("travel_times.yaml", &times);
+    let learned = json(&plan(&["--scenario", d, "--travel-times", t.to_str().unwrap(), "--json"]));
+    let nav = |v: &serde_json::Value| v["navigation_time"].as_f64().unwrap();
+    assert!(nav(&learned) > 1.8 * nav(&fixed), "{} vs {}", nav(&learned), nav(&fixed));
+    let bad = write_temp("bad_times.yaml", "speed: 0.3\nedges: [{from: 1, to: 1}]\n");
+    let o = plan(&["--scenario", d, "--travel-times", bad.to_str().unwrap()]);
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(
+        !o.status.success() && err.contains("bad_times.yaml") && err.contains("edges[0].to"),
+        "{err}"
+    );
+    let o = bin().args(["generate", "--graph", "thesis", "--start-node", "99"]).output().unwrap();
+    assert!(String::from_utf8_lossy(&o.stderr).contains("no node 99"));
+}

@@ -23,6 +23,7 @@ pub mod scenario;
 pub mod sim;
 pub mod store;
 pub mod travel;
+pub mod travel_file;
 
 pub use buffer::{Task, TaskBuffer, TaskState};
 pub use error::{PlanError, Result};

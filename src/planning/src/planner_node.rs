@@ -106,6 +106,10 @@ impl PlannerNode {
     pub fn executive(&self) -> &Executive {
         &self.exec
     }
+    /// The learned travel model when it changed since the last call (to be saved).
+    pub fn travel_to_save(&mut self) -> Option<&crate::travel::TravelModel> {
+        self.exec.take_travel_changed().then(|| self.exec.travel_model())
+    }
     /// The robot's last pose from localization.
     pub fn robot(&self) -> Option<(f64, f64)> {
         self.robot

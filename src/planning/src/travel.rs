@@ -200,6 +200,13 @@ impl TravelModel {
         self.speed
     }
 
+    /// The same measurements with another prior speed (for edges never driven).
+    pub fn with_speed(mut self, speed: f64) -> Result<TravelModel> {
+        check_speed(speed, "speed")?;
+        self.speed = speed;
+        Ok(self)
+    }
+
     /// Seconds to drive the edge a–b (node ids) of `length` metres while passing through.
     pub fn edge_seconds(&self, a: i64, b: i64, length: f64) -> f64 {
         let prior = length / self.speed;
@@ -235,7 +242,7 @@ impl TravelModel {
         seconds: f64,
         from_rest: bool,
     ) -> bool {
-        if a == b || !(fraction >= MIN_FRACTION && fraction <= 1.0 + 1e-9) {
+        if a == b || !(MIN_FRACTION..=1.0 + 1e-9).contains(&fraction) {
             return false;
         }
         if !(seconds.is_finite() && seconds > 0.0 && length.is_finite() && length > 0.0) {

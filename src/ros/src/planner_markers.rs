@@ -6,13 +6,17 @@
 //! - "pending": at each node, its open instructions with their current reward;
 //! - "plan": the planned sequence as a line from the robot through the
 //!   destinations in order; "target": the instruction driven to or executed;
-//! - "done": completed instructions, fading out over a minute.
+//! - "done": completed instructions, fading out over a minute;
+//! - "travel" + "travel_value": each edge coloured by its speed in the travel model (red when
+//!   driving it takes three times its length at the prior speed or more, green at the prior
+//!   speed or faster) with its speed and how many times it was measured.
 //!
 //! Marker ids are fixed per node or per instruction so updates replace
 //! markers in place; nothing here deletes the graph's markers.
 
 use considerate_planning::executive::Status;
 use considerate_planning::instruction::reward;
+use considerate_planning::travel::EdgeEstimate;
 use considerate_planning::{Graph, Task, TaskState};
 use rosrust_msg::geometry_msgs::{Point, Pose, Quaternion, Vector3};
 use rosrust_msg::std_msgs::{ColorRGBA, Header};
@@ -26,6 +30,8 @@ pub struct View<'a> {
     pub speed: f64,
     pub frame_id: &'a str,
     pub robot: Option<(f64, f64)>,
+    /// The travel model's edges (status).
+    pub travel: &'a [EdgeEstimate],
 }
 
 const DONE_FADE_SECONDS: f64 = 60.0;
@@ -193,7 +199,31 @@ pub fn build(v: &View) -> MarkerArray {
             _ => out.push(delete(v, "done", id)),
         }
     }
+    travel(v, &mut out);
     MarkerArray { markers: out }
+}
+
+/// The edges by learned speed: 1 at the prior speed or faster, 0 at a third of it or slower.
+fn travel(v: &View, out: &mut Vec<Marker>) {
+    let g = v.graph;
+    for (k, e) in v.travel.iter().enumerate() {
+        let (Some(a), Some(b)) = (g.index(e.from), g.index(e.to)) else { continue };
+        let ((ax, ay), (bx, by)) = (xy(g, a), xy(g, b));
+        let speed = if e.seconds > 0.0 { e.length / e.seconds } else { v.speed };
+        let fast = ((speed / v.speed - 1.0 / 3.0) * 1.5).clamp(0.0, 1.0) as f32;
+        let mut l = marker(v, "travel", k as i32, Marker::LINE_LIST as i32, 0.0, 0.0, 0.0);
+        l.scale = Vector3 { x: 0.04, y: 0.0, z: 0.0 };
+        l.color = rgba(1.0 - fast, fast, 0.1, if e.samples > 0 { 0.9 } else { 0.35 });
+        l.points = vec![Point { x: ax, y: ay, z: 0.02 }, Point { x: bx, y: by, z: 0.02 }];
+        out.push(l);
+        let (mx, my) = (0.5 * (ax + bx), 0.5 * (ay + by));
+        let mut t =
+            marker(v, "travel_value", k as i32, Marker::TEXT_VIEW_FACING as i32, mx, my, 0.15);
+        t.scale.z = 0.13;
+        t.color = rgba(0.9, 0.9, 0.9, 0.9);
+        t.text = format!("{speed:.2} m/s ({})", e.samples);
+        out.push(t);
+    }
 }
 
 #[cfg(test)]
@@ -238,7 +268,7 @@ mod tests {
     }
 
     #[test]
-    fn markers_cover_ripple_pending_plan_target_and_done() {
+    fn markers_cover_ripple_pending_plan_target_done_and_travel() {
         let g = graph();
         let tasks = vec![
             task(1, 2, TaskState::Active),
@@ -261,8 +291,15 @@ mod tests {
                 plan: vec![],
                 goal_node: None,
                 target: None,
+                travel: vec![],
+                trip_overhead: 0.0,
             }
         };
+        let mut model = considerate_planning::TravelModel::prior(1.0).unwrap();
+        for _ in 0..3 {
+            model.observe_leg(0, 1, 2.0, 1.0, 8.0, false);
+        }
+        let travel = model.estimates(&g);
         let v = View {
             graph: &g,
             tasks: &tasks,
@@ -271,6 +308,7 @@ mod tests {
             speed: 1.0,
             frame_id: "map",
             robot: Some((0.0, 0.0)),
+            travel: &travel,
         };
         let m = build(&v).markers;
         let added =
@@ -282,5 +320,10 @@ mod tests {
         assert_eq!(added("target"), 1);
         assert_eq!(added("done"), 1);
         assert!(m.iter().find(|x| x.ns == "done").unwrap().color.a < 1.0);
+        assert_eq!(added("travel"), 2);
+        let slow = m.iter().find(|x| x.ns == "travel" && x.id == 0).unwrap();
+        assert!(slow.color.r > slow.color.g, "a quarter of the prior speed is red");
+        let label = m.iter().find(|x| x.ns == "travel_value" && x.id == 0).unwrap();
+        assert_eq!(label.text, "0.25 m/s (3)");
     }
 }

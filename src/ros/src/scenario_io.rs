@@ -4,15 +4,19 @@
 
 use crate::error::{Error, Result};
 use crate::instruction_msg::{from_msg, to_msg};
-use crate::node::{advertise, lock, now_s};
+use crate::node::{advertise, lock, now_s, ros_home};
+use crate::params::param;
 use crate::publish::SendLogged;
 use considerate_planning::day_player::{Progress, Reported, SpeechLine, StatusTotals};
 use considerate_planning::instruction::Instruction;
+use considerate_planning::travel_file;
+use considerate_planning::TravelModel;
 use rosrust_msg::actionlib_msgs::GoalStatusArray;
 use rosrust_msg::considerate_msgs::{
     AddInstruction, AddInstructionReq, Instruction as InstructionMsg, ListInstructions,
     ListInstructionsReq, PlannerStatus, SpeechResult, SpokenText,
 };
+use std::path::PathBuf;
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::{Arc, Mutex};
 use std::time::{Duration, Instant};
@@ -182,5 +186,29 @@ impl StackLink {
                 })
             })
             .collect())
+    }
+}
+
+/// The travel model the planner starts the day with, if it has learned one.
+pub fn learned_travel_model(speed: f64) -> Option<TravelModel> {
+    if !param("~predict_learned", true) {
+        return None;
+    }
+    let default = format!("{}/considerate/travel_times.yaml", ros_home());
+    let file = PathBuf::from(param("~travel_file", default));
+    let seed: String = param("~travel_seed", String::new());
+    let seed = (!seed.is_empty()).then(|| PathBuf::from(seed));
+    match travel_file::peek(&file, seed.as_deref(), speed)? {
+        Ok(m) => {
+            rosrust::ros_info!(
+                "scenario_player: predicting with {} learned legs too",
+                m.measured()
+            );
+            Some(m)
+        }
+        Err(e) => {
+            rosrust::ros_warn!("scenario_player: no prediction with learned times: {e}");
+            None
+        }
     }
 }

@@ -11,6 +11,7 @@ use crate::planner_markers::{build, View};
 use crate::publish::SendLogged;
 use considerate_planning::executive::{Command, Executive, ExecutiveConfig};
 use considerate_planning::planner_node::{open_or_set_aside, HeldGoal, PlannerNode};
+use considerate_planning::travel_file::{self, Origin};
 use considerate_planning::Graph;
 use rosrust_msg::considerate_msgs::{
     AddInstruction, AddInstructionRes, CancelInstruction, CancelInstructionRes,
@@ -29,6 +30,10 @@ pub struct Params {
     /// `~start_node`, when given (>= 0)
     pub start_node: Option<i64>,
     pub buffer_file: PathBuf,
+    /// `~travel_file`: the learned travel times, beside the task buffer.
+    pub travel_file: PathBuf,
+    /// `~travel_seed`: where to start when nothing was learned yet (a home's file).
+    pub travel_seed: Option<PathBuf>,
     pub frame: String,
     pub rate_hz: f64,
     pub marker_period: Duration,
@@ -46,6 +51,8 @@ impl Params {
         }
         let start_node: i64 = param("~start_node", -1);
         let buffer_file = format!("{}/considerate/task_buffer.json", ros_home());
+        let travel_file = format!("{}/considerate/travel_times.yaml", ros_home());
+        let travel_seed: String = param("~travel_seed", String::new());
         Ok(Params {
             graph_path,
             config: ExecutiveConfig {
@@ -55,9 +62,13 @@ impl Params {
                 max_retries: param::<i64>("~max_retries", 2).max(0) as u32,
                 block_seconds: param_f64("~block_seconds", 60.0),
                 replan_interval: param_f64("~replan_interval", 0.25),
+                pass_radius: param_f64("~pass_radius", 0.5),
+                learn_travel: param("~learn_travel", true),
             },
             start_node: (start_node >= 0).then_some(start_node),
             buffer_file: PathBuf::from(param("~buffer_file", buffer_file)),
+            travel_file: PathBuf::from(param("~travel_file", travel_file)),
+            travel_seed: (!travel_seed.is_empty()).then(|| PathBuf::from(travel_seed)),
             frame: param("~frame_id", "map".to_string()),
             rate_hz: param_f64("~rate", 20.0),
             marker_period: Duration::from_secs_f64(1.0 / param_f64("~marker_rate", 2.0).max(0.1)),
@@ -83,6 +94,30 @@ pub fn open_executive(p: &Params, graph: Graph) -> Result<Executive> {
             s.to.display()
         );
     }
+    let mut exec = exec;
+    if !p.config.learn_travel {
+        rosrust::ros_info!("task_planner: planning at the fixed speed {} m/s", p.config.speed);
+        return Ok(exec);
+    }
+    let (model, origin, note) =
+        travel_file::open(&p.travel_file, p.travel_seed.as_deref(), p.config.speed, stamp)?;
+    if let Some(n) = note {
+        rosrust::ros_err!("task_planner: travel times: {n}");
+    }
+    let measured = model.measured();
+    let from = match origin {
+        Origin::Learned(f) => format!("learned before ({measured} legs) in {}", f.display()),
+        Origin::Seed(f) => format!(
+            "from the seed {} ({measured} legs), learning into {}",
+            f.display(),
+            p.travel_file.display()
+        ),
+        Origin::Prior => {
+            format!("not learned yet: every edge at {} m/s until driven", p.config.speed)
+        }
+    };
+    rosrust::ros_info!("task_planner: travel times {from}");
+    exec.set_travel_model(model);
     let reloaded = exec.buffer().open().count();
     if reloaded > 0 {
         let file = p.buffer_file.display();
@@ -110,10 +145,11 @@ pub struct Outputs {
     markers: rosrust::Publisher<MarkerArray>,
     frame: String,
     speed: f64,
+    travel_file: PathBuf,
 }
 
 impl Outputs {
-    pub fn advertise(frame: &str, speed: f64) -> Result<Outputs> {
+    pub fn advertise(frame: &str, speed: f64, travel_file: &std::path::Path) -> Result<Outputs> {
         Ok(Outputs {
             status: advertise_latched("/considerate/status", 2)?,
             say: advertise("/considerate/say", 10)?,
@@ -124,6 +160,7 @@ impl Outputs {
             markers: advertise("/considerate/markers", 2)?,
             frame: frame.to_string(),
             speed,
+            travel_file: travel_file.to_path_buf(),
         })
     }
 
@@ -217,6 +254,14 @@ impl Outputs {
         }
         let cmds = node.tick(now, Instant::now(), ready);
         self.execute(cmds, node, client);
+        if let Some(model) = node.travel_to_save() {
+            if let Err(e) = travel_file::save(&self.travel_file, model) {
+                rosrust::ros_err!(
+                    "task_planner: cannot save the travel times to {}: {e}",
+                    self.travel_file.display()
+                );
+            }
+        }
         if node.status_due(Instant::now()) {
             self.status.send_logged(self.status_msg(node));
         }
@@ -233,6 +278,7 @@ impl Outputs {
                 speed: self.speed,
                 frame_id: &self.frame,
                 robot,
+                travel: &status.travel,
             };
             self.markers.send_logged(build(&view));
         }
@@ -257,6 +303,11 @@ impl Outputs {
             plan: ids(&s.plan),
             target: s.target.map_or(-1, |t| t as i32),
             goal_node: s.goal_node.map_or(-1, |g| g as i32),
+            trip_overhead: s.trip_overhead,
+            edge_from: s.travel.iter().map(|e| e.from as i32).collect(),
+            edge_to: s.travel.iter().map(|e| e.to as i32).collect(),
+            edge_seconds: s.travel.iter().map(|e| e.seconds).collect(),
+            edge_samples: s.travel.iter().map(|e| e.samples.min(i32::MAX as u64) as i32).collect(),
         }
     }
 }

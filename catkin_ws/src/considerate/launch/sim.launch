@@ -78,20 +78,36 @@
   <arg name="start_node" default="-1"/>
   <!-- where the task buffer survives restarts; empty: $ROS_HOME/considerate/task_buffer.json -->
   <arg name="buffer_file" default=""/>
+  <!-- travel times: learned into travel_file (default $ROS_HOME/considerate/travel_times.yaml),
+       starting from the home's travel_seed when nothing is learned yet; learn_travel:=false
+       plans at the fixed speed; pass_radius: hand over to the next waypoint this close (m) -->
+  <arg name="travel_file" default=""/>
+  <arg name="travel_seed" default="$(arg home)_travel_times.yaml"/>
+  <arg name="learn_travel" default="true"/>
+  <arg name="pass_radius" default="0.5"/>
   <node clear_params="true" unless="$(arg mapping)" pkg="considerate" type="task_planner" name="task_planner" output="screen" respawn="true" respawn_delay="1">
     <param name="graph" value="$(arg graph)"/>
     <param name="planner" value="$(arg planner)"/>
     <param name="start_node" value="$(arg start_node)"/>
     <param name="speed" value="0.3"/>
     <param if="$(eval buffer_file != '')" name="buffer_file" value="$(arg buffer_file)"/>
+    <param if="$(eval travel_file != '')" name="travel_file" value="$(arg travel_file)"/>
+    <param name="travel_seed" value="$(arg travel_seed)"/>
+    <param name="learn_travel" value="$(arg learn_travel)"/>
+    <param name="pass_radius" value="$(arg pass_radius)"/>
   </node>
   <!-- scenario:=FILE plays a scripted day of requests and ends the launch when it is done -->
   <arg name="scenario" default=""/>
   <arg name="summary_file" default=""/>
+  <!-- scenario_required:=false: the launch goes on after the day (./demo.sh ends it itself) -->
+  <arg name="scenario_required" default="true"/>
   <node clear_params="true" if="$(eval scenario != '' and not mapping)" pkg="considerate" type="scenario_player" name="scenario_player"
-        args="$(arg scenario)" output="screen" required="true">
+        args="$(arg scenario)" output="screen" required="$(arg scenario_required)">
     <param name="planner" value="$(arg planner)"/>
     <param name="summary_file" value="$(arg summary_file)"/>
+    <param if="$(eval travel_file != '')" name="travel_file" value="$(arg travel_file)"/>
+    <param name="travel_seed" value="$(arg travel_seed)"/>
+    <param name="predict_learned" value="$(arg learn_travel)"/>
   </node>
   <!-- record:=FILE.bag records the run for `roslaunch considerate replay.launch bag:=FILE.bag` -->
   <arg name="record" default=""/>

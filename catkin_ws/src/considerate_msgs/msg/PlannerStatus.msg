@@ -14,3 +14,8 @@ string planner              # name of the planner in use
 int32[] plan                # planned order of the pending instruction ids
 int32 target                # instruction being driven to or executed, or -1
 int32 goal_node             # graph node of the current move_base goal, or -1
+float64 trip_overhead       # seconds a trip costs beyond its edges in the travel model (start + stop)
+int32[] edge_from           # the graph's edges (node ids), with ...
+int32[] edge_to
+float64[] edge_seconds      # ... each one's travel time in the model in force (learned or length / speed)
+int32[] edge_samples        # ... and how many times it was measured

@@ -23,13 +23,19 @@
 //!
 //! A bad scenario file gives one line naming the file, field and problem,
 //! and exit status 1, before touching ROS. With `_summary_file:=PATH` the
-//! summary is also written there as JSON.
+//! summary is also written there as JSON, and the printed table beside it (`.txt`).
+//!
+//! The prediction is made twice: at the scenario's fixed speed, and with the travel times the
+//! robot had learned when the day began (`_travel_file`, default the planner's
+//! `$ROS_HOME/considerate/travel_times.yaml`, else `_travel_seed`), when there are any.
 
 use considerate_planning::day_player::{DayPlayer, DayScript, DaySummary};
+use considerate_planning::TravelModel;
 use considerate_ros::node::now_s;
 use considerate_ros::node_args;
 use considerate_ros::params::{param, param_f64};
-use considerate_ros::scenario_io::StackLink;
+use considerate_ros::scenario_io::{learned_travel_model, StackLink};
+use std::path::Path;
 use std::time::Duration;
 
 /// Stop with `msg` and exit status 1 (2: usage).
@@ -58,13 +64,14 @@ fn main() {
         stack.wait_for_listener().unwrap_or_else(|e| exit(1, e));
     }
     let t0 = stack.wait_for_start().unwrap_or_else(|e| exit(1, e));
+    let learned = learned_travel_model(day.script().scenario.speed);
     let scripted = day.script().scenario.len();
     rosrust::ros_info!(
         "scenario_player: playing {path}: {scripted} instructions from t0 = {t0:.2}"
     );
     play(&mut day, &stack, t0, timeout);
     std::thread::sleep(Duration::from_millis(300)); // the last status
-    let summary = report(&day, &stack, &planner, t0, path);
+    let summary = report(&day, &stack, &planner, t0, path, learned.as_ref());
     if summary.completed < summary.total {
         std::process::exit(3);
     }
@@ -108,7 +115,14 @@ fn play(day: &mut DayPlayer, stack: &StackLink, t0: f64, timeout: f64) {
 
 /// The run's figures beside the core's prediction, printed (and written as JSON with
 /// `~summary_file`).
-fn report(day: &DayPlayer, stack: &StackLink, planner: &str, t0: f64, path: &str) -> DaySummary {
+fn report(
+    day: &DayPlayer,
+    stack: &StackLink,
+    planner: &str,
+    t0: f64,
+    path: &str,
+    learned: Option<&TravelModel>,
+) -> DaySummary {
     let summary_file: String = param("~summary_file", String::new());
     let scripted = day.script().scenario.len();
     let progress = stack.progress();
@@ -118,14 +132,20 @@ fn report(day: &DayPlayer, stack: &StackLink, planner: &str, t0: f64, path: &str
     });
     let listed: Vec<_> =
         listed.into_iter().filter(|r| day.is_ours(r.instruction.id, &progress)).collect();
-    let summary =
-        day.summary(planner, &listed, stack.totals(), progress, t0).unwrap_or_else(|e| exit(1, e));
-    print!("{}", summary.table(path));
+    let summary = day
+        .summary(planner, &listed, stack.totals(), progress, t0, learned)
+        .unwrap_or_else(|e| exit(1, e));
+    let table = summary.table(path);
+    print!("{table}");
     if !summary_file.is_empty() {
+        // the JSON first, then the table beside it: whoever waits for the table has both
         let json = serde_json::to_string_pretty(&summary.to_json(path, scripted));
-        let written = json
-            .map_err(|e| e.to_string())
-            .and_then(|j| std::fs::write(&summary_file, j).map_err(|e| e.to_string()));
+        let text = Path::new(&summary_file).with_extension("txt");
+        let written = json.map_err(|e| e.to_string()).and_then(|j| {
+            std::fs::write(&summary_file, j)
+                .and_then(|()| std::fs::write(&text, &table))
+                .map_err(|e| e.to_string())
+        });
         if let Err(e) = written {
             eprintln!("scenario_player: {summary_file}: {e}");
         }

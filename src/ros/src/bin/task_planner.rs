@@ -35,7 +35,8 @@ fn main() {
     let exec = open_executive(&p, graph.clone()).unwrap_or_else(|e| fail(e));
     let shared = Arc::new(Shared {
         node: Mutex::new(PlannerNode::new(exec, p.start_node.is_some(), p.marker_period)),
-        out: Outputs::advertise(&p.frame, p.config.speed).unwrap_or_else(|e| fail(e)),
+        out: Outputs::advertise(&p.frame, p.config.speed, &p.travel_file)
+            .unwrap_or_else(|e| fail(e)),
         client: MoveBaseClient::new(&p.move_base_ns).unwrap_or_else(|e| fail(e)),
     });
     // The topic callback only queues: a burst of thousands of instructions must never be

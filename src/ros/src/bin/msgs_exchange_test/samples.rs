@@ -58,5 +58,10 @@ pub fn status() -> PlannerStatus {
         plan: vec![3, 4],
         target: 2,
         goal_node: 5,
+        trip_overhead: 4.5,
+        edge_from: vec![0, 3],
+        edge_to: vec![3, 4],
+        edge_seconds: vec![9.25, 12.0],
+        edge_samples: vec![4, 0],
     }
 }
