@@ -110,7 +110,7 @@ pub fn run(root: &Path, o: &Options) -> Result<()> {
 
     // 1. learning, from nothing
     let learn_home = out.join("learning");
-    let travel = learn_home.join("considerate").join("travel_times.yaml");
+    let travel = out.join("learned_travel_times.yaml");
     let mut learning = vec![household.clone()];
     for k in 0..o.learn_days {
         learning.push(generate(root, &out, 1000 + o.seed + k, start)?);
@@ -119,6 +119,7 @@ pub fn run(root: &Path, o: &Options) -> Result<()> {
         println!("day-bench: learning {}/{}: {}", i + 1, learning.len(), day.display());
         let mut args = base.to_vec();
         args.push("travel_seed:=".into());
+        args.push(format!("travel_file:={}", travel.display()));
         args.push(format!("buffer_file:={}", out.join(format!("learn_{i}.json")).display()));
         day_in(&learn_home, day, &out.join(format!("learn_{i}_summary.json")), &args)?;
     }
@@ -146,6 +147,9 @@ pub fn run(root: &Path, o: &Options) -> Result<()> {
             let mut args = base.to_vec();
             args.push(format!("learn_travel:={learned}"));
             args.push(format!("travel_seed:={}", travel.display()));
+            // each day learns on from the learned file, into a file of its own
+            args.push(format!("travel_file:={}", home.join("travel_times.yaml").display()));
+            args.push(format!("buffer_file:={}", home.join("buffer.json").display()));
             let json = day_in(&home, day, &summary, &args)?;
             let which = if learned { "predicted_learned" } else { "predicted" };
             arms.push(Arm::from_summary(&json, which).ok_or_else(|| {

@@ -5,7 +5,8 @@
 //! scenario_player node sends what this says is due and reports what the stack answered.
 
 use crate::instruction::Instruction;
-use crate::{by_name, simulate, Outcome, PlanError, Result, Scenario, TravelModel};
+use crate::travel::TravelEstimates;
+use crate::{by_name, simulate, Outcome, PlanError, Result, Scenario};
 use serde::Deserialize;
 
 /// One scripted sentence: `time` seconds into the day, the speaker's phone (`device`, as in
@@ -170,8 +171,8 @@ impl DayPlayer {
     /// Sum up the run. `listed`: the day's instructions as the planner lists them, start and
     /// completion times on the stack's clock (`t0`: the day's start there). The prediction
     /// replays exactly what the robot was given, spoken requests with the launch times they
-    /// had; the scripted day alone when the list is incomplete. `learned`: the robot's travel
-    /// model, for a second prediction beside the fixed-speed one.
+    /// had; the scripted day alone when the list is incomplete. `learned`: the travel times the
+    /// planner had learned when the day began, for a second prediction beside the fixed speed.
     pub fn summary(
         &self,
         planner: &str,
@@ -179,7 +180,7 @@ impl DayPlayer {
         status: StatusTotals,
         progress: Progress,
         t0: f64,
-        learned: Option<&TravelModel>,
+        learned: Option<&TravelEstimates>,
     ) -> Result<DaySummary> {
         by_name(planner, 0).map_err(|e| PlanError::invalid("~planner", e.to_string()))?;
         let done: Vec<&Reported> = listed.iter().filter(|r| r.done).collect();
@@ -200,7 +201,7 @@ impl DayPlayer {
         };
         let predict = |s: &Scenario| simulate(s, by_name(planner, 0)?.as_mut());
         let predicted = predict(&inputs);
-        let predicted_learned = learned.map(|m| predict(&inputs.clone().with_travel_model(m)));
+        let predicted_learned = learned.map(|m| predict(&inputs.clone().with_travel_estimates(m)));
         Ok(DaySummary {
             completed: done.len(),
             total,
@@ -397,9 +398,9 @@ mod tests {
             })
             .collect();
         let slow = {
-            let mut m = TravelModel::prior(d.script().scenario.speed / 2.0).unwrap();
+            let mut m = crate::TravelModel::prior(d.script().scenario.speed / 2.0).unwrap();
             m.observe_stop(1.0);
-            m
+            m.snapshot(&d.script().scenario.graph)
         };
         let s = d
             .summary("best", &listed, StatusTotals::default(), Progress::default(), t0, Some(&slow))

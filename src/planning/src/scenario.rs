@@ -105,10 +105,16 @@ impl Scenario {
 
     /// The same scenario planned with learned travel times: each edge's learned time as its
     /// length at the model's speed, and the model's trip overhead.
-    pub fn with_travel_model(mut self, model: &crate::travel::TravelModel) -> Scenario {
-        self.graph = model.time_graph(&self.graph);
-        self.speed = model.speed();
-        self.trip_overhead = model.trip_overhead();
+    pub fn with_travel_model(self, model: &crate::travel::TravelModel) -> Scenario {
+        let estimates = model.snapshot(&self.graph);
+        self.with_travel_estimates(&estimates)
+    }
+
+    /// The same with a model's estimates (as a task planner reports them).
+    pub fn with_travel_estimates(mut self, t: &crate::travel::TravelEstimates) -> Scenario {
+        self.graph = t.time_graph(&self.graph);
+        self.speed = t.speed;
+        self.trip_overhead = t.trip_overhead;
         self
     }
 

@@ -99,6 +99,37 @@ pub struct EdgeEstimate {
     pub samples: u64,
 }
 
+/// A model's estimates as a planner reports them (its status): what a prediction needs.
+#[derive(Debug, Clone, PartialEq)]
+pub struct TravelEstimates {
+    /// The prior speed: edges not listed take length / speed.
+    pub speed: f64,
+    pub trip_overhead: f64,
+    pub edges: Vec<EdgeEstimate>,
+}
+
+impl TravelEstimates {
+    /// Traversals measured over all edges (0: nothing learned, the estimates are the prior).
+    pub fn measured(&self) -> u64 {
+        self.edges.iter().map(|e| e.samples).sum()
+    }
+
+    /// `graph` with each listed edge as long as the speed covers in its time (see
+    /// `TravelModel::time_graph`).
+    pub fn time_graph(&self, graph: &Graph) -> Graph {
+        let times: BTreeMap<(i64, i64), f64> =
+            self.edges.iter().map(|e| (key(e.from, e.to), e.seconds)).collect();
+        let mut spec: GraphSpec = graph.to_spec();
+        for e in &mut spec.edges {
+            if let Some(t) = times.get(&key(e.from, e.to)).filter(|t| t.is_finite() && **t >= 0.0) {
+                e.length = Some(t * self.speed);
+            }
+        }
+        // Same nodes, lengths finite and >= 0: cannot fail; fall back to the graph if it did.
+        Graph::from_spec(&spec, "").unwrap_or_else(|_| graph.clone())
+    }
+}
+
 /// The learned model.
 #[derive(Debug, Clone, PartialEq)]
 pub struct TravelModel {
@@ -295,18 +326,20 @@ impl TravelModel {
             .collect()
     }
 
+    /// The estimates for `graph`'s edges.
+    pub fn snapshot(&self, graph: &Graph) -> TravelEstimates {
+        TravelEstimates {
+            speed: self.speed,
+            trip_overhead: self.trip_overhead(),
+            edges: self.estimates(graph),
+        }
+    }
+
     /// `graph` with each edge's length replaced by the metres the prior's speed covers in the
     /// edge's learned time, so `distance / speed` is the learned travel time everywhere the
     /// planners and the simulator already use it.
     pub fn time_graph(&self, graph: &Graph) -> Graph {
-        let mut spec: GraphSpec = graph.to_spec();
-        for e in &mut spec.edges {
-            if let Some(l) = e.length {
-                e.length = Some(self.edge_seconds(e.from, e.to, l) * self.speed);
-            }
-        }
-        // Same nodes, lengths finite and >= 0: cannot fail; fall back to the graph if it did.
-        Graph::from_spec(&spec, "").unwrap_or_else(|_| graph.clone())
+        self.snapshot(graph).time_graph(graph)
     }
 }
 

@@ -4,19 +4,16 @@
 
 use crate::error::{Error, Result};
 use crate::instruction_msg::{from_msg, to_msg};
-use crate::node::{advertise, lock, now_s, ros_home};
-use crate::params::param;
+use crate::node::{advertise, lock, now_s};
 use crate::publish::SendLogged;
 use considerate_planning::day_player::{Progress, Reported, SpeechLine, StatusTotals};
 use considerate_planning::instruction::Instruction;
-use considerate_planning::travel_file;
-use considerate_planning::TravelModel;
+use considerate_planning::travel::{EdgeEstimate, TravelEstimates};
 use rosrust_msg::actionlib_msgs::GoalStatusArray;
 use rosrust_msg::considerate_msgs::{
     AddInstruction, AddInstructionReq, Instruction as InstructionMsg, ListInstructions,
     ListInstructionsReq, PlannerStatus, SpeechResult, SpokenText,
 };
-use std::path::PathBuf;
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::{Arc, Mutex};
 use std::time::{Duration, Instant};
@@ -100,6 +97,28 @@ impl StackLink {
             ));
         }
         Ok(())
+    }
+
+    /// The travel times the planner plans with, from its latest status; None while it has
+    /// not measured anything (its estimates are then the fixed speed).
+    pub fn travel_estimates(&self, speed: f64) -> Option<TravelEstimates> {
+        let s = lock(&self.status).clone()?;
+        let n = s.edge_from.len();
+        if [s.edge_to.len(), s.edge_seconds.len(), s.edge_samples.len()] != [n; 3] {
+            rosrust::ros_warn!("scenario_player: the planner's status lists its edges unevenly");
+            return None;
+        }
+        let edges = (0..n)
+            .map(|i| EdgeEstimate {
+                from: s.edge_from[i] as i64,
+                to: s.edge_to[i] as i64,
+                length: 0.0,
+                seconds: s.edge_seconds[i],
+                samples: s.edge_samples[i].max(0) as u64,
+            })
+            .collect();
+        let t = TravelEstimates { speed, trip_overhead: s.trip_overhead, edges };
+        (t.measured() > 0 || t.trip_overhead > 0.0).then_some(t)
     }
 
     /// Wait for the planner's status, move_base's status and the clock: on a sped-up clock a
@@ -186,29 +205,5 @@ impl StackLink {
                 })
             })
             .collect())
-    }
-}
-
-/// The travel model the planner starts the day with, if it has learned one.
-pub fn learned_travel_model(speed: f64) -> Option<TravelModel> {
-    if !param("~predict_learned", true) {
-        return None;
-    }
-    let default = format!("{}/considerate/travel_times.yaml", ros_home());
-    let file = PathBuf::from(param("~travel_file", default));
-    let seed: String = param("~travel_seed", String::new());
-    let seed = (!seed.is_empty()).then(|| PathBuf::from(seed));
-    match travel_file::peek(&file, seed.as_deref(), speed)? {
-        Ok(m) => {
-            rosrust::ros_info!(
-                "scenario_player: predicting with {} learned legs too",
-                m.measured()
-            );
-            Some(m)
-        }
-        Err(e) => {
-            rosrust::ros_warn!("scenario_player: no prediction with learned times: {e}");
-            None
-        }
     }
 }

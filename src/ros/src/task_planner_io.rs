@@ -19,7 +19,7 @@ use rosrust_msg::considerate_msgs::{
 };
 use rosrust_msg::std_msgs::{Header, String as StringMsg};
 use rosrust_msg::visualization_msgs::MarkerArray;
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::sync::{Arc, Mutex};
 use std::time::{Duration, Instant};
 
@@ -51,7 +51,6 @@ impl Params {
         }
         let start_node: i64 = param("~start_node", -1);
         let buffer_file = format!("{}/considerate/task_buffer.json", ros_home());
-        let travel_file = format!("{}/considerate/travel_times.yaml", ros_home());
         let travel_seed: String = param("~travel_seed", String::new());
         Ok(Params {
             graph_path,
@@ -66,8 +65,11 @@ impl Params {
                 learn_travel: param("~learn_travel", true),
             },
             start_node: (start_node >= 0).then_some(start_node),
+            travel_file: match param("~travel_file", String::new()) {
+                f if f.is_empty() => beside(Path::new(&param("~buffer_file", buffer_file.clone()))),
+                f => PathBuf::from(f),
+            },
             buffer_file: PathBuf::from(param("~buffer_file", buffer_file)),
-            travel_file: PathBuf::from(param("~travel_file", travel_file)),
             travel_seed: (!travel_seed.is_empty()).then(|| PathBuf::from(travel_seed)),
             frame: param("~frame_id", "map".to_string()),
             rate_hz: param_f64("~rate", 20.0),
@@ -75,6 +77,14 @@ impl Params {
             move_base_ns: param("~move_base_ns", "move_base".to_string()),
         })
     }
+}
+
+/// The travel times' default file: beside the task buffer, named after it
+/// (`task_buffer.json` -> `task_buffer_travel_times.yaml`), so a planner with its own buffer
+/// (a test, a second robot) learns on its own.
+pub fn beside(buffer: &Path) -> PathBuf {
+    let stem = buffer.file_stem().map_or("task_buffer".into(), |s| s.to_string_lossy());
+    buffer.with_file_name(format!("{stem}_travel_times.yaml"))
 }
 
 /// The durable executive, or, when its files cannot be read, an empty one with the files

@@ -78,7 +78,7 @@
   <arg name="start_node" default="-1"/>
   <!-- where the task buffer survives restarts; empty: $ROS_HOME/considerate/task_buffer.json -->
   <arg name="buffer_file" default=""/>
-  <!-- travel times: learned into travel_file (default $ROS_HOME/considerate/travel_times.yaml),
+  <!-- travel times: learned into travel_file (default: beside the task buffer, named after it),
        starting from the home's travel_seed when nothing is learned yet; learn_travel:=false
        plans at the fixed speed; pass_radius: hand over to the next waypoint this close (m) -->
   <arg name="travel_file" default=""/>
@@ -105,9 +105,6 @@
         args="$(arg scenario)" output="screen" required="$(arg scenario_required)">
     <param name="planner" value="$(arg planner)"/>
     <param name="summary_file" value="$(arg summary_file)"/>
-    <param if="$(eval travel_file != '')" name="travel_file" value="$(arg travel_file)"/>
-    <param name="travel_seed" value="$(arg travel_seed)"/>
-    <param name="predict_learned" value="$(arg learn_travel)"/>
   </node>
   <!-- record:=FILE.bag records the run for `roslaunch considerate replay.launch bag:=FILE.bag` -->
   <arg name="record" default=""/>

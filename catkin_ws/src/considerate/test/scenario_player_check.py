@@ -36,6 +36,14 @@ class ScenarioPlayer(unittest.TestCase):
         self.assertEqual(s["spoken_sentences"], 3)
         self.assertGreaterEqual(len(s["spoken_instructions"]), 3)
         self.assertEqual(s["spoken_done"], len(s["spoken_instructions"]))
+        # The planner learned travel times from the day's driving and reports them.
+        from considerate_msgs.msg import PlannerStatus
+        st = rospy.wait_for_message("/considerate/status", PlannerStatus, timeout=10)
+        self.assertEqual(len(st.edge_from), len(st.edge_seconds))
+        self.assertEqual(len(st.edge_from), 12, "every edge of the household graph")
+        self.assertGreater(sum(st.edge_samples), 5, st)
+        for secs, n in zip(st.edge_seconds, st.edge_samples):
+            self.assertTrue(secs > 0.0, st)
         # Stop the recorder cleanly (as roslaunch does at the end of the demo) and read the bag.
         subprocess.run(["rosnode", "kill", "/rosbag_record"], check=True, capture_output=True)
         wait_until(lambda: os.path.exists(out + ".bag"), 20, "the bag to be closed", poll=0.2)

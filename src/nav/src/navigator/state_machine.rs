@@ -284,7 +284,14 @@ impl Navigator {
         }
         match self.state {
             NavState::Idle => {}
-            NavState::Planning => self.plan_step(now, pose, &goal),
+            NavState::Planning => {
+                // a plan found drives at once: a goal that replaces another while the robot
+                // moves (a waypoint handed over) costs no stopped control cycle
+                self.plan_step(now, pose, &goal);
+                if self.state == NavState::Controlling {
+                    out.cmd_vel = self.control_step(now, pose, vel, &goal);
+                }
+            }
             NavState::Controlling => out.cmd_vel = self.control_step(now, pose, vel, &goal),
             NavState::Clearing => {
                 let (cmd, started) = self.clearing_step(now, pose);

@@ -26,15 +26,14 @@
 //! summary is also written there as JSON, and the printed table beside it (`.txt`).
 //!
 //! The prediction is made twice: at the scenario's fixed speed, and with the travel times the
-//! robot had learned when the day began (`_travel_file`, default the planner's
-//! `$ROS_HOME/considerate/travel_times.yaml`, else `_travel_seed`), when there are any.
+//! planner had learned when the day began (its status lists them), when it has any.
 
 use considerate_planning::day_player::{DayPlayer, DayScript, DaySummary};
-use considerate_planning::TravelModel;
+use considerate_planning::travel::TravelEstimates;
 use considerate_ros::node::now_s;
 use considerate_ros::node_args;
 use considerate_ros::params::{param, param_f64};
-use considerate_ros::scenario_io::{learned_travel_model, StackLink};
+use considerate_ros::scenario_io::StackLink;
 use std::path::Path;
 use std::time::Duration;
 
@@ -64,7 +63,11 @@ fn main() {
         stack.wait_for_listener().unwrap_or_else(|e| exit(1, e));
     }
     let t0 = stack.wait_for_start().unwrap_or_else(|e| exit(1, e));
-    let learned = learned_travel_model(day.script().scenario.speed);
+    // the travel times the planner had learned before the day: the honest prediction
+    let learned = stack.travel_estimates(day.script().scenario.speed);
+    if let Some(t) = &learned {
+        rosrust::ros_info!("scenario_player: predicting with {} learned legs too", t.measured());
+    }
     let scripted = day.script().scenario.len();
     rosrust::ros_info!(
         "scenario_player: playing {path}: {scripted} instructions from t0 = {t0:.2}"
@@ -121,7 +124,7 @@ fn report(
     planner: &str,
     t0: f64,
     path: &str,
-    learned: Option<&TravelModel>,
+    learned: Option<&TravelEstimates>,
 ) -> DaySummary {
     let summary_file: String = param("~summary_file", String::new());
     let scripted = day.script().scenario.len();
