@@ -22,7 +22,6 @@ Ratios are ours / gmapping's on the same data in the same run."""
 import argparse
 import math
 import os
-import signal
 import subprocess
 import sys
 import tempfile
@@ -34,6 +33,7 @@ import rospkg
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "test"))
 from mapping_check import true_map  # noqa: E402
+from new_home_check import stop  # noqa: E402  (SIGINT, then kill)
 
 PKG = rospkg.RosPack().get_path("considerate")
 HOMES = {"household": os.path.join(PKG, "maps", "household"), "flat": os.path.join(PKG, "maps", "flat")}
@@ -71,16 +71,6 @@ class Master:
 
     def close(self):
         stop(self.proc)
-
-
-def stop(proc, timeout=30):
-    if proc.poll() is None:
-        proc.send_signal(signal.SIGINT)
-        try:
-            proc.wait(timeout=timeout)
-        except subprocess.TimeoutExpired:
-            proc.kill()
-            proc.wait()
 
 
 def record(home, bag):

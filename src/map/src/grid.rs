@@ -94,6 +94,39 @@ impl OccupancyGrid {
     pub fn count(&self, value: i8) -> usize {
         self.data.iter().filter(|&&v| v == value).count()
     }
+
+    /// The cell of `mask` nearest to the map-frame point `p`, at most `within` metres away.
+    pub fn nearest_cell(&self, mask: &[bool], p: (f64, f64), within: f64) -> Option<usize> {
+        let (x0, y0) = self.world_to_cell(p.0, p.1)?;
+        let r = (within / self.resolution).ceil() as i64;
+        let mut best: Option<(i64, usize)> = None;
+        for dy in -r..=r {
+            for dx in -r..=r {
+                let (x, y) = (x0 as i64 + dx, y0 as i64 + dy);
+                let d2 = dx * dx + dy * dy;
+                if x < 0 || y < 0 || x >= self.width as i64 || y >= self.height as i64 || d2 > r * r
+                {
+                    continue;
+                }
+                let i = self.index(x as u32, y as u32);
+                if mask[i] && best.is_none_or(|(b, _)| d2 < b) {
+                    best = Some((d2, i));
+                }
+            }
+        }
+        best.map(|(_, i)| i)
+    }
+}
+
+/// The 8 neighbours of cell `i` inside a `w` x `h` grid (row-major indices).
+pub fn neighbours8(w: usize, h: usize, i: usize) -> impl Iterator<Item = usize> {
+    let (x, y) = ((i % w) as i64, (i / w) as i64);
+    (-1..=1i64)
+        .flat_map(move |dy| (-1..=1i64).map(move |dx| (dx, dy)))
+        .filter(|&d| d != (0, 0))
+        .map(move |(dx, dy)| (x + dx, y + dy))
+        .filter(move |&(nx, ny)| nx >= 0 && ny >= 0 && nx < w as i64 && ny < h as i64)
+        .map(move |(nx, ny)| ny as usize * w + nx as usize)
 }
 
 #[cfg(test)]

@@ -94,7 +94,7 @@ impl HomeMap {
     ) -> Result<HomeMap, MapError> {
         let (w, h) = (grid.width as usize, grid.height as usize);
         let drivable = inflate::traversable(&grid, params.robot_radius);
-        let start_cell = nearest_drivable(&grid, &drivable, start, 0.5).ok_or_else(|| {
+        let start_cell = grid.nearest_cell(&drivable, start, 0.5).ok_or_else(|| {
             MapError::file(
                 map_file,
                 format!(
@@ -321,35 +321,6 @@ impl HomeMap {
             })
             .collect()
     }
-}
-
-fn nearest_drivable(
-    grid: &OccupancyGrid,
-    drivable: &[bool],
-    p: (f64, f64),
-    within: f64,
-) -> Option<usize> {
-    let (x0, y0) = grid.world_to_cell(p.0, p.1)?;
-    let r = (within / grid.resolution).ceil() as i64;
-    let mut best: Option<(i64, usize)> = None;
-    for dy in -r..=r {
-        for dx in -r..=r {
-            let (x, y) = (x0 as i64 + dx, y0 as i64 + dy);
-            if x < 0
-                || y < 0
-                || x >= grid.width as i64
-                || y >= grid.height as i64
-                || dx * dx + dy * dy > r * r
-            {
-                continue;
-            }
-            let i = grid.index(x as u32, y as u32);
-            if drivable[i] && best.is_none_or(|(b, _)| dx * dx + dy * dy < b) {
-                best = Some((dx * dx + dy * dy, i));
-            }
-        }
-    }
-    best.map(|(_, i)| i)
 }
 
 /// Leave out edges a detour through another node matches (within `factor`), shortest

@@ -11,7 +11,7 @@
 //! the rooms beside them, so a room's outline covers its furniture, up to the middle of its
 //! walls.
 use crate::distance::distance_field;
-use crate::grid::OccupancyGrid;
+use crate::grid::{neighbours8, OccupancyGrid};
 use std::collections::VecDeque;
 
 /// Segmentation parameters (the `considerate graph` options of the same names).
@@ -73,16 +73,6 @@ fn neighbours4(w: usize, h: usize, i: usize) -> impl Iterator<Item = usize> {
         out[3] = i + w;
     }
     out.into_iter().filter(|&j| j != usize::MAX)
-}
-
-fn neighbours8(w: usize, h: usize, i: usize) -> impl Iterator<Item = usize> {
-    let (x, y) = ((i % w) as i64, (i / w) as i64);
-    (-1..=1i64)
-        .flat_map(move |dy| (-1..=1i64).map(move |dx| (dx, dy)))
-        .filter(|&d| d != (0, 0))
-        .map(move |(dx, dy)| (x + dx, y + dy))
-        .filter(move |&(nx, ny)| nx >= 0 && ny >= 0 && nx < w as i64 && ny < h as i64)
-        .map(move |(nx, ny)| ny as usize * w + nx as usize)
 }
 
 /// 8-connected components of the `mask` cells.

@@ -119,15 +119,21 @@ def save_and_load_back(pkg):
         base = os.path.join(d, "home")
         subprocess.run(["rosrun", pkg, "map_saver", "-f", base, "__name:=mapping_check_saver"],
                        check=True, timeout=120, stdout=subprocess.DEVNULL)
-        server = subprocess.Popen(["rosrun", pkg, "map_server", base + ".yaml", "__name:=saved_map_server",
-                                   "map:=/saved/map", "map_metadata:=/saved/map_metadata",
-                                   "static_map:=/saved/static_map"], stdout=subprocess.DEVNULL)
-        try:
-            rospy.wait_for_service("/saved/static_map", timeout=60)
-            return rospy.ServiceProxy("/saved/static_map", GetMap)().map
-        finally:
-            server.terminate()
-            server.wait(timeout=20)
+        return served(base + ".yaml", pkg)
+
+
+def served(yaml_path, pkg="considerate"):
+    """A saved map as the backend's map_server (`rosrun PKG map_server`) serves it, under
+    /saved/..."""
+    server = subprocess.Popen(["rosrun", pkg, "map_server", yaml_path, "__name:=saved_map_server",
+                               "map:=/saved/map", "map_metadata:=/saved/map_metadata",
+                               "static_map:=/saved/static_map"], stdout=subprocess.DEVNULL)
+    try:
+        rospy.wait_for_service("/saved/static_map", timeout=60)
+        return rospy.ServiceProxy("/saved/static_map", GetMap)().map
+    finally:
+        server.terminate()
+        server.wait(timeout=20)
 
 
 def as_saved(values):

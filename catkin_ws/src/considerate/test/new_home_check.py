@@ -20,13 +20,12 @@ import rospy
 import rostest
 import yaml
 from geometry_msgs.msg import PointStamped, PoseStamped
-from nav_msgs.srv import GetMap
 from std_msgs.msg import String
 
 import nav_common
 from considerate_msgs.msg import Human
 from considerate_msgs.srv import RegisterHuman
-from mapping_check import compare, true_map
+from mapping_check import compare, served, true_map
 
 WORLD = os.path.join(nav_common.PKG, "maps", "flat")
 RESIDENTS = [("Fiona", "10.0.1.21", "bedroom"), ("George", "10.0.1.22", "study"),
@@ -78,19 +77,6 @@ def room_of(rooms, x, y):
         if min(xs) <= x <= max(xs) and min(ys) <= y <= max(ys):
             return name
     return None
-
-
-def served(yaml_path):
-    """The saved map as our map_server serves it."""
-    server = subprocess.Popen(["rosrun", "considerate", "map_server", yaml_path, "__name:=saved_map_server",
-                               "map:=/saved/map", "map_metadata:=/saved/map_metadata",
-                               "static_map:=/saved/static_map"], stdout=subprocess.DEVNULL)
-    try:
-        rospy.wait_for_service("/saved/static_map", timeout=60)
-        return rospy.ServiceProxy("/saved/static_map", GetMap)().map
-    finally:
-        server.terminate()
-        server.wait(timeout=20)
 
 
 class Collisions:

@@ -2,6 +2,7 @@
 //! grouped into 8-connected clusters, and for each cluster the place the robot can drive
 //! to that is nearest along the drivable free space.
 use considerate_map::distance::distance_field;
+use considerate_map::grid::neighbours8;
 use considerate_map::OccupancyGrid;
 use std::cmp::Reverse;
 use std::collections::{BinaryHeap, VecDeque};
@@ -32,16 +33,6 @@ pub struct Reach {
     pub approach: f64,
     /// smaller clusters (cells) are noise between laser beams, not openings
     pub min_size: usize,
-}
-
-fn neighbours8(w: usize, h: usize, i: usize) -> impl Iterator<Item = usize> {
-    let (x, y) = ((i % w) as i64, (i / w) as i64);
-    (-1..=1i64)
-        .flat_map(move |dy| (-1..=1i64).map(move |dx| (dx, dy)))
-        .filter(|&d| d != (0, 0))
-        .map(move |(dx, dy)| (x + dx, y + dy))
-        .filter(move |&(nx, ny)| nx >= 0 && ny >= 0 && nx < w as i64 && ny < h as i64)
-        .map(move |(nx, ny)| ny as usize * w + nx as usize)
 }
 
 /// free cells with a 4-neighbour that is unknown and not a hole in free space
@@ -123,7 +114,7 @@ pub fn driving_distances(grid: &OccupancyGrid, drivable: &[bool], start: usize) 
 pub fn frontiers(grid: &OccupancyGrid, robot: (f64, f64), reach: &Reach) -> Vec<Frontier> {
     let (w, h) = (grid.width as usize, grid.height as usize);
     let drivable = drivable(grid, reach.radius);
-    let Some(start) = start_cell(grid, &drivable, robot, reach.approach) else {
+    let Some(start) = grid.nearest_cell(&drivable, robot, reach.approach) else {
         return vec![];
     };
     let dist = driving_distances(grid, &drivable, start);
@@ -204,31 +195,6 @@ fn clear_line(grid: &OccupancyGrid, a: (i64, i64), b: (i64, i64)) -> bool {
         let y = (a.1 as f64 + t * (b.1 - a.1) as f64).round() as i64;
         grid.get(x, y).is_none_or(|v| v <= 0)
     })
-}
-
-fn start_cell(
-    grid: &OccupancyGrid,
-    drivable: &[bool],
-    p: (f64, f64),
-    within: f64,
-) -> Option<usize> {
-    let (x0, y0) = grid.world_to_cell(p.0, p.1)?;
-    let r = (within / grid.resolution).ceil() as i64;
-    let mut best: Option<(i64, usize)> = None;
-    for dy in -r..=r {
-        for dx in -r..=r {
-            let (x, y) = (x0 as i64 + dx, y0 as i64 + dy);
-            if x < 0 || y < 0 || x >= grid.width as i64 || y >= grid.height as i64 {
-                continue;
-            }
-            let i = grid.index(x as u32, y as u32);
-            let d2 = dx * dx + dy * dy;
-            if drivable[i] && d2 <= r * r && best.is_none_or(|(b, _)| d2 < b) {
-                best = Some((d2, i));
-            }
-        }
-    }
-    best.map(|(_, i)| i)
 }
 
 #[cfg(test)]
