@@ -14,6 +14,7 @@ use rosrust_msg::considerate_msgs::{
     AddInstruction, AddInstructionReq, Instruction as InstructionMsg, ListInstructions,
     ListInstructionsReq, PlannerStatus, SpeechResult, SpokenText,
 };
+use std::path::Path;
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::{Arc, Mutex};
 use std::time::{Duration, Instant};
@@ -206,4 +207,13 @@ impl StackLink {
             })
             .collect())
     }
+}
+
+/// The day's summary as JSON in `file` and the printed table beside it (`.txt`), the JSON
+/// first: whoever waits for the table (`./demo.sh`) finds both.
+pub fn write_summary(file: &Path, json: &serde_json::Value, table: &str) -> Result<()> {
+    let text = serde_json::to_string_pretty(json).map_err(|e| Error::file(file.display(), e))?;
+    std::fs::write(file, text).map_err(|e| Error::file(file.display(), e))?;
+    let beside = file.with_extension("txt");
+    std::fs::write(&beside, table).map_err(|e| Error::file(beside.display(), e))
 }

@@ -33,7 +33,7 @@ use considerate_planning::travel::TravelEstimates;
 use considerate_ros::node::now_s;
 use considerate_ros::node_args;
 use considerate_ros::params::{param, param_f64};
-use considerate_ros::scenario_io::StackLink;
+use considerate_ros::scenario_io::{write_summary, StackLink};
 use std::path::Path;
 use std::time::Duration;
 
@@ -141,15 +141,8 @@ fn report(
     let table = summary.table(path);
     print!("{table}");
     if !summary_file.is_empty() {
-        // the JSON first, then the table beside it: whoever waits for the table has both
-        let json = serde_json::to_string_pretty(&summary.to_json(path, scripted));
-        let text = Path::new(&summary_file).with_extension("txt");
-        let written = json.map_err(|e| e.to_string()).and_then(|j| {
-            std::fs::write(&summary_file, j)
-                .and_then(|()| std::fs::write(&text, &table))
-                .map_err(|e| e.to_string())
-        });
-        if let Err(e) = written {
+        let json = summary.to_json(path, scripted);
+        if let Err(e) = write_summary(Path::new(&summary_file), &json, &table) {
             eprintln!("scenario_player: {summary_file}: {e}");
         }
     }
