@@ -93,6 +93,18 @@ pub const VARIANTS: &[(&str, &[&str], Expect, &str)] = &[
         Lists("/slam_gmapping"),
         "pepper.launch mapping:=true starts no SLAM node (our slam, as slam_gmapping)",
     ),
+    (
+        "pepper.launch",
+        &["start_driver:=false"],
+        Lists("/task_planner"),
+        "pepper.launch starts no task planner on the real robot",
+    ),
+    (
+        "pepper.launch",
+        &["mapping:=true", "start_driver:=false"],
+        Lacks(&["/task_planner"]),
+        "pepper.launch mapping:=true starts the task planner without a graph",
+    ),
     ("pepper.launch", &["nav_backend:=ros"], Parses, ""),
     ("pepper.launch", &["nav_backend:=ros", "mapping:=true", "start_driver:=false"], Parses, ""),
     ("pepper.launch", &["vision:=false"], Parses, ""),

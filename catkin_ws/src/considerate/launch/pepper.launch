@@ -112,5 +112,27 @@
     <arg name="rooms" value="$(arg rooms)"/>
   </include>
 
+  <!-- ===== task planning (docs/task_planner.md): the task buffer, the plan, move_base goals
+       node by node; travel times learned from this robot's own driving (travel_seed: a file to
+       start from, e.g. a simulated run's HOME_travel_times.yaml; empty: from the fixed speed) ===== -->
+  <arg name="planner" default="best"/>
+  <arg name="start_node" default="-1"/>
+  <arg name="buffer_file" default=""/>
+  <arg name="travel_file" default=""/>
+  <arg name="travel_seed" default=""/>
+  <arg name="learn_travel" default="true"/>
+  <arg name="pass_radius" default="0.5"/>
+  <node clear_params="true" unless="$(arg mapping)" pkg="considerate" type="task_planner" name="task_planner" output="screen" respawn="true" respawn_delay="1">
+    <param name="graph" value="$(arg graph)"/>
+    <param name="planner" value="$(arg planner)"/>
+    <param name="start_node" value="$(arg start_node)"/>
+    <param name="speed" value="0.3"/>
+    <param if="$(eval buffer_file != '')" name="buffer_file" value="$(arg buffer_file)"/>
+    <param if="$(eval travel_file != '')" name="travel_file" value="$(arg travel_file)"/>
+    <param name="travel_seed" value="$(arg travel_seed)"/>
+    <param name="learn_travel" value="$(arg learn_travel)"/>
+    <param name="pass_radius" value="$(arg pass_radius)"/>
+  </node>
+
   <node clear_params="true" if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(find considerate)/rviz/considerate.rviz"/>
 </launch>
