@@ -19,10 +19,10 @@ use crate::demo::play_day;
 use crate::error::{Error, Result};
 use crate::ros_env;
 
-pub const USAGE: &str =
-    "cargo xtask day-bench [--days N] [--learn-days N] [--seed S] [--write-seed FILE]
+pub const USAGE: &str = "cargo xtask day-bench [--days N] [--learn-days N] [--seed S] [--write-seed FILE] [--with-stops]
   seeded days through the full simulated stack, fixed speed vs learned travel times, with the
-  core's prediction for each (defaults: 5 days, 2 learning days, seed 1; SIM_SPEED, default 5)";
+  core's prediction for each (defaults: 5 days, 2 learning days, seed 1; SIM_SPEED, default 5);
+  --with-stops adds the behaviour before learned times: fixed speed and a stop at every node";
 
 #[derive(Debug, PartialEq)]
 pub struct Options {
@@ -30,10 +30,11 @@ pub struct Options {
     pub learn_days: u64,
     pub seed: u64,
     pub write_seed: Option<PathBuf>,
+    pub with_stops: bool,
 }
 
 pub fn parse_args(args: &[String]) -> Result<Options> {
-    let mut o = Options { days: 5, learn_days: 2, seed: 1, write_seed: None };
+    let mut o = Options { days: 5, learn_days: 2, seed: 1, write_seed: None, with_stops: false };
     let mut it = args.iter();
     while let Some(a) = it.next() {
         let mut value = || {
@@ -48,6 +49,7 @@ pub fn parse_args(args: &[String]) -> Result<Options> {
             "--learn-days" => o.learn_days = number(value()?)?,
             "--seed" => o.seed = number(value()?)?,
             "--write-seed" => o.write_seed = Some(crate::paths::absolute(Path::new(&value()?))),
+            "--with-stops" => o.with_stops = true,
             _ => return Err(Error::Usage(format!("day-bench: unexpected argument {a}\n{USAGE}"))),
         }
     }
@@ -137,26 +139,37 @@ pub fn run(root: &Path, o: &Options) -> Result<()> {
         let s = o.seed + k;
         days.push((format!("seed {s}"), generate(root, &out, s, start)?));
     }
+    // (name, learned, passing through waypoints)
+    let mut kinds = vec![("fixed", false, true), ("learned", true, true)];
+    if o.with_stops {
+        kinds.push(("stops", false, false));
+    }
     let mut rows = Vec::new();
     for (i, (name, day)) in days.iter().enumerate() {
         let mut arms = Vec::new();
-        for (arm, learned) in [("fixed", false), ("learned", true)] {
+        for &(arm, learned, passing) in &kinds {
             println!("day-bench: {name}, {arm}");
             let home = out.join(format!("day_{i}_{arm}"));
             let summary = home.join("summary.json");
             let mut args = base.to_vec();
             args.push(format!("learn_travel:={learned}"));
+            if !passing {
+                args.push("pass_radius:=0".into());
+            }
             args.push(format!("travel_seed:={}", travel.display()));
             // each day learns on from the learned file, into a file of its own
             args.push(format!("travel_file:={}", home.join("travel_times.yaml").display()));
             args.push(format!("buffer_file:={}", home.join("buffer.json").display()));
             let json = day_in(&home, day, &summary, &args)?;
             let which = if learned { "predicted_learned" } else { "predicted" };
-            arms.push(Arm::from_summary(&json, which).ok_or_else(|| {
-                Error::failed(format!("{}: no {which} figures", summary.display()))
-            })?);
+            arms.push((
+                arm,
+                Arm::from_summary(&json, which).ok_or_else(|| {
+                    Error::failed(format!("{}: no {which} figures", summary.display()))
+                })?,
+            ));
         }
-        rows.push((name.clone(), arms[0].clone(), arms[1].clone()));
+        rows.push((name.clone(), arms));
     }
     print!("{}", table(&rows));
     Ok(())
@@ -209,14 +222,17 @@ fn generate(root: &Path, out: &Path, seed: u64, start: i64) -> Result<PathBuf> {
     Ok(path)
 }
 
+/// A day's name and its arms (the first "fixed", the second "learned", maybe "stops").
+pub type Row = (String, Vec<(&'static str, Arm)>);
+
 /// The per-day table, the means and the targets.
-pub fn table(rows: &[(String, Arm, Arm)]) -> String {
+pub fn table(rows: &[Row]) -> String {
     let mut s = String::from(
         "\nday          arm      done  reward  core   error  | nav s   core    error\n",
     );
     let pct = |v: f64| format!("{:+.1} %", 100.0 * v);
-    for (name, fixed, learned) in rows {
-        for (arm, a) in [("fixed", fixed), ("learned", learned)] {
+    for (name, arms) in rows {
+        for (arm, a) in arms {
             s += &format!(
                 "{name:<12} {arm:<8} {:>2}/{:<2} {:>6.3} {:>6.3} {:>8} | {:>6.1} {:>6.1} {:>8}\n",
                 a.completed,
@@ -231,19 +247,27 @@ pub fn table(rows: &[(String, Arm, Arm)]) -> String {
         }
     }
     let n = rows.len().max(1) as f64;
-    let mean = |f: &dyn Fn(&(String, Arm, Arm)) -> f64| rows.iter().map(f).sum::<f64>() / n;
-    let (rf, rl) = (mean(&|r| r.1.reward), mean(&|r| r.2.reward));
-    s += &format!(
-        "\nmean over {} days: reward fixed {rf:.3}, learned {rl:.3}: ratio learned / fixed {:.2} (target >= 1.10)\n",
-        rows.len(),
-        if rf > 0.0 { rl / rf } else { 0.0 }
-    );
-    for (arm, pick) in [("fixed", 1), ("learned", 2)] {
-        let a = |r: &(String, Arm, Arm)| if pick == 1 { r.1.clone() } else { r.2.clone() };
+    let names: Vec<&str> = rows.first().map_or(vec![], |r| r.1.iter().map(|a| a.0).collect());
+    let mean = |k: usize, f: &dyn Fn(&Arm) -> f64| {
+        rows.iter().filter_map(|r| r.1.get(k)).map(|a| f(&a.1)).sum::<f64>() / n
+    };
+    s += &format!("\nmean over {} days: reward", rows.len());
+    for (k, name) in names.iter().enumerate() {
+        s += &format!(" {name} {:.3}", mean(k, &|a| a.reward));
+    }
+    s += "\n";
+    let learned = mean(1, &|a| a.reward);
+    for (k, name) in names.iter().enumerate().filter(|(k, _)| *k != 1) {
+        let other = mean(k, &|a| a.reward);
+        let ratio = if other > 0.0 { learned / other } else { 0.0 };
+        let target = if *name == "fixed" { " (target >= 1.10)" } else { "" };
+        s += &format!("ratio learned / {name}: {ratio:.2}{target}\n");
+    }
+    for (k, name) in names.iter().enumerate() {
         s += &format!(
-            "{arm:<8} prediction error, mean |.|: reward {:.1} % (target 10), navigation time {:.1} % (target 15)\n",
-            100.0 * mean(&|r| a(r).reward_error().abs()),
-            100.0 * mean(&|r| a(r).navigation_error().abs())
+            "{name:<8} prediction error, mean |.|: reward {:.1} % (target 10), navigation time {:.1} % (target 15)\n",
+            100.0 * mean(k, &|a| a.reward_error().abs()),
+            100.0 * mean(k, &|a| a.navigation_error().abs())
         );
     }
     s
@@ -256,7 +280,10 @@ mod tests {
     #[test]
     fn arguments_and_the_table() {
         let a = |v: &[&str]| parse_args(&v.iter().map(|s| s.to_string()).collect::<Vec<_>>());
-        assert_eq!(a(&[]).unwrap(), Options { days: 5, learn_days: 2, seed: 1, write_seed: None });
+        let defaults =
+            Options { days: 5, learn_days: 2, seed: 1, write_seed: None, with_stops: false };
+        assert_eq!(a(&[]).unwrap(), defaults);
+        assert!(a(&["--with-stops"]).unwrap().with_stops);
         assert_eq!(a(&["--days", "2", "--seed", "9"]).unwrap().days, 2);
         assert!(a(&["--days"]).is_err() && a(&["--days", "x"]).is_err() && a(&["-x"]).is_err());
         let json = serde_json::json!({"completed": 10, "instructions": 10, "reward": 5.0,
@@ -265,8 +292,14 @@ mod tests {
         assert!((arm.reward_error() - 0.25).abs() < 1e-12);
         assert!((arm.navigation_error() - 0.1).abs() < 1e-12);
         assert!(Arm::from_summary(&json, "predicted_learned").is_none());
-        let t = table(&[("d".into(), arm.clone(), Arm { reward: 6.0, ..arm })]);
-        assert!(t.contains("ratio learned / fixed 1.20"), "{t}");
+        let arms = vec![
+            ("fixed", arm.clone()),
+            ("learned", Arm { reward: 6.0, ..arm.clone() }),
+            ("stops", Arm { reward: 3.0, ..arm }),
+        ];
+        let t = table(&[("d".into(), arms)]);
+        assert!(t.contains("ratio learned / fixed: 1.20"), "{t}");
+        assert!(t.contains("ratio learned / stops: 2.00"), "{t}");
         assert!(t.contains("+25.0 %"), "{t}");
     }
 }
