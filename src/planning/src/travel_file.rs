@@ -1,7 +1,6 @@
 //! The travel model's file beside the task buffer: opened at start (a seed file when the
 //! robot has learned nothing yet, a corrupt file set aside, never deleted), saved atomically
-//! after each change. No ROS: the task planner node, `considerate plan` and the scenario
-//! player all open it here.
+//! after each change. No ROS: the task planner node opens it here.
 
 use crate::error::{PlanError, Result};
 use crate::persist::{atomic_write, create_private_dir};
@@ -65,13 +64,6 @@ pub fn open(
     Ok((TravelModel::prior(speed)?, Origin::Prior, note))
 }
 
-/// The model a planner opening `path` / `seed` would plan with, read without changing anything
-/// (the scenario player's prediction): None when neither file exists.
-pub fn peek(path: &Path, seed: Option<&Path>, speed: f64) -> Option<Result<TravelModel>> {
-    let file = [Some(path), seed].into_iter().flatten().find(|p| p.exists())?;
-    Some(read(file).and_then(|m| m.with_speed(speed)))
-}
-
 /// Save the model atomically (0600: it is the robot's own data, kept with the task buffer).
 pub fn save(path: &Path, model: &TravelModel) -> std::io::Result<()> {
     if let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty() && !d.exists()) {
@@ -118,7 +110,5 @@ mod tests {
         assert_eq!(origin, Origin::Seed(seed.clone()));
         assert!(note.unwrap().contains("corrupt-7"));
         assert!(d.join("travel_times.yaml.corrupt-7").exists(), "kept, not deleted");
-        assert!(peek(&path, Some(&seed), 0.3).unwrap().is_ok(), "the seed");
-        assert!(peek(&d.join("none"), None, 0.3).is_none());
     }
 }
