@@ -112,6 +112,8 @@ pub fn speech_result(
             r.mood = analysis.sentiment.mood.name().to_string();
             r.compound = analysis.sentiment.compound;
             r.functions = analysis.functions.clone();
+            r.answered = analysis.answered.clone();
+            r.asking = analysis.asking;
             r.conditions = analysis.conditions.clone();
             r.instruction_ids = accepted.messages.iter().map(|m| m.id).collect();
         }

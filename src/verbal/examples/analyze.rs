@@ -43,6 +43,10 @@ fn main() {
                         i.duration
                     );
                 }
+                println!(
+                    "  functions {:?}; answered {:?}; asking {}",
+                    a.functions, a.answered, a.asking
+                );
                 println!("  says: {}", a.reply);
             }
         }

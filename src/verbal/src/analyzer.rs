@@ -1,19 +1,26 @@
 //! The whole verbal pipeline of Fig. 3-15: identify the sender by device
 //! address, check the text, score its sentiment, extract the requested
-//! functions, and turn them into prioritised (and, for multi-step
-//! requests, chained) instructions plus a reply for the robot to say.
+//! functions, places and people, and turn them into prioritised (and, for
+//! multi-step requests, chained) instructions plus a reply for the robot to say:
+//! an answer to a question, or a clarifying question when it is not sure.
 
-use crate::dictionary::{Dictionary, StepPlace};
+use crate::answers::answer;
+use crate::clarify::{reply_to, Need, Pending, Reply, PENDING_TTL_S};
+use crate::dictionary::{Dictionary, Owner, StepPlace};
 use crate::error::{Result, VerbalError};
 use crate::human_db::HumanDb;
 use crate::ids::IdAllocator;
 use crate::input::{check_text, text_from_bytes};
-use crate::matcher::{find, NameKey};
+use crate::matcher::{find, Matched, NameKey, Who};
+use crate::moment::Moment;
+use crate::places::{HomeAliases, Places};
 use crate::plan::plan;
 use crate::reply;
+use crate::resolve::{resolve, Resolved};
 use crate::select::select;
 use crate::sentiment::{Sentiment, SentimentAnalyzer};
 use crate::text::words;
+use crate::timing::{self, When};
 use considerate_planning::{InstructionSpec, InstructionType, Priority, PriorityTable};
 use serde::Serialize;
 
@@ -23,39 +30,92 @@ pub struct Analysis {
     /// The speaker's name (from the Human database).
     pub source: String,
     pub sentiment: Sentiment,
-    /// Physical conditions stated and not negated ("headache").
+    /// Conditions stated and not negated ("headache", "lonely").
     pub conditions: Vec<String>,
-    /// Functions to carry out, in the order they were asked for.
+    /// Functions carried out or answered, in the order they were asked for.
     pub functions: Vec<String>,
+    /// Of `functions`, the questions answered at once ("tell_time").
+    pub answered: Vec<String>,
     /// Known people named in the sentence.
     pub mentioned: Vec<String>,
     /// Instructions for the task planner; chained steps carry `previous_id`.
-    /// Empty when the sentence asks for nothing.
+    /// Empty when the sentence asks for nothing the robot goes to do.
     pub instructions: Vec<InstructionSpec>,
     /// What the robot says back.
     pub reply: String,
+    /// The reply ends with a clarifying question; `pending` waits for the answer.
+    pub asking: bool,
+    #[serde(skip)]
+    pub pending: Option<Pending>,
 }
 
 pub struct VerbalAnalyzer {
     dictionary: Dictionary,
     priorities: PriorityTable,
     sentiment: SentimentAnalyzer,
+    places: Places,
 }
 
 impl Default for VerbalAnalyzer {
-    /// The built-in dictionary and Table 5-5.
+    /// The built-in dictionary and Table 5-5, no places.
     fn default() -> Self {
         VerbalAnalyzer::new(Dictionary::default_dictionary(), PriorityTable::default())
     }
 }
 
+/// One function to carry out, resolved.
+struct Job {
+    function: usize,
+    priority: Priority,
+    target: usize,
+    states: Vec<String>,
+    /// Where its steps at the target are done.
+    at: i64,
+    when: Option<When>,
+}
+
 impl VerbalAnalyzer {
     pub fn new(dictionary: Dictionary, priorities: PriorityTable) -> VerbalAnalyzer {
-        VerbalAnalyzer { dictionary, priorities, sentiment: SentimentAnalyzer::new() }
+        VerbalAnalyzer {
+            dictionary,
+            priorities,
+            sentiment: SentimentAnalyzer::new(),
+            places: Places::default(),
+        }
+    }
+
+    /// Places named from the graph's `nodes` (id, name), the dictionary's room
+    /// names and the home's own (`origin`: its file, for errors).
+    pub fn with_places(
+        mut self,
+        nodes: &[(i64, String)],
+        home: &HomeAliases,
+        origin: &str,
+    ) -> Result<VerbalAnalyzer> {
+        self.set_places(nodes, home, origin)?;
+        Ok(self)
+    }
+
+    /// [`VerbalAnalyzer::with_places`] in place; on an error the places stay as they were.
+    pub fn set_places(
+        &mut self,
+        nodes: &[(i64, String)],
+        home: &HomeAliases,
+        origin: &str,
+    ) -> Result<()> {
+        let dict = &self.dictionary;
+        self.places = Places::new(nodes, &dict.spec.place_aliases, home, origin, &|w| {
+            dict.ignore.contains(w)
+        })?;
+        Ok(())
     }
 
     pub fn dictionary(&self) -> &Dictionary {
         &self.dictionary
+    }
+
+    pub fn places(&self) -> &Places {
+        &self.places
     }
 
     /// Analyse text that arrived as raw bytes (checked for size and UTF-8).
@@ -67,9 +127,7 @@ impl VerbalAnalyzer {
         time: f64,
         ids: &mut dyn IdAllocator,
     ) -> Result<Analysis> {
-        let speaker = db.device_index(device_address)?;
-        let text = text_from_bytes(bytes)?;
-        self.analyze_for(db, speaker, text, time, ids)
+        self.analyze_in(db, device_address, bytes, &Moment::planner(time), None, ids)
     }
 
     /// Analyse one recognised sentence from the device `device_address`,
@@ -83,8 +141,31 @@ impl VerbalAnalyzer {
         time: f64,
         ids: &mut dyn IdAllocator,
     ) -> Result<Analysis> {
+        self.analyze_in(db, device_address, text.as_bytes(), &Moment::planner(time), None, ids)
+    }
+
+    /// The full form: raw bytes, the moment with the local clock when known, and
+    /// the speaker's question still waiting for an answer (see `Analysis::pending`).
+    pub fn analyze_in(
+        &self,
+        db: &HumanDb,
+        device_address: &str,
+        bytes: &[u8],
+        moment: &Moment,
+        pending: Option<&Pending>,
+        ids: &mut dyn IdAllocator,
+    ) -> Result<Analysis> {
         let speaker = db.device_index(device_address)?;
-        self.analyze_for(db, speaker, text, time, ids)
+        let text = check_text(text_from_bytes(bytes)?)?;
+        let t = moment.planner_s;
+        if !(t.is_finite() && t >= 0.0) {
+            return Err(VerbalError::invalid(
+                "request",
+                "time",
+                format!("{t} must be a finite number >= 0"),
+            ));
+        }
+        self.analyze_for(db, speaker, text, moment, pending, ids)
     }
 
     fn analyze_for(
@@ -92,20 +173,14 @@ impl VerbalAnalyzer {
         db: &HumanDb,
         speaker_index: usize,
         text: &str,
-        time: f64,
+        moment: &Moment,
+        pending: Option<&Pending>,
         ids: &mut dyn IdAllocator,
     ) -> Result<Analysis> {
-        let text = check_text(text)?;
-        if !(time.is_finite() && time >= 0.0) {
-            return Err(VerbalError::invalid(
-                "request",
-                "time",
-                format!("{time} must be a finite number >= 0"),
-            ));
-        }
         let sentiment = self.sentiment.score(text)?;
         let dict = &self.dictionary;
         let people = db.people();
+        let speaker = &people[speaker_index];
         let names: Vec<NameKey> = people
             .iter()
             .enumerate()
@@ -115,90 +190,274 @@ impl VerbalAnalyzer {
             })
             .filter(|k| !k.words.is_empty())
             .collect();
-        let matched = find(dict, words(text), &names);
+        let matched = find(dict, &self.places, words(text), &names);
+        // Times matter only to a timed request or a question waiting for one.
+        let timed = matched
+            .hits
+            .iter()
+            .any(|h| matches!(h.owner, Owner::Function(f) if dict.function(f).timed));
+        let when = if timed || pending.is_some() {
+            timing::find(text, moment.local.map(|l| l.day_s))
+        } else {
+            None
+        };
+        let mut out = self.empty(db, speaker_index, sentiment, &matched);
 
-        let selection = select(dict, &matched, sentiment.mood);
-        let speaker = &people[speaker_index];
-        let planned = plan(dict, &matched, &selection, people, speaker_index, sentiment.mood);
-
-        // Resolve every destination before taking any id, so a failed
-        // sentence uses up nothing.
-        let mut steps = Vec::new();
-        for p in &planned {
-            for step in dict.steps(p.function) {
-                let person = match step.at {
-                    StepPlace::Target => p.target,
-                    StepPlace::Source => speaker,
-                };
-                let destination = person
-                    .whereabouts()
-                    .ok_or_else(|| VerbalError::NoDestination { person: person.name.clone() })?;
-                steps.push((p, step, person, destination));
+        // An answer to the question asked before?
+        let waiting = pending.filter(|p| {
+            p.speaker == speaker.name
+                && (0.0..=PENDING_TTL_S).contains(&(moment.planner_s - p.asked_at))
+        });
+        if let Some(p) = waiting {
+            match reply_to(p, &matched, when.clone()) {
+                Reply::Cancel => {
+                    out.reply = reply::fill(&dict.spec.questions.dropped, &speaker.name, "", "");
+                    return Ok(out);
+                }
+                Reply::NotAnAnswer => {}
+                r => {
+                    if let Some(job) = self.complete(db, speaker_index, p, r)? {
+                        out.functions.push(dict.function(job.function).name.clone());
+                        self.finish(
+                            &mut out,
+                            db,
+                            speaker_index,
+                            vec![job],
+                            Vec::new(),
+                            moment,
+                            ids,
+                        )?;
+                        return Ok(out);
+                    }
+                }
             }
         }
 
-        let mut instructions = Vec::with_capacity(steps.len());
+        let selection = select(dict, &matched);
+        let planned = plan(dict, &matched, &selection, people, speaker_index, sentiment.mood);
+        let mut jobs = Vec::new();
+        let mut answers = Vec::new();
+        for p in &planned {
+            let f = dict.function(p.function);
+            let has_time = when.is_some();
+            match resolve(dict, &matched, p, people, speaker_index, has_time)? {
+                // The same thing asked twice ("I love this song, play it again").
+                Resolved::At(at)
+                    if jobs.iter().any(|j: &Job| {
+                        j.target == p.target_index
+                            && j.at == at
+                            && dict.steps(j.function).first().map(|s| &s.function)
+                                == dict.steps(p.function).first().map(|s| &s.function)
+                    }) =>
+                {
+                    continue
+                }
+                Resolved::At(at) => jobs.push(Job {
+                    function: p.function,
+                    priority: p.priority,
+                    target: p.target_index,
+                    states: p.states.iter().map(|s| s.to_string()).collect(),
+                    at,
+                    when: if f.timed { when.clone() } else { None },
+                }),
+                Resolved::Answer(kind, about) => {
+                    out.answered.push(f.name.clone());
+                    answers.push(answer(kind, moment, speaker, &people[about], &self.places));
+                }
+                Resolved::Ask(need) if out.pending.is_none() => {
+                    out.pending = Some(Pending {
+                        speaker: speaker.name.clone(),
+                        need,
+                        function: Some(p.function),
+                        priority: p.priority,
+                        target: (p.target_index != speaker_index).then(|| p.target.name.clone()),
+                        states: p.states.iter().map(|s| s.to_string()).collect(),
+                        when: if f.timed { when.clone() } else { None },
+                        asked_at: moment.planner_s,
+                    });
+                    continue;
+                }
+                Resolved::Ask(_) | Resolved::Drop => continue,
+            }
+            out.functions.push(f.name.clone());
+        }
+        let is_request = matched.hits.iter().any(|h| h.owner == Owner::Request);
+        if planned.is_empty() && is_request {
+            out.pending = Some(Pending {
+                speaker: speaker.name.clone(),
+                need: Need::What,
+                function: None,
+                priority: Priority::Neutral,
+                target: None,
+                states: Vec::new(),
+                when: None,
+                asked_at: moment.planner_s,
+            });
+        }
+        self.finish(&mut out, db, speaker_index, jobs, answers, moment, ids)?;
+        Ok(out)
+    }
+
+    /// An analysis with nothing in it yet.
+    fn empty(&self, db: &HumanDb, speaker: usize, sentiment: Sentiment, m: &Matched) -> Analysis {
+        let dict = &self.dictionary;
+        let people = db.people();
+        let mut conditions: Vec<String> = Vec::new();
+        for h in m.hits.iter().filter(|h| !h.negated) {
+            if let Owner::Condition(c) = h.owner {
+                let name = &dict.condition(c).name;
+                if !conditions.contains(name) {
+                    conditions.push(name.clone());
+                }
+            }
+        }
+        Analysis {
+            source: people[speaker].name.clone(),
+            sentiment,
+            conditions,
+            functions: Vec::new(),
+            answered: Vec::new(),
+            mentioned: m.people().iter().map(|&i| people[i].name.clone()).collect(),
+            instructions: Vec::new(),
+            reply: String::new(),
+            asking: false,
+            pending: None,
+        }
+    }
+
+    /// The job a pending request becomes with the speaker's answer; None when the
+    /// answer cannot place it after all (it is then read as a new sentence).
+    fn complete(&self, db: &HumanDb, speaker: usize, p: &Pending, r: Reply) -> Result<Option<Job>> {
+        let people = db.people();
+        let Some(function) = p.function else { return Ok(None) };
+        let named = |name: &Option<String>| {
+            name.as_ref().and_then(|n| people.iter().position(|h| &h.name == n))
+        };
+        let index_of = |w: Who| match w {
+            Who::Speaker => Some(speaker),
+            Who::Person(i) => Some(i),
+            Who::Unresolved => None,
+        };
+        let mut target = named(&p.target).unwrap_or(speaker);
+        let mut when = p.when.clone();
+        let at = match r {
+            Reply::Place(n) => Some(n),
+            Reply::RoomOf(w) => index_of(w).and_then(|i| people[i].room),
+            Reply::Person(w) => {
+                target = index_of(w).unwrap_or(target);
+                people[target].whereabouts()
+            }
+            Reply::Time(w) => {
+                when = Some(w);
+                people[target].whereabouts()
+            }
+            Reply::Cancel | Reply::NotAnAnswer => None,
+        };
+        let Some(at) = at else { return Ok(None) };
+        Ok(Some(Job { function, priority: p.priority, target, states: p.states.clone(), at, when }))
+    }
+
+    /// Turn jobs into instructions (taking ids only once every destination is
+    /// known, so a failed sentence uses up nothing) and write the reply.
+    #[allow(clippy::too_many_arguments)]
+    fn finish(
+        &self,
+        out: &mut Analysis,
+        db: &HumanDb,
+        speaker_index: usize,
+        jobs: Vec<Job>,
+        answers: Vec<String>,
+        moment: &Moment,
+        ids: &mut dyn IdAllocator,
+    ) -> Result<()> {
+        let dict = &self.dictionary;
+        let people = db.people();
+        let speaker = &people[speaker_index];
+        let mut steps = Vec::new();
+        for (k, job) in jobs.iter().enumerate() {
+            for step in dict.steps(job.function) {
+                let destination = match step.at {
+                    StepPlace::Target => job.at,
+                    StepPlace::Source => speaker.whereabouts().ok_or_else(|| {
+                        VerbalError::NoDestination { person: speaker.name.clone() }
+                    })?,
+                };
+                let person = match step.at {
+                    StepPlace::Target => &people[job.target],
+                    StepPlace::Source => speaker,
+                };
+                steps.push((k, step, person, destination));
+            }
+        }
         let mut previous: Option<(usize, i64)> = None;
-        for (p, step, person, destination) in steps {
+        for (k, step, person, destination) in steps {
+            let job = &jobs[k];
             let id = ids.next_id();
-            // Steps of one function form a chain; a new function starts afresh.
-            let chained = previous.filter(|(f, _)| *f == p.function).map(|(_, id)| id);
-            previous = Some((p.function, id));
-            let model = self.priorities.get(p.priority);
-            instructions.push(InstructionSpec {
+            // Steps of one job form a chain; a new job starts afresh.
+            let chained = previous.filter(|(j, _)| *j == k).map(|(_, id)| id);
+            previous = Some((k, id));
+            let model = self.priorities.get(job.priority);
+            let delay = job.when.as_ref().map_or(0.0, |w| w.delay_s);
+            out.instructions.push(InstructionSpec {
                 id,
                 previous_id: chained,
                 gamma: Some(model.gamma),
                 beta: Some(model.beta),
-                priority: Some(p.priority),
+                priority: Some(job.priority),
                 kind: InstructionType::Human,
-                start_time: time,
+                start_time: moment.planner_s + delay,
                 duration: step.duration,
                 source: speaker.name.clone(),
                 target: person.name.clone(),
-                status: if p.priority == Priority::Physical {
-                    "physical".into()
-                } else {
-                    sentiment.mood.name().into()
-                },
+                // Why it has its class (the sentence's mood is in the analysis).
+                status: job.priority.name().into(),
                 function: step.function,
                 destination,
             });
         }
 
-        let reply = if planned.is_empty() {
+        let mut parts: Vec<String> = jobs
+            .iter()
+            .map(|job| {
+                let target = &people[job.target].name;
+                let states: Vec<&str> = job.states.iter().map(String::as_str).collect();
+                let state = reply::target_state(target, &states);
+                let when = job.when.as_ref().map_or("", |w| w.spoken.as_str());
+                reply::fill_all(
+                    &dict.function(job.function).reply,
+                    &[
+                        ("{source}", &speaker.name),
+                        ("{target}", target),
+                        ("{target_state}", &state),
+                        ("{place}", &self.places.spoken_name(job.at)),
+                        ("{when}", when),
+                    ],
+                )
+            })
+            .collect();
+        parts.extend(answers);
+        if let Some(p) = &out.pending {
+            let q = &dict.spec.questions;
+            let template = match p.need {
+                Need::Place => &q.where_to,
+                Need::Person => &q.whom,
+                Need::When => &q.when,
+                Need::What => &q.what,
+            };
+            let known = self.places.all_spoken().join(", ");
+            parts.push(reply::fill_all(
+                template,
+                &[("{source}", &speaker.name), ("{places}", &known)],
+            ));
+            out.asking = true;
+        }
+        out.reply = if parts.is_empty() {
             reply::fill(&dict.spec.no_request_reply, &speaker.name, &speaker.name, &speaker.name)
         } else {
-            let parts: Vec<String> = planned
-                .iter()
-                .map(|p| {
-                    let state = reply::target_state(&p.target.name, &p.states);
-                    reply::fill(
-                        &dict.function(p.function).reply,
-                        &speaker.name,
-                        &p.target.name,
-                        &state,
-                    )
-                })
-                .collect();
-            parts.join(" ")
+            // Empty placeholders ("{when}") leave no stray spaces.
+            let joined = parts.join(" ").split_whitespace().collect::<Vec<_>>().join(" ");
+            joined.replace(" .", ".").replace(" ,", ",").replace(" ;", ";")
         };
-
-        let mut conditions: Vec<String> = Vec::new();
-        for (c, _) in &selection.conditions {
-            let name = &dict.condition(*c).name;
-            if !conditions.contains(name) {
-                conditions.push(name.clone());
-            }
-        }
-        Ok(Analysis {
-            source: speaker.name.clone(),
-            sentiment,
-            conditions,
-            functions: planned.iter().map(|p| dict.function(p.function).name.clone()).collect(),
-            mentioned: matched.people().iter().map(|&i| people[i].name.clone()).collect(),
-            instructions,
-            reply,
-        })
+        Ok(())
     }
 }

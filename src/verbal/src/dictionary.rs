@@ -5,140 +5,14 @@
 //! compiled in as the default) and validated with errors naming the file
 //! and field.
 
+pub use crate::dictionary_spec::*;
 use crate::error::{Result, VerbalError};
 use crate::text::{stem, words};
-use considerate_planning::Priority;
-use serde::Deserialize;
 use std::collections::{HashMap, HashSet};
 use std::path::Path;
 
 /// The shipped dictionary, compiled in.
 pub const DEFAULT_YAML: &str = include_str!("../data/keywords.yaml");
-
-/// Whom a function is about.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize, Default)]
-#[serde(rename_all = "snake_case")]
-pub enum TargetRule {
-    /// The person speaking.
-    #[default]
-    Speaker,
-    /// The first other known person named in the sentence, else the speaker.
-    Mentioned,
-}
-
-/// Where one step is carried out: at the target or back at the speaker.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize)]
-#[serde(rename_all = "snake_case")]
-pub enum StepPlace {
-    Target,
-    Source,
-}
-
-#[derive(Debug, Clone, PartialEq, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct Step {
-    pub function: String,
-    pub at: StepPlace,
-    /// Seconds to carry out the function at the destination.
-    pub duration: f64,
-}
-
-#[derive(Debug, Clone, PartialEq, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct FunctionEntry {
-    pub name: String,
-    #[serde(default)]
-    pub phrases: Vec<String>,
-    /// A fixed priority class; left out, the sentence's condition or mood decides.
-    #[serde(default)]
-    pub priority: Option<Priority>,
-    #[serde(default)]
-    pub target: TargetRule,
-    /// When this function is asked for, other phrases in the sentence are
-    /// its content ("remind me to take my medicine") and start nothing.
-    #[serde(default)]
-    pub exclusive: bool,
-    /// Dropped when a more specific function is asked for in the same
-    /// sentence ("bring me" gives way to "my medicine").
-    #[serde(default)]
-    pub general: bool,
-    /// Shorthand for a single step of this function at the target.
-    #[serde(default)]
-    pub duration: Option<f64>,
-    /// Several steps become chained instructions (each waits for the one before).
-    #[serde(default)]
-    pub steps: Vec<Step>,
-    /// What the robot says; placeholders `{source}`, `{target}`, and
-    /// `{target_state}` ("Alex feels bad and" / "Alex has a fever and" / "Alex").
-    pub reply: String,
-}
-
-#[derive(Debug, Clone, PartialEq, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct ConditionEntry {
-    pub name: String,
-    pub phrases: Vec<String>,
-    /// How the reply states it: "has a headache".
-    pub says: String,
-    /// The function to start when the sentence asks for nothing itself.
-    pub function: String,
-}
-
-#[derive(Debug, Clone, PartialEq, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct MoodWords {
-    pub negative: String,
-    pub neutral: String,
-    pub positive: String,
-}
-
-#[derive(Debug, Clone, PartialEq, Deserialize, Default)]
-#[serde(deny_unknown_fields)]
-pub struct Fallback {
-    #[serde(default)]
-    pub negative: Option<String>,
-    #[serde(default)]
-    pub neutral: Option<String>,
-    #[serde(default)]
-    pub positive: Option<String>,
-}
-
-/// The file as written.
-#[derive(Debug, Clone, PartialEq, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct DictionarySpec {
-    /// Words dropped before matching ("the", "please").
-    #[serde(default)]
-    pub ignore_words: Vec<String>,
-    /// Words that negate a phrase shortly after them; any word ending in
-    /// "n't" negates too.
-    #[serde(default)]
-    pub negations: Vec<String>,
-    /// A negation directly followed by one of these does not negate ("don't forget").
-    #[serde(default)]
-    pub negation_exceptions: Vec<String>,
-    /// How many words before a phrase a negation reaches.
-    pub negation_window: usize,
-    /// Words that start a new clause, like a comma ("but").
-    #[serde(default)]
-    pub clause_words: Vec<String>,
-    /// Words by which the speaker refers to themself ("me", "my").
-    #[serde(default)]
-    pub speaker_words: Vec<String>,
-    /// Phrases that mean nothing to the robot but would otherwise match
-    /// ("fell asleep" is not a fall).
-    #[serde(default)]
-    pub neutral_phrases: Vec<String>,
-    /// How a mood reads in `{target_state}`.
-    pub moods: MoodWords,
-    /// Function to start when a sentence of this mood asks for nothing.
-    #[serde(default)]
-    pub fallback: Fallback,
-    /// Reply when nothing is to be done; placeholder `{source}`.
-    pub no_request_reply: String,
-    pub conditions: Vec<ConditionEntry>,
-    pub functions: Vec<FunctionEntry>,
-}
 
 /// Who a phrase belongs to.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -146,6 +20,16 @@ pub enum Owner {
     Function(usize),
     Condition(usize),
     Neutral,
+    /// "can you": the sentence is a request, even if it names nothing known.
+    Request,
+    /// "never mind": a clarifying question is called off.
+    Cancel,
+    /// "the garage": a place the home does not have (or "there").
+    UnknownPlace,
+    /// "gone now": the conditions stated are over.
+    Recovered,
+    /// "later": a time that says nothing about when.
+    VagueTime,
 }
 
 #[derive(Debug, Clone)]
@@ -166,13 +50,21 @@ pub struct Dictionary {
     pub(crate) negation_exceptions: HashSet<String>,
     pub(crate) clause_words: HashSet<String>,
     pub(crate) speaker_words: HashSet<String>,
+    pub(crate) pronouns: HashSet<String>,
+    pub(crate) state_words: HashSet<String>,
+    pub(crate) room_words: HashSet<String>,
+    pub(crate) not_destination_words: HashSet<String>,
+    pub(crate) filler_words: HashSet<String>,
+    pub(crate) location_words: HashSet<String>,
+    pub(crate) object_words: HashSet<String>,
     /// Fallback function index per mood: negative, neutral, positive.
     pub(crate) fallback: [Option<usize>; 3],
     /// Default function index per condition.
     pub(crate) condition_function: Vec<usize>,
 }
 
-const REPLY_PLACEHOLDERS: [&str; 3] = ["{source}", "{target}", "{target_state}"];
+const REPLY_PLACEHOLDERS: [&str; 5] =
+    ["{source}", "{target}", "{target_state}", "{place}", "{when}"];
 
 impl Dictionary {
     /// The compiled-in default dictionary.
@@ -247,6 +139,16 @@ impl Dictionary {
         let [n, z, p] = fallback;
         let fallback = [n?, z?, p?];
         check_template(&spec.no_request_reply, &["{source}"], origin, "no_request_reply")?;
+        let q = &spec.questions;
+        for (text, field) in [
+            (&q.where_to, "questions.where_to"),
+            (&q.whom, "questions.whom"),
+            (&q.when, "questions.when"),
+            (&q.what, "questions.what"),
+            (&q.dropped, "questions.dropped"),
+        ] {
+            check_template(text, &["{source}", "{places}"], origin, field)?;
+        }
         if spec.negation_window == 0 || spec.negation_window > 10 {
             return Err(bad(
                 "negation_window".into(),
@@ -303,6 +205,21 @@ impl Dictionary {
         for (k, p) in spec.neutral_phrases.iter().enumerate() {
             add(p, Owner::Neutral, format!("neutral_phrases[{k}]"))?;
         }
+        for (k, p) in spec.request_phrases.iter().enumerate() {
+            add(p, Owner::Request, format!("request_phrases[{k}]"))?;
+        }
+        for (k, p) in spec.recovered_phrases.iter().enumerate() {
+            add(p, Owner::Recovered, format!("recovered_phrases[{k}]"))?;
+        }
+        for (k, p) in spec.vague_times.iter().enumerate() {
+            add(p, Owner::VagueTime, format!("vague_times[{k}]"))?;
+        }
+        for (k, p) in spec.unknown_places.iter().enumerate() {
+            add(p, Owner::UnknownPlace, format!("unknown_places[{k}]"))?;
+        }
+        for (k, p) in spec.cancel_phrases.iter().enumerate() {
+            add(p, Owner::Cancel, format!("cancel_phrases[{k}]"))?;
+        }
         let mut by_first: HashMap<String, Vec<usize>> = HashMap::new();
         for (i, p) in phrases.iter().enumerate() {
             by_first.entry(p.words[0].clone()).or_default().push(i);
@@ -312,6 +229,13 @@ impl Dictionary {
             negation_exceptions: stems(&spec.negation_exceptions),
             clause_words,
             speaker_words: stems(&spec.speaker_words),
+            pronouns: stems(&spec.pronouns),
+            state_words: stems(&spec.state_words),
+            room_words: stems(&spec.room_words),
+            not_destination_words: stems(&spec.not_destination_words),
+            filler_words: stems(&spec.filler_words),
+            location_words: stems(&spec.location_words),
+            object_words: stems(&spec.object_words),
             ignore,
             phrases,
             by_first,
@@ -329,9 +253,13 @@ impl Dictionary {
         &self.spec.conditions[i]
     }
 
-    /// The steps of a function: its `steps`, or one step from `duration`.
+    /// The steps of a function: its `steps`, or one step from `duration`;
+    /// none for an answer.
     pub fn steps(&self, i: usize) -> Vec<Step> {
         let f = self.function(i);
+        if f.answer.is_some() {
+            return Vec::new();
+        }
         if f.steps.is_empty() {
             vec![Step {
                 function: f.name.clone(),
@@ -348,6 +276,15 @@ impl Dictionary {
 /// finite and >= 0, replies with known placeholders only.
 fn check_function(f: &FunctionEntry, origin: &str, field: &str) -> Result<()> {
     let bad = |fld: String, problem: String| Err(VerbalError::invalid(origin, fld, problem));
+    if f.answer.is_some() {
+        if f.duration.is_some() || !f.steps.is_empty() {
+            return bad(
+                format!("{field}.answer"),
+                "an answer is given at once: leave out duration and steps".into(),
+            );
+        }
+        return check_template(&f.reply, &REPLY_PLACEHOLDERS, origin, &format!("{field}.reply"));
+    }
     match (f.duration, f.steps.is_empty()) {
         (Some(_), false) => {
             return bad(

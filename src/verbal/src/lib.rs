@@ -31,32 +31,42 @@
 //! ```
 
 pub mod analyzer;
+mod answers;
 mod atomic_write;
+pub mod clarify;
 pub mod dictionary;
+pub mod dictionary_spec;
 pub mod error;
+pub mod eval;
 pub mod human;
 pub mod human_db;
 pub mod ids;
 pub mod input;
 pub mod matcher;
+pub mod moment;
 pub mod outbox;
 pub mod people_store;
 pub mod perception;
+pub mod places;
 mod plan;
 pub mod reply;
+mod resolve;
 mod select;
 pub mod sentiment;
 pub mod text;
+pub mod timing;
 
 pub use analyzer::{Analysis, VerbalAnalyzer};
+pub use clarify::{Need, Pending};
 pub use dictionary::Dictionary;
 pub use error::{Result, VerbalError, SPOKEN_INTERNAL_FAILURE};
 pub use human::{Gender, Human};
 pub use human_db::{HumanDb, Registered};
 pub use ids::{IdAllocator, SequentialIds};
 pub use input::MAX_TEXT_BYTES;
+pub use moment::{LocalTime, Moment};
 pub use outbox::Outbox;
 pub use people_store::{Note, PeopleStore};
 pub use perception::{Accepted, Answer, Perception, Rejected};
-pub use plan::mood_priority;
+pub use places::{load_home_aliases, parse_home_aliases, HomeAliases, Places};
 pub use sentiment::{Mood, Sentiment, SentimentAnalyzer};

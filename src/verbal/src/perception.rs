@@ -3,14 +3,19 @@
 //! before the speaker hears yes. Input in, [`Answer`] out; the caller publishes it.
 
 use crate::analyzer::{Analysis, VerbalAnalyzer};
+use crate::clarify::Pending;
 use crate::error::{Result, VerbalError};
 use crate::ids::SequentialIds;
+use crate::moment::Moment;
 use crate::outbox::Outbox;
 use crate::people_store::PeopleStore;
+use std::collections::HashMap;
 
 pub struct Perception {
     people: PeopleStore,
     analyzer: VerbalAnalyzer,
+    /// Each speaker's clarifying question still waiting for an answer (by name).
+    pending: HashMap<String, Pending>,
 }
 
 /// What one input gets: a reply to say, and the result for the record.
@@ -57,7 +62,7 @@ impl<M> Answer<M> {
 
 impl Perception {
     pub fn new(people: PeopleStore, analyzer: VerbalAnalyzer) -> Perception {
-        Perception { people, analyzer }
+        Perception { people, analyzer, pending: HashMap::new() }
     }
 
     pub fn people(&self) -> &PeopleStore {
@@ -72,17 +77,29 @@ impl Perception {
     /// `now` (seconds, the planner's clock). A rejected input takes no ids and queues
     /// nothing; the robot's own failures (ids, outbox) are rejections it apologises for.
     pub fn hear<O: Outbox>(
-        &self,
+        &mut self,
         outbox: &mut O,
         device: &[u8],
         text: &[u8],
         now: f64,
     ) -> Answer<O::Message> {
+        self.hear_at(outbox, device, text, &Moment::planner(now))
+    }
+
+    /// [`Perception::hear`] with the local clock when the robot knows it (for
+    /// "at eight" and "what time is it").
+    pub fn hear_at<O: Outbox>(
+        &mut self,
+        outbox: &mut O,
+        device: &[u8],
+        text: &[u8],
+        moment: &Moment,
+    ) -> Answer<O::Message> {
         let Ok(device) = std::str::from_utf8(device) else {
             let e = VerbalError::DeviceNotUtf8;
             return Answer::rejected(String::new(), e.to_string(), e);
         };
-        match self.accept(outbox, device, text, now) {
+        match self.accept(outbox, device, text, moment) {
             Ok(accepted) => Answer {
                 speaker: accepted.analysis.source.clone(),
                 reply: accepted.analysis.reply.clone(),
@@ -104,16 +121,18 @@ impl Perception {
     }
 
     fn accept<O: Outbox>(
-        &self,
+        &mut self,
         outbox: &mut O,
         device: &str,
         text: &[u8],
-        now: f64,
+        moment: &Moment,
     ) -> Result<Accepted<O::Message>> {
         let first = outbox.next_id();
         let mut ids = SequentialIds::starting_at(first);
-        let analysis =
-            self.analyzer.analyze_bytes(self.people.db(), device, text, now, &mut ids)?;
+        let db = self.people.db();
+        let speaker = db.by_device(device).map(|h| h.name.clone()).ok();
+        let waiting = speaker.as_ref().and_then(|s| self.pending.get(s));
+        let analysis = self.analyzer.analyze_in(db, device, text, moment, waiting, &mut ids)?;
         let messages =
             analysis.instructions.iter().map(|x| outbox.encode(x)).collect::<Result<Vec<_>>>()?;
         // The ids are recorded as used before anything is queued or published.
@@ -130,6 +149,14 @@ impl Perception {
             outbox.push(m)?;
         }
         outbox.flush();
+        // A question asked waits for this speaker's next sentence; any other
+        // sentence of theirs has answered or dropped the one before.
+        if let Some(name) = speaker {
+            match &analysis.pending {
+                Some(p) => self.pending.insert(name, p.clone()),
+                None => self.pending.remove(&name),
+            };
+        }
         Ok(Accepted { analysis, messages })
     }
 }
@@ -194,7 +221,7 @@ mod tests {
 
     #[test]
     fn a_chain_is_reserved_queued_in_order_then_flushed() {
-        let (_dir, p) = perception(PEOPLE);
+        let (_dir, mut p) = perception(PEOPLE);
         let mut out = Memory { next: 40, ..Memory::default() };
         let a = p.hear(&mut out, b"10.0.0.13", b"Check Bob's status.", 3.0);
         assert_eq!(
@@ -209,7 +236,7 @@ mod tests {
 
     #[test]
     fn a_rejected_input_takes_no_ids_and_queues_nothing() {
-        let (_dir, p) = perception(PEOPLE);
+        let (_dir, mut p) = perception(PEOPLE);
         let mut out = Memory { next: 7, ..Memory::default() };
         let a = p.hear(&mut out, b"10.0.0.12", b"  ?! ", 0.0);
         assert_eq!(
@@ -229,7 +256,7 @@ mod tests {
 
     #[test]
     fn an_unknown_device_is_told_why_the_database_is_empty() {
-        let (_dir, p) = perception("people: [{name: Bob}]\n");
+        let (_dir, mut p) = perception("people: [{name: Bob}]\n");
         let a = p.hear(&mut Memory::default(), b"10.0.0.12", b"Chat with me.", 0.0);
         let reason = a.outcome.unwrap_err().reason;
         assert!(reason.starts_with("unknown device \"10.0.0.12\""), "{reason}");
@@ -239,7 +266,7 @@ mod tests {
 
     #[test]
     fn the_robots_own_failures_are_apologised_for() {
-        let (_dir, p) = perception(PEOPLE);
+        let (_dir, mut p) = perception(PEOPLE);
         for (out, reason, ids_failed) in [
             (Memory { ids_fail: true, ..Memory::default() }, "ids: disk full", true),
             (Memory { moved: true, ..Memory::default() }, "id allocator moved from 0 to 1", true),

@@ -5,17 +5,24 @@
 /// that itself contains braces is never substituted again). The templates
 /// were checked when the dictionary was loaded.
 pub fn fill(template: &str, source: &str, target: &str, target_state: &str) -> String {
+    fill_all(
+        template,
+        &[("{target_state}", target_state), ("{source}", source), ("{target}", target)],
+    )
+}
+
+/// Fill each `(placeholder, value)` in one pass; an unknown `{` stays as it is.
+pub fn fill_all(template: &str, values: &[(&str, &str)]) -> String {
     let mut out = String::with_capacity(template.len() + 32);
     let mut rest = template;
     while let Some(open) = rest.find('{') {
         out.push_str(&rest[..open]);
         let after = &rest[open..];
-        let (value, len) =
-            [("{target_state}", target_state), ("{source}", source), ("{target}", target)]
-                .into_iter()
-                .find(|(p, _)| after.starts_with(p))
-                .map(|(p, v)| (v, p.len()))
-                .unwrap_or(("{", 1));
+        let (value, len) = values
+            .iter()
+            .find(|(p, _)| after.starts_with(p))
+            .map(|(p, v)| (*v, p.len()))
+            .unwrap_or(("{", 1));
         out.push_str(value);
         rest = &after[len..];
     }

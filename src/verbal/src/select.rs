@@ -1,23 +1,20 @@
 //! Which functions and conditions a sentence names, from the phrases found
-//! in it: requested functions in order; an exclusive one ("remind") alone,
-//! the rest of the sentence being its content; a general one ("bring
-//! something") only without a specific one. The mood's fallback applies
-//! only when nothing at all was named ("I don't need medicine" asks for
-//! nothing, so the robot does not start to encourage).
+//! in it: requested functions in order; an exclusive one ("remind") takes its
+//! clause and the rest of the sentence as its content ("tell me where Carol is
+//! and remind me to call her" is two requests; "remind me to take my pills" is
+//! one); a general one ("bring something", "go") only without a specific one.
 
-use crate::dictionary::{Dictionary, Owner};
+use crate::dictionary::{Dictionary, GeneralScope, Owner};
 use crate::matcher::{Hit, Matched};
-use crate::sentiment::Mood;
 
 pub(crate) struct Selection {
-    /// Function indices, each with the phrase that asked for it (none for
-    /// the mood's fallback).
+    /// Function indices, each with the phrase that asked for it.
     pub functions: Vec<(usize, Option<Hit>)>,
     /// Condition indices stated and not negated, each with its phrase.
     pub conditions: Vec<(usize, Hit)>,
 }
 
-pub(crate) fn select(dict: &Dictionary, matched: &Matched, mood: Mood) -> Selection {
+pub(crate) fn select(dict: &Dictionary, matched: &Matched) -> Selection {
     let mut functions: Vec<(usize, Option<Hit>)> = Vec::new();
     let mut conditions: Vec<(usize, Hit)> = Vec::new();
     for h in matched.hits.iter().filter(|h| !h.negated) {
@@ -29,21 +26,46 @@ pub(crate) fn select(dict: &Dictionary, matched: &Matched, mood: Mood) -> Select
             _ => {}
         }
     }
-    if let Some(&exclusive) = functions.iter().find(|(f, _)| dict.function(*f).exclusive) {
-        functions = vec![exclusive];
+    let clause = |h: &Hit| matched.clause_of[h.start];
+    if matched.hits.iter().any(|h| h.owner == Owner::Recovered && !h.negated) {
         conditions.clear();
     }
-    if functions.iter().any(|(f, _)| !dict.function(*f).general) {
-        functions.retain(|(f, _)| !dict.function(*f).general);
+    if let Some(&(f, Some(x))) = functions.iter().find(|(f, _)| dict.function(*f).exclusive) {
+        // Its clause and what follows are its content, except a later clause that
+        // starts with a request of its own ("remind me at 3 and bring me a coffee").
+        let from = clause(&x);
+        // Later clauses that open with a verb of their own ("bring", "go", "can you").
+        let opening: Vec<usize> = matched
+            .hits
+            .iter()
+            .filter(|h| clause(h) > from && matched.starts_clause(h))
+            .filter(|h| match h.owner {
+                Owner::Function(g) => dict.function(g).general,
+                Owner::Request => true,
+                _ => false,
+            })
+            .map(&clause)
+            .collect();
+        let own_request = |h: &Hit| opening.contains(&clause(h));
+        functions
+            .retain(|(g, h)| *g == f || h.is_some_and(|h| clause(&h) < from || own_request(&h)));
+        conditions.retain(|(_, h)| clause(h) < from);
     }
-    let named_anything = matched.hits.iter().any(|h| h.owner != Owner::Neutral);
-    if !named_anything {
-        let fallback = match mood {
-            Mood::Negative => dict.fallback[0],
-            Mood::Neutral => dict.fallback[1],
-            Mood::Positive => dict.fallback[2],
-        };
-        functions.extend(fallback.map(|f| (f, None)));
-    }
+    // A general function gives way to a specific one (not to a question
+    // answered on the spot) in the sentence, or in its clause.
+    let specific: Vec<usize> = functions
+        .iter()
+        .filter(|(f, _)| !dict.function(*f).general && dict.function(*f).answer.is_none())
+        .filter_map(|(_, h)| h.map(|h| matched.clause_of[h.start]))
+        .collect();
+    functions.retain(|(f, h)| {
+        let entry = dict.function(*f);
+        let clause = h.map(|h| matched.clause_of[h.start]);
+        !entry.general
+            || match entry.general_scope {
+                GeneralScope::Sentence => specific.is_empty(),
+                GeneralScope::Clause => !clause.is_some_and(|c| specific.contains(&c)),
+            }
+    });
     Selection { functions, conditions }
 }

@@ -49,7 +49,8 @@ pub fn words(text: &str) -> Vec<Word> {
 pub fn stem(word: &str) -> String {
     let w = word.strip_suffix("'s").unwrap_or(word).trim_end_matches('\'');
     let mut s = w.to_string();
-    if s.chars().count() <= 3 {
+    // "here" is not "her".
+    if s.chars().count() <= 3 || s == "here" {
         return s;
     }
     // Plurals and third person.

@@ -49,13 +49,15 @@ SENTENCES = [
     ("speech", "10.0.0.12", "Please bring my medicine, I have a headache.",
      [("bring_medicine", PHYSICAL, "Bob", "Bob", 4, None)], "Bob has a headache and needs medicine."),
     ("topic", "bob_phone", "I don't need medicine.", [], "I am listening, Bob. Tell me if you need something."),
-    ("speech", "10.0.0.15", "I feel great, let's chat!",  # Eli: no last location, so his room
-     [("chat", POSITIVE, "Eli", "Eli", 7, None)], "Eli may need to chat."),
+    ("speech", "10.0.0.15", "I feel great, let's chat!",  # Eli: no last location, so his room;
+     [("chat", NEUTRAL, "Eli", "Eli", 7, None)], "Eli may need to chat."),  # cheer never ranks
+    ("speech", "10.0.0.15", "Play some music for me!",  # leisure is the positive class
+     [("play_music", POSITIVE, "Eli", "Eli", 7, None)], "Eli would like some music."),
     ("speech", "10.0.0.14", "I fell and my knee hurts.",
      [("call_caregiver", PHYSICAL, "Dana", "Dana", 1, None)],
      "Dana may have fallen, is in pain and needs the caregiver; I will call them."),
     ("speech", " 10.0.0.11 ", "I am so sad today.",  # addresses compare without outer spaces
-     [("encourage", NEGATIVE, "Alex", "Alex", 0, None)], "Alex feels bad and could use some encouragement."),
+     [("encourage", NEGATIVE, "Alex", "Alex", 0, None)], "Alex feels sad and could use some encouragement."),
     ("speech", "10.0.0.13", "Can you check on Dana? And bring Bob his pills.",
      [("check_status", NEUTRAL, "Carol", "Dana", 1, None), ("report", NEUTRAL, "Carol", "Carol", 8, 0),
       ("bring_medicine", PHYSICAL, "Carol", "Bob", 4, None)],

@@ -8,8 +8,11 @@ string speaker              # the sender's name from the Human database; empty w
 bool accepted               # false: rejected, nothing is executed; reason says why
 string reason               # why it was rejected; empty when accepted
 string reply                # what the robot says back (also published on /considerate/say)
+bool asking                 # the reply asks a clarifying question ("Where should I go?"); the
+                            # speaker's next sentence may answer it ("the kitchen")
 string mood                 # "positive", "neutral" or "negative" (VADER, thresholds +-0.05); empty when rejected
 float64 compound            # VADER compound score in [-1, 1]; 0 when rejected
-string[] functions          # functions asked for, in order (e.g. "chat", "check_status")
+string[] functions          # functions asked for, in order (e.g. "chat", "check_status", "tell_time")
+string[] answered           # of those, the questions answered at once in the reply (e.g. "tell_time")
 string[] conditions         # physical conditions stated (e.g. "headache")
 int32[] instruction_ids     # ids of the instructions published on /instructions, in order

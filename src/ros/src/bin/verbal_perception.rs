@@ -2,7 +2,8 @@
 //! of the thesis). A thin adapter around `considerate_verbal::Perception`.
 //!
 //!     rosrun considerate verbal_perception _people:=PEOPLE.yaml [_initial_people:=FILE]
-//!         [_keywords:=KEYWORDS.yaml] [_graph:=GRAPH.yaml] [_id_file:=FILE] [_outbox_file:=FILE]
+//!         [_keywords:=KEYWORDS.yaml] [_graph:=GRAPH.yaml] [_places:=PLACES.yaml]
+//!         [_clock_start:="YYYY-MM-DD HH:MM"] [_id_file:=FILE] [_outbox_file:=FILE]
 //!
 //! Topics in:  /speech (considerate_msgs/SpokenText), and std_msgs/String on each
 //!             per-device topic of `~device_topics` (e.g. /speech/alex_phone)
@@ -20,6 +21,7 @@ use considerate_planning::PriorityTable;
 use considerate_ros::instruction_outbox::Outbox;
 use considerate_ros::node::{fail, lock, now_s};
 use considerate_ros::persistent_ids::PersistentIds;
+use considerate_ros::verbal_clock::Clock;
 use considerate_ros::verbal_io::{parse_spoken_text, parse_string, Raw};
 use considerate_ros::verbal_params::Params;
 use considerate_ros::verbal_services::{self as services, log_notes};
@@ -35,6 +37,8 @@ const QUEUE: usize = 20;
 
 struct State {
     perception: Perception,
+    /// Local time for "at eight" and "what time is it".
+    clock: Clock,
     /// Accepted instructions until the planner answers; also the id allocator.
     outbox: PlannerOutbox,
 }
@@ -46,19 +50,27 @@ fn unix_s() -> u64 {
 fn hear(state: &Mutex<State>, out: &SpeechOutputs, topic: &str, device: &[u8], text: &[u8]) {
     let answer = {
         let s = &mut *lock(state);
-        s.perception.hear(&mut s.outbox, device, text, now_s())
+        let moment = s.clock.moment(now_s());
+        s.perception.hear_at(&mut s.outbox, device, text, &moment)
     };
     out.answer(topic, device, text, &answer);
 }
 
 /// The Human database and the analyser, or why the node cannot start.
 fn open(p: &Params, ids: PersistentIds) -> considerate_ros::error::Result<State> {
-    let analyzer = VerbalAnalyzer::new(p.dictionary()?, PriorityTable::default());
     let graph = p.graph()?;
+    let mut analyzer = VerbalAnalyzer::new(p.dictionary()?, PriorityTable::default());
+    p.add_places(&mut analyzer, graph.as_ref());
+    let clock = Clock::new(&p.clock_start, now_s(), unix_s() as f64)
+        .map_err(|e| considerate_ros::error::Error::param("~clock_start", e))?;
     let mut people = PeopleStore::open(&p.people, p.initial_people.as_deref(), graph, unix_s());
     log_notes(&mut people);
     let outbox = Outbox::new(ids, 0, p.outbox_file.clone(), "verbal_perception")?;
-    Ok(State { perception: Perception::new(people, analyzer), outbox: PlannerOutbox(outbox) })
+    Ok(State {
+        perception: Perception::new(people, analyzer),
+        clock,
+        outbox: PlannerOutbox(outbox),
+    })
 }
 
 fn main() {

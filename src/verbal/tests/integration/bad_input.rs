@@ -167,8 +167,8 @@ fn bad_dictionary_files_name_file_and_field() {
     );
     check(
         base.replace(
-            "reply: \"I will remind {target}.\"",
-            "reply: \"I will remind {target}.\"\n    colour: red",
+            "reply: \"I will remind {target} {when}.\"",
+            "reply: \"I will remind {target} {when}.\"\n    colour: red",
         ),
         "colour",
     );

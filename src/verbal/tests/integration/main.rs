@@ -3,5 +3,6 @@
 
 mod bad_input;
 mod common;
+mod eval_sets;
 mod human_db;
 mod sentences;

@@ -5,7 +5,7 @@
 use crate::common;
 
 use considerate_planning::instruction::validate_instructions;
-use considerate_planning::{InstructionSpec, InstructionType, Priority, PriorityTable};
+use considerate_planning::{InstructionSpec, InstructionType, PriorityTable};
 use considerate_verbal::{SequentialIds, VerbalAnalyzer, VerbalError};
 
 struct Row {
@@ -115,12 +115,8 @@ fn sentence_table() {
                     assert_eq!(s.source, speaker.name, "line {}", row.line);
                     assert_eq!(s.kind, InstructionType::Human);
                     assert_eq!(s.start_time, time);
-                    let status = if s.priority == Some(Priority::Physical) {
-                        "physical"
-                    } else {
-                        a.sentiment.mood.name()
-                    };
-                    assert_eq!(s.status, status, "line {}", row.line);
+                    // The status says why it has its class.
+                    assert_eq!(s.status, s.priority.unwrap().name(), "line {}", row.line);
                     assert!(s.duration > 0.0);
                 }
                 // The planner accepts them as they are.
