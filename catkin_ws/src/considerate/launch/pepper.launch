@@ -98,10 +98,14 @@
        instructions on /instructions and replies on /considerate/say (docs/ros.md). The Human
        database lives in people_db (default $ROS_HOME/considerate/people.yaml) and starts as a
        copy of people when it does not exist yet. -->
+  <!-- clock_start "YYYY-MM-DD HH:MM": the local time at ROS time 0; empty (on the robot):
+       ROS time is wall time, in the machine's time zone -->
+  <arg name="clock_start" default=""/>
   <node clear_params="true" unless="$(arg mapping)" pkg="considerate" type="verbal_perception" name="verbal_perception" required="true" output="screen">
     <param name="people" value="$(arg people_db)"/>
     <param name="initial_people" value="$(arg people)"/>
     <param name="graph" value="$(arg graph)"/>
+    <param name="clock_start" value="$(arg clock_start)"/>
     <rosparam param="device_topics">{alex_phone: 10.0.0.11, bob_phone: 10.0.0.12, carol_phone: 10.0.0.13, dana_phone: 10.0.0.14, eli_phone: 10.0.0.15}</rosparam>
   </node>
 

@@ -377,6 +377,23 @@ class Verbal(unittest.TestCase):
         self.assertEqual(len(lines), 1, n.output())
         self.assertIn("keywords.yaml", lines[0])
 
+    def test_a_broken_places_file_leaves_the_graph_names(self):
+        # a places file that is not YAML, and one naming a node the graph does not have:
+        # one error line naming the file, and the graph's own place names still work
+        for text in ("places: [[[", "places: {garage: [car port]}\n"):
+            places = os.path.join(self.folder, "places.yaml")
+            with open(places, "w") as f:
+                f.write(text)
+            node = self.start(places=places)
+            self.assert_alive(node)
+            log = self.wait_for_log(node, "using the graph's node names only")
+            self.assertIn("~places: " + places, log)
+            result, got, _ = self.say("speech", "10.0.0.11", "Please go to the kitchen.")
+            self.assertTrue(result.accepted, result.reason)
+            self.assertEqual([(i.function, i.destination) for i in got], [("go_to", 7)])
+            node.stop()
+            self.nodes.remove(node)
+
 
     def test_task_planner_accepts_them_also_after_a_restart(self):
         planner = self.start_planner()
