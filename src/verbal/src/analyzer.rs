@@ -6,11 +6,12 @@
 
 use crate::answers::answer;
 use crate::clarify::{reply_to, Need, Pending, Reply, PENDING_TTL_S};
-use crate::dictionary::{Dictionary, Owner, StepPlace};
+use crate::dictionary::{Dictionary, Owner};
 use crate::error::{Result, VerbalError};
 use crate::human_db::HumanDb;
 use crate::ids::IdAllocator;
 use crate::input::{check_text, text_from_bytes};
+use crate::jobs::{finish, Context, Job};
 use crate::matcher::{find, Matched, NameKey, Who};
 use crate::moment::Moment;
 use crate::places::{HomeAliases, Places};
@@ -20,8 +21,8 @@ use crate::resolve::{resolve, Resolved};
 use crate::select::select;
 use crate::sentiment::{Sentiment, SentimentAnalyzer};
 use crate::text::words;
-use crate::timing::{self, When};
-use considerate_planning::{InstructionSpec, InstructionType, Priority, PriorityTable};
+use crate::timing;
+use considerate_planning::{InstructionSpec, Priority, PriorityTable};
 use serde::Serialize;
 
 /// What one sentence became (serialisable, for logs and debugging topics).
@@ -61,17 +62,6 @@ impl Default for VerbalAnalyzer {
     fn default() -> Self {
         VerbalAnalyzer::new(Dictionary::default_dictionary(), PriorityTable::default())
     }
-}
-
-/// One function to carry out, resolved.
-struct Job {
-    function: usize,
-    priority: Priority,
-    target: usize,
-    states: Vec<String>,
-    /// Where its steps at the target are done.
-    at: i64,
-    when: Option<When>,
 }
 
 impl VerbalAnalyzer {
@@ -218,7 +208,8 @@ impl VerbalAnalyzer {
                 r => {
                     if let Some(job) = self.complete(db, speaker_index, p, r)? {
                         out.functions.push(dict.function(job.function).name.clone());
-                        self.finish(
+                        finish(
+                            &self.context(),
                             &mut out,
                             db,
                             speaker_index,
@@ -294,8 +285,12 @@ impl VerbalAnalyzer {
                 asked_at: moment.planner_s,
             });
         }
-        self.finish(&mut out, db, speaker_index, jobs, answers, moment, ids)?;
+        finish(&self.context(), &mut out, db, speaker_index, jobs, answers, moment, ids)?;
         Ok(out)
+    }
+
+    fn context(&self) -> Context<'_> {
+        Context { dict: &self.dictionary, priorities: &self.priorities, places: &self.places }
     }
 
     /// An analysis with nothing in it yet.
@@ -355,109 +350,5 @@ impl VerbalAnalyzer {
         };
         let Some(at) = at else { return Ok(None) };
         Ok(Some(Job { function, priority: p.priority, target, states: p.states.clone(), at, when }))
-    }
-
-    /// Turn jobs into instructions (taking ids only once every destination is
-    /// known, so a failed sentence uses up nothing) and write the reply.
-    #[allow(clippy::too_many_arguments)]
-    fn finish(
-        &self,
-        out: &mut Analysis,
-        db: &HumanDb,
-        speaker_index: usize,
-        jobs: Vec<Job>,
-        answers: Vec<String>,
-        moment: &Moment,
-        ids: &mut dyn IdAllocator,
-    ) -> Result<()> {
-        let dict = &self.dictionary;
-        let people = db.people();
-        let speaker = &people[speaker_index];
-        let mut steps = Vec::new();
-        for (k, job) in jobs.iter().enumerate() {
-            for step in dict.steps(job.function) {
-                let destination = match step.at {
-                    StepPlace::Target => job.at,
-                    StepPlace::Source => speaker.whereabouts().ok_or_else(|| {
-                        VerbalError::NoDestination { person: speaker.name.clone() }
-                    })?,
-                };
-                let person = match step.at {
-                    StepPlace::Target => &people[job.target],
-                    StepPlace::Source => speaker,
-                };
-                steps.push((k, step, person, destination));
-            }
-        }
-        let mut previous: Option<(usize, i64)> = None;
-        for (k, step, person, destination) in steps {
-            let job = &jobs[k];
-            let id = ids.next_id();
-            // Steps of one job form a chain; a new job starts afresh.
-            let chained = previous.filter(|(j, _)| *j == k).map(|(_, id)| id);
-            previous = Some((k, id));
-            let model = self.priorities.get(job.priority);
-            let delay = job.when.as_ref().map_or(0.0, |w| w.delay_s);
-            out.instructions.push(InstructionSpec {
-                id,
-                previous_id: chained,
-                gamma: Some(model.gamma),
-                beta: Some(model.beta),
-                priority: Some(job.priority),
-                kind: InstructionType::Human,
-                start_time: moment.planner_s + delay,
-                duration: step.duration,
-                source: speaker.name.clone(),
-                target: person.name.clone(),
-                // Why it has its class (the sentence's mood is in the analysis).
-                status: job.priority.name().into(),
-                function: step.function,
-                destination,
-            });
-        }
-
-        let mut parts: Vec<String> = jobs
-            .iter()
-            .map(|job| {
-                let target = &people[job.target].name;
-                let states: Vec<&str> = job.states.iter().map(String::as_str).collect();
-                let state = reply::target_state(target, &states);
-                let when = job.when.as_ref().map_or("", |w| w.spoken.as_str());
-                reply::fill_all(
-                    &dict.function(job.function).reply,
-                    &[
-                        ("{source}", &speaker.name),
-                        ("{target}", target),
-                        ("{target_state}", &state),
-                        ("{place}", &self.places.spoken_name(job.at)),
-                        ("{when}", when),
-                    ],
-                )
-            })
-            .collect();
-        parts.extend(answers);
-        if let Some(p) = &out.pending {
-            let q = &dict.spec.questions;
-            let template = match p.need {
-                Need::Place => &q.where_to,
-                Need::Person => &q.whom,
-                Need::When => &q.when,
-                Need::What => &q.what,
-            };
-            let known = self.places.all_spoken().join(", ");
-            parts.push(reply::fill_all(
-                template,
-                &[("{source}", &speaker.name), ("{places}", &known)],
-            ));
-            out.asking = true;
-        }
-        out.reply = if parts.is_empty() {
-            reply::fill(&dict.spec.no_request_reply, &speaker.name, &speaker.name, &speaker.name)
-        } else {
-            // Empty placeholders ("{when}") leave no stray spaces.
-            let joined = parts.join(" ").split_whitespace().collect::<Vec<_>>().join(" ");
-            joined.replace(" .", ".").replace(" ,", ",").replace(" ;", ";")
-        };
-        Ok(())
     }
 }

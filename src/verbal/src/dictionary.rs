@@ -202,23 +202,19 @@ impl Dictionary {
                 add(p, Owner::Condition(i), format!("conditions[{i}].phrases[{k}]"))?;
             }
         }
-        for (k, p) in spec.neutral_phrases.iter().enumerate() {
-            add(p, Owner::Neutral, format!("neutral_phrases[{k}]"))?;
-        }
-        for (k, p) in spec.request_phrases.iter().enumerate() {
-            add(p, Owner::Request, format!("request_phrases[{k}]"))?;
-        }
-        for (k, p) in spec.recovered_phrases.iter().enumerate() {
-            add(p, Owner::Recovered, format!("recovered_phrases[{k}]"))?;
-        }
-        for (k, p) in spec.vague_times.iter().enumerate() {
-            add(p, Owner::VagueTime, format!("vague_times[{k}]"))?;
-        }
-        for (k, p) in spec.unknown_places.iter().enumerate() {
-            add(p, Owner::UnknownPlace, format!("unknown_places[{k}]"))?;
-        }
-        for (k, p) in spec.cancel_phrases.iter().enumerate() {
-            add(p, Owner::Cancel, format!("cancel_phrases[{k}]"))?;
+        // Phrases that steer the analysis rather than name a function.
+        let steering = [
+            (&spec.neutral_phrases, Owner::Neutral, "neutral_phrases"),
+            (&spec.request_phrases, Owner::Request, "request_phrases"),
+            (&spec.recovered_phrases, Owner::Recovered, "recovered_phrases"),
+            (&spec.vague_times, Owner::VagueTime, "vague_times"),
+            (&spec.unknown_places, Owner::UnknownPlace, "unknown_places"),
+            (&spec.cancel_phrases, Owner::Cancel, "cancel_phrases"),
+        ];
+        for (list, owner, name) in steering {
+            for (k, p) in list.iter().enumerate() {
+                add(p, owner, format!("{name}[{k}]"))?;
+            }
         }
         let mut by_first: HashMap<String, Vec<usize>> = HashMap::new();
         for (i, p) in phrases.iter().enumerate() {

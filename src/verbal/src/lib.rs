@@ -42,6 +42,7 @@ pub mod human;
 pub mod human_db;
 pub mod ids;
 pub mod input;
+mod jobs;
 pub mod matcher;
 pub mod moment;
 pub mod outbox;
