@@ -22,7 +22,8 @@
 # condition that no requested function serves gets the condition's `function`
 # (of several emotions, the first one's). `answer` functions are questions the
 # robot answers at once. `needs_place`: without a place or person, the robot
-# asks where. `timed`: a time in the sentence delays the instruction.
+# asks where; `movement`: a request to go somewhere (a place anywhere in the sentence is its
+# destination). `timed`: a time in the sentence delays the instruction.
 # `general` functions give way to a specific one in the sentence (or, with
 # `general_scope: clause`, in their clause).
 # Step functions and names follow scenarios/household_day.yaml.
@@ -272,6 +273,7 @@ functions:
   - name: go_to
     phrases: [proceed to, make your way to, your way to, go to, go into, go in, go over to, go up to, go back to, go out to, go down to, go, head to, head over to, head into, head over, drive to, drive over to, drive into, drive, move to, get to, get over to, wait in, wait at, wait by, wait next to, stand next to, stand by, return to, back to, visit]
     general: true
+    movement: true
     needs_place: true
     target: mentioned
     duration: 5
@@ -279,6 +281,7 @@ functions:
   - name: come
     phrases: [come here, come to me, come over, come over here, come, come back, i need you, where are you, find me, meet me, join me, over here]
     general: true
+    movement: true
     target: mentioned
     steps:
       - {function: go_to, at: target, duration: 5}

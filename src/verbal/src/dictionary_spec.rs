@@ -100,6 +100,10 @@ pub struct FunctionEntry {
     /// caregiver): their other conditions call for nothing more.
     #[serde(default)]
     pub serves_all: bool,
+    /// A request to go somewhere ("go to", "come"): a place anywhere in the sentence is
+    /// its destination, and "where Bob is" after it says where to go, not a question.
+    #[serde(default)]
+    pub movement: bool,
     /// Without a place or a person to go to, the robot asks where.
     #[serde(default)]
     pub needs_place: bool,

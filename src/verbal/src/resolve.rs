@@ -79,7 +79,7 @@ pub(crate) fn resolve(
         // Bob is" is a destination.
         let going = matched.hits.iter().any(|h| {
             h.start < hit.start
-                && matches!(h.owner, Owner::Function(g) if dict.function(g).general && dict.function(g).target == TargetRule::Mentioned && (dict.function(g).needs_place || dict.steps(g).first().is_some_and(|s| s.function == "go_to")))
+                && matches!(h.owner, Owner::Function(g) if dict.function(g).movement)
         });
         if kind == AnswerKind::Location && (p.target_index == speaker || going) {
             return Ok(Resolved::Drop);
@@ -91,7 +91,7 @@ pub(crate) fn resolve(
         Who::Person(i) => people.get(i),
         Who::Unresolved => None,
     };
-    let movement = f.needs_place || f.general;
+    let movement = f.movement || f.general;
     // A reminder's places are its content ("to lock the back door").
     let place = if f.exclusive { None } else { matched.place_for(&hit, movement) };
     if let Some(place) = place {
