@@ -104,6 +104,14 @@ struct Leg {
     entered: Option<f64>,
 }
 
+impl Leg {
+    /// A leg beginning `now`, `start` of the way along its edge (negative: handed over before
+    /// the node it starts from), towards the instruction's destination `dest`.
+    fn new(now: f64, start: f64, from_rest: bool, dest: usize) -> Leg {
+        Leg { since: now, start, from_rest, dest, failed: false, entered: None }
+    }
+}
+
 /// Legs end, and stops begin, this close (m) to a node even when every node is a stop.
 const MIN_ARRIVAL_RADIUS: f64 = 0.3;
 
@@ -640,14 +648,7 @@ impl Executive {
                 // Driving through the destination: stop there first, then execute.
                 let from = self.passing_from.take().unwrap_or(at);
                 let _ = self.buffer.activate(target);
-                let leg = Leg {
-                    since: now,
-                    start: 1.0,
-                    from_rest: false,
-                    dest,
-                    failed: false,
-                    entered: Some(now),
-                };
+                let leg = Leg { entered: Some(now), ..Leg::new(now, 1.0, false, dest) };
                 self.mode = Mode::Driving { target, from, goal: at, attempts: 0, since: now, leg };
                 out.push(self.goal_command(from, at));
             }
@@ -687,14 +688,7 @@ impl Executive {
                     (true, Some(l)) if l > 0.0 => -(self.arrival_radius() / l).min(1.0),
                     _ => 0.0,
                 };
-                let leg = Leg {
-                    since: now,
-                    start,
-                    from_rest: !passed,
-                    dest,
-                    failed: false,
-                    entered: None,
-                };
+                let leg = Leg::new(now, start, !passed, dest);
                 self.mode =
                     Mode::Driving { target, from: at, goal: hop, attempts: 0, since: now, leg };
                 out.push(self.goal_command(at, hop));
@@ -734,24 +728,9 @@ impl Executive {
                                 self.travel_changed = true;
                             }
                         }
-                        let entered = None;
-                        Leg {
-                            since: now,
-                            start: along_head,
-                            from_rest: true,
-                            dest,
-                            failed: false,
-                            entered,
-                        }
+                        Leg::new(now, along_head, true, dest)
                     }
-                    None => Leg {
-                        since: now,
-                        start: along_head,
-                        from_rest: true,
-                        dest,
-                        failed: false,
-                        entered: None,
-                    },
+                    None => Leg::new(now, along_head, true, dest),
                 };
                 let same = matches!(old, Some((_, goal, _)) if goal == head);
                 self.mode =

@@ -288,7 +288,6 @@ impl TravelModel {
                 self.start.push((seconds - expected).max(0.0));
             }
             let start = self.start.median_with(0.0).max(0.0);
-            let edge = self.edges.entry(key(a, b)).or_default();
             edge.seconds.push((seconds - start).max(0.2 * seconds) / fraction);
         } else {
             edge.seconds.push(seconds / fraction);

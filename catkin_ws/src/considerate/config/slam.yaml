@@ -26,3 +26,10 @@ ymin: -10.0
 xmax: 10.0
 ymax: 10.0
 transform_publish_period: 0.05
+# Ours, not gmapping's: the pose graph behind the scan matcher. Every 0.5 m of the drive the
+# pose becomes a node; back within loopSearchRadius of a node left at least loopMinPath of
+# driving ago, the scan is matched against that visit's scans, and a tight match closes the
+# loop (the graph is optimised and the map rebuilt from the moved scans).
+loopClosure: true
+loopSearchRadius: 1.5             # m
+loopMinPath: 5.0                  # m

@@ -3,6 +3,9 @@
 //! (or `temporalUpdate` passed) the scan is matched against the map so far with the
 //! odometry's prediction as prior, and put into the map at the matched pose. The map frame is
 //! the odometry frame at the first scan (as gmapping's), so `map -> odom` starts as identity.
+//! Every half metre the pose also becomes a node of the pose graph; coming back near an old
+//! node, the scan is matched against that visit's scans, and a tight match closes the loop:
+//! the graph is optimised, every scan moved with its node, and the map rebuilt from them.
 
 use crate::geometry::{normalize_angle, Pose2D};
 use crate::param_source::ParamSource;
@@ -10,7 +13,9 @@ use crate::scan::{Beam, LaserScan};
 use crate::time;
 
 use super::log_odds::LogOddsGrid;
+use super::loop_closure::{close_loop, LoopParams};
 use super::matcher::{match_scan, MatchField, MatchParams, Prior};
+use super::pose_graph::{Edge, PoseGraph};
 
 /// What the mapper reads, by slam_gmapping's parameter names.
 #[derive(Debug, Clone, PartialEq)]
@@ -44,6 +49,9 @@ pub struct SlamParams {
     /// and are not independent (0.05, gmapping's, let the matches walk: 0.41 m mean pose
     /// error round the household against 0.08 m at 0.2)
     pub sigma: f64,
+    /// loop closure with the pose graph (`loopClosure`; ours, gmapping has none)
+    pub loop_closure: bool,
+    pub loops: LoopParams,
 }
 
 impl Default for SlamParams {
@@ -65,6 +73,8 @@ impl Default for SlamParams {
             stt: 0.05,
             minimum_score: 0.0,
             sigma: 0.2,
+            loop_closure: true,
+            loops: LoopParams::default(),
         }
     }
 }
@@ -103,6 +113,12 @@ impl SlamParams {
             stt: positive("stt", d.stt, 0.0),
             minimum_score: positive("minimumScore", d.minimum_score, 0.0),
             sigma: positive("sigma", d.sigma, 0.005),
+            loop_closure: src.bool("loopClosure", d.loop_closure),
+            loops: LoopParams {
+                search_radius: positive("loopSearchRadius", d.loops.search_radius, 0.1),
+                min_path: positive("loopMinPath", d.loops.min_path, 0.5),
+                ..d.loops
+            },
         }
     }
 }
@@ -128,6 +144,17 @@ pub struct Mapper {
     last_update: Option<(Pose2D, f64)>,
     /// the poses the map was built from, with their scans' stamps
     keyframes: Vec<(f64, Pose2D)>,
+    /// each keyframe's scan, its graph node and its pose seen from that node
+    scans: Vec<LaserScan>,
+    kf_node: Vec<usize>,
+    kf_offset: Vec<Pose2D>,
+    graph: PoseGraph,
+    /// per node: the keyframe it was made from and the path driven before it (m)
+    node_kf: Vec<usize>,
+    node_path: Vec<f64>,
+    /// the front end's path so far (m), and the loops closed
+    path: f64,
+    loops_closed: usize,
     /// odometry motion since the last update (for the prior's width)
     travelled: (f64, f64),
 }
@@ -143,6 +170,14 @@ impl Mapper {
             odom: None,
             last_update: None,
             keyframes: Vec::new(),
+            scans: Vec::new(),
+            kf_node: Vec::new(),
+            kf_offset: Vec::new(),
+            graph: PoseGraph::default(),
+            node_kf: Vec::new(),
+            node_path: Vec::new(),
+            path: 0.0,
+            loops_closed: 0,
             travelled: (0.0, 0.0),
         }
     }
@@ -170,6 +205,15 @@ impl Mapper {
 
     pub fn keyframes(&self) -> &[(f64, Pose2D)] {
         &self.keyframes
+    }
+
+    pub fn graph(&self) -> &PoseGraph {
+        &self.graph
+    }
+
+    /// Loops closed so far (each one an edge of the graph).
+    pub fn loops_closed(&self) -> usize {
+        self.loops_closed
     }
 
     /// A scan stamped `t` with the odometry `odom` at that stamp. None: the robot has not moved
@@ -216,9 +260,115 @@ impl Mapper {
     fn put(&mut self, t: f64, odom: Pose2D, scan: &LaserScan, score: Option<f64>) -> Update {
         self.grid.integrate(&self.pose, scan, self.params.max_urange);
         self.last_update = Some((odom, t));
+        if let Some(&(_, last)) = self.keyframes.last() {
+            self.path += last.distance(&self.pose);
+        }
         self.keyframes.push((t, self.pose));
+        self.scans.push(scan.clone());
         self.travelled = (0.0, 0.0);
+        if self.params.loop_closure {
+            self.grow_graph();
+        }
         Update { pose: self.pose, score }
+    }
+
+    /// The newest keyframe joins the graph: as a new node once far enough from the last one
+    /// (and then loops are looked for), else fixed to the last node.
+    fn grow_graph(&mut self) {
+        let k = self.keyframes.len() - 1;
+        let pose = self.keyframes[k].1;
+        let Some(last) = self.graph.nodes().len().checked_sub(1) else {
+            self.new_node(k, pose);
+            return;
+        };
+        let rel = self.graph.nodes()[last].relative(&pose);
+        let lp = &self.params.loops;
+        let dist = rel.x.hypot(rel.y);
+        if dist < lp.node_spacing && normalize_angle(rel.theta).abs() < lp.node_turn {
+            self.kf_node.push(last);
+            self.kf_offset.push(rel);
+            return;
+        }
+        let j = self.new_node(k, pose);
+        // the front end's matches: good to a centimetre or two per half metre
+        let turn = normalize_angle(rel.theta).abs();
+        self.graph.add_edge(Edge {
+            from: last,
+            to: j,
+            measured: rel,
+            sigma_xy: 0.01 + 0.02 * dist,
+            sigma_theta: 0.005 + 0.02 * turn + 0.01 * dist,
+        });
+        self.try_loop(j);
+    }
+
+    fn new_node(&mut self, k: usize, pose: Pose2D) -> usize {
+        let j = self.graph.add_node(pose);
+        self.node_kf.push(k);
+        self.node_path.push(self.path);
+        self.kf_node.push(j);
+        self.kf_offset.push(Pose2D::default());
+        j
+    }
+
+    /// Is node `j` back near an old node? Match its scan against that visit's scans.
+    fn try_loop(&mut self, j: usize) {
+        let lp = self.params.loops;
+        let nodes = self.graph.nodes();
+        let pj = nodes[j];
+        let Some(i) = (0..j)
+            .filter(|&i| self.node_path[j] - self.node_path[i] >= lp.min_path)
+            .filter(|&i| nodes[i].distance(&pj) <= lp.search_radius)
+            .min_by(|&a, &b| nodes[a].distance(&pj).total_cmp(&nodes[b].distance(&pj)))
+        else {
+            return;
+        };
+        // the old visit: the keyframes of the nodes around i driven within a few metres of it
+        let visit = |n: usize| (self.node_path[n] - self.node_path[i]).abs() <= lp.min_path / 2.0;
+        let p = &self.params;
+        let reach = p.max_urange + 1.0;
+        let mut old =
+            LogOddsGrid::new(p.delta, pj.x - reach, pj.y - reach, pj.x + reach, pj.y + reach);
+        for (k, &(_, pose)) in self.keyframes.iter().enumerate() {
+            if self.kf_node[k] != j && visit(self.kf_node[k]) && self.kf_node[k] < j {
+                old.integrate(&pose, &self.scans[k], p.max_urange);
+            }
+        }
+        let points = hits(&self.scans[self.node_kf[j]], p.max_urange);
+        let Some(m) = close_loop(&old, &points, &pj, p.max_urange, p.sigma, &lp) else {
+            return;
+        };
+        let pi = self.graph.nodes()[i];
+        self.graph.add_edge(Edge {
+            from: i,
+            to: j,
+            measured: pi.relative(&m.pose),
+            sigma_xy: 0.03,
+            sigma_theta: 0.01,
+        });
+        self.loops_closed += 1;
+        let off = pj.relative(&m.pose);
+        if off.x.hypot(off.y) > 0.02 || normalize_angle(off.theta).abs() > 0.005 {
+            self.graph.optimize(10);
+            self.apply_graph();
+        }
+    }
+
+    /// Move every keyframe with its node and rebuild the map from the scans.
+    fn apply_graph(&mut self) {
+        let nodes = self.graph.nodes();
+        for k in 0..self.keyframes.len() {
+            self.keyframes[k].1 = nodes[self.kf_node[k]].compose(&self.kf_offset[k]);
+        }
+        let p = &self.params;
+        let mut grid = LogOddsGrid::new(p.delta, p.xmin, p.ymin, p.xmax, p.ymax);
+        for (k, &(_, pose)) in self.keyframes.iter().enumerate() {
+            grid.integrate(&pose, &self.scans[k], p.max_urange);
+        }
+        self.grid = grid;
+        if let Some(&(_, pose)) = self.keyframes.last() {
+            self.pose = pose;
+        }
     }
 }
 

@@ -37,11 +37,20 @@ fn agreement(slam: &OccupancyGrid, truth: &OccupancyGrid, anchor: &Pose2D) -> f6
     ok as f64 / known.max(1) as f64
 }
 
-#[test]
-fn maps_the_household_closer_to_the_truth_than_odometry() {
+/// One tour of every room with the mapper listening: the mean and largest pose error at the
+/// end of each leg, the odometry's, the map agreement, keyframes and loops closed.
+struct Tour {
+    slam_err: Vec<f64>,
+    odom_err: Vec<f64>,
+    agreement: f64,
+    keyframes: usize,
+    loops: usize,
+}
+
+fn tour(params: SlamParams) -> Tour {
     let start = node("charging_place");
     let mut l = ClosedLoop::new(&common::household().res, LoopConfig::default(), start);
-    let mut mapper = Mapper::new(SlamParams::default());
+    let mut mapper = Mapper::new(params);
     // the map frame is the odometry frame at the first scan; `anchor` puts it on the world
     let anchor = start.compose(&l.sim.odom().inverse());
     let (mut slam_err, mut odom_err) = (Vec::new(), Vec::new());
@@ -61,23 +70,51 @@ fn maps_the_household_closer_to_the_truth_than_odometry() {
             odom_err.push(odom.distance(&truth));
         }
     }
-    let mean = |v: &[f64]| v.iter().sum::<f64>() / v.len() as f64;
-    let max = |v: &[f64]| v.iter().cloned().fold(0.0, f64::max);
-    let a = agreement(&mapper.grid().to_occupancy(), common::grid(), &anchor);
-    eprintln!(
-        "slam: pose error mean {:.3} max {:.3} m (odometry {:.3} / {:.3} m), map agreement {:.3}, {} keyframes",
-        mean(&slam_err),
-        max(&slam_err),
-        mean(&odom_err),
-        max(&odom_err),
-        a,
-        mapper.keyframes().len()
-    );
-    // measured 0.077 / 0.138 m against the odometry's 0.280 / 0.639 m, agreement 0.962
-    assert!(max(&slam_err) < 0.2, "{slam_err:.3?}");
+    Tour {
+        agreement: agreement(&mapper.grid().to_occupancy(), common::grid(), &anchor),
+        keyframes: mapper.keyframes().len(),
+        loops: mapper.loops_closed(),
+        slam_err,
+        odom_err,
+    }
+}
+
+fn mean(v: &[f64]) -> f64 {
+    v.iter().sum::<f64>() / v.len() as f64
+}
+
+fn max(v: &[f64]) -> f64 {
+    v.iter().cloned().fold(0.0, f64::max)
+}
+
+#[test]
+fn maps_the_household_closer_to_the_truth_than_odometry() {
+    let with = tour(SlamParams::default());
+    let without = tour(SlamParams { loop_closure: false, ..SlamParams::default() });
+    for (name, t) in [("loop closure", &with), ("front end only", &without)] {
+        eprintln!(
+            "slam ({name}): pose error mean {:.3} max {:.3} m (odometry {:.3} / {:.3} m), map \
+             agreement {:.3}, {} keyframes, {} loops closed",
+            mean(&t.slam_err),
+            max(&t.slam_err),
+            mean(&t.odom_err),
+            max(&t.odom_err),
+            t.agreement,
+            t.keyframes,
+            t.loops
+        );
+    }
+    let t = &with;
+    assert!(max(&t.slam_err) < 0.2, "{:.3?}", t.slam_err);
     assert!(
-        mean(&slam_err) < 0.5 * mean(&odom_err),
-        "{slam_err:.3?} against odometry {odom_err:.3?}"
+        mean(&t.slam_err) < 0.5 * mean(&t.odom_err),
+        "{:.3?} against odometry {:.3?}",
+        t.slam_err,
+        t.odom_err
     );
-    assert!(a > 0.95, "agreement {a}");
+    assert!(t.agreement > 0.95, "agreement {}", t.agreement);
+    // the tour comes back through the alley and the living room: loops are closed, and the
+    // map they rebuild agrees with the truth better than the front end's alone
+    assert!(t.loops > 0 && without.loops == 0);
+    assert!(t.agreement >= without.agreement, "{} vs {}", t.agreement, without.agreement);
 }
