@@ -12,7 +12,8 @@
    own map -> odom is filtered out of the bag.
 2. Play each bag (`rosbag play --clock -r RATE`) through our `slam` and through upstream
    `slam_gmapping`, each alone on a fresh master with its launch files' parameters
-   (config/slam.yaml, config/ros_nav/gmapping.yaml), recording what it publishes.
+   (config/slam.yaml, config/ros_nav/gmapping.yaml), recording what it publishes; ours also
+   with its pose graph off (`ours_front`: the scan matcher alone, what loop closure adds).
 3. Print per home and SLAM: the absolute trajectory error (RMSE of the positions after the
    best rigid alignment), the relative pose error over 1 s of driving (Kuemmerle et al. 2009:
    the error of each relative motion, translation and rotation, mean), the final map's
@@ -32,13 +33,16 @@ import rosbag
 import rospkg
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "test"))
-from mapping_check import true_map  # noqa: E402
+from mapping_check import known_cells, near, true_cells, true_map  # noqa: E402
 from new_home_check import stop  # noqa: E402  (SIGINT, then kill)
 
 PKG = rospkg.RosPack().get_path("considerate")
 HOMES = {"household": os.path.join(PKG, "maps", "household"), "flat": os.path.join(PKG, "maps", "flat")}
 SLAMS = {
     "ours": (["rosrun", "considerate", "slam", "__name:=slam_gmapping"], os.path.join(PKG, "config", "slam.yaml")),
+    # the same, the pose graph off: what loop closure adds
+    "ours_front": (["rosrun", "considerate", "slam", "__name:=slam_gmapping", "_loopClosure:=false"],
+                   os.path.join(PKG, "config", "slam.yaml")),
     "gmapping": (["rosrun", "gmapping", "slam_gmapping", "__name:=slam_gmapping"],
                  os.path.join(PKG, "config", "ros_nav", "gmapping.yaml")),
 }
@@ -238,23 +242,12 @@ def map_scores(msg, start, truth):
     region the SLAM mapped; the true floor for recall is all of it."""
     free, occ, res, origin = truth
     th, tw = free.shape
-    near_wall = occ.copy()
-    for dy in (-1, 0, 1):
-        for dx in (-1, 0, 1):
-            near_wall |= np.roll(np.roll(occ, dy, 0), dx, 1)
+    near_wall = near(occ, 1)
     surface = occ & (np.roll(free, 1, 0) | np.roll(free, -1, 0) | np.roll(free, 1, 1) | np.roll(free, -1, 1))
-    info = msg.info
-    g = np.array(msg.data, dtype=np.int16).reshape(info.height, info.width)
-    ys, xs = np.nonzero((g == 0) | (g >= 65))
-    is_free = g[ys, xs] == 0
-    gx = info.origin.position.x + (xs + 0.5) * info.resolution
-    gy = info.origin.position.y + (ys + 0.5) * info.resolution
-    sx, sy, syaw = start
+    gx, gy, is_free = known_cells(msg)
 
     def cells(dyaw, dx, dy):
-        c, s = math.cos(syaw + dyaw), math.sin(syaw + dyaw)
-        wx, wy = sx + c * gx - s * gy + dx, sy + s * gx + c * gy + dy
-        return np.floor((wx - origin[0]) / res).astype(int), np.floor((wy - origin[1]) / res).astype(int)
+        return true_cells(gx, gy, start, origin, res, dyaw, dx, dy)
 
     def score(cx, cy):
         inside = (cx >= 0) & (cy >= 0) & (cx < tw) & (cy < th)
@@ -278,15 +271,8 @@ def map_scores(msg, start, truth):
     mapped_free[cy[f], cx[f]] = True
     seen = np.zeros_like(free)
     seen[cy, cx] = True
-    grown = seen.copy()
-    for dy in range(-3, 4):
-        for dx in range(-3, 4):
-            grown |= np.roll(np.roll(seen, dy, 0), dx, 1)
-    walls = surface & grown
-    mo_near = mapped_occ.copy()
-    for dy in (-1, 0, 1):
-        for dx in (-1, 0, 1):
-            mo_near |= np.roll(np.roll(mapped_occ, dy, 0), dx, 1)
+    walls = surface & near(seen, 3)
+    mo_near = near(mapped_occ, 1)
     return {
         "occupied_precision": float(near_wall[cy[occ_c], cx[occ_c]].mean()) if occ_c.any() else 0.0,
         "occupied_recall": float((walls & mo_near).sum() / max(1, walls.sum())),
@@ -389,10 +375,10 @@ def main():
             results[home][slam] = dict(ate=ate(pairs), rpe_t=t, rpe_r=r, cpu_ms=1000.0 * cpu / max(1, scans),
                                        mem=mem, pairs=pairs, map_msg=map_msg, **scores)
         print("\n%s: bag of %.0f s, %d scans, rate %.1f" % (home, secs, scans, a.rate))
-        print("%-10s %8s %9s %9s %7s %7s %7s %7s %9s %8s" % ("slam", "ATE m", "RPE m", "RPE deg", "occ P",
+        print("%-11s %8s %9s %9s %7s %7s %7s %7s %9s %8s" % ("slam", "ATE m", "RPE m", "RPE deg", "occ P",
                                                              "occ R", "free P", "free R", "ms/scan", "MB peak"))
         for slam, r in results[home].items():
-            print("%-10s %8.3f %9.4f %9.3f %7.3f %7.3f %7.3f %7.3f %9.2f %8.1f" % (
+            print("%-11s %8.3f %9.4f %9.3f %7.3f %7.3f %7.3f %7.3f %9.2f %8.1f" % (
                 slam, r["ate"], r["rpe_t"], r["rpe_r"], r["occupied_precision"], r["occupied_recall"],
                 r["free_precision"], r["free_recall"], r["cpu_ms"], r["mem"]))
         o, g = results[home]["ours"], results[home]["gmapping"]

@@ -62,6 +62,26 @@ def near(mask, cells):
     return out
 
 
+def known_cells(slam):
+    """The SLAM map's decided cells: their centres (x, y in the SLAM's map frame) and whether
+    each is free (else occupied)."""
+    info = slam.info
+    grid = np.array(slam.data, dtype=np.int16).reshape(info.height, info.width)
+    ys, xs = np.nonzero((grid == 0) | (grid >= 65))
+    gx = info.origin.position.x + (xs + 0.5) * info.resolution
+    gy = info.origin.position.y + (ys + 0.5) * info.resolution
+    return gx, gy, grid[ys, xs] == 0
+
+
+def true_cells(gx, gy, start, origin, res, dyaw=0.0, dx=0.0, dy=0.0):
+    """Cells of the true map (column, row) under SLAM map points (gx, gy): the SLAM frame put
+    on the true one at the start pose, turned by dyaw and shifted by (dx, dy) metres."""
+    sx, sy, syaw = start
+    c, s = math.cos(syaw + dyaw), math.sin(syaw + dyaw)
+    mx, my = sx + c * gx - s * gy + dx, sy + s * gx + c * gy + dy
+    return np.floor((mx - origin[0]) / res).astype(int), np.floor((my - origin[1]) / res).astype(int)
+
+
 def compare(slam, start, truth):
     """The SLAM map against the true one: of the cells it knows, the share whose
     free/occupied state agrees (an occupied cell agrees when the true map has a wall within one
@@ -72,19 +92,10 @@ def compare(slam, start, truth):
     free, occupied, res, origin = truth
     th, tw = free.shape
     near_wall = near(occupied, 1)
-    info = slam.info
-    grid = np.array(slam.data, dtype=np.int16).reshape(info.height, info.width)
-    ys, xs = np.nonzero((grid == 0) | (grid >= 65))
-    slam_free = grid[ys, xs] == 0
-    gx = info.origin.position.x + (xs + 0.5) * info.resolution
-    gy = info.origin.position.y + (ys + 0.5) * info.resolution
-    sx, sy, syaw = start
+    gx, gy, slam_free = known_cells(slam)
 
-    def true_cells(dyaw):
-        # the SLAM map's cell centres in the true map through the start pose (turned by dyaw)
-        c, s = math.cos(syaw + dyaw), math.sin(syaw + dyaw)
-        mx, my = sx + c * gx - s * gy, sy + s * gx + c * gy
-        return np.floor((mx - origin[0]) / res).astype(int), np.floor((my - origin[1]) / res).astype(int)
+    def shifted(dyaw):
+        return true_cells(gx, gy, start, origin, res, dyaw)
 
     def agreement(cx, cy):
         inside = (cx >= 0) & (cy >= 0) & (cx < tw) & (cy < th)
@@ -92,12 +103,12 @@ def compare(slam, start, truth):
         ok = np.where(f, free[cyi, cxi], near_wall[cyi, cxi])
         return ok.sum() / max(1, len(slam_free))
 
-    cx, cy = true_cells(0.0)
+    cx, cy = shifted(0.0)
     anchored = agreement(cx, cy)
     best = (anchored, 0.0, 0, 0)
     shift = int(round(0.3 / res))
     for dyaw in np.radians(np.arange(-4.0, 4.01, 0.5)):
-        ax, ay = true_cells(dyaw)
+        ax, ay = shifted(dyaw)
         for dx in range(-shift, shift + 1):
             for dy in range(-shift, shift + 1):
                 a = agreement(ax + dx, ay + dy)

@@ -77,6 +77,14 @@ impl LogOddsGrid {
     }
 
     /// Grow (in whole blocks of 2 m, so growth is rare) until it holds [x0, x1] x [y0, y1].
+    /// Forget every scan, keeping the extent (the map is then rebuilt from moved scans,
+    /// without allocating a second grid).
+    pub fn clear(&mut self) {
+        self.odds.fill(0.0);
+        self.seen.fill(false);
+        self.hits.fill((0.0, 0.0, 0));
+    }
+
     fn grow_to(&mut self, x0: f64, y0: f64, x1: f64, y1: f64) {
         let block = (2.0 / self.resolution).ceil() as usize;
         let r = self.resolution;

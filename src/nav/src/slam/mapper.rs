@@ -360,12 +360,10 @@ impl Mapper {
         for k in 0..self.keyframes.len() {
             self.keyframes[k].1 = nodes[self.kf_node[k]].compose(&self.kf_offset[k]);
         }
-        let p = &self.params;
-        let mut grid = LogOddsGrid::new(p.delta, p.xmin, p.ymin, p.xmax, p.ymax);
+        self.grid.clear();
         for (k, &(_, pose)) in self.keyframes.iter().enumerate() {
-            grid.integrate(&pose, &self.scans[k], p.max_urange);
+            self.grid.integrate(&pose, &self.scans[k], self.params.max_urange);
         }
-        self.grid = grid;
         if let Some(&(_, pose)) = self.keyframes.last() {
             self.pose = pose;
         }
