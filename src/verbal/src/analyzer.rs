@@ -12,13 +12,13 @@ use crate::human_db::HumanDb;
 use crate::ids::IdAllocator;
 use crate::input::{check_text, text_from_bytes};
 use crate::jobs::{finish, Context, Job};
-use crate::matcher::{find, Matched, NameKey, Who};
+use crate::matcher::{find, Matched, NameKey};
 use crate::moment::Moment;
 use crate::places::{HomeAliases, Places};
 use crate::plan::plan;
 use crate::reply;
 use crate::resolve::{resolve, Resolved};
-use crate::select::select;
+use crate::select::{select, Selection};
 use crate::sentiment::{Sentiment, SentimentAnalyzer};
 use crate::text::words;
 use crate::timing;
@@ -191,7 +191,8 @@ impl VerbalAnalyzer {
         } else {
             None
         };
-        let mut out = self.empty(db, speaker_index, sentiment, &matched);
+        let selection = select(dict, &matched);
+        let mut out = self.empty(db, speaker_index, sentiment, &matched, &selection);
 
         // An answer to the question asked before?
         let waiting = pending.filter(|p| {
@@ -224,7 +225,6 @@ impl VerbalAnalyzer {
             }
         }
 
-        let selection = select(dict, &matched);
         let planned = plan(dict, &matched, &selection, people, speaker_index, sentiment.mood);
         let mut jobs = Vec::new();
         let mut answers = Vec::new();
@@ -293,17 +293,23 @@ impl VerbalAnalyzer {
         Context { dict: &self.dictionary, priorities: &self.priorities, places: &self.places }
     }
 
-    /// An analysis with nothing in it yet.
-    fn empty(&self, db: &HumanDb, speaker: usize, sentiment: Sentiment, m: &Matched) -> Analysis {
+    /// An analysis with nothing in it yet: who spoke, the mood, the conditions kept
+    /// (not negated, not over, not a reminder's content) and the people named.
+    fn empty(
+        &self,
+        db: &HumanDb,
+        speaker: usize,
+        sentiment: Sentiment,
+        m: &Matched,
+        selection: &Selection,
+    ) -> Analysis {
         let dict = &self.dictionary;
         let people = db.people();
         let mut conditions: Vec<String> = Vec::new();
-        for h in m.hits.iter().filter(|h| !h.negated) {
-            if let Owner::Condition(c) = h.owner {
-                let name = &dict.condition(c).name;
-                if !conditions.contains(name) {
-                    conditions.push(name.clone());
-                }
+        for (c, _) in &selection.conditions {
+            let name = &dict.condition(*c).name;
+            if !conditions.contains(name) {
+                conditions.push(name.clone());
             }
         }
         Analysis {
@@ -328,18 +334,13 @@ impl VerbalAnalyzer {
         let named = |name: &Option<String>| {
             name.as_ref().and_then(|n| people.iter().position(|h| &h.name == n))
         };
-        let index_of = |w: Who| match w {
-            Who::Speaker => Some(speaker),
-            Who::Person(i) => Some(i),
-            Who::Unresolved => None,
-        };
         let mut target = named(&p.target).unwrap_or(speaker);
         let mut when = p.when.clone();
         let at = match r {
             Reply::Place(n) => Some(n),
-            Reply::RoomOf(w) => index_of(w).and_then(|i| people[i].room),
+            Reply::RoomOf(w) => w.person(speaker).and_then(|i| people[i].room),
             Reply::Person(w) => {
-                target = index_of(w).unwrap_or(target);
+                target = w.person(speaker).unwrap_or(target);
                 people[target].whereabouts()
             }
             Reply::Time(w) => {

@@ -30,6 +30,18 @@ pub enum Who {
     Unresolved,
 }
 
+impl Who {
+    /// The person's index in the database, `speaker` for a speaker word; None for an
+    /// unresolved pronoun.
+    pub fn person(self, speaker: usize) -> Option<usize> {
+        match self {
+            Who::Speaker => Some(speaker),
+            Who::Person(p) => Some(p),
+            Who::Unresolved => None,
+        }
+    }
+}
+
 /// A person named or referred to in the sentence.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct Mention {
@@ -119,11 +131,7 @@ impl Matched {
     /// Whom a phrase is about: the nearest mention, a speaker word meaning
     /// `speaker`. None when the clause names nobody (or only an unresolved "her").
     pub fn person_for(&self, hit: &Hit, speaker: usize) -> Option<usize> {
-        match self.nearest(hit)? {
-            Who::Speaker => Some(speaker),
-            Who::Person(p) => Some(p),
-            Who::Unresolved => None,
-        }
+        self.nearest(hit)?.person(speaker)
     }
 
     /// Someone named in or after the phrase in its clause ("come to me", "go to Bob",

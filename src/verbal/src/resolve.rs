@@ -86,11 +86,6 @@ pub(crate) fn resolve(
         }
         return Ok(Resolved::Answer(kind, p.target_index));
     }
-    let person_of = |w: Who| match w {
-        Who::Speaker => Some(&people[speaker]),
-        Who::Person(i) => people.get(i),
-        Who::Unresolved => None,
-    };
     let movement = f.movement || f.general;
     // A reminder's places are its content ("to lock the back door").
     let place = if f.exclusive { None } else { matched.place_for(&hit, movement) };
@@ -98,7 +93,7 @@ pub(crate) fn resolve(
         return Ok(match &place.place {
             PlaceRef::Nodes(n) if n.len() == 1 => Resolved::At(n[0]),
             PlaceRef::Nodes(_) => Resolved::Ask(Need::Place),
-            PlaceRef::RoomOf(w) => match person_of(*w).and_then(|h| h.room) {
+            PlaceRef::RoomOf(w) => match w.person(speaker).and_then(|i| people.get(i)?.room) {
                 Some(room) => Resolved::At(room),
                 None => Resolved::Ask(Need::Place),
             },
