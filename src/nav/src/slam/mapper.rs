@@ -330,7 +330,8 @@ impl Mapper {
         let mut old =
             LogOddsGrid::new(p.delta, pj.x - reach, pj.y - reach, pj.x + reach, pj.y + reach);
         for (k, &(_, pose)) in self.keyframes.iter().enumerate() {
-            if self.kf_node[k] != j && visit(self.kf_node[k]) && self.kf_node[k] < j {
+            // (j itself lies at least min_path beyond i: never part of the visit)
+            if visit(self.kf_node[k]) {
                 old.integrate(&pose, &self.scans[k], p.max_urange);
             }
         }
