@@ -39,7 +39,8 @@ from new_home_check import stop  # noqa: E402  (SIGINT, then kill)
 PKG = rospkg.RosPack().get_path("considerate")
 HOMES = {"household": os.path.join(PKG, "maps", "household"), "flat": os.path.join(PKG, "maps", "flat")}
 SLAMS = {
-    "ours": (["rosrun", "considerate", "slam", "__name:=slam_gmapping"], os.path.join(PKG, "config", "slam.yaml")),
+    "ours": (["rosrun", "considerate", "slam", "__name:=slam_gmapping", "_loopClosure:=true"],
+             os.path.join(PKG, "config", "slam.yaml")),
     # the same, the pose graph off: what loop closure adds
     "ours_front": (["rosrun", "considerate", "slam", "__name:=slam_gmapping", "_loopClosure:=false"],
                    os.path.join(PKG, "config", "slam.yaml")),

@@ -30,6 +30,9 @@ transform_publish_period: 0.05
 # pose becomes a node; back within loopSearchRadius of a node left at least loopMinPath of
 # driving ago, the scan is matched against that visit's scans, and a tight match closes the
 # loop (the graph is optimised and the map rebuilt from the moved scans).
-loopClosure: true
+# Off in the launch files for now: one new_home.test run had the loop-closed map turned 2.5 deg
+# against the start pose (anchored agreement 0.88 < 0.90, aligned 0.99); bench/slam_bench.py
+# measures it with _loopClosure:=true.
+loopClosure: false
 loopSearchRadius: 1.5             # m
 loopMinPath: 5.0                  # m

@@ -16,6 +16,8 @@ import tempfile
 import time
 import unittest
 
+import numpy as np
+
 import rospy
 import rostest
 import yaml
@@ -128,7 +130,19 @@ class Editor:
         self.proc.wait(timeout=20)
 
 
-def name_the_places(home, start, figures):
+def nearest_wall(saved, x, y):
+    """The centre of the saved map's occupied cell nearest to map point (x, y): a person
+    clicks on a wall they see in rviz (inside a thick wall the map is unknown)."""
+    info = saved.info
+    grid = np.array(saved.data, dtype=np.int16).reshape(info.height, info.width)
+    ys, xs = np.nonzero(grid >= 65)
+    wx = info.origin.position.x + (xs + 0.5) * info.resolution
+    wy = info.origin.position.y + (ys + 0.5) * info.resolution
+    k = int(np.argmin((wx - x) ** 2 + (wy - y) ** 2))
+    return float(wx[k]), float(wy[k])
+
+
+def name_the_places(home, start, figures, saved):
     """Name each proposed node after the true room it stands in; a room without a node gets
     one (a click at its middle), a second node in a room is deleted."""
     rooms = true_rooms()
@@ -155,7 +169,7 @@ def name_the_places(home, start, figures):
             new_id = int(added.split("(id ")[1].split(")")[0])
             lines.append(editor.command("name %d %s" % (new_id, room)))
         # what a person gets wrong is refused with one line, and nothing changes
-        wall = editor.click(*to_map(start, 5.85, 2.5))
+        wall = editor.click(*nearest_wall(saved, *to_map(start, 5.85, 2.5)))
         with open(home + "_graph.yaml") as f:
             other = next(n for n in yaml.safe_load(f)["nodes"] if n["name"] != "bedroom")
         taken = editor.command("name %d bedroom" % other["id"])
@@ -227,7 +241,7 @@ class NewHome(unittest.TestCase):
         figures["graph_output"] = r.stdout.splitlines()
 
         # 3. named as a person would, in the editor
-        wall, taken, _ = name_the_places(home, start, figures)
+        wall, taken, _ = name_the_places(home, start, figures, saved)
         self.assertIn("is in a wall or furniture", wall)
         self.assertIn("already used", taken)
         with open(home + "_graph.yaml") as f:
