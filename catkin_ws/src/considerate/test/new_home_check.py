@@ -220,12 +220,16 @@ class NewHome(unittest.TestCase):
                               "speed_up:=" + speed], log)
             try:
                 explore.wait(timeout=900)
+            except subprocess.TimeoutExpired:
+                pass  # the assertion below shows how far it got
             finally:
                 stop(explore)
             figures["explore_wall_s"] = round(time.time() - t0, 1)
         out = open(os.path.join(d, "explore.log")).read()
         done = [l for l in out.splitlines() if "explore: done" in l]
-        self.assertTrue(done, "exploration did not finish: " + out[-3000:])
+        steps = [l for l in out.splitlines() if "explore:" in l or "ERROR" in l]
+        self.assertTrue(done, "exploration did not finish; its steps:\n%s\nthe log's end:\n%s"
+                        % ("\n".join(steps[-40:]), out[-2000:]))
         figures["explore"] = done[-1].split("explore: ")[-1]
         self.assertIn("back at the start", done[-1])
         self.assertTrue(os.path.exists(home + ".yaml"), "no saved map at " + home)

@@ -31,6 +31,10 @@ pub struct Reach {
     pub radius: f64,
     /// a frontier is looked at from at most this far (metres)
     pub approach: f64,
+    /// clearance a goal needs (metres, at least `radius`): the robot drives through a gap
+    /// that barely fits, but does not stop in one, where the growing map, one cell off,
+    /// can leave it no way on that the planners accept
+    pub goal_clearance: f64,
     /// smaller clusters (cells) are noise between laser beams, not openings
     pub min_size: usize,
 }
@@ -71,10 +75,20 @@ fn free_or_hole(grid: &OccupancyGrid) -> Vec<bool> {
 /// Drivable cells: free (or holes in free space) and farther than `radius` from every
 /// occupied cell.
 pub fn drivable(grid: &OccupancyGrid, radius: f64) -> Vec<bool> {
+    free_clearance(grid).iter().map(|&c| c > radius).collect()
+}
+
+/// Each cell's distance to the nearest occupied cell (metres), 0 where it is not free for
+/// driving.
+fn free_clearance(grid: &OccupancyGrid) -> Vec<f64> {
     let occupied: Vec<bool> = grid.data.iter().map(|&v| v > 0).collect();
     let clearance =
         distance_field(&occupied, grid.width as usize, grid.height as usize, grid.resolution);
-    free_or_hole(grid).iter().zip(&clearance).map(|(&f, &c)| f && c as f64 > radius).collect()
+    free_or_hole(grid)
+        .iter()
+        .zip(&clearance)
+        .map(|(&f, &c)| if f { c as f64 } else { 0.0 })
+        .collect()
 }
 
 /// Driving distances (metres) over `drivable` cells from `start`, 8-connected (Dijkstra).
@@ -113,7 +127,9 @@ pub fn driving_distances(grid: &OccupancyGrid, drivable: &[bool], start: usize) 
 /// drivable cell within `approach`.
 pub fn frontiers(grid: &OccupancyGrid, robot: (f64, f64), reach: &Reach) -> Vec<Frontier> {
     let (w, h) = (grid.width as usize, grid.height as usize);
-    let drivable = drivable(grid, reach.radius);
+    let clearance = free_clearance(grid);
+    let drivable: Vec<bool> = clearance.iter().map(|&c| c > reach.radius).collect();
+    let goal_clearance = reach.goal_clearance.max(reach.radius);
     let Some(start) = grid.nearest_cell(&drivable, robot, reach.approach) else {
         return vec![];
     };
@@ -142,7 +158,8 @@ pub fn frontiers(grid: &OccupancyGrid, robot: (f64, f64), reach: &Reach) -> Vec<
         if cluster.len() < reach.min_size {
             continue;
         }
-        // the nearest reached cell within the approach distance of any cluster cell
+        // the nearest reached cell with the goal clearance within the approach distance of
+        // any cluster cell
         let mut best: Option<(f64, usize)> = None;
         for &c in &cluster {
             let (cx, cy) = ((c % w) as i64, (c / w) as i64);
@@ -157,6 +174,7 @@ pub fn frontiers(grid: &OccupancyGrid, robot: (f64, f64), reach: &Reach) -> Vec<
                     }
                     let j = y as usize * w + x as usize;
                     if dist[j].is_finite()
+                        && clearance[j] > goal_clearance
                         && best.is_none_or(|(d, _)| dist[j] < d)
                         && clear_line(grid, (x, y), (cx, cy))
                     {
@@ -202,7 +220,7 @@ mod tests {
     use super::*;
 
     fn reach() -> Reach {
-        Reach { radius: 0.3, approach: 0.5, min_size: 5 }
+        Reach { radius: 0.3, approach: 0.5, goal_clearance: 0.3, min_size: 5 }
     }
 
     /// a 6 m x 3 m grid at 0.1 m: known free on the left, unknown on the right, walls around
@@ -255,6 +273,29 @@ mod tests {
         }
         let f = frontiers(&g, (1.0, 1.5), &Reach { approach: 1.0, ..reach() });
         assert!(f.is_empty(), "{f:?}");
+    }
+
+    #[test]
+    fn goals_are_not_put_in_a_gap_that_only_just_fits() {
+        // a passage 0.7 m wide (clearance 0.4 m at its middle) from x = 1.5 m to the
+        // frontier at its end (x = 2.95 m)
+        let mut g = half_known();
+        for x in 15..30 {
+            for y in 1..29 {
+                if !(12..=18).contains(&y) {
+                    g.data[y * 60 + x] = 100;
+                }
+            }
+        }
+        let look = |goal_clearance| {
+            let r = Reach { approach: 1.0, goal_clearance, ..reach() };
+            frontiers(&g, (1.0, 1.5), &r)
+        };
+        let f = look(0.3);
+        assert!(f.len() == 1 && f[0].goal.0 > 1.5, "inside the passage, it fits: {f:?}");
+        // a goal needs more room than passing: none in the passage, none farther than the
+        // approach distance from its end
+        assert_eq!(look(0.45), vec![]);
     }
 
     #[test]

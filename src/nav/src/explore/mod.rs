@@ -7,6 +7,7 @@ mod frontier;
 pub use frontier::{drivable, driving_distances, frontiers, Frontier, Reach};
 
 use crate::geometry::Pose2D;
+use crate::time::exceeded;
 use considerate_map::OccupancyGrid;
 
 /// The explorer's parameters (the explore node's private parameters of the same names).
@@ -16,6 +17,8 @@ pub struct ExploreParams {
     pub robot_radius: f64,
     /// a frontier is looked at from at most this far (metres)
     pub approach: f64,
+    /// a goal's clearance from occupied cells (metres): more than the robot needs to pass
+    pub goal_clearance: f64,
     /// frontier clusters smaller than this (metres of frontier) are ignored
     pub min_frontier: f64,
     /// a goal within this distance of a failed or already reached one is not tried again
@@ -29,6 +32,10 @@ pub struct ExploreParams {
     /// exploring is over only when a map made after the last goal ended shows no frontier,
     /// or when no new map came for this long (s): the robot stopped, so did the map
     pub map_patience: f64,
+    /// a goal the robot has come no closer to for this long (s) is given up, as if it had
+    /// failed (explore_lite's name): move_base may keep trying a goal it cannot reach
+    /// (a frontier seen through a gap too narrow to drive), and exploring must end
+    pub progress_timeout: f64,
 }
 
 impl Default for ExploreParams {
@@ -36,11 +43,13 @@ impl Default for ExploreParams {
         ExploreParams {
             robot_radius: 0.335,
             approach: 0.6,
+            goal_clearance: 0.45,
             min_frontier: 0.4,
             revisit_radius: 0.3,
             return_attempts: 3,
             look_around: true,
             map_patience: 10.0,
+            progress_timeout: 30.0,
         }
     }
 }
@@ -52,6 +61,8 @@ pub enum Command {
     Goal(Pose2D),
     /// keep driving to the current goal
     Continue,
+    /// stop driving to the current goal (given up, and no other goal replaces it yet)
+    Cancel,
     /// exploring is over and the robot is back at the start (or gave up getting there)
     Finished(Summary),
 }
@@ -95,6 +106,17 @@ pub struct Explorer {
     failed: usize,
     /// when the last goal ended (s)
     last_goal_end: f64,
+    /// the current goal's progress: the robot's nearest distance to it so far and when
+    progress: Option<Progress>,
+}
+
+/// Closer than this counts as progress towards a goal (metres).
+const PROGRESS_STEP: f64 = 0.1;
+
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct Progress {
+    nearest: f64,
+    since: f64,
 }
 
 fn near(a: (f64, f64), b: (f64, f64), r: f64) -> bool {
@@ -115,6 +137,7 @@ impl Explorer {
             goals: 0,
             failed: 0,
             last_goal_end: f64::NEG_INFINITY,
+            progress: None,
         }
     }
 
@@ -131,6 +154,7 @@ impl Explorer {
         Reach {
             radius: self.params.robot_radius,
             approach: self.params.approach,
+            goal_clearance: self.params.goal_clearance,
             min_size: (self.params.min_frontier / grid.resolution).ceil().max(1.0) as usize,
         }
     }
@@ -180,13 +204,19 @@ impl Explorer {
                 let still_open = |g: &Pose2D| {
                     open.iter().any(|f| f.cells.iter().any(|&c| near(c, (g.x, g.y), reach)))
                 };
+                if let Some(g) = goal {
+                    if self.stalled(g, robot, now) {
+                        // given up like a failed goal; the next frontier's goal replaces it
+                        return self.give_up(grid, map_stamp, robot, now);
+                    }
+                }
                 let next = open.first().map(|f| Self::goal_for(f, robot));
                 match (goal, next) {
                     (Some(g), Some(_)) if still_open(&g) => Command::Continue,
                     (_, Some(n)) => {
                         self.goals += 1;
                         self.phase = Phase::Exploring { goal: Some(n) };
-                        Command::Goal(n)
+                        self.drive_to(n, robot, now)
                     }
                     // a goal is still being driven to, or the map may not show yet what
                     // was seen at the end of the last one
@@ -199,16 +229,20 @@ impl Explorer {
                     }
                     (None, None) => {
                         self.phase = Phase::Returning { attempts: 1, active: true };
-                        Command::Goal(start)
+                        self.drive_to(start, robot, now)
                     }
                 }
             }
             Phase::Returning { attempts, active } => {
+                if active && self.stalled(start, robot, now) {
+                    // an attempt that gets no closer counts as failed; the next one replaces it
+                    return self.give_up(grid, map_stamp, robot, now);
+                }
                 if active {
                     Command::Continue
                 } else if attempts < self.params.return_attempts {
                     self.phase = Phase::Returning { attempts: attempts + 1, active: true };
-                    Command::Goal(start)
+                    self.drive_to(start, robot, now)
                 } else {
                     self.finish(false)
                 }
@@ -217,10 +251,41 @@ impl Explorer {
         }
     }
 
+    /// Command `goal`; its progress is timed from now.
+    fn drive_to(&mut self, goal: Pose2D, robot: Pose2D, now: f64) -> Command {
+        let nearest = (goal.x - robot.x).hypot(goal.y - robot.y);
+        self.progress = Some(Progress { nearest, since: now });
+        Command::Goal(goal)
+    }
+
+    /// The current goal counted as failed; what to do instead.
+    fn give_up(&mut self, grid: &OccupancyGrid, stamp: f64, robot: Pose2D, now: f64) -> Command {
+        self.goal_done(false, now);
+        match self.update(grid, stamp, robot, now) {
+            Command::Continue => Command::Cancel,
+            c => c,
+        }
+    }
+
+    /// Whether the robot has come no closer to `goal` for `progress_timeout` by `now`.
+    fn stalled(&mut self, goal: Pose2D, robot: Pose2D, now: f64) -> bool {
+        let d = (goal.x - robot.x).hypot(goal.y - robot.y);
+        match self.progress {
+            Some(p) if d > p.nearest - PROGRESS_STEP => {
+                exceeded(now - p.since, self.params.progress_timeout)
+            }
+            _ => {
+                self.progress = Some(Progress { nearest: d, since: now });
+                false
+            }
+        }
+    }
+
     /// The goal last commanded ended at `now` (s): reached (`true`) or not (aborted,
-    /// rejected, lost).
+    /// rejected, lost, or given up for want of progress).
     pub fn goal_done(&mut self, reached: bool, now: f64) {
         self.last_goal_end = now;
+        self.progress = None;
         match self.phase.clone() {
             Phase::LookingAround { left, .. } => {
                 self.phase = Phase::LookingAround { left, active: false };
@@ -335,6 +400,29 @@ mod tests {
         // no new map for map_patience: that frontier is spent, nothing else is left, return
         assert_eq!(e.update(&map, 0.0, home, 5.0), Command::Continue);
         assert_eq!(e.update(&map, 0.0, home, 11.5), Command::Goal(home));
+    }
+
+    #[test]
+    fn a_goal_without_progress_is_given_up() {
+        let mut e = Explorer::new(params());
+        let home = Pose2D::new(0.5, 0.8, 0.0);
+        let map = corridor(2.0);
+        let Command::Goal(_) = e.update(&map, 0.0, home, 0.0) else { panic!() };
+        // progress keeps it: 20 s to come 0.5 m closer, then 25 s more without
+        let closer = Pose2D::new(home.x + 0.5, home.y, 0.0);
+        assert_eq!(e.update(&map, 1.0, home, 1.0), Command::Continue);
+        assert_eq!(e.update(&map, 2.0, closer, 21.0), Command::Continue);
+        assert_eq!(e.update(&map, 3.0, closer, 46.0), Command::Continue);
+        // 30 s without coming closer: given up (no other frontier, so move_base is stopped)
+        assert_eq!(e.update(&map, 4.0, closer, 51.5), Command::Cancel);
+        // the frontier is spent: back to the start once the map has had its patience
+        assert_eq!(e.update(&map, 4.0, closer, 70.0), Command::Goal(home));
+        // a return that never gets closer is retried, then given up
+        assert_eq!(e.update(&map, 4.0, closer, 80.0), Command::Continue);
+        assert_eq!(e.update(&map, 4.0, closer, 111.0), Command::Goal(home));
+        assert_eq!(e.update(&map, 4.0, closer, 142.0), Command::Goal(home));
+        let Command::Finished(s) = e.update(&map, 4.0, closer, 173.0) else { panic!() };
+        assert_eq!(s, Summary { goals: 1, failed: 1, returned: false });
     }
 
     #[test]

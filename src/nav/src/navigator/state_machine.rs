@@ -397,6 +397,7 @@ impl Navigator {
         if let Some(rot) = self.rotation.as_mut() {
             if let Some(cmd) = rot.step(
                 pose,
+                now,
                 d.max_vel_theta,
                 d.min_vel_theta.max(0.4),
                 d.acc_lim_theta,
@@ -436,10 +437,11 @@ impl Navigator {
                 (Twist::ZERO, Some((index, b)))
             }
             RecoveryBehavior::Rotate => {
-                let mut rot = Rotation::start(pose);
+                let mut rot = Rotation::start(pose, now);
                 let cmd = rot
                     .step(
                         pose,
+                        now,
                         d.max_vel_theta,
                         d.min_vel_theta.max(0.4),
                         d.acc_lim_theta,
@@ -510,6 +512,23 @@ mod tests {
             ),
             s => panic!("{s:?}"),
         }
+    }
+
+    #[test]
+    fn a_robot_that_cannot_turn_still_gets_an_abort() {
+        // the collision monitor (or a held base) keeps the robot from turning: the rotate
+        // recoveries end anyway, and the goal is aborted instead of waiting for ever
+        let mut nav = Navigator::new(NavParams::pepper(), &map());
+        let pose = Pose2D::new(1.0, 2.0, 0.0);
+        nav.set_goal(Pose2D::new(4.5, 2.0, 0.0), 0.0).unwrap();
+        let mut t = 0.0;
+        while nav.status() == &GoalStatus::Active && t < 100.0 {
+            t += 0.1;
+            nav.step(t, &pose, &Twist::ZERO);
+        }
+        assert!(matches!(nav.status(), GoalStatus::Aborted(_)), "{:?} at {t}", nav.status());
+        assert_eq!(nav.recoveries_run().len(), 4);
+        assert!(t < 20.0, "{t}");
     }
 
     #[test]

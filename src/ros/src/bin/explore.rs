@@ -9,8 +9,10 @@
 //! (`~global_frame` -> `~odom_frame` from SLAM, `~odom_frame` -> `~robot_base_frame` from the
 //! robot); sends goals on the `move_base` action. Parameters (explore_lite's names where it
 //! has them): `~planner_frequency` (Hz, 1.0), `~robot_radius` (0.335 m), `~approach` (0.6 m),
+//! `~goal_clearance` (0.45 m),
 //! `~min_frontier` (0.4 m), `~revisit_radius` (0.3 m), `~return_attempts` (3), `~look_around`
-//! (true: a full turn on the spot first), `~map_patience` (10 s), `~map_file`.
+//! (true: a full turn on the spot first), `~map_patience` (10 s), `~progress_timeout` (30 s:
+//! a goal the robot comes no closer to is given up), `~map_file`.
 use considerate_map::mapsave::{save_map, FREE, OCCUPIED};
 use considerate_map::OccupancyGrid;
 use considerate_nav::explore::{Command, ExploreParams, Explorer};
@@ -36,11 +38,13 @@ fn params() -> ExploreParams {
     ExploreParams {
         robot_radius: param_f64("~robot_radius", d.robot_radius),
         approach: param_f64("~approach", d.approach),
+        goal_clearance: param_f64("~goal_clearance", d.goal_clearance),
         min_frontier: param_f64("~min_frontier", d.min_frontier),
         revisit_radius: param_f64("~revisit_radius", d.revisit_radius),
         return_attempts: param("~return_attempts", d.return_attempts),
         look_around: param("~look_around", d.look_around),
         map_patience: param_f64("~map_patience", d.map_patience),
+        progress_timeout: param_f64("~progress_timeout", d.progress_timeout),
     }
 }
 
@@ -112,11 +116,16 @@ fn main() {
         let Some((grid, stamp, robot)) = snapshot(&inputs) else { continue };
         match explorer.update(&grid, stamp, robot, sec(&rosrust::now())) {
             Command::Continue => {}
+            Command::Cancel => {
+                client.cancel();
+                rosrust::ros_warn!("explore: goal given up, no progress for ~progress_timeout");
+            }
             Command::Goal(g) => {
                 client.send("map", g.x, g.y, g.theta);
                 rosrust::ros_info!("explore: goal ({:.2}, {:.2})", g.x, g.y);
             }
             Command::Finished(summary) => {
+                client.cancel();
                 finish(&grid, &map_file, &summary);
                 return;
             }
