@@ -61,11 +61,14 @@ class Tour(unittest.TestCase):
             px, py, _ = nav.pose()
             err = math.hypot(px - bx, py - by)
             times.append(secs)
-            rospy.loginfo("nav_tour: %d -> %d (%s): state %s in %.1f s, %.2f m off, at (%.9f, %.9f)%s", a, b, name, state,
-                          secs, err, px, py, " " + text if text else "")
+            # the localizer's error there: a failed goal says whether it was lost
+            loc = math.hypot(nav.amcl[0] - px, nav.amcl[1] - py) if nav.amcl else float("nan")
+            rospy.loginfo("nav_tour: %d -> %d (%s): state %s in %.1f s, %.2f m off, at (%.9f, %.9f), "
+                          "localization %.3f m off%s", a, b, name, state, secs, err, px, py, loc,
+                          " " + text if text else "")
             if state != GoalStatus.SUCCEEDED or err > 0.25 or len(nav.collisions) != before:
-                failures.append("%d->%d: state %s '%s', %.2f m off, %d collisions" %
-                                (a, b, state, text, err, len(nav.collisions) - before))
+                failures.append("%d->%d: state %s '%s', %.2f m off, localization %.3f m off, %d collisions" %
+                                (a, b, state, text, err, loc, len(nav.collisions) - before))
         rospy.loginfo("nav_tour: %d goals, %d failed, time to goal mean %.1f s max %.1f s (simulated)",
                       len(legs), len(failures), sum(times) / len(times), max(times))
         status = nav.sim_status(newer_than=rospy.get_time())

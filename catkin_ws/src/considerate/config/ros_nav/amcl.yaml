@@ -19,10 +19,16 @@ min_particles: 100
 max_particles: 10000
 kld_err: 0.01
 kld_z: 0.99
-update_min_d: 0.2                 # m of travel between filter updates
-update_min_a: 0.2                 # rad; amcl's pi/6 (ours) let the heading drift 0.4 rad while
+update_min_d: 0.1                 # m of travel between filter updates (ours: 0.1); with
+                                  # amcl's 0.2 amcl came out of the alley into the office door 0.2 m
+                                  # off along the corridor, its footprint in the door jamb: DWA
+                                  # had no valid command, the robot never moved again, and amcl,
+                                  # which updates only on motion, never corrected (nav_tour_ros,
+                                  # 1 run in 3 beside stress-ng)
+update_min_a: 0.1                 # rad; amcl's pi/6 (ours) let the heading drift 0.4 rad while
                                   # Pepper turned on the spot: with 31 usable beams a late update
-                                  # could not pull it back
+                                  # could not pull it back (0.2 held it, ours; 0.1 measured with
+                                  # update_min_d 0.1: 3 of 3 tours beside stress-ng)
 resample_interval: 1              # ours: 2
 recovery_alpha_slow: 0.001        # random particles when the fit drops (kidnap recovery);
 recovery_alpha_fast: 0.1          # amcl's default 0 disables it, ours has it on
