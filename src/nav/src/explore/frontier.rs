@@ -72,14 +72,8 @@ fn free_or_hole(grid: &OccupancyGrid) -> Vec<bool> {
         .collect()
 }
 
-/// Drivable cells: free (or holes in free space) and farther than `radius` from every
-/// occupied cell.
-pub fn drivable(grid: &OccupancyGrid, radius: f64) -> Vec<bool> {
-    free_clearance(grid).iter().map(|&c| c > radius).collect()
-}
-
 /// Each cell's distance to the nearest occupied cell (metres), 0 where it is not free for
-/// driving.
+/// driving (free or a hole in free space); drivable is more than the robot's radius.
 fn free_clearance(grid: &OccupancyGrid) -> Vec<f64> {
     let occupied: Vec<bool> = grid.data.iter().map(|&v| v > 0).collect();
     let clearance =

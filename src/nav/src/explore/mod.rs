@@ -4,7 +4,7 @@
 //! goals to move_base and reports their outcome here.
 mod frontier;
 
-pub use frontier::{drivable, driving_distances, frontiers, Frontier, Reach};
+pub use frontier::{driving_distances, frontiers, Frontier, Reach};
 
 use crate::geometry::Pose2D;
 use crate::time::exceeded;
@@ -253,8 +253,7 @@ impl Explorer {
 
     /// Command `goal`; its progress is timed from now.
     fn drive_to(&mut self, goal: Pose2D, robot: Pose2D, now: f64) -> Command {
-        let nearest = (goal.x - robot.x).hypot(goal.y - robot.y);
-        self.progress = Some(Progress { nearest, since: now });
+        self.progress = Some(Progress { nearest: goal.distance(&robot), since: now });
         Command::Goal(goal)
     }
 
@@ -269,7 +268,7 @@ impl Explorer {
 
     /// Whether the robot has come no closer to `goal` for `progress_timeout` by `now`.
     fn stalled(&mut self, goal: Pose2D, robot: Pose2D, now: f64) -> bool {
-        let d = (goal.x - robot.x).hypot(goal.y - robot.y);
+        let d = goal.distance(&robot);
         match self.progress {
             Some(p) if d > p.nearest - PROGRESS_STEP => {
                 exceeded(now - p.since, self.params.progress_timeout)

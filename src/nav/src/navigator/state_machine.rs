@@ -395,14 +395,7 @@ impl Navigator {
     ) -> (Twist, Option<(usize, RecoveryBehavior)>) {
         let d = &self.params.dwa;
         if let Some(rot) = self.rotation.as_mut() {
-            if let Some(cmd) = rot.step(
-                pose,
-                now,
-                d.max_vel_theta,
-                d.min_vel_theta.max(0.4),
-                d.acc_lim_theta,
-                d.yaw_goal_tolerance,
-            ) {
+            if let Some(cmd) = turn(rot, d, pose, now) {
                 return (cmd, None);
             }
             self.rotation = None;
@@ -438,16 +431,7 @@ impl Navigator {
             }
             RecoveryBehavior::Rotate => {
                 let mut rot = Rotation::start(pose, now);
-                let cmd = rot
-                    .step(
-                        pose,
-                        now,
-                        d.max_vel_theta,
-                        d.min_vel_theta.max(0.4),
-                        d.acc_lim_theta,
-                        d.yaw_goal_tolerance,
-                    )
-                    .unwrap_or(Twist::ZERO);
+                let cmd = turn(&mut rot, d, pose, now).unwrap_or(Twist::ZERO);
                 self.rotation = Some(rot);
                 (cmd, Some((index, b)))
             }
@@ -467,6 +451,13 @@ impl Navigator {
         self.goal = None;
         self.rotation = None;
     }
+}
+
+/// The rotate recovery's command within the local planner's turn limits (never slower than
+/// 0.4 rad/s), or None once the turn is over.
+fn turn(rot: &mut Rotation, d: &crate::dwa::DwaParams, pose: &Pose2D, now: f64) -> Option<Twist> {
+    let min_vel_theta = d.min_vel_theta.max(0.4);
+    rot.step(pose, now, d.max_vel_theta, min_vel_theta, d.acc_lim_theta, d.yaw_goal_tolerance)
 }
 
 #[cfg(test)]
