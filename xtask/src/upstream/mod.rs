@@ -246,5 +246,6 @@ mod tests {
         let root = paths::repo_root();
         let p = patches(&root).unwrap();
         assert!(p.iter().any(|(f, _)| f == "slam_gmapping"), "{p:?}");
+        assert!(p.iter().any(|(f, _)| f == "navigation"), "{p:?}");
     }
 }
