@@ -32,7 +32,8 @@ transform_publish_period: 0.05
 # loop (the graph is optimised and the map rebuilt from the moved scans).
 # Off in the launch files for now: one new_home.test run had the loop-closed map turned 2.5 deg
 # against the start pose (anchored agreement 0.88 < 0.90, aligned 0.99); bench/slam_bench.py
-# measures it with _loopClosure:=true.
+# measures it with _loopClosure:=true. Three more runs with it on (the node logs each closure):
+# anchored 0.954 (turned 1 deg) and 0.989, and one that stuck in the flat's 0.70 m door.
 loopClosure: false
 loopSearchRadius: 1.5             # m
 loopMinPath: 5.0                  # m

@@ -394,4 +394,35 @@ mod tests {
         let end = t.poses.last().unwrap();
         assert!(c.interpolated_distance(end.x, end.y) >= c.interpolated_distance(start.x, start.y));
     }
+
+    #[test]
+    fn a_robot_in_a_door_narrower_than_its_disc_gets_out_along_it() {
+        // a wall across the room with a 0.70 m door (14 free cells); the map, one cell off,
+        // has put the robot 0.30 m from the door's left jamb, inside its 0.335 m disc, facing
+        // 12 degrees off the door's axis (the new_home run that stood there for 200 s)
+        let g = OccupancyGrid::walled(120, 80, 0.05, [0.0, 0.0, 0.0], |x, y| {
+            y == 40 && !(53..67).contains(&x)
+        });
+        let c = Costmap::new(&g, CostmapParams::default());
+        let start = Pose2D::new(2.625 + 0.30, 2.025, -std::f64::consts::FRAC_PI_2 + 0.21);
+        let d0 = c.interpolated_distance(start.x, start.y);
+        assert!(d0 < c.params().robot_radius, "{d0}");
+        let goal = Pose2D::new(3.0, 3.2, std::f64::consts::FRAC_PI_2);
+        let plan = make_plan(&c, &PlannerParams::default(), &start, &goal).unwrap();
+        let mut lp = LocalPlanner::new(DwaParams::default());
+        lp.set_plan(plan.poses);
+        let (mut pose, mut vel) = (start, Twist::ZERO);
+        let mut closest = d0;
+        for _ in 0..600 {
+            if lp.is_goal_reached(&pose, &vel) {
+                break;
+            }
+            let cmd = lp.compute_velocity(&c, &pose, &vel).expect("a way out");
+            vel = cmd;
+            pose = integrate(&pose, &vel, 0.1);
+            closest = closest.min(c.interpolated_distance(pose.x, pose.y));
+        }
+        assert!(lp.is_goal_reached(&pose, &vel), "stopped at {pose:?}");
+        assert!(closest >= d0 - 1e-6, "came closer to the jamb: {closest} < {d0}");
+    }
 }

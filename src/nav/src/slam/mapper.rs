@@ -123,6 +123,19 @@ impl SlamParams {
     }
 }
 
+/// One loop closed: the old node, the new one, how well the scan fitted the old visit and
+/// how far the match moved the new node (what the slam node logs, to find a bad edge).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct LoopClosure {
+    pub old: usize,
+    pub new: usize,
+    /// metres driven between the two visits
+    pub path_between: f64,
+    pub inliers: f64,
+    /// the matched pose seen from the front end's estimate
+    pub correction: Pose2D,
+}
+
 /// What one processed scan did.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Update {
@@ -154,7 +167,7 @@ pub struct Mapper {
     node_path: Vec<f64>,
     /// the front end's path so far (m), and the loops closed
     path: f64,
-    loops_closed: usize,
+    loops: Vec<LoopClosure>,
     /// odometry motion since the last update (for the prior's width)
     travelled: (f64, f64),
 }
@@ -177,7 +190,7 @@ impl Mapper {
             node_kf: Vec::new(),
             node_path: Vec::new(),
             path: 0.0,
-            loops_closed: 0,
+            loops: Vec::new(),
             travelled: (0.0, 0.0),
         }
     }
@@ -213,7 +226,12 @@ impl Mapper {
 
     /// Loops closed so far (each one an edge of the graph).
     pub fn loops_closed(&self) -> usize {
-        self.loops_closed
+        self.loops.len()
+    }
+
+    /// Every loop closed so far, oldest first.
+    pub fn loops(&self) -> &[LoopClosure] {
+        &self.loops
     }
 
     /// A scan stamped `t` with the odometry `odom` at that stamp. None: the robot has not moved
@@ -347,8 +365,14 @@ impl Mapper {
             sigma_xy: 0.03,
             sigma_theta: 0.01,
         });
-        self.loops_closed += 1;
         let off = pj.relative(&m.pose);
+        self.loops.push(LoopClosure {
+            old: i,
+            new: j,
+            path_between: self.node_path[j] - self.node_path[i],
+            inliers: m.inliers,
+            correction: off,
+        });
         if off.x.hypot(off.y) > 0.02 || normalize_angle(off.theta).abs() > 0.005 {
             self.graph.optimize(10);
             self.apply_graph();

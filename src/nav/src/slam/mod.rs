@@ -12,5 +12,5 @@ pub mod pose_graph;
 pub mod slam_node;
 
 pub use log_odds::LogOddsGrid;
-pub use mapper::{Mapper, SlamParams, Update};
+pub use mapper::{LoopClosure, Mapper, SlamParams, Update};
 pub use slam_node::{SlamNode, SlamOutput};

@@ -12,7 +12,7 @@ use crate::odom_history::OdomHistory;
 use crate::scan::LaserScan;
 use crate::time;
 
-use super::mapper::{Mapper, SlamParams};
+use super::mapper::{LoopClosure, Mapper, SlamParams};
 
 /// A scan waits this long (s, of stamps) for its odometry, then is dropped.
 const ODOM_WAIT: f64 = 0.5;
@@ -23,6 +23,8 @@ const ODOM_TOLERANCE: f64 = 0.03;
 pub enum SlamOutput {
     /// a scan was dropped: its odometry never came (the text says when)
     Warn(String),
+    /// a loop was closed (the text says which and by how much)
+    Info(String),
 }
 
 #[derive(Debug)]
@@ -90,8 +92,12 @@ impl SlamNode {
             let (stamp, scan) = self.pending.pop_front().expect("front exists");
             match self.odom.at(stamp, ODOM_TOLERANCE) {
                 Some(odom) => {
+                    let loops = self.mapper.loops_closed();
                     if self.mapper.add_scan(stamp, odom, &scan).is_some() {
                         self.changed = true;
+                    }
+                    for l in &self.mapper.loops()[loops..] {
+                        out.push(SlamOutput::Info(describe(l)));
                     }
                 }
                 None => out.push(SlamOutput::Warn(format!(
@@ -131,6 +137,21 @@ impl SlamNode {
     }
 }
 
+/// One line per loop closed, for the log.
+fn describe(l: &LoopClosure) -> String {
+    let c = &l.correction;
+    format!(
+        "slam: loop closed: node {} back at node {} after {:.1} m, {:.0} % of the beams on \
+         its walls, moved {:.3} m {:.2} deg",
+        l.new,
+        l.old,
+        l.path_between,
+        100.0 * l.inliers,
+        c.x.hypot(c.y),
+        c.theta.to_degrees()
+    )
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -143,6 +164,22 @@ mod tests {
             range_max: 3.0,
             ranges: vec![1.5; 21],
         }
+    }
+
+    #[test]
+    fn a_loop_closure_is_logged_with_what_finds_a_bad_edge() {
+        let l = LoopClosure {
+            old: 3,
+            new: 40,
+            path_between: 12.34,
+            inliers: 0.876,
+            correction: Pose2D::new(0.03, -0.04, 0.5f64.to_radians()),
+        };
+        assert_eq!(
+            describe(&l),
+            "slam: loop closed: node 40 back at node 3 after 12.3 m, 88 % of the beams on its \
+             walls, moved 0.050 m 0.50 deg"
+        );
     }
 
     #[test]

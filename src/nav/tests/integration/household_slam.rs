@@ -6,7 +6,7 @@ use crate::common::{self, node};
 use considerate_map::OccupancyGrid;
 use considerate_nav::closed_loop::{ClosedLoop, LoopConfig, ROOM_TOUR};
 use considerate_nav::navigator::GoalStatus;
-use considerate_nav::slam::{Mapper, SlamParams};
+use considerate_nav::slam::{LoopClosure, Mapper, SlamParams};
 use considerate_nav::Pose2D;
 
 /// Of the SLAM map's known cells, the share whose state agrees with the true map (occupied:
@@ -44,7 +44,7 @@ struct Tour {
     odom_err: Vec<f64>,
     agreement: f64,
     keyframes: usize,
-    loops: usize,
+    loops: Vec<LoopClosure>,
 }
 
 fn tour(params: SlamParams) -> Tour {
@@ -73,7 +73,7 @@ fn tour(params: SlamParams) -> Tour {
     Tour {
         agreement: agreement(&mapper.grid().to_occupancy(), common::grid(), &anchor),
         keyframes: mapper.keyframes().len(),
-        loops: mapper.loops_closed(),
+        loops: mapper.loops().to_vec(),
         slam_err,
         odom_err,
     }
@@ -101,7 +101,7 @@ fn maps_the_household_closer_to_the_truth_than_odometry() {
             max(&t.odom_err),
             t.agreement,
             t.keyframes,
-            t.loops
+            t.loops.len()
         );
     }
     let t = &with;
@@ -115,6 +115,14 @@ fn maps_the_household_closer_to_the_truth_than_odometry() {
     assert!(t.agreement > 0.95, "agreement {}", t.agreement);
     // the tour comes back through the alley and the living room: loops are closed, and the
     // map they rebuild agrees with the truth better than the front end's alone
-    assert!(t.loops > 0 && without.loops == 0);
+    assert!(!t.loops.is_empty() && without.loops.is_empty());
+    // each closure as the slam node logs it: an old visit, a tight fit, a small correction
+    let lp = SlamParams::default().loops;
+    for l in &t.loops {
+        assert!(l.old < l.new && l.path_between >= lp.min_path, "{l:?}");
+        assert!(l.inliers >= lp.inlier_share, "{l:?}");
+        let c = &l.correction;
+        assert!(c.x.hypot(c.y) < lp.linear_window && c.theta.abs() < lp.angular_window, "{l:?}");
+    }
     assert!(t.agreement >= without.agreement, "{} vs {}", t.agreement, without.agreement);
 }

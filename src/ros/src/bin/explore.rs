@@ -109,6 +109,9 @@ fn main() {
             continue;
         }
         while let Some(event) = client.poll() {
+            if let GoalEvent::Failed(why) = &event {
+                rosrust::ros_warn!("explore: goal not reached: {why}");
+            }
             if event != GoalEvent::Cancelled {
                 explorer.goal_done(event == GoalEvent::Succeeded, sec(&rosrust::now()));
             }

@@ -22,11 +22,14 @@ use considerate_ros::ros_rate::Rate;
 use rosrust_msg::{nav_msgs, sensor_msgs, std_msgs, tf2_msgs};
 use std::sync::{Arc, Mutex};
 
-fn warn(out: Vec<SlamOutput>) {
+fn report(out: Vec<SlamOutput>) {
     for o in out {
         match o {
             SlamOutput::Warn(w) => {
                 rosrust::ros_warn!("{w}");
+            }
+            SlamOutput::Info(i) => {
+                rosrust::ros_info!("{i}");
             }
         }
     }
@@ -77,13 +80,13 @@ fn main() {
 
     let st = state.clone();
     let odometry = planar_transforms(&odom_frame, &base_frame, move |pose, stamp| {
-        warn(lock(&st).odom(stamp, pose));
+        report(lock(&st).odom(stamp, pose));
     });
     let _tf_sub = lp.subscribe("/tf", 1000, odometry).unwrap_or_else(|e| fail(e));
     let st = state.clone();
     let _scan_sub = lp
         .subscribe("scan", 10, move |m: sensor_msgs::LaserScan| {
-            warn(lock(&st).scan(sec(&m.header.stamp), nav_scan(&m)));
+            report(lock(&st).scan(sec(&m.header.stamp), nav_scan(&m)));
         })
         .unwrap_or_else(|e| fail(e));
     let pubs = Pubs {
