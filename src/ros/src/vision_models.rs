@@ -23,7 +23,7 @@ impl Models {
     pub fn new(s: &Settings) -> Models {
         Models {
             dir: s.model_dir.clone(),
-            options: Options { threads: s.threads },
+            options: Options { threads: s.threads, people: s.people_model },
             config: s.config.clone(),
             perception: None,
             retry: ModelRetry::default(),
@@ -42,15 +42,16 @@ impl Models {
         match Networks::load(&self.dir, &self.options) {
             Ok(networks) => {
                 rosrust::ros_info!(
-                    "vision_perception: models loaded from {} (sha256 verified)",
-                    self.dir.display()
+                    "vision_perception: models loaded from {} (sha256 verified; people model {})",
+                    self.dir.display(),
+                    self.options.people.name()
                 );
-                self.perception = Some(Perception {
+                self.perception = Some(Perception::new(
                     networks,
-                    table: k.table.clone(),
-                    rooms: k.rooms.clone(),
-                    config: self.config.clone(),
-                });
+                    k.table.clone(),
+                    k.rooms.clone(),
+                    self.config.clone(),
+                ));
                 self.retry.loaded();
             }
             Err(e) => {

@@ -131,7 +131,7 @@ pub fn status_msg(r: &Report, stamp: rosrust::Time) -> VisionStatus {
         detect_ms: t.detect_ms as f32,
         keypoints_ms: t.keypoints_ms as f32,
         heuristics_ms: t.heuristics_ms as f32,
-        total_ms: t.total_ms() as f32,
+        total_ms: r.total_ms as f32,
     }
 }
 

@@ -10,6 +10,7 @@ use considerate_vision::frame_sync::SyncPolicy;
 use considerate_vision::models;
 use considerate_vision::pipeline::Config;
 use considerate_vision::rooms::Rooms;
+use considerate_vision::runtime::PeopleModel;
 use considerate_vision::selfgen::Policy;
 
 use crate::error::{Error, Result};
@@ -21,6 +22,8 @@ pub struct Settings {
     pub model_dir: PathBuf,
     /// ONNX Runtime threads per network.
     pub threads: usize,
+    /// ~people_model: movenet_multipose (default) or yolo_movenet
+    pub people_model: PeopleModel,
     pub sync: SyncPolicy,
     pub map_frame: String,
     pub publish_image: bool,
@@ -69,6 +72,10 @@ fn config() -> Config {
     let mut c = Config::default();
     c.identity_threshold = param_f64("~identity_threshold", c.identity_threshold);
     c.person_confidence = param_f64("~person_confidence", c.person_confidence as f64) as f32;
+    c.multipose_confidence =
+        param_f64("~multipose_confidence", c.multipose_confidence as f64) as f32;
+    c.object_every = param("~object_every", c.object_every as i32).max(1) as usize;
+    c.object_change = param_f64("~object_change", c.object_change as f64) as f32;
     c.thresholds.confidence = param_f64("~confidence", c.thresholds.confidence as f64) as f32;
     c.thresholds.nms_iou = param_f64("~nms_iou", c.thresholds.nms_iou as f64) as f32;
     c.keypoint_score = param_f64("~keypoint_score", c.keypoint_score as f64) as f32;
@@ -95,9 +102,13 @@ impl Settings {
             param("~id_file", format!("{}/considerate/vision_next_id", ros_home()));
         let outbox_file =
             outbox_path(param("~outbox_file", None::<String>), &id_file, &ros_home(), "vision");
+        let people: String = param("~people_model", PeopleModel::default().name().to_string());
+        let people_model =
+            PeopleModel::parse(&people).map_err(|e| Error::param("~people_model", e))?;
         Ok(Settings {
             model_dir: path_param("~model_dir").unwrap_or_else(models::default_dir),
             threads: param("~threads", 2i32).max(1) as usize,
+            people_model,
             sync: SyncPolicy {
                 max_age: param_f64("~max_age", 1.0),
                 sync_slop: param_f64("~sync_slop", 0.15),

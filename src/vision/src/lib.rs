@@ -20,6 +20,8 @@ pub mod image;
 pub mod known_people;
 pub mod localize;
 pub mod models;
+pub mod multipose;
+pub mod object_rate;
 pub mod photo_eval;
 pub mod pipeline;
 pub mod pose;

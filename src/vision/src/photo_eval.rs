@@ -14,7 +14,7 @@ use crate::eval::*;
 use crate::files::load_yaml;
 use crate::models;
 use crate::pipeline::{Config, FrameResult, PersonResult};
-use crate::runtime::Networks;
+use crate::runtime::{Networks, PeopleModel};
 use crate::skeleton::Skeleton;
 use crate::stitch::Layout;
 
@@ -66,11 +66,21 @@ pub fn run(nets: &mut Networks, root: &Path, dir: &Path, png: Option<&Path>) -> 
                 ),
             ));
         }
-        let dets = nets.detect(&photo, &th)?;
-        let persons: Vec<&Detection> = dets
-            .iter()
-            .filter(|d| d.class_id == coco::PERSON && d.confidence >= config.person_confidence)
-            .collect();
+        let model = nets.people_model();
+        let seen = nets.see(
+            &photo,
+            &th,
+            config.person_threshold(model),
+            config.keypoint_score,
+            true,
+            &|_| {},
+        )?;
+        // the persons first, then the objects (a person under the threshold among them)
+        let n_persons = seen.persons.len();
+        let (mut dets, skeletons): (Vec<Detection>, Vec<Option<Skeleton>>) =
+            seen.persons.into_iter().unzip();
+        dets.extend(seen.objects.unwrap_or_default());
+        let persons: Vec<&Detection> = dets[..n_persons].iter().collect();
         let others: Vec<&Detection> = dets.iter().filter(|d| d.class_id != coco::PERSON).collect();
         let truth_p: Vec<_> =
             img.people.iter().map(|p| (bbox(&p.bbox), coco::PERSON, p.difficult)).collect();
@@ -86,9 +96,7 @@ pub fn run(nets: &mut Networks, root: &Path, dir: &Path, png: Option<&Path>) -> 
             let Some(di) = pm[k] else { continue };
             let d = persons[di];
             let own = dets.iter().position(|x| std::ptr::eq(x, d));
-            let s = nets
-                .skeleton(&photo, &d.bbox, config.keypoint_score)?
-                .unwrap_or_else(|| Skeleton::empty(1.0));
+            let s = skeletons[di].clone().unwrap_or_else(|| Skeleton::empty(1.0));
             let b = bbox(&p.bbox);
             let (ok10, n) = pck(&s, &p.keypoints, &b, 0.1);
             let (ok05, _) = pck(&s, &p.keypoints, &b, 0.05);
@@ -193,8 +201,19 @@ pub fn run(nets: &mut Networks, root: &Path, dir: &Path, png: Option<&Path>) -> 
     }
 
     let mut out = String::new();
-    let _ = writeln!(out, "# Visual perception on package-shipped photos\n");
-    let _ = writeln!(out, "`cargo run --release -p considerate_vision --bin vision_eval` on {} hand-labelled photos (catkin_ws/src/considerate/test/vision/ground_truth.yaml). YOLOv3-tiny at 416x416, confidence >= {}, NMS IoU {}; people count from confidence >= {}. Matching at IoU >= 0.5; \"difficult\" boxes neither count nor are missed.\n", gt.images.len(), th.confidence, th.nms_iou, config.person_confidence);
+    let people_by = match nets.people_model() {
+        PeopleModel::MultiPose => format!(
+            "people and keypoints from MoveNet MultiPose at {0}x{0} (person score >= {1}), objects from YOLOv3-tiny",
+            crate::multipose::INPUT,
+            config.multipose_confidence
+        ),
+        PeopleModel::YoloMoveNet => format!(
+            "people from YOLOv3-tiny (confidence >= {}), keypoints from MoveNet SinglePose on each",
+            config.person_confidence
+        ),
+    };
+    let _ = writeln!(out, "## People model `{}`\n", nets.people_model().name());
+    let _ = writeln!(out, "{} hand-labelled photos (catkin_ws/src/considerate/test/vision/ground_truth.yaml); {people_by}. YOLOv3-tiny at 416x416, confidence >= {}, NMS IoU {}. Matching at IoU >= 0.5; \"difficult\" boxes neither count nor are missed.\n", gt.images.len(), th.confidence, th.nms_iou);
     let _ = writeln!(out, "| figure | value |\n|---|---|");
     let _ = writeln!(
         out,
@@ -214,7 +233,11 @@ pub fn run(nets: &mut Networks, root: &Path, dir: &Path, png: Option<&Path>) -> 
         objects.fp,
         objects.fn_
     );
-    let _ = writeln!(out, "| keypoint PCK@0.1 (MoveNet on detected people) | {:.3} ({pck10} of {labelled} labelled points) |", pck10 as f64 / labelled.max(1) as f64);
+    let _ = writeln!(
+        out,
+        "| keypoint PCK@0.1 (on detected people) | {:.3} ({pck10} of {labelled} labelled points) |",
+        pck10 as f64 / labelled.max(1) as f64
+    );
     let _ = writeln!(out, "| keypoint PCK@0.05 | {:.3} |", pck05 as f64 / labelled.max(1) as f64);
     let _ = writeln!(
         out,

@@ -1,6 +1,8 @@
-//! One frame, end to end (Fig. 3-7): stitch, detect, skeletons, then for each
-//! person the location, identity and activity. Stage times are measured here so
-//! the node and the benchmark report the same figures.
+//! One frame, end to end (Fig. 3-7): stitch, people with their skeletons and the objects
+//! (`runtime::Networks::see`; with MultiPose the objects only when `object_rate` says the
+//! scene may have changed, the last ones kept in between), then for each person the location,
+//! identity and activity. Stage times are measured here so the node and the benchmark report
+//! the same figures.
 
 use std::time::Instant;
 
@@ -14,8 +16,9 @@ use crate::geometry::BBox;
 use crate::identify::{recall_all, shirt_colors, Identity, KnownShirt};
 use crate::image::RgbImage;
 use crate::localize::{locate_in_depth, DepthView, DepthWindow};
+use crate::object_rate::ObjectRate;
 use crate::rooms::{Place, Rooms};
-use crate::runtime::Networks;
+use crate::runtime::{Networks, PeopleModel};
 use crate::skeleton::Skeleton;
 use crate::stitch::{stitch, Layout};
 
@@ -24,6 +27,12 @@ pub struct Config {
     pub thresholds: Thresholds,
     /// Persons below this detector confidence get no skeleton and no result.
     pub person_confidence: f32,
+    /// The same for MoveNet MultiPose's person score (another scale than YOLO's).
+    pub multipose_confidence: f32,
+    /// With MultiPose: objects at least every this many frames, and on any frame whose
+    /// thumbnail changed by more than `object_change` grey levels (object_rate.rs).
+    pub object_every: usize,
+    pub object_change: f32,
     pub keypoint_score: f32,
     pub identity_threshold: f64,
     pub depth_window: DepthWindow,
@@ -38,6 +47,9 @@ impl Default for Config {
         Config {
             thresholds: Thresholds::default(),
             person_confidence: 0.25,
+            multipose_confidence: 0.2,
+            object_every: 5,
+            object_change: 6.0,
             keypoint_score: 0.2,
             identity_threshold: crate::identify::DEFAULT_THRESHOLD,
             depth_window: DepthWindow::default(),
@@ -73,6 +85,16 @@ impl StageTimes {
     }
 }
 
+impl Config {
+    /// The person threshold of the networks that find people.
+    pub fn person_threshold(&self, model: PeopleModel) -> f32 {
+        match model {
+            PeopleModel::MultiPose => self.multipose_confidence,
+            PeopleModel::YoloMoveNet => self.person_confidence,
+        }
+    }
+}
+
 #[derive(Debug, Clone)]
 pub struct FrameResult {
     pub image: RgbImage,
@@ -87,6 +109,9 @@ pub struct Perception {
     pub table: AffordanceTable,
     pub rooms: Option<Rooms>,
     pub config: Config,
+    object_rate: ObjectRate,
+    /// the objects of the last object pass (MultiPose between passes)
+    objects: Vec<Detection>,
 }
 
 fn ms(t: Instant) -> f64 {
@@ -135,6 +160,16 @@ pub fn merge_across_seam(dets: &mut Vec<Detection>, layout: &Layout) {
 }
 
 impl Perception {
+    pub fn new(
+        networks: Networks,
+        table: AffordanceTable,
+        rooms: Option<Rooms>,
+        config: Config,
+    ) -> Perception {
+        let object_rate = ObjectRate::new(config.object_every, config.object_change);
+        Perception { networks, table, rooms, config, object_rate, objects: Vec::new() }
+    }
+
     /// `node_xy` gives graph node positions (for the nearest node of a room).
     pub fn process(
         &mut self,
@@ -149,27 +184,26 @@ impl Perception {
         let (image, layout) = stitch(top, bottom)?;
         times.stitch_ms = ms(t);
 
-        let t = Instant::now();
-        let mut detections = self.networks.detect(&image, &self.config.thresholds)?;
-        merge_across_seam(&mut detections, &layout);
-        times.detect_ms = ms(t);
-
-        let t = Instant::now();
-        let persons: Vec<usize> = (0..detections.len())
-            .filter(|&i| {
-                detections[i].class_id == coco::PERSON
-                    && detections[i].confidence >= self.config.person_confidence
-            })
-            .collect();
-        let mut skeletons = Vec::with_capacity(persons.len());
-        for &i in &persons {
-            skeletons.push(self.networks.skeleton(
-                &image,
-                &detections[i].bbox,
-                self.config.keypoint_score,
-            )?);
+        let model = self.networks.people_model();
+        let want_objects = self.object_rate.due(&image);
+        let seen = self.networks.see(
+            &image,
+            &self.config.thresholds,
+            self.config.person_threshold(model),
+            self.config.keypoint_score,
+            want_objects,
+            &|d| merge_across_seam(d, &layout),
+        )?;
+        times.detect_ms = seen.detect_ms;
+        times.keypoints_ms = seen.keypoints_ms;
+        if let Some(objects) = seen.objects {
+            self.objects = objects;
         }
-        times.keypoints_ms = ms(t);
+        // the persons first (PersonResult::detection indexes them), then the objects
+        let persons: Vec<usize> = (0..seen.persons.len()).collect();
+        let (mut detections, skeletons): (Vec<Detection>, Vec<Option<Skeleton>>) =
+            seen.persons.into_iter().unzip();
+        detections.extend(self.objects.iter().cloned());
 
         let t = Instant::now();
         let objects: Vec<SeenObject> = detections.iter().map(SeenObject::from).collect();

@@ -1,10 +1,13 @@
-//! The two networks in ONNX Runtime (through `ort`, library loaded at run time
-//! from the model folder: Debian ships no ONNX Runtime). One process holds one
-//! ONNX Runtime environment; a failed load can be retried once the files are
-//! fetched, so a node can keep running and try again.
+//! The networks in ONNX Runtime (through `ort`, library loaded at run time from the model
+//! folder: Debian ships no ONNX Runtime): YOLOv3-tiny for objects, and for people either
+//! MoveNet MultiPose (boxes and keypoints in one pass; the default) or YOLO's persons with
+//! MoveNet SinglePose on each (the set before). One process holds one ONNX Runtime
+//! environment; a failed load can be retried once the files are fetched, so a node can keep
+//! running and try again.
 
 use std::path::Path;
 use std::sync::Mutex;
+use std::time::Instant;
 
 use ort::environment::Environment;
 use ort::session::builder::GraphOptimizationLevel;
@@ -17,6 +20,7 @@ use crate::files::read_text;
 use crate::geometry::BBox;
 use crate::image::RgbImage;
 use crate::models::{self, verified};
+use crate::multipose;
 use crate::pose;
 use crate::skeleton::Skeleton;
 
@@ -38,21 +42,73 @@ fn environment(dir: &Path) -> Result<Environment> {
     Ok(e)
 }
 
+/// Which networks find people and their keypoints.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum PeopleModel {
+    /// MoveNet MultiPose Lightning: every person and their keypoints in one pass over the
+    /// frame; YOLO runs for the other objects only
+    #[default]
+    MultiPose,
+    /// YOLOv3-tiny's persons, then MoveNet SinglePose Lightning on each person's crop
+    YoloMoveNet,
+}
+
+impl PeopleModel {
+    pub const NAMES: [&'static str; 2] = ["movenet_multipose", "yolo_movenet"];
+
+    pub fn name(&self) -> &'static str {
+        match self {
+            PeopleModel::MultiPose => Self::NAMES[0],
+            PeopleModel::YoloMoveNet => Self::NAMES[1],
+        }
+    }
+
+    pub fn parse(s: &str) -> Result<PeopleModel> {
+        match s {
+            "movenet_multipose" => Ok(PeopleModel::MultiPose),
+            "yolo_movenet" => Ok(PeopleModel::YoloMoveNet),
+            _ => Err(Error::invalid(
+                "people_model",
+                format!("{s:?} is not one of {}", Self::NAMES.join(", ")),
+            )),
+        }
+    }
+}
+
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Options {
     /// Threads per network (intra-op); Pepper's head CPU has 4 cores.
     pub threads: usize,
+    pub people: PeopleModel,
 }
 
 impl Default for Options {
     fn default() -> Self {
-        Options { threads: 2 }
+        Options { threads: 2, people: PeopleModel::default() }
     }
 }
 
 pub struct Networks {
+    people: PeopleModel,
     detector: Session,
+    /// SinglePose (YoloMoveNet) or MultiPose, by `people`
     keypoints: Session,
+}
+
+/// What one look at a frame found.
+#[derive(Debug, Clone, Default)]
+pub struct Seen {
+    /// the persons, each with its skeleton (None: no keypoints above the score)
+    pub persons: Vec<(Detection, Option<Skeleton>)>,
+    /// the other objects, when the detector ran on this frame
+    pub objects: Option<Vec<Detection>>,
+    /// milliseconds in the object detector and in the people / keypoint networks
+    pub detect_ms: f64,
+    pub keypoints_ms: f64,
+}
+
+fn ms(t: Instant) -> f64 {
+    t.elapsed().as_secs_f64() * 1000.0
 }
 
 fn session(env: &Environment, path: &Path, o: &Options) -> Result<Session> {
@@ -72,9 +128,96 @@ impl Networks {
         let names = verified(dir, models::CLASS_NAMES)?;
         crate::coco::check_names(&names.display().to_string(), &read_text(&names)?)?;
         let det = verified(dir, models::DETECTOR)?;
-        let kp = verified(dir, models::KEYPOINTS)?;
+        let kp = verified(
+            dir,
+            match o.people {
+                PeopleModel::MultiPose => models::MULTIPOSE,
+                PeopleModel::YoloMoveNet => models::KEYPOINTS,
+            },
+        )?;
         let env = environment(dir)?;
-        Ok(Networks { detector: session(&env, &det, o)?, keypoints: session(&env, &kp, o)? })
+        Ok(Networks {
+            people: o.people,
+            detector: session(&env, &det, o)?,
+            keypoints: session(&env, &kp, o)?,
+        })
+    }
+
+    pub fn people_model(&self) -> PeopleModel {
+        self.people
+    }
+
+    /// People with skeletons, and the other objects when `objects` is asked for (always with
+    /// YoloMoveNet, whose detector pass is the one that finds the people). `merge` is applied to
+    /// the detector's boxes before any skeleton is made.
+    pub fn see(
+        &mut self,
+        img: &RgbImage,
+        th: &Thresholds,
+        min_person: f32,
+        min_keypoint: f32,
+        objects: bool,
+        merge: &dyn Fn(&mut Vec<Detection>),
+    ) -> Result<Seen> {
+        let mut seen = Seen::default();
+        match self.people {
+            PeopleModel::YoloMoveNet => {
+                let t = Instant::now();
+                let mut dets = self.detect(img, th)?;
+                merge(&mut dets);
+                seen.detect_ms = ms(t);
+                let t = Instant::now();
+                // a person below the threshold stays an object, as before MultiPose
+                let (persons, others): (Vec<Detection>, Vec<Detection>) = dets
+                    .into_iter()
+                    .partition(|d| d.class_id == crate::coco::PERSON && d.confidence >= min_person);
+                for d in persons {
+                    let s = self.skeleton(img, &d.bbox, min_keypoint)?;
+                    seen.persons.push((d, s));
+                }
+                seen.keypoints_ms = ms(t);
+                seen.objects = Some(others);
+            }
+            PeopleModel::MultiPose => {
+                if objects {
+                    let t = Instant::now();
+                    let mut dets = self.detect(img, th)?;
+                    merge(&mut dets);
+                    dets.retain(|d| d.class_id != crate::coco::PERSON);
+                    seen.detect_ms = ms(t);
+                    seen.objects = Some(dets);
+                }
+                let t = Instant::now();
+                // one centre per person: the feet YOLO sees twice across the cameras' seam
+                // are not a second person here, so nothing needs merging
+                let people = self.multipose(img, min_person, min_keypoint)?;
+                seen.persons = people.into_iter().map(|(d, s)| (d, Some(s))).collect();
+                seen.keypoints_ms = ms(t);
+            }
+        }
+        Ok(seen)
+    }
+
+    /// MoveNet MultiPose on the whole image.
+    fn multipose(
+        &mut self,
+        img: &RgbImage,
+        min_person: f32,
+        min_keypoint: f32,
+    ) -> Result<Vec<(Detection, Skeleton)>> {
+        let (input, scale) = multipose::input_tensor(img);
+        let t = Tensor::from_array(([1usize, multipose::INPUT, multipose::INPUT, 3], input))
+            .map_err(|e| Error::runtime("people input", e))?;
+        let out = self.keypoints.run(ort::inputs![t]).map_err(|e| Error::runtime("people", e))?;
+        let (shape, v) =
+            out[0].try_extract_tensor::<f32>().map_err(|e| Error::runtime("people output", e))?;
+        if shape.len() != 3 || shape[2] as usize != multipose::STRIDE {
+            return Err(Error::runtime(
+                "people output",
+                format!("shape {shape:?}, expected [1, 6, {}]", multipose::STRIDE),
+            ));
+        }
+        Ok(multipose::decode(v, scale, (img.width, img.height), min_person, min_keypoint))
     }
 
     /// YOLO on one image: boxes in its pixels after thresholds and NMS.
@@ -94,13 +237,19 @@ impl Networks {
         Ok(detector::decode(rows, &lb, img.width, img.height, th))
     }
 
-    /// MoveNet on one person box.
+    /// MoveNet SinglePose on one person box (YoloMoveNet only).
     pub fn skeleton(
         &mut self,
         img: &RgbImage,
         person: &BBox,
         min_score: f32,
     ) -> Result<Option<Skeleton>> {
+        if self.people != PeopleModel::YoloMoveNet {
+            return Err(Error::runtime(
+                "keypoints",
+                "SinglePose is not loaded (people model MultiPose)",
+            ));
+        }
         let crop = pose::crop_for(person);
         let t = Tensor::from_array((
             [1usize, pose::INPUT, pose::INPUT, 3],
@@ -113,5 +262,20 @@ impl Networks {
             .try_extract_tensor::<f32>()
             .map_err(|e| Error::runtime("keypoints output", e))?;
         Ok(pose::decode(v, &crop, min_score))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn people_models_by_name_and_a_bad_name_says_which_there_are() {
+        for m in [PeopleModel::MultiPose, PeopleModel::YoloMoveNet] {
+            assert_eq!(PeopleModel::parse(m.name()).unwrap(), m);
+        }
+        assert_eq!(PeopleModel::default(), PeopleModel::MultiPose);
+        let e = PeopleModel::parse("openpose").unwrap_err().to_string();
+        assert!(e.contains("openpose") && e.contains("movenet_multipose, yolo_movenet"), "{e}");
     }
 }

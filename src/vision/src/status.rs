@@ -22,8 +22,11 @@ pub struct Report {
     pub frames: u32,
     pub skipped: u32,
     pub fps: f32,
-    /// The last processed frame's stage times.
+    /// The last processed frame's stage times, except `detect_ms`: the last object pass's
+    /// (with MultiPose most frames have none; 0 before the first)
     pub times: StageTimes,
+    /// The last processed frame's total time, ms
+    pub total_ms: f64,
 }
 
 #[derive(Debug, Clone, Default)]
@@ -34,6 +37,7 @@ pub struct FrameStats {
     recent: VecDeque<f64>,
     last_reason: String,
     last_times: StageTimes,
+    last_detect_ms: f64,
 }
 
 impl FrameStats {
@@ -55,6 +59,9 @@ impl FrameStats {
         self.recent.push_back(now);
         self.last_reason.clear();
         self.last_times = times;
+        if times.detect_ms > 0.0 {
+            self.last_detect_ms = times.detect_ms;
+        }
     }
 
     /// A frame was skipped for `why`.
@@ -81,7 +88,8 @@ impl FrameStats {
             frames: self.frames,
             skipped: self.skipped,
             fps,
-            times: self.last_times,
+            times: StageTimes { detect_ms: self.last_detect_ms, ..self.last_times },
+            total_ms: self.last_times.total_ms(),
         }
     }
 }
@@ -162,6 +170,11 @@ mod tests {
         let r = s.report(13.0, &missing);
         assert_eq!((r.seeing, r.reason.as_str(), r.skipped), (false, "models missing", 2));
         assert_eq!(s.frames(), 6);
+        // a frame without an object pass reports the last pass's time, and its own total
+        let no_objects = StageTimes { keypoints_ms: 7.0, ..Default::default() };
+        s.processed(14.0, no_objects);
+        let r = s.report(14.0, &models);
+        assert_eq!((r.times.detect_ms, r.times.keypoints_ms, r.total_ms), (20.0, 7.0, 7.0));
     }
 
     #[test]

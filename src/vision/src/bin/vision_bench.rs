@@ -1,10 +1,17 @@
 //! Frames per second of the whole perception pipeline at Pepper's resolution:
 //! two 320x240 colour images (stitched to 320x480) plus a 320x240 depth image,
-//! through stitching, YOLOv3-tiny, MoveNet on every person and the
-//! heuristics. The frames are real photos (the evaluation images, or Debian's
-//! person.jpg) squeezed to Pepper's size.
+//! through stitching, people and keypoints, objects and the heuristics, for both
+//! people models one after the other in the same run (`yolo_movenet`: YOLOv3-tiny
+//! and MoveNet SinglePose on every person, every frame; `movenet_multipose`: one
+//! MultiPose pass, YOLO for objects when the scene changed or every 5th frame), and
+//! the ratio. The frames are real photos (the evaluation images, or Debian's
+//! person.jpg) squeezed to Pepper's size, each held for a few frames as a camera
+//! watching a scene sees it.
 //!
-//!   cargo run --release -p considerate_vision --bin vision_bench -- [--frames N] [--threads T] [IMAGE...]
+//!   cargo run --release -p considerate_vision --bin vision_bench -- [--frames N] [--threads T] [--hold H] [IMAGE...]
+//!
+//! `--hold H` (default 3): frames each photo is shown for; 1 makes every frame a new scene
+//! (the object detector then runs on every frame with either model).
 
 use std::path::{Path, PathBuf};
 use std::time::Instant;
@@ -15,20 +22,22 @@ use considerate_vision::image::{DepthImage, RgbImage};
 use considerate_vision::localize::{DepthView, Intrinsics};
 use considerate_vision::models;
 use considerate_vision::pipeline::{Config, Perception};
-use considerate_vision::runtime::{Networks, Options};
+use considerate_vision::runtime::{Networks, Options, PeopleModel};
 use nalgebra::Isometry3;
 
 fn main() {
     let mut frames = 60usize;
     let mut threads = 2usize;
+    let mut hold = 3usize;
     let mut images: Vec<PathBuf> = Vec::new();
     let mut args = std::env::args().skip(1);
     while let Some(a) = args.next() {
         match a.as_str() {
             "--frames" => frames = args.next().and_then(|v| v.parse().ok()).expect("--frames N"),
             "--threads" => threads = args.next().and_then(|v| v.parse().ok()).expect("--threads T"),
+            "--hold" => hold = args.next().and_then(|v| v.parse().ok()).expect("--hold H"),
             "-h" | "--help" => {
-                println!("vision_bench [--frames N] [--threads T] [IMAGE...]");
+                println!("vision_bench [--frames N] [--threads T] [--hold H] [IMAGE...]");
                 return;
             }
             _ => images.push(PathBuf::from(a)),
@@ -54,14 +63,33 @@ fn main() {
     let aff = Path::new(env!("CARGO_MANIFEST_DIR"))
         .join("../../catkin_ws/src/considerate/config/affordances.yaml");
     let table = AffordanceTable::load(&aff).unwrap_or_else(|e| panic!("{e}"));
+    let mut fps = Vec::new();
+    for people_model in [PeopleModel::YoloMoveNet, PeopleModel::MultiPose] {
+        fps.push(bench(people_model, threads, frames, hold.max(1), &pairs, &table));
+    }
+    println!(
+        "  ratio: {:.2} x the frame rate of yolo_movenet (the set before issue 17), same run, same frames",
+        fps[1] / fps[0]
+    );
+}
+
+/// One people model through the pipeline; its frames per second.
+fn bench(
+    people: PeopleModel,
+    threads: usize,
+    frames: usize,
+    hold: usize,
+    pairs: &[(RgbImage, RgbImage)],
+    table: &AffordanceTable,
+) -> f64 {
     let t = Instant::now();
-    let networks =
-        Networks::load(&models::default_dir(), &Options { threads }).unwrap_or_else(|e| {
+    let networks = Networks::load(&models::default_dir(), &Options { threads, people })
+        .unwrap_or_else(|e| {
             eprintln!("vision_bench: {e}");
             std::process::exit(2)
         });
     let load_ms = t.elapsed().as_secs_f64() * 1000.0;
-    let mut p = Perception { networks, table, rooms: None, config: Config::default() };
+    let mut p = Perception::new(networks, table.clone(), None, Config::default());
     let mut depth = DepthImage::new(320, 240);
     depth.data.iter_mut().for_each(|d| *d = 2.0);
     let k = Intrinsics::from_fov(320, 240, 57.2);
@@ -77,24 +105,27 @@ fn main() {
         p.process(a, b, Some(&view), &[], &|_| None).unwrap();
     }
     let mut sum = [0.0f64; 4];
-    let mut people = 0usize;
-    let mut objects = 0usize;
+    let (mut people_seen, mut objects, mut object_passes) = (0usize, 0usize, 0usize);
     let t = Instant::now();
     for i in 0..frames {
-        let (a, b) = &pairs[i % pairs.len()];
+        // each photo held for `hold` frames: a camera watching a scene, not a slide show
+        let (a, b) = &pairs[(i / hold) % pairs.len()];
         let r = p.process(a, b, Some(&view), &[], &|_| None).unwrap();
         sum[0] += r.times.stitch_ms;
         sum[1] += r.times.detect_ms;
         sum[2] += r.times.keypoints_ms;
         sum[3] += r.times.heuristics_ms;
-        people += r.people.len();
+        object_passes += (r.times.detect_ms > 0.0) as usize;
+        people_seen += r.people.len();
         objects += r.detections.len();
     }
     let wall = t.elapsed().as_secs_f64();
     let n = frames as f64;
-    println!("vision_bench: {frames} frames of 2 x 320x240 colour + 320x240 depth from {} photo(s), {threads} ONNX Runtime threads", pairs.len());
+    let fps = n / wall;
+    println!("vision_bench `{}`: {frames} frames of 2 x 320x240 colour + 320x240 depth from {} photo(s), each held {hold} frames, {threads} ONNX Runtime threads", people.name(), pairs.len());
     println!("  model load + sha256 check: {load_ms:.0} ms");
-    println!("  per frame: stitch {:.2} ms | detect (YOLOv3-tiny 416) {:.1} ms | keypoints (MoveNet x {:.1} people) {:.1} ms | heuristics {:.2} ms", sum[0] / n, sum[1] / n, people as f64 / n, sum[2] / n, sum[3] / n);
+    println!("  per frame: stitch {:.2} ms | objects (YOLOv3-tiny 416, on {:.0} % of frames) {:.1} ms | people + keypoints ({:.1} people) {:.1} ms | heuristics {:.2} ms", sum[0] / n, 100.0 * object_passes as f64 / n, sum[1] / n, people_seen as f64 / n, sum[2] / n, sum[3] / n);
     println!("  detections per frame: {:.1}", objects as f64 / n);
-    println!("  throughput: {:.2} fps ({:.1} ms per frame; target >= 5 fps, Pepper's cameras ran at 4 fps in the thesis)", n / wall, wall * 1000.0 / n);
+    println!("  throughput: {fps:.2} fps ({:.1} ms per frame; target >= 5 fps, Pepper's cameras ran at 4 fps in the thesis)", wall * 1000.0 / n);
+    fps
 }

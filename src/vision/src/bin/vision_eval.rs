@@ -1,15 +1,18 @@
-//! Detection, keypoint and activity figures on the hand-labelled photos.
+//! Detection, keypoint and activity figures on the hand-labelled photos, for each people model
+//! side by side (`movenet_multipose`, the default, and `yolo_movenet`, the set before it).
 //!
 //!   cargo run --release -p considerate_vision --bin vision_eval -- [--markdown FILE] [--png DIR]
 //!
 //! Images: scripts/fetch_test_images.sh (sha256-checked again here); labels:
-//! catkin_ws/src/considerate/test/vision/{ground_truth,activity_cases}.yaml.
+//! catkin_ws/src/considerate/test/vision/{ground_truth,activity_cases}.yaml. `--png`: the
+//! default model's annotated photos.
 
+use std::fmt::Write as _;
 use std::path::Path;
 
 use considerate_vision::models;
-use considerate_vision::photo_eval;
-use considerate_vision::runtime::{Networks, Options};
+use considerate_vision::photo_eval::{self, Report};
+use considerate_vision::runtime::{Networks, Options, PeopleModel};
 
 fn main() {
     let mut markdown: Option<String> = None;
@@ -26,18 +29,50 @@ fn main() {
         }
     }
     let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../catkin_ws/src/considerate");
-    let mut nets =
-        Networks::load(&models::default_dir(), &Options::default()).unwrap_or_else(|e| {
+    let dir = models::default_dir().join("eval_images");
+    let mut reports: Vec<(PeopleModel, Report)> = Vec::new();
+    for people in [PeopleModel::MultiPose, PeopleModel::YoloMoveNet] {
+        let o = Options { people, ..Options::default() };
+        let mut nets = Networks::load(&models::default_dir(), &o).unwrap_or_else(|e| {
             eprintln!("vision_eval: {e}");
             std::process::exit(2)
         });
-    let dir = models::default_dir().join("eval_images");
-    let report = photo_eval::run(&mut nets, &root, &dir, png.as_deref()).unwrap_or_else(|e| {
-        eprintln!("vision_eval: {e}");
-        std::process::exit(2)
-    });
-    print!("{}", report.markdown);
+        let png = (people == PeopleModel::default()).then_some(png.as_deref()).flatten();
+        let report = photo_eval::run(&mut nets, &root, &dir, png).unwrap_or_else(|e| {
+            eprintln!("vision_eval: {e}");
+            std::process::exit(2)
+        });
+        reports.push((people, report));
+    }
+    let mut out = String::new();
+    let _ = writeln!(out, "# Visual perception on package-shipped photos\n");
+    let _ = writeln!(
+        out,
+        "`cargo run --release -p considerate_vision --bin vision_eval`: both people models on the \
+         same photos and labels.\n"
+    );
+    let names: Vec<String> = reports.iter().map(|(m, _)| format!("`{}`", m.name())).collect();
+    let _ = writeln!(out, "| figure | {} |\n|---|---|---|", names.join(" | "));
+    let row = |label: &str, f: &dyn Fn(&Report) -> String| {
+        let cells: Vec<String> = reports.iter().map(|(_, r)| f(r)).collect();
+        format!("| {label} | {} |\n", cells.join(" | "))
+    };
+    let counts = |c: &considerate_vision::eval::Counts| {
+        format!("{:.3} / {:.3} ({} / {} / {})", c.precision(), c.recall(), c.tp, c.fp, c.fn_)
+    };
+    out += &row("persons: precision / recall (TP / FP / FN)", &|r| counts(&r.people));
+    out += &row("other objects: precision / recall (TP / FP / FN)", &|r| counts(&r.objects));
+    out += &row("keypoint PCK@0.1", &|r| format!("{:.3}", r.pck10));
+    out += &row("keypoint PCK@0.05", &|r| format!("{:.3}", r.pck05));
+    out += &row("activity accuracy", &|r| format!("{:.3}", r.activity));
+    out += &row("activity cases", &|r| format!("{} of {}", r.cases_ok, r.cases));
+    out.push('\n');
+    for (_, r) in &reports {
+        out += &r.markdown;
+        out.push('\n');
+    }
+    print!("{out}");
     if let Some(f) = markdown {
-        std::fs::write(&f, &report.markdown).unwrap_or_else(|e| panic!("{f}: {e}"));
+        std::fs::write(&f, &out).unwrap_or_else(|e| panic!("{f}: {e}"));
     }
 }

@@ -64,10 +64,11 @@ fn main() {
     }
     let mut house = Household::load().unwrap_or_else(|e| fail(e));
     let networks =
-        Networks::load(&models::default_dir(), &Options { threads }).unwrap_or_else(|e| fail(e));
+        Networks::load(&models::default_dir(), &Options { threads, ..Options::default() })
+            .unwrap_or_else(|e| fail(e));
     let table = house.table.clone();
     let rooms = Some(house.rooms.clone());
-    let mut perception = Perception { networks, table, rooms, config: Config::default() };
+    let mut perception = Perception::new(networks, table, rooms, Config::default());
     if let Some(dir) = &png {
         std::fs::create_dir_all(dir).unwrap_or_else(|e| fail(format!("{}: {e}", dir.display())));
     }

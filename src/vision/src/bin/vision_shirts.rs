@@ -69,13 +69,14 @@ fn main() {
     sim_people::dress(&mut house.scene, &sprite, &PHOTO_JACKET, &people)
         .unwrap_or_else(|e| fail(e));
     let networks =
-        Networks::load(&models::default_dir(), &Options { threads }).unwrap_or_else(|e| fail(e));
-    let mut perception = Perception {
+        Networks::load(&models::default_dir(), &Options { threads, ..Options::default() })
+            .unwrap_or_else(|e| fail(e));
+    let mut perception = Perception::new(
         networks,
-        table: house.table.clone(),
-        rooms: Some(house.rooms.clone()),
-        config: Config::default(),
-    };
+        house.table.clone(),
+        Some(house.rooms.clone()),
+        Config::default(),
+    );
     if let Some(dir) = &png {
         std::fs::create_dir_all(dir).unwrap_or_else(|e| fail(format!("{}: {e}", dir.display())));
         for (p, outfit) in people.iter().zip(&house.scene.outfits) {

@@ -17,12 +17,12 @@ fn square_walk_is_located_within_the_thesis_errors() {
     let networks = Networks::load(&models::default_dir(), &Options::default())
         .unwrap_or_else(|e| panic!("{e}"));
     let mut house = Household::load().unwrap_or_else(|e| panic!("{e}"));
-    let mut p = Perception {
+    let mut p = Perception::new(
         networks,
-        table: house.table.clone(),
-        rooms: Some(house.rooms.clone()),
-        config: Config::default(),
-    };
+        house.table.clone(),
+        Some(house.rooms.clone()),
+        Config::default(),
+    );
     let mut results = Vec::new();
     for xy in square(8) {
         let (r, _, _) = run_point(&mut p, &mut house, &ROBOT, xy).unwrap_or_else(|e| panic!("{e}"));

@@ -5,15 +5,56 @@
 use considerate_vision::cv::read_image;
 use considerate_vision::detector::Thresholds;
 use considerate_vision::models;
-use considerate_vision::runtime::{Networks, Options};
+use considerate_vision::runtime::{Networks, Options, PeopleModel};
 use considerate_vision::skeleton::*;
 
 const PHOTO: &str = "/usr/share/darknet/data/person.jpg";
 
+fn load(people: PeopleModel) -> Networks {
+    Networks::load(&models::default_dir(), &Options { people, ..Options::default() })
+        .unwrap_or_else(|e| panic!("{e}"))
+}
+
+/// The skeleton lies within (a margin round) its box, head above shoulders above hips.
+fn plausible(s: &Skeleton, b: &considerate_vision::geometry::BBox) {
+    assert!(s.found() >= 8, "{s:?}");
+    let (nose, neck) = (s.get(NOSE).expect("nose"), s.get(NECK).expect("neck"));
+    let hip = s.get(R_HIP).or(s.get(L_HIP)).expect("a hip");
+    assert!(nose.1 < neck.1 && neck.1 < hip.1, "head above shoulders above hips: {s:?}");
+    for i in 0..COUNT {
+        if let Some((x, y)) = s.get(i) {
+            assert!(
+                x > b.xmin - 20.0 && x < b.xmax + 20.0 && y > b.ymin - 20.0 && y < b.ymax + 20.0,
+                "{} at ({x}, {y}) outside {b:?}",
+                NAMES[i]
+            );
+        }
+    }
+}
+
+#[test]
+fn multipose_finds_the_one_person_of_person_jpg_and_her_pose() {
+    let mut n = load(PeopleModel::MultiPose);
+    let img = read_image(std::path::Path::new(PHOTO))
+        .unwrap_or_else(|e| panic!("{e} (apt install darknet)"));
+    let seen = n.see(&img, &Thresholds::default(), 0.2, 0.2, true, &|_| {}).unwrap();
+    assert_eq!(seen.persons.len(), 1, "the woman, not the dog or the horse: {:?}", seen.persons);
+    let (person, skeleton) = &seen.persons[0];
+    let (cx, cy) = person.bbox.center();
+    assert!((150.0..320.0).contains(&cx) && (150.0..330.0).contains(&cy), "{:?}", person.bbox);
+    plausible(skeleton.as_ref().expect("a skeleton"), &person.bbox);
+    // YOLO still finds the animals; it reports no person of its own alongside MultiPose's
+    let objects = seen.objects.expect("objects were asked for");
+    assert!(objects.iter().any(|d| d.class == "dog") && objects.iter().any(|d| d.class == "horse"));
+    assert!(objects.iter().all(|d| d.class != "person"), "{objects:?}");
+    let without = n.see(&img, &Thresholds::default(), 0.2, 0.2, false, &|_| {}).unwrap();
+    assert!(without.objects.is_none() && without.detect_ms == 0.0);
+    assert_eq!(without.persons.len(), 1);
+}
+
 #[test]
 fn yolo_and_movenet_on_person_jpg() {
-    let mut n = Networks::load(&models::default_dir(), &Options::default())
-        .unwrap_or_else(|e| panic!("{e}"));
+    let mut n = load(PeopleModel::YoloMoveNet);
     let img = read_image(std::path::Path::new(PHOTO))
         .unwrap_or_else(|e| panic!("{e} (apt install darknet)"));
     let dets = n.detect(&img, &Thresholds::default()).unwrap();
@@ -33,26 +74,19 @@ fn yolo_and_movenet_on_person_jpg() {
     assert!((150.0..320.0).contains(&cx) && (150.0..330.0).contains(&cy), "{:?}", person.bbox);
 
     let s = n.skeleton(&img, &person.bbox, 0.2).unwrap().expect("a skeleton");
-    assert!(s.found() >= 8, "{s:?}");
-    let (nose, neck) = (s.get(NOSE).expect("nose"), s.get(NECK).expect("neck"));
-    let hip = s.get(R_HIP).or(s.get(L_HIP)).expect("a hip");
-    assert!(nose.1 < neck.1 && neck.1 < hip.1, "head above shoulders above hips: {s:?}");
-    let b = person.bbox;
-    for i in 0..COUNT {
-        if let Some((x, y)) = s.get(i) {
-            assert!(
-                x > b.xmin - 20.0 && x < b.xmax + 20.0 && y > b.ymin - 20.0 && y < b.ymax + 20.0,
-                "{} at ({x}, {y}) outside {b:?}",
-                NAMES[i]
-            );
-        }
-    }
+    plausible(&s, &person.bbox);
 }
 
 #[test]
 fn a_corrupt_model_is_refused_with_the_hint() {
     let dir = tempfile::tempdir().unwrap();
-    for f in [models::ORT_LIBRARY, models::DETECTOR, models::KEYPOINTS, models::CLASS_NAMES] {
+    for f in [
+        models::ORT_LIBRARY,
+        models::DETECTOR,
+        models::KEYPOINTS,
+        models::MULTIPOSE,
+        models::CLASS_NAMES,
+    ] {
         std::fs::copy(models::default_dir().join(f), dir.path().join(f))
             .unwrap_or_else(|e| panic!("{f}: {e}; {}", models::FETCH_HINT));
     }

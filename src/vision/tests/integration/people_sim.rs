@@ -32,12 +32,12 @@ fn simulated_people_are_recognised_by_shirt_colour() {
         .unwrap_or_else(|e| panic!("{e}"));
     let networks = Networks::load(&models::default_dir(), &Options::default())
         .unwrap_or_else(|e| panic!("{e}"));
-    let mut p = Perception {
+    let mut p = Perception::new(
         networks,
-        table: house.table.clone(),
-        rooms: Some(house.rooms.clone()),
-        config: Config::default(),
-    };
+        house.table.clone(),
+        Some(house.rooms.clone()),
+        Config::default(),
+    );
     let threshold = p.config.identity_threshold;
     for person in &people {
         assert!(

@@ -1,22 +1,42 @@
-//! Regression bounds on the labelled photos (docs/eval/vision.md has the
-//! figures this run measured: person precision 0.71 / recall 0.61, PCK@0.1
-//! 0.90). The bounds sit a little under them, so a converter, pre-processing
-//! or threshold change that costs accuracy fails here. Needs the set-up's
+//! Regression bounds on the labelled photos, for both people models (docs/eval/vision.md has
+//! the figures vision_eval measured). The bounds sit a little under them, so a converter,
+//! pre-processing or threshold change that costs accuracy fails here. Needs the set-up's
 //! models and photos; fails with the fetch hint without them.
 
 use std::path::Path;
 
 use considerate_vision::models;
-use considerate_vision::photo_eval;
-use considerate_vision::runtime::{Networks, Options};
+use considerate_vision::photo_eval::{self, Report};
+use considerate_vision::runtime::{Networks, Options, PeopleModel};
+
+fn evaluate(people: PeopleModel) -> Report {
+    let o = Options { people, ..Options::default() };
+    let mut nets = Networks::load(&models::default_dir(), &o).unwrap_or_else(|e| panic!("{e}"));
+    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../catkin_ws/src/considerate");
+    photo_eval::run(&mut nets, &root, &models::default_dir().join("eval_images"), None)
+        .unwrap_or_else(|e| panic!("{e}"))
+}
 
 #[test]
-fn labelled_photos_keep_their_figures() {
-    let mut nets = Networks::load(&models::default_dir(), &Options::default())
-        .unwrap_or_else(|e| panic!("{e}"));
-    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../catkin_ws/src/considerate");
-    let r = photo_eval::run(&mut nets, &root, &models::default_dir().join("eval_images"), None)
-        .unwrap_or_else(|e| panic!("{e}"));
+fn multipose_keeps_its_figures() {
+    // measured: persons 0.97 / 0.83, PCK@0.1 0.94 / @0.05 0.81, cases 7 of 9, activity 0.30
+    let r = evaluate(PeopleModel::MultiPose);
+    assert!(r.people.precision() >= 0.9 && r.people.recall() >= 0.75, "persons: {:?}", r.people);
+    assert!(r.pck10 >= 0.9 && r.pck05 >= 0.75, "PCK {} / {}", r.pck10, r.pck05);
+    assert!(r.objects.tp >= 4, "objects: {:?}", r.objects);
+    assert!(
+        r.cases_ok >= 6 && r.activity >= 0.25,
+        "activity {} cases {}/{}",
+        r.activity,
+        r.cases_ok,
+        r.cases
+    );
+}
+
+#[test]
+fn yolo_and_movenet_keep_their_figures() {
+    // measured: persons 0.71 / 0.61, PCK@0.1 0.90
+    let r = evaluate(PeopleModel::YoloMoveNet);
     assert!(r.people.precision() >= 0.65 && r.people.recall() >= 0.55, "persons: {:?}", r.people);
     assert!(r.pck10 >= 0.85 && r.pck05 >= 0.7, "PCK {} / {}", r.pck10, r.pck05);
     assert!(r.objects.tp >= 4, "objects: {:?}", r.objects);

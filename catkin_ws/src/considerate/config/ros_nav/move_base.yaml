@@ -50,7 +50,10 @@ DWAPlannerROS:
   # goal tolerance: the same as ours and the task planner's expectation
   xy_goal_tolerance: 0.1
   yaw_goal_tolerance: 0.1
-  latch_xy_goal_tolerance: false
+  # as ours: once within xy_goal_tolerance, only turn to the goal's heading. Unlatched, the
+  # turn drifted the robot out again and DWA went back and forth until move_base called it
+  # oscillating and aborted 0.14 m from the goal (nav_tour_ros failed so once in a CI run)
+  latch_xy_goal_tolerance: true
   trans_stopped_vel: 0.1
   theta_stopped_vel: 0.1
   prune_plan: true
