@@ -18,10 +18,27 @@ use crate::runtime::{Networks, PeopleModel};
 use crate::skeleton::Skeleton;
 use crate::stitch::Layout;
 
+/// A labelled person's size in the photo (box height against the photo's): small under 30 %,
+/// frame-filling from 80 % (a portrait, a face cut by the border), medium between.
+pub const SIZE_BUCKETS: [&str; 3] = ["small", "medium", "frame-filling"];
+
+pub fn size_bucket(box_height: f32, image_height: usize) -> usize {
+    let share = box_height / image_height.max(1) as f32;
+    if share < 0.3 {
+        0
+    } else if share < 0.8 {
+        1
+    } else {
+        2
+    }
+}
+
 /// The figures of one run, and the report in Markdown.
 #[derive(Debug, Clone)]
 pub struct Report {
     pub people: Counts,
+    /// labelled (not difficult) people found / labelled, by SIZE_BUCKETS
+    pub by_size: [(usize, usize); 3],
     pub objects: Counts,
     pub pck10: f64,
     pub pck05: f64,
@@ -41,6 +58,7 @@ pub fn run(nets: &mut Networks, root: &Path, dir: &Path, png: Option<&Path>) -> 
     let th = Thresholds::default();
 
     let (mut people, mut objects) = (Counts::default(), Counts::default());
+    let mut by_size = [(0usize, 0usize); 3];
     let (mut pck10, mut pck05, mut labelled) = (0usize, 0usize, 0usize);
     let (mut act_ok, mut act_n) = (0usize, 0usize);
     let mut rows = String::new();
@@ -85,6 +103,11 @@ pub fn run(nets: &mut Networks, root: &Path, dir: &Path, png: Option<&Path>) -> 
         let truth_p: Vec<_> =
             img.people.iter().map(|p| (bbox(&p.bbox), coco::PERSON, p.difficult)).collect();
         let (pm, pc) = match_boxes(&persons, &truth_p, 0.5);
+        for (k, p) in img.people.iter().enumerate().filter(|(_, p)| !p.difficult) {
+            let b = size_bucket(bbox(&p.bbox).height(), img.height);
+            by_size[b].1 += 1;
+            by_size[b].0 += pm[k].is_some() as usize;
+        }
         let (_, oc) = match_boxes(&others, &truth_objects(img), 0.5);
         people.add(pc);
         objects.add(oc);
@@ -224,6 +247,12 @@ pub fn run(nets: &mut Networks, root: &Path, dir: &Path, png: Option<&Path>) -> 
         people.fp,
         people.fn_
     );
+    let sizes: Vec<String> = by_size
+        .iter()
+        .zip(SIZE_BUCKETS)
+        .map(|((found, n), name)| format!("{name} {found} of {n}"))
+        .collect();
+    let _ = writeln!(out, "| persons found by size (box height: small < 30 %, frame-filling >= 80 % of the photo) | {} |", sizes.join(", "));
     let _ = writeln!(
         out,
         "| other COCO objects: precision / recall | {:.3} / {:.3} ({} TP, {} FP, {} FN) |",
@@ -257,6 +286,7 @@ pub fn run(nets: &mut Networks, root: &Path, dir: &Path, png: Option<&Path>) -> 
     let labelled = labelled.max(1) as f64;
     Ok(Report {
         people,
+        by_size,
         objects,
         pck10: pck10 as f64 / labelled,
         pck05: pck05 as f64 / labelled,
@@ -265,4 +295,18 @@ pub fn run(nets: &mut Networks, root: &Path, dir: &Path, png: Option<&Path>) -> 
         cases: case_n,
         markdown: out,
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn people_are_bucketed_by_their_share_of_the_photo_height() {
+        assert_eq!(size_bucket(50.0, 480), 0);
+        assert_eq!(size_bucket(144.0, 480), 1, "30 % is medium");
+        assert_eq!(size_bucket(383.0, 480), 1);
+        assert_eq!(size_bucket(384.0, 480), 2, "80 % fills the frame");
+        assert_eq!(size_bucket(10.0, 0), 2, "no division by zero");
+    }
 }

@@ -61,6 +61,10 @@ fn main() {
         format!("{:.3} / {:.3} ({} / {} / {})", c.precision(), c.recall(), c.tp, c.fp, c.fn_)
     };
     out += &row("persons: precision / recall (TP / FP / FN)", &|r| counts(&r.people));
+    out += &row("persons found: small / medium / frame-filling", &|r| {
+        let v: Vec<String> = r.by_size.iter().map(|(f, n)| format!("{f} of {n}")).collect();
+        v.join(" / ")
+    });
     out += &row("other objects: precision / recall (TP / FP / FN)", &|r| counts(&r.objects));
     out += &row("keypoint PCK@0.1", &|r| format!("{:.3}", r.pck10));
     out += &row("keypoint PCK@0.05", &|r| format!("{:.3}", r.pck05));
