@@ -94,6 +94,25 @@ def load_weights(model, base_dir):
     return values
 
 
+def window(node, padding, dims):
+    """TF's SAME / VALID padding of a sliding window: per (size, kernel, stride, dilation) the
+    (before, after) padding and the output size."""
+    pads, out_hw = [], []
+    for size, k, s, d in dims:
+        eff = (k - 1) * d + 1
+        if padding == "SAME":
+            out = -(-size // s)
+            total = max((out - 1) * s + eff - size, 0)
+            pads.append((total // 2, total - total // 2))   # TF puts the odd cell at the end
+        elif padding == "VALID":
+            out = (size - eff) // s + 1
+            pads.append((0, 0))
+        else:
+            raise ValueError(f"{node['name']}: padding {padding} not supported")
+        out_hw.append(out)
+    return pads, out_hw
+
+
 class Tensor:
     """A converted TF tensor: ONNX name, logical (TF) shape, dtype, and storage layout."""
 
@@ -521,16 +540,7 @@ class Converter:
         if ksize[0] != 1 or ksize[3] != 1 or strides[0] != 1 or strides[3] != 1:
             raise ValueError(f"{node['name']}: pooling over batch or channels not supported")
         padding = attr_s(node, "padding", "VALID")
-        pads, out_hw = [], []
-        for size, k, st in ((h, ksize[1], strides[1]), (w, ksize[2], strides[2])):
-            if padding == "SAME":
-                out = -(-size // st)
-                total = max((out - 1) * st + k - size, 0)
-                pads.append((total // 2, total - total // 2))
-            else:
-                out = (size - k) // st + 1
-                pads.append((0, 0))
-            out_hw.append(out)
+        pads, out_hw = window(node, padding, ((h, ksize[1], strides[1], 1), (w, ksize[2], strides[2], 1)))
         y = self.op("MaxPool", [self.get(ins[0], "NCHW")], node["name"], kernel_shape=[ksize[1], ksize[2]],
                     strides=[strides[1], strides[2]], pads=[pads[0][0], pads[1][0], pads[0][1], pads[1][1]])
         self.put(node, y, [n, out_hw[0], out_hw[1], c], dtype, "NCHW")
@@ -592,19 +602,7 @@ class Converter:
         if strides[0] != 1 or strides[3] != 1 or dil[0] != 1 or dil[3] != 1:
             raise ValueError(f"{node['name']}: batch/channel strides not supported")
         padding = attr_s(node, "padding", "VALID")
-        pads, out_hw = [], []
-        for size, k, s, d in ((h, kh, strides[1], dil[1]), (w, kw, strides[2], dil[2])):
-            eff = (k - 1) * d + 1
-            if padding == "SAME":
-                out = -(-size // s)
-                total = max((out - 1) * s + eff - size, 0)
-                pads.append((total // 2, total - total // 2))   # TF puts the odd cell at the end
-            elif padding == "VALID":
-                out = (size - eff) // s + 1
-                pads.append((0, 0))
-            else:
-                raise ValueError(f"{node['name']}: padding {padding} not supported")
-            out_hw.append(out)
+        pads, out_hw = window(node, padding, ((h, kh, strides[1], dil[1]), (w, kw, strides[2], dil[2])))
         fused = attr_list(node, "fused_ops", "s", []) or []
         inputs = [self.get(ins[0], "NCHW"), self.init(ins[1] + "_oihw", np.ascontiguousarray(weight))]
         acts = []
