@@ -37,7 +37,7 @@ def _reduce(fn, node, x, axes):
 
 BINARY = {
     "AddV2": np.add, "Add": np.add, "Sub": np.subtract, "Mul": np.multiply,
-    "RealDiv": lambda a, b: (a / b).astype(a.dtype), "FloorDiv": np.floor_divide,
+    "RealDiv": lambda a, b: (a / b).astype(a.dtype), "FloorDiv": np.floor_divide, "FloorMod": np.mod,
     "Maximum": np.maximum, "Minimum": np.minimum, "Equal": np.equal, "Less": np.less,
     "Greater": np.greater, "GreaterEqual": np.greater_equal, "LogicalAnd": np.logical_and,
     "SquaredDifference": lambda a, b: (a - b) * (a - b),

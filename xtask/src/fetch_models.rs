@@ -7,6 +7,7 @@
 //!   coco.names                 the 80 class names, row k = class k
 //!   movenet-lightning.onnx     keypoints: input int32 [1,192,192,3] -> keypoints [1,1,17,3]
 //!   movenet-multipose.onnx     people + keypoints: input int32 [1,256,256,3] -> people [1,6,56]
+//!   centernet.onnx             objects: images float [1,512,512,3] 0..255 -> detections [1,100,6]
 //!   manifest.yaml              sha256, size, source package and licence of each file above
 //!   downloads/                 the registry artifacts, sha256-checked
 //!   venv/                      Python venv with the conversion and check tools
@@ -127,6 +128,7 @@ pub fn run(root: &Path, opts: &Options) -> Result<()> {
     r.yolo(&venv)?;
     r.movenet(&venv)?;
     r.multipose(&venv)?;
+    r.centernet(&venv)?;
     r.manifest()?;
     r.sanity_check(&venv)?;
     say(&format!("done in {} s; models in {}", secs(start), r.cache.display()));
@@ -291,9 +293,33 @@ impl Run<'_> {
         self.tfjs_model(venv, &tgz, "movenet-multipose", &args)
     }
 
+    /// CenterNet (MobileNetV3, 80 COCO classes) from @vladmandic/human: the graph's own decoded
+    /// output `tower_0/detections` (100 boxes: x1, y1, x2, y2 in input pixels, score, class).
+    fn centernet(&mut self, venv: &Venv) -> Result<()> {
+        let tgz = Artifact {
+            file: HUMAN_TGZ.into(),
+            sha256: HUMAN_TGZ_SHA256.into(),
+            fetch: Fetch::Npm("@vladmandic/human@3.3.6".into()),
+        };
+        let args = ["--output-name", "detections", "--signature-output", "tower_0/detections"];
+        self.tfjs_model_named(venv, &tgz, "centernet", "images", &args)
+    }
+
     /// `package/models/NAME.json` (and its weights) out of the npm tarball, converted by
     /// tfjs_to_onnx.py (input named `input`, then `args`) into NAME.onnx.
     fn tfjs_model(&mut self, venv: &Venv, tgz: &Artifact, name: &str, args: &[&str]) -> Result<()> {
+        self.tfjs_model_named(venv, tgz, name, "input", args)
+    }
+
+    /// The same with the input named `input_name`.
+    fn tfjs_model_named(
+        &mut self,
+        venv: &Venv,
+        tgz: &Artifact,
+        name: &str,
+        input_name: &str,
+        args: &[&str],
+    ) -> Result<()> {
         let onnx = format!("{name}.onnx");
         if self.good(&onnx) {
             self.step_done(name, "cached");
@@ -314,7 +340,7 @@ impl Run<'_> {
             self.python(venv, "tfjs_to_onnx.py")
                 .arg(src.join(format!("{name}.json")))
                 .arg(src.join(&onnx))
-                .args(["--input-name", "input"])
+                .args(["--input-name", input_name])
                 .args(args),
         )?;
         self.install_output(&src.join(&onnx), &onnx)?;

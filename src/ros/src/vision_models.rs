@@ -23,7 +23,12 @@ impl Models {
     pub fn new(s: &Settings) -> Models {
         Models {
             dir: s.model_dir.clone(),
-            options: Options { threads: s.threads, people: s.people_model },
+            options: Options {
+                threads: s.threads,
+                people: s.people_model,
+                objects: s.object_model,
+                centernet_confidence: s.centernet_confidence,
+            },
             config: s.config.clone(),
             perception: None,
             retry: ModelRetry::default(),
@@ -42,9 +47,11 @@ impl Models {
         match Networks::load(&self.dir, &self.options) {
             Ok(networks) => {
                 rosrust::ros_info!(
-                    "vision_perception: models loaded from {} (sha256 verified; people model {})",
+                    "vision_perception: models loaded from {} (sha256 verified; people model {}, \
+                     objects {})",
                     self.dir.display(),
-                    self.options.people.name()
+                    self.options.people.name(),
+                    self.options.object_model().name()
                 );
                 self.perception = Some(Perception::new(
                     networks,

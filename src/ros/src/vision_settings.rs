@@ -10,7 +10,7 @@ use considerate_vision::frame_sync::SyncPolicy;
 use considerate_vision::models;
 use considerate_vision::pipeline::Config;
 use considerate_vision::rooms::Rooms;
-use considerate_vision::runtime::PeopleModel;
+use considerate_vision::runtime::{ObjectModel, Options, PeopleModel};
 use considerate_vision::selfgen::Policy;
 
 use crate::error::{Error, Result};
@@ -24,6 +24,9 @@ pub struct Settings {
     pub threads: usize,
     /// ~people_model: movenet_multipose (default) or yolo_movenet
     pub people_model: PeopleModel,
+    /// ~object_model (with MultiPose): centernet (default) or yolov3_tiny
+    pub object_model: ObjectModel,
+    pub centernet_confidence: f32,
     pub sync: SyncPolicy,
     pub map_frame: String,
     pub publish_image: bool,
@@ -105,10 +108,19 @@ impl Settings {
         let people: String = param("~people_model", PeopleModel::default().name().to_string());
         let people_model =
             PeopleModel::parse(&people).map_err(|e| Error::param("~people_model", e))?;
+        let objects: String = param("~object_model", ObjectModel::default().name().to_string());
+        let object_model =
+            ObjectModel::parse(&objects).map_err(|e| Error::param("~object_model", e))?;
+        let default = Options::default();
         Ok(Settings {
             model_dir: path_param("~model_dir").unwrap_or_else(models::default_dir),
             threads: param("~threads", 2i32).max(1) as usize,
             people_model,
+            object_model,
+            centernet_confidence: param_f64(
+                "~centernet_confidence",
+                default.centernet_confidence as f64,
+            ) as f32,
             sync: SyncPolicy {
                 max_age: param_f64("~max_age", 1.0),
                 sync_slop: param_f64("~sync_slop", 0.15),

@@ -3,11 +3,12 @@ use considerate_vision::{
     cv::read_image,
     detector::Thresholds,
     models,
-    runtime::{Networks, Options},
+    runtime::{Networks, Options, PeopleModel},
 };
 fn main() {
-    let mut n = Networks::load(&models::default_dir(), &Options::default())
-        .unwrap_or_else(|e| panic!("{e}"));
+    // YOLO is loaded for the people model before MultiPose
+    let o = Options { people: PeopleModel::YoloMoveNet, ..Options::default() };
+    let mut n = Networks::load(&models::default_dir(), &o).unwrap_or_else(|e| panic!("{e}"));
     for p in std::env::args().skip(1) {
         let img = read_image(std::path::Path::new(&p)).unwrap_or_else(|e| panic!("{e}"));
         println!("{p} ({}x{})", img.width, img.height);

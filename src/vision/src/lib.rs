@@ -5,6 +5,7 @@
 //! (Algorithms 3-2, 3-3). ROS nodes (src/ros) adapt messages to these types.
 
 pub mod activity;
+pub mod centernet;
 pub mod coco;
 pub mod cv;
 pub mod detector;

@@ -15,6 +15,7 @@ pub const ORT_LIBRARY: &str = "libonnxruntime.so.1.31.1";
 pub const DETECTOR: &str = "yolov3-tiny.onnx";
 pub const KEYPOINTS: &str = "movenet-lightning.onnx";
 pub const MULTIPOSE: &str = "movenet-multipose.onnx";
+pub const CENTERNET: &str = "centernet.onnx";
 pub const CLASS_NAMES: &str = "coco.names";
 pub const FETCH_HINT: &str =
     "run scripts/fetch_models.sh (or ./setup.sh) to fetch and convert the models";
@@ -59,7 +60,7 @@ mod tests {
     fn lock_lists_the_models() {
         let names: Vec<String> =
             expected_hashes(LOCK).unwrap().into_iter().map(|(n, _)| n).collect();
-        for n in [ORT_LIBRARY, DETECTOR, KEYPOINTS, MULTIPOSE, CLASS_NAMES] {
+        for n in [ORT_LIBRARY, DETECTOR, KEYPOINTS, MULTIPOSE, CENTERNET, CLASS_NAMES] {
             assert!(names.iter().any(|x| x == n), "{n} missing from the lock: {names:?}");
         }
         assert!(expected_hashes("files: []").is_err());

@@ -14,7 +14,7 @@ use crate::eval::*;
 use crate::files::load_yaml;
 use crate::models;
 use crate::pipeline::{Config, FrameResult, PersonResult};
-use crate::runtime::{Networks, PeopleModel};
+use crate::runtime::{Networks, ObjectModel, PeopleModel};
 use crate::skeleton::Skeleton;
 use crate::stitch::Layout;
 
@@ -226,17 +226,26 @@ pub fn run(nets: &mut Networks, root: &Path, dir: &Path, png: Option<&Path>) -> 
     let mut out = String::new();
     let people_by = match nets.people_model() {
         PeopleModel::MultiPose => format!(
-            "people and keypoints from MoveNet MultiPose at {0}x{0} (person score >= {1}), objects from YOLOv3-tiny",
+            "people and keypoints from MoveNet MultiPose at {0}x{0} (person score >= {1}), objects from {2}",
             crate::multipose::INPUT,
-            config.multipose_confidence
+            config.multipose_confidence,
+            match nets.object_model() {
+                ObjectModel::CenterNet => "CenterNet at 512x512",
+                ObjectModel::YoloV3Tiny => "YOLOv3-tiny",
+            }
         ),
         PeopleModel::YoloMoveNet => format!(
             "people from YOLOv3-tiny (confidence >= {}), keypoints from MoveNet SinglePose on each",
             config.person_confidence
         ),
     };
-    let _ = writeln!(out, "## People model `{}`\n", nets.people_model().name());
-    let _ = writeln!(out, "{} hand-labelled photos (catkin_ws/src/considerate/test/vision/ground_truth.yaml); {people_by}. YOLOv3-tiny at 416x416, confidence >= {}, NMS IoU {}. Matching at IoU >= 0.5; \"difficult\" boxes neither count nor are missed.\n", gt.images.len(), th.confidence, th.nms_iou);
+    let _ = writeln!(
+        out,
+        "## People model `{}`, objects `{}`\n",
+        nets.people_model().name(),
+        nets.object_model().name()
+    );
+    let _ = writeln!(out, "{} hand-labelled photos (catkin_ws/src/considerate/test/vision/ground_truth.yaml); {people_by}. YOLOv3-tiny at 416x416, confidence >= {}, NMS IoU {}; CenterNet score >= {}. Matching at IoU >= 0.5; \"difficult\" boxes neither count nor are missed.\n", gt.images.len(), th.confidence, th.nms_iou, nets.centernet_confidence());
     let _ = writeln!(out, "| figure | value |\n|---|---|");
     let _ = writeln!(
         out,

@@ -14,6 +14,7 @@ use ort::session::builder::GraphOptimizationLevel;
 use ort::session::Session;
 use ort::value::Tensor;
 
+use crate::centernet;
 use crate::detector::{self, Detection, Thresholds};
 use crate::error::{Error, Result};
 use crate::files::read_text;
@@ -75,21 +76,77 @@ impl PeopleModel {
     }
 }
 
+/// Which network finds the objects next to MultiPose's people (`yolo_movenet` is YOLO for
+/// everything, the set before). YOLOv3-tiny by default: CenterNet finds more of the labelled
+/// objects (precision / recall 0.50 / 0.45 against 0.35 / 0.27) but the activity heuristic then
+/// gives cups to the wrong people (activity cases 5 of 9 against 7 of 9; docs/vision.md).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum ObjectModel {
+    /// CenterNet with a MobileNetV3 backbone at 512x512, its decoding in the graph
+    CenterNet,
+    #[default]
+    YoloV3Tiny,
+}
+
+impl ObjectModel {
+    pub const NAMES: [&'static str; 2] = ["centernet", "yolov3_tiny"];
+
+    pub fn name(&self) -> &'static str {
+        match self {
+            ObjectModel::CenterNet => Self::NAMES[0],
+            ObjectModel::YoloV3Tiny => Self::NAMES[1],
+        }
+    }
+
+    pub fn parse(s: &str) -> Result<ObjectModel> {
+        match s {
+            "centernet" => Ok(ObjectModel::CenterNet),
+            "yolov3_tiny" => Ok(ObjectModel::YoloV3Tiny),
+            _ => Err(Error::invalid(
+                "object_model",
+                format!("{s:?} is not one of {}", Self::NAMES.join(", ")),
+            )),
+        }
+    }
+}
+
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Options {
     /// Threads per network (intra-op); Pepper's head CPU has 4 cores.
     pub threads: usize,
     pub people: PeopleModel,
+    /// the objects' network with MultiPose (YoloMoveNet always uses YOLO)
+    pub objects: ObjectModel,
+    /// CenterNet's score threshold (YOLO's is `Thresholds::confidence`)
+    pub centernet_confidence: f32,
 }
 
 impl Default for Options {
     fn default() -> Self {
-        Options { threads: 2, people: PeopleModel::default() }
+        Options {
+            threads: 2,
+            people: PeopleModel::default(),
+            objects: ObjectModel::default(),
+            centernet_confidence: 0.3,
+        }
+    }
+}
+
+impl Options {
+    /// The objects' network these options run.
+    pub fn object_model(&self) -> ObjectModel {
+        match self.people {
+            PeopleModel::YoloMoveNet => ObjectModel::YoloV3Tiny,
+            PeopleModel::MultiPose => self.objects,
+        }
     }
 }
 
 pub struct Networks {
     people: PeopleModel,
+    objects: ObjectModel,
+    centernet_confidence: f32,
+    /// YOLOv3-tiny or CenterNet, by `objects`
     detector: Session,
     /// SinglePose (YoloMoveNet) or MultiPose, by `people`
     keypoints: Session,
@@ -127,7 +184,13 @@ impl Networks {
     pub fn load(dir: &Path, o: &Options) -> Result<Networks> {
         let names = verified(dir, models::CLASS_NAMES)?;
         crate::coco::check_names(&names.display().to_string(), &read_text(&names)?)?;
-        let det = verified(dir, models::DETECTOR)?;
+        let det = verified(
+            dir,
+            match o.object_model() {
+                ObjectModel::YoloV3Tiny => models::DETECTOR,
+                ObjectModel::CenterNet => models::CENTERNET,
+            },
+        )?;
         let kp = verified(
             dir,
             match o.people {
@@ -138,6 +201,8 @@ impl Networks {
         let env = environment(dir)?;
         Ok(Networks {
             people: o.people,
+            objects: o.object_model(),
+            centernet_confidence: o.centernet_confidence,
             detector: session(&env, &det, o)?,
             keypoints: session(&env, &kp, o)?,
         })
@@ -145,6 +210,14 @@ impl Networks {
 
     pub fn people_model(&self) -> PeopleModel {
         self.people
+    }
+
+    pub fn object_model(&self) -> ObjectModel {
+        self.objects
+    }
+
+    pub fn centernet_confidence(&self) -> f32 {
+        self.centernet_confidence
     }
 
     /// People with skeletons, and the other objects when `objects` is asked for (always with
@@ -181,7 +254,10 @@ impl Networks {
             PeopleModel::MultiPose => {
                 if objects {
                     let t = Instant::now();
-                    let mut dets = self.detect(img, th)?;
+                    let mut dets = match self.objects {
+                        ObjectModel::YoloV3Tiny => self.detect(img, th)?,
+                        ObjectModel::CenterNet => self.centernet(img)?,
+                    };
                     merge(&mut dets);
                     dets.retain(|d| d.class_id != crate::coco::PERSON);
                     seen.detect_ms = ms(t);
@@ -220,8 +296,31 @@ impl Networks {
         Ok(multipose::decode(v, scale, (img.width, img.height), min_person, min_keypoint))
     }
 
-    /// YOLO on one image: boxes in its pixels after thresholds and NMS.
+    /// CenterNet on one image: boxes in its pixels, one class per object.
+    fn centernet(&mut self, img: &RgbImage) -> Result<Vec<Detection>> {
+        let (input, scale) = centernet::input_tensor(img);
+        let t = Tensor::from_array(([1usize, centernet::INPUT, centernet::INPUT, 3], input))
+            .map_err(|e| Error::runtime("objects input", e))?;
+        let out = self.detector.run(ort::inputs![t]).map_err(|e| Error::runtime("objects", e))?;
+        let (shape, rows) =
+            out[0].try_extract_tensor::<f32>().map_err(|e| Error::runtime("objects output", e))?;
+        if shape.len() != 3 || shape[2] as usize != centernet::STRIDE {
+            return Err(Error::runtime(
+                "objects output",
+                format!("shape {shape:?}, expected [1, N, {}]", centernet::STRIDE),
+            ));
+        }
+        Ok(centernet::decode(rows, scale, (img.width, img.height), self.centernet_confidence))
+    }
+
+    /// YOLO on one image: boxes in its pixels after thresholds and NMS (YOLO loaded only).
     pub fn detect(&mut self, img: &RgbImage, th: &Thresholds) -> Result<Vec<Detection>> {
+        if self.objects != ObjectModel::YoloV3Tiny {
+            return Err(Error::runtime(
+                "detector",
+                "YOLOv3-tiny is not loaded (object model CenterNet)",
+            ));
+        }
         let (input, lb) = detector::letterbox(img);
         let t = Tensor::from_array(([1usize, 3, detector::INPUT, detector::INPUT], input))
             .map_err(|e| Error::runtime("detector input", e))?;
@@ -277,5 +376,13 @@ mod tests {
         assert_eq!(PeopleModel::default(), PeopleModel::MultiPose);
         let e = PeopleModel::parse("openpose").unwrap_err().to_string();
         assert!(e.contains("openpose") && e.contains("movenet_multipose, yolo_movenet"), "{e}");
+        for m in [ObjectModel::CenterNet, ObjectModel::YoloV3Tiny] {
+            assert_eq!(ObjectModel::parse(m.name()).unwrap(), m);
+        }
+        assert!(ObjectModel::parse("nanodet").unwrap_err().to_string().contains("centernet"));
+        // the set before issue 17 is YOLO for everything, whatever `objects` says
+        let old = Options { people: PeopleModel::YoloMoveNet, ..Options::default() };
+        assert_eq!(old.object_model(), ObjectModel::YoloV3Tiny);
+        assert_eq!(Options::default().object_model(), ObjectModel::YoloV3Tiny);
     }
 }

@@ -1,10 +1,10 @@
 //! Frames per second of the whole perception pipeline at Pepper's resolution:
 //! two 320x240 colour images (stitched to 320x480) plus a 320x240 depth image,
 //! through stitching, people and keypoints, objects and the heuristics, for both
-//! people models one after the other in the same run (`yolo_movenet`: YOLOv3-tiny
-//! and MoveNet SinglePose on every person, every frame; `movenet_multipose`: one
-//! MultiPose pass, YOLO for objects when the scene changed or every 5th frame), and
-//! the ratio. The frames are real photos (the evaluation images, or Debian's
+//! model sets one after the other in the same run (`yolo_movenet`: YOLOv3-tiny
+//! and MoveNet SinglePose on every person, every frame; the default: one MultiPose
+//! pass, CenterNet for objects when the scene changed or every 5th frame), and the
+//! ratio. The frames are real photos (the evaluation images, or Debian's
 //! person.jpg) squeezed to Pepper's size, each held for a few frames as a camera
 //! watching a scene sees it.
 //!
@@ -83,11 +83,11 @@ fn bench(
     table: &AffordanceTable,
 ) -> f64 {
     let t = Instant::now();
-    let networks = Networks::load(&models::default_dir(), &Options { threads, people })
-        .unwrap_or_else(|e| {
-            eprintln!("vision_bench: {e}");
-            std::process::exit(2)
-        });
+    let o = Options { threads, people, ..Options::default() };
+    let networks = Networks::load(&models::default_dir(), &o).unwrap_or_else(|e| {
+        eprintln!("vision_bench: {e}");
+        std::process::exit(2)
+    });
     let load_ms = t.elapsed().as_secs_f64() * 1000.0;
     let mut p = Perception::new(networks, table.clone(), None, Config::default());
     let mut depth = DepthImage::new(320, 240);
@@ -122,9 +122,13 @@ fn bench(
     let wall = t.elapsed().as_secs_f64();
     let n = frames as f64;
     let fps = n / wall;
-    println!("vision_bench `{}`: {frames} frames of 2 x 320x240 colour + 320x240 depth from {} photo(s), each held {hold} frames, {threads} ONNX Runtime threads", people.name(), pairs.len());
+    let set = match people {
+        PeopleModel::MultiPose => format!("{} + {}", people.name(), o.object_model().name()),
+        PeopleModel::YoloMoveNet => people.name().to_string(),
+    };
+    println!("vision_bench `{set}`: {frames} frames of 2 x 320x240 colour + 320x240 depth from {} photo(s), each held {hold} frames, {threads} ONNX Runtime threads", pairs.len());
     println!("  model load + sha256 check: {load_ms:.0} ms");
-    println!("  per frame: stitch {:.2} ms | objects (YOLOv3-tiny 416, on {:.0} % of frames) {:.1} ms | people + keypoints ({:.1} people) {:.1} ms | heuristics {:.2} ms", sum[0] / n, 100.0 * object_passes as f64 / n, sum[1] / n, people_seen as f64 / n, sum[2] / n, sum[3] / n);
+    println!("  per frame: stitch {:.2} ms | objects (on {:.0} % of frames) {:.1} ms | people + keypoints ({:.1} people) {:.1} ms | heuristics {:.2} ms", sum[0] / n, 100.0 * object_passes as f64 / n, sum[1] / n, people_seen as f64 / n, sum[2] / n, sum[3] / n);
     println!("  detections per frame: {:.1}", objects as f64 / n);
     println!("  throughput: {fps:.2} fps ({:.1} ms per frame; target >= 5 fps, Pepper's cameras ran at 4 fps in the thesis)", wall * 1000.0 / n);
     fps

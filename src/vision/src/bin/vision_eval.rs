@@ -1,5 +1,6 @@
-//! Detection, keypoint and activity figures on the hand-labelled photos, for each people model
-//! side by side (`movenet_multipose`, the default, and `yolo_movenet`, the set before it).
+//! Detection, keypoint and activity figures on the hand-labelled photos, for each model set side
+//! by side: MultiPose with YOLOv3-tiny's objects (the default), MultiPose with CenterNet's, and
+//! `yolo_movenet` (YOLO for people and objects, SinglePose on each person: the set before).
 //!
 //!   cargo run --release -p considerate_vision --bin vision_eval -- [--markdown FILE] [--png DIR]
 //!
@@ -12,7 +13,7 @@ use std::path::Path;
 
 use considerate_vision::models;
 use considerate_vision::photo_eval::{self, Report};
-use considerate_vision::runtime::{Networks, Options, PeopleModel};
+use considerate_vision::runtime::{Networks, ObjectModel, Options, PeopleModel};
 
 fn main() {
     let mut markdown: Option<String> = None;
@@ -30,29 +31,41 @@ fn main() {
     }
     let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../catkin_ws/src/considerate");
     let dir = models::default_dir().join("eval_images");
-    let mut reports: Vec<(PeopleModel, Report)> = Vec::new();
-    for people in [PeopleModel::MultiPose, PeopleModel::YoloMoveNet] {
-        let o = Options { people, ..Options::default() };
+    let mut reports: Vec<(String, Report)> = Vec::new();
+    let sets = [
+        (PeopleModel::MultiPose, ObjectModel::YoloV3Tiny),
+        (PeopleModel::MultiPose, ObjectModel::CenterNet),
+        (PeopleModel::YoloMoveNet, ObjectModel::YoloV3Tiny),
+    ];
+    for (people, objects) in sets {
+        let o = Options { people, objects, ..Options::default() };
         let mut nets = Networks::load(&models::default_dir(), &o).unwrap_or_else(|e| {
             eprintln!("vision_eval: {e}");
             std::process::exit(2)
         });
-        let png = (people == PeopleModel::default()).then_some(png.as_deref()).flatten();
+        let default = Options::default();
+        let png = (o.object_model() == default.object_model() && people == default.people)
+            .then_some(png.as_deref())
+            .flatten();
         let report = photo_eval::run(&mut nets, &root, &dir, png).unwrap_or_else(|e| {
             eprintln!("vision_eval: {e}");
             std::process::exit(2)
         });
-        reports.push((people, report));
+        let name = match people {
+            PeopleModel::MultiPose => format!("`{}` + `{}`", people.name(), objects.name()),
+            PeopleModel::YoloMoveNet => format!("`{}`", people.name()),
+        };
+        reports.push((name, report));
     }
     let mut out = String::new();
     let _ = writeln!(out, "# Visual perception on package-shipped photos\n");
     let _ = writeln!(
         out,
-        "`cargo run --release -p considerate_vision --bin vision_eval`: both people models on the \
-         same photos and labels.\n"
+        "`cargo run --release -p considerate_vision --bin vision_eval`: the model sets on the same \
+         photos and labels.\n"
     );
-    let names: Vec<String> = reports.iter().map(|(m, _)| format!("`{}`", m.name())).collect();
-    let _ = writeln!(out, "| figure | {} |\n|---|---|---|", names.join(" | "));
+    let names: Vec<String> = reports.iter().map(|(m, _)| m.clone()).collect();
+    let _ = writeln!(out, "| figure | {} |\n|---|---|---|---|", names.join(" | "));
     let row = |label: &str, f: &dyn Fn(&Report) -> String| {
         let cells: Vec<String> = reports.iter().map(|(_, r)| f(r)).collect();
         format!("| {label} | {} |\n", cells.join(" | "))

@@ -5,7 +5,7 @@
 use considerate_vision::cv::read_image;
 use considerate_vision::detector::Thresholds;
 use considerate_vision::models;
-use considerate_vision::runtime::{Networks, Options, PeopleModel};
+use considerate_vision::runtime::{Networks, ObjectModel, Options, PeopleModel};
 use considerate_vision::skeleton::*;
 
 const PHOTO: &str = "/usr/share/darknet/data/person.jpg";
@@ -53,6 +53,26 @@ fn multipose_finds_the_one_person_of_person_jpg_and_her_pose() {
 }
 
 #[test]
+fn centernet_finds_the_dog_and_the_horse_once_each_one_class_per_object() {
+    let o = Options { objects: ObjectModel::CenterNet, ..Options::default() };
+    let mut n = Networks::load(&models::default_dir(), &o).unwrap_or_else(|e| panic!("{e}"));
+    let img = read_image(std::path::Path::new(PHOTO))
+        .unwrap_or_else(|e| panic!("{e} (apt install darknet)"));
+    let seen = n.see(&img, &Thresholds::default(), 0.2, 0.2, true, &|_| {}).unwrap();
+    let objects = seen.objects.expect("objects were asked for");
+    assert_eq!(objects.iter().filter(|d| d.class == "dog").count(), 1, "{objects:?}");
+    // the horse (right half of the photo) is one object, whatever animal it is called (CenterNet
+    // says cow here), not one box per class
+    let right = objects.iter().filter(|d| d.bbox.center().0 > 400.0).count();
+    assert_eq!(right, 1, "{objects:?}");
+    for (i, a) in objects.iter().enumerate() {
+        assert!(objects[i + 1..].iter().all(|b| a.bbox.iou(&b.bbox) < 0.7), "{objects:?}");
+    }
+    assert_eq!(seen.persons.len(), 1);
+    assert!(n.detect(&img, &Thresholds::default()).is_err(), "YOLO is not loaded");
+}
+
+#[test]
 fn yolo_and_movenet_on_person_jpg() {
     let mut n = load(PeopleModel::YoloMoveNet);
     let img = read_image(std::path::Path::new(PHOTO))
@@ -85,6 +105,7 @@ fn a_corrupt_model_is_refused_with_the_hint() {
         models::DETECTOR,
         models::KEYPOINTS,
         models::MULTIPOSE,
+        models::CENTERNET,
         models::CLASS_NAMES,
     ] {
         std::fs::copy(models::default_dir().join(f), dir.path().join(f))

@@ -7,10 +7,10 @@ use std::path::Path;
 
 use considerate_vision::models;
 use considerate_vision::photo_eval::{self, Report};
-use considerate_vision::runtime::{Networks, Options, PeopleModel};
+use considerate_vision::runtime::{Networks, ObjectModel, Options, PeopleModel};
 
-fn evaluate(people: PeopleModel) -> Report {
-    let o = Options { people, ..Options::default() };
+fn evaluate(people: PeopleModel, objects: ObjectModel) -> Report {
+    let o = Options { people, objects, ..Options::default() };
     let mut nets = Networks::load(&models::default_dir(), &o).unwrap_or_else(|e| panic!("{e}"));
     let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../catkin_ws/src/considerate");
     photo_eval::run(&mut nets, &root, &models::default_dir().join("eval_images"), None)
@@ -20,7 +20,7 @@ fn evaluate(people: PeopleModel) -> Report {
 #[test]
 fn multipose_keeps_its_figures() {
     // measured: persons 0.97 / 0.83, PCK@0.1 0.94 / @0.05 0.81, cases 7 of 9, activity 0.30
-    let r = evaluate(PeopleModel::MultiPose);
+    let r = evaluate(PeopleModel::MultiPose, ObjectModel::YoloV3Tiny);
     assert!(r.people.precision() >= 0.9 && r.people.recall() >= 0.75, "persons: {:?}", r.people);
     assert!(r.pck10 >= 0.9 && r.pck05 >= 0.75, "PCK {} / {}", r.pck10, r.pck05);
     assert!(r.objects.tp >= 4, "objects: {:?}", r.objects);
@@ -34,9 +34,17 @@ fn multipose_keeps_its_figures() {
 }
 
 #[test]
+fn centernet_keeps_its_objects() {
+    // measured: objects 0.50 / 0.45 (10 TP, 10 FP, 12 FN)
+    let r = evaluate(PeopleModel::MultiPose, ObjectModel::CenterNet);
+    assert!(r.objects.precision() >= 0.45 && r.objects.recall() >= 0.4, "objects: {:?}", r.objects);
+    assert!(r.people.precision() >= 0.9 && r.people.recall() >= 0.75, "persons: {:?}", r.people);
+}
+
+#[test]
 fn yolo_and_movenet_keep_their_figures() {
     // measured: persons 0.71 / 0.61, PCK@0.1 0.90
-    let r = evaluate(PeopleModel::YoloMoveNet);
+    let r = evaluate(PeopleModel::YoloMoveNet, ObjectModel::YoloV3Tiny);
     assert!(r.people.precision() >= 0.65 && r.people.recall() >= 0.55, "persons: {:?}", r.people);
     assert!(r.pck10 >= 0.85 && r.pck05 >= 0.7, "PCK {} / {}", r.pck10, r.pck05);
     assert!(r.objects.tp >= 4, "objects: {:?}", r.objects);
