@@ -79,7 +79,8 @@ impl PeopleModel {
 /// Which network finds the objects next to MultiPose's people (`yolo_movenet` is YOLO for
 /// everything, the set before). YOLOv3-tiny by default: CenterNet finds more of the labelled
 /// objects (precision / recall 0.50 / 0.45 against 0.35 / 0.27) but the activity heuristic then
-/// gives cups to the wrong people (activity cases 5 of 9 against 7 of 9; docs/vision.md).
+/// relates its cups to the neighbours' wrists too (activity cases 5 of 9 against 7 of 9;
+/// docs/vision.md).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub enum ObjectModel {
     /// CenterNet with a MobileNetV3 backbone at 512x512, its decoding in the graph
