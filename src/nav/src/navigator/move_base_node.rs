@@ -418,7 +418,9 @@ impl MoveBaseNode {
                 }
                 if let Some((i, r)) = step.recovery_started {
                     let name = r.name(self.nav.params().conservative_reset_dist);
-                    out.push(Out::Warn(format!("recovery behaviour {i} ({name})")));
+                    let why =
+                        self.nav.trigger_detail().map(|d| format!(": {d}")).unwrap_or_default();
+                    out.push(Out::Warn(format!("recovery behaviour {i} ({name}){why}")));
                     let total = self.nav.params().recovery_behaviors().len();
                     let name = name.to_string();
                     out.push(Out::Recovery(RecoveryStarted { pose, index: i, total, name }));
@@ -510,6 +512,33 @@ mod tests {
                 _ => None,
             })
             .collect()
+    }
+
+    #[test]
+    fn a_recovery_is_logged_with_what_set_it_off() {
+        // the goal lies inside a closed box of walls: no plan, so the recoveries run
+        let g = OccupancyGrid::walled(120, 80, 0.05, [0.0, 0.0, 0.0], |x, y| {
+            ((x == 90 || x == 110) && (30..=50).contains(&y))
+                || ((y == 30 || y == 50) && (90..=110).contains(&x))
+        });
+        let frames = Frames { global: "map".into(), odom: "odom".into() };
+        let mut n = MoveBaseNode::new(NavParams::pepper(), g, frames);
+        n.odom(0.0, Pose2D::new(0.0, 2.0, 0.0), Twist::ZERO);
+        n.goal(goal("a", "map", Some(Pose2D::new(5.0, 2.0, 0.0))), M2O, 0.0);
+        let mut warning = None;
+        for k in 1..200 {
+            for o in n.step(k as f64 * 0.1, M2O) {
+                if let Out::Warn(w) = o {
+                    if w.starts_with("recovery behaviour 0") && warning.is_none() {
+                        warning = Some(w);
+                    }
+                }
+            }
+        }
+        let w = warning.expect("a recovery ran");
+        let (head, why) = w.split_once(": ").unwrap_or_else(|| panic!("no cause in {w:?}"));
+        assert_eq!(head, "recovery behaviour 0 (conservative_reset)");
+        assert!(why.starts_with("no path to the goal"), "{w:?}");
     }
 
     #[test]

@@ -383,6 +383,20 @@ impl Navigator {
         }
     }
 
+    /// What set off the recoveries, in words: the last planning or control error, or how
+    /// little the robot moved (the abort text's detail, and what the node logs with each
+    /// recovery).
+    pub fn trigger_detail(&self) -> Option<String> {
+        match self.recovery_trigger {
+            RecoveryTrigger::Planning => self.last_plan_error.as_ref().map(|e| e.to_string()),
+            RecoveryTrigger::Controlling => self.last_control_error.as_ref().map(|e| e.to_string()),
+            RecoveryTrigger::Oscillation => Some(format!(
+                "moved less than {} m in {} s",
+                self.params.oscillation_distance, self.params.oscillation_timeout
+            )),
+        }
+    }
+
     fn enter_clearing(&mut self, trigger: RecoveryTrigger) {
         self.state = NavState::Clearing;
         self.recovery_trigger = trigger;
@@ -404,17 +418,7 @@ impl Navigator {
         }
         if !self.params.recovery_behavior_enabled || self.recovery_index >= self.behaviors.len() {
             let mut reason = self.recovery_trigger.abort_text().to_string();
-            let detail = match self.recovery_trigger {
-                RecoveryTrigger::Planning => self.last_plan_error.as_ref().map(|e| e.to_string()),
-                RecoveryTrigger::Controlling => {
-                    self.last_control_error.as_ref().map(|e| e.to_string())
-                }
-                RecoveryTrigger::Oscillation => Some(format!(
-                    "moved less than {} m in {} s",
-                    self.params.oscillation_distance, self.params.oscillation_timeout
-                )),
-            };
-            if let Some(d) = detail {
+            if let Some(d) = self.trigger_detail() {
                 reason.push_str(&format!(" ({d})"));
             }
             self.abort(reason);
