@@ -72,6 +72,17 @@ impl RgbImage {
         out
     }
 
+    /// Scaled (keeping the aspect) to fit a `side` x `side` square: the image and the scale
+    /// (new pixels per old pixel). The networks that take a square input place it at the top
+    /// left, so the scale alone maps their boxes back.
+    pub fn fitted(&self, side: usize) -> (RgbImage, f32) {
+        let scale =
+            (side as f32 / self.width.max(1) as f32).min(side as f32 / self.height.max(1) as f32);
+        let w = ((self.width as f32 * scale).round() as usize).clamp(1, side);
+        let h = ((self.height as f32 * scale).round() as usize).clamp(1, side);
+        (self.resize(w, h), scale)
+    }
+
     /// Bilinear resize (used where OpenCV is not worth a copy: small crops).
     pub fn resize(&self, w: usize, h: usize) -> RgbImage {
         let mut out = RgbImage::new(w, h);

@@ -17,14 +17,10 @@ pub const STRIDE: usize = 56;
 /// The frame fitted into the input (the same scale both ways, top left), and that scale
 /// (input pixels per image pixel).
 pub fn input_tensor(img: &RgbImage) -> (Vec<i32>, f32) {
-    let scale =
-        (INPUT as f32 / img.width.max(1) as f32).min(INPUT as f32 / img.height.max(1) as f32);
-    let w = ((img.width as f32 * scale).round() as usize).clamp(1, INPUT);
-    let h = ((img.height as f32 * scale).round() as usize).clamp(1, INPUT);
-    let small = img.resize(w, h);
+    let (small, scale) = img.fitted(INPUT);
     let mut t = vec![0i32; INPUT * INPUT * 3];
-    for y in 0..h {
-        for x in 0..w {
+    for y in 0..small.height {
+        for x in 0..small.width {
             let p = small.pixel(x, y);
             let o = (y * INPUT + x) * 3;
             t[o] = p[0] as i32;
