@@ -114,6 +114,20 @@ def window(node, padding, dims):
     return pads, out_hw
 
 
+# Element-wise TF ops and the ONNX op each becomes (with the output dtype where it differs from
+# the inputs'); `Converter.binary` / `Converter.unary` handle layouts and broadcasting.
+BINARY_OPS = {
+    "AddV2": ("Add", None), "Add": ("Add", None), "Sub": ("Sub", None), "Mul": ("Mul", None),
+    "RealDiv": ("Div", None), "FloorDiv": ("FloorDiv", None),
+    "SquaredDifference": ("SquaredDifference", None), "Maximum": ("Max", None),
+    "Minimum": ("Min", None), "LogicalAnd": ("And", None),
+    "Equal": ("Equal", np.dtype(np.bool_)), "Less": ("Less", np.dtype(np.bool_)),
+    "Greater": ("Greater", np.dtype(np.bool_)), "GreaterEqual": ("GreaterOrEqual", np.dtype(np.bool_)),
+}
+UNARY_OPS = {"Sigmoid": "Sigmoid", "Sqrt": "Sqrt", "Relu": "Relu", "Abs": "Abs", "Exp": "Exp",
+             "Reciprocal": "Reciprocal"}
+
+
 class Tensor:
     """A converted TF tensor: ONNX name, logical (TF) shape, dtype, and storage layout."""
 
@@ -219,7 +233,14 @@ class Converter:
             ins = [i for i in node.get("input", []) if not i.startswith("^")]
             if node["op"] not in ("Const", "Placeholder") and self.fold(node, ins):
                 continue
-            handler = getattr(self, "op_" + node["op"].lstrip("_"), None)
+            op = node["op"].lstrip("_")
+            if op in BINARY_OPS:
+                self.binary(node, ins, *BINARY_OPS[op])
+                continue
+            if op in UNARY_OPS:
+                self.unary(node, ins, UNARY_OPS[op])
+                continue
+            handler = getattr(self, "op_" + op, None)
             if handler is None:
                 raise ValueError(f"{name}: TF op {node['op']} not supported")
             handler(node, ins)
@@ -377,12 +398,6 @@ class Converter:
         q = self.op("Floor", [self.op("Div", [fa, fb], node["name"] + "_div")], node["name"] + "_floor")
         return self.op("Cast", [q], node["name"], to=ONNX_DTYPES[dtype])
 
-    def op_AddV2(self, node, ins):
-        self.binary(node, ins, "Add")
-
-    def op_Add(self, node, ins):
-        self.binary(node, ins, "Add")
-
     def op_FloorMod(self, node, ins):
         # ONNX Mod with fmod=0 takes the divisor's sign, as TF's FloorMod does
         _, dtype = self.info(ins[0])
@@ -402,63 +417,22 @@ class Converter:
     def op_Mean(self, node, ins):
         self.reduce(node, ins, "ReduceMean")
 
-    def op_Relu6(self, node, ins):
-        t = self.tensors[ins[0]]
+    def relu6_bounds(self):
+        """The Clip bounds 0 and 6, made once (initializers named by first use)."""
         if "relu6" not in self.transposed:
             self.transposed["relu6"] = (self.init("zero", np.array(0, dtype=np.float32)),
                                         self.init("six", np.array(6, dtype=np.float32)))
-        out = self.op("Clip", [t.name, *self.transposed["relu6"]], node["name"])
+        return self.transposed["relu6"]
+
+    def op_Relu6(self, node, ins):
+        t = self.tensors[ins[0]]
+        out = self.op("Clip", [t.name, *self.relu6_bounds()], node["name"])
         self.put(node, out, t.shape, t.dtype, t.layout)
-
-    def op_Sub(self, node, ins):
-        self.binary(node, ins, "Sub")
-
-    def op_Mul(self, node, ins):
-        self.binary(node, ins, "Mul")
-
-    def op_RealDiv(self, node, ins):
-        self.binary(node, ins, "Div")
-
-    def op_FloorDiv(self, node, ins):
-        self.binary(node, ins, "FloorDiv")
-
-    def op_SquaredDifference(self, node, ins):
-        self.binary(node, ins, "SquaredDifference")
-
-    def op_Maximum(self, node, ins):
-        self.binary(node, ins, "Max")
-
-    def op_Minimum(self, node, ins):
-        self.binary(node, ins, "Min")
-
-    def op_Equal(self, node, ins):
-        self.binary(node, ins, "Equal", np.dtype(np.bool_))
-
-    def op_Less(self, node, ins):
-        self.binary(node, ins, "Less", np.dtype(np.bool_))
-
-    def op_Greater(self, node, ins):
-        self.binary(node, ins, "Greater", np.dtype(np.bool_))
-
-    def op_GreaterEqual(self, node, ins):
-        self.binary(node, ins, "GreaterOrEqual", np.dtype(np.bool_))
-
-    def op_LogicalAnd(self, node, ins):
-        self.binary(node, ins, "And")
 
     def op_AddN(self, node, ins):
         infos = [self.info(i) for i in ins]
         shape = list(np.broadcast_shapes(*[tuple(s) for s, _ in infos]))
         self.put(node, self.op("Sum", [self.get(i) for i in ins], node["name"]), shape, infos[0][1])
-
-    def op_Abs(self, node, ins):
-        self.unary(node, ins, "Abs")
-
-    def op_Exp(self, node, ins):
-        self.unary(node, ins, "Exp")
-
-    def op_Reciprocal(self, node, ins):
-        self.unary(node, ins, "Reciprocal")
 
     def op_Select(self, node, ins):
         # TF's (v1) Select: a vector condition picks whole rows of higher-rank branches
@@ -580,15 +554,6 @@ class Converter:
         t = self.tensors[ins[0]]
         self.put(node, self.op(onnx_op, [t.name], node["name"]), t.shape, t.dtype, t.layout)
 
-    def op_Sigmoid(self, node, ins):
-        self.unary(node, ins, "Sigmoid")
-
-    def op_Sqrt(self, node, ins):
-        self.unary(node, ins, "Sqrt")
-
-    def op_Relu(self, node, ins):
-        self.unary(node, ins, "Relu")
-
     def op_ArgMax(self, node, ins):
         shape, _ = self.info(ins[0])
         axis = int(self.const_value(ins[1]).reshape(-1)[0])
@@ -653,10 +618,7 @@ class Converter:
             if a == "Relu":
                 y = self.op("Relu", [y], node["name"])
             else:
-                if "relu6" not in self.transposed:
-                    self.transposed["relu6"] = (self.init("zero", np.array(0, dtype=np.float32)),
-                                                self.init("six", np.array(6, dtype=np.float32)))
-                y = self.op("Clip", [y, *self.transposed["relu6"]], node["name"])
+                y = self.op("Clip", [y, *self.relu6_bounds()], node["name"])
         self.put(node, y, [n, out_hw[0], out_hw[1], cout], np.float32, "NCHW")
 
     def op_Conv2D(self, node, ins):
