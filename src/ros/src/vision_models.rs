@@ -27,7 +27,6 @@ impl Models {
                 threads: s.threads,
                 people: s.people_model,
                 objects: s.object_model,
-                centernet_confidence: s.centernet_confidence,
             },
             config: s.config.clone(),
             perception: None,

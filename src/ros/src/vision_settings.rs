@@ -10,7 +10,7 @@ use considerate_vision::frame_sync::SyncPolicy;
 use considerate_vision::models;
 use considerate_vision::pipeline::Config;
 use considerate_vision::rooms::Rooms;
-use considerate_vision::runtime::{ObjectModel, Options, PeopleModel};
+use considerate_vision::runtime::{ObjectModel, PeopleModel};
 use considerate_vision::selfgen::Policy;
 
 use crate::error::{Error, Result};
@@ -26,7 +26,6 @@ pub struct Settings {
     pub people_model: PeopleModel,
     /// ~object_model (with MultiPose): centernet (default) or yolov3_tiny
     pub object_model: ObjectModel,
-    pub centernet_confidence: f32,
     pub sync: SyncPolicy,
     pub map_frame: String,
     pub publish_image: bool,
@@ -81,6 +80,8 @@ fn config() -> Config {
     c.object_change = param_f64("~object_change", c.object_change as f64) as f32;
     c.thresholds.confidence = param_f64("~confidence", c.thresholds.confidence as f64) as f32;
     c.thresholds.nms_iou = param_f64("~nms_iou", c.thresholds.nms_iou as f64) as f32;
+    c.thresholds.centernet =
+        param_f64("~centernet_confidence", c.thresholds.centernet as f64) as f32;
     c.keypoint_score = param_f64("~keypoint_score", c.keypoint_score as f64) as f32;
     c
 }
@@ -111,16 +112,11 @@ impl Settings {
         let objects: String = param("~object_model", ObjectModel::default().name().to_string());
         let object_model =
             ObjectModel::parse(&objects).map_err(|e| Error::param("~object_model", e))?;
-        let default = Options::default();
         Ok(Settings {
             model_dir: path_param("~model_dir").unwrap_or_else(models::default_dir),
             threads: param("~threads", 2i32).max(1) as usize,
             people_model,
             object_model,
-            centernet_confidence: param_f64(
-                "~centernet_confidence",
-                default.centernet_confidence as f64,
-            ) as f32,
             sync: SyncPolicy {
                 max_age: param_f64("~max_age", 1.0),
                 sync_slop: param_f64("~sync_slop", 0.15),

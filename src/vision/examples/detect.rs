@@ -12,7 +12,7 @@ fn main() {
     for p in std::env::args().skip(1) {
         let img = read_image(std::path::Path::new(&p)).unwrap_or_else(|e| panic!("{e}"));
         println!("{p} ({}x{})", img.width, img.height);
-        for d in n.detect(&img, &Thresholds { confidence: 0.1, nms_iou: 0.45 }).unwrap() {
+        for d in n.detect(&img, &Thresholds { confidence: 0.1, ..Thresholds::default() }).unwrap() {
             println!(
                 "  {:>12} {:.3} [{:.0} {:.0} {:.0} {:.0}]",
                 d.class, d.confidence, d.bbox.xmin, d.bbox.ymin, d.bbox.xmax, d.bbox.ymax

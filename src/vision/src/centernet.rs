@@ -17,18 +17,7 @@ pub const SAME_OBJECT_IOU: f32 = 0.7;
 
 /// The frame fitted into the input, and the scale (input pixels per image pixel).
 pub fn input_tensor(img: &RgbImage) -> (Vec<f32>, f32) {
-    let (small, scale) = img.fitted(INPUT);
-    let mut t = vec![0.0f32; INPUT * INPUT * 3];
-    for y in 0..small.height {
-        for x in 0..small.width {
-            let p = small.pixel(x, y);
-            let o = (y * INPUT + x) * 3;
-            t[o] = p[0] as f32;
-            t[o + 1] = p[1] as f32;
-            t[o + 2] = p[2] as f32;
-        }
-    }
-    (t, scale)
+    img.fitted_nhwc(INPUT)
 }
 
 /// The rows scoring at least `min_score`, in image pixels (clipped), one class per object.

@@ -56,11 +56,13 @@ pub struct Thresholds {
     pub confidence: f32,
     /// boxes of one class overlapping more than this are one object.
     pub nms_iou: f32,
+    /// CenterNet's score below this is dropped (with `~object_model:=centernet`)
+    pub centernet: f32,
 }
 
 impl Default for Thresholds {
     fn default() -> Self {
-        Thresholds { confidence: 0.25, nms_iou: 0.45 }
+        Thresholds { confidence: 0.25, nms_iou: 0.45, centernet: 0.3 }
     }
 }
 

@@ -72,15 +72,25 @@ impl RgbImage {
         out
     }
 
-    /// Scaled (keeping the aspect) to fit a `side` x `side` square: the image and the scale
-    /// (new pixels per old pixel). The networks that take a square input place it at the top
-    /// left, so the scale alone maps their boxes back.
-    pub fn fitted(&self, side: usize) -> (RgbImage, f32) {
+    /// Scaled (keeping the aspect) to fit a `side` x `side` square, placed at its top left on
+    /// black, as NHWC RGB 0..255 values (int32 for MultiPose, float for CenterNet); and the
+    /// scale (new pixels per old pixel), which alone maps the networks' boxes back.
+    pub fn fitted_nhwc<T: From<u8> + Copy + Default>(&self, side: usize) -> (Vec<T>, f32) {
         let scale =
             (side as f32 / self.width.max(1) as f32).min(side as f32 / self.height.max(1) as f32);
         let w = ((self.width as f32 * scale).round() as usize).clamp(1, side);
         let h = ((self.height as f32 * scale).round() as usize).clamp(1, side);
-        (self.resize(w, h), scale)
+        let small = self.resize(w, h);
+        let mut t = vec![T::default(); side * side * 3];
+        for y in 0..h {
+            for x in 0..w {
+                let o = (y * side + x) * 3;
+                for (k, v) in small.pixel(x, y).into_iter().enumerate() {
+                    t[o + k] = T::from(v);
+                }
+            }
+        }
+        (t, scale)
     }
 
     /// Bilinear resize (used where OpenCV is not worth a copy: small crops).

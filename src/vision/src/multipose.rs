@@ -17,18 +17,7 @@ pub const STRIDE: usize = 56;
 /// The frame fitted into the input (the same scale both ways, top left), and that scale
 /// (input pixels per image pixel).
 pub fn input_tensor(img: &RgbImage) -> (Vec<i32>, f32) {
-    let (small, scale) = img.fitted(INPUT);
-    let mut t = vec![0i32; INPUT * INPUT * 3];
-    for y in 0..small.height {
-        for x in 0..small.width {
-            let p = small.pixel(x, y);
-            let o = (y * INPUT + x) * 3;
-            t[o] = p[0] as i32;
-            t[o + 1] = p[1] as i32;
-            t[o + 2] = p[2] as i32;
-        }
-    }
-    (t, scale)
+    img.fitted_nhwc(INPUT)
 }
 
 /// The people scoring at least `min_person`, as person detections in image pixels (clipped

@@ -8,7 +8,7 @@ use std::path::Path;
 use crate::activity::{recognise, AffordanceTable, SeenObject};
 use crate::coco;
 use crate::cv::read_image;
-use crate::detector::{Detection, Thresholds};
+use crate::detector::Detection;
 use crate::error::{Error, Result};
 use crate::eval::*;
 use crate::files::load_yaml;
@@ -55,7 +55,7 @@ pub fn run(nets: &mut Networks, root: &Path, dir: &Path, png: Option<&Path>) -> 
     let cases: Cases = load_yaml(&root.join("test/vision/activity_cases.yaml"))?;
     let table = AffordanceTable::load(&root.join("config/affordances.yaml"))?;
     let config = Config::default();
-    let th = Thresholds::default();
+    let th = config.thresholds;
 
     let (mut people, mut objects) = (Counts::default(), Counts::default());
     let mut by_size = [(0usize, 0usize); 3];
@@ -230,8 +230,8 @@ pub fn run(nets: &mut Networks, root: &Path, dir: &Path, png: Option<&Path>) -> 
             crate::multipose::INPUT,
             config.multipose_confidence,
             match nets.object_model() {
-                ObjectModel::CenterNet => "CenterNet at 512x512",
-                ObjectModel::YoloV3Tiny => "YOLOv3-tiny",
+                ObjectModel::CenterNet => format!("CenterNet at {0}x{0}", crate::centernet::INPUT),
+                ObjectModel::YoloV3Tiny => "YOLOv3-tiny".to_string(),
             }
         ),
         PeopleModel::YoloMoveNet => format!(
@@ -245,7 +245,7 @@ pub fn run(nets: &mut Networks, root: &Path, dir: &Path, png: Option<&Path>) -> 
         nets.people_model().name(),
         nets.object_model().name()
     );
-    let _ = writeln!(out, "{} hand-labelled photos (catkin_ws/src/considerate/test/vision/ground_truth.yaml); {people_by}. YOLOv3-tiny at 416x416, confidence >= {}, NMS IoU {}; CenterNet score >= {}. Matching at IoU >= 0.5; \"difficult\" boxes neither count nor are missed.\n", gt.images.len(), th.confidence, th.nms_iou, nets.centernet_confidence());
+    let _ = writeln!(out, "{} hand-labelled photos (catkin_ws/src/considerate/test/vision/ground_truth.yaml); {people_by}. YOLOv3-tiny at 416x416, confidence >= {}, NMS IoU {}; CenterNet score >= {}. Matching at IoU >= 0.5; \"difficult\" boxes neither count nor are missed.\n", gt.images.len(), th.confidence, th.nms_iou, th.centernet);
     let _ = writeln!(out, "| figure | value |\n|---|---|");
     let _ = writeln!(
         out,

@@ -185,7 +185,8 @@ impl Perception {
         times.stitch_ms = ms(t);
 
         let model = self.networks.people_model();
-        let want_objects = self.object_rate.due(&image);
+        // the set before MultiPose finds its people with the object detector: every frame
+        let want_objects = model == PeopleModel::YoloMoveNet || self.object_rate.due(&image);
         let seen = self.networks.see(
             &image,
             &self.config.thresholds,
@@ -199,8 +200,7 @@ impl Perception {
         if let Some(objects) = seen.objects {
             self.objects = objects;
         }
-        // the persons first (PersonResult::detection indexes them), then the objects
-        let persons: Vec<usize> = (0..seen.persons.len()).collect();
+        // the persons first (person i is detection i), then the objects
         let (mut detections, skeletons): (Vec<Detection>, Vec<Option<Skeleton>>) =
             seen.persons.into_iter().unzip();
         detections.extend(self.objects.iter().cloned());
@@ -210,9 +210,8 @@ impl Perception {
         let shirts: Vec<Option<[[u8; 3]; 3]>> =
             skeletons.iter().map(|s| s.as_ref().and_then(|s| shirt_colors(&image, s))).collect();
         let identities = recall_all(&shirts, known, self.config.identity_threshold);
-        let mut people = Vec::with_capacity(persons.len());
-        for (k, &i) in persons.iter().enumerate() {
-            let skeleton = skeletons[k].clone();
+        let mut people = Vec::with_capacity(skeletons.len());
+        for (i, skeleton) in skeletons.into_iter().enumerate() {
             let activity = match &skeleton {
                 Some(s) => recognise(s, &objects, Some(i), &self.table),
                 None => recognise(&Skeleton::empty(1.0), &[], None, &self.table),
@@ -229,8 +228,8 @@ impl Perception {
             people.push(PersonResult {
                 detection: i,
                 skeleton,
-                shirt: shirts[k],
-                identity: identities[k].clone(),
+                shirt: shirts[i],
+                identity: identities[i].clone(),
                 position,
                 place,
                 activity,

@@ -54,25 +54,26 @@ pub enum PeopleModel {
     YoloMoveNet,
 }
 
+/// The variant of `all` called `s` (by `name`), or an error naming `what` and the choices.
+fn by_name<T: Copy>(all: &[T], name: fn(&T) -> &'static str, what: &str, s: &str) -> Result<T> {
+    all.iter().copied().find(|m| name(m) == s).ok_or_else(|| {
+        let names: Vec<&str> = all.iter().map(name).collect();
+        Error::invalid(what, format!("{s:?} is not one of {}", names.join(", ")))
+    })
+}
+
 impl PeopleModel {
-    pub const NAMES: [&'static str; 2] = ["movenet_multipose", "yolo_movenet"];
+    pub const ALL: [PeopleModel; 2] = [PeopleModel::MultiPose, PeopleModel::YoloMoveNet];
 
     pub fn name(&self) -> &'static str {
         match self {
-            PeopleModel::MultiPose => Self::NAMES[0],
-            PeopleModel::YoloMoveNet => Self::NAMES[1],
+            PeopleModel::MultiPose => "movenet_multipose",
+            PeopleModel::YoloMoveNet => "yolo_movenet",
         }
     }
 
     pub fn parse(s: &str) -> Result<PeopleModel> {
-        match s {
-            "movenet_multipose" => Ok(PeopleModel::MultiPose),
-            "yolo_movenet" => Ok(PeopleModel::YoloMoveNet),
-            _ => Err(Error::invalid(
-                "people_model",
-                format!("{s:?} is not one of {}", Self::NAMES.join(", ")),
-            )),
-        }
+        by_name(&Self::ALL, Self::name, "people_model", s)
     }
 }
 
@@ -90,24 +91,17 @@ pub enum ObjectModel {
 }
 
 impl ObjectModel {
-    pub const NAMES: [&'static str; 2] = ["centernet", "yolov3_tiny"];
+    pub const ALL: [ObjectModel; 2] = [ObjectModel::CenterNet, ObjectModel::YoloV3Tiny];
 
     pub fn name(&self) -> &'static str {
         match self {
-            ObjectModel::CenterNet => Self::NAMES[0],
-            ObjectModel::YoloV3Tiny => Self::NAMES[1],
+            ObjectModel::CenterNet => "centernet",
+            ObjectModel::YoloV3Tiny => "yolov3_tiny",
         }
     }
 
     pub fn parse(s: &str) -> Result<ObjectModel> {
-        match s {
-            "centernet" => Ok(ObjectModel::CenterNet),
-            "yolov3_tiny" => Ok(ObjectModel::YoloV3Tiny),
-            _ => Err(Error::invalid(
-                "object_model",
-                format!("{s:?} is not one of {}", Self::NAMES.join(", ")),
-            )),
-        }
+        by_name(&Self::ALL, Self::name, "object_model", s)
     }
 }
 
@@ -118,18 +112,11 @@ pub struct Options {
     pub people: PeopleModel,
     /// the objects' network with MultiPose (YoloMoveNet always uses YOLO)
     pub objects: ObjectModel,
-    /// CenterNet's score threshold (YOLO's is `Thresholds::confidence`)
-    pub centernet_confidence: f32,
 }
 
 impl Default for Options {
     fn default() -> Self {
-        Options {
-            threads: 2,
-            people: PeopleModel::default(),
-            objects: ObjectModel::default(),
-            centernet_confidence: 0.3,
-        }
+        Options { threads: 2, people: PeopleModel::default(), objects: ObjectModel::default() }
     }
 }
 
@@ -141,12 +128,19 @@ impl Options {
             PeopleModel::MultiPose => self.objects,
         }
     }
+
+    /// The model set by name, as the evaluation and the benchmark print it.
+    pub fn set_name(&self) -> String {
+        match self.people {
+            PeopleModel::MultiPose => format!("{} + {}", self.people.name(), self.objects.name()),
+            PeopleModel::YoloMoveNet => self.people.name().to_string(),
+        }
+    }
 }
 
 pub struct Networks {
     people: PeopleModel,
     objects: ObjectModel,
-    centernet_confidence: f32,
     /// YOLOv3-tiny or CenterNet, by `objects`
     detector: Session,
     /// SinglePose (YoloMoveNet) or MultiPose, by `people`
@@ -203,7 +197,6 @@ impl Networks {
         Ok(Networks {
             people: o.people,
             objects: o.object_model(),
-            centernet_confidence: o.centernet_confidence,
             detector: session(&env, &det, o)?,
             keypoints: session(&env, &kp, o)?,
         })
@@ -215,10 +208,6 @@ impl Networks {
 
     pub fn object_model(&self) -> ObjectModel {
         self.objects
-    }
-
-    pub fn centernet_confidence(&self) -> f32 {
-        self.centernet_confidence
     }
 
     /// People with skeletons, and the other objects when `objects` is asked for (always with
@@ -257,7 +246,7 @@ impl Networks {
                     let t = Instant::now();
                     let mut dets = match self.objects {
                         ObjectModel::YoloV3Tiny => self.detect(img, th)?,
-                        ObjectModel::CenterNet => self.centernet(img)?,
+                        ObjectModel::CenterNet => self.centernet(img, th.centernet)?,
                     };
                     merge(&mut dets);
                     dets.retain(|d| d.class_id != crate::coco::PERSON);
@@ -298,7 +287,7 @@ impl Networks {
     }
 
     /// CenterNet on one image: boxes in its pixels, one class per object.
-    fn centernet(&mut self, img: &RgbImage) -> Result<Vec<Detection>> {
+    fn centernet(&mut self, img: &RgbImage, min_score: f32) -> Result<Vec<Detection>> {
         let (input, scale) = centernet::input_tensor(img);
         let t = Tensor::from_array(([1usize, centernet::INPUT, centernet::INPUT, 3], input))
             .map_err(|e| Error::runtime("objects input", e))?;
@@ -311,7 +300,7 @@ impl Networks {
                 format!("shape {shape:?}, expected [1, N, {}]", centernet::STRIDE),
             ));
         }
-        Ok(centernet::decode(rows, scale, (img.width, img.height), self.centernet_confidence))
+        Ok(centernet::decode(rows, scale, (img.width, img.height), min_score))
     }
 
     /// YOLO on one image: boxes in its pixels after thresholds and NMS (YOLO loaded only).
@@ -371,13 +360,13 @@ mod tests {
 
     #[test]
     fn people_models_by_name_and_a_bad_name_says_which_there_are() {
-        for m in [PeopleModel::MultiPose, PeopleModel::YoloMoveNet] {
+        for m in PeopleModel::ALL {
             assert_eq!(PeopleModel::parse(m.name()).unwrap(), m);
         }
         assert_eq!(PeopleModel::default(), PeopleModel::MultiPose);
         let e = PeopleModel::parse("openpose").unwrap_err().to_string();
         assert!(e.contains("openpose") && e.contains("movenet_multipose, yolo_movenet"), "{e}");
-        for m in [ObjectModel::CenterNet, ObjectModel::YoloV3Tiny] {
+        for m in ObjectModel::ALL {
             assert_eq!(ObjectModel::parse(m.name()).unwrap(), m);
         }
         assert!(ObjectModel::parse("nanodet").unwrap_err().to_string().contains("centernet"));

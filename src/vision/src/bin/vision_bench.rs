@@ -122,11 +122,7 @@ fn bench(
     let wall = t.elapsed().as_secs_f64();
     let n = frames as f64;
     let fps = n / wall;
-    let set = match people {
-        PeopleModel::MultiPose => format!("{} + {}", people.name(), o.object_model().name()),
-        PeopleModel::YoloMoveNet => people.name().to_string(),
-    };
-    println!("vision_bench `{set}`: {frames} frames of 2 x 320x240 colour + 320x240 depth from {} photo(s), each held {hold} frames, {threads} ONNX Runtime threads", pairs.len());
+    println!("vision_bench `{}`: {frames} frames of 2 x 320x240 colour + 320x240 depth from {} photo(s), each held {hold} frames, {threads} ONNX Runtime threads", o.set_name(), pairs.len());
     println!("  model load + sha256 check: {load_ms:.0} ms");
     println!("  per frame: stitch {:.2} ms | objects (on {:.0} % of frames) {:.1} ms | people + keypoints ({:.1} people) {:.1} ms | heuristics {:.2} ms", sum[0] / n, 100.0 * object_passes as f64 / n, sum[1] / n, people_seen as f64 / n, sum[2] / n, sum[3] / n);
     println!("  detections per frame: {:.1}", objects as f64 / n);

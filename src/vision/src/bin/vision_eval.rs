@@ -51,11 +51,7 @@ fn main() {
             eprintln!("vision_eval: {e}");
             std::process::exit(2)
         });
-        let name = match people {
-            PeopleModel::MultiPose => format!("`{}` + `{}`", people.name(), objects.name()),
-            PeopleModel::YoloMoveNet => format!("`{}`", people.name()),
-        };
-        reports.push((name, report));
+        reports.push((format!("`{}`", o.set_name()), report));
     }
     let mut out = String::new();
     let _ = writeln!(out, "# Visual perception on package-shipped photos\n");
