@@ -207,13 +207,14 @@ impl ClosedLoop {
             self.localization_error
                 .add(pose.distance(&self.sim.ground_truth()), self.sim.ground_truth());
             let t0 = Instant::now();
-            self.navigator.update_scan(now, &pose, &scan);
+            self.navigator.update_scan_with_odom(now, &pose, &self.sim.odom(), &scan);
             self.cpu.navigator += t0.elapsed();
         }
         if time::reached(now, self.next_control) {
             self.next_control += 1.0 / self.config.nav.controller_frequency;
             let t0 = Instant::now();
-            let out = self.navigator.step(now, &self.estimated_pose(), &self.sim.velocity());
+            let (pose, odom, vel) = (self.estimated_pose(), self.sim.odom(), self.sim.velocity());
+            let out = self.navigator.step_with_odom(now, &pose, &odom, &vel);
             self.cpu.navigator += t0.elapsed();
             // like move_base: commands while a goal is active, one zero command when it
             // ends, and silence otherwise (so a test may drive the base itself)

@@ -21,6 +21,9 @@ pub struct PlannerParams {
     pub default_tolerance: f64,
     /// may the plan cross NO_INFORMATION cells?
     pub allow_unknown: bool,
+    /// a robot inside the inscribed zone may plan out through inscribed cells this far or
+    /// farther from every lethal cell (m: where its footprint still fits)
+    pub escape_clearance: f64,
 }
 
 impl Default for PlannerParams {
@@ -33,6 +36,7 @@ impl Default for PlannerParams {
             cost_factor: 3.0,
             default_tolerance: 0.5,
             allow_unknown: true,
+            escape_clearance: crate::pepper::CIRCUMSCRIBED_RADIUS,
         }
     }
 }
@@ -69,6 +73,53 @@ impl PartialOrd for Open {
     }
 }
 
+/// How far from the start the way out of the inscribed zone may lead (m).
+const ESCAPE_REACH: f64 = 2.0;
+
+/// The cells at or above `lethal_cost` but not lethal, `escape_clearance` or more from the
+/// nearest lethal cell and within `ESCAPE_REACH` of the start cell `s`, connected (8-way) to
+/// the inscribed cells within `square` cells of it: where a robot that is inside the
+/// inscribed zone can drive to leave it (not into another narrow place beyond free floor).
+fn escape_zone(
+    costmap: &Costmap,
+    params: &PlannerParams,
+    s: (usize, usize),
+    square: i64,
+) -> Vec<bool> {
+    let (w, h) = (costmap.width, costmap.height);
+    let data = costmap.data();
+    let reach = (ESCAPE_REACH / costmap.resolution).powi(2);
+    let fits = |i: usize| {
+        let (x, y) = costmap.map_to_world(i % w, i / w);
+        let (dx, dy) = ((i % w) as f64 - s.0 as f64, (i / w) as f64 - s.1 as f64);
+        data[i] >= params.lethal_cost
+            && data[i] < LETHAL_OBSTACLE
+            && dx * dx + dy * dy <= reach
+            && costmap.obstacle_distance_at(x, y) >= params.escape_clearance
+    };
+    let mut zone = vec![false; w * h];
+    // the start's square (passable anyway) seeds it: the robot itself may be too close
+    let mut stack = vec![];
+    for y in (s.1 as i64 - square).max(0)..=(s.1 as i64 + square).min(h as i64 - 1) {
+        for x in (s.0 as i64 - square).max(0)..=(s.0 as i64 + square).min(w as i64 - 1) {
+            let i = y as usize * w + x as usize;
+            if data[i] >= params.lethal_cost && data[i] < LETHAL_OBSTACLE {
+                zone[i] = true;
+                stack.push(i);
+            }
+        }
+    }
+    while let Some(i) = stack.pop() {
+        for (j, _) in crate::geometry::neighbours8(i, w, h) {
+            if !zone[j] && fits(j) {
+                zone[j] = true;
+                stack.push(j);
+            }
+        }
+    }
+    zone
+}
+
 /// Plan from `start` to `goal` (map frame).
 pub fn make_plan(
     costmap: &Costmap,
@@ -90,13 +141,16 @@ pub fn make_plan(
     let (w, h) = (costmap.width, costmap.height);
     let data = costmap.data();
     // a robot that ended up inside the inscribed zone may leave it: those cells are
-    // passable within one robot radius of the start, as a way out, never as a destination
+    // passable within one robot radius of the start, and along the inscribed cells connected
+    // to it where the footprint fits (a gap the map drew a cell narrower than the robot
+    // drove into), as a way out, never as a destination
     let start_inscribed = data[s.1 * w + s.0] >= params.lethal_cost;
     let escape = if start_inscribed {
         (costmap.params().robot_radius / costmap.resolution).ceil() as i64 + 1
     } else {
         -1
     };
+    let way_out = if start_inscribed { escape_zone(costmap, params, s, escape) } else { vec![] };
     let fits = |i: usize| {
         data[i] < params.lethal_cost || (data[i] == NO_INFORMATION && params.allow_unknown)
     };
@@ -110,7 +164,8 @@ pub fn make_plan(
         }
         let near_start =
             (x as i64 - s.0 as i64).abs() <= escape && (y as i64 - s.1 as i64).abs() <= escape;
-        (c < LETHAL_OBSTACLE && near_start).then_some((INSCRIBED_INFLATED_OBSTACLE - 1) as f64)
+        let out = near_start || way_out.get(y * w + x) == Some(&true);
+        (c < LETHAL_OBSTACLE && out).then_some((INSCRIBED_INFLATED_OBSTACLE - 1) as f64)
     };
     let heuristic = |i: usize| -> f64 {
         let (dx, dy) = (((i % w) as f64 - g.0 as f64).abs(), ((i / w) as f64 - g.1 as f64).abs());

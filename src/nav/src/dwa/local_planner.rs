@@ -35,6 +35,9 @@ pub struct LocalPlanner {
     /// within xy_goal_tolerance once: only turning to the goal heading is left
     latched: bool,
     best: Option<Trajectory>,
+    /// every allowed velocity of the last cycle with its cost (the fall-backs when the
+    /// collision monitor vetoes the best)
+    ranked: Vec<(f64, Twist)>,
 }
 
 impl LocalPlanner {
@@ -46,6 +49,7 @@ impl LocalPlanner {
             progress: 0,
             latched: false,
             best: None,
+            ranked: vec![],
         }
     }
 
@@ -80,6 +84,7 @@ impl LocalPlanner {
         self.plan = plan;
         self.progress = 0;
         self.best = None;
+        self.ranked.clear();
     }
 
     pub fn plan(&self) -> &[Pose2D] {
@@ -89,6 +94,14 @@ impl LocalPlanner {
     /// The chosen trajectory of the last cycle (the local plan rviz shows).
     pub fn local_plan(&self) -> Option<&Trajectory> {
         self.best.as_ref()
+    }
+
+    /// The last cycle's other allowed velocities, cheapest first (empty after a cycle that
+    /// only turned to the goal heading).
+    pub fn alternatives(&self) -> Vec<Twist> {
+        let mut r = self.ranked.clone();
+        r.sort_by(|a, b| a.0.total_cmp(&b.0));
+        r.into_iter().skip(1).map(|(_, v)| v).collect()
     }
 
     /// At the goal position and heading, and stopped.
@@ -110,6 +123,7 @@ impl LocalPlanner {
     ) -> Result<Twist> {
         let goal = *self.plan.last().ok_or(Error::NoPlan)?;
         let p = self.params.clone();
+        self.ranked.clear();
         self.advance_progress(pose);
         if self.latched || pose.distance(&goal) <= p.xy_goal_tolerance {
             self.latched = true;
@@ -200,6 +214,7 @@ impl LocalPlanner {
                         let points = poses.iter().map(|q| [q.x, q.y, q.theta, cost]);
                         self.clouds.trajectories.extend(points);
                     }
+                    self.ranked.push((cost, v));
                     if best.as_ref().is_none_or(|b| cost < b.cost) {
                         best = Some(Trajectory { vel: v, poses, cost });
                     }
@@ -310,6 +325,7 @@ fn simulate(
 mod tests {
     use super::*;
     use crate::costmap::CostmapParams;
+    use crate::pepper;
     use crate::planner::{make_plan, PlannerParams};
     use considerate_map::OccupancyGrid;
 
@@ -424,5 +440,42 @@ mod tests {
         }
         assert!(lp.is_goal_reached(&pose, &vel), "stopped at {pose:?}");
         assert!(closest >= d0 - 1e-6, "came closer to the jamb: {closest} < {d0}");
+    }
+
+    #[test]
+    fn a_robot_in_a_long_gap_narrower_than_its_disc_drives_out_either_way() {
+        // a 0.60 m gap, 1.6 m long, between a block and a box (the flat's sofa and coffee
+        // table as a SLAM map drew them, a cell wider each): the whole gap is inside the
+        // 0.335 m disc but wider than the footprint; the robot stands in its middle, farther
+        // from either end than the planner's square round the start reaches
+        let g = OccupancyGrid::walled(120, 100, 0.05, [0.0, 0.0, 0.0], |x, y| {
+            (x < 40 && (20..80).contains(&y)) || ((52..70).contains(&x) && (32..64).contains(&y))
+        });
+        let c = Costmap::new(&g, CostmapParams::default());
+        let start = Pose2D::new(2.30, 2.40, -1.36);
+        let d0 = c.interpolated_distance(start.x, start.y);
+        assert!(d0 < c.params().robot_radius, "{d0}");
+        for goal in [Pose2D::new(2.3, 4.4, 1.57), Pose2D::new(2.3, 0.6, -1.57)] {
+            let plan = make_plan(&c, &PlannerParams::default(), &start, &goal)
+                .unwrap_or_else(|e| panic!("no way out to {goal:?}: {e}"));
+            assert!(plan.reaches_goal, "{goal:?}");
+            let mut lp = LocalPlanner::new(DwaParams::default());
+            lp.set_plan(plan.poses);
+            let (mut pose, mut vel) = (start, Twist::ZERO);
+            let mut closest = d0;
+            for _ in 0..900 {
+                if lp.is_goal_reached(&pose, &vel) {
+                    break;
+                }
+                let cmd = lp
+                    .compute_velocity(&c, &pose, &vel)
+                    .unwrap_or_else(|e| panic!("stuck at {pose:?} on the way to {goal:?}: {e}"));
+                vel = cmd;
+                pose = integrate(&pose, &vel, 0.1);
+                closest = closest.min(c.interpolated_distance(pose.x, pose.y));
+            }
+            assert!(lp.is_goal_reached(&pose, &vel), "stopped at {pose:?} for {goal:?}");
+            assert!(closest > pepper::CIRCUMSCRIBED_RADIUS, "touched: {closest}");
+        }
     }
 }

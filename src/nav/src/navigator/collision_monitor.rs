@@ -4,8 +4,9 @@
 //! bring the footprint closer than `margin` to a point is scaled down until it does not (or,
 //! already closer, until it does not get closer); none is left: stop.
 //!
-//! It knows only the scan, in the robot's own frame, so a localization error cannot fool it
-//! the way it fools a check against the map.
+//! It knows only the scans, kept in the odometry frame (the navigator gives it odometry
+//! poses), so a localization error, or a correction of it, cannot fool it the way it fools
+//! a check against the map.
 use crate::footprint::Footprint;
 use crate::geometry::{integrate, Pose2D, Twist};
 use crate::scan::{Beam, LaserScan};

@@ -8,7 +8,7 @@ use crate::costmap::{costmap_grid, window_grid, GridDiff, GridSend};
 use crate::error::{Error, Result};
 use crate::geometry::{Pose2D, Twist};
 use crate::navigator::goal_tracker::{code, GoalTracker, TrackedGoal};
-use crate::navigator::{GoalStatus, NavParams, Navigator};
+use crate::navigator::{GoalStatus, NavParams, Navigator, Verdict};
 use crate::odom_history::OdomHistory;
 use crate::param_source::ParamSource;
 use crate::scan::LaserScan;
@@ -258,7 +258,7 @@ impl MoveBaseNode {
     /// A scan stamped `stamp`, placed where the robot was when it was taken.
     pub fn scan(&mut self, stamp: f64, scan: &LaserScan, map_to_odom: Option<Pose2D>) {
         if let (Some(o), Some(m)) = (self.odom.at(stamp, ODOM_TOLERANCE), map_to_odom) {
-            self.nav.update_scan(stamp, &m.compose(&o), scan);
+            self.nav.update_scan_with_odom(stamp, &m.compose(&o), &o, scan);
         }
     }
 
@@ -401,10 +401,22 @@ impl MoveBaseNode {
         out: &mut Vec<Out>,
     ) {
         let pose = map_to_odom.compose(&odom);
-        let step = self.nav.step(now, &pose, &vel);
+        let step = self.nav.step_with_odom(now, &pose, &odom, &vel);
         out.push(Out::Stepped { pose, map_to_odom, odom, vel, cmd: step.cmd_vel });
         match &step.status {
             GoalStatus::Active => {
+                if self.nav.monitor_verdict() == Verdict::Stopped {
+                    // a robot held still is the first thing to know when a goal stalls
+                    out.push(Out::WarnRepeated(format!(
+                        "the collision monitor stops the base at ({:.2}, {:.2}, {:.2}): {:.3} m \
+                         from the nearest laser point, margin {} m",
+                        pose.x,
+                        pose.y,
+                        pose.theta,
+                        self.nav.monitor_clearance(&odom),
+                        self.nav.params().monitor.margin
+                    )));
+                }
                 out.push(Out::Cmd(step.cmd_vel));
                 let clouds = self.nav.search_clouds();
                 if self.publishing.trajectory_cloud {

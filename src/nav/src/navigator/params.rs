@@ -144,6 +144,7 @@ impl NavParams {
                 cost_factor: gp("cost_factor", p.cost_factor),
                 default_tolerance: gp("default_tolerance", p.default_tolerance),
                 allow_unknown: src.bool("GlobalPlanner/allow_unknown", p.allow_unknown),
+                escape_clearance: p.escape_clearance,
             },
             dwa: DwaParams {
                 max_vel_x: dw("max_vel_x", w.max_vel_x),

@@ -193,15 +193,36 @@ impl Navigator {
     /// Feed a laser scan taken at time `stamp` at `pose` (map frame) to the costmap and the
     /// collision monitor.
     pub fn update_scan(&mut self, stamp: f64, pose: &Pose2D, scan: &LaserScan) {
-        if pose.is_finite() && stamp.is_finite() {
+        self.update_scan_with_odom(stamp, pose, pose, scan);
+    }
+
+    /// A scan taken at map pose `pose` and odometry pose `odom`: the costmap takes it in
+    /// the map, the collision monitor in the odometry frame, which does not jump when the
+    /// localization or SLAM corrects the map pose (points remembered in the map frame
+    /// would jump with it, towards the robot). Use with [`Self::step_with_odom`].
+    pub fn update_scan_with_odom(
+        &mut self,
+        stamp: f64,
+        pose: &Pose2D,
+        odom: &Pose2D,
+        scan: &LaserScan,
+    ) {
+        if pose.is_finite() && odom.is_finite() && stamp.is_finite() {
             self.costmap.update_with_scan(pose, scan);
-            self.monitor.add_scan(stamp, pose, scan);
+            self.monitor.add_scan(stamp, odom, scan);
         }
     }
 
     /// What the collision monitor did to the last command.
     pub fn monitor_verdict(&self) -> Verdict {
         self.last_verdict
+    }
+
+    /// The footprint's clearance at `pose` (in the frame the scans were given in: the
+    /// odometry's with [`Self::update_scan_with_odom`]) to the laser points the collision
+    /// monitor remembers (m; infinite with none).
+    pub fn monitor_clearance(&self, pose: &Pose2D) -> f64 {
+        self.monitor.clearance(pose)
     }
 
     /// The ~make_plan service: a plan on the current costmap, without executing it.
@@ -255,6 +276,18 @@ impl Navigator {
 
     /// One control period at time `now` with the robot's map-frame pose and body velocity.
     pub fn step(&mut self, now: f64, pose: &Pose2D, vel: &Twist) -> NavOutput {
+        self.step_with_odom(now, pose, pose, vel)
+    }
+
+    /// `step`, with the robot's odometry pose `odom` for the collision monitor (see
+    /// [`Self::update_scan_with_odom`]).
+    pub fn step_with_odom(
+        &mut self,
+        now: f64,
+        pose: &Pose2D,
+        odom: &Pose2D,
+        vel: &Twist,
+    ) -> NavOutput {
         let mut out = NavOutput {
             cmd_vel: Twist::ZERO,
             state: self.state,
@@ -300,12 +333,34 @@ impl Navigator {
             }
         }
         // the last line: never a command whose stop would end inside the margin
-        let (cmd, verdict) = self.monitor.check(pose, &out.cmd_vel);
+        let (cmd, verdict) = self.vetted(odom, &out.cmd_vel);
         out.cmd_vel = cmd;
         self.last_verdict = verdict;
         out.state = self.state;
         out.status = self.status.clone();
         out
+    }
+
+    /// `cmd` through the collision monitor. A command it stops is replaced by the next
+    /// one it lets through: the costmap's next best trajectories while following the plan,
+    /// the opposite turn while rotating. Map and laser can disagree by a few centimetres
+    /// (a SLAM map a cell off in a gap barely wider than the robot); stopping the costmap's
+    /// choice every cycle while another way is clear held the robot still for good.
+    fn vetted(&self, pose: &Pose2D, cmd: &Twist) -> (Twist, Verdict) {
+        let first = self.monitor.check(pose, cmd);
+        if first.1 != Verdict::Stopped {
+            return first;
+        }
+        let others = match self.state {
+            NavState::Controlling => self.local.alternatives(),
+            NavState::Clearing if self.rotation.is_some() => vec![Twist::new(0.0, 0.0, -cmd.wz)],
+            _ => vec![],
+        };
+        others
+            .iter()
+            .map(|v| self.monitor.check(pose, v))
+            .find(|(_, verdict)| *verdict != Verdict::Stopped)
+            .unwrap_or(first)
     }
 
     fn plan_step(&mut self, now: f64, pose: &Pose2D, goal: &Pose2D) {
@@ -507,6 +562,43 @@ mod tests {
             ),
             s => panic!("{s:?}"),
         }
+    }
+
+    #[test]
+    fn a_command_the_monitor_stops_gives_way_to_the_next_one_it_lets_through() {
+        // the map says the way ahead is free; the laser (a map a cell off) puts a wall 5 cm
+        // beyond the footprint's front: the costmap's best, straight on, is stopped, and a
+        // command that does not close in on the wall is sent instead of none
+        let mut nav = Navigator::new(NavParams::pepper(), &map());
+        let pose = Pose2D::new(1.0, 2.0, 0.0);
+        nav.set_goal(Pose2D::new(3.0, 2.0, 0.0), 0.0).unwrap();
+        let free = nav.step(0.1, &pose, &Twist::ZERO);
+        assert!(free.cmd_vel.vx > 0.0, "{:?}", free.cmd_vel);
+        let n = 61;
+        let (angle_min, inc) = (-2.0944, 2.0 * 2.0944 / 61.0);
+        let front = 0.225 + 0.05; // the disc's front is 0.225 m ahead of base_footprint
+        let ranges = (0..n)
+            .map(|i| {
+                let a: f64 = angle_min + inc * i as f64;
+                if a.cos() > 0.05 {
+                    (front / a.cos()).min(3.5) as f32
+                } else {
+                    f32::INFINITY
+                }
+            })
+            .collect();
+        let wall =
+            LaserScan { angle_min, angle_increment: inc, range_min: 0.1, range_max: 3.0, ranges };
+        nav.monitor.add_scan(0.1, &pose, &wall);
+        assert_eq!(nav.monitor.check(&pose, &free.cmd_vel).1, Verdict::Stopped);
+        let (cmd, verdict) = nav.vetted(&pose, &free.cmd_vel);
+        assert_ne!(verdict, Verdict::Stopped);
+        assert!(cmd.vx < free.cmd_vel.vx && (cmd.vx, cmd.vy, cmd.wz) != (0.0, 0.0, 0.0), "{cmd:?}");
+        let (now, then) = (
+            nav.monitor.clearance(&pose),
+            nav.monitor.clearance(&crate::geometry::integrate(&pose, &cmd, 0.5)),
+        );
+        assert!(then >= now - 0.01, "{cmd:?}: {now} -> {then}");
     }
 
     #[test]
