@@ -424,22 +424,38 @@ mod tests {
         let d0 = c.interpolated_distance(start.x, start.y);
         assert!(d0 < c.params().robot_radius, "{d0}");
         let goal = Pose2D::new(3.0, 3.2, std::f64::consts::FRAC_PI_2);
-        let plan = make_plan(&c, &PlannerParams::default(), &start, &goal).unwrap();
+        let (reached, pose, closest) = plan_and_drive_out(&c, start, goal, 60.0);
+        assert!(reached, "stopped at {pose:?}");
+        assert!(closest >= d0 - 1e-6, "came closer to the jamb: {closest} < {d0}");
+    }
+
+    /// Plan from `start` to `goal` and follow the plan with perfect control for at most
+    /// `secs`: reached?, where it ended, and its smallest distance to a lethal cell.
+    fn plan_and_drive_out(
+        c: &Costmap,
+        start: Pose2D,
+        goal: Pose2D,
+        secs: f64,
+    ) -> (bool, Pose2D, f64) {
+        let plan = make_plan(c, &PlannerParams::default(), &start, &goal)
+            .unwrap_or_else(|e| panic!("no way out to {goal:?}: {e}"));
+        assert!(plan.reaches_goal, "{goal:?}");
         let mut lp = LocalPlanner::new(DwaParams::default());
         lp.set_plan(plan.poses);
         let (mut pose, mut vel) = (start, Twist::ZERO);
-        let mut closest = d0;
-        for _ in 0..600 {
+        let mut closest = c.interpolated_distance(start.x, start.y);
+        for _ in 0..(secs * 10.0) as usize {
             if lp.is_goal_reached(&pose, &vel) {
                 break;
             }
-            let cmd = lp.compute_velocity(&c, &pose, &vel).expect("a way out");
+            let cmd = lp
+                .compute_velocity(c, &pose, &vel)
+                .unwrap_or_else(|e| panic!("stuck at {pose:?} on the way to {goal:?}: {e}"));
             vel = cmd;
             pose = integrate(&pose, &vel, 0.1);
             closest = closest.min(c.interpolated_distance(pose.x, pose.y));
         }
-        assert!(lp.is_goal_reached(&pose, &vel), "stopped at {pose:?}");
-        assert!(closest >= d0 - 1e-6, "came closer to the jamb: {closest} < {d0}");
+        (lp.is_goal_reached(&pose, &vel), pose, closest)
     }
 
     #[test]
@@ -456,25 +472,8 @@ mod tests {
         let d0 = c.interpolated_distance(start.x, start.y);
         assert!(d0 < c.params().robot_radius, "{d0}");
         for goal in [Pose2D::new(2.3, 4.4, 1.57), Pose2D::new(2.3, 0.6, -1.57)] {
-            let plan = make_plan(&c, &PlannerParams::default(), &start, &goal)
-                .unwrap_or_else(|e| panic!("no way out to {goal:?}: {e}"));
-            assert!(plan.reaches_goal, "{goal:?}");
-            let mut lp = LocalPlanner::new(DwaParams::default());
-            lp.set_plan(plan.poses);
-            let (mut pose, mut vel) = (start, Twist::ZERO);
-            let mut closest = d0;
-            for _ in 0..900 {
-                if lp.is_goal_reached(&pose, &vel) {
-                    break;
-                }
-                let cmd = lp
-                    .compute_velocity(&c, &pose, &vel)
-                    .unwrap_or_else(|e| panic!("stuck at {pose:?} on the way to {goal:?}: {e}"));
-                vel = cmd;
-                pose = integrate(&pose, &vel, 0.1);
-                closest = closest.min(c.interpolated_distance(pose.x, pose.y));
-            }
-            assert!(lp.is_goal_reached(&pose, &vel), "stopped at {pose:?} for {goal:?}");
+            let (reached, pose, closest) = plan_and_drive_out(&c, start, goal, 90.0);
+            assert!(reached, "stopped at {pose:?} for {goal:?}");
             assert!(closest > pepper::CIRCUMSCRIBED_RADIUS, "touched: {closest}");
         }
     }
