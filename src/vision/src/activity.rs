@@ -202,6 +202,22 @@ fn same_body(own: &BBox, other: &BBox) -> bool {
     other.area() > 0.0 && w * h / other.area() > 0.6
 }
 
+/// How far a wrist of `s` is from `b` in reaches (the forearm times alpha_hand): below 1
+/// is near the hands; None without a wrist or a forearm.
+fn hand_distance(s: &Skeleton, b: &BBox, t: &AffordanceTable) -> Option<f32> {
+    let forearm = [(R_ELBOW, R_WRIST), (L_ELBOW, L_WRIST)]
+        .iter()
+        .filter_map(|&(e, w)| Some(distance(s.get(e)?, s.get(w)?)))
+        .fold(0.0f32, f32::max);
+    let reach = t.alpha_hand as f32 * forearm;
+    [R_WRIST, L_WRIST]
+        .iter()
+        .filter_map(|&i| s.get(i))
+        .map(|w| box_distance(w, b) / reach)
+        .filter(|d| reach > 0.0 && d.is_finite())
+        .reduce(f32::min)
+}
+
 /// Algorithm 3-2. `own` is the index of this person's box in `objects`, skipped.
 pub fn relations(
     s: &Skeleton,
@@ -210,11 +226,6 @@ pub fn relations(
     t: &AffordanceTable,
 ) -> Relations {
     let wrists: Vec<(f32, f32)> = [R_WRIST, L_WRIST].iter().filter_map(|&i| s.get(i)).collect();
-    let forearm = [(R_ELBOW, R_WRIST), (L_ELBOW, L_WRIST)]
-        .iter()
-        .filter_map(|&(e, w)| Some(distance(s.get(e)?, s.get(w)?)))
-        .fold(0.0f32, f32::max);
-    let reach = t.alpha_hand as f32 * forearm;
     let delta = (t.delta_eye_deg as f32).to_radians();
     let facing = facing_camera(s);
     let rays = if facing { Vec::new() } else { gaze_rays(s) };
@@ -231,7 +242,7 @@ pub fn relations(
         {
             continue;
         }
-        if reach > 0.0 && wrists.iter().any(|&w| box_distance(w, &o.bbox) < reach) {
+        if hand_distance(s, &o.bbox, t).is_some_and(|d| d < 1.0) {
             r.near_hands.push(i);
         }
         if sight(o.bbox.center()).is_some_and(|a| a < delta) {
@@ -324,6 +335,39 @@ pub fn score(
         posture: pose,
         relations: rel,
     }
+}
+
+/// Algorithms 3-2 then 3-3 for everyone in one frame: `people` are each person's
+/// skeleton and the index of their own box in `objects`. An object (not a person) near the
+/// hands of several people is held by one of them, the one whose wrist is nearest in
+/// reaches (ours, where Algorithm 3-2 relates it to every hand within reach: a cup on a
+/// table between three people made all three drink).
+pub fn recognise_all(
+    people: &[(&Skeleton, Option<usize>)],
+    objects: &[SeenObject],
+    t: &AffordanceTable,
+) -> Vec<ActivityEstimate> {
+    let mut rels: Vec<Relations> =
+        people.iter().map(|&(s, own)| relations(s, objects, own, t)).collect();
+    for (i, o) in objects.iter().enumerate() {
+        if coco::canonical(&o.class) == "person" {
+            continue; // being near someone's hands is no one's alone
+        }
+        let holder = rels
+            .iter()
+            .zip(people)
+            .enumerate()
+            .filter(|(_, (r, _))| r.near_hands.contains(&i))
+            .filter_map(|(k, (_, &(s, _)))| Some((k, hand_distance(s, &o.bbox, t)?)))
+            .min_by(|a, b| a.1.total_cmp(&b.1))
+            .map(|(k, _)| k);
+        for (k, r) in rels.iter_mut().enumerate() {
+            if Some(k) != holder {
+                r.near_hands.retain(|&j| j != i);
+            }
+        }
+    }
+    rels.into_iter().zip(people).map(|(rel, &(s, _))| score(rel, objects, s, t)).collect()
 }
 
 /// Algorithms 3-2 then 3-3 for one person.
@@ -448,6 +492,31 @@ mod tests {
         assert_eq!((e.label.as_str(), e.detailed), ("sitting", false));
         // Only the looking-at-hands event: six activities at 1/6, under P_th.
         assert!((p(&e, "read") - 1.0 / 6.0).abs() < 1e-9 && p(&e, "watch_tv") == 0.0);
+    }
+
+    #[test]
+    fn an_object_near_two_people_is_held_by_the_nearer_hand() {
+        let t = table();
+        let near = reader(); // right wrist at (135, 100), forearm 31.6 px: the reach
+        let mut far = reader(); // the same body 25 px to the left
+        for j in far.joints.iter_mut() {
+            j.x -= 25.0;
+        }
+        // a cup 3 px from the reader's wrist and 28 px from the other's: within both reaches
+        let objects = [
+            obj("cup", 0.9, BBox::new(138.0, 95.0, 148.0, 105.0)),
+            obj("person", 0.9, BBox::new(90.0, 30.0, 160.0, 200.0)),
+            obj("person", 0.9, BBox::new(40.0, 30.0, 110.0, 200.0)),
+        ];
+        assert!(relations(&far, &objects, Some(2), &t).near_hands.contains(&0));
+        let e = recognise_all(&[(&near, Some(1)), (&far, Some(2))], &objects, &t);
+        assert!(e[0].relations.near_hands.contains(&0));
+        assert!(!e[1].relations.near_hands.contains(&0), "{:?}", e[1].relations);
+        // people stay near everyone's hands: the chat relation is not taken away
+        assert!(e[1].relations.near_hands.contains(&1), "{:?}", e[1].relations);
+        // alone, the farther person still has it
+        let alone = recognise_all(&[(&far, Some(2))], &objects, &t);
+        assert!(alone[0].relations.near_hands.contains(&0));
     }
 
     #[test]

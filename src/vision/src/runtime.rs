@@ -79,9 +79,10 @@ impl PeopleModel {
 
 /// Which network finds the objects next to MultiPose's people (`yolo_movenet` is YOLO for
 /// everything, the set before). YOLOv3-tiny by default: CenterNet finds more of the labelled
-/// objects (precision / recall 0.50 / 0.45 against 0.35 / 0.27) but the activity heuristic then
-/// relates its cups to the neighbours' wrists too (activity cases 5 of 9 against 7 of 9;
-/// docs/vision.md).
+/// objects (precision / recall 0.50 / 0.45 against 0.35 / 0.27) but the activity cases fall to
+/// 5 of 9 from 7 of 9 (docs/vision.md): the glasses it finds stand on tables next to hands that
+/// do not hold them, which Algorithm 3-2's 2-D reach reads as drinking, and it misses the one
+/// glass that is held.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub enum ObjectModel {
     /// CenterNet with a MobileNetV3 backbone at 512x512, its decoding in the graph

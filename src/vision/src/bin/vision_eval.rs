@@ -5,8 +5,8 @@
 //!   cargo run --release -p considerate_vision --bin vision_eval -- [--markdown FILE] [--png DIR]
 //!
 //! Images: scripts/fetch_test_images.sh (sha256-checked again here); labels:
-//! catkin_ws/src/considerate/test/vision/{ground_truth,activity_cases}.yaml. `--png`: the
-//! default model's annotated photos.
+//! catkin_ws/src/considerate/test/vision/{ground_truth,activity_cases}.yaml. `--png`: every
+//! model set's annotated photos, a folder each (DIR/movenet_multipose+yolov3_tiny, ...).
 
 use std::fmt::Write as _;
 use std::path::Path;
@@ -43,11 +43,14 @@ fn main() {
             eprintln!("vision_eval: {e}");
             std::process::exit(2)
         });
-        let default = Options::default();
-        let png = (o.object_model() == default.object_model() && people == default.people)
-            .then_some(png.as_deref())
-            .flatten();
-        let report = photo_eval::run(&mut nets, &root, &dir, png).unwrap_or_else(|e| {
+        let png = png.as_ref().map(|d| d.join(o.set_name().replace(" + ", "+")));
+        if let Some(d) = &png {
+            if let Err(e) = std::fs::create_dir_all(d) {
+                eprintln!("vision_eval: cannot create {}: {e}", d.display());
+                std::process::exit(2)
+            }
+        }
+        let report = photo_eval::run(&mut nets, &root, &dir, png.as_deref()).unwrap_or_else(|e| {
             eprintln!("vision_eval: {e}");
             std::process::exit(2)
         });
