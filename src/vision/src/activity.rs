@@ -370,6 +370,23 @@ pub fn recognise_all(
     rels.into_iter().zip(people).map(|(rel, &(s, _))| score(rel, objects, s, t)).collect()
 }
 
+/// `recognise_all` for the persons a detector found: person i's box is `objects[i]` and its
+/// skeleton `skeletons[i]` (one it has none for is recognised from no joints: its posture
+/// and activity are "others").
+pub fn recognise_detected(
+    skeletons: &[Option<Skeleton>],
+    objects: &[SeenObject],
+    t: &AffordanceTable,
+) -> Vec<ActivityEstimate> {
+    let empty = Skeleton::empty(1.0);
+    let people: Vec<(&Skeleton, Option<usize>)> = skeletons
+        .iter()
+        .enumerate()
+        .map(|(i, s)| (s.as_ref().unwrap_or(&empty), Some(i)))
+        .collect();
+    recognise_all(&people, objects, t)
+}
+
 /// Algorithms 3-2 then 3-3 for one person.
 pub fn recognise(
     s: &Skeleton,

@@ -5,7 +5,7 @@
 use std::fmt::Write as _;
 use std::path::Path;
 
-use crate::activity::{recognise_all, AffordanceTable, SeenObject};
+use crate::activity::{recognise_detected, AffordanceTable, SeenObject};
 use crate::coco;
 use crate::cv::read_image;
 use crate::detector::Detection;
@@ -113,15 +113,8 @@ pub fn run(nets: &mut Networks, root: &Path, dir: &Path, png: Option<&Path>) -> 
         objects.add(oc);
         found_people.insert(img.file.clone(), persons.len());
         let seen: Vec<SeenObject> = dets.iter().map(SeenObject::from).collect();
-        // everyone found is related to the objects at once (who holds what); person di is
-        // detection di
-        let empty = Skeleton::empty(1.0);
-        let who: Vec<(&Skeleton, Option<usize>)> = skeletons
-            .iter()
-            .enumerate()
-            .map(|(i, s)| (s.as_ref().unwrap_or(&empty), Some(i)))
-            .collect();
-        let activities = recognise_all(&who, &seen, &table);
+        // everyone found is related to the objects at once (who holds what)
+        let activities = recognise_detected(&skeletons, &seen, &table);
         let mut img_pck = (0, 0);
         let mut drawn: Vec<PersonResult> = Vec::new();
         for (k, p) in img.people.iter().enumerate() {

@@ -8,7 +8,7 @@ use std::time::Instant;
 
 use nalgebra::Point3;
 
-use crate::activity::{recognise_all, ActivityEstimate, AffordanceTable, SeenObject};
+use crate::activity::{recognise_detected, ActivityEstimate, AffordanceTable, SeenObject};
 use crate::coco;
 use crate::detector::{Detection, Thresholds};
 use crate::error::Result;
@@ -210,13 +210,7 @@ impl Perception {
         let shirts: Vec<Option<[[u8; 3]; 3]>> =
             skeletons.iter().map(|s| s.as_ref().and_then(|s| shirt_colors(&image, s))).collect();
         let identities = recall_all(&shirts, known, self.config.identity_threshold);
-        let empty = Skeleton::empty(1.0);
-        let who: Vec<(&Skeleton, Option<usize>)> = skeletons
-            .iter()
-            .enumerate()
-            .map(|(i, s)| (s.as_ref().unwrap_or(&empty), Some(i)))
-            .collect();
-        let activities = recognise_all(&who, &objects, &self.table);
+        let activities = recognise_detected(&skeletons, &objects, &self.table);
         let mut people = Vec::with_capacity(skeletons.len());
         for ((i, skeleton), activity) in skeletons.into_iter().enumerate().zip(activities) {
             let position = depth.and_then(|v| {
