@@ -126,27 +126,29 @@ impl CollisionMonitor {
     }
 }
 
+/// A straight wall across the front, `dist` ahead, 61 beams over +-120 degrees (tests).
+#[cfg(test)]
+pub(crate) fn wall_scan(dist: f64) -> LaserScan {
+    // a straight wall across the front, `dist` ahead, 61 beams over +-120 degrees
+    let n = 61;
+    let angle_min: f64 = -2.0944;
+    let inc = 2.0 * 2.0944 / n as f64;
+    let ranges = (0..n)
+        .map(|i| {
+            let a = angle_min + inc * i as f64;
+            if a.cos() > 0.05 {
+                (dist / a.cos()).min(3.5) as f32
+            } else {
+                f32::INFINITY
+            }
+        })
+        .collect();
+    LaserScan { angle_min, angle_increment: inc, range_min: 0.1, range_max: 3.0, ranges }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    fn wall_scan(dist: f64) -> LaserScan {
-        // a straight wall across the front, `dist` ahead, 61 beams over +-120 degrees
-        let n = 61;
-        let angle_min: f64 = -2.0944;
-        let inc = 2.0 * 2.0944 / n as f64;
-        let ranges = (0..n)
-            .map(|i| {
-                let a = angle_min + inc * i as f64;
-                if a.cos() > 0.05 {
-                    (dist / a.cos()).min(3.5) as f32
-                } else {
-                    f32::INFINITY
-                }
-            })
-            .collect();
-        LaserScan { angle_min, angle_increment: inc, range_min: 0.1, range_max: 3.0, ranges }
-    }
 
     #[test]
     fn passes_free_commands_slows_near_and_stops_at_the_margin() {

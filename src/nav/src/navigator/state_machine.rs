@@ -574,21 +574,8 @@ mod tests {
         nav.set_goal(Pose2D::new(3.0, 2.0, 0.0), 0.0).unwrap();
         let free = nav.step(0.1, &pose, &Twist::ZERO);
         assert!(free.cmd_vel.vx > 0.0, "{:?}", free.cmd_vel);
-        let n = 61;
-        let (angle_min, inc) = (-2.0944, 2.0 * 2.0944 / 61.0);
-        let front = 0.225 + 0.05; // the disc's front is 0.225 m ahead of base_footprint
-        let ranges = (0..n)
-            .map(|i| {
-                let a: f64 = angle_min + inc * i as f64;
-                if a.cos() > 0.05 {
-                    (front / a.cos()).min(3.5) as f32
-                } else {
-                    f32::INFINITY
-                }
-            })
-            .collect();
-        let wall =
-            LaserScan { angle_min, angle_increment: inc, range_min: 0.1, range_max: 3.0, ranges };
+        // the disc's front is 0.225 m ahead of base_footprint
+        let wall = crate::navigator::collision_monitor::wall_scan(0.225 + 0.05);
         nav.monitor.add_scan(0.1, &pose, &wall);
         assert_eq!(nav.monitor.check(&pose, &free.cmd_vel).1, Verdict::Stopped);
         let (cmd, verdict) = nav.vetted(&pose, &free.cmd_vel);
