@@ -15,8 +15,13 @@ pub struct Frontier {
     /// mean of the cluster's cell centres (metres, map frame)
     pub centroid: (f64, f64),
     /// the drivable cell centre nearest to the robot from which a frontier cell is within
-    /// the approach distance (metres, map frame)
+    /// the approach distance and which is not near a place already looked from (metres,
+    /// map frame)
     pub goal: (f64, f64),
+    /// the same, places already looked from included: `goal` differs when the cluster was
+    /// looked at from its nearest place and is still a frontier (seen only at a slant, or
+    /// past something), so it is looked at again from the next place
+    pub nearest: (f64, f64),
     /// driving distance from the robot to `goal` (metres)
     pub distance: f64,
     /// the cluster's cell centres (metres, map frame)
@@ -118,8 +123,15 @@ pub fn driving_distances(grid: &OccupancyGrid, drivable: &[bool], start: usize) 
 
 /// The reachable frontier clusters, nearest first; `robot` in metres (map frame). A robot
 /// standing on a cell it could not drive to (too close to a wall) starts from the nearest
-/// drivable cell within `approach`.
-pub fn frontiers(grid: &OccupancyGrid, robot: (f64, f64), reach: &Reach) -> Vec<Frontier> {
+/// drivable cell within `approach`. A goal is never within `radius` of a place in
+/// `looked_from` (metres, map frame): what could be seen from there has been.
+pub fn frontiers(
+    grid: &OccupancyGrid,
+    robot: (f64, f64),
+    reach: &Reach,
+    looked_from: &[(f64, f64)],
+    radius: f64,
+) -> Vec<Frontier> {
     let (w, h) = (grid.width as usize, grid.height as usize);
     let clearance = free_clearance(grid);
     let drivable: Vec<bool> = clearance.iter().map(|&c| c > reach.radius).collect();
@@ -153,7 +165,8 @@ pub fn frontiers(grid: &OccupancyGrid, robot: (f64, f64), reach: &Reach) -> Vec<
             continue;
         }
         // the nearest reached cell with the goal clearance within the approach distance of
-        // any cluster cell
+        // any cluster cell, all of them and those not near a place looked from
+        let mut nearest: Option<(f64, usize)> = None;
         let mut best: Option<(f64, usize)> = None;
         for &c in &cluster {
             let (cx, cy) = ((c % w) as i64, (c / w) as i64);
@@ -167,17 +180,27 @@ pub fn frontiers(grid: &OccupancyGrid, robot: (f64, f64), reach: &Reach) -> Vec<
                         continue;
                     }
                     let j = y as usize * w + x as usize;
-                    if dist[j].is_finite()
+                    let candidate = dist[j].is_finite()
                         && clearance[j] > goal_clearance
-                        && best.is_none_or(|(d, _)| dist[j] < d)
-                        && clear_line(grid, (x, y), (cx, cy))
-                    {
+                        && (nearest.is_none_or(|(d, _)| dist[j] < d)
+                            || best.is_none_or(|(d, _)| dist[j] < d))
+                        && clear_line(grid, (x, y), (cx, cy));
+                    if !candidate {
+                        continue;
+                    }
+                    if nearest.is_none_or(|(d, _)| dist[j] < d) {
+                        nearest = Some((dist[j], j));
+                    }
+                    let at = grid.cell_to_world(x as u32, y as u32);
+                    let looked =
+                        looked_from.iter().any(|p| (p.0 - at.0).hypot(p.1 - at.1) <= radius);
+                    if !looked && best.is_none_or(|(d, _)| dist[j] < d) {
                         best = Some((dist[j], j));
                     }
                 }
             }
         }
-        let Some((distance, g)) = best else { continue };
+        let (Some((distance, g)), Some((_, first))) = (best, nearest) else { continue };
         let n = cluster.len() as f64;
         let (sx, sy) = cluster.iter().fold((0.0, 0.0), |(sx, sy), &c| {
             let (x, y) = grid.cell_to_world((c % w) as u32, (c / w) as u32);
@@ -189,6 +212,7 @@ pub fn frontiers(grid: &OccupancyGrid, robot: (f64, f64), reach: &Reach) -> Vec<
             size: cluster.len(),
             centroid: (sx / n, sy / n),
             goal: grid.cell_to_world((g % w) as u32, (g / w) as u32),
+            nearest: grid.cell_to_world((first % w) as u32, (first / w) as u32),
             distance,
             cells,
         });
@@ -232,13 +256,25 @@ mod tests {
     #[test]
     fn the_edge_of_the_known_is_one_frontier_reached_from_inside() {
         let g = half_known();
-        let f = frontiers(&g, (1.0, 1.5), &reach());
+        let f = frontiers(&g, (1.0, 1.5), &reach(), &[], 0.3);
         assert_eq!(f.len(), 1, "{f:?}");
         let f = &f[0];
         assert!((f.centroid.0 - 2.95).abs() < 0.01, "{f:?}");
         // looked at from at most 0.5 m before it, reached along the free space
         assert!(f.goal.0 >= 2.95 - 0.5 - 1e-9 && f.goal.0 <= 2.95, "{f:?}");
         assert!((f.distance - (f.goal.0 - 1.05)).abs() < 0.2, "{f:?}");
+    }
+
+    #[test]
+    fn a_frontier_looked_at_from_its_nearest_place_is_looked_at_next_from_elsewhere() {
+        let g = half_known();
+        let first = frontiers(&g, (1.0, 1.5), &reach(), &[], 0.3);
+        let looked = frontiers(&g, (1.0, 1.5), &reach(), &[first[0].goal], 0.3);
+        assert_eq!(looked.len(), 1, "{looked:?}");
+        let (a, b) = (first[0].goal, looked[0].goal);
+        assert_eq!(looked[0].nearest, a);
+        assert!((a.0 - b.0).hypot(a.1 - b.1) > 0.3, "{a:?} then {b:?}");
+        assert!(looked[0].distance > first[0].distance);
     }
 
     #[test]
@@ -252,20 +288,20 @@ mod tests {
         g.data[15 * 60 + 10] = -1;
         g.data[20 * 60 + 20] = -1;
         g.data[20 * 60 + 21] = -1;
-        assert!(frontiers(&g, (1.0, 1.5), &reach()).is_empty());
+        assert!(frontiers(&g, (1.0, 1.5), &reach(), &[], 0.3).is_empty());
         // a pocket of unknown behind a wall the robot cannot pass
         let mut g = half_known();
         for y in 0..30 {
             g.data[y * 60 + 20] = 100;
         }
-        assert!(frontiers(&g, (1.0, 1.5), &reach()).is_empty());
+        assert!(frontiers(&g, (1.0, 1.5), &reach(), &[], 0.3).is_empty());
         // unknown right behind a thin wall, within the approach distance of the free side
         let mut g = half_known();
         for y in 0..30 {
             g.data[y * 60 + 29] = 100;
             g.data[y * 60 + 30] = 0;
         }
-        let f = frontiers(&g, (1.0, 1.5), &Reach { approach: 1.0, ..reach() });
+        let f = frontiers(&g, (1.0, 1.5), &Reach { approach: 1.0, ..reach() }, &[], 0.3);
         assert!(f.is_empty(), "{f:?}");
     }
 
@@ -283,7 +319,7 @@ mod tests {
         }
         let look = |goal_clearance| {
             let r = Reach { approach: 1.0, goal_clearance, ..reach() };
-            frontiers(&g, (1.0, 1.5), &r)
+            frontiers(&g, (1.0, 1.5), &r, &[], 0.3)
         };
         let f = look(0.3);
         assert!(f.len() == 1 && f[0].goal.0 > 1.5, "inside the passage, it fits: {f:?}");
@@ -299,7 +335,7 @@ mod tests {
         for x in 3..9 {
             g.data[x] = -1;
         }
-        let f = frontiers(&g, (0.6, 0.6), &reach());
+        let f = frontiers(&g, (0.6, 0.6), &reach(), &[], 0.3);
         assert_eq!(f.len(), 2, "{f:?}");
         assert!(f[0].centroid.1 < 0.5 && f[1].centroid.0 > 2.5, "{f:?}");
         assert!(f[0].distance <= f[1].distance);

@@ -71,6 +71,8 @@ pub enum Command {
 #[derive(Debug, Clone, PartialEq)]
 pub struct Summary {
     pub goals: usize,
+    /// of the goals, second looks at a frontier still open after its first
+    pub second_looks: usize,
     pub failed: usize,
     pub returned: bool,
 }
@@ -100,8 +102,13 @@ pub struct Explorer {
     params: ExploreParams,
     start: Option<Pose2D>,
     phase: Phase,
-    /// goals reached or failed: not tried again
-    spent: Vec<(f64, f64)>,
+    /// goals reached: places looked from, never a goal again
+    reached: Vec<Reached>,
+    /// goals failed or given up: their frontiers are not tried again
+    failed_at: Vec<(f64, f64)>,
+    /// whether the current goal is a second look (which, reached, grants none itself)
+    second_look: bool,
+    second_looks: usize,
     goals: usize,
     failed: usize,
     /// when the last goal ended (s)
@@ -112,6 +119,13 @@ pub struct Explorer {
 
 /// Closer than this counts as progress towards a goal (metres).
 const PROGRESS_STEP: f64 = 0.1;
+
+/// A goal reached, and the goal of the one second look at a frontier it left unresolved.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct Reached {
+    at: (f64, f64),
+    second_look: Option<(f64, f64)>,
+}
 
 #[derive(Debug, Clone, Copy, PartialEq)]
 struct Progress {
@@ -133,7 +147,10 @@ impl Explorer {
                 Phase::Exploring { goal: None }
             },
             params,
-            spent: vec![],
+            reached: vec![],
+            failed_at: vec![],
+            second_look: false,
+            second_looks: 0,
             goals: 0,
             failed: 0,
             last_goal_end: f64::NEG_INFINITY,
@@ -144,6 +161,12 @@ impl Explorer {
     /// Where exploring began (the robot's first pose), the return goal.
     pub fn start(&self) -> Option<Pose2D> {
         self.start
+    }
+
+    /// Whether the goal last commanded is a second look at a frontier still open after
+    /// its first.
+    pub fn is_second_look(&self) -> bool {
+        matches!(self.phase, Phase::Exploring { goal: Some(_) }) && self.second_look
     }
 
     pub fn is_finished(&self) -> bool {
@@ -159,13 +182,34 @@ impl Explorer {
         }
     }
 
-    /// The frontiers not yet spent, nearest first.
+    /// The frontiers not yet spent, nearest first. A frontier still open after the robot
+    /// reached the place nearest to look at it from (seen at a slant through a door, or
+    /// past furniture) is looked at once more, from the next nearest place; one whose goal
+    /// failed is not tried again.
     fn open_frontiers(&self, grid: &OccupancyGrid, robot: Pose2D) -> Vec<Frontier> {
         let r = self.params.revisit_radius;
-        frontiers(grid, (robot.x, robot.y), &self.reach(grid))
+        let looked_from: Vec<(f64, f64)> = self.reached.iter().map(|p| p.at).collect();
+        frontiers(grid, (robot.x, robot.y), &self.reach(grid), &looked_from, r)
             .into_iter()
-            .filter(|f| !self.spent.iter().any(|&s| near(s, f.goal, r)))
+            .filter(|f| !self.failed_at.iter().any(|&s| near(s, f.goal, r)))
+            .filter(|f| {
+                self.reached
+                    .iter()
+                    .filter(|p| near(p.at, f.nearest, r))
+                    .all(|p| p.second_look.is_none_or(|g| near(g, f.goal, r)))
+            })
             .collect()
+    }
+
+    /// Commanding `f`'s goal: when it is a second look, the places that looked first have
+    /// had theirs.
+    fn note_second_look(&mut self, f: &Frontier) {
+        let r = self.params.revisit_radius;
+        self.second_look = false;
+        for p in self.reached.iter_mut().filter(|p| near(p.at, f.nearest, r)) {
+            p.second_look.get_or_insert(f.goal);
+            self.second_look = true;
+        }
     }
 
     /// A frontier as a goal facing its centroid.
@@ -214,7 +258,9 @@ impl Explorer {
                 match (goal, next) {
                     (Some(g), Some(_)) if still_open(&g) => Command::Continue,
                     (_, Some(n)) => {
+                        self.note_second_look(&open[0]);
                         self.goals += 1;
+                        self.second_looks += usize::from(self.second_look);
                         self.phase = Phase::Exploring { goal: Some(n) };
                         self.drive_to(n, robot, now)
                     }
@@ -290,8 +336,13 @@ impl Explorer {
                 self.phase = Phase::LookingAround { left, active: false };
             }
             Phase::Exploring { goal: Some(g) } => {
-                self.spent.push((g.x, g.y));
-                if !reached {
+                if reached {
+                    // a second look's place grants no third: it would chain along a
+                    // frontier no place resolves
+                    let second_look = self.second_look.then_some((g.x, g.y));
+                    self.reached.push(Reached { at: (g.x, g.y), second_look });
+                } else {
+                    self.failed_at.push((g.x, g.y));
                     self.failed += 1;
                 }
                 self.phase = Phase::Exploring { goal: None };
@@ -313,7 +364,12 @@ impl Explorer {
     }
 
     fn summary(&self, returned: bool) -> Summary {
-        Summary { goals: self.goals, failed: self.failed, returned }
+        Summary {
+            goals: self.goals,
+            second_looks: self.second_looks,
+            failed: self.failed,
+            returned,
+        }
     }
 }
 
@@ -385,7 +441,7 @@ mod tests {
         assert_eq!(e.update(&full, 5.0, Pose2D::new(3.0, 0.8, 0.0), 5.0), Command::Continue);
         e.goal_done(true, 6.0);
         let Command::Finished(s) = e.update(&full, 6.0, home, 6.0) else { panic!() };
-        assert_eq!(s, Summary { goals: 2, failed: 0, returned: true });
+        assert_eq!(s, Summary { goals: 2, second_looks: 0, failed: 0, returned: true });
         assert!(e.is_finished());
     }
 
@@ -399,6 +455,26 @@ mod tests {
         // no new map for map_patience: that frontier is spent, nothing else is left, return
         assert_eq!(e.update(&map, 0.0, home, 5.0), Command::Continue);
         assert_eq!(e.update(&map, 0.0, home, 11.5), Command::Goal(home));
+    }
+
+    #[test]
+    fn a_frontier_still_open_after_its_goal_is_looked_at_once_more_from_elsewhere() {
+        let mut e = Explorer::new(params());
+        let home = Pose2D::new(0.5, 0.8, 0.0);
+        // the map never grows: what the robot looks at stays unknown
+        let map = corridor(2.0);
+        let Command::Goal(first) = e.update(&map, 0.0, home, 0.0) else { panic!() };
+        e.goal_done(true, 1.0);
+        let Command::Goal(second) = e.update(&map, 2.0, first, 2.0) else { panic!() };
+        assert!(first.distance(&second) > 0.3, "{first:?} then {second:?}");
+        // while driving there the second look stays the goal
+        assert_eq!(e.update(&map, 2.5, first, 2.5), Command::Continue);
+        e.goal_done(true, 3.0);
+        // no third look: back to the start once the map has had its patience
+        assert_eq!(e.update(&map, 4.0, second, 4.0), Command::Goal(home));
+        e.goal_done(true, 5.0);
+        let Command::Finished(s) = e.update(&map, 6.0, home, 6.0) else { panic!() };
+        assert_eq!(s, Summary { goals: 2, second_looks: 1, failed: 0, returned: true });
     }
 
     #[test]
@@ -421,7 +497,7 @@ mod tests {
         assert_eq!(e.update(&map, 4.0, closer, 111.0), Command::Goal(home));
         assert_eq!(e.update(&map, 4.0, closer, 142.0), Command::Goal(home));
         let Command::Finished(s) = e.update(&map, 4.0, closer, 173.0) else { panic!() };
-        assert_eq!(s, Summary { goals: 1, failed: 1, returned: false });
+        assert_eq!(s, Summary { goals: 1, second_looks: 0, failed: 1, returned: false });
     }
 
     #[test]

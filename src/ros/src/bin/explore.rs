@@ -78,9 +78,10 @@ fn finish(grid: &OccupancyGrid, map_file: &str, summary: &considerate_nav::explo
     let back =
         if summary.returned { "back at the start" } else { "could not get back to the start" };
     rosrust::ros_info!(
-        "explore: done, {} frontier goals ({} not reached), {back}",
+        "explore: done, {} frontier goals ({} not reached, {} second looks), {back}",
         summary.goals,
-        summary.failed
+        summary.failed,
+        summary.second_looks
     );
     if !map_file.is_empty() {
         match save_map(grid, std::path::Path::new(map_file), OCCUPIED, FREE) {
@@ -125,7 +126,8 @@ fn main() {
             }
             Command::Goal(g) => {
                 client.send("map", g.x, g.y, g.theta);
-                rosrust::ros_info!("explore: goal ({:.2}, {:.2})", g.x, g.y);
+                let second = if explorer.is_second_look() { ", a second look" } else { "" };
+                rosrust::ros_info!("explore: goal ({:.2}, {:.2}){second}", g.x, g.y);
             }
             Command::Finished(summary) => {
                 client.cancel();
