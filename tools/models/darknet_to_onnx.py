@@ -1,7 +1,11 @@
 #!/usr/bin/env python3
 """Convert a Darknet YOLOv3-tiny (cfg + weights) into an ONNX graph with the YOLO heads decoded.
 
-Usage: darknet_to_onnx.py CFG WEIGHTS OUT.onnx
+Usage: darknet_to_onnx.py CFG WEIGHTS OUT.onnx [--yolo-mask K=A,B,C ...]
+
+  --yolo-mask K=A,B,C  the K-th [yolo] section (from 0) uses anchors A,B,C instead of its
+                       cfg's mask: the cfg a set of weights ships with may not be the one they
+                       were trained with (see fetch_models.rs for yolov3-tiny's case)
 
 Graph contract (what the Rust side relies on):
   input  `images`      float32 [1, 3, H, W]   RGB, values 0..1, H x W from the cfg's [net]
@@ -10,7 +14,7 @@ Graph contract (what the Rust side relies on):
                                               (cx, cy, w, h) in input pixels, objectness after
                                               sigmoid, C class probabilities after sigmoid.
   Rows come head by head in cfg order (yolov3-tiny: 13x13 with mask 3,4,5 first, then 26x26
-  with mask 0,1,2; N = 3*13*13 + 3*26*26 = 2535), within a head anchor-major, then grid row,
+  with its mask; N = 3*13*13 + 3*26*26 = 2535), within a head anchor-major, then grid row,
   then grid column. No threshold and no NMS in the graph.
 
 Supported layers: [convolutional] (batch-norm folded into the weights and bias; leaky or
@@ -111,7 +115,7 @@ class Graph:
         return out
 
 
-def convert(cfg_path, weights_path):
+def convert(cfg_path, weights_path, masks=None):
     sections = parse_cfg(cfg_path)
     net = sections[0][1]
     width, height, channels = int(net["width"]), int(net["height"]), int(net.get("channels", 3))
@@ -196,7 +200,7 @@ def convert(cfg_path, weights_path):
             y = g.op("Add", [x, other[0]], f"l{index}_shortcut")
             cur = (y, c, h, w)
         elif kind == "yolo":
-            mask = ints(opts["mask"])
+            mask = (masks or {}).get(len(heads), ints(opts["mask"]))
             anchors = np.array(ints(opts["anchors"]), dtype=np.float64).reshape(-1, 2)[mask]
             classes = int(opts["classes"])
             if float(opts.get("scale_x_y", "1")) != 1.0:
@@ -263,11 +267,28 @@ def decode_head(g, index, x, c, h, w, anchors, classes, net_w, net_h):
     return t, rows, attrs
 
 
+def parse_masks(args):
+    """{head index: [anchor indices]} from --yolo-mask K=A,B,C arguments."""
+    masks = {}
+    while args:
+        if args[0] != "--yolo-mask" or len(args) < 2 or "=" not in args[1]:
+            raise ValueError(f"unexpected argument {args[0]!r}")
+        k, mask = args[1].split("=", 1)
+        masks[int(k)] = ints(mask)
+        args = args[2:]
+    return masks
+
+
 def main(argv):
-    if len(argv) != 4:
+    try:
+        masks = parse_masks(argv[4:])
+    except ValueError as e:
+        sys.stderr.write(f"darknet_to_onnx: {e}\n")
+        masks = None
+    if len(argv) < 4 or masks is None:
         sys.stderr.write(__doc__.split("\n\n")[1] + "\n")
         return 2
-    model = convert(argv[1], argv[2])
+    model = convert(argv[1], argv[2], masks)
     data = model.SerializeToString(deterministic=True)
     tmp = argv[3] + ".tmp"
     with open(tmp, "wb") as f:

@@ -261,9 +261,17 @@ impl Run<'_> {
                 .arg(&src)
                 .args(["yolov3-tiny.cfg", "yolov3-tiny.weights", "coco.names"].map(member)),
         )?;
-        cmd::run(self.python(venv, "darknet_to_onnx.py").args(
-            ["yolov3-tiny.cfg", "yolov3-tiny.weights", "yolov3-tiny.onnx"].map(|f| src.join(f)),
-        ))?;
+        // The weights (Redmon's yolov3-tiny.weights) were trained with the 26x26 head on
+        // anchors 1,2,3 (his first cfg); the cfg shipped beside them says 0,1,2, which
+        // halves every small box (a person 80 px tall comes out 40 px, missed at IoU 0.5).
+        cmd::run(
+            self.python(venv, "darknet_to_onnx.py")
+                .args(
+                    ["yolov3-tiny.cfg", "yolov3-tiny.weights", "yolov3-tiny.onnx"]
+                        .map(|f| src.join(f)),
+                )
+                .args(["--yolo-mask", "1=1,2,3"]),
+        )?;
         self.install_output(&src.join("yolov3-tiny.onnx"), "yolov3-tiny.onnx")?;
         self.install_output(&src.join("coco.names"), "coco.names")?;
         self.step_done("yolov3-tiny", &format!("converted from {YOLO_SDIST}"));

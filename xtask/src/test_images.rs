@@ -130,8 +130,12 @@ pub fn run(root: &Path) -> Result<()> {
     for d in [&dest, &downloads] {
         std::fs::create_dir_all(d).map_err(Error::io(d))?;
     }
+    // a video is one file for all its labelled frames
+    let mut files = BTreeSet::new();
+    let all: Vec<&Image> = all.iter().filter(|i| files.insert(i.file.as_str())).collect();
     let todo: Vec<&Image> = all
         .iter()
+        .copied()
         .filter(|i| sha256_file(&dest.join(&i.file)).map_or(true, |s| s != i.sha256))
         .collect();
     let done = format!("all {} images present and verified in {}", all.len(), dest.display());

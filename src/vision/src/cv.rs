@@ -3,7 +3,7 @@
 
 use opencv::core::{Mat, Point, Rect, Scalar, Vector, CV_8UC3};
 use opencv::prelude::*;
-use opencv::{imgcodecs, imgproc};
+use opencv::{imgcodecs, imgproc, videoio};
 
 use crate::error::{Error, Result};
 use crate::image::RgbImage;
@@ -15,6 +15,29 @@ pub fn read_image(path: &std::path::Path) -> Result<RgbImage> {
     let bgr = imgcodecs::imread(path, imgcodecs::IMREAD_COLOR)?;
     if bgr.empty() {
         return Err(Error::invalid(path.display(), "not an image OpenCV can read"));
+    }
+    let mut rgb = Mat::default();
+    imgproc::cvt_color_def(&bgr, &mut rgb, imgproc::COLOR_BGR2RGB)?;
+    let (w, h) = (rgb.cols() as usize, rgb.rows() as usize);
+    let data = rgb.data_bytes()?.to_vec();
+    RgbImage::from_raw(w, h, data)
+}
+
+/// Frame `index` (from 0) of a video file OpenCV can decode, as RGB. Decoded from the
+/// first frame on: seeking lands on key frames only in many codecs.
+pub fn read_video_frame(path: &std::path::Path, index: usize) -> Result<RgbImage> {
+    let mut video = videoio::VideoCapture::from_file(path, videoio::CAP_ANY)?;
+    if !video.is_opened()? {
+        return Err(Error::invalid(path.display(), "not a video OpenCV can read"));
+    }
+    let mut bgr = Mat::default();
+    for k in 0..=index {
+        if !video.read(&mut bgr)? || bgr.empty() {
+            return Err(Error::invalid(
+                path.display(),
+                format!("has {k} frames, frame {index} asked for"),
+            ));
+        }
     }
     let mut rgb = Mat::default();
     imgproc::cvt_color_def(&bgr, &mut rgb, imgproc::COLOR_BGR2RGB)?;

@@ -40,6 +40,12 @@ pub struct Object {
 pub struct Image {
     pub file: String,
     pub sha256: String,
+    /// `file` is a video and this its frame (from 0) that is labelled
+    #[serde(default)]
+    pub frame: Option<usize>,
+    /// in the held-out part: never looked at while choosing models or tuning
+    #[serde(default)]
+    pub held_out: bool,
     pub width: usize,
     pub height: usize,
     #[serde(default)]
@@ -71,6 +77,16 @@ pub struct Case {
 #[derive(Debug, Clone, Deserialize)]
 pub struct Cases {
     pub cases: Vec<Case>,
+}
+
+impl Image {
+    /// The file, and the frame for a video's (`vtest.avi#300`): what reports and cases name.
+    pub fn name(&self) -> String {
+        match self.frame {
+            Some(f) => format!("{}#{f}", self.file),
+            None => self.file.clone(),
+        }
+    }
 }
 
 pub fn bbox(b: &[f32; 4]) -> BBox {

@@ -7,7 +7,7 @@ use std::path::Path;
 
 use crate::activity::{recognise_detected, AffordanceTable, SeenObject};
 use crate::coco;
-use crate::cv::read_image;
+use crate::cv::{read_image, read_video_frame};
 use crate::detector::Detection;
 use crate::error::{Error, Result};
 use crate::eval::*;
@@ -33,16 +33,41 @@ pub fn size_bucket(box_height: f32, image_height: usize) -> usize {
     }
 }
 
-/// The figures of one run, and the report in Markdown.
-#[derive(Debug, Clone)]
-pub struct Report {
+/// The figures of one part of the set: the development part (looked at while choosing
+/// models and thresholds) or the held-out part (never).
+#[derive(Debug, Clone, Default)]
+pub struct Figures {
+    pub images: usize,
     pub people: Counts,
     /// labelled (not difficult) people found / labelled, by SIZE_BUCKETS
     pub by_size: [(usize, usize); 3],
     pub objects: Counts,
-    pub pck10: f64,
-    pub pck05: f64,
-    pub activity: f64,
+    /// keypoints within 0.1 / 0.05 of the box size, of `keypoints` labelled on found people
+    pub pck10_ok: usize,
+    pub pck05_ok: usize,
+    pub keypoints: usize,
+    /// labelled activities of found people, and how many the estimate agrees with
+    pub activity_ok: usize,
+    pub activity_n: usize,
+}
+
+impl Figures {
+    pub fn pck10(&self) -> f64 {
+        self.pck10_ok as f64 / self.keypoints.max(1) as f64
+    }
+    pub fn pck05(&self) -> f64 {
+        self.pck05_ok as f64 / self.keypoints.max(1) as f64
+    }
+    pub fn activity(&self) -> f64 {
+        self.activity_ok as f64 / self.activity_n.max(1) as f64
+    }
+}
+
+/// The figures of one run, and the report in Markdown.
+#[derive(Debug, Clone)]
+pub struct Report {
+    pub dev: Figures,
+    pub held_out: Figures,
     pub cases_ok: usize,
     pub cases: usize,
     pub markdown: String,
@@ -57,16 +82,16 @@ pub fn run(nets: &mut Networks, root: &Path, dir: &Path, png: Option<&Path>) -> 
     let config = Config::default();
     let th = config.thresholds;
 
-    let (mut people, mut objects) = (Counts::default(), Counts::default());
-    let mut by_size = [(0usize, 0usize); 3];
-    let (mut pck10, mut pck05, mut labelled) = (0usize, 0usize, 0usize);
-    let (mut act_ok, mut act_n) = (0usize, 0usize);
+    let mut parts = [Figures::default(), Figures::default()];
     let mut rows = String::new();
     let mut activity_rows = String::new();
     let mut estimates: std::collections::HashMap<(String, usize), (String, bool)> =
         Default::default();
     let mut found_people: std::collections::HashMap<String, usize> = Default::default();
     for img in &gt.images {
+        let name = img.name();
+        let part = &mut parts[usize::from(img.held_out)];
+        part.images += 1;
         let path = dir.join(&img.file);
         let not_labelled =
             |reason: String| Error::TestImage { path: path.display().to_string(), reason };
@@ -74,10 +99,13 @@ pub fn run(nets: &mut Networks, root: &Path, dir: &Path, png: Option<&Path>) -> 
         if sum != img.sha256 {
             return Err(not_labelled(format!("sha256 {sum} is not the labelled image's")));
         }
-        let photo = read_image(&path)?;
+        let photo = match img.frame {
+            Some(f) => read_video_frame(&path, f)?,
+            None => read_image(&path)?,
+        };
         if (photo.width, photo.height) != (img.width, img.height) {
             return Err(Error::invalid(
-                &img.file,
+                &name,
                 format!(
                     "{}x{}, labelled as {}x{}",
                     photo.width, photo.height, img.width, img.height
@@ -105,13 +133,13 @@ pub fn run(nets: &mut Networks, root: &Path, dir: &Path, png: Option<&Path>) -> 
         let (pm, pc) = match_boxes(&persons, &truth_p, 0.5);
         for (k, p) in img.people.iter().enumerate().filter(|(_, p)| !p.difficult) {
             let b = size_bucket(bbox(&p.bbox).height(), img.height);
-            by_size[b].1 += 1;
-            by_size[b].0 += pm[k].is_some() as usize;
+            part.by_size[b].1 += 1;
+            part.by_size[b].0 += pm[k].is_some() as usize;
         }
         let (_, oc) = match_boxes(&others, &truth_objects(img), 0.5);
-        people.add(pc);
-        objects.add(oc);
-        found_people.insert(img.file.clone(), persons.len());
+        part.people.add(pc);
+        part.objects.add(oc);
+        found_people.insert(name.clone(), persons.len());
         let seen: Vec<SeenObject> = dets.iter().map(SeenObject::from).collect();
         // everyone found is related to the objects at once (who holds what)
         let activities = recognise_detected(&skeletons, &seen, &table);
@@ -125,9 +153,9 @@ pub fn run(nets: &mut Networks, root: &Path, dir: &Path, png: Option<&Path>) -> 
             let b = bbox(&p.bbox);
             let (ok10, n) = pck(&s, &p.keypoints, &b, 0.1);
             let (ok05, _) = pck(&s, &p.keypoints, &b, 0.05);
-            pck10 += ok10;
-            pck05 += ok05;
-            labelled += n;
+            part.pck10_ok += ok10;
+            part.pck05_ok += ok05;
+            part.keypoints += n;
             img_pck.0 += ok10;
             img_pck.1 += n;
             let e = activities[di].clone();
@@ -142,15 +170,14 @@ pub fn run(nets: &mut Networks, root: &Path, dir: &Path, png: Option<&Path>) -> 
                     activity: e.clone(),
                 });
             }
-            estimates.insert((img.file.clone(), k), (e.label.clone(), e.detailed));
+            estimates.insert((name.clone(), k), (e.label.clone(), e.detailed));
             if let Some(label) = &p.activity {
-                act_n += 1;
+                part.activity_n += 1;
                 let ok = activity_agrees(&e, label);
-                act_ok += ok as usize;
+                part.activity_ok += ok as usize;
                 let _ = writeln!(
                     activity_rows,
-                    "| {} | {k} | {label} | {} | {} |",
-                    img.file,
+                    "| {name} | {k} | {label} | {} | {} |",
                     e.label,
                     if ok { "yes" } else { "no" }
                 );
@@ -165,15 +192,17 @@ pub fn run(nets: &mut Networks, root: &Path, dir: &Path, png: Option<&Path>) -> 
                 people: drawn,
                 times: Default::default(),
             };
-            let out = dir.join(
-                img.file.rsplit_once('.').map_or(img.file.as_str(), |x| x.0).to_string() + ".png",
-            );
+            let stem = img.file.rsplit_once('.').map_or(img.file.as_str(), |x| x.0).to_string();
+            let out = dir.join(match img.frame {
+                Some(f) => format!("{stem}_{f:04}.png"),
+                None => stem + ".png",
+            });
             crate::cv::annotate(&r).and_then(|a| crate::cv::write_png(&out, &a))?;
         }
         let _ = writeln!(
             rows,
-            "| {} | {} | {} / {} / {} | {} / {} / {} | {} / {} |",
-            img.file,
+            "| {name}{} | {} | {} / {} / {} | {} / {} / {} | {} / {} |",
+            if img.held_out { " (held out)" } else { "" },
             img.people.iter().filter(|p| !p.difficult).count(),
             pc.tp,
             pc.fp,
@@ -247,44 +276,56 @@ pub fn run(nets: &mut Networks, root: &Path, dir: &Path, png: Option<&Path>) -> 
         nets.people_model().name(),
         nets.object_model().name()
     );
-    let _ = writeln!(out, "{} hand-labelled photos (catkin_ws/src/considerate/test/vision/ground_truth.yaml); {people_by}. YOLOv3-tiny at 416x416, confidence >= {}, NMS IoU {}; CenterNet score >= {}. Matching at IoU >= 0.5; \"difficult\" boxes neither count nor are missed.\n", gt.images.len(), th.confidence, th.nms_iou, th.centernet);
-    let _ = writeln!(out, "| figure | value |\n|---|---|");
+    let [dev, held_out] = &parts;
+    let _ = writeln!(out, "{} hand-labelled photos and video frames (catkin_ws/src/considerate/test/vision/ground_truth.yaml), {} of them held out (never looked at while choosing models or thresholds); {people_by}. YOLOv3-tiny at 416x416, confidence >= {}, NMS IoU {}; CenterNet score >= {}. Matching at IoU >= 0.5; \"difficult\" boxes neither count nor are missed.\n", gt.images.len(), held_out.images, th.confidence, th.nms_iou, th.centernet);
     let _ = writeln!(
         out,
-        "| person detection: precision / recall | {:.3} / {:.3} ({} TP, {} FP, {} FN) |",
-        people.precision(),
-        people.recall(),
-        people.tp,
-        people.fp,
-        people.fn_
+        "| figure | development part ({} images) | held-out part ({} images) |\n|---|---|---|",
+        dev.images, held_out.images
     );
-    let sizes: Vec<String> = by_size
-        .iter()
-        .zip(SIZE_BUCKETS)
-        .map(|((found, n), name)| format!("{name} {found} of {n}"))
-        .collect();
-    let _ = writeln!(out, "| persons found by size (box height: small < 30 %, frame-filling >= 80 % of the photo) | {} |", sizes.join(", "));
+    let both = |f: &dyn Fn(&Figures) -> String| format!("{} | {}", f(dev), f(held_out));
+    let counts = |c: &Counts| {
+        format!("{:.3} / {:.3} ({} TP, {} FP, {} FN)", c.precision(), c.recall(), c.tp, c.fp, c.fn_)
+    };
     let _ = writeln!(
         out,
-        "| other COCO objects: precision / recall | {:.3} / {:.3} ({} TP, {} FP, {} FN) |",
-        objects.precision(),
-        objects.recall(),
-        objects.tp,
-        objects.fp,
-        objects.fn_
+        "| person detection: precision / recall | {} |",
+        both(&|f| counts(&f.people))
+    );
+    let sizes = |f: &Figures| {
+        let v: Vec<String> = f
+            .by_size
+            .iter()
+            .zip(SIZE_BUCKETS)
+            .map(|((found, n), name)| format!("{name} {found} of {n}"))
+            .collect();
+        v.join(", ")
+    };
+    let _ = writeln!(out, "| persons found by size (box height: small < 30 %, frame-filling >= 80 % of the photo) | {} |", both(&sizes));
+    let _ = writeln!(
+        out,
+        "| other COCO objects: precision / recall | {} |",
+        both(&|f| counts(&f.objects))
     );
     let _ = writeln!(
         out,
-        "| keypoint PCK@0.1 (on detected people) | {:.3} ({pck10} of {labelled} labelled points) |",
-        pck10 as f64 / labelled.max(1) as f64
+        "| keypoint PCK@0.1 (on detected people) | {} |",
+        both(&|f| match f.keypoints {
+            0 => "- (no points labelled)".to_string(),
+            n => format!("{:.3} ({} of {n} labelled points)", f.pck10(), f.pck10_ok),
+        })
     );
-    let _ = writeln!(out, "| keypoint PCK@0.05 | {:.3} |", pck05 as f64 / labelled.max(1) as f64);
     let _ = writeln!(
         out,
-        "| activity accuracy (labelled, detected people) | {:.3} ({act_ok} of {act_n}) |",
-        act_ok as f64 / act_n.max(1) as f64
+        "| keypoint PCK@0.05 | {} |",
+        both(&|f| if f.keypoints == 0 { "-".into() } else { format!("{:.3}", f.pck05()) })
     );
-    let _ = writeln!(out, "| activity cases (activity_cases.yaml) | {case_ok} of {case_n} |\n");
+    let _ = writeln!(
+        out,
+        "| activity accuracy (labelled, detected people) | {} |",
+        both(&|f| format!("{:.3} ({} of {})", f.activity(), f.activity_ok, f.activity_n))
+    );
+    let _ = writeln!(out, "| activity cases (activity_cases.yaml) | {case_ok} of {case_n} | |\n");
     let _ = writeln!(out, "| image | people | persons TP / FP / FN | objects TP / FP / FN | PCK@0.1 |\n|---|---|---|---|---|\n{rows}");
     let _ = writeln!(
         out,
@@ -294,18 +335,8 @@ pub fn run(nets: &mut Networks, root: &Path, dir: &Path, png: Option<&Path>) -> 
         out,
         "| case image | person | expected | got | ok |\n|---|---|---|---|---|\n{case_rows}"
     );
-    let labelled = labelled.max(1) as f64;
-    Ok(Report {
-        people,
-        by_size,
-        objects,
-        pck10: pck10 as f64 / labelled,
-        pck05: pck05 as f64 / labelled,
-        activity: act_ok as f64 / act_n.max(1) as f64,
-        cases_ok: case_ok,
-        cases: case_n,
-        markdown: out,
-    })
+    let [dev, held_out] = parts;
+    Ok(Report { dev, held_out, cases_ok: case_ok, cases: case_n, markdown: out })
 }
 
 #[cfg(test)]

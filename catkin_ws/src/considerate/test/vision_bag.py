@@ -42,7 +42,8 @@ def models_dir():
 
 def load_truth():
     with open(GROUND_TRUTH) as f:
-        return {im["file"]: im for im in yaml.safe_load(f)["images"]}
+        # photos only: a video's labelled frames are for vision_eval
+        return {im["file"]: im for im in yaml.safe_load(f)["images"] if "frame" not in im}
 
 
 def camera_info(frame, stamp):

@@ -12,7 +12,7 @@ use std::fmt::Write as _;
 use std::path::Path;
 
 use considerate_vision::models;
-use considerate_vision::photo_eval::{self, Report};
+use considerate_vision::photo_eval::{self, Figures, Report};
 use considerate_vision::runtime::{Networks, ObjectModel, Options, PeopleModel};
 
 fn main() {
@@ -61,7 +61,8 @@ fn main() {
     let _ = writeln!(
         out,
         "`cargo run --release -p considerate_vision --bin vision_eval`: the model sets on the same \
-         photos and labels.\n"
+         photos and labels; the development part (the photos the models and thresholds were \
+         chosen on), then the held-out part (never looked at while choosing).\n"
     );
     let names: Vec<String> = reports.iter().map(|(m, _)| m.clone()).collect();
     let _ = writeln!(out, "| figure | {} |\n|---|---|---|---|", names.join(" | "));
@@ -72,15 +73,32 @@ fn main() {
     let counts = |c: &considerate_vision::eval::Counts| {
         format!("{:.3} / {:.3} ({} / {} / {})", c.precision(), c.recall(), c.tp, c.fp, c.fn_)
     };
-    out += &row("persons: precision / recall (TP / FP / FN)", &|r| counts(&r.people));
-    out += &row("persons found: small / medium / frame-filling", &|r| {
-        let v: Vec<String> = r.by_size.iter().map(|(f, n)| format!("{f} of {n}")).collect();
-        v.join(" / ")
-    });
-    out += &row("other objects: precision / recall (TP / FP / FN)", &|r| counts(&r.objects));
-    out += &row("keypoint PCK@0.1", &|r| format!("{:.3}", r.pck10));
-    out += &row("keypoint PCK@0.05", &|r| format!("{:.3}", r.pck05));
-    out += &row("activity accuracy", &|r| format!("{:.3}", r.activity));
+    type Part = fn(&Report) -> &Figures;
+    let parts: [(&str, Part); 2] = [("", |r| &r.dev), ("held out: ", |r| &r.held_out)];
+    for (prefix, part) in parts {
+        let label = |l: &str| format!("{prefix}{l}");
+        out += &row(&label("persons: precision / recall (TP / FP / FN)"), &|r| {
+            counts(&part(r).people)
+        });
+        out += &row(&label("persons found: small / medium / frame-filling"), &|r| {
+            let v: Vec<String> =
+                part(r).by_size.iter().map(|(f, n)| format!("{f} of {n}")).collect();
+            v.join(" / ")
+        });
+        out += &row(&label("other objects: precision / recall (TP / FP / FN)"), &|r| {
+            counts(&part(r).objects)
+        });
+        let pck = |f: &Figures, v: f64| {
+            if f.keypoints == 0 {
+                "- (no points labelled)".to_string()
+            } else {
+                format!("{v:.3}")
+            }
+        };
+        out += &row(&label("keypoint PCK@0.1"), &|r| pck(part(r), part(r).pck10()));
+        out += &row(&label("keypoint PCK@0.05"), &|r| pck(part(r), part(r).pck05()));
+        out += &row(&label("activity accuracy"), &|r| format!("{:.3}", part(r).activity()));
+    }
     out += &row("activity cases", &|r| format!("{} of {}", r.cases_ok, r.cases));
     out.push('\n');
     for (_, r) in &reports {

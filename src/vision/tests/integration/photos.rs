@@ -19,15 +19,34 @@ fn evaluate(people: PeopleModel, objects: ObjectModel) -> Report {
 
 #[test]
 fn multipose_keeps_its_figures() {
-    // measured: persons 0.97 / 0.83, PCK@0.1 0.94 / @0.05 0.81, cases 7 of 9, activity 0.30
+    // measured: persons 0.97 / 0.83, PCK@0.1 0.94 / @0.05 0.81, cases 7 of 9, activity 0.30,
+    // objects 0.67 / 0.45 (10 TP); held out: persons 1.00 / 0.42 (16 of 38, all small)
     let r = evaluate(PeopleModel::MultiPose, ObjectModel::YoloV3Tiny);
-    assert!(r.people.precision() >= 0.9 && r.people.recall() >= 0.75, "persons: {:?}", r.people);
-    assert!(r.pck10 >= 0.9 && r.pck05 >= 0.75, "PCK {} / {}", r.pck10, r.pck05);
-    assert!(r.objects.tp >= 4, "objects: {:?}", r.objects);
     assert!(
-        r.cases_ok >= 6 && r.activity >= 0.25,
+        r.held_out.people.precision() >= 0.9 && r.held_out.people.recall() >= 0.35,
+        "held-out persons: {:?}",
+        r.held_out.people
+    );
+    assert!(
+        r.dev.people.precision() >= 0.9 && r.dev.people.recall() >= 0.75,
+        "persons: {:?}",
+        r.dev.people
+    );
+    assert!(
+        r.dev.pck10() >= 0.9 && r.dev.pck05() >= 0.75,
+        "PCK {} / {}",
+        r.dev.pck10(),
+        r.dev.pck05()
+    );
+    assert!(
+        r.dev.objects.tp >= 8 && r.dev.objects.precision() >= 0.6,
+        "objects: {:?}",
+        r.dev.objects
+    );
+    assert!(
+        r.cases_ok >= 6 && r.dev.activity() >= 0.25,
         "activity {} cases {}/{}",
-        r.activity,
+        r.dev.activity(),
         r.cases_ok,
         r.cases
     );
@@ -37,22 +56,45 @@ fn multipose_keeps_its_figures() {
 fn centernet_keeps_its_objects() {
     // measured: objects 0.50 / 0.45 (10 TP, 10 FP, 12 FN)
     let r = evaluate(PeopleModel::MultiPose, ObjectModel::CenterNet);
-    assert!(r.objects.precision() >= 0.45 && r.objects.recall() >= 0.4, "objects: {:?}", r.objects);
-    assert!(r.people.precision() >= 0.9 && r.people.recall() >= 0.75, "persons: {:?}", r.people);
+    assert!(
+        r.dev.objects.precision() >= 0.45 && r.dev.objects.recall() >= 0.4,
+        "objects: {:?}",
+        r.dev.objects
+    );
+    assert!(
+        r.dev.people.precision() >= 0.9 && r.dev.people.recall() >= 0.75,
+        "persons: {:?}",
+        r.dev.people
+    );
 }
 
 #[test]
 fn yolo_and_movenet_keep_their_figures() {
-    // measured: persons 0.71 / 0.61, PCK@0.1 0.90
+    // measured: persons 0.82 / 0.66, PCK@0.1 0.91, activity 0.48; held out: persons
+    // 0.87 / 0.89 (34 of 38 small people: the 26x26 head's anchors as trained)
     let r = evaluate(PeopleModel::YoloMoveNet, ObjectModel::YoloV3Tiny);
-    assert!(r.people.precision() >= 0.65 && r.people.recall() >= 0.55, "persons: {:?}", r.people);
-    assert!(r.pck10 >= 0.85 && r.pck05 >= 0.7, "PCK {} / {}", r.pck10, r.pck05);
-    assert!(r.objects.tp >= 4, "objects: {:?}", r.objects);
+    assert!(
+        r.dev.people.precision() >= 0.75 && r.dev.people.recall() >= 0.6,
+        "persons: {:?}",
+        r.dev.people
+    );
+    assert!(
+        r.held_out.people.precision() >= 0.8 && r.held_out.people.recall() >= 0.8,
+        "held-out persons: {:?}",
+        r.held_out.people
+    );
+    assert!(
+        r.dev.pck10() >= 0.85 && r.dev.pck05() >= 0.7,
+        "PCK {} / {}",
+        r.dev.pck10(),
+        r.dev.pck05()
+    );
+    assert!(r.dev.objects.tp >= 8, "objects: {:?}", r.dev.objects);
     // The photos with no person stay empty, the labelled poses mostly agree.
     assert!(
-        r.cases_ok >= 4 && r.activity >= 0.35,
+        r.cases_ok >= 4 && r.dev.activity() >= 0.4,
         "activity {} cases {}/{}",
-        r.activity,
+        r.dev.activity(),
         r.cases_ok,
         r.cases
     );
