@@ -20,13 +20,14 @@ fn evaluate(people: PeopleModel, objects: ObjectModel) -> Report {
 #[test]
 fn multipose_keeps_its_figures() {
     // measured: persons 0.97 / 0.83, PCK@0.1 0.94 / @0.05 0.81, cases 7 of 9, activity 0.30,
-    // objects 0.67 / 0.45 (10 TP); held out: persons 1.00 / 0.42 (16 of 38, all small)
+    // objects 0.67 / 0.45 (10 TP); held out: persons 0.96 / 0.50 (16 of 38 small, 6 of 6 others)
     let r = evaluate(PeopleModel::MultiPose, ObjectModel::YoloV3Tiny);
     assert!(
         r.held_out.people.precision() >= 0.9 && r.held_out.people.recall() >= 0.35,
         "held-out persons: {:?}",
         r.held_out.people
     );
+    assert!(r.held_out.pck10() >= 0.8, "held-out PCK {}", r.held_out.pck10());
     assert!(
         r.dev.people.precision() >= 0.9 && r.dev.people.recall() >= 0.75,
         "persons: {:?}",
@@ -71,7 +72,7 @@ fn centernet_keeps_its_objects() {
 #[test]
 fn yolo_and_movenet_keep_their_figures() {
     // measured: persons 0.82 / 0.66, PCK@0.1 0.91, activity 0.48; held out: persons
-    // 0.87 / 0.89 (34 of 38 small people: the 26x26 head's anchors as trained)
+    // 0.88 / 0.84 (34 of 38 small people: the 26x26 head's anchors as trained)
     let r = evaluate(PeopleModel::YoloMoveNet, ObjectModel::YoloV3Tiny);
     assert!(
         r.dev.people.precision() >= 0.75 && r.dev.people.recall() >= 0.6,
