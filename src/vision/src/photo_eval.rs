@@ -122,9 +122,11 @@ pub fn run(nets: &mut Networks, root: &Path, dir: &Path, png: Option<&Path>) -> 
             &|_| {},
         )?;
         // the persons first, then the objects (a person under the threshold among them)
-        let n_persons = seen.persons.len();
+        let mut persons = seen.persons;
+        persons.extend(seen.far_persons.unwrap_or_default());
+        let n_persons = persons.len();
         let (mut dets, skeletons): (Vec<Detection>, Vec<Option<Skeleton>>) =
-            seen.persons.into_iter().unzip();
+            persons.into_iter().unzip();
         dets.extend(seen.objects.unwrap_or_default());
         let persons: Vec<&Detection> = dets[..n_persons].iter().collect();
         let others: Vec<&Detection> = dets.iter().filter(|d| d.class_id != coco::PERSON).collect();
@@ -268,6 +270,15 @@ pub fn run(nets: &mut Networks, root: &Path, dir: &Path, png: Option<&Path>) -> 
         PeopleModel::YoloMoveNet => format!(
             "people from YOLOv3-tiny (confidence >= {}), keypoints from MoveNet SinglePose on each",
             config.person_confidence
+        ),
+        PeopleModel::MultiPoseDetector => format!(
+            "people and keypoints from MoveNet MultiPose at {0}x{0} (person score >= {1}), plus the persons of {2} that overlap none of them, with MoveNet SinglePose on each; objects from {2}",
+            crate::multipose::INPUT,
+            config.multipose_confidence,
+            match nets.object_model() {
+                ObjectModel::CenterNet => format!("CenterNet at {0}x{0}", crate::centernet::INPUT),
+                ObjectModel::YoloV3Tiny => "YOLOv3-tiny".to_string(),
+            }
         ),
     };
     let _ = writeln!(

@@ -18,7 +18,7 @@ use crate::image::RgbImage;
 use crate::localize::{locate_in_depth, DepthView, DepthWindow};
 use crate::object_rate::ObjectRate;
 use crate::rooms::{Place, Rooms};
-use crate::runtime::{Networks, PeopleModel};
+use crate::runtime::{overlaps_any, Networks, PeopleModel};
 use crate::skeleton::Skeleton;
 use crate::stitch::{stitch, Layout};
 
@@ -89,7 +89,7 @@ impl Config {
     /// The person threshold of the networks that find people.
     pub fn person_threshold(&self, model: PeopleModel) -> f32 {
         match model {
-            PeopleModel::MultiPose => self.multipose_confidence,
+            PeopleModel::MultiPose | PeopleModel::MultiPoseDetector => self.multipose_confidence,
             PeopleModel::YoloMoveNet => self.person_confidence,
         }
     }
@@ -112,6 +112,8 @@ pub struct Perception {
     object_rate: ObjectRate,
     /// the objects of the last object pass (MultiPose between passes)
     objects: Vec<Detection>,
+    /// the far persons of the last object pass (MultiPoseDetector between passes)
+    far_persons: Vec<(Detection, Option<Skeleton>)>,
 }
 
 fn ms(t: Instant) -> f64 {
@@ -167,7 +169,15 @@ impl Perception {
         config: Config,
     ) -> Perception {
         let object_rate = ObjectRate::new(config.object_every, config.object_change);
-        Perception { networks, table, rooms, config, object_rate, objects: Vec::new() }
+        Perception {
+            networks,
+            table,
+            rooms,
+            config,
+            object_rate,
+            objects: Vec::new(),
+            far_persons: Vec::new(),
+        }
     }
 
     /// `node_xy` gives graph node positions (for the nearest node of a room).
@@ -185,8 +195,8 @@ impl Perception {
         times.stitch_ms = ms(t);
 
         let model = self.networks.people_model();
-        // the set before MultiPose finds its people with the object detector: every frame
-        let want_objects = model == PeopleModel::YoloMoveNet || self.object_rate.due(&image);
+        // the set that finds all its people with the object detector runs it on every frame
+        let want_objects = model.needs_objects_every_frame() || self.object_rate.due(&image);
         let seen = self.networks.see(
             &image,
             &self.config.thresholds,
@@ -200,9 +210,18 @@ impl Perception {
         if let Some(objects) = seen.objects {
             self.objects = objects;
         }
+        let mut persons = seen.persons;
+        if let Some(far) = seen.far_persons {
+            self.far_persons = far;
+        }
+        // kept between object passes, unless MultiPose now finds that person itself
+        let found: Vec<BBox> = persons.iter().map(|(d, _)| d.bbox).collect();
+        persons.extend(
+            self.far_persons.iter().filter(|(d, _)| !overlaps_any(&d.bbox, &found)).cloned(),
+        );
         // the persons first (person i is detection i), then the objects
         let (mut detections, skeletons): (Vec<Detection>, Vec<Option<Skeleton>>) =
-            seen.persons.into_iter().unzip();
+            persons.into_iter().unzip();
         detections.extend(self.objects.iter().cloned());
 
         let t = Instant::now();

@@ -1,7 +1,8 @@
 //! The networks in ONNX Runtime (through `ort`, library loaded at run time from the model
 //! folder: Debian ships no ONNX Runtime): YOLOv3-tiny for objects, and for people either
-//! MoveNet MultiPose (boxes and keypoints in one pass; the default) or YOLO's persons with
-//! MoveNet SinglePose on each (the set before). One process holds one ONNX Runtime
+//! MoveNet MultiPose (boxes and keypoints in one pass), YOLO's persons with MoveNet
+//! SinglePose on each (the set before), or both (MultiPose's people and the YOLO persons it
+//! missed; the default). One process holds one ONNX Runtime
 //! environment; a failed load can be retried once the files are fetched, so a node can keep
 //! running and try again.
 
@@ -48,10 +49,17 @@ fn environment(dir: &Path) -> Result<Environment> {
 pub enum PeopleModel {
     /// MoveNet MultiPose Lightning: every person and their keypoints in one pass over the
     /// frame; YOLO runs for the other objects only
-    #[default]
     MultiPose,
     /// YOLOv3-tiny's persons, then MoveNet SinglePose Lightning on each person's crop
     YoloMoveNet,
+    /// MultiPose's people, and the object detector's persons that none of them overlaps
+    /// (people too small for MultiPose's 256 x 256 view of the frame) with SinglePose on
+    /// each; the detector at the object rate, as with MultiPose (the pipeline keeps those
+    /// persons in between).
+    /// The default: on the development photos it finds more people than MultiPose alone
+    /// (recall 0.85 against 0.83) at the same precision, for about a tenth of the frame rate
+    #[default]
+    MultiPoseDetector,
 }
 
 /// The variant of `all` called `s` (by `name`), or an error naming `what` and the choices.
@@ -63,13 +71,20 @@ fn by_name<T: Copy>(all: &[T], name: fn(&T) -> &'static str, what: &str, s: &str
 }
 
 impl PeopleModel {
-    pub const ALL: [PeopleModel; 2] = [PeopleModel::MultiPose, PeopleModel::YoloMoveNet];
+    pub const ALL: [PeopleModel; 3] =
+        [PeopleModel::MultiPose, PeopleModel::YoloMoveNet, PeopleModel::MultiPoseDetector];
 
     pub fn name(&self) -> &'static str {
         match self {
             PeopleModel::MultiPose => "movenet_multipose",
             PeopleModel::YoloMoveNet => "yolo_movenet",
+            PeopleModel::MultiPoseDetector => "multipose_detector",
         }
+    }
+
+    /// Whether the object detector must run on every frame (its persons are all the people).
+    pub fn needs_objects_every_frame(&self) -> bool {
+        matches!(self, PeopleModel::YoloMoveNet)
     }
 
     pub fn parse(s: &str) -> Result<PeopleModel> {
@@ -126,14 +141,16 @@ impl Options {
     pub fn object_model(&self) -> ObjectModel {
         match self.people {
             PeopleModel::YoloMoveNet => ObjectModel::YoloV3Tiny,
-            PeopleModel::MultiPose => self.objects,
+            PeopleModel::MultiPose | PeopleModel::MultiPoseDetector => self.objects,
         }
     }
 
     /// The model set by name, as the evaluation and the benchmark print it.
     pub fn set_name(&self) -> String {
         match self.people {
-            PeopleModel::MultiPose => format!("{} + {}", self.people.name(), self.objects.name()),
+            PeopleModel::MultiPose | PeopleModel::MultiPoseDetector => {
+                format!("{} + {}", self.people.name(), self.objects.name())
+            }
             PeopleModel::YoloMoveNet => self.people.name().to_string(),
         }
     }
@@ -146,6 +163,8 @@ pub struct Networks {
     detector: Session,
     /// SinglePose (YoloMoveNet) or MultiPose, by `people`
     keypoints: Session,
+    /// SinglePose beside MultiPose (MultiPoseDetector)
+    single: Option<Session>,
 }
 
 /// What one look at a frame found.
@@ -155,6 +174,9 @@ pub struct Seen {
     pub persons: Vec<(Detection, Option<Skeleton>)>,
     /// the other objects, when the detector ran on this frame
     pub objects: Option<Vec<Detection>>,
+    /// with MultiPoseDetector, when the detector ran: its persons that none of `persons`
+    /// overlaps, each with SinglePose's skeleton
+    pub far_persons: Option<Vec<(Detection, Option<Skeleton>)>>,
     /// milliseconds in the object detector and in the people / keypoint networks
     pub detect_ms: f64,
     pub keypoints_ms: f64,
@@ -190,16 +212,21 @@ impl Networks {
         let kp = verified(
             dir,
             match o.people {
-                PeopleModel::MultiPose => models::MULTIPOSE,
+                PeopleModel::MultiPose | PeopleModel::MultiPoseDetector => models::MULTIPOSE,
                 PeopleModel::YoloMoveNet => models::KEYPOINTS,
             },
         )?;
+        let single = match o.people {
+            PeopleModel::MultiPoseDetector => Some(verified(dir, models::KEYPOINTS)?),
+            _ => None,
+        };
         let env = environment(dir)?;
         Ok(Networks {
             people: o.people,
             objects: o.object_model(),
             detector: session(&env, &det, o)?,
             keypoints: session(&env, &kp, o)?,
+            single: single.map(|p| session(&env, &p, o)).transpose()?,
         })
     }
 
@@ -260,6 +287,33 @@ impl Networks {
                 let people = self.multipose(img, min_person, min_keypoint)?;
                 seen.persons = people.into_iter().map(|(d, s)| (d, Some(s))).collect();
                 seen.keypoints_ms = ms(t);
+            }
+            PeopleModel::MultiPoseDetector => {
+                let t = Instant::now();
+                let people = self.multipose(img, min_person, min_keypoint)?;
+                seen.persons = people.into_iter().map(|(d, s)| (d, Some(s))).collect();
+                seen.keypoints_ms = ms(t);
+                if objects {
+                    let t = Instant::now();
+                    let mut dets = match self.objects {
+                        ObjectModel::YoloV3Tiny => self.detect(img, th)?,
+                        ObjectModel::CenterNet => self.centernet(img, th.centernet)?,
+                    };
+                    merge(&mut dets);
+                    let (persons, others): (Vec<Detection>, Vec<Detection>) =
+                        dets.into_iter().partition(|d| d.class_id == crate::coco::PERSON);
+                    seen.objects = Some(others);
+                    seen.detect_ms = ms(t);
+                    let t = Instant::now();
+                    let boxes: Vec<BBox> = seen.persons.iter().map(|(d, _)| d.bbox).collect();
+                    let mut far = Vec::new();
+                    for d in persons.into_iter().filter(|d| !overlaps_any(&d.bbox, &boxes)) {
+                        let s = self.skeleton(img, &d.bbox, min_keypoint)?;
+                        far.push((d, s));
+                    }
+                    seen.far_persons = Some(far);
+                    seen.keypoints_ms += ms(t);
+                }
             }
         }
         Ok(seen)
@@ -327,32 +381,48 @@ impl Networks {
         Ok(detector::decode(rows, &lb, img.width, img.height, th))
     }
 
-    /// MoveNet SinglePose on one person box (YoloMoveNet only).
+    /// MoveNet SinglePose on one person box (YoloMoveNet and MultiPoseDetector).
     pub fn skeleton(
         &mut self,
         img: &RgbImage,
         person: &BBox,
         min_score: f32,
     ) -> Result<Option<Skeleton>> {
-        if self.people != PeopleModel::YoloMoveNet {
-            return Err(Error::runtime(
-                "keypoints",
-                "SinglePose is not loaded (people model MultiPose)",
-            ));
-        }
+        let session = match (self.people, self.single.as_mut()) {
+            (PeopleModel::YoloMoveNet, _) => &mut self.keypoints,
+            (PeopleModel::MultiPoseDetector, Some(single)) => single,
+            _ => {
+                return Err(Error::runtime(
+                    "keypoints",
+                    "SinglePose is not loaded (people model MultiPose)",
+                ))
+            }
+        };
         let crop = pose::crop_for(person);
         let t = Tensor::from_array((
             [1usize, pose::INPUT, pose::INPUT, 3],
             pose::input_tensor(img, &crop),
         ))
         .map_err(|e| Error::runtime("keypoints input", e))?;
-        let out =
-            self.keypoints.run(ort::inputs![t]).map_err(|e| Error::runtime("keypoints", e))?;
+        let out = session.run(ort::inputs![t]).map_err(|e| Error::runtime("keypoints", e))?;
         let (_, v) = out[0]
             .try_extract_tensor::<f32>()
             .map_err(|e| Error::runtime("keypoints output", e))?;
         Ok(pose::decode(v, &crop, min_score))
     }
+}
+
+/// Overlap that makes a YOLO person one of MultiPose's people: IoU above 0.3, or most of the
+/// YOLO box inside one of theirs (a person's upper body, a box cut by the other's).
+const SAME_PERSON_IOU: f32 = 0.3;
+const SAME_PERSON_INSIDE: f32 = 0.6;
+
+pub fn overlaps_any(b: &BBox, others: &[BBox]) -> bool {
+    others.iter().any(|o| {
+        let w = (b.xmax.min(o.xmax) - b.xmin.max(o.xmin)).max(0.0);
+        let h = (b.ymax.min(o.ymax) - b.ymin.max(o.ymin)).max(0.0);
+        b.iou(o) > SAME_PERSON_IOU || w * h > SAME_PERSON_INSIDE * b.area()
+    })
 }
 
 #[cfg(test)]
@@ -364,7 +434,7 @@ mod tests {
         for m in PeopleModel::ALL {
             assert_eq!(PeopleModel::parse(m.name()).unwrap(), m);
         }
-        assert_eq!(PeopleModel::default(), PeopleModel::MultiPose);
+        assert_eq!(PeopleModel::default(), PeopleModel::MultiPoseDetector);
         let e = PeopleModel::parse("openpose").unwrap_err().to_string();
         assert!(e.contains("openpose") && e.contains("movenet_multipose, yolo_movenet"), "{e}");
         for m in ObjectModel::ALL {
@@ -375,5 +445,25 @@ mod tests {
         let old = Options { people: PeopleModel::YoloMoveNet, ..Options::default() };
         assert_eq!(old.object_model(), ObjectModel::YoloV3Tiny);
         assert_eq!(Options::default().object_model(), ObjectModel::YoloV3Tiny);
+        let both = Options { people: PeopleModel::MultiPoseDetector, ..Options::default() };
+        assert_eq!(both.object_model(), ObjectModel::YoloV3Tiny);
+        let centernet = Options { objects: ObjectModel::CenterNet, ..both };
+        assert_eq!(centernet.object_model(), ObjectModel::CenterNet);
+        assert!(!both.people.needs_objects_every_frame());
+        assert!(PeopleModel::YoloMoveNet.needs_objects_every_frame());
+    }
+
+    #[test]
+    fn a_yolo_person_inside_or_over_a_multipose_person_is_that_person() {
+        let mp = [BBox::new(100.0, 100.0, 200.0, 400.0)];
+        // the same person, a little off
+        assert!(overlaps_any(&BBox::new(105.0, 110.0, 210.0, 390.0), &mp));
+        // only the upper body: IoU 0.3, but wholly inside
+        assert!(overlaps_any(&BBox::new(110.0, 100.0, 190.0, 200.0), &mp));
+        // someone beside them, touching
+        assert!(!overlaps_any(&BBox::new(190.0, 120.0, 280.0, 400.0), &mp));
+        // a small person far off, and none found by MultiPose at all
+        assert!(!overlaps_any(&BBox::new(400.0, 50.0, 420.0, 100.0), &mp));
+        assert!(!overlaps_any(&BBox::new(400.0, 50.0, 420.0, 100.0), &[]));
     }
 }

@@ -1,10 +1,11 @@
 //! Frames per second of the whole perception pipeline at Pepper's resolution:
 //! two 320x240 colour images (stitched to 320x480) plus a 320x240 depth image,
-//! through stitching, people and keypoints, objects and the heuristics, for both
-//! model sets one after the other in the same run (`yolo_movenet`: YOLOv3-tiny
+//! through stitching, people and keypoints, objects and the heuristics, for the three
+//! model sets taking turns of 15 frames in the same run (`yolo_movenet`: YOLOv3-tiny
 //! and MoveNet SinglePose on every person, every frame; the default: one MultiPose
-//! pass, CenterNet for objects when the scene changed or every 5th frame), and the
-//! ratio. The frames are real photos (the evaluation images, or Debian's
+//! pass, YOLOv3-tiny for objects when the scene changed or every 5th frame;
+//! `multipose_detector`: the same, plus SinglePose on the persons only YOLO found),
+//! and the ratios. The frames are real photos (the evaluation images, or Debian's
 //! person.jpg) squeezed to Pepper's size, each held for a few frames as a camera
 //! watching a scene sees it.
 //!
@@ -46,7 +47,12 @@ fn main() {
     if images.is_empty() {
         let eval = models::default_dir().join("eval_images");
         if let Ok(rd) = std::fs::read_dir(&eval) {
-            images = rd.filter_map(|e| e.ok().map(|e| e.path())).collect();
+            // the photos (not the video whose frames are labelled too)
+            let photo = |p: &Path| {
+                let ext = p.extension().and_then(|e| e.to_str()).unwrap_or("");
+                ["jpg", "jpeg", "png"].contains(&ext.to_ascii_lowercase().as_str())
+            };
+            images = rd.filter_map(|e| e.ok().map(|e| e.path())).filter(|p| photo(p)).collect();
             images.sort();
         }
         if images.is_empty() {
@@ -63,69 +69,114 @@ fn main() {
     let aff = Path::new(env!("CARGO_MANIFEST_DIR"))
         .join("../../catkin_ws/src/considerate/config/affordances.yaml");
     let table = AffordanceTable::load(&aff).unwrap_or_else(|e| panic!("{e}"));
-    let mut fps = Vec::new();
-    for people_model in [PeopleModel::YoloMoveNet, PeopleModel::MultiPose] {
-        fps.push(bench(people_model, threads, frames, hold.max(1), &pairs, &table));
+    let sets = [PeopleModel::YoloMoveNet, PeopleModel::MultiPose, PeopleModel::MultiPoseDetector];
+    let mut runs: Vec<Run> = sets.iter().map(|&m| Run::new(m, threads, &table)).collect();
+    for run in &mut runs {
+        // warm-up: the first runs allocate and pick kernels
+        for (a, b) in pairs.iter().take(3) {
+            run.frame(a, b, false);
+        }
     }
-    println!(
-        "  ratio: {:.2} x the frame rate of yolo_movenet (the set before issue 17), same run, same frames",
-        fps[1] / fps[0]
-    );
+    // the sets take turns, BLOCK frames each, so a machine that slows down or speeds up (it
+    // is shared) slows all of them alike and the ratios hold; turns of one frame would
+    // measure the caches instead (three models evicting each other: MultiPose 62 ms a frame
+    // against 38 ms alone)
+    let hold = hold.max(1);
+    for start in (0..frames).step_by(BLOCK) {
+        for run in &mut runs {
+            for i in start..(start + BLOCK).min(frames) {
+                // each photo held for `hold` frames: a camera watching a scene, not a slide show
+                let (a, b) = &pairs[(i / hold) % pairs.len()];
+                run.frame(a, b, true);
+            }
+        }
+    }
+    let fps: Vec<f64> = runs.iter().map(|r| r.report(frames, hold, pairs.len(), threads)).collect();
+    for (model, f) in sets.iter().zip(&fps).skip(1) {
+        println!(
+            "  ratio: {} {:.2} x the frame rate of yolo_movenet (the set before issue 17), same run, same frames, in turns of {BLOCK} frames",
+            model.name(),
+            f / fps[0]
+        );
+    }
 }
 
-/// One people model through the pipeline; its frames per second.
-fn bench(
-    people: PeopleModel,
-    threads: usize,
-    frames: usize,
-    hold: usize,
-    pairs: &[(RgbImage, RgbImage)],
-    table: &AffordanceTable,
-) -> f64 {
-    let t = Instant::now();
-    let o = Options { threads, people, ..Options::default() };
-    let networks = Networks::load(&models::default_dir(), &o).unwrap_or_else(|e| {
-        eprintln!("vision_bench: {e}");
-        std::process::exit(2)
-    });
-    let load_ms = t.elapsed().as_secs_f64() * 1000.0;
-    let mut p = Perception::new(networks, table.clone(), None, Config::default());
-    let mut depth = DepthImage::new(320, 240);
-    depth.data.iter_mut().for_each(|d| *d = 2.0);
-    let k = Intrinsics::from_fov(320, 240, 57.2);
-    let view = DepthView {
-        depth: &depth,
-        depth_k: Intrinsics::from_fov(320, 240, 58.0),
-        top_k: k,
-        optical_to_map: Isometry3::identity(),
-        top_to_depth: Isometry3::identity(),
-    };
-    // Warm-up: the first runs allocate and pick kernels.
-    for (a, b) in pairs.iter().take(3) {
-        p.process(a, b, Some(&view), &[], &|_| None).unwrap();
+/// Frames a model set runs before the next one takes its turn.
+const BLOCK: usize = 15;
+
+/// One model set through the pipeline, and its times so far.
+struct Run {
+    name: String,
+    load_ms: f64,
+    perception: Perception,
+    depth: DepthImage,
+    /// stitch, objects, people + keypoints, heuristics (ms, summed), and the wall time (s)
+    sum: [f64; 4],
+    wall: f64,
+    people_seen: usize,
+    detections: usize,
+    object_passes: usize,
+}
+
+impl Run {
+    fn new(people: PeopleModel, threads: usize, table: &AffordanceTable) -> Run {
+        let t = Instant::now();
+        let o = Options { threads, people, ..Options::default() };
+        let networks = Networks::load(&models::default_dir(), &o).unwrap_or_else(|e| {
+            eprintln!("vision_bench: {e}");
+            std::process::exit(2)
+        });
+        let load_ms = t.elapsed().as_secs_f64() * 1000.0;
+        let mut depth = DepthImage::new(320, 240);
+        depth.data.iter_mut().for_each(|d| *d = 2.0);
+        Run {
+            name: o.set_name(),
+            load_ms,
+            perception: Perception::new(networks, table.clone(), None, Config::default()),
+            depth,
+            sum: [0.0; 4],
+            wall: 0.0,
+            people_seen: 0,
+            detections: 0,
+            object_passes: 0,
+        }
     }
-    let mut sum = [0.0f64; 4];
-    let (mut people_seen, mut objects, mut object_passes) = (0usize, 0usize, 0usize);
-    let t = Instant::now();
-    for i in 0..frames {
-        // each photo held for `hold` frames: a camera watching a scene, not a slide show
-        let (a, b) = &pairs[(i / hold) % pairs.len()];
-        let r = p.process(a, b, Some(&view), &[], &|_| None).unwrap();
-        sum[0] += r.times.stitch_ms;
-        sum[1] += r.times.detect_ms;
-        sum[2] += r.times.keypoints_ms;
-        sum[3] += r.times.heuristics_ms;
-        object_passes += (r.times.detect_ms > 0.0) as usize;
-        people_seen += r.people.len();
-        objects += r.detections.len();
+
+    /// One frame; `count`: into the figures (false while warming up).
+    fn frame(&mut self, top: &RgbImage, bottom: &RgbImage, count: bool) {
+        let k = Intrinsics::from_fov(320, 240, 57.2);
+        let view = DepthView {
+            depth: &self.depth,
+            depth_k: Intrinsics::from_fov(320, 240, 58.0),
+            top_k: k,
+            optical_to_map: Isometry3::identity(),
+            top_to_depth: Isometry3::identity(),
+        };
+        let t = Instant::now();
+        let r = self.perception.process(top, bottom, Some(&view), &[], &|_| None).unwrap();
+        if !count {
+            return;
+        }
+        self.wall += t.elapsed().as_secs_f64();
+        self.sum[0] += r.times.stitch_ms;
+        self.sum[1] += r.times.detect_ms;
+        self.sum[2] += r.times.keypoints_ms;
+        self.sum[3] += r.times.heuristics_ms;
+        self.object_passes += (r.times.detect_ms > 0.0) as usize;
+        self.people_seen += r.people.len();
+        self.detections += r.detections.len();
     }
-    let wall = t.elapsed().as_secs_f64();
-    let n = frames as f64;
-    let fps = n / wall;
-    println!("vision_bench `{}`: {frames} frames of 2 x 320x240 colour + 320x240 depth from {} photo(s), each held {hold} frames, {threads} ONNX Runtime threads", o.set_name(), pairs.len());
-    println!("  model load + sha256 check: {load_ms:.0} ms");
-    println!("  per frame: stitch {:.2} ms | objects (on {:.0} % of frames) {:.1} ms | people + keypoints ({:.1} people) {:.1} ms | heuristics {:.2} ms", sum[0] / n, 100.0 * object_passes as f64 / n, sum[1] / n, people_seen as f64 / n, sum[2] / n, sum[3] / n);
-    println!("  detections per frame: {:.1}", objects as f64 / n);
-    println!("  throughput: {fps:.2} fps ({:.1} ms per frame; target >= 5 fps, Pepper's cameras ran at 4 fps in the thesis)", wall * 1000.0 / n);
-    fps
+
+    /// Prints the figures; the frames per second.
+    fn report(&self, frames: usize, hold: usize, photos: usize, threads: usize) -> f64 {
+        let n = frames as f64;
+        let fps = n / self.wall;
+        let sum = &self.sum;
+        println!("vision_bench `{}`: {frames} frames of 2 x 320x240 colour + 320x240 depth from {photos} photo(s), each held {hold} frames, {threads} ONNX Runtime threads", self.name);
+        println!("  model load + sha256 check: {:.0} ms", self.load_ms);
+        println!("  per frame: stitch {:.2} ms | objects (on {:.0} % of frames) {:.1} ms | people + keypoints ({:.1} people) {:.1} ms | heuristics {:.2} ms", sum[0] / n, 100.0 * self.object_passes as f64 / n, sum[1] / n, self.people_seen as f64 / n, sum[2] / n, sum[3] / n);
+        println!("  detections per frame: {:.1}", self.detections as f64 / n);
+        println!("  throughput: {fps:.2} fps ({:.1} ms per frame; target >= 5 fps, Pepper's cameras ran at 4 fps in the thesis)", self.wall * 1000.0 / n);
+        fps
+    }
 }

@@ -1,6 +1,8 @@
 //! Detection, keypoint and activity figures on the hand-labelled photos, for each model set side
-//! by side: MultiPose with YOLOv3-tiny's objects (the default), MultiPose with CenterNet's, and
-//! `yolo_movenet` (YOLO for people and objects, SinglePose on each person: the set before).
+//! by side: MultiPose with YOLOv3-tiny's objects, MultiPose with CenterNet's,
+//! `yolo_movenet` (YOLO for people and objects, SinglePose on each person: the set before) and
+//! `multipose_detector + yolov3_tiny` (MultiPose's people plus YOLO's persons none of them
+//! overlaps: the default).
 //!
 //!   cargo run --release -p considerate_vision --bin vision_eval -- [--markdown FILE] [--png DIR]
 //!
@@ -33,6 +35,7 @@ fn main() {
     let dir = models::default_dir().join("eval_images");
     let mut reports: Vec<(String, Report)> = Vec::new();
     let sets = [
+        (PeopleModel::MultiPoseDetector, ObjectModel::YoloV3Tiny),
         (PeopleModel::MultiPose, ObjectModel::YoloV3Tiny),
         (PeopleModel::MultiPose, ObjectModel::CenterNet),
         (PeopleModel::YoloMoveNet, ObjectModel::YoloV3Tiny),
@@ -65,7 +68,8 @@ fn main() {
          chosen on), then the held-out part (never looked at while choosing).\n"
     );
     let names: Vec<String> = reports.iter().map(|(m, _)| m.clone()).collect();
-    let _ = writeln!(out, "| figure | {} |\n|---|---|---|---|", names.join(" | "));
+    let _ =
+        writeln!(out, "| figure | {} |\n|---{}|", names.join(" | "), "|---".repeat(names.len()));
     let row = |label: &str, f: &dyn Fn(&Report) -> String| {
         let cells: Vec<String> = reports.iter().map(|(_, r)| f(r)).collect();
         format!("| {label} | {} |\n", cells.join(" | "))

@@ -54,7 +54,11 @@ fn multipose_finds_the_one_person_of_person_jpg_and_her_pose() {
 
 #[test]
 fn centernet_finds_the_dog_and_the_horse_once_each_one_class_per_object() {
-    let o = Options { objects: ObjectModel::CenterNet, ..Options::default() };
+    let o = Options {
+        people: PeopleModel::MultiPose,
+        objects: ObjectModel::CenterNet,
+        ..Options::default()
+    };
     let mut n = Networks::load(&models::default_dir(), &o).unwrap_or_else(|e| panic!("{e}"));
     let img = read_image(std::path::Path::new(PHOTO))
         .unwrap_or_else(|e| panic!("{e} (apt install darknet)"));
@@ -117,4 +121,41 @@ fn a_corrupt_model_is_refused_with_the_hint() {
     let e = Networks::load(dir.path(), &Options::default()).err().expect("refused");
     let e = e.to_string();
     assert!(e.contains("sha256") && e.contains("fetch_models.sh"), "{e}");
+}
+
+/// Darknet's kite.jpg: people on a beach, three of them too small for MultiPose's 256 x 256
+/// view of the photo.
+const KITE: &str = "/usr/share/darknet/data/kite.jpg";
+
+#[test]
+fn multipose_detector_adds_the_persons_multipose_missed_and_keeps_them_between_object_passes() {
+    use considerate_vision::activity::AffordanceTable;
+    use considerate_vision::pipeline::{Config, Perception};
+    use considerate_vision::runtime::overlaps_any;
+
+    let img = read_image(std::path::Path::new(KITE))
+        .unwrap_or_else(|e| panic!("{e} (apt install darknet)"));
+    let mut n = load(PeopleModel::MultiPoseDetector);
+    let seen = n.see(&img, &Thresholds::default(), 0.2, 0.2, true, &|_| {}).unwrap();
+    let far = seen.far_persons.expect("the detector ran");
+    assert!(!far.is_empty(), "YOLO finds a kite flyer MultiPose does not: {:?}", seen.persons);
+    let found: Vec<_> = seen.persons.iter().map(|(d, _)| d.bbox).collect();
+    assert!(far.iter().all(|(d, _)| !overlaps_any(&d.bbox, &found)), "{far:?}");
+    // without an object pass only MultiPose's people
+    let again = n.see(&img, &Thresholds::default(), 0.2, 0.2, false, &|_| {}).unwrap();
+    assert!(again.far_persons.is_none() && again.objects.is_none());
+    assert_eq!(again.persons.len(), seen.persons.len());
+
+    // the pipeline keeps the far persons while the scene stays the same (no object pass)
+    let aff = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("../../catkin_ws/src/considerate/config/affordances.yaml");
+    let table = AffordanceTable::load(&aff).unwrap_or_else(|e| panic!("{e}"));
+    let mut p =
+        Perception::new(load(PeopleModel::MultiPoseDetector), table, None, Config::default());
+    let (w, h) = (img.width, img.height / 2 * 2);
+    let (top, bottom) = (img.crop(0, 0, w, h / 2), img.crop(0, h / 2, w, h));
+    let first = p.process(&top, &bottom, None, &[], &|_| None).unwrap();
+    let second = p.process(&top, &bottom, None, &[], &|_| None).unwrap();
+    assert!(first.times.detect_ms > 0.0 && second.times.detect_ms == 0.0, "one object pass");
+    assert_eq!(first.people.len(), second.people.len());
 }

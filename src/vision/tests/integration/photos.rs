@@ -100,3 +100,22 @@ fn yolo_and_movenet_keep_their_figures() {
         r.cases
     );
 }
+
+#[test]
+fn multipose_with_yolo_persons_keeps_its_figures() {
+    // measured: persons 0.97 / 0.85 (35 / 1 / 6), PCK@0.1 0.94, cases 7 of 9; held out:
+    // persons 0.87 / 0.91 (40 / 6 / 4: 34 of 38 small, 6 of 6 others)
+    let r = evaluate(PeopleModel::MultiPoseDetector, ObjectModel::YoloV3Tiny);
+    assert!(
+        r.dev.people.precision() >= 0.9 && r.dev.people.recall() >= 0.8,
+        "persons: {:?}",
+        r.dev.people
+    );
+    assert!(
+        r.held_out.people.precision() >= 0.8 && r.held_out.people.recall() >= 0.85,
+        "held-out persons: {:?}",
+        r.held_out.people
+    );
+    assert!(r.dev.pck10() >= 0.9, "PCK {}", r.dev.pck10());
+    assert!(r.cases_ok >= 6, "cases {}/{}", r.cases_ok, r.cases);
+}
