@@ -257,28 +257,23 @@ pub fn run(nets: &mut Networks, root: &Path, dir: &Path, png: Option<&Path>) -> 
     }
 
     let mut out = String::new();
+    let objects_by = match nets.object_model() {
+        ObjectModel::CenterNet => format!("CenterNet at {0}x{0}", crate::centernet::INPUT),
+        ObjectModel::YoloV3Tiny => "YOLOv3-tiny".to_string(),
+    };
+    let multipose_by = format!(
+        "people and keypoints from MoveNet MultiPose at {0}x{0} (person score >= {1})",
+        crate::multipose::INPUT,
+        config.multipose_confidence
+    );
     let people_by = match nets.people_model() {
-        PeopleModel::MultiPose => format!(
-            "people and keypoints from MoveNet MultiPose at {0}x{0} (person score >= {1}), objects from {2}",
-            crate::multipose::INPUT,
-            config.multipose_confidence,
-            match nets.object_model() {
-                ObjectModel::CenterNet => format!("CenterNet at {0}x{0}", crate::centernet::INPUT),
-                ObjectModel::YoloV3Tiny => "YOLOv3-tiny".to_string(),
-            }
-        ),
+        PeopleModel::MultiPose => format!("{multipose_by}, objects from {objects_by}"),
         PeopleModel::YoloMoveNet => format!(
             "people from YOLOv3-tiny (confidence >= {}), keypoints from MoveNet SinglePose on each",
             config.person_confidence
         ),
         PeopleModel::MultiPoseDetector => format!(
-            "people and keypoints from MoveNet MultiPose at {0}x{0} (person score >= {1}), plus the persons of {2} that overlap none of them, with MoveNet SinglePose on each; objects from {2}",
-            crate::multipose::INPUT,
-            config.multipose_confidence,
-            match nets.object_model() {
-                ObjectModel::CenterNet => format!("CenterNet at {0}x{0}", crate::centernet::INPUT),
-                ObjectModel::YoloV3Tiny => "YOLOv3-tiny".to_string(),
-            }
+            "{multipose_by}, plus the persons of {objects_by} that overlap none of them, with MoveNet SinglePose on each; objects from {objects_by}"
         ),
     };
     let _ = writeln!(

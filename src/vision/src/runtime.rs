@@ -272,11 +272,7 @@ impl Networks {
             PeopleModel::MultiPose => {
                 if objects {
                     let t = Instant::now();
-                    let mut dets = match self.objects {
-                        ObjectModel::YoloV3Tiny => self.detect(img, th)?,
-                        ObjectModel::CenterNet => self.centernet(img, th.centernet)?,
-                    };
-                    merge(&mut dets);
+                    let mut dets = self.object_pass(img, th, merge)?;
                     dets.retain(|d| d.class_id != crate::coco::PERSON);
                     seen.detect_ms = ms(t);
                     seen.objects = Some(dets);
@@ -295,11 +291,7 @@ impl Networks {
                 seen.keypoints_ms = ms(t);
                 if objects {
                     let t = Instant::now();
-                    let mut dets = match self.objects {
-                        ObjectModel::YoloV3Tiny => self.detect(img, th)?,
-                        ObjectModel::CenterNet => self.centernet(img, th.centernet)?,
-                    };
-                    merge(&mut dets);
+                    let dets = self.object_pass(img, th, merge)?;
                     let (persons, others): (Vec<Detection>, Vec<Detection>) =
                         dets.into_iter().partition(|d| d.class_id == crate::coco::PERSON);
                     seen.objects = Some(others);
@@ -317,6 +309,21 @@ impl Networks {
             }
         }
         Ok(seen)
+    }
+
+    /// The object detector (YOLOv3-tiny or CenterNet) on the image, `merge` applied.
+    fn object_pass(
+        &mut self,
+        img: &RgbImage,
+        th: &Thresholds,
+        merge: &dyn Fn(&mut Vec<Detection>),
+    ) -> Result<Vec<Detection>> {
+        let mut dets = match self.objects {
+            ObjectModel::YoloV3Tiny => self.detect(img, th)?,
+            ObjectModel::CenterNet => self.centernet(img, th.centernet)?,
+        };
+        merge(&mut dets);
+        Ok(dets)
     }
 
     /// MoveNet MultiPose on the whole image.

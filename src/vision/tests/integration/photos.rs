@@ -102,7 +102,7 @@ fn yolo_and_movenet_keep_their_figures() {
 }
 
 #[test]
-fn multipose_with_yolo_persons_keeps_its_figures() {
+fn multipose_detector_keeps_its_figures() {
     // measured: persons 0.97 / 0.85 (35 / 1 / 6), PCK@0.1 0.94, cases 7 of 9; held out:
     // persons 0.87 / 0.91 (40 / 6 / 4: 34 of 38 small, 6 of 6 others)
     let r = evaluate(PeopleModel::MultiPoseDetector, ObjectModel::YoloV3Tiny);
