@@ -22,7 +22,7 @@ pub struct Settings {
     pub model_dir: PathBuf,
     /// ONNX Runtime threads per network.
     pub threads: usize,
-    /// ~people_model: multipose_detector (default), movenet_multipose or yolo_movenet
+    /// ~people_model: movenet_multipose (default), multipose_detector or yolo_movenet
     pub people_model: PeopleModel,
     /// ~object_model (with MultiPose): centernet (default) or yolov3_tiny
     pub object_model: ObjectModel,

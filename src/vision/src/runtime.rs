@@ -1,8 +1,8 @@
 //! The networks in ONNX Runtime (through `ort`, library loaded at run time from the model
 //! folder: Debian ships no ONNX Runtime): YOLOv3-tiny for objects, and for people either
-//! MoveNet MultiPose (boxes and keypoints in one pass), YOLO's persons with MoveNet
-//! SinglePose on each (the set before), or both (MultiPose's people and the YOLO persons it
-//! missed; the default). One process holds one ONNX Runtime
+//! MoveNet MultiPose (boxes and keypoints in one pass; the default), YOLO's persons with
+//! MoveNet SinglePose on each (the set before), or both (MultiPose's people and the YOLO
+//! persons it missed). One process holds one ONNX Runtime
 //! environment; a failed load can be retried once the files are fetched, so a node can keep
 //! running and try again.
 
@@ -49,16 +49,16 @@ fn environment(dir: &Path) -> Result<Environment> {
 pub enum PeopleModel {
     /// MoveNet MultiPose Lightning: every person and their keypoints in one pass over the
     /// frame; YOLO runs for the other objects only
+    #[default]
     MultiPose,
     /// YOLOv3-tiny's persons, then MoveNet SinglePose Lightning on each person's crop
     YoloMoveNet,
     /// MultiPose's people, and the object detector's persons that none of them overlaps
     /// (people too small for MultiPose's 256 x 256 view of the frame) with SinglePose on
     /// each; the detector at the object rate, as with MultiPose (the pipeline keeps those
-    /// persons in between).
-    /// The default: on the development photos it finds more people than MultiPose alone
-    /// (recall 0.85 against 0.83) at the same precision, for about a tenth of the frame rate
-    #[default]
+    /// persons in between). On the photos it finds more people than MultiPose alone (people
+    /// far off); on the simulated day it localized and recognised the household worse, so it
+    /// is not the default (docs/vision.md)
     MultiPoseDetector,
 }
 
@@ -441,7 +441,7 @@ mod tests {
         for m in PeopleModel::ALL {
             assert_eq!(PeopleModel::parse(m.name()).unwrap(), m);
         }
-        assert_eq!(PeopleModel::default(), PeopleModel::MultiPoseDetector);
+        assert_eq!(PeopleModel::default(), PeopleModel::MultiPose);
         let e = PeopleModel::parse("openpose").unwrap_err().to_string();
         assert!(e.contains("openpose") && e.contains("movenet_multipose, yolo_movenet"), "{e}");
         for m in ObjectModel::ALL {
