@@ -24,7 +24,7 @@ pub struct Settings {
     pub threads: usize,
     /// ~people_model: movenet_multipose (default), multipose_detector or yolo_movenet
     pub people_model: PeopleModel,
-    /// ~object_model (with MultiPose): centernet (default) or yolov3_tiny
+    /// ~object_model (with the MultiPose sets): yolov3_tiny (default) or centernet
     pub object_model: ObjectModel,
     pub sync: SyncPolicy,
     pub map_frame: String,

@@ -16,8 +16,13 @@ pub fn read_image(path: &std::path::Path) -> Result<RgbImage> {
     if bgr.empty() {
         return Err(Error::invalid(path.display(), "not an image OpenCV can read"));
     }
+    bgr_to_rgb(&bgr)
+}
+
+/// A decoded BGR Mat as our RGB image.
+fn bgr_to_rgb(bgr: &Mat) -> Result<RgbImage> {
     let mut rgb = Mat::default();
-    imgproc::cvt_color_def(&bgr, &mut rgb, imgproc::COLOR_BGR2RGB)?;
+    imgproc::cvt_color_def(bgr, &mut rgb, imgproc::COLOR_BGR2RGB)?;
     let (w, h) = (rgb.cols() as usize, rgb.rows() as usize);
     let data = rgb.data_bytes()?.to_vec();
     RgbImage::from_raw(w, h, data)
@@ -39,11 +44,7 @@ pub fn read_video_frame(path: &std::path::Path, index: usize) -> Result<RgbImage
             ));
         }
     }
-    let mut rgb = Mat::default();
-    imgproc::cvt_color_def(&bgr, &mut rgb, imgproc::COLOR_BGR2RGB)?;
-    let (w, h) = (rgb.cols() as usize, rgb.rows() as usize);
-    let data = rgb.data_bytes()?.to_vec();
-    RgbImage::from_raw(w, h, data)
+    bgr_to_rgb(&bgr)
 }
 
 /// With a Mat header over our own buffer (no copy).

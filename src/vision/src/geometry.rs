@@ -26,10 +26,14 @@ impl BBox {
     pub fn center(&self) -> (f32, f32) {
         ((self.xmin + self.xmax) / 2.0, (self.ymin + self.ymax) / 2.0)
     }
-    pub fn iou(&self, o: &BBox) -> f32 {
+    /// Area of the overlap with `o` (0 when apart).
+    pub fn intersection(&self, o: &BBox) -> f32 {
         let w = (self.xmax.min(o.xmax) - self.xmin.max(o.xmin)).max(0.0);
         let h = (self.ymax.min(o.ymax) - self.ymin.max(o.ymin)).max(0.0);
-        let inter = w * h;
+        w * h
+    }
+    pub fn iou(&self, o: &BBox) -> f32 {
+        let inter = self.intersection(o);
         let union = self.area() + o.area() - inter;
         if union <= 0.0 {
             0.0

@@ -425,11 +425,9 @@ const SAME_PERSON_IOU: f32 = 0.3;
 const SAME_PERSON_INSIDE: f32 = 0.6;
 
 pub fn overlaps_any(b: &BBox, others: &[BBox]) -> bool {
-    others.iter().any(|o| {
-        let w = (b.xmax.min(o.xmax) - b.xmin.max(o.xmin)).max(0.0);
-        let h = (b.ymax.min(o.ymax) - b.ymin.max(o.ymin)).max(0.0);
-        b.iou(o) > SAME_PERSON_IOU || w * h > SAME_PERSON_INSIDE * b.area()
-    })
+    others
+        .iter()
+        .any(|o| b.iou(o) > SAME_PERSON_IOU || b.intersection(o) > SAME_PERSON_INSIDE * b.area())
 }
 
 #[cfg(test)]

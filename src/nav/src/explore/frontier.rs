@@ -180,10 +180,11 @@ pub fn frontiers(
                         continue;
                     }
                     let j = y as usize * w + x as usize;
+                    // `nearest` is never farther than `best` (it has more cells to choose
+                    // from), so a cell that improves neither is one that does not beat `best`
                     let candidate = dist[j].is_finite()
                         && clearance[j] > goal_clearance
-                        && (nearest.is_none_or(|(d, _)| dist[j] < d)
-                            || best.is_none_or(|(d, _)| dist[j] < d))
+                        && best.is_none_or(|(d, _)| dist[j] < d)
                         && clear_line(grid, (x, y), (cx, cy));
                     if !candidate {
                         continue;
