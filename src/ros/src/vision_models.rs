@@ -27,6 +27,7 @@ impl Models {
                 threads: s.threads,
                 people: s.people_model,
                 objects: s.object_model,
+                ..Options::default()
             },
             config: s.config.clone(),
             perception: None,

@@ -128,11 +128,22 @@ pub struct Options {
     pub people: PeopleModel,
     /// the objects' network with MultiPose (YoloMoveNet always uses YOLO)
     pub objects: ObjectModel,
+    /// Whether a network's threads busy-wait for more work after its run (ONNX Runtime's
+    /// default). Off: two or three networks take turns on the same few cores, and the
+    /// threads of the one that just finished, spinning, took the cores from the next one
+    /// (on the 2-core machine YOLOv3-tiny 66 instead of 38 ms a frame). On only for the
+    /// benchmark's measure of the pipeline as it was.
+    pub spin_threads: bool,
 }
 
 impl Default for Options {
     fn default() -> Self {
-        Options { threads: 2, people: PeopleModel::default(), objects: ObjectModel::default() }
+        Options {
+            threads: 2,
+            people: PeopleModel::default(),
+            objects: ObjectModel::default(),
+            spin_threads: false,
+        }
     }
 }
 
@@ -192,6 +203,8 @@ fn session(env: &Environment, path: &Path, o: &Options) -> Result<Session> {
         .with_optimization_level(GraphOptimizationLevel::Level3)
         .map_err(|e| Error::model_file(path, e))?
         .with_intra_threads(o.threads.max(1))
+        .map_err(|e| Error::model_file(path, e))?
+        .with_intra_op_spinning(o.spin_threads)
         .map_err(|e| Error::model_file(path, e))?
         .commit_from_file(path)
         .map_err(|e| Error::model_file(path, e))

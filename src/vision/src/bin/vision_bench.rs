@@ -1,11 +1,12 @@
 //! Frames per second of the whole perception pipeline at Pepper's resolution:
 //! two 320x240 colour images (stitched to 320x480) plus a 320x240 depth image,
-//! through stitching, people and keypoints, objects and the heuristics, for the three
-//! model sets taking turns of 15 frames in the same run (`yolo_movenet`: YOLOv3-tiny
-//! and MoveNet SinglePose on every person, every frame; the default: one MultiPose
-//! pass, YOLOv3-tiny for objects when the scene changed or every 5th frame;
-//! `multipose_detector`: the same, plus SinglePose on the persons only YOLO found),
-//! and the ratios. The frames are real photos (the evaluation images, or Debian's
+//! through stitching, people and keypoints, objects and the heuristics, for four
+//! model sets taking turns of 15 frames in the same run: the pipeline as issue 17 found it
+//! (`yolo_movenet`: YOLOv3-tiny and MoveNet SinglePose on every person, every frame, with
+//! ONNX Runtime's threads spinning after each run), the same set with today's threads, the
+//! default (one MultiPose pass, YOLOv3-tiny for objects when the scene changed or every 5th
+//! frame) and `multipose_detector` (the same, plus SinglePose on the persons only YOLO
+//! found); then the ratios. The frames are real photos (the evaluation images, or Debian's
 //! person.jpg) squeezed to Pepper's size, each held for a few frames as a camera
 //! watching a scene sees it.
 //!
@@ -69,8 +70,15 @@ fn main() {
     let aff = Path::new(env!("CARGO_MANIFEST_DIR"))
         .join("../../catkin_ws/src/considerate/config/affordances.yaml");
     let table = AffordanceTable::load(&aff).unwrap_or_else(|e| panic!("{e}"));
-    let sets = [PeopleModel::YoloMoveNet, PeopleModel::MultiPose, PeopleModel::MultiPoseDetector];
-    let mut runs: Vec<Run> = sets.iter().map(|&m| Run::new(m, threads, &table)).collect();
+    let set =
+        |people, spin_threads| Options { threads, people, spin_threads, ..Options::default() };
+    let sets = [
+        set(PeopleModel::YoloMoveNet, true),
+        set(PeopleModel::YoloMoveNet, false),
+        set(PeopleModel::MultiPose, false),
+        set(PeopleModel::MultiPoseDetector, false),
+    ];
+    let mut runs: Vec<Run> = sets.iter().map(|o| Run::new(o, &table)).collect();
     for run in &mut runs {
         // warm-up: the first runs allocate and pick kernels
         for (a, b) in pairs.iter().take(3) {
@@ -92,11 +100,13 @@ fn main() {
         }
     }
     let fps: Vec<f64> = runs.iter().map(|r| r.report(frames, hold, pairs.len(), threads)).collect();
-    for (model, f) in sets.iter().zip(&fps).skip(1) {
+    println!("  same run, same frames, in turns of {BLOCK} frames:");
+    for (o, f) in sets.iter().zip(&fps).skip(2) {
         println!(
-            "  ratio: {} {:.2} x the frame rate of yolo_movenet (the set before issue 17), same run, same frames, in turns of {BLOCK} frames",
-            model.name(),
-            f / fps[0]
+            "  ratio: {} {:.2} x the frame rate of the pipeline as issue 17 found it, {:.2} x yolo_movenet with the same threads",
+            o.people.name(),
+            f / fps[0],
+            f / fps[1]
         );
     }
 }
@@ -119,10 +129,9 @@ struct Run {
 }
 
 impl Run {
-    fn new(people: PeopleModel, threads: usize, table: &AffordanceTable) -> Run {
+    fn new(o: &Options, table: &AffordanceTable) -> Run {
         let t = Instant::now();
-        let o = Options { threads, people, ..Options::default() };
-        let networks = Networks::load(&models::default_dir(), &o).unwrap_or_else(|e| {
+        let networks = Networks::load(&models::default_dir(), o).unwrap_or_else(|e| {
             eprintln!("vision_bench: {e}");
             std::process::exit(2)
         });
@@ -130,7 +139,11 @@ impl Run {
         let mut depth = DepthImage::new(320, 240);
         depth.data.iter_mut().for_each(|d| *d = 2.0);
         Run {
-            name: o.set_name(),
+            name: if o.spin_threads {
+                format!("{} (threads spinning, as issue 17 found it)", o.set_name())
+            } else {
+                o.set_name()
+            },
             load_ms,
             perception: Perception::new(networks, table.clone(), None, Config::default()),
             depth,
