@@ -28,23 +28,29 @@ fn bgr_to_rgb(bgr: &Mat) -> Result<RgbImage> {
     RgbImage::from_raw(w, h, data)
 }
 
-/// Frame `index` (from 0) of a video file OpenCV can decode, as RGB. Decoded from the
-/// first frame on: seeking lands on key frames only in many codecs.
-pub fn read_video_frame(path: &std::path::Path, index: usize) -> Result<RgbImage> {
+/// Frames `indices` (from 0, in any order) of a video file OpenCV can decode, as RGB, in the
+/// order asked. Decoded once from the first frame on (seeking lands on key frames only in many
+/// codecs), up to the last frame asked for.
+pub fn read_video_frames(path: &std::path::Path, indices: &[usize]) -> Result<Vec<RgbImage>> {
     let mut video = videoio::VideoCapture::from_file(path, videoio::CAP_ANY)?;
     if !video.is_opened()? {
         return Err(Error::invalid(path.display(), "not a video OpenCV can read"));
     }
+    let last = indices.iter().copied().max().unwrap_or(0);
+    let mut frames: Vec<Option<RgbImage>> = vec![None; indices.len()];
     let mut bgr = Mat::default();
-    for k in 0..=index {
+    for k in 0..=last {
         if !video.read(&mut bgr)? || bgr.empty() {
             return Err(Error::invalid(
                 path.display(),
-                format!("has {k} frames, frame {index} asked for"),
+                format!("has {k} frames, frame {last} asked for"),
             ));
         }
+        for (slot, _) in frames.iter_mut().zip(indices).filter(|(_, &i)| i == k) {
+            *slot = Some(bgr_to_rgb(&bgr)?);
+        }
     }
-    bgr_to_rgb(&bgr)
+    Ok(frames.into_iter().map(|f| f.expect("every index up to the last was read")).collect())
 }
 
 /// With a Mat header over our own buffer (no copy).

@@ -7,11 +7,12 @@ use std::path::Path;
 
 use crate::activity::{recognise_detected, AffordanceTable, SeenObject};
 use crate::coco;
-use crate::cv::{read_image, read_video_frame};
+use crate::cv::{read_image, read_video_frames};
 use crate::detector::Detection;
 use crate::error::{Error, Result};
 use crate::eval::*;
 use crate::files::load_yaml;
+use crate::image::RgbImage;
 use crate::models;
 use crate::pipeline::{Config, FrameResult, PersonResult};
 use crate::runtime::{Networks, ObjectModel, PeopleModel};
@@ -88,6 +89,9 @@ pub fn run(nets: &mut Networks, root: &Path, dir: &Path, png: Option<&Path>) -> 
     let mut estimates: std::collections::HashMap<(String, usize), (String, bool)> =
         Default::default();
     let mut found_people: std::collections::HashMap<String, usize> = Default::default();
+    // a video's labelled frames, decoded together on its first (each file hashed once)
+    let mut checked: std::collections::HashSet<(&str, &str)> = Default::default();
+    let mut video_frames: std::collections::HashMap<(&str, usize), RgbImage> = Default::default();
     for img in &gt.images {
         let name = img.name();
         let part = &mut parts[usize::from(img.held_out)];
@@ -95,12 +99,27 @@ pub fn run(nets: &mut Networks, root: &Path, dir: &Path, png: Option<&Path>) -> 
         let path = dir.join(&img.file);
         let not_labelled =
             |reason: String| Error::TestImage { path: path.display().to_string(), reason };
-        let sum = models::sha256_file(&path).map_err(|e| not_labelled(e.to_string()))?;
-        if sum != img.sha256 {
-            return Err(not_labelled(format!("sha256 {sum} is not the labelled image's")));
+        if checked.insert((&img.file, &img.sha256)) {
+            let sum = models::sha256_file(&path).map_err(|e| not_labelled(e.to_string()))?;
+            if sum != img.sha256 {
+                return Err(not_labelled(format!("sha256 {sum} is not the labelled image's")));
+            }
         }
         let photo = match img.frame {
-            Some(f) => read_video_frame(&path, f)?,
+            Some(f) => {
+                if !video_frames.contains_key(&(img.file.as_str(), f)) {
+                    let wanted: Vec<usize> = gt
+                        .images
+                        .iter()
+                        .filter(|o| o.file == img.file)
+                        .filter_map(|o| o.frame)
+                        .collect();
+                    for (k, frame) in wanted.iter().zip(read_video_frames(&path, &wanted)?) {
+                        video_frames.insert((img.file.as_str(), *k), frame);
+                    }
+                }
+                video_frames.remove(&(img.file.as_str(), f)).expect("decoded above")
+            }
             None => read_image(&path)?,
         };
         if (photo.width, photo.height) != (img.width, img.height) {

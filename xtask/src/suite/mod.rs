@@ -47,8 +47,9 @@ pub fn parse_args(args: &[String]) -> Result<Options> {
     Ok(o)
 }
 
-fn section(title: &str) {
-    println!("=== {title}");
+/// A stage's heading, with the suite's time so far (what each stage costs CI).
+fn section(title: &str, start: Instant) {
+    println!("=== {title} (at {} s)", start.elapsed().as_secs());
 }
 
 pub fn run(root: &Path, opts: &Options) -> Result<()> {
@@ -83,28 +84,28 @@ fn stages(root: &Path, opts: &Options, ros_home: &Path, start: Instant) -> Resul
         println!("{ros} passed, 0 failed");
         return Ok(());
     }
-    section("cargo fmt --check, cargo clippy -D warnings");
+    section("cargo fmt --check, cargo clippy -D warnings", start);
     cargo_checks::fmt_and_clippy()?;
     signals::check()?;
 
-    section("cargo test --workspace");
+    section("cargo test --workspace", start);
     let cargo_tests = cargo_checks::test(&ros_home.join("cargo-test.log"))?;
     signals::check()?;
     // the node links must point at binaries built from the current sources
     node_links::check(root)?;
     cmd::run(Command::new("cargo").args(["build", "--workspace", "--bins", "--quiet"]))?;
 
-    section("launch files parse (every variant)");
+    section("launch files parse (every variant)", start);
     launch_checks::run()?;
 
-    section("message definitions visible to the ROS tools");
+    section("message definitions visible to the ROS tools", start);
     msg_checks::run()?;
 
-    section("rostest");
+    section("rostest", start);
     let names = rostests::all(root)?;
     let ros_tests = rostest_stage(ros_home, &names)?;
 
-    section("headless rviz check");
+    section("headless rviz check", start);
     rviz::check(root, &ros_home.join("rviz_check.png"))?;
 
     println!(

@@ -53,6 +53,7 @@ pub fn run(ros_home: &Path, names: &[String]) -> Result<()> {
     for name in names {
         signals::check()?;
         println!("--- rostest considerate {name}");
+        let t = std::time::Instant::now();
         if private.exists() {
             std::fs::remove_dir_all(&private).map_err(Error::io(&private))?;
         }
@@ -64,6 +65,8 @@ pub fn run(ros_home: &Path, names: &[String]) -> Result<()> {
             )));
         }
         privacy::open_entries(&private).map_err(|e| Error::failed(format!("{name}: {e}")))?;
+        // what each test costs the suite, to keep CI's time in view
+        println!("--- {name}: passed ({} s)", t.elapsed().as_secs());
     }
     Ok(())
 }
