@@ -14,6 +14,18 @@ pub const INPUT: usize = 256;
 /// Values per person in the output.
 pub const STRIDE: usize = 56;
 
+/// A person shorter than this in the input (a quarter of its side) is too small for
+/// MultiPose, which was made for people near the camera: in Pepper's stitched 320 x 480 frame
+/// a box under 120 px: a standing adult more than about 4 m away.
+pub const SMALL_PERSON: f32 = INPUT as f32 / 4.0;
+
+/// Whether a person box (image pixels) is too small for MultiPose to be expected to find:
+/// only such a person of the object detector's is added to MultiPose's own.
+pub fn too_small(b: &BBox, img: (usize, usize)) -> bool {
+    let scale = INPUT as f32 / img.0.max(img.1).max(1) as f32;
+    b.height() * scale < SMALL_PERSON
+}
+
 /// The frame fitted into the input (the same scale both ways, top left), and that scale
 /// (input pixels per image pixel).
 pub fn input_tensor(img: &RgbImage) -> (Vec<i32>, f32) {
@@ -58,6 +70,16 @@ pub fn decode(
 
 #[cfg(test)]
 mod tests {
+    #[test]
+    fn a_person_is_too_small_below_a_quarter_of_the_input() {
+        // Pepper's stitched frame: 480 rows become 256, so 120 px is a quarter
+        let frame = (320, 480);
+        assert!(super::too_small(&BBox::new(10.0, 10.0, 40.0, 129.0), frame));
+        assert!(!super::too_small(&BBox::new(10.0, 10.0, 40.0, 131.0), frame));
+        // a wide video frame is scaled by its width
+        assert!(super::too_small(&BBox::new(0.0, 0.0, 30.0, 150.0), (768, 576)));
+    }
+
     use super::*;
     use crate::skeleton::{NOSE, R_ANKLE};
 

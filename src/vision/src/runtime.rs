@@ -1,8 +1,8 @@
 //! The networks in ONNX Runtime (through `ort`, library loaded at run time from the model
 //! folder: Debian ships no ONNX Runtime): YOLOv3-tiny for objects, and for people either
-//! MoveNet MultiPose (boxes and keypoints in one pass; the default), YOLO's persons with
-//! MoveNet SinglePose on each (the set before), or both (MultiPose's people and the YOLO
-//! persons it missed). One process holds one ONNX Runtime
+//! MoveNet MultiPose (boxes and keypoints in one pass) with the YOLO persons too small for
+//! it (the default), MultiPose alone, or YOLO's persons with MoveNet SinglePose on each (the
+//! set before). One process holds one ONNX Runtime
 //! environment; a failed load can be retried once the files are fetched, so a node can keep
 //! running and try again.
 
@@ -49,16 +49,17 @@ fn environment(dir: &Path) -> Result<Environment> {
 pub enum PeopleModel {
     /// MoveNet MultiPose Lightning: every person and their keypoints in one pass over the
     /// frame; YOLO runs for the other objects only
-    #[default]
     MultiPose,
     /// YOLOv3-tiny's persons, then MoveNet SinglePose Lightning on each person's crop
     YoloMoveNet,
-    /// MultiPose's people, and the object detector's persons that none of them overlaps
-    /// (people too small for MultiPose's 256 x 256 view of the frame) with SinglePose on
-    /// each; the detector at the object rate, as with MultiPose (the pipeline keeps those
-    /// persons in between). On the photos it finds more people than MultiPose alone (people
-    /// far off); on the simulated day it localized and recognised the household worse, so it
-    /// is not the default (docs/vision.md)
+    /// MultiPose's people, and the object detector's persons too small for MultiPose's
+    /// 256 x 256 view of the frame (`multipose::too_small`) that none of them overlaps, with
+    /// SinglePose on each; the detector at the object rate, as with MultiPose (the pipeline
+    /// keeps those persons in between). Only small ones: near the robot MultiPose alone saw
+    /// the household better on the simulated day, the detector adding people cut by the
+    /// frame's edge; with small ones only the day is as good and people far off are found
+    /// (docs/vision.md)
+    #[default]
     MultiPoseDetector,
 }
 
@@ -312,7 +313,10 @@ impl Networks {
                     let t = Instant::now();
                     let boxes: Vec<BBox> = seen.persons.iter().map(|(d, _)| d.bbox).collect();
                     let mut far = Vec::new();
-                    for d in persons.into_iter().filter(|d| !overlaps_any(&d.bbox, &boxes)) {
+                    let size = (img.width, img.height);
+                    for d in persons.into_iter().filter(|d| {
+                        multipose::too_small(&d.bbox, size) && !overlaps_any(&d.bbox, &boxes)
+                    }) {
                         let s = self.skeleton(img, &d.bbox, min_keypoint)?;
                         far.push((d, s));
                     }
@@ -452,7 +456,7 @@ mod tests {
         for m in PeopleModel::ALL {
             assert_eq!(PeopleModel::parse(m.name()).unwrap(), m);
         }
-        assert_eq!(PeopleModel::default(), PeopleModel::MultiPose);
+        assert_eq!(PeopleModel::default(), PeopleModel::MultiPoseDetector);
         let e = PeopleModel::parse("openpose").unwrap_err().to_string();
         assert!(e.contains("openpose") && e.contains("movenet_multipose, yolo_movenet"), "{e}");
         for m in ObjectModel::ALL {

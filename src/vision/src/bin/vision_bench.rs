@@ -3,10 +3,10 @@
 //! through stitching, people and keypoints, objects and the heuristics, for four
 //! model sets taking turns of 15 frames in the same run: the pipeline as issue 17 found it
 //! (`yolo_movenet`: YOLOv3-tiny and MoveNet SinglePose on every person, every frame, with
-//! ONNX Runtime's threads spinning after each run), the same set with today's threads, the
-//! default (one MultiPose pass, YOLOv3-tiny for objects when the scene changed or every 5th
-//! frame) and `multipose_detector` (the same, plus SinglePose on the persons only YOLO
-//! found); then the ratios. The frames are real photos (the evaluation images, or Debian's
+//! ONNX Runtime's threads spinning after each run), the same set with today's threads,
+//! `movenet_multipose` (one MultiPose pass, YOLOv3-tiny for objects when the scene changed or
+//! every 5th frame) and `multipose_detector`, the default (the same, plus SinglePose on the
+//! persons too small for MultiPose that only YOLO found); then the ratios. The frames are real photos (the evaluation images, or Debian's
 //! person.jpg) squeezed to Pepper's size, each held for a few frames as a camera
 //! watching a scene sees it.
 //!

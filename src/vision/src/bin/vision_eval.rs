@@ -1,8 +1,8 @@
 //! Detection, keypoint and activity figures on the hand-labelled photos, for each model set side
-//! by side: MultiPose with YOLOv3-tiny's objects (the default), MultiPose with CenterNet's,
-//! `yolo_movenet` (YOLO for people and objects, SinglePose on each person: the set before) and
-//! `multipose_detector + yolov3_tiny` (MultiPose's people plus YOLO's persons none of them
-//! overlaps).
+//! by side: `multipose_detector + yolov3_tiny` (the default: MultiPose's people plus YOLO's
+//! persons too small for MultiPose that none of them overlaps), MultiPose alone with
+//! YOLOv3-tiny's objects, MultiPose with CenterNet's, and `yolo_movenet` (YOLO for people and
+//! objects, SinglePose on each person: the set before).
 //!
 //!   cargo run --release -p considerate_vision --bin vision_eval -- [--markdown FILE] [--png DIR]
 //!
@@ -35,10 +35,10 @@ fn main() {
     let dir = models::default_dir().join("eval_images");
     let mut reports: Vec<(String, Report)> = Vec::new();
     let sets = [
+        (PeopleModel::MultiPoseDetector, ObjectModel::YoloV3Tiny),
         (PeopleModel::MultiPose, ObjectModel::YoloV3Tiny),
         (PeopleModel::MultiPose, ObjectModel::CenterNet),
         (PeopleModel::YoloMoveNet, ObjectModel::YoloV3Tiny),
-        (PeopleModel::MultiPoseDetector, ObjectModel::YoloV3Tiny),
     ];
     for (people, objects) in sets {
         let o = Options { people, objects, ..Options::default() };
