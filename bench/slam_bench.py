@@ -12,14 +12,17 @@
    own map -> odom is filtered out of the bag.
 2. Play each bag (`rosbag play --clock -r RATE`) through our `slam` and through upstream
    `slam_gmapping`, each alone on a fresh master with its launch files' parameters
-   (config/slam.yaml, config/ros_nav/gmapping.yaml), recording what it publishes; ours also
-   with its pose graph off (`ours_front`: the scan matcher alone, what loop closure adds).
+   (config/slam.yaml, config/ros_nav/gmapping.yaml), recording what it publishes: `ours` as
+   it ships (the pose graph off, config/slam.yaml says why), `ours_loops` with its pose graph
+   and loop closure on, and gmapping `--gmapping-runs` times (a particle filter with its own
+   randomness: each run differs).
 3. Print per home and SLAM: the absolute trajectory error (RMSE of the positions after the
    best rigid alignment), the relative pose error over 1 s of driving (Kuemmerle et al. 2009:
    the error of each relative motion, translation and rotation, mean), the final map's
    occupied and free precision and recall against the true map after the best small rigid
    shift, CPU seconds per scan of the bag and the peak resident memory of the SLAM process.
-Ratios are ours / gmapping's on the same data in the same run."""
+Ratios are ours / gmapping's on the same data in the same run (with several gmapping runs:
+against their mean and against gmapping's best run)."""
 import argparse
 import math
 import os
@@ -39,10 +42,11 @@ from new_home_check import stop  # noqa: E402  (SIGINT, then kill)
 PKG = rospkg.RosPack().get_path("considerate")
 HOMES = {"household": os.path.join(PKG, "maps", "household"), "flat": os.path.join(PKG, "maps", "flat")}
 SLAMS = {
-    "ours": (["rosrun", "considerate", "slam", "__name:=slam_gmapping", "_loopClosure:=true"],
+    # as it ships: config/slam.yaml alone
+    "ours": (["rosrun", "considerate", "slam", "__name:=slam_gmapping"],
              os.path.join(PKG, "config", "slam.yaml")),
-    # the same, the pose graph off: what loop closure adds
-    "ours_front": (["rosrun", "considerate", "slam", "__name:=slam_gmapping", "_loopClosure:=false"],
+    # the same with the pose graph's loop closure on: what it adds
+    "ours_loops": (["rosrun", "considerate", "slam", "__name:=slam_gmapping", "_loopClosure:=true"],
                    os.path.join(PKG, "config", "slam.yaml")),
     "gmapping": (["rosrun", "gmapping", "slam_gmapping", "__name:=slam_gmapping"],
                  os.path.join(PKG, "config", "ros_nav", "gmapping.yaml")),
@@ -352,6 +356,7 @@ def main():
     ap.add_argument("--bags", default=os.path.expanduser("~/.cache/considerate/slam_bags"))
     ap.add_argument("--png", default="")
     ap.add_argument("--record-only", action="store_true", help="record the missing bags, then stop")
+    ap.add_argument("--gmapping-runs", type=int, default=1, help="plays of each bag through gmapping")
     a = ap.parse_args()
     os.makedirs(a.bags, exist_ok=True)
     results, truths, starts = {}, {}, {}
@@ -367,13 +372,15 @@ def main():
             secs = b.get_end_time() - b.get_start_time()
         truths[home], starts[home] = true_map(HOMES[home] + ".yaml"), start_of(home)
         results[home] = {}
-        for slam in SLAMS:
-            out = os.path.join(tempfile.mkdtemp(prefix="slam_out_"), slam + ".bag")
+        runs = [("ours", "ours"), ("ours_loops", "ours_loops")]
+        runs += [("gmapping" if k == 0 else "gmapping#%d" % (k + 1), "gmapping") for k in range(max(1, a.gmapping_runs))]
+        for name, slam in runs:
+            out = os.path.join(tempfile.mkdtemp(prefix="slam_out_"), name.replace("#", "_") + ".bag")
             cpu, mem = play(bag, slam, out, a.rate)
             pairs = trajectories(bag, out, starts[home])
             scores, map_msg = map_scores(last_map(out), starts[home], truths[home])
             t, r = rpe(pairs)
-            results[home][slam] = dict(ate=ate(pairs), rpe_t=t, rpe_r=r, cpu_ms=1000.0 * cpu / max(1, scans),
+            results[home][name] = dict(ate=ate(pairs), rpe_t=t, rpe_r=r, cpu_ms=1000.0 * cpu / max(1, scans),
                                        mem=mem, pairs=pairs, map_msg=map_msg, **scores)
         print("\n%s: bag of %.0f s, %d scans, rate %.1f" % (home, secs, scans, a.rate))
         print("%-11s %8s %9s %9s %7s %7s %7s %7s %9s %8s" % ("slam", "ATE m", "RPE m", "RPE deg", "occ P",
@@ -382,10 +389,16 @@ def main():
             print("%-11s %8.3f %9.4f %9.3f %7.3f %7.3f %7.3f %7.3f %9.2f %8.1f" % (
                 slam, r["ate"], r["rpe_t"], r["rpe_r"], r["occupied_precision"], r["occupied_recall"],
                 r["free_precision"], r["free_recall"], r["cpu_ms"], r["mem"]))
-        o, g = results[home]["ours"], results[home]["gmapping"]
-        print("ours / gmapping: ATE %.2f, RPE %.2f (m) %.2f (deg), CPU %.2f, memory %.2f" % (
-            o["ate"] / g["ate"], o["rpe_t"] / g["rpe_t"], o["rpe_r"] / max(1e-9, g["rpe_r"]),
-            o["cpu_ms"] / g["cpu_ms"], o["mem"] / g["mem"]), flush=True)
+        gm = [r for n, r in results[home].items() if n.startswith("gmapping")]
+        mean = {k: float(np.mean([r[k] for r in gm])) for k in ("ate", "rpe_t", "rpe_r", "cpu_ms", "mem")}
+        best = min(gm, key=lambda r: r["ate"])
+        for ours in ("ours", "ours_loops"):
+            o = results[home][ours]
+            for label, g in ((("gmapping" if len(gm) == 1 else "gmapping's mean"), mean),) + (
+                    (("gmapping's best run", best),) if len(gm) > 1 else ()):
+                print("%s / %s: ATE %.2f, RPE %.2f (m) %.2f (deg), CPU %.2f, memory %.2f" % (
+                    ours, label, o["ate"] / g["ate"], o["rpe_t"] / g["rpe_t"], o["rpe_r"] / max(1e-9, g["rpe_r"]),
+                    o["cpu_ms"] / g["cpu_ms"], o["mem"] / g["mem"]), flush=True)
     if a.png:
         picture(results, truths, starts, a.png)
         print("wrote " + a.png)
