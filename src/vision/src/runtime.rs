@@ -132,7 +132,7 @@ pub struct Options {
     /// Whether a network's threads busy-wait for more work after its run (ONNX Runtime's
     /// default). Off: two or three networks take turns on the same few cores, and the
     /// threads of the one that just finished, spinning, took the cores from the next one
-    /// (on the 2-core machine YOLOv3-tiny 66 instead of 38 ms a frame). On only for the
+    /// (on the 2-core machine YOLOv3-tiny about 60 instead of 40 ms a frame). On only for the
     /// benchmark's measure of the pipeline as it was.
     pub spin_threads: bool,
 }
