@@ -392,10 +392,10 @@ def main():
         gm = [r for n, r in results[home].items() if n.startswith("gmapping")]
         mean = {k: float(np.mean([r[k] for r in gm])) for k in ("ate", "rpe_t", "rpe_r", "cpu_ms", "mem")}
         best = min(gm, key=lambda r: r["ate"])
+        refs = [("gmapping", mean)] if len(gm) == 1 else [("gmapping's mean", mean), ("gmapping's best run", best)]
         for ours in ("ours", "ours_loops"):
             o = results[home][ours]
-            for label, g in ((("gmapping" if len(gm) == 1 else "gmapping's mean"), mean),) + (
-                    (("gmapping's best run", best),) if len(gm) > 1 else ()):
+            for label, g in refs:
                 print("%s / %s: ATE %.2f, RPE %.2f (m) %.2f (deg), CPU %.2f, memory %.2f" % (
                     ours, label, o["ate"] / g["ate"], o["rpe_t"] / g["rpe_t"], o["rpe_r"] / max(1e-9, g["rpe_r"]),
                     o["cpu_ms"] / g["cpu_ms"], o["mem"] / g["mem"]), flush=True)

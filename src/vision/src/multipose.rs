@@ -70,18 +70,18 @@ pub fn decode(
 
 #[cfg(test)]
 mod tests {
+    use super::*;
+    use crate::skeleton::{NOSE, R_ANKLE};
+
     #[test]
     fn a_person_is_too_small_below_a_quarter_of_the_input() {
         // Pepper's stitched frame: 480 rows become 256, so 120 px is a quarter
         let frame = (320, 480);
-        assert!(super::too_small(&BBox::new(10.0, 10.0, 40.0, 129.0), frame));
-        assert!(!super::too_small(&BBox::new(10.0, 10.0, 40.0, 131.0), frame));
+        assert!(too_small(&BBox::new(10.0, 10.0, 40.0, 129.0), frame));
+        assert!(!too_small(&BBox::new(10.0, 10.0, 40.0, 131.0), frame));
         // a wide video frame is scaled by its width
-        assert!(super::too_small(&BBox::new(0.0, 0.0, 30.0, 150.0), (768, 576)));
+        assert!(too_small(&BBox::new(0.0, 0.0, 30.0, 150.0), (768, 576)));
     }
-
-    use super::*;
-    use crate::skeleton::{NOSE, R_ANKLE};
 
     #[test]
     fn the_frame_is_fitted_at_the_top_left() {

@@ -55,10 +55,10 @@ pub enum PeopleModel {
     /// MultiPose's people, and the object detector's persons too small for MultiPose's
     /// 256 x 256 view of the frame (`multipose::too_small`) that none of them overlaps, with
     /// SinglePose on each; the detector at the object rate, as with MultiPose (the pipeline
-    /// keeps those persons in between). Only small ones: near the robot MultiPose alone saw
-    /// the household better on the simulated day, the detector adding people cut by the
-    /// frame's edge; with small ones only the day is as good and people far off are found
-    /// (docs/vision.md)
+    /// keeps those persons in between). Only small ones: with every person YOLO found, the
+    /// simulated day's large extra boxes (people cut by the frame's edge) gave worse
+    /// positions and a wrong name; with small ones only the day is as good as MultiPose
+    /// alone and people far off are found (docs/vision.md)
     #[default]
     MultiPoseDetector,
 }

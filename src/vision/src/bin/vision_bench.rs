@@ -6,9 +6,9 @@
 //! ONNX Runtime's threads spinning after each run), the same set with today's threads,
 //! `movenet_multipose` (one MultiPose pass, YOLOv3-tiny for objects when the scene changed or
 //! every 5th frame) and `multipose_detector`, the default (the same, plus SinglePose on the
-//! persons too small for MultiPose that only YOLO found); then the ratios. The frames are real photos (the evaluation images, or Debian's
-//! person.jpg) squeezed to Pepper's size, each held for a few frames as a camera
-//! watching a scene sees it.
+//! persons too small for MultiPose that only YOLO found); then the ratios. The frames are
+//! real photos (the evaluation images, or Debian's person.jpg) squeezed to Pepper's size,
+//! each held for a few frames as a camera watching a scene sees it.
 //!
 //!   cargo run --release -p considerate_vision --bin vision_bench -- [--frames N] [--threads T] [--hold H] [IMAGE...]
 //!
