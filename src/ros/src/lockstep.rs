@@ -43,7 +43,8 @@ pub fn timeout() -> Duration {
     Duration::from_secs_f64(crate::params::param_f64("/lockstep_timeout", 5.0).clamp(0.05, 600.0))
 }
 
-type ConnectedCheck = Box<dyn Fn(&rosrust::api::SystemState) -> bool + Send>;
+/// The subscribers of a counted topic known to the master but not connected yet.
+type ConnectedCheck = Box<dyn Fn(&rosrust::api::SystemState) -> Vec<String> + Send>;
 
 #[derive(Default)]
 struct Shared {
@@ -109,15 +110,19 @@ impl Loop {
         let mut s = lock(&self.shared.0);
         s.sent.entry(resolved.clone()).or_insert(0);
         let (p, t) = (publisher.clone(), resolved.clone());
-        s.checks.push((resolved.clone(), Box::new(move |state| all_connected(&p, &t, state))));
+        s.checks.push((resolved.clone(), Box::new(move |state| unconnected(&p, &t, state))));
         drop(s);
         Ok(Counted { publisher, topic: resolved, shared: self.shared.clone() })
     }
 
-    /// The first counted topic of this node with a subscriber (known to the master) that is
-    /// not connected yet; None when everything sent from now on reaches every subscriber.
-    pub fn unconnected(&self, state: &rosrust::api::SystemState) -> Option<String> {
-        lock(&self.shared.0).checks.iter().find(|(_, c)| !c(state)).map(|(t, _)| t.clone())
+    /// The first counted topic of this node with subscribers (known to the master) that are
+    /// not connected yet, and their names; None when everything sent from now on reaches
+    /// every subscriber.
+    pub fn unconnected(&self, state: &rosrust::api::SystemState) -> Option<(String, Vec<String>)> {
+        lock(&self.shared.0).checks.iter().find_map(|(t, c)| {
+            let left = c(state);
+            (!left.is_empty()).then(|| (t.clone(), left))
+        })
     }
 
     /// Wait (at most `timeout`) until `unconnected` is None; Err names the topic left (or
@@ -126,9 +131,9 @@ impl Loop {
         let deadline = Instant::now() + timeout;
         loop {
             let pending = match rosrust::state() {
-                Ok(s) => {
-                    self.unconnected(&s).map(|t| Error::ros(t, "a subscriber is still connecting"))
-                }
+                Ok(s) => self.unconnected(&s).map(|(t, nodes)| {
+                    Error::ros(t, format!("{} not connected yet", nodes.join(", ")))
+                }),
                 Err(e) => Some(Error::ros("the master's system state", e)),
             };
             match pending {
@@ -211,12 +216,12 @@ impl<T: rosrust::Message> SendLogged<T> for Counted<T> {
     }
 }
 
-/// Whether every subscriber of `topic` that the master knows of is connected to `p`.
-fn all_connected<T: rosrust::Message>(
+/// The subscribers of `topic` that the master knows of and that are not connected to `p`.
+fn unconnected<T: rosrust::Message>(
     p: &rosrust::Publisher<T>,
     topic: &str,
     state: &rosrust::api::SystemState,
-) -> bool {
+) -> Vec<String> {
     let attached = p.subscriber_names();
     let me = rosrust::name();
     state
@@ -224,7 +229,9 @@ fn all_connected<T: rosrust::Message>(
         .iter()
         .filter(|t| t.name == topic)
         .flat_map(|t| t.connections.iter())
-        .all(|n| *n == me || attached.iter().any(|a| a == n))
+        .filter(|n| **n != me && !attached.iter().any(|a| a == *n))
+        .cloned()
+        .collect()
 }
 
 /// One turn of a member: the step's simulated time.

@@ -34,8 +34,9 @@ impl Drop for Registration {
     }
 }
 
-/// Unregister every publication, subscription and service the master holds for this node
-/// (what roscpp does at shutdown). Best effort: a master that is gone has nothing to undo.
+/// Unregister every publication, subscription, service and parameter subscription the
+/// master holds for this node (what roscpp does at shutdown). Best effort: a master that
+/// is gone has nothing to undo.
 pub fn leave_master() {
     let (name, api) = (rosrust::name(), rosrust::uri());
     let Ok(master) = rosrust::api::Master::new(&master_uri(), &name, &api) else { return };
@@ -60,6 +61,12 @@ pub fn leave_master() {
             }
         }
     }
+    // rosrust subscribes to every parameter ("/") at its first parameter read and never
+    // unsubscribes; the master then sends paramUpdate to this node's old XML-RPC port at
+    // every parameter change, for ever. Once another node's TCPROS listener gets that port,
+    // rosrust's listener reads the HTTP request as a 1.4 GB header and stops accepting
+    // subscribers to that topic (a new_home day whose /odom never connected).
+    let _ = master.unsubscribe_param("/");
 }
 
 /// The master's URI as rosrust resolved it: `__master:=` on the command line, else

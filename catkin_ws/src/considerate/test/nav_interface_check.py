@@ -5,14 +5,18 @@ Starts the simulated household (sim.launch rviz:=false) with nav_backend:=ros, l
 topic (published and subscribed, with its type) and service (with its type) of map_server,
 amcl and move_base from the master, exercises the interface as a client written for
 upstream would (dynamic_reconfigure, NavfnROS/make_plan, current_goal, set_map,
-change_map), shuts the launch down and checks that every node has left the master; then
-the same with nav_backend:=considerate; then compares the two listings and fails on any
+change_map), shuts the launch down and checks that every node has left the master,
+parameter subscriptions included (a dead node's port reused by a rosrust listener once
+stopped that topic's connections); then the same with nav_backend:=considerate; then compares the two listings and fails on any
 difference that is not one of the few listed in ALLOWED, each with its reason.
 """
 import math
 import os
+import threading
 import time
 import unittest
+from urllib.parse import urlparse
+from xmlrpc.server import SimpleXMLRPCServer
 
 import dynamic_reconfigure.client
 import rosgraph
@@ -79,6 +83,46 @@ def pose(x, y, yaw, frame="map"):
     p.pose.position.x, p.pose.position.y = x, y
     p.pose.orientation.z, p.pose.orientation.w = math.sin(yaw / 2), math.cos(yaw / 2)
     return p
+
+
+def node_uris():
+    """{node: XML-RPC URI} of every node on the master but /rosout and this test."""
+    master = rosgraph.Master("/nav_interface_check")
+    out = {}
+    for n in rosnode.get_node_names():
+        if n not in ("/rosout", rospy.get_name()):
+            try:
+                out[n] = master.lookupNode(n)
+            except Exception:  # a node that went away while listing
+                pass
+    return out
+
+
+def param_updates_to(uris, wait=3.0):
+    """Listen on the ports of `uris` (nodes that have exited), change a parameter, and
+    return [(node, key)] of the paramUpdate calls the master made to them: a node that left
+    a parameter subscription behind gets one for every parameter change, on a port another
+    process may have by now. Returns (calls, number of ports listened on)."""
+    calls, servers = [], []
+    for node, uri in uris.items():
+        try:
+            server = SimpleXMLRPCServer(("localhost", urlparse(uri).port), logRequests=False)
+        except OSError:  # the port is in use again already
+            continue
+
+        def update(caller, key, value, node=node):
+            calls.append((node, key))
+            return [1, "", 0]
+
+        server.register_function(update, "paramUpdate")
+        threading.Thread(target=server.serve_forever, daemon=True).start()
+        servers.append(server)
+    rospy.set_param("/nav_interface_check/probe", time.time())
+    time.sleep(wait)
+    for server in servers:
+        server.shutdown()
+        server.server_close()
+    return calls, len(servers)
 
 
 class Backend:
@@ -177,11 +221,13 @@ class NavInterface(unittest.TestCase):
 
     def run_backend(self, backend):
         b = Backend(backend)
+        uris = {}
         try:
             listing = b.wait_ready()
             self.assertIsNotNone(listing)
             NavInterface.listings[backend] = listing
             self.exercise(backend)
+            uris = node_uris()
         finally:
             b.stop()
         # every node of the launch is off the master
@@ -193,6 +239,10 @@ class NavInterface(unittest.TestCase):
                 break
             time.sleep(0.5)
         self.assertEqual(left, [], "[%s] still registered after shutdown" % backend)
+        # nor subscribed to parameters
+        calls, ports = param_updates_to(uris)
+        self.assertGreater(ports, len(uris) // 2, "[%s] too few ports free to listen on" % backend)
+        self.assertEqual(calls, [], "[%s] parameter subscriptions left after shutdown" % backend)
 
     def test_1_upstream(self):
         self.run_backend("ros")
