@@ -12,11 +12,8 @@ difference that is not one of the few listed in ALLOWED, each with its reason.
 """
 import math
 import os
-import threading
 import time
 import unittest
-from urllib.parse import urlparse
-from xmlrpc.server import SimpleXMLRPCServer
 
 import dynamic_reconfigure.client
 import rosgraph
@@ -30,6 +27,8 @@ from diagnostic_msgs.msg import DiagnosticArray
 from geometry_msgs.msg import PoseStamped
 from nav_msgs.msg import OccupancyGrid
 from nav_msgs.srv import GetMap, GetPlan, LoadMap, SetMap, SetMapRequest
+
+from master_probe import param_updates_to
 
 PKG = rospkg.RosPack().get_path("considerate")
 NODES = ["/map_server", "/amcl", "/move_base"]
@@ -96,33 +95,6 @@ def node_uris():
             except Exception:  # a node that went away while listing
                 pass
     return out
-
-
-def param_updates_to(uris, wait=3.0):
-    """Listen on the ports of `uris` (nodes that have exited), change a parameter, and
-    return [(node, key)] of the paramUpdate calls the master made to them: a node that left
-    a parameter subscription behind gets one for every parameter change, on a port another
-    process may have by now. Returns (calls, number of ports listened on)."""
-    calls, servers = [], []
-    for node, uri in uris.items():
-        try:
-            server = SimpleXMLRPCServer(("localhost", urlparse(uri).port), logRequests=False)
-        except OSError:  # the port is in use again already
-            continue
-
-        def update(caller, key, value, node=node):
-            calls.append((node, key))
-            return [1, "", 0]
-
-        server.register_function(update, "paramUpdate")
-        threading.Thread(target=server.serve_forever, daemon=True).start()
-        servers.append(server)
-    rospy.set_param("/nav_interface_check/probe", time.time())
-    time.sleep(wait)
-    for server in servers:
-        server.shutdown()
-        server.server_close()
-    return calls, len(servers)
 
 
 class Backend:

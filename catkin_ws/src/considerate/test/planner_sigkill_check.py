@@ -1,15 +1,18 @@
 #!/usr/bin/python3
 """rostest node for test/planner_sigkill.test: the task planner is killed with SIGKILL in
 the middle of its work; roslaunch respawns it, it reloads its task buffer, and every
-instruction is still completed exactly once."""
+instruction is still completed exactly once; and the master has dropped the parameter
+subscription the killed run left (it does when a node of the same name registers)."""
 import subprocess
 import time
 import unittest
 
+import rosgraph
 import rospy
 import rostest
 from considerate_msgs.msg import Instruction
 
+from master_probe import param_updates_to
 from planner_common import Recorder, connected, instruction, services, wait_until
 
 
@@ -23,11 +26,15 @@ class PlannerSigkill(unittest.TestCase):
             prev = k - 1 if k in (4, 7) else Instruction.NONE
             self.assertTrue(add(instruction(k, (k * 3) % 9, duration=4.0, previous_id=prev)).accepted)
         wait_until(lambda: len(done.get()) >= 2, 120, "two completions before the kill")
+        killed_uri = rosgraph.Master(rospy.get_name()).lookupNode("/task_planner")
         killed = subprocess.run(["pkill", "-KILL", "-f", "__name:=task_planner"]).returncode
         self.assertEqual(killed, 0, "a task_planner process was found and killed")
         time.sleep(0.5)
         # It comes back (respawn) with its buffer and finishes the rest.
         add, _, listing = services(timeout=60)
+        calls, ports = param_updates_to({"/task_planner": killed_uri})
+        self.assertEqual(ports, 1, "the killed run's port is free to listen on")
+        self.assertEqual(calls, [], "the killed run's parameter subscription is gone")
 
         def all_done():
             try:
