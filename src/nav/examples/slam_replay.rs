@@ -2,10 +2,11 @@
 //! without ROS: the same ATE and RPE as `bench/slam_bench.py` gives for our `slam` node on that
 //! bag, in seconds instead of the bag's length, for trying the matcher's settings.
 //!
-//!   cargo run --release -p considerate_nav --example slam_replay -- FILE [--loops] [--sigma M] [--odom-noise A]
+//!   cargo run --release -p considerate_nav --example slam_replay -- FILE [--loops [--list-loops]] [--sigma M] [--odom-noise A]
 //!
-//! `--loops`: the pose graph's loop closure on (config/slam.yaml ships it off); `--sigma`: the
-//! beams' `sigma`; `--odom-noise`: all four of `srr`, `srt`, `str`, `stt`.
+//! `--loops`: the pose graph's loop closure on (config/slam.yaml ships it off); `--list-loops`:
+//! every loop edge with how far its measured motion is from the truth's; `--sigma`: the beams'
+//! `sigma`; `--odom-noise`: all four of `srr`, `srt`, `str`, `stt`.
 
 use considerate_nav::slam::{Mapper, SlamParams};
 use considerate_nav::{LaserScan, Pose2D};
@@ -90,6 +91,7 @@ fn main() {
     let mut args = std::env::args().skip(1);
     let mut path = None;
     let mut params = SlamParams { loop_closure: false, ..SlamParams::default() };
+    let mut list_loops = false;
     while let Some(a) = args.next() {
         let mut value = |name: &str| -> f64 {
             args.next()
@@ -98,13 +100,14 @@ fn main() {
         };
         match a.as_str() {
             "--loops" => params.loop_closure = true,
+            "--list-loops" => list_loops = true,
             "--sigma" => params.sigma = value("--sigma"),
             "--odom-noise" => {
                 let v = value("--odom-noise");
                 (params.srr, params.srt, params.str, params.stt) = (v, v, v, v);
             }
             _ if path.is_none() && !a.starts_with("--") => path = Some(a),
-            _ => fail(format!("unknown argument {a}; usage: slam_replay FILE [--loops] [--sigma M] [--odom-noise A]")),
+            _ => fail(format!("unknown argument {a}; usage: slam_replay FILE [--loops [--list-loops]] [--sigma M] [--odom-noise A]")),
         }
     }
     let path = path.unwrap_or_else(|| {
@@ -119,9 +122,14 @@ fn main() {
     // every 5th scan (0.5 s at Pepper's 10 Hz, slam_bench's spacing): the truth at or before
     // its stamp, the mapper's pose after it (what the node then publishes), the odometry
     let (mut truth, mut est, mut odom) = (Vec::new(), Vec::new(), Vec::new());
+    // the truth when each graph node was made
+    let mut node_truth: Vec<Pose2D> = Vec::new();
     for (k, (t, o, scan)) in rec.scans.iter().enumerate() {
         mapper.add_scan(*t, *o, scan);
         let i = rec.truth.partition_point(|(s, _)| s <= t);
+        while node_truth.len() < mapper.graph().nodes().len() {
+            node_truth.push(rec.truth[i.max(1) - 1].1);
+        }
         if k % 5 == 0 && i > 0 {
             truth.push(rec.truth[i - 1].1);
             est.push(mapper.pose());
@@ -139,4 +147,29 @@ fn main() {
         rr,
         mapper.loops_closed()
     );
+    if list_loops {
+        print_loops(&mapper, &node_truth);
+    }
+}
+
+/// Every loop edge of the graph: the nodes, the path between them, the inliers, how far the
+/// match moved the new node, and the edge's error against the truth's motion.
+fn print_loops(mapper: &Mapper, node_truth: &[Pose2D]) {
+    println!("old new path_m inliers corr_m corr_deg err_m err_deg");
+    let edges = mapper.graph().edges().iter().filter(|e| e.to != e.from + 1);
+    for (e, l) in edges.zip(mapper.loops()) {
+        let truth = node_truth[e.from].relative(&node_truth[e.to]);
+        let err = truth.relative(&e.measured);
+        println!(
+            "{} {} {:.1} {:.2} {:.3} {:.2} {:.3} {:.2}",
+            e.from,
+            e.to,
+            l.path_between,
+            l.inliers,
+            l.correction.x.hypot(l.correction.y),
+            l.correction.theta.to_degrees(),
+            err.x.hypot(err.y),
+            err.theta.to_degrees()
+        );
+    }
 }
