@@ -5,7 +5,9 @@ Pepper round the household's semantic nodes. `~legs`: "all" (default) drives eve
 once (an Eulerian circuit of the complete directed graph, 72 legs); "cycle" visits every node
 once, in id order, and comes back. Every goal must succeed, end within 0.25 m of the node
 (ground truth) and without a collision; the footprint must keep `~min_clearance` (default the
-safety margin, 0.05 m) from every obstacle."""
+safety margin, 0.05 m) from every obstacle. `~retries` (default 0): a goal that move_base
+aborts is sent again up to that many times, as the task planner's executive does
+(`~max_retries`); every retry is logged and counted in the summary."""
 import math
 import unittest
 
@@ -42,6 +44,7 @@ class Tour(unittest.TestCase):
         ids = sorted(nodes)
         kind = rospy.get_param("~legs", "all")
         min_clearance = rospy.get_param("~min_clearance", 0.05)
+        retries = rospy.get_param("~retries", 0)
         # start from the charging place (the robot stands next to it)
         order = [2] + [i for i in ids if i != 2]
         walk = {"all": tour, "cycle": cycle}[kind](order)
@@ -52,12 +55,19 @@ class Tour(unittest.TestCase):
         _, x, y = nodes[2][0], nodes[2][1], nodes[2][2]
         state, text, _ = nav.drive(x, y, 0.0)
         self.assertEqual(state, GoalStatus.SUCCEEDED, text)
-        failures, times = [], []
+        failures, times, retried = [], [], []
         for a, b in legs:
             (_, ax, ay), (name, bx, by) = nodes[a], nodes[b]
             yaw = math.atan2(by - ay, bx - ax)
             before = len(nav.collisions)
             state, text, secs = nav.drive(bx, by, yaw)
+            for _ in range(retries):
+                if state != GoalStatus.ABORTED:
+                    break
+                retried.append("%d->%d: %s" % (a, b, text))
+                rospy.logwarn("nav_tour: %d -> %d aborted after %.1f s (%s): sent again", a, b, secs, text)
+                state, text, again = nav.drive(bx, by, yaw)
+                secs += again
             px, py, _ = nav.pose()
             err = math.hypot(px - bx, py - by)
             times.append(secs)
@@ -69,8 +79,9 @@ class Tour(unittest.TestCase):
             if state != GoalStatus.SUCCEEDED or err > 0.25 or len(nav.collisions) != before:
                 failures.append("%d->%d: state %s '%s', %.2f m off, localization %.3f m off, %d collisions" %
                                 (a, b, state, text, err, loc, len(nav.collisions) - before))
-        rospy.loginfo("nav_tour: %d goals, %d failed, time to goal mean %.1f s max %.1f s (simulated)",
-                      len(legs), len(failures), sum(times) / len(times), max(times))
+        rospy.loginfo("nav_tour: %d goals, %d failed, %d sent again%s, time to goal mean %.1f s max %.1f s "
+                      "(simulated)", len(legs), len(failures), len(retried),
+                      " (" + "; ".join(retried) + ")" if retried else "", sum(times) / len(times), max(times))
         status = nav.sim_status(newer_than=rospy.get_time())
         rospy.loginfo("nav_tour: simulator: %d collisions, footprint clearance min %.3f m over %.1f m driven, "
                       "trajectory %s, lockstep %s, %d late answers, real-time factor %.1f",
