@@ -2,11 +2,12 @@
 //! without ROS: the same ATE and RPE as `bench/slam_bench.py` gives for our `slam` node on that
 //! bag, in seconds instead of the bag's length, for trying the matcher's settings.
 //!
-//!   cargo run --release -p considerate_nav --example slam_replay -- FILE [--loops [--list-loops]] [--sigma M] [--odom-noise A]
+//!   cargo run --release -p considerate_nav --example slam_replay -- FILE [--loops [--list-loops]] [--sigma M] [--odom-noise A] [--map-out BASE]
 //!
 //! `--loops`: the pose graph's loop closure on (config/slam.yaml ships it off); `--list-loops`:
 //! every loop edge with how far its measured motion is from the truth's; `--sigma`: the beams'
-//! `sigma`; `--odom-noise`: all four of `srr`, `srt`, `str`, `stt`.
+//! `sigma`; `--odom-noise`: all four of `srr`, `srt`, `str`, `stt`; `--map-out`: the final map
+//! as BASE.pgm / BASE.yaml, for `bench/slam_map_score.py`.
 
 use considerate_nav::slam::{Mapper, SlamParams};
 use considerate_nav::{LaserScan, Pose2D};
@@ -92,6 +93,7 @@ fn main() {
     let mut path = None;
     let mut params = SlamParams { loop_closure: false, ..SlamParams::default() };
     let mut list_loops = false;
+    let mut map_out: Option<String> = None;
     while let Some(a) = args.next() {
         let mut value = |name: &str| -> f64 {
             args.next()
@@ -101,17 +103,20 @@ fn main() {
         match a.as_str() {
             "--loops" => params.loop_closure = true,
             "--list-loops" => list_loops = true,
+            "--map-out" => {
+                map_out = Some(args.next().unwrap_or_else(|| fail("--map-out needs a path".into())))
+            }
             "--sigma" => params.sigma = value("--sigma"),
             "--odom-noise" => {
                 let v = value("--odom-noise");
                 (params.srr, params.srt, params.str, params.stt) = (v, v, v, v);
             }
             _ if path.is_none() && !a.starts_with("--") => path = Some(a),
-            _ => fail(format!("unknown argument {a}; usage: slam_replay FILE [--loops [--list-loops]] [--sigma M] [--odom-noise A]")),
+            _ => fail(format!("unknown argument {a}; usage: slam_replay FILE [--loops [--list-loops]] [--sigma M] [--odom-noise A] [--map-out BASE]")),
         }
     }
     let path = path.unwrap_or_else(|| {
-        fail("usage: slam_replay FILE [--loops] [--sigma M] [--odom-noise A]".into())
+        fail("usage: slam_replay FILE [--loops [--list-loops]] [--sigma M] [--odom-noise A] [--map-out BASE]".into())
     });
     let rec = read(&path);
     if rec.scans.is_empty() || rec.truth.is_empty() {
@@ -149,6 +154,15 @@ fn main() {
     );
     if list_loops {
         print_loops(&mapper, &node_truth);
+    }
+    if let Some(base) = map_out {
+        let grid = mapper.grid().to_occupancy();
+        let (occupied, free) = (considerate_map::mapsave::OCCUPIED, considerate_map::mapsave::FREE);
+        match considerate_map::mapsave::save_map(&grid, std::path::Path::new(&base), occupied, free)
+        {
+            Ok(path) => println!("slam_replay: the map in {}", path.display()),
+            Err(e) => fail(format!("{base}: {e}")),
+        }
     }
 }
 
