@@ -7,8 +7,9 @@ amcl and move_base from the master, exercises the interface as a client written 
 upstream would (dynamic_reconfigure, NavfnROS/make_plan, current_goal, set_map,
 change_map), shuts the launch down and checks that every node has left the master,
 parameter subscriptions included (a dead node's port reused by a rosrust listener once
-stopped that topic's connections); then the same with nav_backend:=considerate; then compares the two listings and fails on any
-difference that is not one of the few listed in ALLOWED, each with its reason.
+stopped that topic's connections); then the same with nav_backend:=considerate; then
+compares the two listings and fails on any difference that is not one of the few listed in
+ALLOWED, each with its reason.
 """
 import math
 import os
