@@ -28,6 +28,7 @@ pub mod sim_inputs;
 pub mod sim_outputs;
 pub mod state_file;
 pub mod task_planner_io;
+pub mod transport_log;
 pub mod verbal_clock;
 pub mod verbal_io;
 pub mod verbal_params;

@@ -20,8 +20,10 @@ pub fn fail(msg: impl std::fmt::Display) -> ! {
 /// (main returning after Ctrl-C / roslaunch's SIGINT): rosrust unregisters a publisher,
 /// subscriber or service only when its last handle drops, and handles held by callbacks
 /// or threads never do, which left the node in `rosnode list` refusing pings. Hold it in
-/// main's first binding (`let _registration = node::init(..)`) so it drops last.
+/// main's first binding (`let _registration = node::init(..)`) so it drops last. rosrust's
+/// own transport errors are printed from here on (`transport_log`).
 pub fn init(name: &str) -> Registration {
+    crate::transport_log::install();
     rosrust::init(name);
     Registration
 }
