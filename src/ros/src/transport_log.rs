@@ -3,16 +3,17 @@
 //! where nothing prints them unless the program installs a logger: they vanished, and a topic
 //! that never connected left no trace. `install` prints its warnings and errors on stderr
 //! (roslaunch's node log, or the screen), each distinct message at most once per
-//! `REPEAT_EVERY`, so a failure repeated at the message rate cannot flood the log.
-use std::collections::HashMap;
+//! `REPEAT_EVERY_S` (`considerate_vision::throttle`), so a failure repeated at the message
+//! rate cannot flood the log.
+use considerate_vision::throttle::Throttle;
 use std::sync::{Mutex, OnceLock};
-use std::time::{Duration, Instant};
+use std::time::Instant;
 
-const REPEAT_EVERY: Duration = Duration::from_secs(10);
+const REPEAT_EVERY_S: f64 = 10.0;
 
 struct TransportLog {
-    /// when each distinct message was last printed
-    last: Mutex<HashMap<String, Instant>>,
+    started: Instant,
+    said: Mutex<Throttle>,
 }
 
 impl log::Log for TransportLog {
@@ -27,7 +28,8 @@ impl log::Log for TransportLog {
             return;
         }
         let text = record.args().to_string();
-        if !self.first_in_a_while(&text, Instant::now()) {
+        let now = self.started.elapsed().as_secs_f64();
+        if !crate::node::lock(&self.said).allow(&text, now) {
             return;
         }
         let node = if rosrust::is_initialized() { rosrust::name() } else { String::new() };
@@ -37,43 +39,14 @@ impl log::Log for TransportLog {
     fn flush(&self) {}
 }
 
-impl TransportLog {
-    /// Whether `text` was not printed within `REPEAT_EVERY` before `now` (it counts as
-    /// printed at `now` from here on).
-    fn first_in_a_while(&self, text: &str, now: Instant) -> bool {
-        let mut last = crate::node::lock(&self.last);
-        if last.len() >= 1000 {
-            // messages that differ every time (a byte count, a port) must not grow it for ever
-            last.clear();
-        }
-        if last.get(text).is_some_and(|t| now.duration_since(*t) < REPEAT_EVERY) {
-            return false;
-        }
-        last.insert(text.to_string(), now);
-        true
-    }
-}
-
 /// Print rosrust's warnings and errors (once per process; a logger set before wins).
 pub fn install() {
     static LOGGER: OnceLock<TransportLog> = OnceLock::new();
-    let logger = LOGGER.get_or_init(|| TransportLog { last: Mutex::new(HashMap::new()) });
+    let logger = LOGGER.get_or_init(|| TransportLog {
+        started: Instant::now(),
+        said: Mutex::new(Throttle::new(REPEAT_EVERY_S)),
+    });
     if log::set_logger(logger).is_ok() {
         log::set_max_level(log::LevelFilter::Warn);
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn each_message_at_most_once_per_interval() {
-        let log = TransportLog { last: Mutex::new(HashMap::new()) };
-        let t0 = Instant::now();
-        assert!(log.first_in_a_while("Failed to connect to topic '/map'", t0));
-        assert!(!log.first_in_a_while("Failed to connect to topic '/map'", t0 + REPEAT_EVERY / 2));
-        assert!(log.first_in_a_while("Failed to connect to topic '/odom'", t0 + REPEAT_EVERY / 2));
-        assert!(log.first_in_a_while("Failed to connect to topic '/map'", t0 + REPEAT_EVERY));
     }
 }
