@@ -15,7 +15,8 @@ const NAME: &str = "demo.sh";
 pub const USAGE: &str = "cargo xtask demo                      play scenarios/household_day.yaml through the whole ROS stack
 cargo xtask demo SCENARIO.yaml        another day (the planner contract's scenario format)
 cargo xtask demo --replay FILE.bag    replay a recorded day into rviz
-  VISION=1: also render Pepper's cameras and run visual perception; SIM_SPEED (default 5):
+  VISION=1: also render Pepper's cameras and run visual perception (VISION_PEOPLE=NAME: another
+  people model, e.g. multipose_detector); SIM_SPEED (default 5):
   the simulated clock's speed-up; NAV_BACKEND=ros: the upstream navigation stack";
 
 #[derive(Debug, PartialEq)]
@@ -101,11 +102,13 @@ fn play(root: &Path, scenario: &Path, rviz: &str) -> Result<()> {
     // NAV_BACKEND=ros: the upstream navigation stack instead of ours (sim.launch checks it)
     let backend = std::env::var("NAV_BACKEND").unwrap_or_else(|_| "considerate".into());
     println!("{NAME}: navigation backend {backend}, simulated clock {speed}x");
+    let people_model = std::env::var("VISION_PEOPLE").unwrap_or_default();
     let args = [
         format!("rviz:={rviz}"),
         format!("record:={}", bag.display()),
         format!("buffer_file:={}", state.join("demo_buffer.json").display()),
         format!("vision:={vision}"),
+        format!("people_model:={people_model}"),
         format!("nav_backend:={backend}"),
         format!("speed_up:={speed}"),
     ];

@@ -22,7 +22,8 @@ pub struct Settings {
     pub model_dir: PathBuf,
     /// ONNX Runtime threads per network.
     pub threads: usize,
-    /// ~people_model: multipose_detector (default), movenet_multipose or yolo_movenet
+    /// ~people_model: multipose_refined (default), multipose_detector, movenet_multipose or
+    /// yolo_movenet
     pub people_model: PeopleModel,
     /// ~object_model (with the MultiPose sets): yolov3_tiny (default) or centernet
     pub object_model: ObjectModel,

@@ -294,6 +294,9 @@ pub fn run(nets: &mut Networks, root: &Path, dir: &Path, png: Option<&Path>) -> 
         PeopleModel::MultiPoseDetector => format!(
             "{multipose_by}, plus the persons of {objects_by} that overlap none of them, with MoveNet SinglePose on each; objects from {objects_by}"
         ),
+        PeopleModel::MultiPoseRefined => format!(
+            "{multipose_by}, plus the persons of {objects_by} that overlap none of them; MoveNet SinglePose on every person, each keypoint from whichever of the two scores it higher; objects from {objects_by}"
+        ),
     };
     let _ = writeln!(
         out,

@@ -88,9 +88,10 @@ impl StageTimes {
 impl Config {
     /// The person threshold of the networks that find people.
     pub fn person_threshold(&self, model: PeopleModel) -> f32 {
-        match model {
-            PeopleModel::MultiPose | PeopleModel::MultiPoseDetector => self.multipose_confidence,
-            PeopleModel::YoloMoveNet => self.person_confidence,
+        if model.uses_multipose() {
+            self.multipose_confidence
+        } else {
+            self.person_confidence
         }
     }
 }
@@ -112,7 +113,7 @@ pub struct Perception {
     object_rate: ObjectRate,
     /// the objects of the last object pass (MultiPose between passes)
     objects: Vec<Detection>,
-    /// the far persons of the last object pass (MultiPoseDetector between passes)
+    /// the far persons of the last object pass (MultiPoseDetector / MultiPoseRefined between passes)
     far_persons: Vec<(Detection, Option<Skeleton>)>,
 }
 

@@ -59,8 +59,15 @@ pub enum PeopleModel {
     /// simulated day's large extra boxes (people cut by the frame's edge) gave worse
     /// positions and a wrong name; with small ones only the day is as good as MultiPose
     /// alone and people far off are found (docs/vision.md)
-    #[default]
     MultiPoseDetector,
+    /// MultiPoseDetector's people, and SinglePose run on each of MultiPose's people too (on
+    /// its crop, as for the small ones): each keypoint from whichever of the two models
+    /// scores it higher (`Skeleton::merge_surer`). The two see a person differently (the
+    /// whole frame at 256 x 256 / the person alone at 192 x 192) and miss different joints;
+    /// chosen on the development photos (PCK@0.1 0.943 -> 0.960, activity of the labelled
+    /// people 0.32 -> 0.46) for one SinglePose pass a person (docs/vision.md)
+    #[default]
+    MultiPoseRefined,
 }
 
 /// The variant of `all` called `s` (by `name`), or an error naming `what` and the choices.
@@ -72,14 +79,19 @@ fn by_name<T: Copy>(all: &[T], name: fn(&T) -> &'static str, what: &str, s: &str
 }
 
 impl PeopleModel {
-    pub const ALL: [PeopleModel; 3] =
-        [PeopleModel::MultiPose, PeopleModel::YoloMoveNet, PeopleModel::MultiPoseDetector];
+    pub const ALL: [PeopleModel; 4] = [
+        PeopleModel::MultiPose,
+        PeopleModel::YoloMoveNet,
+        PeopleModel::MultiPoseDetector,
+        PeopleModel::MultiPoseRefined,
+    ];
 
     pub fn name(&self) -> &'static str {
         match self {
             PeopleModel::MultiPose => "movenet_multipose",
             PeopleModel::YoloMoveNet => "yolo_movenet",
             PeopleModel::MultiPoseDetector => "multipose_detector",
+            PeopleModel::MultiPoseRefined => "multipose_refined",
         }
     }
 
@@ -90,6 +102,16 @@ impl PeopleModel {
 
     pub fn parse(s: &str) -> Result<PeopleModel> {
         by_name(&Self::ALL, Self::name, "people_model", s)
+    }
+
+    /// MultiPose finds the people (all but `yolo_movenet`).
+    pub fn uses_multipose(&self) -> bool {
+        !matches!(self, PeopleModel::YoloMoveNet)
+    }
+
+    /// The object pass's small persons join MultiPose's (`multipose_detector` and after).
+    pub fn adds_far_persons(&self) -> bool {
+        matches!(self, PeopleModel::MultiPoseDetector | PeopleModel::MultiPoseRefined)
     }
 }
 
@@ -151,19 +173,19 @@ impl Default for Options {
 impl Options {
     /// The objects' network these options run.
     pub fn object_model(&self) -> ObjectModel {
-        match self.people {
-            PeopleModel::YoloMoveNet => ObjectModel::YoloV3Tiny,
-            PeopleModel::MultiPose | PeopleModel::MultiPoseDetector => self.objects,
+        if self.people.uses_multipose() {
+            self.objects
+        } else {
+            ObjectModel::YoloV3Tiny
         }
     }
 
     /// The model set by name, as the evaluation and the benchmark print it.
     pub fn set_name(&self) -> String {
-        match self.people {
-            PeopleModel::MultiPose | PeopleModel::MultiPoseDetector => {
-                format!("{} + {}", self.people.name(), self.objects.name())
-            }
-            PeopleModel::YoloMoveNet => self.people.name().to_string(),
+        if self.people.uses_multipose() {
+            format!("{} + {}", self.people.name(), self.objects.name())
+        } else {
+            self.people.name().to_string()
         }
     }
 }
@@ -175,7 +197,7 @@ pub struct Networks {
     detector: Session,
     /// SinglePose (YoloMoveNet) or MultiPose, by `people`
     keypoints: Session,
-    /// SinglePose beside MultiPose (MultiPoseDetector)
+    /// SinglePose beside MultiPose (MultiPoseDetector, MultiPoseRefined)
     single: Option<Session>,
 }
 
@@ -186,7 +208,7 @@ pub struct Seen {
     pub persons: Vec<(Detection, Option<Skeleton>)>,
     /// the other objects, when the detector ran on this frame
     pub objects: Option<Vec<Detection>>,
-    /// with MultiPoseDetector, when the detector ran: its persons that none of `persons`
+    /// with MultiPoseDetector / MultiPoseRefined, when the detector ran: its persons that none of `persons`
     /// overlaps, each with SinglePose's skeleton
     pub far_persons: Option<Vec<(Detection, Option<Skeleton>)>>,
     /// milliseconds in the object detector and in the people / keypoint networks
@@ -225,14 +247,11 @@ impl Networks {
         )?;
         let kp = verified(
             dir,
-            match o.people {
-                PeopleModel::MultiPose | PeopleModel::MultiPoseDetector => models::MULTIPOSE,
-                PeopleModel::YoloMoveNet => models::KEYPOINTS,
-            },
+            if o.people.uses_multipose() { models::MULTIPOSE } else { models::KEYPOINTS },
         )?;
-        let single = match o.people {
-            PeopleModel::MultiPoseDetector => Some(verified(dir, models::KEYPOINTS)?),
-            _ => None,
+        let single = match o.people.adds_far_persons() {
+            true => Some(verified(dir, models::KEYPOINTS)?),
+            false => None,
         };
         let env = environment(dir)?;
         Ok(Networks {
@@ -298,10 +317,22 @@ impl Networks {
                 seen.persons = people.into_iter().map(|(d, s)| (d, Some(s))).collect();
                 seen.keypoints_ms = ms(t);
             }
-            PeopleModel::MultiPoseDetector => {
+            PeopleModel::MultiPoseDetector | PeopleModel::MultiPoseRefined => {
                 let t = Instant::now();
                 let people = self.multipose(img, min_person, min_keypoint)?;
-                seen.persons = people.into_iter().map(|(d, s)| (d, Some(s))).collect();
+                seen.persons = Vec::with_capacity(people.len());
+                for (d, s) in people {
+                    let s = match self.people {
+                        PeopleModel::MultiPoseRefined => {
+                            match self.skeleton(img, &d.bbox, min_keypoint)? {
+                                Some(single) => s.merge_surer(&single),
+                                None => s,
+                            }
+                        }
+                        _ => s,
+                    };
+                    seen.persons.push((d, Some(s)));
+                }
                 seen.keypoints_ms = ms(t);
                 if objects {
                     let t = Instant::now();
@@ -405,7 +436,7 @@ impl Networks {
         Ok(detector::decode(rows, &lb, img.width, img.height, th))
     }
 
-    /// MoveNet SinglePose on one person box (YoloMoveNet and MultiPoseDetector).
+    /// MoveNet SinglePose on one person box (all but MultiPose).
     pub fn skeleton(
         &mut self,
         img: &RgbImage,
@@ -414,7 +445,9 @@ impl Networks {
     ) -> Result<Option<Skeleton>> {
         let session = match (self.people, self.single.as_mut()) {
             (PeopleModel::YoloMoveNet, _) => &mut self.keypoints,
-            (PeopleModel::MultiPoseDetector, Some(single)) => single,
+            (PeopleModel::MultiPoseDetector | PeopleModel::MultiPoseRefined, Some(single)) => {
+                single
+            }
             _ => {
                 return Err(Error::runtime(
                     "keypoints",
@@ -456,7 +489,7 @@ mod tests {
         for m in PeopleModel::ALL {
             assert_eq!(PeopleModel::parse(m.name()).unwrap(), m);
         }
-        assert_eq!(PeopleModel::default(), PeopleModel::MultiPoseDetector);
+        assert_eq!(PeopleModel::default(), PeopleModel::MultiPoseRefined);
         let e = PeopleModel::parse("openpose").unwrap_err().to_string();
         assert!(e.contains("openpose") && e.contains("movenet_multipose, yolo_movenet"), "{e}");
         for m in ObjectModel::ALL {

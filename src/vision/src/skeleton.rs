@@ -99,10 +99,27 @@ impl Skeleton {
         for (i, j) in kp.iter().enumerate() {
             s.joints[COCO17_TO_OP18[i]] = *j;
         }
-        let (l, r) = (s.joints[L_SHOULDER], s.joints[R_SHOULDER]);
-        s.joints[NECK] =
-            Joint { x: (l.x + r.x) / 2.0, y: (l.y + r.y) / 2.0, score: l.score.min(r.score) };
+        s.set_neck();
         s
+    }
+
+    /// Two estimates of one person joined: each COCO keypoint from whichever scored it
+    /// higher (the neck made again from the shoulders chosen); this skeleton's `min_score`.
+    pub fn merge_surer(&self, other: &Skeleton) -> Skeleton {
+        let mut s = self.clone();
+        for &i in &COCO17_TO_OP18 {
+            if other.joints[i].score > s.joints[i].score {
+                s.joints[i] = other.joints[i];
+            }
+        }
+        s.set_neck();
+        s
+    }
+
+    fn set_neck(&mut self) {
+        let (l, r) = (self.joints[L_SHOULDER], self.joints[R_SHOULDER]);
+        self.joints[NECK] =
+            Joint { x: (l.x + r.x) / 2.0, y: (l.y + r.y) / 2.0, score: l.score.min(r.score) };
     }
 
     /// The joint's position when it was found.
@@ -119,6 +136,24 @@ impl Skeleton {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn merge_takes_the_surer_keypoint_and_remakes_the_neck() {
+        let at = |x: f32, score: f32| Joint { x, y: x, score };
+        let mut a = [at(0.0, 0.9); 17];
+        let mut b = [at(100.0, 0.5); 17];
+        a[5] = at(10.0, 0.2); // left shoulder: b is surer
+        b[6] = at(60.0, 0.95); // right shoulder: b is surer
+        a[9] = at(30.0, 0.1); // left wrist: neither is sure, b the less unsure
+        b[9] = at(40.0, 0.15);
+        let m = Skeleton::from_coco17(&a, 0.3).merge_surer(&Skeleton::from_coco17(&b, 0.25));
+        assert_eq!(m.min_score, 0.3);
+        assert_eq!(m.get(NOSE), Some((0.0, 0.0)));
+        assert_eq!(m.joints[L_SHOULDER], at(100.0, 0.5));
+        assert_eq!(m.joints[R_SHOULDER], at(60.0, 0.95));
+        assert_eq!(m.joints[NECK], Joint { x: 80.0, y: 80.0, score: 0.5 });
+        assert_eq!((m.joints[L_WRIST].x, m.get(L_WRIST)), (40.0, None));
+    }
 
     #[test]
     fn coco_mapping_and_neck() {

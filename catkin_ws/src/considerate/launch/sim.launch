@@ -140,6 +140,8 @@
   <arg name="vision" default="false"/>
   <arg name="people_sim" default="$(find considerate)/maps/household_people_sim.yaml"/>
   <arg name="camera_rate" default="2.0"/>
+  <arg name="people_model" default=""/>  <!-- empty: vision_perception's default (launch/vision.launch) -->
+  <arg name="object_model" default=""/>
   <group if="$(eval vision and not mapping)">
     <node clear_params="true" pkg="considerate" type="sim_cameras" name="sim_cameras" required="true" output="screen">
       <param name="people" value="$(arg people_sim)"/>
@@ -151,6 +153,8 @@
       <arg name="graph" value="$(arg graph)"/>
       <arg name="rooms" value="$(arg rooms)"/>
       <arg name="max_age" value="$(eval max(1.0, 0.4 * float(speed_up)))"/>
+      <arg name="people_model" value="$(arg people_model)"/>
+      <arg name="object_model" value="$(arg object_model)"/>
     </include>
   </group>
 

@@ -13,6 +13,9 @@
   <arg name="time_of_day" default=""/>       <!-- HH:MM for schedules; empty: the local clock -->
   <arg name="max_age" default="1.0"/>        <!-- older frames are skipped as stale (s) -->
   <arg name="debug_image_dir" default=""/>   <!-- privacy: no image is written unless this is set -->
+  <!-- the model sets (docs/vision.md); empty: the node's defaults, multipose_refined and yolov3_tiny -->
+  <arg name="people_model" default=""/>      <!-- multipose_refined, multipose_detector, movenet_multipose, yolo_movenet -->
+  <arg name="object_model" default=""/>      <!-- yolov3_tiny, centernet -->
   <node clear_params="true" pkg="considerate" type="vision_perception" name="vision_perception" output="screen" respawn="true" respawn_delay="2">
     <param name="model_dir" value="$(arg model_dir)"/>
     <param name="rooms" value="$(arg rooms)"/>
@@ -23,5 +26,7 @@
     <param name="time_of_day" value="$(arg time_of_day)"/>
     <param name="max_age" value="$(arg max_age)"/>
     <param name="debug_image_dir" value="$(arg debug_image_dir)"/>
+    <param if="$(eval people_model != '')" name="people_model" value="$(arg people_model)"/>
+    <param if="$(eval object_model != '')" name="object_model" value="$(arg object_model)"/>
   </node>
 </launch>

@@ -1,12 +1,13 @@
 //! Frames per second of the whole perception pipeline at Pepper's resolution:
 //! two 320x240 colour images (stitched to 320x480) plus a 320x240 depth image,
-//! through stitching, people and keypoints, objects and the heuristics, for four
+//! through stitching, people and keypoints, objects and the heuristics, for five
 //! model sets taking turns of 15 frames in the same run: the pipeline as issue 17 found it
 //! (`yolo_movenet`: YOLOv3-tiny and MoveNet SinglePose on every person, every frame, with
 //! ONNX Runtime's threads spinning after each run), the same set with today's threads,
 //! `movenet_multipose` (one MultiPose pass, YOLOv3-tiny for objects when the scene changed or
-//! every 5th frame) and `multipose_detector`, the default (the same, plus SinglePose on the
-//! persons too small for MultiPose that only YOLO found); then the ratios. The frames are
+//! every 5th frame), `multipose_detector` (the same, plus SinglePose on the persons too small
+//! for MultiPose that only YOLO found) and `multipose_refined`, the default (the same, plus
+//! SinglePose on every MultiPose person); then the ratios. The frames are
 //! real photos (the evaluation images, or Debian's person.jpg) squeezed to Pepper's size,
 //! each held for a few frames as a camera watching a scene sees it.
 //!
@@ -77,6 +78,7 @@ fn main() {
         set(PeopleModel::YoloMoveNet, false),
         set(PeopleModel::MultiPose, false),
         set(PeopleModel::MultiPoseDetector, false),
+        set(PeopleModel::MultiPoseRefined, false),
     ];
     let mut runs: Vec<Run> = sets.iter().map(|o| Run::new(o, &table)).collect();
     for run in &mut runs {

@@ -1,6 +1,8 @@
 //! Detection, keypoint and activity figures on the hand-labelled photos, for each model set side
-//! by side: `multipose_detector + yolov3_tiny` (the default: MultiPose's people plus YOLO's
-//! persons too small for MultiPose that none of them overlaps), MultiPose alone with
+//! by side: `multipose_refined + yolov3_tiny` (the default: `multipose_detector` with SinglePose
+//! on every person too, each keypoint from the surer of the two models),
+//! `multipose_detector + yolov3_tiny` (MultiPose's people plus YOLO's persons too small for
+//! MultiPose that none of them overlaps), MultiPose alone with
 //! YOLOv3-tiny's objects, MultiPose with CenterNet's, and `yolo_movenet` (YOLO for people and
 //! objects, SinglePose on each person: the set before).
 //!
@@ -35,6 +37,7 @@ fn main() {
     let dir = models::default_dir().join("eval_images");
     let mut reports: Vec<(String, Report)> = Vec::new();
     let sets = [
+        (PeopleModel::MultiPoseRefined, ObjectModel::YoloV3Tiny),
         (PeopleModel::MultiPoseDetector, ObjectModel::YoloV3Tiny),
         (PeopleModel::MultiPose, ObjectModel::YoloV3Tiny),
         (PeopleModel::MultiPose, ObjectModel::CenterNet),

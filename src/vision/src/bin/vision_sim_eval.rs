@@ -61,8 +61,12 @@ fn main() {
     );
     println!("\n| people model | bucket | spots | found | recall | false persons | mean error m |");
     println!("|---|---|---|---|---|---|---|");
-    for people in [PeopleModel::MultiPoseDetector, PeopleModel::MultiPose, PeopleModel::YoloMoveNet]
-    {
+    for people in [
+        PeopleModel::MultiPoseRefined,
+        PeopleModel::MultiPoseDetector,
+        PeopleModel::MultiPose,
+        PeopleModel::YoloMoveNet,
+    ] {
         let o = Options { people, ..Options::default() };
         let networks = Networks::load(&models::default_dir(), &o).unwrap_or_else(|e| fail(e));
         let (table, rooms) = (house.table.clone(), Some(house.rooms.clone()));

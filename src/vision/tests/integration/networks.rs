@@ -159,3 +159,28 @@ fn multipose_detector_adds_the_persons_multipose_missed_and_keeps_them_between_o
     assert!(first.times.detect_ms > 0.0 && second.times.detect_ms == 0.0, "one object pass");
     assert_eq!(first.people.len(), second.people.len());
 }
+
+#[test]
+fn multipose_refined_keeps_multiposes_people_and_is_surer_of_every_keypoint() {
+    let img = read_image(std::path::Path::new(KITE))
+        .unwrap_or_else(|e| panic!("{e} (apt install darknet)"));
+    let th = Thresholds::default();
+    let plain = load(PeopleModel::MultiPoseDetector).see(&img, &th, 0.2, 0.2, true, &|_| {});
+    let refined = load(PeopleModel::MultiPoseRefined).see(&img, &th, 0.2, 0.2, true, &|_| {});
+    let (plain, refined) = (plain.unwrap(), refined.unwrap());
+    assert!(!plain.persons.is_empty());
+    assert_eq!(plain.persons.len(), refined.persons.len());
+    let mut moved = 0;
+    for ((d0, s0), (d1, s1)) in plain.persons.iter().zip(&refined.persons) {
+        assert_eq!(d0.bbox, d1.bbox, "the same people");
+        let (s0, s1) = (s0.as_ref().unwrap(), s1.as_ref().unwrap());
+        for (j0, j1) in s0.joints.iter().zip(&s1.joints) {
+            assert!(j1.score >= j0.score, "{j0:?} -> {j1:?}");
+            moved += usize::from(j1 != j0);
+        }
+        assert!(s1.found() >= s0.found());
+    }
+    assert!(moved > 0, "SinglePose was surer of some keypoint");
+    let far = |s: &considerate_vision::runtime::Seen| s.far_persons.as_ref().map(Vec::len);
+    assert_eq!(far(&plain), far(&refined), "the small persons are the detector's, as before");
+}

@@ -119,3 +119,31 @@ fn multipose_detector_keeps_its_figures() {
     assert!(r.dev.pck10() >= 0.9, "PCK {}", r.dev.pck10());
     assert!(r.cases_ok >= 6, "cases {}/{}", r.cases_ok, r.cases);
 }
+
+#[test]
+fn multipose_refined_keeps_its_figures() {
+    // measured: persons as multipose_detector's (the same people), PCK@0.1 0.96 / @0.05 0.83
+    // (against 0.94 / 0.80), activity 0.46 (0.32), cases 7 of 9; held out: PCK@0.1 0.87,
+    // activity 0.62
+    let r = evaluate(PeopleModel::MultiPoseRefined, ObjectModel::YoloV3Tiny);
+    let same = evaluate(PeopleModel::MultiPoseDetector, ObjectModel::YoloV3Tiny);
+    assert_eq!(
+        (r.dev.people.tp, r.dev.people.fp, r.held_out.people.tp, r.held_out.people.fp),
+        (same.dev.people.tp, same.dev.people.fp, same.held_out.people.tp, same.held_out.people.fp),
+        "the refinement moves keypoints, never people"
+    );
+    assert!(
+        r.dev.pck10() >= 0.95 && r.dev.pck05() >= 0.8,
+        "PCK {} / {}",
+        r.dev.pck10(),
+        r.dev.pck05()
+    );
+    assert!(r.held_out.pck10() >= 0.8, "held-out PCK {}", r.held_out.pck10());
+    assert!(
+        r.cases_ok >= 6 && r.dev.activity() >= 0.4,
+        "activity {} cases {}/{}",
+        r.dev.activity(),
+        r.cases_ok,
+        r.cases
+    );
+}
