@@ -208,8 +208,8 @@ pub struct Seen {
     pub persons: Vec<(Detection, Option<Skeleton>)>,
     /// the other objects, when the detector ran on this frame
     pub objects: Option<Vec<Detection>>,
-    /// with MultiPoseDetector / MultiPoseRefined, when the detector ran: its persons that none of `persons`
-    /// overlaps, each with SinglePose's skeleton
+    /// with MultiPoseDetector / MultiPoseRefined, when the detector ran: its persons that none
+    /// of `persons` overlaps, each with SinglePose's skeleton
     pub far_persons: Option<Vec<(Detection, Option<Skeleton>)>>,
     /// milliseconds in the object detector and in the people / keypoint networks
     pub detect_ms: f64,
@@ -249,9 +249,10 @@ impl Networks {
             dir,
             if o.people.uses_multipose() { models::MULTIPOSE } else { models::KEYPOINTS },
         )?;
-        let single = match o.people.adds_far_persons() {
-            true => Some(verified(dir, models::KEYPOINTS)?),
-            false => None,
+        let single = if o.people.adds_far_persons() {
+            Some(verified(dir, models::KEYPOINTS)?)
+        } else {
+            None
         };
         let env = environment(dir)?;
         Ok(Networks {
