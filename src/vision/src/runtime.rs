@@ -321,16 +321,14 @@ impl Networks {
             PeopleModel::MultiPoseDetector | PeopleModel::MultiPoseRefined => {
                 let t = Instant::now();
                 let people = self.multipose(img, min_person, min_keypoint)?;
+                let second_look = self.people == PeopleModel::MultiPoseRefined;
                 seen.persons = Vec::with_capacity(people.len());
                 for (d, s) in people {
-                    let s = match self.people {
-                        PeopleModel::MultiPoseRefined => {
-                            match self.skeleton(img, &d.bbox, min_keypoint)? {
-                                Some(single) => s.merge_surer(&single),
-                                None => s,
-                            }
-                        }
-                        _ => s,
+                    let single =
+                        if second_look { self.skeleton(img, &d.bbox, min_keypoint)? } else { None };
+                    let s = match single {
+                        Some(single) => s.merge_surer(&single),
+                        None => s,
                     };
                     seen.persons.push((d, Some(s)));
                 }

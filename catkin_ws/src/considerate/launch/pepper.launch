@@ -111,9 +111,13 @@
 
   <!-- Visual perception (issue 7): the head cameras -> people's location, identity and activity -->
   <arg name="vision" default="true"/>
+  <arg name="people_model" default=""/>  <!-- empty: vision_perception's default (launch/vision.launch) -->
+  <arg name="object_model" default=""/>
   <include if="$(eval vision and not mapping)" file="$(find considerate)/launch/vision.launch">
     <arg name="graph" value="$(arg graph)"/>
     <arg name="rooms" value="$(arg rooms)"/>
+    <arg name="people_model" value="$(arg people_model)"/>
+    <arg name="object_model" value="$(arg object_model)"/>
   </include>
 
   <!-- ===== task planning (docs/task_planner.md): the task buffer, the plan, move_base goals
