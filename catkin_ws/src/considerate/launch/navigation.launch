@@ -36,6 +36,10 @@
        step (docs/ros.md, "Lockstep"); speed_up is then a cap (0: as fast as they answer).
        Only our nodes take part in the handshake: with nav_backend:=ros the clock runs free. -->
   <arg name="lockstep" default="false"/>
+  <!-- the loop's members in the order they run within a step, a YAML list of node names
+       (empty: [amcl, move_base], or [slam_gmapping, move_base] with mapping); a test node
+       that steers on /cmd_vel itself joins the loop by being named here -->
+  <arg name="lockstep_members" default=""/>
   <arg name="simulator" default="true"/>
 
   <arg name="_considerate" value="$(eval nav_backend == 'considerate')"/>
@@ -55,7 +59,8 @@
     <param if="$(eval start_y != '')" name="initial_pose_y" value="$(arg start_y)"/>
     <param if="$(eval start_yaw != '')" name="initial_pose_a" value="$(arg start_yaw)"/>
     <param name="speed_up" value="$(arg speed_up)"/>
-    <rosparam if="$(arg mapping)" param="lockstep_members">[slam_gmapping, move_base]</rosparam>
+    <rosparam if="$(eval mapping and lockstep_members == '')" param="lockstep_members">[slam_gmapping, move_base]</rosparam>
+    <rosparam if="$(eval lockstep_members != '')" param="lockstep_members" subst_value="true">$(arg lockstep_members)</rosparam>
   </node>
 
   <!-- ============ nav_backend:=considerate ============ -->

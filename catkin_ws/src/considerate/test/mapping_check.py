@@ -19,7 +19,6 @@ import math
 import os
 import subprocess
 import tempfile
-import time
 import unittest
 
 import numpy as np
@@ -27,9 +26,9 @@ import rospy
 import tf2_ros
 import rostest
 import yaml
-from geometry_msgs.msg import Twist
 from nav_msgs.srv import GetMap
 
+import lockstep_member
 import nav_common
 from nav_compare_drive import FOOTPRINT, Grid
 
@@ -182,66 +181,53 @@ def angle(a):
     return math.atan2(math.sin(a), math.cos(a))
 
 
-class Driver:
-    """A person with a remote control who can see where the robot really is."""
+def follower(path):
+    """The person's hand on the remote control along `path` [(x, y)] on Pepper's
+    omnidirectional base: a step(pose) that steers towards the point a lookahead ahead on the
+    path (so corners are cut by little more than a cell), turning to face the way it goes (the
+    laser looks ahead); None (done) when at its end within 0.1 m."""
+    end, at = path[-1], [0]
 
-    def __init__(self, nav):
-        self.nav = nav
-        self.cmd = rospy.Publisher("/cmd_vel", Twist, queue_size=1)
-        while self.cmd.get_num_connections() == 0 and not rospy.is_shutdown():
-            time.sleep(0.05)
+    def step(pose):
+        x, y, yaw = pose
+        if math.hypot(end[0] - x, end[1] - y) < 0.1:
+            return None
+        # the nearest path point ahead, then the first one a lookahead beyond it
+        i = at[0]
+        while i + 1 < len(path) and math.hypot(path[i + 1][0] - x, path[i + 1][1] - y) <= math.hypot(path[i][0] - x, path[i][1] - y):
+            i += 1
+        at[0] = j = i
+        while j + 1 < len(path) and math.hypot(path[j][0] - x, path[j][1] - y) < LOOKAHEAD:
+            j += 1
+        dx, dy = path[j][0] - x, path[j][1] - y
+        d = math.hypot(dx, dy)
+        heading = angle(math.atan2(dy, dx) - yaw)
+        # slow while the heading is far off, so the laser sees where the base goes
+        speed = min(MAX_V, 2.0 * d) * max(0.2, math.cos(heading))
+        return speed * math.cos(heading), speed * math.sin(heading), max(-MAX_W, min(MAX_W, 2.0 * heading))
+    return step
 
-    def send(self, vx, vy, wz):
-        t = Twist()
-        t.linear.x, t.linear.y, t.angular.z = vx, vy, wz
-        self.cmd.publish(t)
 
-    def follow(self, path, timeout):
-        """Along `path` [(x, y)] on Pepper's omnidirectional base: towards the point a
-        lookahead ahead on the path (so corners are cut by little more than a cell), turning
-        to face the way it goes (the laser looks ahead); True when at its end within 0.1 m."""
-        t0, i = rospy.get_time(), 0
-        end = path[-1]
-        while rospy.get_time() - t0 < timeout and not rospy.is_shutdown():
-            x, y, yaw = self.nav.pose()
-            if math.hypot(end[0] - x, end[1] - y) < 0.1:
-                self.send(0.0, 0.0, 0.0)
-                return True
-            # the nearest path point ahead, then the first one a lookahead beyond it
-            while i + 1 < len(path) and math.hypot(path[i + 1][0] - x, path[i + 1][1] - y) <= math.hypot(path[i][0] - x, path[i][1] - y):
-                i += 1
-            j = i
-            while j + 1 < len(path) and math.hypot(path[j][0] - x, path[j][1] - y) < LOOKAHEAD:
-                j += 1
-            dx, dy = path[j][0] - x, path[j][1] - y
-            d = math.hypot(dx, dy)
-            heading = angle(math.atan2(dy, dx) - yaw)
-            # slow while the heading is far off, so the laser sees where the base goes
-            speed = min(MAX_V, 2.0 * d) * max(0.2, math.cos(heading))
-            vx, vy = speed * math.cos(heading), speed * math.sin(heading)
-            self.send(vx, vy, max(-MAX_W, min(MAX_W, 2.0 * heading)))
-            self.nav.sleep_sim(0.05)
-        self.send(0.0, 0.0, 0.0)
-        return False
+def one_turn():
+    """A step(pose) for one full turn on the spot (the laser sees the whole room)."""
+    turned, last = [0.0], [None]
 
-    def turn_once(self):
-        """One full turn on the spot (the laser sees the whole room)."""
-        turned, (_, _, last) = 0.0, self.nav.pose()
-        t0 = rospy.get_time()
-        while turned < 2 * math.pi and rospy.get_time() - t0 < 30 and not rospy.is_shutdown():
-            self.send(0.0, 0.0, MAX_W)
-            self.nav.sleep_sim(0.05)
-            yaw = self.nav.pose()[2]
-            turned += abs(angle(yaw - last))
-            last = yaw
-        self.send(0.0, 0.0, 0.0)
+    def step(pose):
+        if last[0] is not None:
+            turned[0] += abs(angle(pose[2] - last[0]))
+        last[0] = pose[2]
+        return None if turned[0] >= 2 * math.pi else (0.0, 0.0, MAX_W)
+    return step
 
 
 class Mapping(unittest.TestCase):
     def test_slam_maps_the_household(self):
         rospy.init_node("mapping_check")
+        # in lockstep this node is a member (before Nav: the clock waits for its hello)
+        lockstep = rospy.get_param("/lockstep", False)
+        driver = lockstep_member.LockstepDriver() if lockstep else None
         nav = nav_common.Nav()
-        driver = Driver(nav)
+        driver = driver or lockstep_member.FreeDriver(nav)
         truth = true_map()
         free, _, res, origin = truth
         grid = Grid.of_free(free, res, origin[0], origin[1])
@@ -253,18 +239,19 @@ class Mapping(unittest.TestCase):
         unreached, driven, slam_errors = [], 0.0, []
         for b in sorted(nodes):
             name, bx, by = nodes[b]
-            here = nav.pose()
+            here = driver.pose()
             length, path = widest_path(grid, here[:2], (bx, by))
-            ok = driver.follow(path, timeout=60.0 + 4.0 * length / MAX_V)
+            ok = driver.drive(follower(path), timeout=60.0 + 4.0 * length / MAX_V)
             if not ok:
                 unreached.append(name)
-            driver.turn_once()
+            driver.drive(one_turn(), timeout=30.0)
             driven += length
-            slam_errors.append(slam_pose_error(tf_buffer, start, nav.pose()))
+            slam_errors.append(slam_pose_error(tf_buffer, start, driver.pose()))
             rospy.loginfo("mapping: %s %s (%.1f m)", name, "reached" if ok else "NOT reached", length)
         rospy.wait_for_service("/dynamic_map", timeout=60)
         # one map update after the last scan: the map comes every map_update_interval
-        nav.sleep_sim(rospy.get_param("/slam_gmapping/map_update_interval", 2.0) + 1.0)
+        driver.wait(rospy.get_param("/slam_gmapping/map_update_interval", 2.0) + 1.0)
+        driver.release()
         slam = rospy.ServiceProxy("/dynamic_map", GetMap)().map
         # saved and served back by the backend's own map_saver and map_server
         saver = rospy.get_param("~map_saver_pkg", "considerate")
