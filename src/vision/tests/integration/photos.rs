@@ -4,10 +4,18 @@
 //! models and photos; fails with the fetch hint without them.
 
 use std::path::Path;
+use std::sync::OnceLock;
 
 use considerate_vision::models;
 use considerate_vision::photo_eval::{self, Report};
 use considerate_vision::runtime::{Networks, ObjectModel, Options, PeopleModel};
+
+/// multipose_detector's figures, evaluated once for the two tests that read them (the tests
+/// of one binary run in threads of one process).
+fn multipose_detector() -> &'static Report {
+    static REPORT: OnceLock<Report> = OnceLock::new();
+    REPORT.get_or_init(|| evaluate(PeopleModel::MultiPoseDetector, ObjectModel::YoloV3Tiny))
+}
 
 fn evaluate(people: PeopleModel, objects: ObjectModel) -> Report {
     let o = Options { people, objects, ..Options::default() };
@@ -105,7 +113,7 @@ fn yolo_and_movenet_keep_their_figures() {
 fn multipose_detector_keeps_its_figures() {
     // measured: persons 0.97 / 0.85 (35 / 1 / 6), PCK@0.1 0.94, cases 7 of 9; held out:
     // persons 0.87 / 0.91 (40 / 6 / 4: 34 of 38 small, 6 of 6 others)
-    let r = evaluate(PeopleModel::MultiPoseDetector, ObjectModel::YoloV3Tiny);
+    let r = multipose_detector();
     assert!(
         r.dev.people.precision() >= 0.9 && r.dev.people.recall() >= 0.8,
         "persons: {:?}",
@@ -126,7 +134,7 @@ fn multipose_refined_keeps_its_figures() {
     // (against 0.94 / 0.80), activity 0.46 (0.32), cases 7 of 9; held out: PCK@0.1 0.87,
     // activity 0.62
     let r = evaluate(PeopleModel::MultiPoseRefined, ObjectModel::YoloV3Tiny);
-    let same = evaluate(PeopleModel::MultiPoseDetector, ObjectModel::YoloV3Tiny);
+    let same = multipose_detector();
     assert_eq!(
         (r.dev.people.tp, r.dev.people.fp, r.held_out.people.tp, r.held_out.people.fp),
         (same.dev.people.tp, same.dev.people.fp, same.held_out.people.tp, same.held_out.people.fp),
