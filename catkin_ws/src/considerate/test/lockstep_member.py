@@ -66,6 +66,17 @@ class FreeDriver:
         pass
 
 
+class _Drive:
+    """One drive() of LockstepDriver: its step function, its end (set at its first turn),
+    whether it got there, and the event the caller waits on."""
+
+    def __init__(self, step, timeout):
+        self.step, self.timeout = step, timeout
+        self.end = None
+        self.reached = False
+        self.finished = threading.Event()
+
+
 class LockstepDriver:
     """drive() as a lockstep member: a command at every turn, counted for the simulator."""
 
@@ -79,7 +90,7 @@ class LockstepDriver:
         self.pose_now = None
         self.cmds_sent = 0
         self.joined = False
-        self.job = None              # (step, [deadline or None, timeout], finished event)
+        self.job = None              # the _Drive under way
         self.holding = True          # from `start` on until release(): hold the turn for a drive
         self.steps = queue.Queue()
         self.cmd = rospy.Publisher(CMD, Twist, queue_size=100)
@@ -148,28 +159,27 @@ class LockstepDriver:
             self._answer(s.stamp)
 
     def _run(self, job, stamp, pose):
-        step, deadline, finished = job
-        if deadline[0] is None:
-            deadline[0] = stamp + deadline[1]
-        c = None if stamp >= deadline[0] else step(pose)
+        if job.end is None:
+            job.end = stamp + job.timeout
+        c = None if stamp >= job.end else job.step(pose)
         if c is None:
             c = (0.0, 0.0, 0.0)
             with self.cv:
                 self.job = None
-            finished.reached = stamp < deadline[0]
-            finished.set()
+            job.reached = stamp < job.end
+            job.finished.set()
         self.cmd.publish(twist(*c))
         self.cmds_sent += 1
 
     def drive(self, step, timeout):
-        finished = threading.Event()
+        job = _Drive(step, timeout)
         with self.cv:
-            self.job = (step, [None, timeout], finished)
+            self.job = job
             self.cv.notify_all()
-        while not finished.wait(0.1):
+        while not job.finished.wait(0.1):
             if rospy.is_shutdown():
                 return False
-        return finished.reached
+        return job.reached
 
     def pose(self):
         """The ground truth of the step the loop is at (None before the first)."""
