@@ -25,6 +25,8 @@ use std::time::{Duration, Instant};
 
 pub const STEP_TOPIC: &str = "/lockstep/step";
 pub const ACK_TOPIC: &str = "/lockstep/ack";
+/// How long a joining member waits for messages already sent to arrive (wall).
+const JOIN_SETTLE: Duration = Duration::from_millis(250);
 
 /// Whether this launch runs the simulation in lockstep (`/lockstep`).
 pub fn enabled() -> bool {
@@ -203,6 +205,9 @@ impl<T: rosrust::Message> Counted<T> {
     pub fn set_latching(&mut self, latching: bool) {
         self.publisher.set_latching(latching);
     }
+    pub fn subscriber_count(&self) -> usize {
+        self.publisher.subscriber_count()
+    }
     pub fn topic(&self) -> &str {
         &self.topic
     }
@@ -318,6 +323,10 @@ impl Member {
                 if let Err(e) = self.lp.wait_connected(self.timeout) {
                     rosrust::ros_warn!("lockstep: {} joins before everything is connected ({e}): its first messages may be lost", self.lp.node());
                 }
+                // what is on its way now (a latched message replayed on connecting) must be
+                // in the baseline, or it would later stand in for a message not yet
+                // received; what was sent before this node connected never comes
+                let _ = self.lp.wait_for(&sent, JOIN_SETTLE);
                 self.lp.join(&sent);
                 self.joined = true;
                 self.answer(step.stamp, self.first);

@@ -4,12 +4,16 @@
 //! this project's navigator and against any actionlib server, e.g. Debian's
 //! python3-actionlib SimpleActionServer or the real move_base.
 //!
+//! Its topics are counted for the lockstep loop ([`MoveBaseClient::on_loop`]): a client
+//! that is a member sees at each turn every status and result move_base sent before it.
+//!
 //! Only the newest goal matters: results of goals we replaced (preempted)
 //! are ignored. A goal the server never acknowledges in its status within
 //! `LOST_AFTER` is reported lost.
 
-use crate::error::{Error, Result};
-use crate::node::{advertise, lock};
+use crate::error::Result;
+use crate::lockstep::{Counted, Loop};
+use crate::node::lock;
 use crate::publish::SendLogged;
 use rosrust_msg::actionlib_msgs::{GoalID, GoalStatus, GoalStatusArray};
 use rosrust_msg::geometry_msgs::{Point, Pose, PoseStamped, Quaternion};
@@ -43,8 +47,8 @@ struct Shared {
 }
 
 pub struct MoveBaseClient {
-    goal_pub: rosrust::Publisher<MoveBaseActionGoal>,
-    cancel_pub: rosrust::Publisher<GoalID>,
+    goal_pub: Counted<MoveBaseActionGoal>,
+    cancel_pub: Counted<GoalID>,
     shared: Arc<Mutex<Shared>>,
     counter: Mutex<u64>,
     _subs: Vec<rosrust::Subscriber>,
@@ -75,22 +79,25 @@ fn status_text(s: &GoalStatus) -> String {
 impl MoveBaseClient {
     /// `ns`: the action namespace, "move_base" for move_base.
     pub fn new(ns: &str) -> Result<MoveBaseClient> {
+        MoveBaseClient::on_loop(ns, &Loop::new())
+    }
+
+    /// The same on the node's lockstep loop `lp`.
+    pub fn on_loop(ns: &str, lp: &Loop) -> Result<MoveBaseClient> {
         let shared = Arc::new(Mutex::new(Shared::default()));
         let s1 = shared.clone();
-        let status_sub =
-            rosrust::subscribe(&format!("{ns}/status"), 10, move |m: GoalStatusArray| {
-                let mut s = lock(&s1);
-                s.status_seen = true;
-                if let Some(id) = s.current.clone() {
-                    if m.status_list.iter().any(|g| g.goal_id.id == id) {
-                        s.acknowledged = true;
-                    }
+        let status_sub = lp.subscribe(&format!("{ns}/status"), 10, move |m: GoalStatusArray| {
+            let mut s = lock(&s1);
+            s.status_seen = true;
+            if let Some(id) = s.current.clone() {
+                if m.status_list.iter().any(|g| g.goal_id.id == id) {
+                    s.acknowledged = true;
                 }
-            })
-            .map_err(|e| Error::ros(format!("subscribe {ns}"), e))?;
+            }
+        })?;
         let s2 = shared.clone();
         let result_sub =
-            rosrust::subscribe(&format!("{ns}/result"), 10, move |m: MoveBaseActionResult| {
+            lp.subscribe(&format!("{ns}/result"), 10, move |m: MoveBaseActionResult| {
                 let mut s = lock(&s2);
                 if s.current.as_deref() != Some(m.status.goal_id.id.as_str()) {
                     return; // a goal we replaced
@@ -102,20 +109,18 @@ impl MoveBaseClient {
                 };
                 s.current = None;
                 s.events.push_back(event);
-            })
-            .map_err(|e| Error::ros(format!("subscribe {ns}"), e))?;
+            })?;
         let s3 = shared.clone();
         let feedback_sub =
-            rosrust::subscribe(&format!("{ns}/feedback"), 10, move |m: MoveBaseActionFeedback| {
+            lp.subscribe(&format!("{ns}/feedback"), 10, move |m: MoveBaseActionFeedback| {
                 let mut s = lock(&s3);
                 if s.current.as_deref() == Some(m.status.goal_id.id.as_str()) {
                     s.feedback = Some(m.feedback.base_position);
                 }
-            })
-            .map_err(|e| Error::ros(format!("subscribe {ns}"), e))?;
+            })?;
         Ok(MoveBaseClient {
-            goal_pub: advertise(&format!("{ns}/goal"), 10)?,
-            cancel_pub: advertise(&format!("{ns}/cancel"), 10)?,
+            goal_pub: lp.publish(&format!("{ns}/goal"), 10)?,
+            cancel_pub: lp.publish(&format!("{ns}/cancel"), 10)?,
             ns: ns.to_string(),
             shared,
             counter: Mutex::new(0),
@@ -135,7 +140,11 @@ impl MoveBaseClient {
 
     /// Send a goal (replacing any current one, which the server preempts).
     pub fn send(&self, frame_id: &str, x: f64, y: f64, yaw: f64) -> String {
-        let now = rosrust::now();
+        self.send_at(rosrust::now(), frame_id, x, y, yaw)
+    }
+
+    /// The same, stamped `now` (a lockstep member's turn).
+    pub fn send_at(&self, now: rosrust::Time, frame_id: &str, x: f64, y: f64, yaw: f64) -> String {
         let id = {
             let mut c = lock(&self.counter);
             *c += 1;

@@ -51,9 +51,9 @@ pub fn goal_request(m: &MoveBaseActionGoal) -> GoalRequest {
 
 /// What move_base publishes.
 pub struct Pubs {
-    status: rosrust::Publisher<GoalStatusArray>,
-    feedback: rosrust::Publisher<MoveBaseActionFeedback>,
-    result: rosrust::Publisher<MoveBaseActionResult>,
+    status: Counted<GoalStatusArray>,
+    feedback: Counted<MoveBaseActionFeedback>,
+    result: Counted<MoveBaseActionResult>,
     cmd: Counted<geometry_msgs::Twist>,
     /// the global planner's plan (NavfnROS/plan) and the one DWA follows (its global_plan)
     global_plans: [rosrust::Publisher<nav_msgs::Path>; 2],
@@ -68,14 +68,15 @@ pub struct Pubs {
 }
 
 impl Pubs {
-    /// cmd_vel counted for the lockstep loop; everything else under move_base's names (the
+    /// cmd_vel and the action's status, feedback and result counted for the lockstep loop
+    /// (an action client can be a member); everything else under move_base's names (the
     /// plans under its navfn and DWA planners' names, which rviz configs written for
     /// upstream expect).
     pub fn advertise(lp: &Loop, global_frame: &str) -> Result<Pubs> {
         Ok(Pubs {
-            status: advertise("move_base/status", 10)?,
-            feedback: advertise("move_base/feedback", 10)?,
-            result: advertise("move_base/result", 10)?,
+            status: lp.publish("move_base/status", 10)?,
+            feedback: lp.publish("move_base/feedback", 10)?,
+            result: lp.publish("move_base/result", 10)?,
             cmd: lp.publish("cmd_vel", 10)?,
             global_plans: [
                 advertise("move_base/NavfnROS/plan", 1)?,
@@ -193,8 +194,9 @@ pub struct Wiring {
     _services: Vec<rosrust::Service>,
 }
 
-/// odom, scan (both counted), the action's goal and cancel, move_base_simple/goal (sent on
-/// as an action goal, as move_base does), map, ~make_plan (also as ~NavfnROS/make_plan)
+/// odom, scan, the action's goal and cancel, map (all counted: from a lockstep member they
+/// are applied at the turn after they were sent), move_base_simple/goal (sent on as an
+/// action goal, as move_base does), ~make_plan (also as ~NavfnROS/make_plan)
 /// and ~clear_costmaps.
 pub fn wire(lp: &Loop, state: &State, pubs: &Arc<Pubs>, m2o: &MapToOdom) -> Result<Wiring> {
     let st = state.clone();
@@ -210,14 +212,14 @@ pub fn wire(lp: &Loop, state: &State, pubs: &Arc<Pubs>, m2o: &MapToOdom) -> Resu
         run_or_defer(&st, move |s, _| s.scan(sec(&m.header.stamp), &nav_scan(&m), mo.pose()));
     })?;
     let (st, pb, mo) = (state.clone(), pubs.clone(), m2o.clone());
-    let goal = subscribe("move_base/goal", 10, move |m: MoveBaseActionGoal| {
+    let goal = lp.subscribe("move_base/goal", 10, move |m: MoveBaseActionGoal| {
         let (g, pb, mo) = (goal_request(&m), pb.clone(), mo.clone());
         run_or_defer(&st, move |s, now| {
             pb.send(s.goal(g, mo.pose(), now), now, time_from_sec(now))
         });
     })?;
     let (st, pb) = (state.clone(), pubs.clone());
-    let cancel = subscribe("move_base/cancel", 10, move |m: GoalID| {
+    let cancel = lp.subscribe("move_base/cancel", 10, move |m: GoalID| {
         let pb = pb.clone();
         run_or_defer(&st, move |s, now| {
             pb.send(s.cancel(&m.id, sec(&m.stamp), now), now, time_from_sec(now))
@@ -241,7 +243,7 @@ pub fn wire(lp: &Loop, state: &State, pubs: &Arc<Pubs>, m2o: &MapToOdom) -> Resu
     let navfn_make_plan = plan_service("~NavfnROS/make_plan")?;
     // a new map (change_map, SLAM) replaces the costmap's static map
     let (st, pb) = (state.clone(), pubs.clone());
-    let map = subscribe("map", 1, move |m: nav_msgs::OccupancyGrid| {
+    let map = lp.subscribe("map", 1, move |m: nav_msgs::OccupancyGrid| {
         let (grid, pb) = (grid_of(&m), pb.clone());
         if let Some(e) = grid.defect() {
             rosrust::ros_warn!("move_base: a map on 'map' is unusable ({e}); the costmap is kept");

@@ -47,6 +47,9 @@
        map_file:=PREFIX saves the map there at the end (PREFIX.yaml + .pgm) -->
   <arg name="explore" default="false"/>
   <arg name="map_file" default=""/>
+  <!-- in lockstep the explorer is a member of the loop: it decides at its turns, on the map
+       and goal results of that step, so an exploration does not depend on the machine's load -->
+  <arg name="_members" value="$(eval '[slam_gmapping, move_base, explore]' if explore and mapping else '')"/>
   <node clear_params="true" if="$(arg explore)" pkg="considerate" type="explore" name="explore" required="true" output="screen">
     <param name="map_file" value="$(arg map_file)"/>
   </node>
@@ -70,6 +73,7 @@
     <arg name="start_yaw" value="$(arg start_yaw)"/>
     <arg name="speed_up" value="$(arg speed_up)"/>
     <arg name="lockstep" value="$(arg lockstep)"/>
+    <arg name="lockstep_members" value="$(arg _members)"/>
   </include>
 
   <!-- ===== task planning: the design card's centre ===== -->

@@ -206,7 +206,10 @@ def scenario(home, start_node):
 class NewHome(unittest.TestCase):
     def test_a_new_home_from_nothing_to_a_day(self):
         rospy.init_node("new_home_check")
+        # the day's clock cap; exploring needs none (our stack and the explorer in lockstep,
+        # 0: uncapped, the same run whatever the machine's load)
         speed = str(rospy.get_param("~speed_up", 4))
+        explore_speed = str(rospy.get_param("~explore_speed_up", 0))
         d = tempfile.mkdtemp(prefix="new_home_", dir=os.environ.get("ROS_HOME"))
         home = os.path.join(d, "flat")
         start = world_start()
@@ -217,7 +220,7 @@ class NewHome(unittest.TestCase):
         with open(os.path.join(d, "explore.log"), "w") as log:
             t0 = time.time()
             explore = launch(["home:=" + WORLD, "mapping:=true", "explore:=true", "map_file:=" + home,
-                              "speed_up:=" + speed], log)
+                              "speed_up:=" + explore_speed], log)
             try:
                 explore.wait(timeout=900)
             except subprocess.TimeoutExpired:

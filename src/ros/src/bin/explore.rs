@@ -12,13 +12,18 @@
 //! `~goal_clearance` (0.45 m),
 //! `~min_frontier` (0.4 m), `~revisit_radius` (0.3 m), `~return_attempts` (3), `~look_around`
 //! (true: a full turn on the spot first), `~map_patience` (10 s), `~progress_timeout` (30 s:
-//! a goal the robot comes no closer to is given up), `~map_file`.
+//! a goal the robot comes no closer to is given up), `~map_file`. With `/lockstep` true it
+//! is a lockstep member (sim.launch names it with explore:=true): it decides at its turns,
+//! every 1 / `~planner_frequency` simulated seconds, on the map, tf and goal results sent
+//! before them, so an exploration is the same run however loaded the machine is.
 use considerate_map::mapsave::{save_map, FREE, OCCUPIED};
 use considerate_map::OccupancyGrid;
 use considerate_nav::explore::{Command, ExploreParams, Explorer};
+use considerate_nav::sim::Wake;
 use considerate_nav::Pose2D;
+use considerate_ros::lockstep::{self, Loop, Member};
 use considerate_ros::move_base_client::{GoalEvent, MoveBaseClient};
-use considerate_ros::nav_common::{grid_of, planar_transforms, sec, subscribe};
+use considerate_ros::nav_common::{grid_of, planar_transforms, sec, time_from_sec};
 use considerate_ros::node::{fail, lock};
 use considerate_ros::params::{param, param_f64};
 use considerate_ros::ros_rate::Rate;
@@ -48,7 +53,7 @@ fn params() -> ExploreParams {
     }
 }
 
-fn listen(inputs: &Arc<Mutex<Inputs>>) -> Vec<rosrust::Subscriber> {
+fn listen(lp: &Loop, inputs: &Arc<Mutex<Inputs>>) -> Vec<rosrust::Subscriber> {
     let frame = |name: &str, default: &str| param(name, default.to_string());
     let (global, odom) = (frame("~global_frame", "map"), frame("~odom_frame", "odom"));
     let base = frame("~robot_base_frame", "base_footprint");
@@ -62,7 +67,7 @@ fn listen(inputs: &Arc<Mutex<Inputs>>) -> Vec<rosrust::Subscriber> {
         slam(m.clone());
         robot(m);
     };
-    let subs = [subscribe("map", 1, map), subscribe("/tf", 1000, tf)];
+    let subs = [lp.subscribe("map", 1, map), lp.subscribe("/tf", 1000, tf)];
     subs.into_iter().map(|s| s.unwrap_or_else(|e| fail(e))).collect()
 }
 
@@ -95,45 +100,76 @@ fn finish(grid: &OccupancyGrid, map_file: &str, summary: &considerate_nav::explo
     }
 }
 
+/// One decision at `now`: goal events, then the explorer on the newest map and pose.
+/// True when exploring is over (the map saved).
+fn decide(
+    explorer: &mut Explorer,
+    client: &MoveBaseClient,
+    inputs: &Mutex<Inputs>,
+    now: rosrust::Time,
+    map_file: &str,
+) -> bool {
+    if !client.server_ready() {
+        return false;
+    }
+    while let Some(event) = client.poll() {
+        if let GoalEvent::Failed(why) = &event {
+            rosrust::ros_warn!("explore: goal not reached: {why}");
+        }
+        if event != GoalEvent::Cancelled {
+            explorer.goal_done(event == GoalEvent::Succeeded, sec(&now));
+        }
+    }
+    let Some((grid, stamp, robot)) = snapshot(inputs) else { return false };
+    match explorer.update(&grid, stamp, robot, sec(&now)) {
+        Command::Continue => {}
+        Command::Cancel => {
+            client.cancel();
+            rosrust::ros_warn!("explore: goal given up, no progress for ~progress_timeout");
+        }
+        Command::Goal(g) => {
+            client.send_at(now, "map", g.x, g.y, g.theta);
+            let second = if explorer.is_second_look() { ", a second look" } else { "" };
+            rosrust::ros_info!("explore: goal ({:.2}, {:.2}){second}", g.x, g.y);
+        }
+        Command::Finished(summary) => {
+            client.cancel();
+            finish(&grid, map_file, &summary);
+            return true;
+        }
+    }
+    false
+}
+
 fn main() {
     let _registration = considerate_ros::node::init("explore");
     let map_file: String = param("~map_file", String::new());
     let mut explorer = Explorer::new(params());
     let inputs = Arc::new(Mutex::new(Inputs::default()));
-    let _subs = listen(&inputs);
-    let client = MoveBaseClient::new("move_base").unwrap_or_else(|e| fail(e));
-    let mut rate = Rate::new(param_f64("~planner_frequency", 1.0));
+    let lp = Loop::new();
+    let _subs = listen(&lp, &inputs);
+    let client = MoveBaseClient::on_loop("move_base", &lp).unwrap_or_else(|e| fail(e));
+    let period = 1.0 / param_f64("~planner_frequency", 1.0).max(1e-3);
     rosrust::ros_info!("explore: waiting for the map, the robot's pose and move_base");
     // decide at every tick: the nearest frontier changes as the map grows and the robot moves
-    while rate.sleep() {
-        if !client.server_ready() {
-            continue;
-        }
-        while let Some(event) = client.poll() {
-            if let GoalEvent::Failed(why) = &event {
-                rosrust::ros_warn!("explore: goal not reached: {why}");
-            }
-            if event != GoalEvent::Cancelled {
-                explorer.goal_done(event == GoalEvent::Succeeded, sec(&rosrust::now()));
-            }
-        }
-        let Some((grid, stamp, robot)) = snapshot(&inputs) else { continue };
-        match explorer.update(&grid, stamp, robot, sec(&rosrust::now())) {
-            Command::Continue => {}
-            Command::Cancel => {
-                client.cancel();
-                rosrust::ros_warn!("explore: goal given up, no progress for ~progress_timeout");
-            }
-            Command::Goal(g) => {
-                client.send("map", g.x, g.y, g.theta);
-                let second = if explorer.is_second_look() { ", a second look" } else { "" };
-                rosrust::ros_info!("explore: goal ({:.2}, {:.2}){second}", g.x, g.y);
-            }
-            Command::Finished(summary) => {
-                client.cancel();
-                finish(&grid, &map_file, &summary);
+    if lockstep::enabled() {
+        let mut member = Member::new(&lp, Wake::NextStep, &[])
+            .unwrap_or_else(|e| fail(format!("lockstep: {e}")));
+        while let Some(turn) = member.next_turn() {
+            let over =
+                decide(&mut explorer, &client, &inputs, time_from_sec(turn.stamp), &map_file);
+            // once over it never runs again (the launch ends with this node)
+            member.done(turn, Wake::At(if over { f64::MAX } else { turn.stamp + period }));
+            if over {
                 return;
             }
+        }
+        return;
+    }
+    let mut rate = Rate::new(1.0 / period);
+    while rate.sleep() {
+        if decide(&mut explorer, &client, &inputs, rosrust::now(), &map_file) {
+            return;
         }
     }
 }

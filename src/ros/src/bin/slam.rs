@@ -5,7 +5,8 @@
 //!
 //! Subscribes `scan` (sensor_msgs/LaserScan) and `/tf` (the odometry: `~odom_frame` ->
 //! `~base_frame`; a scan waits for the odometry at its stamp). Publishes latched `map`
-//! (cells -1/0/100) and `map_metadata` every `~map_update_interval` while the map changes,
+//! (cells -1/0/100) and `map_metadata` (both counted in lockstep) every
+//! `~map_update_interval` while the map changes,
 //! `~entropy` (std_msgs/Float64) with each map, and tf `~map_frame` -> `~odom_frame` every
 //! `~transform_publish_period`, stamped that far ahead (as gmapping). Serves `dynamic_map`
 //! (nav_msgs/GetMap). Parameters: gmapping's names (docs/ros.md, "SLAM"). With `/lockstep`
@@ -15,7 +16,7 @@ use considerate_nav::slam::{SlamNode, SlamOutput, SlamParams};
 use considerate_ros::lockstep::{self, Counted, Loop, Member};
 use considerate_ros::nav_common::*;
 use considerate_ros::nav_params::PrivateParams;
-use considerate_ros::node::{advertise, advertise_latched, fail, lock};
+use considerate_ros::node::{advertise, fail, lock};
 use considerate_ros::publish::SendLogged;
 use considerate_ros::ros_grid;
 use considerate_ros::ros_rate::Rate;
@@ -36,8 +37,8 @@ fn report(out: Vec<SlamOutput>) {
 }
 
 struct Pubs {
-    map: rosrust::Publisher<nav_msgs::OccupancyGrid>,
-    meta: rosrust::Publisher<nav_msgs::MapMetaData>,
+    map: Counted<nav_msgs::OccupancyGrid>,
+    meta: Counted<nav_msgs::MapMetaData>,
     entropy: rosrust::Publisher<std_msgs::Float64>,
     tf: Counted<tf2_msgs::TFMessage>,
     map_frame: String,
@@ -58,6 +59,14 @@ impl Pubs {
             self.entropy.send_logged(std_msgs::Float64 { data: node.entropy() });
         }
     }
+}
+
+/// A latched publisher counted for the lockstep loop (move_base and explore read the map
+/// as of their turn).
+fn latched<T: rosrust::Message>(lp: &Loop, topic: &str) -> Counted<T> {
+    let mut p = lp.publish(topic, 1).unwrap_or_else(|e| fail(e));
+    p.set_latching(true);
+    p
 }
 
 fn main() {
@@ -90,8 +99,8 @@ fn main() {
         })
         .unwrap_or_else(|e| fail(e));
     let pubs = Pubs {
-        map: advertise_latched("map", 1).unwrap_or_else(|e| fail(e)),
-        meta: advertise_latched("map_metadata", 1).unwrap_or_else(|e| fail(e)),
+        map: latched(&lp, "map"),
+        meta: latched(&lp, "map_metadata"),
         entropy: advertise("~entropy", 1).unwrap_or_else(|e| fail(e)),
         tf: lp.publish("/tf", 100).unwrap_or_else(|e| fail(e)),
         map_frame: map_frame.clone(),
