@@ -9,6 +9,7 @@
 //! `sigma`; `--odom-noise`: all four of `srr`, `srt`, `str`, `stt`; `--map-out`: the final map
 //! as BASE.pgm / BASE.yaml, for `bench/slam_map_score.py`.
 
+use considerate_nav::geometry::normalize_angle;
 use considerate_nav::slam::{Mapper, SlamParams};
 use considerate_nav::{LaserScan, Pose2D};
 
@@ -73,6 +74,20 @@ fn ate(truth: &[Pose2D], est: &[Pose2D]) -> f64 {
         })
         .sum();
     (sum / n).sqrt()
+}
+
+/// The heading error of the estimate in the map frame, which is the start pose (what no
+/// alignment takes out: a map turned as a whole against the home): mean |error| and the
+/// largest, in degrees.
+fn anchored_heading(truth: &[Pose2D], est: &[Pose2D]) -> (f64, f64) {
+    let start = truth[0];
+    let errors: Vec<f64> = truth
+        .iter()
+        .zip(est)
+        .map(|(t, e)| normalize_angle(e.theta - start.relative(t).theta).to_degrees().abs())
+        .collect();
+    let n = errors.len().max(1) as f64;
+    (errors.iter().sum::<f64>() / n, errors.iter().cloned().fold(0.0, f64::max))
 }
 
 /// Kuemmerle's relative error of the motions `gap` samples apart: mean translation (m) and
@@ -143,8 +158,9 @@ fn main() {
     }
     let ms = started.elapsed().as_secs_f64() * 1000.0 / rec.scans.len() as f64;
     let (rt, rr) = rpe(&truth, &est, 2);
+    let (heading_mean, heading_max) = anchored_heading(&truth, &est);
     println!(
-        "slam_replay: {} scans; ATE {:.4} m (odometry alone {:.4}), RPE {:.4} m {:.3} deg, {} loops closed, {ms:.2} ms per scan",
+        "slam_replay: {} scans; ATE {:.4} m (odometry alone {:.4}), RPE {:.4} m {:.3} deg, heading in the start frame off by {heading_mean:.2} deg mean, {heading_max:.2} max, {} loops closed, {ms:.2} ms per scan",
         rec.scans.len(),
         ate(&truth, &est),
         ate(&truth, &odom),

@@ -41,6 +41,9 @@
        that steers on /cmd_vel itself joins the loop by being named here -->
   <arg name="lockstep_members" default=""/>
   <arg name="simulator" default="true"/>
+  <!-- the simulator's noise (odometry, laser): another seed is another run of the same home;
+       empty: pepper_sim's own default (1) -->
+  <arg name="sim_seed" default=""/>
 
   <arg name="_considerate" value="$(eval nav_backend == 'considerate')"/>
   <arg name="_ros" value="$(eval nav_backend == 'ros')"/>
@@ -59,6 +62,7 @@
     <param if="$(eval start_y != '')" name="initial_pose_y" value="$(arg start_y)"/>
     <param if="$(eval start_yaw != '')" name="initial_pose_a" value="$(arg start_yaw)"/>
     <param name="speed_up" value="$(arg speed_up)"/>
+    <param if="$(eval sim_seed != '')" name="seed" value="$(arg sim_seed)"/>
     <rosparam if="$(eval mapping and lockstep_members == '')" param="lockstep_members">[slam_gmapping, move_base]</rosparam>
     <rosparam if="$(eval lockstep_members != '')" param="lockstep_members" subst_value="true">$(arg lockstep_members)</rosparam>
   </node>

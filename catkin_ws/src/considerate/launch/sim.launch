@@ -34,6 +34,8 @@
        machine slows the day down instead of changing how the robot drives; speed_up is a cap.
        Only our navigation nodes take part: with nav_backend:=ros the clock runs free. -->
   <arg name="lockstep" default="$(arg use_sim_time)"/>
+  <!-- the simulator's noise seed (launch/navigation.launch); empty: its default -->
+  <arg name="sim_seed" default=""/>
   <!-- considerate: this project's navigation nodes; ros: upstream map_server, amcl and
        move_base (built by ./setup.sh); mapping:=true maps the home with SLAM instead (our slam
        node, or upstream slam_gmapping with ros; launch/navigation.launch) -->
@@ -74,6 +76,7 @@
     <arg name="speed_up" value="$(arg speed_up)"/>
     <arg name="lockstep" value="$(arg lockstep)"/>
     <arg name="lockstep_members" value="$(arg _members)"/>
+    <arg name="sim_seed" value="$(arg sim_seed)"/>
   </include>
 
   <!-- ===== task planning: the design card's centre ===== -->
