@@ -27,6 +27,8 @@ pub const STEP_TOPIC: &str = "/lockstep/step";
 pub const ACK_TOPIC: &str = "/lockstep/ack";
 /// How long a joining member waits for messages already sent to arrive (wall).
 const JOIN_SETTLE: Duration = Duration::from_millis(250);
+/// After this long unanswered a member says that it is not let in (wall).
+const NOT_LET_IN: Duration = Duration::from_secs(20);
 
 /// Whether this launch runs the simulation in lockstep (`/lockstep`).
 pub fn enabled() -> bool {
@@ -301,10 +303,16 @@ impl Member {
     /// Says hello (every 0.5 s) until the simulator lets it join.
     pub fn next_turn(&mut self) -> Option<TurnAt> {
         let mut last_hello: Option<Instant> = None;
+        let (hello_since, mut warned) = (Instant::now(), false);
         while rosrust::is_ok() {
             if !self.joined && last_hello.is_none_or(|t| t.elapsed() > Duration::from_millis(500)) {
                 self.answer(-1.0, self.first);
                 last_hello = Some(Instant::now());
+                if !warned && hello_since.elapsed() > NOT_LET_IN {
+                    // the simulator ignores hellos from names it does not list
+                    rosrust::ros_warn!("lockstep: {} has said hello for {} s and is not let in: is it one of the simulator's ~lockstep_members?", self.lp.node(), NOT_LET_IN.as_secs());
+                    warned = true;
+                }
             }
             let step = match self.steps.recv_timeout(Duration::from_millis(100)) {
                 Ok(s) => s,

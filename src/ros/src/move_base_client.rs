@@ -40,6 +40,8 @@ pub enum GoalEvent {
 struct Shared {
     current: Option<String>,
     sent_at: Option<Instant>,
+    /// the goal's stamp (ROS time), for `poll_at`
+    sent_stamp: f64,
     acknowledged: bool,
     status_seen: bool,
     events: VecDeque<GoalEvent>,
@@ -86,18 +88,19 @@ impl MoveBaseClient {
     pub fn on_loop(ns: &str, lp: &Loop) -> Result<MoveBaseClient> {
         let shared = Arc::new(Mutex::new(Shared::default()));
         let s1 = shared.clone();
-        let status_sub = lp.subscribe(&format!("{ns}/status"), 10, move |m: GoalStatusArray| {
-            let mut s = lock(&s1);
-            s.status_seen = true;
-            if let Some(id) = s.current.clone() {
-                if m.status_list.iter().any(|g| g.goal_id.id == id) {
-                    s.acknowledged = true;
+        let status_sub =
+            lp.subscribe(&format!("{ns}/status"), 100, move |m: GoalStatusArray| {
+                let mut s = lock(&s1);
+                s.status_seen = true;
+                if let Some(id) = s.current.clone() {
+                    if m.status_list.iter().any(|g| g.goal_id.id == id) {
+                        s.acknowledged = true;
+                    }
                 }
-            }
-        })?;
+            })?;
         let s2 = shared.clone();
         let result_sub =
-            lp.subscribe(&format!("{ns}/result"), 10, move |m: MoveBaseActionResult| {
+            lp.subscribe(&format!("{ns}/result"), 100, move |m: MoveBaseActionResult| {
                 let mut s = lock(&s2);
                 if s.current.as_deref() != Some(m.status.goal_id.id.as_str()) {
                     return; // a goal we replaced
@@ -112,7 +115,7 @@ impl MoveBaseClient {
             })?;
         let s3 = shared.clone();
         let feedback_sub =
-            lp.subscribe(&format!("{ns}/feedback"), 10, move |m: MoveBaseActionFeedback| {
+            lp.subscribe(&format!("{ns}/feedback"), 100, move |m: MoveBaseActionFeedback| {
                 let mut s = lock(&s3);
                 if s.current.as_deref() == Some(m.status.goal_id.id.as_str()) {
                     s.feedback = Some(m.feedback.base_position);
@@ -154,6 +157,7 @@ impl MoveBaseClient {
             let mut s = lock(&self.shared);
             s.current = Some(id.clone());
             s.sent_at = Some(Instant::now());
+            s.sent_stamp = now.seconds();
             s.acknowledged = false;
             s.events.clear();
             s.feedback = None;
@@ -193,16 +197,24 @@ impl MoveBaseClient {
         lock(&self.shared).current.is_some()
     }
 
-    /// The next event of the current goal, if one happened.
+    /// The next event of the current goal, if one happened (a goal is lost after
+    /// `LOST_AFTER` of wall time).
     pub fn poll(&self) -> Option<GoalEvent> {
+        self.next_event(|s| s.sent_at.is_some_and(|t| t.elapsed() > LOST_AFTER))
+    }
+
+    /// The same on the turn clock of a lockstep member, `now` (ROS time): a goal is lost
+    /// after `LOST_AFTER` of it, so the verdict does not depend on the machine's load.
+    pub fn poll_at(&self, now: rosrust::Time) -> Option<GoalEvent> {
+        self.next_event(|s| now.seconds() - s.sent_stamp > LOST_AFTER.as_secs_f64())
+    }
+
+    fn next_event(&self, overdue: impl Fn(&Shared) -> bool) -> Option<GoalEvent> {
         let mut s = lock(&self.shared);
         if let Some(e) = s.events.pop_front() {
             return Some(e);
         }
-        if s.current.is_some()
-            && !s.acknowledged
-            && s.sent_at.is_some_and(|t| t.elapsed() > LOST_AFTER)
-        {
+        if s.current.is_some() && !s.acknowledged && overdue(&s) {
             s.current = None;
             return Some(GoalEvent::Failed(format!(
                 "lost: the server did not acknowledge the goal within {} s",

@@ -243,7 +243,8 @@ pub fn wire(lp: &Loop, state: &State, pubs: &Arc<Pubs>, m2o: &MapToOdom) -> Resu
     let navfn_make_plan = plan_service("~NavfnROS/make_plan")?;
     // a new map (change_map, SLAM) replaces the costmap's static map
     let (st, pb) = (state.clone(), pubs.clone());
-    let map = lp.subscribe("map", 1, move |m: nav_msgs::OccupancyGrid| {
+    // counted: a map dropped from a full queue would be waited for in vain
+    let map = lp.subscribe("map", 10, move |m: nav_msgs::OccupancyGrid| {
         let (grid, pb) = (grid_of(&m), pb.clone());
         if let Some(e) = grid.defect() {
             rosrust::ros_warn!("move_base: a map on 'map' is unusable ({e}); the costmap is kept");

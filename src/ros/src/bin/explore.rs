@@ -67,7 +67,7 @@ fn listen(lp: &Loop, inputs: &Arc<Mutex<Inputs>>) -> Vec<rosrust::Subscriber> {
         slam(m.clone());
         robot(m);
     };
-    let subs = [lp.subscribe("map", 1, map), lp.subscribe("/tf", 1000, tf)];
+    let subs = [lp.subscribe("map", 10, map), lp.subscribe("/tf", 1000, tf)];
     subs.into_iter().map(|s| s.unwrap_or_else(|e| fail(e))).collect()
 }
 
@@ -100,19 +100,21 @@ fn finish(grid: &OccupancyGrid, map_file: &str, summary: &considerate_nav::explo
     }
 }
 
-/// One decision at `now`: goal events, then the explorer on the newest map and pose.
-/// True when exploring is over (the map saved).
+/// One decision at `now` (a lockstep turn's stamp when `turn_clock`): goal events, then the
+/// explorer on the newest map and pose. True when exploring is over (the map saved).
 fn decide(
     explorer: &mut Explorer,
     client: &MoveBaseClient,
     inputs: &Mutex<Inputs>,
     now: rosrust::Time,
+    turn_clock: bool,
     map_file: &str,
 ) -> bool {
     if !client.server_ready() {
         return false;
     }
-    while let Some(event) = client.poll() {
+    let poll = || if turn_clock { client.poll_at(now) } else { client.poll() };
+    while let Some(event) = poll() {
         if let GoalEvent::Failed(why) = &event {
             rosrust::ros_warn!("explore: goal not reached: {why}");
         }
@@ -156,11 +158,13 @@ fn main() {
         let mut member = Member::new(&lp, Wake::NextStep, &[])
             .unwrap_or_else(|e| fail(format!("lockstep: {e}")));
         while let Some(turn) = member.next_turn() {
-            let over =
-                decide(&mut explorer, &client, &inputs, time_from_sec(turn.stamp), &map_file);
+            let now = time_from_sec(turn.stamp);
+            let over = decide(&mut explorer, &client, &inputs, now, true, &map_file);
             // once over it never runs again (the launch ends with this node)
             member.done(turn, Wake::At(if over { f64::MAX } else { turn.stamp + period }));
             if over {
+                // the answer and the cancel are sent by rosrust's threads: let them go out
+                std::thread::sleep(std::time::Duration::from_millis(300));
                 return;
             }
         }
@@ -168,7 +172,7 @@ fn main() {
     }
     let mut rate = Rate::new(1.0 / period);
     while rate.sleep() {
-        if decide(&mut explorer, &client, &inputs, rosrust::now(), &map_file) {
+        if decide(&mut explorer, &client, &inputs, rosrust::now(), false, &map_file) {
             return;
         }
     }
