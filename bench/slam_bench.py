@@ -3,7 +3,7 @@
 
     source catkin_ws/env.sh && bench/slam_bench.py [--homes household,flat] [--rate 2]
                                                    [--bags DIR] [--png docs/eval/slam_bench.png]
-                                                   [--record-only]
+                                                   [--record-only] [--seed N]
 
 1. Record (once per home, kept in DIR, default ~/.cache/considerate/slam_bags): the simulated
    Pepper (its 61-beam 3 m laser with naoqi's blank beams, its odometry noise) explores the
@@ -82,8 +82,9 @@ class Master:
         stop(self.proc)
 
 
-def record(home, bag):
-    """The robot explores `home` while rosbag records the sensor data and the truth."""
+def record(home, bag, seed=None):
+    """The robot explores `home` (the simulator's noise drawn with `seed`, or its default)
+    while rosbag records the sensor data and the truth."""
     m = Master()
     raw = bag + ".raw.bag"
     try:
@@ -92,8 +93,11 @@ def record(home, bag):
         rec = m.start(["rosbag", "record", "-O", raw, "/scan", "/tf", "/base_pose_ground_truth",
                        "__name:=bench_record"])
         with open(bag + ".log", "w") as log:
-            run = m.start(["roslaunch", "considerate", "sim.launch", "rviz:=false", "use_sim_time:=true",
-                           "speed_up:=4", "home:=" + HOMES[home], "mapping:=true", "explore:=true"], log)
+            # uncapped: our stack and the explorer are in lockstep, so the run (and the bag) is
+            # the same at any speed; rosbag keeps up with every message at it
+            args = ["roslaunch", "considerate", "sim.launch", "rviz:=false", "use_sim_time:=true",
+                    "speed_up:=0", "home:=" + HOMES[home], "mapping:=true", "explore:=true"]
+            run = m.start(args + ([] if seed is None else ["sim_seed:=%d" % seed]), log)
             run.wait(timeout=1800)
         stop(rec)
     finally:
@@ -357,14 +361,16 @@ def main():
     ap.add_argument("--png", default="")
     ap.add_argument("--record-only", action="store_true", help="record the missing bags, then stop")
     ap.add_argument("--gmapping-runs", type=int, default=1, help="plays of each bag through gmapping")
+    ap.add_argument("--seed", type=int, default=None,
+                    help="the simulator's noise seed for recording (sim_seed); its bags are HOME_seedN.bag")
     a = ap.parse_args()
     os.makedirs(a.bags, exist_ok=True)
     results, truths, starts = {}, {}, {}
     for home in a.homes.split(","):
-        bag = os.path.join(a.bags, home + ".bag")
+        bag = os.path.join(a.bags, home + ("" if a.seed is None else "_seed%d" % a.seed) + ".bag")
         if not os.path.exists(bag):
             print("recording %s (the robot explores it) ..." % home, flush=True)
-            record(home, bag)
+            record(home, bag, a.seed)
         if a.record_only:
             continue
         with rosbag.Bag(bag) as b:
