@@ -2,11 +2,11 @@
 //! without ROS: the same ATE and RPE as `bench/slam_bench.py` gives for our `slam` node on that
 //! bag, in seconds instead of the bag's length, for trying the matcher's settings.
 //!
-//!   cargo run --release -p considerate_nav --example slam_replay -- FILE [--loops [--list-loops]] [--sigma M] [--odom-noise A] [--map-out BASE]
+//!   cargo run --release -p considerate_nav --example slam_replay -- FILE [--loops [--list-loops]] [--sigma M] [--odom-noise A] [--stt A] [--map-out BASE]
 //!
 //! `--loops`: the pose graph's loop closure on (config/slam.yaml ships it off); `--list-loops`:
 //! every loop edge with how far its measured motion is from the truth's; `--sigma`: the beams'
-//! `sigma`; `--odom-noise`: all four of `srr`, `srt`, `str`, `stt`; `--map-out`: the final map
+//! `sigma`; `--odom-noise`: all four of `srr`, `srt`, `str`, `stt`; `--stt`: that one alone; `--map-out`: the final map
 //! as BASE.pgm / BASE.yaml, for `bench/slam_map_score.py`.
 
 use considerate_nav::geometry::normalize_angle;
@@ -122,16 +122,17 @@ fn main() {
                 map_out = Some(args.next().unwrap_or_else(|| fail("--map-out needs a path".into())))
             }
             "--sigma" => params.sigma = value("--sigma"),
+            "--stt" => params.stt = value("--stt"),
             "--odom-noise" => {
                 let v = value("--odom-noise");
                 (params.srr, params.srt, params.str, params.stt) = (v, v, v, v);
             }
             _ if path.is_none() && !a.starts_with("--") => path = Some(a),
-            _ => fail(format!("unknown argument {a}; usage: slam_replay FILE [--loops [--list-loops]] [--sigma M] [--odom-noise A] [--map-out BASE]")),
+            _ => fail(format!("unknown argument {a}; usage: slam_replay FILE [--loops [--list-loops]] [--sigma M] [--odom-noise A] [--stt A] [--map-out BASE]")),
         }
     }
     let path = path.unwrap_or_else(|| {
-        fail("usage: slam_replay FILE [--loops [--list-loops]] [--sigma M] [--odom-noise A] [--map-out BASE]".into())
+        fail("usage: slam_replay FILE [--loops [--list-loops]] [--sigma M] [--odom-noise A] [--stt A] [--map-out BASE]".into())
     });
     let rec = read(&path);
     if rec.scans.is_empty() || rec.truth.is_empty() {
