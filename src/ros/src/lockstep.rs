@@ -107,6 +107,17 @@ impl Loop {
         .map_err(|e| Error::ros(format!("subscribe {topic}"), e))
     }
 
+    /// The same, latched (as `node::advertise_latched`).
+    pub fn publish_latched<T: rosrust::Message>(
+        &self,
+        topic: &str,
+        queue: usize,
+    ) -> Result<Counted<T>> {
+        let mut p = self.publish(topic, queue)?;
+        p.set_latching(true);
+        Ok(p)
+    }
+
     /// Advertise a topic whose messages are counted.
     pub fn publish<T: rosrust::Message>(&self, topic: &str, queue: usize) -> Result<Counted<T>> {
         let resolved = self.resolve(topic);

@@ -40,6 +40,9 @@
        (empty: [amcl, move_base], or [slam_gmapping, move_base] with mapping); a test node
        that steers on /cmd_vel itself joins the loop by being named here -->
   <arg name="lockstep_members" default=""/>
+  <!-- members added after the default ones, a comma-separated list (sim.launch: explore) -->
+  <arg name="lockstep_extra_members" default=""/>
+  <arg name="_members" value="$(eval ('slam_gmapping, move_base' if mapping else 'amcl, move_base') + (', ' + lockstep_extra_members if lockstep_extra_members else ''))"/>
   <arg name="simulator" default="true"/>
   <!-- the simulator's noise (odometry, laser): another seed is another run of the same home;
        empty: pepper_sim's own default (1) -->
@@ -63,7 +66,7 @@
     <param if="$(eval start_yaw != '')" name="initial_pose_a" value="$(arg start_yaw)"/>
     <param name="speed_up" value="$(arg speed_up)"/>
     <param if="$(eval sim_seed != '')" name="seed" value="$(arg sim_seed)"/>
-    <rosparam if="$(eval mapping and lockstep_members == '')" param="lockstep_members">[slam_gmapping, move_base]</rosparam>
+    <rosparam if="$(eval lockstep_members == '')" param="lockstep_members" subst_value="true">[$(arg _members)]</rosparam>
     <rosparam if="$(eval lockstep_members != '')" param="lockstep_members" subst_value="true">$(arg lockstep_members)</rosparam>
   </node>
 

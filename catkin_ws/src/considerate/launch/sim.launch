@@ -51,7 +51,6 @@
   <arg name="map_file" default=""/>
   <!-- in lockstep the explorer is a member of the loop: it decides at its turns, on the map
        and goal results of that step, so an exploration does not depend on the machine's load -->
-  <arg name="_members" value="$(eval ('[slam_gmapping, move_base, explore]' if mapping else '[amcl, move_base, explore]') if explore else '')"/>
   <node clear_params="true" if="$(arg explore)" pkg="considerate" type="explore" name="explore" required="true" output="screen">
     <param name="map_file" value="$(arg map_file)"/>
   </node>
@@ -75,7 +74,7 @@
     <arg name="start_yaw" value="$(arg start_yaw)"/>
     <arg name="speed_up" value="$(arg speed_up)"/>
     <arg name="lockstep" value="$(arg lockstep)"/>
-    <arg name="lockstep_members" value="$(arg _members)"/>
+    <arg name="lockstep_extra_members" value="$(eval 'explore' if explore else '')"/>
     <arg name="sim_seed" value="$(arg sim_seed)"/>
   </include>
 

@@ -61,14 +61,6 @@ impl Pubs {
     }
 }
 
-/// A latched publisher counted for the lockstep loop (move_base and explore read the map
-/// as of their turn).
-fn latched<T: rosrust::Message>(lp: &Loop, topic: &str) -> Counted<T> {
-    let mut p = lp.publish(topic, 1).unwrap_or_else(|e| fail(e));
-    p.set_latching(true);
-    p
-}
-
 fn main() {
     let _registration = considerate_ros::node::init("slam");
     considerate_ros::keep_sockets_low_latency();
@@ -99,8 +91,9 @@ fn main() {
         })
         .unwrap_or_else(|e| fail(e));
     let pubs = Pubs {
-        map: latched(&lp, "map"),
-        meta: latched(&lp, "map_metadata"),
+        // counted: move_base and explore read the map as of their turn
+        map: lp.publish_latched("map", 1).unwrap_or_else(|e| fail(e)),
+        meta: lp.publish_latched("map_metadata", 1).unwrap_or_else(|e| fail(e)),
         entropy: advertise("~entropy", 1).unwrap_or_else(|e| fail(e)),
         tf: lp.publish("/tf", 100).unwrap_or_else(|e| fail(e)),
         map_frame: map_frame.clone(),
