@@ -15,7 +15,7 @@
 //! a goal the robot comes no closer to is given up), `~map_file`. With `/lockstep` true it
 //! is a lockstep member (sim.launch names it with explore:=true): it decides at its turns,
 //! every 1 / `~planner_frequency` simulated seconds, on the map, tf and goal results sent
-//! before them, so an exploration is the same run however loaded the machine is.
+//! before them, so an exploration depends on the machine's load far less.
 use considerate_map::mapsave::{save_map, FREE, OCCUPIED};
 use considerate_map::OccupancyGrid;
 use considerate_nav::explore::{Command, ExploreParams, Explorer};
