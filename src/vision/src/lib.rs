@@ -31,6 +31,7 @@ pub mod reactions;
 pub mod rooms;
 pub mod runtime;
 pub mod schedule;
+pub mod second_look;
 pub mod selfgen;
 pub mod sim_camera;
 pub mod sim_localization;

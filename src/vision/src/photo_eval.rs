@@ -132,6 +132,8 @@ pub fn run(nets: &mut Networks, root: &Path, dir: &Path, png: Option<&Path>) -> 
             ));
         }
         let model = nets.people_model();
+        // each photo on its own: nothing of the one before is reused
+        nets.forget_frames();
         let seen = nets.see(
             &photo,
             &th,

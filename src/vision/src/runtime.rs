@@ -24,7 +24,12 @@ use crate::image::RgbImage;
 use crate::models::{self, verified};
 use crate::multipose;
 use crate::pose;
+use crate::second_look::SecondLooks;
 use crate::skeleton::Skeleton;
+
+/// A refined person's crop counts as unchanged while no cell of its 12 x 12 thumbnail moved
+/// by more than this (grey levels): then the last frame's second look is reused.
+const SECOND_LOOK_CHANGE: f32 = 4.0;
 
 static ENV: Mutex<Option<Environment>> = Mutex::new(None);
 
@@ -64,8 +69,10 @@ pub enum PeopleModel {
     /// its crop, as for the small ones): each keypoint from whichever of the two models
     /// scores it higher (`Skeleton::merge_surer`). The two see a person differently (the
     /// whole frame at 256 x 256 / the person alone at 192 x 192) and miss different joints;
-    /// chosen on the development photos (PCK@0.1 0.943 -> 0.960, activity of the labelled
-    /// people 0.32 -> 0.46) for one SinglePose pass a person (docs/vision.md)
+    /// chosen on the development photos (PCK@0.1 0.943 -> 0.960 on the first labels, 0.954
+    /// -> 0.960 on the relabelled shoulders and hips; activity of the labelled people 0.32 ->
+    /// 0.46) for one SinglePose pass a person whose crop changed since the last frame
+    /// (`second_look.rs`; docs/vision.md)
     #[default]
     MultiPoseRefined,
 }
@@ -199,6 +206,8 @@ pub struct Networks {
     keypoints: Session,
     /// SinglePose beside MultiPose (MultiPoseDetector, MultiPoseRefined)
     single: Option<Session>,
+    /// MultiPoseRefined's second looks of the last frame
+    second_looks: SecondLooks,
 }
 
 /// What one look at a frame found.
@@ -261,7 +270,14 @@ impl Networks {
             detector: session(&env, &det, o)?,
             keypoints: session(&env, &kp, o)?,
             single: single.map(|p| session(&env, &p, o)).transpose()?,
+            second_looks: SecondLooks::new(SECOND_LOOK_CHANGE),
         })
+    }
+
+    /// The next image is not the next frame of the same camera (a photo set): nothing seen
+    /// so far is reused.
+    pub fn forget_frames(&mut self) {
+        self.second_looks.forget();
     }
 
     pub fn people_model(&self) -> PeopleModel {
@@ -285,6 +301,7 @@ impl Networks {
         merge: &dyn Fn(&mut Vec<Detection>),
     ) -> Result<Seen> {
         let mut seen = Seen::default();
+        self.second_looks.next_frame();
         match self.people {
             PeopleModel::YoloMoveNet => {
                 let t = Instant::now();
@@ -324,8 +341,11 @@ impl Networks {
                 let second_look = self.people == PeopleModel::MultiPoseRefined;
                 seen.persons = Vec::with_capacity(people.len());
                 for (d, s) in people {
-                    let single =
-                        if second_look { self.skeleton(img, &d.bbox, min_keypoint)? } else { None };
+                    let single = if second_look {
+                        self.second_look(img, &d.bbox, min_keypoint)?
+                    } else {
+                        None
+                    };
                     let s = match single {
                         Some(single) => s.merge_surer(&single),
                         None => s,
@@ -433,6 +453,20 @@ impl Networks {
             ));
         }
         Ok(detector::decode(rows, &lb, img.width, img.height, th))
+    }
+
+    /// SinglePose on a MultiPose person, or the last frame's result on the same pixels.
+    fn second_look(
+        &mut self,
+        img: &RgbImage,
+        person: &BBox,
+        min_score: f32,
+    ) -> Result<Option<Skeleton>> {
+        let crop = pose::crop_for(person);
+        let mut looks = std::mem::replace(&mut self.second_looks, SecondLooks::new(0.0));
+        let single = looks.get(img, &crop, || self.skeleton(img, person, min_score));
+        self.second_looks = looks;
+        single
     }
 
     /// MoveNet SinglePose on one person box (all but MultiPose).

@@ -27,8 +27,9 @@ fn evaluate(people: PeopleModel, objects: ObjectModel) -> Report {
 
 #[test]
 fn multipose_keeps_its_figures() {
-    // measured: persons 0.97 / 0.83, PCK@0.1 0.94 / @0.05 0.81, cases 7 of 9, activity 0.30,
-    // objects 0.67 / 0.45 (10 TP); held out: persons 0.96 / 0.50 (16 of 38 small, 6 of 6 others)
+    // measured: persons 0.97 / 0.83, PCK@0.1 0.95 / @0.05 0.84, cases 7 of 9, activity 0.30,
+    // objects 0.67 / 0.45 (10 TP); held out: persons 0.96 / 0.50 (16 of 38 small, 6 of 6
+    // others), PCK@0.1 1.00 (34 points)
     let r = evaluate(PeopleModel::MultiPose, ObjectModel::YoloV3Tiny);
     assert!(
         r.held_out.people.precision() >= 0.9 && r.held_out.people.recall() >= 0.35,
@@ -79,7 +80,7 @@ fn centernet_keeps_its_objects() {
 
 #[test]
 fn yolo_and_movenet_keep_their_figures() {
-    // measured: persons 0.82 / 0.66, PCK@0.1 0.91, activity 0.48; held out: persons
+    // measured: persons 0.82 / 0.66, PCK@0.1 0.90, activity 0.48; held out: persons
     // 0.88 / 0.84 (34 of 38 small people: the 26x26 head's anchors as trained)
     let r = evaluate(PeopleModel::YoloMoveNet, ObjectModel::YoloV3Tiny);
     assert!(
@@ -111,7 +112,7 @@ fn yolo_and_movenet_keep_their_figures() {
 
 #[test]
 fn multipose_detector_keeps_its_figures() {
-    // measured: persons 0.97 / 0.85 (35 / 1 / 6), PCK@0.1 0.94, cases 7 of 9; held out:
+    // measured: persons 0.97 / 0.85 (35 / 1 / 6), PCK@0.1 0.95, cases 7 of 9; held out:
     // persons 0.87 / 0.91 (40 / 6 / 4: 34 of 38 small, 6 of 6 others)
     let r = multipose_detector();
     assert!(
@@ -130,9 +131,9 @@ fn multipose_detector_keeps_its_figures() {
 
 #[test]
 fn multipose_refined_keeps_its_figures() {
-    // measured: persons as multipose_detector's (the same people), PCK@0.1 0.96 / @0.05 0.83
-    // (against 0.94 / 0.80), activity 0.46 (0.32), cases 7 of 9; held out: PCK@0.1 0.87,
-    // activity 0.62
+    // measured: persons as multipose_detector's (the same people), PCK@0.1 0.96 / @0.05 0.87
+    // (against 0.95 / 0.85), activity 0.46 (0.32), cases 7 of 9; held out: PCK@0.1 1.00
+    // (34 points; issue 17's target 0.90), @0.05 0.91, activity 0.62
     let r = evaluate(PeopleModel::MultiPoseRefined, ObjectModel::YoloV3Tiny);
     let same = multipose_detector();
     assert_eq!(
@@ -146,7 +147,7 @@ fn multipose_refined_keeps_its_figures() {
         r.dev.pck10(),
         r.dev.pck05()
     );
-    assert!(r.held_out.pck10() >= 0.8, "held-out PCK {}", r.held_out.pck10());
+    assert!(r.held_out.pck10() >= 0.9, "held-out PCK {}", r.held_out.pck10());
     assert!(
         r.cases_ok >= 6 && r.dev.activity() >= 0.4,
         "activity {} cases {}/{}",

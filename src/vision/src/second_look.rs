@@ -1,0 +1,183 @@
+//! SinglePose's second look at a person kept while the person's pixels stay as they were: a
+//! camera watching a still scene (someone reading on the sofa) sends the same crop frame
+//! after frame, and SinglePose on the same pixels gives the same keypoints. A crop is the same
+//! when it is at the same place (within a few pixels) and none of its cells' mean grey level
+//! moved by more than `change`: a hand moving inside the crop changes some cell by far more,
+//! while sensor noise averages out within a cell.
+
+use crate::image::RgbImage;
+use crate::pose::Crop;
+use crate::skeleton::Skeleton;
+
+/// Cells a side of a crop's thumbnail.
+const CELLS: usize = 12;
+/// Pixels sampled a side of each cell.
+const SAMPLES: usize = 4;
+/// Two crops are at the same place when their corners and sides differ by at most this
+/// fraction of the side.
+const SAME_PLACE: f32 = 0.02;
+
+#[derive(Debug, Clone)]
+struct Look {
+    crop: Crop,
+    thumb: Vec<f32>,
+    skeleton: Option<Skeleton>,
+}
+
+/// The second looks of the last frame, for reuse on the next.
+#[derive(Debug, Clone)]
+pub struct SecondLooks {
+    /// largest change of a cell's mean grey level (0..255) that still counts as the same pixels
+    pub change: f32,
+    last: Vec<Look>,
+    this: Vec<Look>,
+}
+
+impl SecondLooks {
+    pub fn new(change: f32) -> Self {
+        SecondLooks { change, last: Vec::new(), this: Vec::new() }
+    }
+
+    /// A new frame: what the last one looked at may be reused, nothing older.
+    pub fn next_frame(&mut self) {
+        self.last = std::mem::take(&mut self.this);
+    }
+
+    /// Forget everything (the next image is not the next frame of the same camera).
+    pub fn forget(&mut self) {
+        self.last.clear();
+        self.this.clear();
+    }
+
+    /// SinglePose's skeleton on `crop` of `img`: the last frame's where its pixels are
+    /// unchanged, otherwise `look` run now (and kept for the next frame).
+    pub fn get<E>(
+        &mut self,
+        img: &RgbImage,
+        crop: &Crop,
+        look: impl FnOnce() -> Result<Option<Skeleton>, E>,
+    ) -> Result<Option<Skeleton>, E> {
+        let reuse = self.last.iter().position(|l| {
+            same_place(&l.crop, crop)
+                && thumbnail(img, &l.crop)
+                    .iter()
+                    .zip(&l.thumb)
+                    .all(|(a, b)| (a - b).abs() <= self.change)
+        });
+        if let Some(i) = reuse {
+            let l = self.last.swap_remove(i);
+            let s = l.skeleton.clone();
+            self.this.push(l);
+            return Ok(s);
+        }
+        let skeleton = look()?;
+        self.this.push(Look {
+            crop: *crop,
+            thumb: thumbnail(img, crop),
+            skeleton: skeleton.clone(),
+        });
+        Ok(skeleton)
+    }
+}
+
+fn same_place(a: &Crop, b: &Crop) -> bool {
+    let tol = SAME_PLACE * a.side.max(b.side);
+    (a.x0 - b.x0).abs() <= tol && (a.y0 - b.y0).abs() <= tol && (a.side - b.side).abs() <= tol
+}
+
+/// Mean grey level of each of CELLS x CELLS cells of the crop (black outside the image, as
+/// the crop SinglePose sees).
+fn thumbnail(img: &RgbImage, c: &Crop) -> Vec<f32> {
+    let n = CELLS * SAMPLES;
+    let step = c.side / n as f32;
+    let mut sum = vec![0.0f32; CELLS * CELLS];
+    for j in 0..n {
+        let y = c.y0 + (j as f32 + 0.5) * step;
+        for i in 0..n {
+            let x = c.x0 + (i as f32 + 0.5) * step;
+            if x < 0.0 || y < 0.0 || x >= img.width as f32 || y >= img.height as f32 {
+                continue;
+            }
+            let p = img.pixel(x as usize, y as usize);
+            sum[(j / SAMPLES) * CELLS + i / SAMPLES] +=
+                (p[0] as f32 + p[1] as f32 + p[2] as f32) / 3.0;
+        }
+    }
+    let per_cell = (SAMPLES * SAMPLES) as f32;
+    sum.iter().map(|s| s / per_cell).collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn scene(hand_at: usize) -> RgbImage {
+        let mut img = RgbImage::new(120, 100);
+        img.data.iter_mut().for_each(|p| *p = 90);
+        for y in 40..50 {
+            for x in hand_at..hand_at + 10 {
+                let i = (y * img.width + x) * 3;
+                img.data[i..i + 3].copy_from_slice(&[230, 200, 180]);
+            }
+        }
+        img
+    }
+
+    fn a_skeleton() -> Option<Skeleton> {
+        Some(Skeleton::empty(0.2))
+    }
+
+    #[test]
+    fn the_same_pixels_are_not_looked_at_twice() {
+        let mut looks = SecondLooks::new(4.0);
+        let crop = Crop { x0: 10.0, y0: 5.0, side: 90.0 };
+        let mut runs = 0;
+        for _ in 0..3 {
+            looks.next_frame();
+            let got: Result<_, ()> = looks.get(&scene(40), &crop, || {
+                runs += 1;
+                Ok(a_skeleton())
+            });
+            assert_eq!(got, Ok(a_skeleton()));
+        }
+        assert_eq!(runs, 1, "a still scene is looked at once");
+    }
+
+    #[test]
+    fn a_moved_hand_or_a_moved_person_is_looked_at_again() {
+        let mut looks = SecondLooks::new(4.0);
+        let crop = Crop { x0: 10.0, y0: 5.0, side: 90.0 };
+        let mut runs = 0;
+        let mut look = |img: &RgbImage, c: &Crop, looks: &mut SecondLooks| {
+            looks.next_frame();
+            let _: Result<_, ()> = looks.get(img, c, || {
+                runs += 1;
+                Ok(a_skeleton())
+            });
+        };
+        look(&scene(40), &crop, &mut looks);
+        look(&scene(60), &crop, &mut looks); // the hand moved inside the crop
+        look(&scene(60), &Crop { x0: 20.0, ..crop }, &mut looks); // the box moved
+        look(&scene(60), &Crop { x0: 20.0, ..crop }, &mut looks); // still: reused
+        assert_eq!(runs, 3);
+    }
+
+    #[test]
+    fn only_the_last_frame_counts_and_forget_forgets() {
+        let mut looks = SecondLooks::new(4.0);
+        let crop = Crop { x0: 10.0, y0: 5.0, side: 90.0 };
+        let mut runs = 0;
+        let mut count = || -> Result<Option<Skeleton>, ()> {
+            runs += 1;
+            Ok(a_skeleton())
+        };
+        looks.next_frame();
+        looks.get(&scene(40), &crop, &mut count).unwrap();
+        looks.next_frame(); // a frame without this person
+        looks.next_frame();
+        looks.get(&scene(40), &crop, &mut count).unwrap();
+        looks.forget();
+        looks.get(&scene(40), &crop, &mut count).unwrap();
+        assert_eq!(runs, 3);
+    }
+}
