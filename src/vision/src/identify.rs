@@ -46,7 +46,8 @@ pub fn shirt_colors(image: &RgbImage, s: &Skeleton) -> Option<[[u8; 3]; 3]> {
         }
         _ => (neck.0, neck.1 + width * 0.3),
     };
-    // Shoulder joints lie on the outline; step a little towards the chest.
+    // A shoulder joint lies near the body's outline, under the seam of the sleeve; step a
+    // little towards the chest so the patch is on the shirt.
     let inward = |p: (f32, f32)| (p.0 + 0.15 * (chest.0 - p.0), p.1 + 0.15 * (chest.1 - p.1));
     Some([
         image.mean_patch(chest.0, chest.1, r)?,

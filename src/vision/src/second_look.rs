@@ -2,8 +2,10 @@
 //! camera watching a still scene (someone reading on the sofa) sends the same crop frame
 //! after frame, and SinglePose on the same pixels gives the same keypoints. A crop is the same
 //! when it is at the same place (within a few pixels) and none of its cells' mean grey level
-//! moved by more than `change`: a hand moving inside the crop changes some cell by far more,
-//! while sensor noise averages out within a cell.
+//! (over every pixel of the cell) moved by more than `change`: a hand moving inside the crop
+//! changes some cell by far more, while sensor noise averages out over a cell's pixels. A
+//! result is reused for at most MAX_REUSE frames in a row, so a change too small for the test
+//! is picked up soon anyway.
 
 use crate::image::RgbImage;
 use crate::pose::Crop;
@@ -11,8 +13,8 @@ use crate::skeleton::Skeleton;
 
 /// Cells a side of a crop's thumbnail.
 const CELLS: usize = 12;
-/// Pixels sampled a side of each cell.
-const SAMPLES: usize = 4;
+/// Frames in a row a second look may be reused before SinglePose runs again.
+pub const MAX_REUSE: usize = 5;
 /// Two crops are at the same place when their corners and sides differ by at most this
 /// fraction of the side.
 const SAME_PLACE: f32 = 0.02;
@@ -22,6 +24,8 @@ struct Look {
     crop: Crop,
     thumb: Vec<f32>,
     skeleton: Option<Skeleton>,
+    /// frames it has been reused on since SinglePose made it
+    reused: usize,
 }
 
 /// The second looks of the last frame, for reuse on the next.
@@ -58,14 +62,16 @@ impl SecondLooks {
         look: impl FnOnce() -> Result<Option<Skeleton>, E>,
     ) -> Result<Option<Skeleton>, E> {
         let reuse = self.last.iter().position(|l| {
-            same_place(&l.crop, crop)
+            l.reused < MAX_REUSE
+                && same_place(&l.crop, crop)
                 && thumbnail(img, &l.crop)
                     .iter()
                     .zip(&l.thumb)
                     .all(|(a, b)| (a - b).abs() <= self.change)
         });
         if let Some(i) = reuse {
-            let l = self.last.swap_remove(i);
+            let mut l = self.last.swap_remove(i);
+            l.reused += 1;
             let s = l.skeleton.clone();
             self.this.push(l);
             return Ok(s);
@@ -75,6 +81,7 @@ impl SecondLooks {
             crop: *crop,
             thumb: thumbnail(img, crop),
             skeleton: skeleton.clone(),
+            reused: 0,
         });
         Ok(skeleton)
     }
@@ -85,26 +92,28 @@ fn same_place(a: &Crop, b: &Crop) -> bool {
     (a.x0 - b.x0).abs() <= tol && (a.y0 - b.y0).abs() <= tol && (a.side - b.side).abs() <= tol
 }
 
-/// Mean grey level of each of CELLS x CELLS cells of the crop (black outside the image, as
-/// the crop SinglePose sees).
+/// Mean grey level of each of CELLS x CELLS cells of the crop, over all of the cell's pixels
+/// inside the image (a cell wholly outside it: 0).
 fn thumbnail(img: &RgbImage, c: &Crop) -> Vec<f32> {
-    let n = CELLS * SAMPLES;
-    let step = c.side / n as f32;
     let mut sum = vec![0.0f32; CELLS * CELLS];
-    for j in 0..n {
-        let y = c.y0 + (j as f32 + 0.5) * step;
-        for i in 0..n {
-            let x = c.x0 + (i as f32 + 0.5) * step;
-            if x < 0.0 || y < 0.0 || x >= img.width as f32 || y >= img.height as f32 {
-                continue;
-            }
-            let p = img.pixel(x as usize, y as usize);
-            sum[(j / SAMPLES) * CELLS + i / SAMPLES] +=
-                (p[0] as f32 + p[1] as f32 + p[2] as f32) / 3.0;
+    let mut n = vec![0u32; CELLS * CELLS];
+    let span = |lo: f32, len: usize| {
+        let a = lo.ceil().max(0.0) as usize;
+        let b = ((lo + c.side).ceil().max(0.0) as usize).min(len);
+        a..b.max(a)
+    };
+    let cell =
+        |v: usize, lo: f32| (((v as f32 - lo) / c.side * CELLS as f32) as usize).min(CELLS - 1);
+    for y in span(c.y0, img.height) {
+        let row = cell(y, c.y0) * CELLS;
+        for x in span(c.x0, img.width) {
+            let p = img.pixel(x, y);
+            let k = row + cell(x, c.x0);
+            sum[k] += (p[0] as f32 + p[1] as f32 + p[2] as f32) / 3.0;
+            n[k] += 1;
         }
     }
-    let per_cell = (SAMPLES * SAMPLES) as f32;
-    sum.iter().map(|s| s / per_cell).collect()
+    sum.iter().zip(&n).map(|(s, &k)| if k > 0 { s / k as f32 } else { 0.0 }).collect()
 }
 
 #[cfg(test)]
@@ -160,6 +169,28 @@ mod tests {
         look(&scene(60), &Crop { x0: 20.0, ..crop }, &mut looks); // the box moved
         look(&scene(60), &Crop { x0: 20.0, ..crop }, &mut looks); // still: reused
         assert_eq!(runs, 3);
+    }
+
+    #[test]
+    fn sensor_noise_is_no_change_but_a_result_is_not_reused_for_ever() {
+        let mut looks = SecondLooks::new(4.0);
+        let crop = Crop { x0: 10.0, y0: 5.0, side: 90.0 };
+        let mut runs = 0;
+        let mut state = 12345u32;
+        for _ in 0..2 * (MAX_REUSE + 1) {
+            // the same scene with every pixel off by up to +-8 grey levels, new each frame
+            let mut img = scene(40);
+            for v in img.data.iter_mut() {
+                state = state.wrapping_mul(1664525).wrapping_add(1013904223);
+                *v = (*v as i32 + (state >> 24) as i32 % 17 - 8).clamp(0, 255) as u8;
+            }
+            looks.next_frame();
+            let _: Result<_, ()> = looks.get(&img, &crop, || {
+                runs += 1;
+                Ok(a_skeleton())
+            });
+        }
+        assert_eq!(runs, 2, "looked at once, then again after {MAX_REUSE} reuses");
     }
 
     #[test]

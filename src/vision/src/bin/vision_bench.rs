@@ -11,10 +11,12 @@
 //! real photos (the evaluation images, or Debian's person.jpg) squeezed to Pepper's size,
 //! each held for a few frames as a camera watching a scene sees it.
 //!
-//!   cargo run --release -p considerate_vision --bin vision_bench -- [--frames N] [--threads T] [--hold H] [IMAGE...]
+//!   cargo run --release -p considerate_vision --bin vision_bench -- [--frames N] [--threads T] [--hold H] [--noise A] [IMAGE...]
 //!
 //! `--hold H` (default 3): frames each photo is shown for; 1 makes every frame a new scene
-//! (the object detector then runs on every frame with either model).
+//! (the object detector then runs on every frame with either model). `--noise A` (default 0):
+//! every pixel of every frame off by up to +-A grey levels, drawn anew each frame (a real
+//! camera's held frames are never bit-identical); every set sees the same frames.
 
 use std::path::{Path, PathBuf};
 use std::time::Instant;
@@ -28,10 +30,23 @@ use considerate_vision::pipeline::{Config, Perception};
 use considerate_vision::runtime::{Networks, Options, PeopleModel};
 use nalgebra::Isometry3;
 
+/// `img` with every channel value moved by up to +-`amp`, the same for the same `seed`.
+fn noisy(img: &RgbImage, amp: u8, seed: u32) -> RgbImage {
+    let mut out = img.clone();
+    let mut state = seed.wrapping_mul(2654435761);
+    let span = 2 * amp as u32 + 1;
+    for v in out.data.iter_mut() {
+        state = state.wrapping_mul(1664525).wrapping_add(1013904223);
+        *v = (*v as i32 + ((state >> 8) % span) as i32 - amp as i32).clamp(0, 255) as u8;
+    }
+    out
+}
+
 fn main() {
     let mut frames = 60usize;
     let mut threads = 2usize;
     let mut hold = 3usize;
+    let mut noise = 0u8;
     let mut images: Vec<PathBuf> = Vec::new();
     let mut args = std::env::args().skip(1);
     while let Some(a) = args.next() {
@@ -39,8 +54,13 @@ fn main() {
             "--frames" => frames = args.next().and_then(|v| v.parse().ok()).expect("--frames N"),
             "--threads" => threads = args.next().and_then(|v| v.parse().ok()).expect("--threads T"),
             "--hold" => hold = args.next().and_then(|v| v.parse().ok()).expect("--hold H"),
+            "--noise" => {
+                noise = args.next().and_then(|v| v.parse().ok()).expect("--noise A (0-255)")
+            }
             "-h" | "--help" => {
-                println!("vision_bench [--frames N] [--threads T] [--hold H] [IMAGE...]");
+                println!(
+                    "vision_bench [--frames N] [--threads T] [--hold H] [--noise A] [IMAGE...]"
+                );
                 return;
             }
             _ => images.push(PathBuf::from(a)),
@@ -97,11 +117,21 @@ fn main() {
             for i in start..(start + BLOCK).min(frames) {
                 // each photo held for `hold` frames: a camera watching a scene, not a slide show
                 let (a, b) = &pairs[(i / hold) % pairs.len()];
-                run.frame(a, b, true);
+                if noise == 0 {
+                    run.frame(a, b, true);
+                } else {
+                    let seed = i as u32 * 2 + 1;
+                    run.frame(&noisy(a, noise, seed), &noisy(b, noise, seed + 1), true);
+                }
             }
         }
     }
     let fps: Vec<f64> = runs.iter().map(|r| r.report(frames, hold, pairs.len(), threads)).collect();
+    if noise > 0 {
+        println!(
+            "  every frame's pixels off by up to +-{noise} grey levels, drawn anew each frame"
+        );
+    }
     println!("  same run, same frames, in turns of {BLOCK} frames:");
     for (o, f) in sets.iter().zip(&fps).skip(2) {
         println!(

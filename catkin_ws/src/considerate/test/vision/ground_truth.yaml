@@ -23,9 +23,11 @@
 #   given; a missing name means "not labelled", not "invisible". A point marks the joint's
 #   centre (COCO's convention), not the outline of the body or the clothes. Shoulders and hips
 #   (the joints under clothes) are the mean of two annotators who placed them independently,
-#   blind to every model's output and to earlier labels, on gridded zoomed crops (2026-12-24);
-#   a point is left out where either put it outside the image or the two are more than
-#   0.1 * max(box width, box height) apart (4 of 65; the other 61 agree within 0.056 times that size).
+#   blind to every model's output and to earlier labels, on gridded zoomed crops (2026-12-24;
+#   their placements in relabel/, `tools/eval/check_relabel.py` checks the merge); a point is
+#   left out where either put it outside the image or the two are more than
+#   0.1 * max(box width, box height) apart (5 of 65; the other 60 agree within 0.056 times that
+#   size, median 0.018).
 #   Score with PCK: a predicted point is correct when its distance to the label is at most
 #   alpha * max(box width, box height) of the person's labelled box, alpha = 0.1 (0.05 for a
 #   strict score). OpenPose-18 "neck" = the midpoint of the two shoulders.
