@@ -16,8 +16,10 @@ const CELLS: usize = 12;
 /// Frames in a row a second look may be reused before SinglePose runs again.
 pub const MAX_REUSE: usize = 5;
 /// Two crops are at the same place when their corners and sides differ by at most this
-/// fraction of the side.
-const SAME_PLACE: f32 = 0.02;
+/// fraction of the side: MultiPose's box of a still person jitters with the sensor's noise.
+/// The pixel test is what keeps a reused result right (a person who moved changes the pixels
+/// of the old crop); the place only pairs a person with its last look.
+const SAME_PLACE: f32 = 0.1;
 
 #[derive(Debug, Clone)]
 struct Look {
@@ -166,8 +168,8 @@ mod tests {
         };
         look(&scene(40), &crop, &mut looks);
         look(&scene(60), &crop, &mut looks); // the hand moved inside the crop
-        look(&scene(60), &Crop { x0: 20.0, ..crop }, &mut looks); // the box moved
-        look(&scene(60), &Crop { x0: 20.0, ..crop }, &mut looks); // still: reused
+        look(&scene(60), &Crop { x0: 30.0, ..crop }, &mut looks); // the box moved
+        look(&scene(60), &Crop { x0: 30.0, ..crop }, &mut looks); // still: reused
         assert_eq!(runs, 3);
     }
 
