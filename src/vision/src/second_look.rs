@@ -1,8 +1,8 @@
 //! SinglePose's second look at a person kept while the person's pixels stay as they were: a
 //! camera watching a still scene (someone reading on the sofa) sends the same crop frame
 //! after frame, and SinglePose on the same pixels gives the same keypoints. A crop is the same
-//! when it is at the same place (within a few pixels) and none of its cells' mean grey level
-//! (over every pixel of the cell) moved by more than `change`: a hand moving inside the crop
+//! when it is at about the same place and none of the cells' mean grey level (over every pixel
+//! of the cell) of a square a little larger than the crop moved by more than `change`: a hand moving inside the crop
 //! changes some cell by far more, while sensor noise averages out over a cell's pixels. A
 //! result is reused for at most MAX_REUSE frames in a row, so a change too small for the test
 //! is picked up soon anyway.
@@ -11,8 +11,9 @@ use crate::image::RgbImage;
 use crate::pose::Crop;
 use crate::skeleton::Skeleton;
 
-/// Cells a side of a crop's thumbnail.
-const CELLS: usize = 12;
+/// Cells a side of the thumbnail of the square watched about a crop (1.5 x its side: a cell
+/// is 1/12 of the crop's side).
+const CELLS: usize = 18;
 /// Frames in a row a second look may be reused before SinglePose runs again.
 pub const MAX_REUSE: usize = 5;
 /// Two crops are at the same place when their corners and sides differ by at most this
@@ -66,7 +67,7 @@ impl SecondLooks {
         let reuse = self.last.iter().position(|l| {
             l.reused < MAX_REUSE
                 && same_place(&l.crop, crop)
-                && thumbnail(img, &l.crop)
+                && thumbnail(img, &watched(&l.crop))
                     .iter()
                     .zip(&l.thumb)
                     .all(|(a, b)| (a - b).abs() <= self.change)
@@ -81,7 +82,7 @@ impl SecondLooks {
         let skeleton = look()?;
         self.this.push(Look {
             crop: *crop,
-            thumb: thumbnail(img, crop),
+            thumb: thumbnail(img, &watched(crop)),
             skeleton: skeleton.clone(),
             reused: 0,
         });
@@ -89,12 +90,19 @@ impl SecondLooks {
     }
 }
 
+/// The square watched for changes about a crop: every crop at the same place lies inside it
+/// (a change just outside the old crop may be inside the new one).
+fn watched(c: &Crop) -> Crop {
+    let g = 2.5 * SAME_PLACE * c.side;
+    Crop { x0: c.x0 - g, y0: c.y0 - g, side: c.side + 2.0 * g }
+}
+
 fn same_place(a: &Crop, b: &Crop) -> bool {
     let tol = SAME_PLACE * a.side.max(b.side);
     (a.x0 - b.x0).abs() <= tol && (a.y0 - b.y0).abs() <= tol && (a.side - b.side).abs() <= tol
 }
 
-/// Mean grey level of each of CELLS x CELLS cells of the crop, over all of the cell's pixels
+/// Mean grey level of each of CELLS x CELLS cells of the square, over all of the cell's pixels
 /// inside the image (a cell wholly outside it: 0).
 fn thumbnail(img: &RgbImage, c: &Crop) -> Vec<f32> {
     let mut sum = vec![0.0f32; CELLS * CELLS];
@@ -171,6 +179,29 @@ mod tests {
         look(&scene(60), &Crop { x0: 30.0, ..crop }, &mut looks); // the box moved
         look(&scene(60), &Crop { x0: 30.0, ..crop }, &mut looks); // still: reused
         assert_eq!(runs, 3);
+    }
+
+    #[test]
+    fn a_change_next_to_the_old_crop_that_the_new_one_takes_in_is_looked_at() {
+        let mut looks = SecondLooks::new(4.0);
+        let mut runs = 0;
+        let mut look = |img: &RgbImage, c: &Crop, looks: &mut SecondLooks| {
+            looks.next_frame();
+            let _: Result<_, ()> = looks.get(img, c, || {
+                runs += 1;
+                Ok(a_skeleton())
+            });
+        };
+        look(&scene(40), &Crop { x0: 10.0, y0: 5.0, side: 90.0 }, &mut looks);
+        // a hand comes in just right of the old crop (x 100..110), inside the new one
+        let mut img = scene(40);
+        for y in 60..70 {
+            for x in 101..111 {
+                img.set(x, y, [230, 200, 180]);
+            }
+        }
+        look(&img, &Crop { x0: 18.0, y0: 5.0, side: 90.0 }, &mut looks);
+        assert_eq!(runs, 2);
     }
 
     #[test]
