@@ -130,13 +130,14 @@ fn thumbnail(img: &RgbImage, c: &Crop) -> Vec<f32> {
 mod tests {
     use super::*;
 
+    const CROP: Crop = Crop { x0: 10.0, y0: 5.0, side: 90.0 };
+
     fn scene(hand_at: usize) -> RgbImage {
         let mut img = RgbImage::new(120, 100);
         img.data.iter_mut().for_each(|p| *p = 90);
         for y in 40..50 {
             for x in hand_at..hand_at + 10 {
-                let i = (y * img.width + x) * 3;
-                img.data[i..i + 3].copy_from_slice(&[230, 200, 180]);
+                img.set(x, y, [230, 200, 180]);
             }
         }
         img
@@ -146,53 +147,39 @@ mod tests {
         Some(Skeleton::empty(0.2))
     }
 
+    /// The next frame's look at `crop` of `img`: whether SinglePose had to run.
+    fn ran(looks: &mut SecondLooks, img: &RgbImage, crop: &Crop) -> bool {
+        looks.next_frame();
+        let mut ran = false;
+        let got: Result<_, ()> = looks.get(img, crop, || {
+            ran = true;
+            Ok(a_skeleton())
+        });
+        assert_eq!(got, Ok(a_skeleton()), "the result, run or reused");
+        ran
+    }
+
     #[test]
     fn the_same_pixels_are_not_looked_at_twice() {
         let mut looks = SecondLooks::new(4.0);
-        let crop = Crop { x0: 10.0, y0: 5.0, side: 90.0 };
-        let mut runs = 0;
-        for _ in 0..3 {
-            looks.next_frame();
-            let got: Result<_, ()> = looks.get(&scene(40), &crop, || {
-                runs += 1;
-                Ok(a_skeleton())
-            });
-            assert_eq!(got, Ok(a_skeleton()));
-        }
-        assert_eq!(runs, 1, "a still scene is looked at once");
+        let runs: Vec<bool> = (0..3).map(|_| ran(&mut looks, &scene(40), &CROP)).collect();
+        assert_eq!(runs, [true, false, false], "a still scene is looked at once");
     }
 
     #[test]
     fn a_moved_hand_or_a_moved_person_is_looked_at_again() {
         let mut looks = SecondLooks::new(4.0);
-        let crop = Crop { x0: 10.0, y0: 5.0, side: 90.0 };
-        let mut runs = 0;
-        let mut look = |img: &RgbImage, c: &Crop, looks: &mut SecondLooks| {
-            looks.next_frame();
-            let _: Result<_, ()> = looks.get(img, c, || {
-                runs += 1;
-                Ok(a_skeleton())
-            });
-        };
-        look(&scene(40), &crop, &mut looks);
-        look(&scene(60), &crop, &mut looks); // the hand moved inside the crop
-        look(&scene(60), &Crop { x0: 30.0, ..crop }, &mut looks); // the box moved
-        look(&scene(60), &Crop { x0: 30.0, ..crop }, &mut looks); // still: reused
-        assert_eq!(runs, 3);
+        let moved = Crop { x0: 30.0, ..CROP };
+        assert!(ran(&mut looks, &scene(40), &CROP));
+        assert!(ran(&mut looks, &scene(60), &CROP), "the hand moved inside the crop");
+        assert!(ran(&mut looks, &scene(60), &moved), "the box moved");
+        assert!(!ran(&mut looks, &scene(60), &moved), "still again: reused");
     }
 
     #[test]
     fn a_change_next_to_the_old_crop_that_the_new_one_takes_in_is_looked_at() {
         let mut looks = SecondLooks::new(4.0);
-        let mut runs = 0;
-        let mut look = |img: &RgbImage, c: &Crop, looks: &mut SecondLooks| {
-            looks.next_frame();
-            let _: Result<_, ()> = looks.get(img, c, || {
-                runs += 1;
-                Ok(a_skeleton())
-            });
-        };
-        look(&scene(40), &Crop { x0: 10.0, y0: 5.0, side: 90.0 }, &mut looks);
+        assert!(ran(&mut looks, &scene(40), &CROP));
         // a hand comes in just right of the old crop (x 100..110), inside the new one
         let mut img = scene(40);
         for y in 60..70 {
@@ -200,48 +187,34 @@ mod tests {
                 img.set(x, y, [230, 200, 180]);
             }
         }
-        look(&img, &Crop { x0: 18.0, y0: 5.0, side: 90.0 }, &mut looks);
-        assert_eq!(runs, 2);
+        assert!(ran(&mut looks, &img, &Crop { x0: 18.0, ..CROP }));
     }
 
     #[test]
     fn sensor_noise_is_no_change_but_a_result_is_not_reused_for_ever() {
         let mut looks = SecondLooks::new(4.0);
-        let crop = Crop { x0: 10.0, y0: 5.0, side: 90.0 };
-        let mut runs = 0;
         let mut state = 12345u32;
-        for _ in 0..2 * (MAX_REUSE + 1) {
-            // the same scene with every pixel off by up to +-8 grey levels, new each frame
-            let mut img = scene(40);
-            for v in img.data.iter_mut() {
-                state = state.wrapping_mul(1664525).wrapping_add(1013904223);
-                *v = (*v as i32 + (state >> 24) as i32 % 17 - 8).clamp(0, 255) as u8;
-            }
-            looks.next_frame();
-            let _: Result<_, ()> = looks.get(&img, &crop, || {
-                runs += 1;
-                Ok(a_skeleton())
-            });
-        }
+        let runs = (0..2 * (MAX_REUSE + 1))
+            .filter(|_| {
+                // the same scene with every pixel off by up to +-8 grey levels, new each frame
+                let mut img = scene(40);
+                for v in img.data.iter_mut() {
+                    state = state.wrapping_mul(1664525).wrapping_add(1013904223);
+                    *v = (*v as i32 + (state >> 24) as i32 % 17 - 8).clamp(0, 255) as u8;
+                }
+                ran(&mut looks, &img, &CROP)
+            })
+            .count();
         assert_eq!(runs, 2, "looked at once, then again after {MAX_REUSE} reuses");
     }
 
     #[test]
     fn only_the_last_frame_counts_and_forget_forgets() {
         let mut looks = SecondLooks::new(4.0);
-        let crop = Crop { x0: 10.0, y0: 5.0, side: 90.0 };
-        let mut runs = 0;
-        let mut count = || -> Result<Option<Skeleton>, ()> {
-            runs += 1;
-            Ok(a_skeleton())
-        };
-        looks.next_frame();
-        looks.get(&scene(40), &crop, &mut count).unwrap();
+        assert!(ran(&mut looks, &scene(40), &CROP));
         looks.next_frame(); // a frame without this person
-        looks.next_frame();
-        looks.get(&scene(40), &crop, &mut count).unwrap();
+        assert!(ran(&mut looks, &scene(40), &CROP), "two frames ago is too old");
         looks.forget();
-        looks.get(&scene(40), &crop, &mut count).unwrap();
-        assert_eq!(runs, 3);
+        assert!(ran(&mut looks, &scene(40), &CROP), "forgotten");
     }
 }
