@@ -76,14 +76,9 @@ impl<T> std::ops::DerefMut for Queued<T> {
     }
 }
 
-/// Run `job` now (free-running) or at the start of the next turn (lockstep), of rank 0.
-pub fn run_or_defer<S: Defers>(state: &Mutex<S>, job: impl FnOnce(&mut S, f64) + Send + 'static) {
-    run_or_defer_ranked(state, 0, job)
-}
-
 /// Run `job` now (free-running) or at the next turn (lockstep) after every queued job of a
 /// lower `rank`: give each input topic of a node its own rank.
-pub fn run_or_defer_ranked<S: Defers>(
+pub fn run_or_defer<S: Defers>(
     state: &Mutex<S>,
     rank: u8,
     job: impl FnOnce(&mut S, f64) + Send + 'static,

@@ -1,6 +1,6 @@
 //! The localizer node's ROS side over considerate_nav::amcl::AmclNode: amcl's topics and
 //! services wired to it, its outputs as messages and log lines.
-use crate::deferred::{run_deferred, run_or_defer_ranked, Queued};
+use crate::deferred::{run_deferred, run_or_defer, Queued};
 use crate::error::{Error, Result};
 use crate::lockstep::{Counted, Loop, Member};
 use crate::nav_common::*;
@@ -108,7 +108,7 @@ pub fn wire(lp: &Loop, state: &State, pubs: &Arc<Pubs>) -> Result<Wiring> {
     let (st, pb) = (state.clone(), pubs.clone());
     let scan = lp.subscribe("scan", 100, move |m: sensor_msgs::LaserScan| {
         let pb = pb.clone();
-        run_or_defer_ranked(&st, SCAN, move |s, _| {
+        run_or_defer(&st, SCAN, move |s, _| {
             let out = s.scan(sec(&m.header.stamp), &nav_scan(&m));
             pb.send(s, out, m.header.stamp);
         });
@@ -122,7 +122,7 @@ pub fn wire(lp: &Loop, state: &State, pubs: &Arc<Pubs>) -> Result<Wiring> {
             }
             Ok(p) => {
                 let pb = pb.clone();
-                run_or_defer_ranked(&st, INITIAL_POSE, move |s, _| {
+                run_or_defer(&st, INITIAL_POSE, move |s, _| {
                     let out = s.set_initial_pose(p);
                     pb.send(s, out, rosrust::now());
                 });

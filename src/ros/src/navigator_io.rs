@@ -1,7 +1,7 @@
 //! The navigator node's ROS side over considerate_nav::navigator::MoveBaseNode: move_base's
 //! topics and services wired to it, its outputs as messages and log lines.
 use crate::costmap_topics::CostmapTopics;
-use crate::deferred::{run_deferred, run_or_defer_ranked, Queued};
+use crate::deferred::{run_deferred, run_or_defer, Queued};
 use crate::error::Result;
 use crate::lockstep::{Counted, Loop, Member};
 use crate::nav_common::*;
@@ -194,7 +194,7 @@ pub struct Wiring {
     _services: Vec<rosrust::Service>,
 }
 
-/// The order a turn applies its inputs in (`run_or_defer_ranked`): the scan, then SLAM's map
+/// The order a turn applies its inputs in (`run_or_defer`): the scan, then SLAM's map
 /// (which rebuilds the costmap), then the action's goal and cancel (planned on that map).
 /// Without a fixed order a scan and a map reaching one turn went in as their callback threads
 /// happened to run, and a loaded machine drove another route.
@@ -203,8 +203,8 @@ const MAP: u8 = 1;
 const ACTION: u8 = 2;
 
 /// odom, scan, the action's goal and cancel, map (all counted: from a lockstep member they
-/// are applied at the turn after they were sent, in the order above), move_base_simple/goal (sent on as an
-/// action goal, as move_base does), ~make_plan (also as ~NavfnROS/make_plan)
+/// are applied at the turn after they were sent, in the order above), move_base_simple/goal
+/// (sent on as an action goal, as move_base does), ~make_plan (also as ~NavfnROS/make_plan)
 /// and ~clear_costmaps.
 pub fn wire(lp: &Loop, state: &State, pubs: &Arc<Pubs>, m2o: &MapToOdom) -> Result<Wiring> {
     let st = state.clone();
@@ -217,21 +217,19 @@ pub fn wire(lp: &Loop, state: &State, pubs: &Arc<Pubs>, m2o: &MapToOdom) -> Resu
     let scan = lp.subscribe("scan", 100, move |m: sensor_msgs::LaserScan| {
         let mo = mo.clone();
         // the robot's pose when the scan was taken, not now
-        run_or_defer_ranked(&st, SCAN, move |s, _| {
-            s.scan(sec(&m.header.stamp), &nav_scan(&m), mo.pose())
-        });
+        run_or_defer(&st, SCAN, move |s, _| s.scan(sec(&m.header.stamp), &nav_scan(&m), mo.pose()));
     })?;
     let (st, pb, mo) = (state.clone(), pubs.clone(), m2o.clone());
     let goal = lp.subscribe("move_base/goal", 10, move |m: MoveBaseActionGoal| {
         let (g, pb, mo) = (goal_request(&m), pb.clone(), mo.clone());
-        run_or_defer_ranked(&st, ACTION, move |s, now| {
+        run_or_defer(&st, ACTION, move |s, now| {
             pb.send(s.goal(g, mo.pose(), now), now, time_from_sec(now))
         });
     })?;
     let (st, pb) = (state.clone(), pubs.clone());
     let cancel = lp.subscribe("move_base/cancel", 10, move |m: GoalID| {
         let pb = pb.clone();
-        run_or_defer_ranked(&st, ACTION, move |s, now| {
+        run_or_defer(&st, ACTION, move |s, now| {
             pb.send(s.cancel(&m.id, sec(&m.stamp), now), now, time_from_sec(now))
         });
     })?;
@@ -260,7 +258,7 @@ pub fn wire(lp: &Loop, state: &State, pubs: &Arc<Pubs>, m2o: &MapToOdom) -> Resu
             rosrust::ros_warn!("move_base: a map on 'map' is unusable ({e}); the costmap is kept");
             return;
         }
-        run_or_defer_ranked(&st, MAP, move |s, now| pb.send(s.map(grid), now, time_from_sec(now)));
+        run_or_defer(&st, MAP, move |s, now| pb.send(s.map(grid), now, time_from_sec(now)));
     })?;
     let st = state.clone();
     let clear = service::<std_srvs::Empty>("~clear_costmaps", move |_| {

@@ -27,8 +27,9 @@ use crate::pose;
 use crate::second_look::SecondLooks;
 use crate::skeleton::Skeleton;
 
-/// A refined person's crop counts as unchanged while no cell of its 12 x 12 thumbnail moved
-/// by more than this (grey levels): then the last frame's second look is reused.
+/// A refined person's crop counts as unchanged while no cell of the thumbnail watched about
+/// it (`second_look.rs`) moved by more than this (grey levels): then the last frame's second
+/// look is reused.
 const SECOND_LOOK_CHANGE: f32 = 4.0;
 
 static ENV: Mutex<Option<Environment>> = Mutex::new(None);

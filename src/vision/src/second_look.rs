@@ -1,11 +1,11 @@
 //! SinglePose's second look at a person kept while the person's pixels stay as they were: a
 //! camera watching a still scene (someone reading on the sofa) sends the same crop frame
 //! after frame, and SinglePose on the same pixels gives the same keypoints. A crop is the same
-//! when it is at about the same place and none of the cells' mean grey level (over every pixel
-//! of the cell) of a square a little larger than the crop moved by more than `change`: a hand moving inside the crop
-//! changes some cell by far more, while sensor noise averages out over a cell's pixels. A
-//! result is reused for at most MAX_REUSE frames in a row, so a change too small for the test
-//! is picked up soon anyway.
+//! when it is at about the same place and, over a square a little larger than the crop, no
+//! cell's mean grey level (over every pixel of the cell) moved by more than `change`: a hand
+//! moving inside the crop changes some cell by far more, while sensor noise averages out over
+//! a cell's pixels. A result is reused for at most MAX_REUSE frames in a row, so a change too
+//! small for the test is picked up soon anyway.
 
 use crate::image::RgbImage;
 use crate::pose::Crop;
