@@ -3,9 +3,9 @@
 
     source catkin_ws/env.sh && bench/slam_bench.py [--homes household,flat] [--rate 2]
                                                    [--bags DIR] [--png docs/eval/slam_bench.png]
-                                                   [--record-only] [--seed N]
+                                                   [--record-only] [--seeds N,M,...]
 
-1. Record (once per home, kept in DIR, default ~/.cache/considerate/slam_bags): the simulated
+1. Record (once per home and seed, kept in DIR, default ~/.cache/considerate/slam_bags): the simulated
    Pepper (its 61-beam 3 m laser with naoqi's blank beams, its odometry noise) explores the
    home (sim.launch mapping:=true explore:=true, our stack driving) while rosbag records
    /scan, the odometry's tf (odom -> base_footprint) and /base_pose_ground_truth; the SLAM's
@@ -22,7 +22,10 @@
    occupied and free precision and recall against the true map after the best small rigid
    shift, CPU seconds per scan of the bag and the peak resident memory of the SLAM process.
 Ratios are ours / gmapping's on the same data in the same run (with several gmapping runs:
-against their mean and against gmapping's best run)."""
+against their mean and against gmapping's best run). With several seeds, a summary per home
+follows: each SLAM's mean over the bags (gmapping's runs pooled) with its range, ours' means
+against gmapping's, and the worst over the bags of ours' ATE against gmapping's best run on
+that bag."""
 import argparse
 import math
 import os
@@ -188,14 +191,15 @@ def at(series, t):
 
 def trajectories(in_bag, out_bag, start, step=0.5):
     """Matched (truth, estimate) poses every `step` s of the ground truth: the truth in the
-    SLAM frame (the start pose), the estimate as map -> odom -> base_footprint."""
+    SLAM frame (the start pose), the estimate as map -> odom -> base_footprint (with no
+    out_bag: the odometry alone, map -> odom the identity)."""
     truth = []
     with rosbag.Bag(in_bag) as b:
         for _, m, _ in b.read_messages(topics=["/base_pose_ground_truth"]):
             p = m.pose.pose
             truth.append((m.header.stamp.to_sec(), (p.position.x, p.position.y, yaw_of(p.orientation))))
     odom = transforms(in_bag, "odom", "base_footprint")
-    m2o = transforms(out_bag, "map", "odom")
+    m2o = transforms(out_bag, "map", "odom") if out_bag else [(-math.inf, (0.0, 0.0, 0.0))]
     to_slam = inverse(start)
     pairs, last = [], -1e9
     for t, p in truth:
@@ -353,6 +357,57 @@ def start_of(home):
     return (s["initial_pose_x"], s["initial_pose_y"], s["initial_pose_a"])
 
 
+FIGURES = ("ate", "rpe_t", "rpe_r", "occupied_precision", "occupied_recall", "free_precision", "free_recall",
+           "cpu_ms", "mem")
+
+
+def print_table(rows):
+    print("%-11s %8s %9s %9s %7s %7s %7s %7s %9s %8s" % ("slam", "ATE m", "RPE m", "RPE deg", "occ P",
+                                                         "occ R", "free P", "free R", "ms/scan", "MB peak"))
+    for slam, r in rows:
+        print("%-11s %8.3f %9.4f %9.3f %7.3f %7.3f %7.3f %7.3f %9.2f %8.1f" % (
+            slam, r["ate"], r["rpe_t"], r["rpe_r"], r["occupied_precision"], r["occupied_recall"],
+            r["free_precision"], r["free_recall"], r["cpu_ms"], r["mem"]))
+
+
+def print_ratios(per, labels=("ours", "ours_loops")):
+    """Ours / gmapping's on one bag: against the mean of gmapping's runs and its best run."""
+    gm = [r for n, r in per.items() if n.startswith("gmapping")]
+    mean = {k: float(np.mean([r[k] for r in gm])) for k in FIGURES}
+    best = min(gm, key=lambda r: r["ate"])
+    refs = [("gmapping", mean)] if len(gm) == 1 else [("gmapping's mean", mean), ("gmapping's best run", best)]
+    for ours in labels:
+        o = per[ours]
+        for label, g in refs:
+            print("%s / %s: ATE %.2f, RPE %.2f (m) %.2f (deg), CPU %.2f, memory %.2f" % (
+                ours, label, o["ate"] / g["ate"], o["rpe_t"] / g["rpe_t"], o["rpe_r"] / max(1e-9, g["rpe_r"]),
+                o["cpu_ms"] / g["cpu_ms"], o["mem"] / g["mem"]), flush=True)
+
+
+def print_summary(home, bags, odometry, ours_played):
+    """Over several bags of one home: each SLAM's mean (gmapping's runs pooled) with its range,
+    ours' mean against gmapping's, and on each bag against gmapping's best run there."""
+    names = ours_played + ["gmapping"]
+    pooled = {n: [r for per in bags.values() for k, r in per.items() if k.split("#")[0] == n] for n in names}
+    means = {n: {k: float(np.mean([r[k] for r in rs])) for k in FIGURES} for n, rs in pooled.items()}
+    print("\n%s over %d bags (%s), mean [min - max]:" % (home, len(bags), ", ".join(bags)))
+    for k in FIGURES:
+        print("  %-18s " % k + "   ".join("%s %.4f [%.4f - %.4f]" % (
+            n, means[n][k], min(r[k] for r in pooled[n]), max(r[k] for r in pooled[n])) for n in names))
+    print("  odometry alone: ATE %.4f m, RPE %.4f m %.3f deg (means)" % tuple(
+        float(np.mean([o[k] for o in odometry])) for k in ("ate", "rpe_t", "rpe_r")))
+    g = means["gmapping"]
+    for ours in ours_played:
+        o = means[ours]
+        worst = max(per[ours]["ate"] / min(r["ate"] for k, r in per.items() if k.startswith("gmapping"))
+                    for per in bags.values())
+        print("%s / gmapping, means over the bags: ATE %.2f, RPE %.2f (m) %.2f (deg), CPU %.2f, memory %.2f, "
+              "occupied P %.3f / %.3f, R %.3f / %.3f; ATE against gmapping's best run on each bag: %.2f at worst" % (
+                  ours, o["ate"] / g["ate"], o["rpe_t"] / g["rpe_t"], o["rpe_r"] / max(1e-9, g["rpe_r"]),
+                  o["cpu_ms"] / g["cpu_ms"], o["mem"] / g["mem"], o["occupied_precision"], g["occupied_precision"],
+                  o["occupied_recall"], g["occupied_recall"], worst), flush=True)
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--homes", default="household,flat")
@@ -361,52 +416,65 @@ def main():
     ap.add_argument("--png", default="")
     ap.add_argument("--record-only", action="store_true", help="record the missing bags, then stop")
     ap.add_argument("--gmapping-runs", type=int, default=1, help="plays of each bag through gmapping")
-    ap.add_argument("--seed", type=int, default=None,
-                    help="the simulator's noise seed for recording (sim_seed); its bags are HOME_seedN.bag")
+    ap.add_argument("--slams", default="ours,ours_loops,gmapping",
+                    help="which to play, comma-separated (gmapping is needed for the ratios)")
+    ap.add_argument("--seeds", "--seed", default="",
+                    help="the simulator's noise seeds for recording (sim_seed), comma-separated: one bag per "
+                         "home and seed, HOME_seedN.bag, and a summary over them (default: one bag, HOME.bag)")
     a = ap.parse_args()
+    try:
+        seeds = [int(v) for v in a.seeds.split(",")] if a.seeds else [None]
+    except ValueError:
+        ap.error("--seeds: comma-separated integers, not '%s'" % a.seeds)
+    slams = a.slams.split(",")
+    if "gmapping" not in slams or any(s not in SLAMS for s in slams):
+        ap.error("--slams: some of %s, gmapping among them, not '%s'" % (", ".join(SLAMS), a.slams))
+    ours_played = [s for s in ("ours", "ours_loops") if s in slams]
+    if a.png and "ours" not in slams:
+        ap.error("--png draws ours beside gmapping: --slams needs ours")
     os.makedirs(a.bags, exist_ok=True)
-    results, truths, starts = {}, {}, {}
+    results, truths, starts, odometry = {}, {}, {}, {}
     for home in a.homes.split(","):
-        bag = os.path.join(a.bags, home + ("" if a.seed is None else "_seed%d" % a.seed) + ".bag")
-        if not os.path.exists(bag):
-            print("recording %s (the robot explores it) ..." % home, flush=True)
-            record(home, bag, a.seed)
-        if a.record_only:
-            continue
-        with rosbag.Bag(bag) as b:
-            scans = b.get_message_count("/scan")
-            secs = b.get_end_time() - b.get_start_time()
+        if home not in HOMES:
+            ap.error("unknown home '%s' (known: %s)" % (home, ", ".join(HOMES)))
         truths[home], starts[home] = true_map(HOMES[home] + ".yaml"), start_of(home)
-        results[home] = {}
-        runs = [("ours", "ours"), ("ours_loops", "ours_loops")]
-        runs += [("gmapping" if k == 0 else "gmapping#%d" % (k + 1), "gmapping") for k in range(max(1, a.gmapping_runs))]
-        for name, slam in runs:
-            out = os.path.join(tempfile.mkdtemp(prefix="slam_out_"), name.replace("#", "_") + ".bag")
-            cpu, mem = play(bag, slam, out, a.rate)
-            pairs = trajectories(bag, out, starts[home])
-            scores, map_msg = map_scores(last_map(out), starts[home], truths[home])
-            t, r = rpe(pairs)
-            results[home][name] = dict(ate=ate(pairs), rpe_t=t, rpe_r=r, cpu_ms=1000.0 * cpu / max(1, scans),
-                                       mem=mem, pairs=pairs, map_msg=map_msg, **scores)
-        print("\n%s: bag of %.0f s, %d scans, rate %.1f" % (home, secs, scans, a.rate))
-        print("%-11s %8s %9s %9s %7s %7s %7s %7s %9s %8s" % ("slam", "ATE m", "RPE m", "RPE deg", "occ P",
-                                                             "occ R", "free P", "free R", "ms/scan", "MB peak"))
-        for slam, r in results[home].items():
-            print("%-11s %8.3f %9.4f %9.3f %7.3f %7.3f %7.3f %7.3f %9.2f %8.1f" % (
-                slam, r["ate"], r["rpe_t"], r["rpe_r"], r["occupied_precision"], r["occupied_recall"],
-                r["free_precision"], r["free_recall"], r["cpu_ms"], r["mem"]))
-        gm = [r for n, r in results[home].items() if n.startswith("gmapping")]
-        mean = {k: float(np.mean([r[k] for r in gm])) for k in ("ate", "rpe_t", "rpe_r", "cpu_ms", "mem")}
-        best = min(gm, key=lambda r: r["ate"])
-        refs = [("gmapping", mean)] if len(gm) == 1 else [("gmapping's mean", mean), ("gmapping's best run", best)]
-        for ours in ("ours", "ours_loops"):
-            o = results[home][ours]
-            for label, g in refs:
-                print("%s / %s: ATE %.2f, RPE %.2f (m) %.2f (deg), CPU %.2f, memory %.2f" % (
-                    ours, label, o["ate"] / g["ate"], o["rpe_t"] / g["rpe_t"], o["rpe_r"] / max(1e-9, g["rpe_r"]),
-                    o["cpu_ms"] / g["cpu_ms"], o["mem"] / g["mem"]), flush=True)
-    if a.png:
-        picture(results, truths, starts, a.png)
+        results[home], odometry[home] = {}, []
+        for seed in seeds:
+            name = home + ("" if seed is None else "_seed%d" % seed)
+            bag = os.path.join(a.bags, name + ".bag")
+            if not os.path.exists(bag):
+                print("recording %s (the robot explores it) ..." % name, flush=True)
+                record(home, bag, seed)
+            if a.record_only:
+                continue
+            with rosbag.Bag(bag) as b:
+                scans = b.get_message_count("/scan")
+                secs = b.get_end_time() - b.get_start_time()
+            per = results[home][name] = {}
+            runs = [(s, s) for s in ours_played]
+            runs += [("gmapping" if k == 0 else "gmapping#%d" % (k + 1), "gmapping")
+                     for k in range(max(1, a.gmapping_runs))]
+            for label, slam in runs:
+                out = os.path.join(tempfile.mkdtemp(prefix="slam_out_"), label.replace("#", "_") + ".bag")
+                cpu, mem = play(bag, slam, out, a.rate)
+                pairs = trajectories(bag, out, starts[home])
+                scores, map_msg = map_scores(last_map(out), starts[home], truths[home])
+                t, r = rpe(pairs)
+                per[label] = dict(ate=ate(pairs), rpe_t=t, rpe_r=r, cpu_ms=1000.0 * cpu / max(1, scans),
+                                  mem=mem, pairs=pairs, map_msg=map_msg, **scores)
+            odom = trajectories(bag, None, starts[home])
+            t, r = rpe(odom)
+            odometry[home].append(dict(ate=ate(odom), rpe_t=t, rpe_r=r))
+            print("\n%s: bag of %.0f s, %d scans, rate %.1f" % (name, secs, scans, a.rate))
+            print_table(per.items())
+            # what no SLAM can do much better than over 1 s: the odometry's own relative error
+            print("odometry alone: ATE %.3f m, RPE %.4f m %.3f deg" % (odometry[home][-1]["ate"], t, r))
+            print_ratios(per, ours_played)
+        if len(results[home]) > 1:
+            print_summary(home, results[home], odometry[home], ours_played)
+    if a.png and not a.record_only:
+        # the first bag of each home
+        picture({h: next(iter(b.values())) for h, b in results.items()}, truths, starts, a.png)
         print("wrote " + a.png)
 
 

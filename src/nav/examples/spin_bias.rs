@@ -7,7 +7,7 @@
 //!
 //! MAP.yaml: the simulated world; X Y: where the robot turns (heading 0); RAD_PER_S: the turn
 //! rate (1.0; negative: clockwise); STT: the mapper's rotation-from-rotation error model
-//! (config/slam.yaml's 0.05); ODOM_NOISE_ROT: the simulator's odometry noise per radian (0).
+//! (config/slam.yaml's 0.1); ODOM_NOISE_ROT: the simulator's odometry noise per radian (0).
 use considerate_map::load_map;
 use considerate_nav::geometry::normalize_angle;
 use considerate_nav::sim::simulator::{SimParams, Simulator};
@@ -34,7 +34,9 @@ fn main() {
     };
     let map = args.first().unwrap_or_else(|| fail("no map".into()));
     let start = Pose2D::new(number(1, None), number(2, None), 0.0);
-    let (rate, stt, noise) = (number(3, Some(1.0)), number(4, Some(0.05)), number(5, Some(0.0)));
+    let stt_default = SlamParams::default().stt;
+    let (rate, stt, noise) =
+        (number(3, Some(1.0)), number(4, Some(stt_default)), number(5, Some(0.0)));
     if rate == 0.0 {
         fail("the turn rate must not be 0".into());
     }

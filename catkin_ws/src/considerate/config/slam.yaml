@@ -13,12 +13,14 @@ maxUrange: 2.9                    # readings up to here are hits; no return clea
 linearUpdate: 0.1                 # match and add a scan every 0.1 m ...
 angularUpdate: 0.1                # ... or 0.1 rad
 temporalUpdate: -1.0              # and not by time when standing still
-# odometry error model (as amcl's odom_alpha 0.05): the prior's width, and so the window
-# searched about the prediction (3 sigma)
+# odometry error model (as amcl's odom_alpha 0.05; rotation from rotation 0.1): the prior's
+# width, and so the window searched about the prediction (3 sigma). stt 0.1 lets the matcher
+# take more of the odometry's heading error out through turns; at 0.05 it followed it
+# (docs/eval/mapping.md, "Over the simulator's noise")
 srr: 0.05
 srt: 0.05
 str: 0.05
-stt: 0.05
+stt: 0.1
 sigma: 0.2                        # endpoint spread as the matcher weighs it, m (see SlamParams)
 minimumScore: 0.0                 # the odometry prior already keeps weak matches in place
 xmin: -10.0                       # the initial map about the start (it grows as needed)

@@ -76,6 +76,11 @@ impl LogOddsGrid {
         self.seen[i] && self.odds[i] > OCCUPIED
     }
 
+    /// Has some beam touched the cell holding world point (x, y)? (False outside the grid.)
+    pub fn is_seen_at(&self, x: f64, y: f64) -> bool {
+        self.cell(x, y).is_some_and(|(cx, cy)| self.seen[cy * self.width + cx])
+    }
+
     /// Grow (in whole blocks of 2 m, so growth is rare) until it holds [x0, x1] x [y0, y1].
     /// Forget every scan, keeping the extent (the map is then rebuilt from moved scans,
     /// without allocating a second grid).

@@ -36,7 +36,8 @@ pub struct SlamParams {
     pub xmax: f64,
     pub ymax: f64,
     /// odometry error model (gmapping's): translation from translation and from rotation,
-    /// rotation from translation and from rotation
+    /// rotation from translation and from rotation (`stt` 0.1, the others 0.05: at 0.05 the
+    /// matcher kept the odometry's heading error through a turn on the spot)
     pub srr: f64,
     pub srt: f64,
     pub str: f64,
@@ -70,7 +71,7 @@ impl Default for SlamParams {
             srr: 0.05,
             srt: 0.05,
             str: 0.05,
-            stt: 0.05,
+            stt: 0.1,
             minimum_score: 0.0,
             sigma: 0.2,
             loop_closure: true,
@@ -254,7 +255,7 @@ impl Mapper {
         if !due {
             return None;
         }
-        let points = hits(scan, p.max_urange);
+        let points = into_the_map(&self.grid, &self.pose, hits(scan, p.max_urange));
         let (dist, turn) = self.travelled;
         let prior = Prior {
             sigma_xy: (p.srr * dist + p.srt * turn).max(0.01),
@@ -395,6 +396,36 @@ impl Mapper {
     }
 }
 
+/// A beam is matched only where the map already knows the space just short of its end (it
+/// ends UNSEEN_MARGIN further than a cell some beam touched, at the predicted pose).
+const UNSEEN_MARGIN: f64 = 0.05;
+/// With fewer beams left than this (a scan of an almost empty map), all are matched.
+const MIN_MATCHED_BEAMS: usize = 10;
+
+/// The hits (robot frame) whose ends lie where the map knows the space, seen from `pose`.
+/// A beam ending in a part of the home the map does not hold yet (the edge of the view while
+/// turning, a wall seen for the first time) can only be pulled onto the nearest wall seen so
+/// far, which is the wrong one: through a turn on the spot those pulls biased the heading by
+/// half a degree (the `spin_bias` example), and the bias stayed in the map.
+fn into_the_map(grid: &LogOddsGrid, pose: &Pose2D, points: Vec<(f64, f64)>) -> Vec<(f64, f64)> {
+    let (s, c) = pose.theta.sin_cos();
+    let known: Vec<(f64, f64)> = points
+        .iter()
+        .copied()
+        .filter(|&(x, y)| {
+            let d = x.hypot(y);
+            let f = ((d - UNSEEN_MARGIN) / d).max(0.0);
+            let (bx, by) = (x * f, y * f);
+            grid.is_seen_at(pose.x + c * bx - s * by, pose.y + s * bx + c * by)
+        })
+        .collect();
+    if known.len() >= MIN_MATCHED_BEAMS {
+        known
+    } else {
+        points
+    }
+}
+
 /// The scan's hits within the usable range, in the robot frame.
 fn hits(scan: &LaserScan, max_urange: f64) -> Vec<(f64, f64)> {
     scan.beams()
@@ -403,4 +434,44 @@ fn hits(scan: &LaserScan, max_urange: f64) -> Vec<(f64, f64)> {
             _ => None,
         })
         .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// 720 beams every half degree, all hits at `range` m.
+    fn ring(range: f32) -> LaserScan {
+        let inc = std::f64::consts::TAU / 720.0;
+        LaserScan {
+            angle_min: 0.0,
+            angle_increment: inc,
+            range_min: 0.1,
+            range_max: 3.0,
+            ranges: vec![range; 720],
+        }
+    }
+
+    #[test]
+    fn beams_into_space_the_map_does_not_hold_are_not_matched() {
+        // the map knows a disc of 1.5 m about the origin
+        let mut grid = LogOddsGrid::new(0.05, -3.0, -3.0, 3.0, 3.0);
+        grid.integrate(&Pose2D::default(), &ring(1.5), 2.9);
+        let pose = Pose2D::new(0.0, 0.0, 0.0);
+        let inside: Vec<(f64, f64)> =
+            (0..12).map(|i| (1.4 * (i as f64 * 0.5).cos(), 1.4 * (i as f64 * 0.5).sin())).collect();
+        let beyond = vec![(2.5, 0.0), (0.0, -2.5)];
+        let kept = into_the_map(&grid, &pose, [inside.clone(), beyond].concat());
+        assert_eq!(kept, inside, "the two beams ending a metre past the known disc are left out");
+        // seen from a pose turned by 90 degrees the same robot-frame points still land inside
+        let turned = Pose2D::new(0.0, 0.0, std::f64::consts::FRAC_PI_2);
+        assert_eq!(into_the_map(&grid, &turned, inside.clone()), inside);
+    }
+
+    #[test]
+    fn a_scan_of_an_almost_empty_map_keeps_every_beam() {
+        let grid = LogOddsGrid::new(0.05, -3.0, -3.0, 3.0, 3.0);
+        let points = vec![(1.0, 0.0), (0.0, 1.0), (-1.0, 0.0)];
+        assert_eq!(into_the_map(&grid, &Pose2D::default(), points.clone()), points);
+    }
 }
