@@ -4,6 +4,7 @@
     source catkin_ws/env.sh && bench/slam_bench.py [--homes household,flat] [--rate 2]
                                                    [--bags DIR] [--png docs/eval/slam_bench.png]
                                                    [--record-only] [--seeds N,M,...]
+                                                   [--gmapping-runs N] [--slams ours,ours_loops,gmapping]
 
 1. Record (once per home and seed, kept in DIR, default ~/.cache/considerate/slam_bags): the simulated
    Pepper (its 61-beam 3 m laser with naoqi's blank beams, its odometry noise) explores the
@@ -15,10 +16,11 @@
    (config/slam.yaml, config/ros_nav/gmapping.yaml), recording what it publishes: `ours` as
    it ships (the pose graph off, config/slam.yaml says why), `ours_loops` with its pose graph
    and loop closure on, and gmapping `--gmapping-runs` times (a particle filter with its own
-   randomness: each run differs).
+   randomness: each run differs); `--slams` picks which.
 3. Print per home and SLAM: the absolute trajectory error (RMSE of the positions after the
-   best rigid alignment), the relative pose error over 1 s of driving (Kuemmerle et al. 2009:
-   the error of each relative motion, translation and rotation, mean), the final map's
+   best rigid alignment), the relative pose error over 1 s and over 10 s of driving
+   (Kuemmerle et al. 2009: the error of each relative motion, translation and rotation,
+   mean; the odometry's own is printed beside them), the final map's
    occupied and free precision and recall against the true map after the best small rigid
    shift, CPU seconds per scan of the bag and the peak resident memory of the SLAM process.
 Ratios are ours / gmapping's on the same data in the same run (with several gmapping runs:
@@ -228,7 +230,8 @@ def ate(pairs):
 
 
 def rpe(pairs, gap=2):
-    """Kuemmerle's relative error over consecutive relations `gap` samples apart (1 s):
+    """Kuemmerle's relative error over consecutive relations `gap` samples apart (2: 1 s; the
+    table also gives 20, 10 s, where the odometry's drift shows):
     mean translation (m) and rotation (deg) error of the relative motions."""
     dt, dr = [], []
     for i in range(len(pairs) - gap):
@@ -357,16 +360,18 @@ def start_of(home):
     return (s["initial_pose_x"], s["initial_pose_y"], s["initial_pose_a"])
 
 
-FIGURES = ("ate", "rpe_t", "rpe_r", "occupied_precision", "occupied_recall", "free_precision", "free_recall",
+FIGURES = ("ate", "rpe_t", "rpe_r", "rpe10_t", "rpe10_r", "occupied_precision", "occupied_recall", "free_precision", "free_recall",
            "cpu_ms", "mem")
 
 
 def print_table(rows):
-    print("%-11s %8s %9s %9s %7s %7s %7s %7s %9s %8s" % ("slam", "ATE m", "RPE m", "RPE deg", "occ P",
-                                                         "occ R", "free P", "free R", "ms/scan", "MB peak"))
+    print("%-11s %8s %9s %9s %9s %9s %7s %7s %7s %7s %9s %8s" % (
+        "slam", "ATE m", "RPE m", "RPE deg", "RPE10 m", "RPE10 deg", "occ P", "occ R", "free P", "free R",
+        "ms/scan", "MB peak"))
     for slam, r in rows:
-        print("%-11s %8.3f %9.4f %9.3f %7.3f %7.3f %7.3f %7.3f %9.2f %8.1f" % (
-            slam, r["ate"], r["rpe_t"], r["rpe_r"], r["occupied_precision"], r["occupied_recall"],
+        print("%-11s %8.3f %9.4f %9.3f %9.4f %9.3f %7.3f %7.3f %7.3f %7.3f %9.2f %8.1f" % (
+            slam, r["ate"], r["rpe_t"], r["rpe_r"], r["rpe10_t"], r["rpe10_r"], r["occupied_precision"],
+            r["occupied_recall"],
             r["free_precision"], r["free_recall"], r["cpu_ms"], r["mem"]))
 
 
@@ -394,16 +399,18 @@ def print_summary(home, bags, odometry, ours_played):
     for k in FIGURES:
         print("  %-18s " % k + "   ".join("%s %.4f [%.4f - %.4f]" % (
             n, means[n][k], min(r[k] for r in pooled[n]), max(r[k] for r in pooled[n])) for n in names))
-    print("  odometry alone: ATE %.4f m, RPE %.4f m %.3f deg (means)" % tuple(
-        float(np.mean([o[k] for o in odometry])) for k in ("ate", "rpe_t", "rpe_r")))
+    print("  odometry alone: ATE %.4f m, RPE %.4f m %.3f deg, over 10 s %.4f m %.3f deg (means)" % tuple(
+        float(np.mean([o[k] for o in odometry])) for k in ("ate", "rpe_t", "rpe_r", "rpe10_t", "rpe10_r")))
     g = means["gmapping"]
     for ours in ours_played:
         o = means[ours]
         worst = max(per[ours]["ate"] / min(r["ate"] for k, r in per.items() if k.startswith("gmapping"))
                     for per in bags.values())
-        print("%s / gmapping, means over the bags: ATE %.2f, RPE %.2f (m) %.2f (deg), CPU %.2f, memory %.2f, "
-              "occupied P %.3f / %.3f, R %.3f / %.3f; ATE against gmapping's best run on each bag: %.2f at worst" % (
+        print("%s / gmapping, means over the bags: ATE %.2f, RPE %.2f (m) %.2f (deg), over 10 s %.2f (m) %.2f (deg), "
+              "CPU %.2f, memory %.2f, occupied P %.3f / %.3f, R %.3f / %.3f; ATE against gmapping's best run on "
+              "each bag: %.2f at worst" % (
                   ours, o["ate"] / g["ate"], o["rpe_t"] / g["rpe_t"], o["rpe_r"] / max(1e-9, g["rpe_r"]),
+                  o["rpe10_t"] / g["rpe10_t"], o["rpe10_r"] / max(1e-9, g["rpe10_r"]),
                   o["cpu_ms"] / g["cpu_ms"], o["mem"] / g["mem"], o["occupied_precision"], g["occupied_precision"],
                   o["occupied_recall"], g["occupied_recall"], worst), flush=True)
 
@@ -460,15 +467,19 @@ def main():
                 pairs = trajectories(bag, out, starts[home])
                 scores, map_msg = map_scores(last_map(out), starts[home], truths[home])
                 t, r = rpe(pairs)
-                per[label] = dict(ate=ate(pairs), rpe_t=t, rpe_r=r, cpu_ms=1000.0 * cpu / max(1, scans),
+                t10, r10 = rpe(pairs, gap=20)
+                per[label] = dict(ate=ate(pairs), rpe_t=t, rpe_r=r, rpe10_t=t10, rpe10_r=r10,
+                                  cpu_ms=1000.0 * cpu / max(1, scans),
                                   mem=mem, pairs=pairs, map_msg=map_msg, **scores)
             odom = trajectories(bag, None, starts[home])
             t, r = rpe(odom)
-            odometry[home].append(dict(ate=ate(odom), rpe_t=t, rpe_r=r))
+            t10, r10 = rpe(odom, gap=20)
+            odometry[home].append(dict(ate=ate(odom), rpe_t=t, rpe_r=r, rpe10_t=t10, rpe10_r=r10))
             print("\n%s: bag of %.0f s, %d scans, rate %.1f" % (name, secs, scans, a.rate))
             print_table(per.items())
             # what no SLAM can do much better than over 1 s: the odometry's own relative error
-            print("odometry alone: ATE %.3f m, RPE %.4f m %.3f deg" % (odometry[home][-1]["ate"], t, r))
+            print("odometry alone: ATE %.3f m, RPE %.4f m %.3f deg, over 10 s %.4f m %.3f deg" % (
+                odometry[home][-1]["ate"], t, r, t10, r10))
             print_ratios(per, ours_played)
         if len(results[home]) > 1:
             print_summary(home, results[home], odometry[home], ours_played)

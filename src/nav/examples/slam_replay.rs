@@ -2,11 +2,13 @@
 //! without ROS: the same ATE and RPE as `bench/slam_bench.py` gives for our `slam` node on that
 //! bag, in seconds instead of the bag's length, for trying the matcher's settings.
 //!
-//!   cargo run --release -p considerate_nav --example slam_replay -- FILE [--loops [--list-loops]] [--sigma M] [--odom-noise A] [--stt A] [--map-out BASE]
+//!   cargo run --release -p considerate_nav --example slam_replay -- FILE [--loops [--list-loops]] [--sigma M] [--odom-noise A] [--stt A] [--skip N] [--map-out BASE]
 //!
 //! `--loops`: the pose graph's loop closure on (config/slam.yaml ships it off); `--list-loops`:
 //! every loop edge with how far its measured motion is from the truth's; `--sigma`: the beams'
-//! `sigma`; `--odom-noise`: all four of `srr`, `srt`, `str`, `stt`; `--stt`: that one alone; `--map-out`: the final map
+//! `sigma`; `--odom-noise`: all four of `srr`, `srt`, `str`, `stt`; `--stt`: that one alone; `--skip`: start N scans into the bag (a run as
+//! like as can be: the matches branch on small differences, so one replay is one sample);
+//! `--map-out`: the final map
 //! as BASE.pgm / BASE.yaml, for `bench/slam_map_score.py`.
 
 use considerate_nav::geometry::normalize_angle;
@@ -79,8 +81,7 @@ fn ate(truth: &[Pose2D], est: &[Pose2D]) -> f64 {
 /// The heading error of the estimate in the map frame, which is the start pose (what no
 /// alignment takes out: a map turned as a whole against the home): mean |error| and the
 /// largest, in degrees.
-fn anchored_heading(truth: &[Pose2D], est: &[Pose2D]) -> (f64, f64) {
-    let start = truth[0];
+fn anchored_heading(start: &Pose2D, truth: &[Pose2D], est: &[Pose2D]) -> (f64, f64) {
     let errors: Vec<f64> = truth
         .iter()
         .zip(est)
@@ -109,6 +110,7 @@ fn main() {
     let mut params = SlamParams { loop_closure: false, ..SlamParams::default() };
     let mut list_loops = false;
     let mut map_out: Option<String> = None;
+    let mut skip = 0usize;
     while let Some(a) = args.next() {
         let mut value = |name: &str| -> f64 {
             args.next()
@@ -122,17 +124,18 @@ fn main() {
                 map_out = Some(args.next().unwrap_or_else(|| fail("--map-out needs a path".into())))
             }
             "--sigma" => params.sigma = value("--sigma"),
+            "--skip" => skip = value("--skip") as usize,
             "--stt" => params.stt = value("--stt"),
             "--odom-noise" => {
                 let v = value("--odom-noise");
                 (params.srr, params.srt, params.str, params.stt) = (v, v, v, v);
             }
             _ if path.is_none() && !a.starts_with("--") => path = Some(a),
-            _ => fail(format!("unknown argument {a}; usage: slam_replay FILE [--loops [--list-loops]] [--sigma M] [--odom-noise A] [--stt A] [--map-out BASE]")),
+            _ => fail(format!("unknown argument {a}; usage: slam_replay FILE [--loops [--list-loops]] [--sigma M] [--odom-noise A] [--stt A] [--skip N] [--map-out BASE]")),
         }
     }
     let path = path.unwrap_or_else(|| {
-        fail("usage: slam_replay FILE [--loops [--list-loops]] [--sigma M] [--odom-noise A] [--stt A] [--map-out BASE]".into())
+        fail("usage: slam_replay FILE [--loops [--list-loops]] [--sigma M] [--odom-noise A] [--stt A] [--skip N] [--map-out BASE]".into())
     });
     let rec = read(&path);
     if rec.scans.is_empty() || rec.truth.is_empty() {
@@ -145,7 +148,7 @@ fn main() {
     let (mut truth, mut est, mut odom) = (Vec::new(), Vec::new(), Vec::new());
     // the truth when each graph node was made
     let mut node_truth: Vec<Pose2D> = Vec::new();
-    for (k, (t, o, scan)) in rec.scans.iter().enumerate() {
+    for (k, (t, o, scan)) in rec.scans.iter().enumerate().skip(skip) {
         mapper.add_scan(*t, *o, scan);
         let i = rec.truth.partition_point(|(s, _)| s <= t);
         while node_truth.len() < mapper.graph().nodes().len() {
@@ -159,7 +162,10 @@ fn main() {
     }
     let ms = started.elapsed().as_secs_f64() * 1000.0 / rec.scans.len() as f64;
     let (rt, rr) = rpe(&truth, &est, 2);
-    let (heading_mean, heading_max) = anchored_heading(&truth, &est);
+    // the map frame is the odometry's, which starts at the truth of the bag's first scan (also
+    // when the replay skips scans)
+    let first = rec.truth.partition_point(|(s, _)| *s <= rec.scans[0].0).max(1) - 1;
+    let (heading_mean, heading_max) = anchored_heading(&rec.truth[first].1, &truth, &est);
     println!(
         "slam_replay: {} scans; ATE {:.4} m (odometry alone {:.4}), RPE {:.4} m {:.3} deg, heading in the start frame off by {heading_mean:.2} deg mean, {heading_max:.2} max, {} loops closed, {ms:.2} ms per scan",
         rec.scans.len(),
