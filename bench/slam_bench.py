@@ -435,7 +435,7 @@ def main():
         ap.error("--seeds: comma-separated integers, not '%s'" % a.seeds)
     slams = a.slams.split(",")
     if "gmapping" not in slams or any(s not in SLAMS for s in slams):
-        ap.error("--slams: some of %s, gmapping among them, not '%s'" % (", ".join(SLAMS), a.slams))
+        ap.error("--slams: a comma-separated choice of %s that includes gmapping, not '%s'" % (", ".join(SLAMS), a.slams))
     ours_played = [s for s in ("ours", "ours_loops") if s in slams]
     if a.png and "ours" not in slams:
         ap.error("--png draws ours beside gmapping: --slams needs ours")
