@@ -58,6 +58,10 @@ SLAMS = {
 }
 
 
+# every SLAM runs under slam_gmapping's name (its interface)
+UNDER_TEST = "/slam_gmapping"
+
+
 class Master:
     """A roscore of our own on a free port, for the processes started with `env`."""
 
@@ -166,11 +170,14 @@ def wrap(a):
     return math.atan2(math.sin(a), math.cos(a))
 
 
-def transforms(bag_path, parent, child):
-    """[(stamp, (x, y, yaw))] of every parent -> child in the bag's /tf."""
+def transforms(bag_path, parent, child, publisher=None):
+    """[(stamp, (x, y, yaw))] of every parent -> child in the bag's /tf (with `publisher`:
+    only those that node sent)."""
     out = []
     with rosbag.Bag(bag_path) as b:
-        for _, msg, _ in b.read_messages(topics=["/tf"]):
+        for _, msg, _, conn in b.read_messages(topics=["/tf"], return_connection_header=True):
+            if publisher is not None and conn.get("callerid", b"").decode() != publisher:
+                continue
             for t in msg.transforms:
                 if t.header.frame_id.strip("/") == parent and t.child_frame_id.strip("/") == child:
                     r = t.transform
@@ -201,7 +208,9 @@ def trajectories(in_bag, out_bag, start, step=0.5):
             p = m.pose.pose
             truth.append((m.header.stamp.to_sec(), (p.position.x, p.position.y, yaw_of(p.orientation))))
     odom = transforms(in_bag, "odom", "base_footprint")
-    m2o = transforms(out_bag, "map", "odom") if out_bag else [(-math.inf, (0.0, 0.0, 0.0))]
+    # the SLAM under test's own: a bag that still holds the recording SLAM's map -> odom plays
+    # it back into the output too (from rosbag play), and mixed in it would be scored as ours
+    m2o = transforms(out_bag, "map", "odom", publisher=UNDER_TEST) if out_bag else [(-math.inf, (0.0, 0.0, 0.0))]
     to_slam = inverse(start)
     pairs, last = [], -1e9
     for t, p in truth:
@@ -457,6 +466,9 @@ def main():
             with rosbag.Bag(bag) as b:
                 scans = b.get_message_count("/scan")
                 secs = b.get_end_time() - b.get_start_time()
+            if transforms(bag, "map", "odom"):
+                print("note: %s holds a map -> odom (the recording SLAM's, not filtered out): it plays back "
+                      "beside the SLAM under test, whose own alone is scored" % bag, flush=True)
             per = results[home][name] = {}
             runs = [(s, s) for s in ours_played]
             runs += [("gmapping" if k == 0 else "gmapping#%d" % (k + 1), "gmapping")
