@@ -396,8 +396,8 @@ impl Mapper {
     }
 }
 
-/// A beam is matched only where the map already knows the space just short of its end (it
-/// ends UNSEEN_MARGIN further than a cell some beam touched, at the predicted pose).
+/// A beam is matched only if the map already knows (some beam touched) the cell this far
+/// short of its end, at the predicted pose, m.
 const UNSEEN_MARGIN: f64 = 0.05;
 /// With fewer beams left than this (a scan of an almost empty map), all are matched.
 const MIN_MATCHED_BEAMS: usize = 10;
