@@ -170,13 +170,13 @@ def wrap(a):
     return math.atan2(math.sin(a), math.cos(a))
 
 
-def transforms(bag_path, parent, child, publisher=None):
-    """[(stamp, (x, y, yaw))] of every parent -> child in the bag's /tf (with `publisher`:
-    only those that node sent)."""
+def transforms(bag_path, parent, child, publisher):
+    """[(stamp, (x, y, yaw))] of every parent -> child in the bag's /tf that node `publisher`
+    sent."""
     out = []
     with rosbag.Bag(bag_path) as b:
         for _, msg, _, conn in b.read_messages(topics=["/tf"], return_connection_header=True):
-            if publisher is not None and conn.get("callerid", b"").decode() != publisher:
+            if conn.get("callerid", b"").decode() != publisher:
                 continue
             for t in msg.transforms:
                 if t.header.frame_id.strip("/") == parent and t.child_frame_id.strip("/") == child:
@@ -198,30 +198,61 @@ def at(series, t):
     return series[lo - 1][1] if lo else None
 
 
-def trajectories(in_bag, out_bag, start, step=0.5):
-    """Matched (truth, estimate) poses every `step` s of the ground truth: the truth in the
-    SLAM frame (the start pose), the estimate as map -> odom -> base_footprint (with no
-    out_bag: the odometry alone, map -> odom the identity)."""
-    truth = []
-    with rosbag.Bag(in_bag) as b:
-        for _, m, _ in b.read_messages(topics=["/base_pose_ground_truth"]):
-            p = m.pose.pose
-            truth.append((m.header.stamp.to_sec(), (p.position.x, p.position.y, yaw_of(p.orientation))))
-    odom = transforms(in_bag, "odom", "base_footprint")
+class Recording:
+    """What a recorded bag holds for the scoring, read once: the ground truth and the
+    odometry (each [(stamp, (x, y, yaw))]), and whether it still holds a map -> odom (the
+    recording SLAM's, when it was not filtered out)."""
+
+    def __init__(self, bag_path):
+        self.truth, self.odom, self.has_map_to_odom = [], [], False
+        with rosbag.Bag(bag_path) as b:
+            for topic, m, _ in b.read_messages(topics=["/base_pose_ground_truth", "/tf"]):
+                if topic == "/base_pose_ground_truth":
+                    p = m.pose.pose
+                    self.truth.append((m.header.stamp.to_sec(), (p.position.x, p.position.y, yaw_of(p.orientation))))
+                    continue
+                for t in m.transforms:
+                    parent, child = t.header.frame_id.strip("/"), t.child_frame_id.strip("/")
+                    if (parent, child) == ("odom", "base_footprint"):
+                        r = t.transform
+                        self.odom.append((t.header.stamp.to_sec(),
+                                          (r.translation.x, r.translation.y, yaw_of(r.rotation))))
+                    elif (parent, child) == ("map", "odom"):
+                        self.has_map_to_odom = True
+        self.truth.sort(key=lambda p: p[0])
+        self.odom.sort(key=lambda p: p[0])
+
+
+def trajectories(rec, out_bag, start, step=0.5):
+    """Matched (truth, estimate) poses every `step` s of the recording's ground truth: the
+    truth in the SLAM frame (the start pose), the estimate as map -> odom -> base_footprint
+    (with no out_bag: the odometry alone, map -> odom the identity)."""
     # the SLAM under test's own: a bag that still holds the recording SLAM's map -> odom plays
     # it back into the output too (from rosbag play), and mixed in it would be scored as ours
-    m2o = transforms(out_bag, "map", "odom", publisher=UNDER_TEST) if out_bag else [(-math.inf, (0.0, 0.0, 0.0))]
+    m2o = transforms(out_bag, "map", "odom", UNDER_TEST) if out_bag else [(-math.inf, (0.0, 0.0, 0.0))]
     to_slam = inverse(start)
     pairs, last = [], -1e9
-    for t, p in truth:
+    for t, p in rec.truth:
         if t - last < step:
             continue
-        o, s = at(odom, t), at(m2o, t)
+        o, s = at(rec.odom, t), at(m2o, t)
         if o is None or s is None:
             continue
         pairs.append((compose(to_slam, p), compose(s, o)))
         last = t
     return pairs
+
+
+def trajectory_figures(pairs):
+    """ATE and the RPE over 1 s and over 10 s (samples 0.5 s apart)."""
+    t, r = rpe(pairs)
+    t10, r10 = rpe(pairs, gap=20)
+    return dict(ate=ate(pairs), rpe_t=t, rpe_r=r, rpe10_t=t10, rpe10_r=r10)
+
+
+def slam_of(label):
+    """The SLAM a result's label names: 'gmapping#2' is gmapping's second run."""
+    return label.split("#")[0]
 
 
 def ate(pairs):
@@ -369,8 +400,8 @@ def start_of(home):
     return (s["initial_pose_x"], s["initial_pose_y"], s["initial_pose_a"])
 
 
-FIGURES = ("ate", "rpe_t", "rpe_r", "rpe10_t", "rpe10_r", "occupied_precision", "occupied_recall", "free_precision", "free_recall",
-           "cpu_ms", "mem")
+FIGURES = ("ate", "rpe_t", "rpe_r", "rpe10_t", "rpe10_r", "occupied_precision", "occupied_recall",
+           "free_precision", "free_recall", "cpu_ms", "mem")
 
 
 def print_table(rows):
@@ -384,9 +415,9 @@ def print_table(rows):
             r["free_precision"], r["free_recall"], r["cpu_ms"], r["mem"]))
 
 
-def print_ratios(per, labels=("ours", "ours_loops")):
+def print_ratios(per, labels):
     """Ours / gmapping's on one bag: against the mean of gmapping's runs and its best run."""
-    gm = [r for n, r in per.items() if n.startswith("gmapping")]
+    gm = [r for n, r in per.items() if slam_of(n) == "gmapping"]
     mean = {k: float(np.mean([r[k] for r in gm])) for k in FIGURES}
     best = min(gm, key=lambda r: r["ate"])
     refs = [("gmapping", mean)] if len(gm) == 1 else [("gmapping's mean", mean), ("gmapping's best run", best)]
@@ -402,7 +433,7 @@ def print_summary(home, bags, odometry, ours_played):
     """Over several bags of one home: each SLAM's mean (gmapping's runs pooled) with its range,
     ours' mean against gmapping's, and on each bag against gmapping's best run there."""
     names = ours_played + ["gmapping"]
-    pooled = {n: [r for per in bags.values() for k, r in per.items() if k.split("#")[0] == n] for n in names}
+    pooled = {n: [r for per in bags.values() for k, r in per.items() if slam_of(k) == n] for n in names}
     means = {n: {k: float(np.mean([r[k] for r in rs])) for k in FIGURES} for n, rs in pooled.items()}
     print("\n%s over %d bags (%s), mean [min - max]:" % (home, len(bags), ", ".join(bags)))
     for k in FIGURES:
@@ -413,7 +444,7 @@ def print_summary(home, bags, odometry, ours_played):
     g = means["gmapping"]
     for ours in ours_played:
         o = means[ours]
-        worst = max(per[ours]["ate"] / min(r["ate"] for k, r in per.items() if k.startswith("gmapping"))
+        worst = max(per[ours]["ate"] / min(r["ate"] for k, r in per.items() if slam_of(k) == "gmapping")
                     for per in bags.values())
         print("%s / gmapping, means over the bags: ATE %.2f, RPE %.2f (m) %.2f (deg), over 10 s %.2f (m) %.2f (deg), "
               "CPU %.2f, memory %.2f, occupied P %.3f / %.3f, R %.3f / %.3f; ATE against gmapping's best run on "
@@ -466,7 +497,8 @@ def main():
             with rosbag.Bag(bag) as b:
                 scans = b.get_message_count("/scan")
                 secs = b.get_end_time() - b.get_start_time()
-            if transforms(bag, "map", "odom"):
+            rec = Recording(bag)
+            if rec.has_map_to_odom:
                 print("note: %s holds a map -> odom (the recording SLAM's, not filtered out): it plays back "
                       "beside the SLAM under test, whose own alone is scored" % bag, flush=True)
             per = results[home][name] = {}
@@ -476,22 +508,17 @@ def main():
             for label, slam in runs:
                 out = os.path.join(tempfile.mkdtemp(prefix="slam_out_"), label.replace("#", "_") + ".bag")
                 cpu, mem = play(bag, slam, out, a.rate)
-                pairs = trajectories(bag, out, starts[home])
+                pairs = trajectories(rec, out, starts[home])
                 scores, map_msg = map_scores(last_map(out), starts[home], truths[home])
-                t, r = rpe(pairs)
-                t10, r10 = rpe(pairs, gap=20)
-                per[label] = dict(ate=ate(pairs), rpe_t=t, rpe_r=r, rpe10_t=t10, rpe10_r=r10,
-                                  cpu_ms=1000.0 * cpu / max(1, scans),
-                                  mem=mem, pairs=pairs, map_msg=map_msg, **scores)
-            odom = trajectories(bag, None, starts[home])
-            t, r = rpe(odom)
-            t10, r10 = rpe(odom, gap=20)
-            odometry[home].append(dict(ate=ate(odom), rpe_t=t, rpe_r=r, rpe10_t=t10, rpe10_r=r10))
+                per[label] = dict(cpu_ms=1000.0 * cpu / max(1, scans), mem=mem, pairs=pairs, map_msg=map_msg,
+                                  **trajectory_figures(pairs), **scores)
+            odom = trajectory_figures(trajectories(rec, None, starts[home]))
+            odometry[home].append(odom)
             print("\n%s: bag of %.0f s, %d scans, rate %.1f" % (name, secs, scans, a.rate))
             print_table(per.items())
             # what no SLAM can do much better than over 1 s: the odometry's own relative error
-            print("odometry alone: ATE %.3f m, RPE %.4f m %.3f deg, over 10 s %.4f m %.3f deg" % (
-                odometry[home][-1]["ate"], t, r, t10, r10))
+            print("odometry alone: ATE %.3f m, RPE %.4f m %.3f deg, over 10 s %.4f m %.3f deg" % tuple(
+                odom[k] for k in ("ate", "rpe_t", "rpe_r", "rpe10_t", "rpe10_r")))
             print_ratios(per, ours_played)
         if len(results[home]) > 1:
             print_summary(home, results[home], odometry[home], ours_played)

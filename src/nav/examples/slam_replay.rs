@@ -6,10 +6,10 @@
 //!
 //! `--loops`: the pose graph's loop closure on (config/slam.yaml ships it off); `--list-loops`:
 //! every loop edge with how far its measured motion is from the truth's; `--sigma`: the beams'
-//! `sigma`; `--odom-noise`: all four of `srr`, `srt`, `str`, `stt`; `--stt`: that one alone; `--skip`: start N scans into the bag (a run as
-//! like as can be: the matches branch on small differences, so one replay is one sample);
-//! `--map-out`: the final map
-//! as BASE.pgm / BASE.yaml, for `bench/slam_map_score.py`.
+//! `sigma`; `--odom-noise`: all four of `srr`, `srt`, `str`, `stt`; `--stt`: that one alone;
+//! `--skip`: start N scans into the bag (a run as alike as can be: the matches branch on small
+//! differences, so one replay is one sample); `--map-out`: the final map as BASE.pgm /
+//! BASE.yaml, for `bench/slam_map_score.py`.
 
 use considerate_nav::geometry::normalize_angle;
 use considerate_nav::slam::{Mapper, SlamParams};
